@@ -1,0 +1,65 @@
+cmake_minimum_required(VERSION 3.18)
+project(wsd VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(WSD_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+option(WSD_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(WSD_BUILD_BENCH "Build the Google Benchmark suites" ON)
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Every dependency is a Debian package and required: the build fails here, early, when one is missing.
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
+find_package(Ceres 2 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(ompl REQUIRED)
+if(WSD_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(WSD_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+endif()
+
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized -fopenmp-simd)
+if(WSD_NATIVE)
+  add_compile_options(-march=native)
+endif()
+
+# The git commit and build description recorded in every results folder's meta.json.
+execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+                OUTPUT_VARIABLE WSD_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT WSD_GIT_COMMIT)
+  set(WSD_GIT_COMMIT "unknown")
+endif()
+
+# wsd_add_family(NAME [DEPS ...]): one static library per folder of src/wsd, built from every .cc in it.
+function(wsd_add_family name)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+  add_library(wsd_${name} STATIC ${sources})
+  target_include_directories(wsd_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(wsd_${name} PUBLIC ${ARG_DEPS})
+endfunction()
+
+add_subdirectory(src/wsd)
+if(WSD_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(WSD_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,10 @@
+# One Google Benchmark executable per suite file (bench/<name>_bench.cc → wsd_<name>_bench).
+file(GLOB suites CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+foreach(suite ${suites})
+  get_filename_component(stem ${suite} NAME_WE)
+  add_executable(wsd_${stem} ${suite})
+  target_link_libraries(wsd_${stem} PRIVATE benchmark::benchmark)
+  # The family libraries a suite uses are listed in bench/<name>_bench.libs (one target per line).
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.libs libraries)
+  target_link_libraries(wsd_${stem} PRIVATE ${libraries})
+endforeach()

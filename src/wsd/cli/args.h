@@ -1,0 +1,43 @@
+// A small command-line parser for the `wsd` subcommands: long options with values
+// ("--order 4" or "--order=4"), flags, positionals, and a generated --help. Every bad value is an
+// InputError("command line", "--flag", value, problem), which main turns into exit code 2.
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+namespace wsd {
+
+class ArgParser {
+ public:
+  ArgParser(std::string usage, std::string description);
+
+  // An option with a value; `fallback` empty means required (unless `optional`).
+  ArgParser& Option(const std::string& name, const std::string& value_name, const std::string& help,
+                    const std::string& fallback = "", bool optional = false);
+  ArgParser& Flag(const std::string& name, const std::string& help);
+  ArgParser& Positional(const std::string& name, const std::string& help);
+
+  // Parses; returns false when --help was asked for (the help text is already printed).
+  bool Parse(const std::vector<std::string>& args);
+
+  bool Has(const std::string& name) const;  // given on the command line, or has a fallback
+  bool FlagSet(const std::string& name) const;
+  std::string String(const std::string& name) const;
+  long long Int(const std::string& name) const;        // integer; "1e6" accepted when integral
+  double Double(const std::string& name) const;
+  std::string Help() const;
+
+ private:
+  struct Spec {
+    std::string name, value_name, help, fallback;
+    bool is_flag = false, optional = false, positional = false;
+  };
+  const Spec* Find(const std::string& name) const;
+  std::string usage_, description_;
+  std::vector<Spec> specs_;
+  std::map<std::string, std::string> values_;
+};
+
+}  // namespace wsd

@@ -1,0 +1,24 @@
+// The `wsd` subcommands. Each takes the arguments after its name and returns the exit code:
+// 0 success, 1 a run failed, 2 bad usage or bad input (thrown as InputError, reported by main).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace wsd {
+
+using Args = std::vector<std::string>;
+
+int MomentsCommand(const Args& args);  // wsd moments
+int RunCommand(const Args& args);      // wsd run
+
+struct CommandEntry {
+  const char* name;
+  const char* summary;
+  int (*run)(const Args& args);
+};
+
+// The table main dispatches on; a new subcommand adds one line to it (commands.cc).
+const std::vector<CommandEntry>& Commands();
+
+}  // namespace wsd

@@ -1,0 +1,200 @@
+#include "wsd/core/config_node.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "wsd/core/errors.h"
+
+namespace wsd {
+
+struct ConfigNode::Impl {
+  YAML::Node node;
+};
+
+namespace {
+std::string Join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
+
+std::string ScalarJson(const YAML::Node& node) {
+  const std::string& text = node.Scalar();
+  if (node.Tag() != "!") {  // plain (unquoted) scalars may be numbers or booleans
+    if (text == "true" || text == "false") return text;
+    if (text == "null" || text == "~") return "null";
+    char* end = nullptr;
+    double value = std::strtod(text.c_str(), &end);
+    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(value)) return text;
+  }
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"' || c == '\\') out += '\\';
+    if (c == '\n') { out += "\\n"; continue; }
+    out += c;
+  }
+  return out + "\"";
+}
+
+std::string NodeJson(const YAML::Node& node) {
+  if (!node.IsDefined() || node.IsNull()) return "null";
+  if (node.IsScalar()) return ScalarJson(node);
+  std::string out;
+  if (node.IsSequence()) {
+    out = "[";
+    for (size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + NodeJson(node[i]);
+    return out + "]";
+  }
+  out = "{";
+  bool first = true;
+  for (const auto& entry : node) {
+    out += (first ? "\"" : ", \"") + entry.first.Scalar() + "\": " + NodeJson(entry.second);
+    first = false;
+  }
+  return out + "}";
+}
+}  // namespace
+
+ConfigNode::ConfigNode(std::shared_ptr<const Impl> impl, std::string source, std::string path)
+    : impl_(std::move(impl)), source_(std::move(source)), path_(std::move(path)) {}
+
+ConfigNode ConfigNode::LoadFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot open file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return Parse(text.str(), path);
+}
+
+ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
+  try {
+    return ConfigNode(std::make_shared<Impl>(Impl{YAML::Load(text)}), source, "");
+  } catch (const YAML::Exception& error) {
+    throw InputError(source, "line " + std::to_string(error.mark.line + 1), "",
+                     "YAML syntax error: " + error.msg);
+  }
+}
+
+bool ConfigNode::IsMap() const { return impl_->node.IsMap(); }
+bool ConfigNode::IsSequence() const { return impl_->node.IsSequence(); }
+bool ConfigNode::IsScalar() const { return impl_->node.IsScalar(); }
+bool ConfigNode::IsNull() const { return !impl_->node.IsDefined() || impl_->node.IsNull(); }
+bool ConfigNode::Has(const std::string& key) const {
+  return impl_->node.IsMap() && impl_->node[key].IsDefined();
+}
+
+ConfigNode ConfigNode::operator[](const std::string& key) const {
+  YAML::Node child;
+  if (impl_->node.IsMap()) child = impl_->node[key];
+  else if (!IsNull()) Fail("expected a map with key '" + key + "'");
+  return ConfigNode(std::make_shared<Impl>(Impl{child}), source_, Join(path_, key));
+}
+
+ConfigNode ConfigNode::operator[](size_t index) const {
+  if (!IsSequence()) Fail("expected a list");
+  if (index >= impl_->node.size()) Fail("list has no element " + std::to_string(index));
+  return ConfigNode(std::make_shared<Impl>(Impl{impl_->node[index]}), source_,
+                    path_ + "[" + std::to_string(index) + "]");
+}
+
+size_t ConfigNode::size() const { return IsNull() ? 0 : impl_->node.size(); }
+
+std::vector<std::string> ConfigNode::Keys() const {
+  std::vector<std::string> keys;
+  if (!IsMap()) return keys;
+  for (const auto& entry : impl_->node) keys.push_back(entry.first.Scalar());
+  return keys;
+}
+
+double ConfigNode::AsDouble() const {
+  if (IsNull()) Fail("required number is missing");
+  if (!IsScalar()) Fail("expected a number");
+  const std::string& text = impl_->node.Scalar();
+  char* end = nullptr;
+  double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) Fail("expected a finite number");
+  return value;
+}
+
+long long ConfigNode::AsInt() const {
+  if (IsNull()) Fail("required integer is missing");
+  if (!IsScalar()) Fail("expected an integer");
+  const std::string& text = impl_->node.Scalar();
+  char* end = nullptr;
+  long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size()) {
+    double as_double = std::strtod(text.c_str(), &end);  // accept 1e6 and 1000.0 when integral
+    if (end == text.c_str() + text.size() && std::isfinite(as_double) && as_double == std::floor(as_double) &&
+        std::fabs(as_double) < 9e18)
+      return static_cast<long long>(as_double);
+    Fail("expected an integer");
+  }
+  return value;
+}
+
+bool ConfigNode::AsBool() const {
+  if (IsNull()) Fail("required boolean is missing");
+  const std::string text = IsScalar() ? impl_->node.Scalar() : "";
+  if (text == "true" || text == "yes" || text == "on") return true;
+  if (text == "false" || text == "no" || text == "off") return false;
+  Fail("expected true or false");
+}
+
+std::string ConfigNode::AsString() const {
+  if (IsNull()) Fail("required text is missing");
+  if (!IsScalar()) Fail("expected text");
+  return impl_->node.Scalar();
+}
+
+std::vector<double> ConfigNode::AsDoubles() const {
+  if (IsNull()) Fail("required list of numbers is missing");
+  if (!IsSequence()) Fail("expected a list of numbers");
+  std::vector<double> values;
+  for (size_t i = 0; i < size(); ++i) values.push_back((*this)[i].AsDouble());
+  return values;
+}
+
+double ConfigNode::Get(const std::string& key, double fallback) const {
+  ConfigNode child = (*this)[key];
+  return child.IsNull() ? fallback : child.AsDouble();
+}
+long long ConfigNode::Get(const std::string& key, long long fallback) const {
+  ConfigNode child = (*this)[key];
+  return child.IsNull() ? fallback : child.AsInt();
+}
+bool ConfigNode::Get(const std::string& key, bool fallback) const {
+  ConfigNode child = (*this)[key];
+  return child.IsNull() ? fallback : child.AsBool();
+}
+std::string ConfigNode::Get(const std::string& key, const char* fallback) const {
+  ConfigNode child = (*this)[key];
+  return child.IsNull() ? std::string(fallback) : child.AsString();
+}
+
+void ConfigNode::RequireOnlyKeys(const std::vector<std::string>& allowed) const {
+  if (!IsMap()) Fail("expected a map");
+  for (const std::string& key : Keys()) {
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string valid;
+      for (const std::string& name : allowed) valid += (valid.empty() ? "" : ", ") + name;
+      (*this)[key].Fail("unknown key '" + key + "' (valid keys: " + valid + ")");
+    }
+  }
+}
+
+std::string ConfigNode::Text() const {
+  if (IsNull()) return "";
+  YAML::Emitter out;
+  out.SetMapFormat(YAML::Flow);
+  out.SetSeqFormat(YAML::Flow);
+  out << impl_->node;
+  return out.c_str();
+}
+
+std::string ConfigNode::ToJson() const { return NodeJson(impl_->node); }
+
+void ConfigNode::Fail(const std::string& problem) const {
+  throw InputError(source_, path_.empty() ? "(top level)" : path_, Text(), problem);
+}
+
+}  // namespace wsd

@@ -1,0 +1,46 @@
+// Errors, three tiers (DESIGN §2):
+//  - a bug is an assertion (WSD_CHECK): it aborts with file and line;
+//  - bad user input is an InputError carrying the source (file or flag), the key path and the
+//    offending value; the CLI turns it into exit code 2 and one line;
+//  - an expected numerical outcome (no convergence, no path) is a status in a result record,
+//    never an exception.
+#pragma once
+
+#include <sstream>
+#include <stdexcept>
+#include <string>
+
+namespace wsd {
+
+class InputError : public std::runtime_error {
+ public:
+  // source: a file path or "command line"; key: a key path such as "joints[1].limits" or a flag
+  // such as "--order"; value: the offending value as the user wrote it; problem: what is wrong.
+  InputError(std::string source, std::string key, std::string value, std::string problem);
+
+  const std::string& source() const { return source_; }
+  const std::string& key() const { return key_; }
+  const std::string& value() const { return value_; }
+  const std::string& problem() const { return problem_; }
+
+ private:
+  std::string source_, key_, value_, problem_;
+};
+
+// Formats anything streamable, for error values: ToText(3.5) == "3.5".
+template <typename T>
+std::string ToText(const T& value) {
+  std::ostringstream out;
+  out << value;
+  return out.str();
+}
+
+[[noreturn]] void CheckFailed(const char* condition, const char* file, int line, const std::string& what);
+
+}  // namespace wsd
+
+// An internal invariant: failing it is a bug in wsd, not in the user's input.
+#define WSD_CHECK(condition, what)                                       \
+  do {                                                                   \
+    if (!(condition)) ::wsd::CheckFailed(#condition, __FILE__, __LINE__, (what)); \
+  } while (0)

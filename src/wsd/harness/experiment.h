@@ -1,0 +1,33 @@
+// `wsd run FILE`: an experiment or sweep from YAML. The file's `kind` picks the runner; every
+// runner validates the whole config before its first run, writes its outputs under `out_dir`,
+// records a failed run as a status and goes on, and returns the process exit code (0 all runs
+// succeeded, 1 some run failed).
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace wsd {
+
+class ConfigNode;
+
+struct ExperimentContext {
+  std::string config_path;  // the YAML file
+  std::string out_dir;      // results/<experiment>/<UTC stamp>/ unless --out was given
+};
+
+using ExperimentRunner = int (*)(const ConfigNode& config, const ExperimentContext& context);
+
+struct ExperimentKind {
+  const char* kind;
+  ExperimentRunner run;
+};
+
+// The table `wsd run` dispatches on; a new kind adds one line to it (experiment.cc).
+const std::vector<ExperimentKind>& ExperimentKinds();
+
+// Reads the file, picks the runner by `kind`, makes the output folder (default
+// results/<name>/<UTC stamp>, name = the config's `name` or its folder's name) and runs it.
+int RunExperimentFile(const std::string& path, const std::string& out_dir_override);
+
+}  // namespace wsd

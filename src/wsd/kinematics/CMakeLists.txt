@@ -1,0 +1,1 @@
+wsd_add_family(kinematics DEPS wsd_core)

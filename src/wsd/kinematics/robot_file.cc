@@ -1,0 +1,123 @@
+#include "wsd/kinematics/robot_file.h"
+
+#include <cmath>
+#include <fstream>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+
+namespace wsd {
+namespace {
+
+double Radians(double degrees) { return degrees * M_PI / 180.0; }
+
+void ReadLimits(const ConfigNode& node, Joint* joint) {
+  if (node.IsNull()) return;  // default ±180°
+  const std::vector<double> limits = node.AsDoubles();
+  if (limits.size() != 2) node.Fail("limits must be [lower, upper] in degrees");
+  if (!(limits[0] < limits[1])) node.Fail("lower limit must be below upper limit");
+  if (limits[1] - limits[0] > 720.0) node.Fail("a joint range wider than 720 degrees is not supported");
+  joint->lower = Radians(limits[0]);
+  joint->upper = Radians(limits[1]);
+}
+
+void ReadDistribution(const ConfigNode& node) {
+  if (node.IsNull()) return;
+  node.RequireOnlyKeys({"type"});
+  const std::string type = node["type"].AsString();
+  if (type != "uniform") node["type"].Fail("unknown joint distribution (valid: uniform)");
+}
+
+}  // namespace
+
+Chain RobotFromConfig(const ConfigNode& node) {
+  if (!node.IsMap()) node.Fail("a robot file must be a map with keys name, convention, joints");
+  node.RequireOnlyKeys({"name", "convention", "joints", "tool"});
+  const std::string name = node.Get("name", "robot");
+  const ConfigNode convention_node = node["convention"];
+  const std::string convention_text = convention_node.AsString();
+  Convention convention;
+  if (convention_text == "dh") convention = Convention::kDh;
+  else if (convention_text == "planar") convention = Convention::kPlanar;
+  else convention_node.Fail("unknown convention (valid: dh, planar)");
+
+  const ConfigNode joints_node = node["joints"];
+  if (!joints_node.IsSequence() || joints_node.size() == 0) joints_node.Fail("joints must be a non-empty list");
+  std::vector<Joint> joints;
+  for (size_t i = 0; i < joints_node.size(); ++i) {
+    const ConfigNode entry = joints_node[i];
+    Joint joint;
+    if (convention == Convention::kPlanar) {
+      entry.RequireOnlyKeys({"length", "limits", "distribution"});
+      const ConfigNode length = entry["length"];
+      joint.length = length.AsDouble();
+      if (!(joint.length > 0.0)) length.Fail("link length must be positive");
+    } else {
+      entry.RequireOnlyKeys({"d", "a", "alpha", "offset", "limits", "distribution"});
+      joint.d = entry.Get("d", 0.0);
+      joint.a = entry.Get("a", 0.0);
+      joint.alpha = Radians(entry.Get("alpha", 0.0));
+      joint.offset = Radians(entry.Get("offset", 0.0));
+    }
+    ReadLimits(entry["limits"], &joint);
+    ReadDistribution(entry["distribution"]);
+    joints.push_back(joint);
+  }
+
+  Eigen::Vector3d tool = Eigen::Vector3d::Zero();
+  const ConfigNode tool_node = node["tool"];
+  if (!tool_node.IsNull()) {
+    const std::vector<double> values = tool_node.AsDoubles();
+    const size_t expected = convention == Convention::kPlanar ? 2 : 3;
+    if (values.size() != expected) tool_node.Fail("tool must have " + std::to_string(expected) + " coordinates");
+    for (size_t i = 0; i < values.size(); ++i) tool[i] = values[i];
+  }
+  return Chain(name, convention, joints, tool);
+}
+
+Chain LoadRobotFile(const std::string& path) { return RobotFromConfig(ConfigNode::LoadFile(path)); }
+
+bool MakePreset(const std::string& name, Chain* chain) {
+  if (name == "ur10e") {
+    const double d[6] = {0.1807, 0.0, 0.0, 0.17415, 0.11985, 0.11655};
+    const double a[6] = {0.0, -0.6127, -0.57155, 0.0, 0.0, 0.0};
+    const double alpha_deg[6] = {90.0, 0.0, 0.0, 90.0, -90.0, 0.0};
+    std::vector<Joint> joints(6);
+    for (int i = 0; i < 6; ++i) {
+      joints[i].d = d[i];
+      joints[i].a = a[i];
+      joints[i].alpha = Radians(alpha_deg[i]);
+    }
+    *chain = Chain("ur10e", Convention::kDh, joints, Eigen::Vector3d::Zero());
+    return true;
+  }
+  if (name.rfind("planar-", 0) == 0) {
+    const std::string count_text = name.substr(7);
+    if (count_text.empty() || count_text.find_first_not_of("0123456789") != std::string::npos) return false;
+    const int links = std::stoi(count_text);
+    if (links < 1 || links > 64) return false;
+    std::vector<Joint> joints(links);
+    for (Joint& joint : joints) joint.length = 1.0 / links;
+    *chain = Chain(name, Convention::kPlanar, joints, Eigen::Vector3d::Zero());
+    return true;
+  }
+  return false;
+}
+
+std::vector<std::string> PresetNames() { return {"ur10e", "planar-N (N = 1 ... 64)"}; }
+
+Chain ResolveRobot(const std::string& name_or_path, const std::string& flag) {
+  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  if (MakePreset(name_or_path, &chain)) return chain;
+  if (std::ifstream(name_or_path).good()) return LoadRobotFile(name_or_path);
+  throw InputError("command line", flag, name_or_path,
+                   "neither a preset (ur10e, planar-N) nor a readable robot file");
+}
+
+Eigen::VectorXd Ur10eStartJoints() {
+  Eigen::VectorXd q(6);
+  q << 0.0, 0.0, -15.0, -75.0, 90.0, 225.0;
+  return q * (M_PI / 180.0);
+}
+
+}  // namespace wsd

@@ -1,0 +1,36 @@
+// Robots from YAML files (DESIGN §3; degrees and metres) and built-in presets.
+//
+//   name: my-arm
+//   convention: dh            # dh | planar
+//   joints:                   # base to tip
+//     - {d: 0.1807, a: 0.0, alpha: 90, offset: 0, limits: [-180, 180]}
+//   tool: [0, 0, 0]           # optional; planar: [x, y]
+//   planar joints: {length: 1.0, limits: [-90, 90]}; optional per joint: distribution: {type: uniform}
+//
+// Every problem is an InputError naming the file, the key path and the value.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "wsd/kinematics/chain.h"
+
+namespace wsd {
+
+class ConfigNode;
+
+Chain LoadRobotFile(const std::string& path);
+Chain RobotFromConfig(const ConfigNode& node);
+
+// Presets: "ur10e" (manufacturer DH, DESIGN §1.6, limits ±180°) and "planar-N" (N ≥ 1 links of
+// length 1/N m, limits ±180°). Returns false when `name` is not a preset.
+bool MakePreset(const std::string& name, Chain* chain);
+std::vector<std::string> PresetNames();  // for help texts: "ur10e", "planar-N"
+
+// A preset name or a robot file path; `flag` names the option in errors ("--robot").
+Chain ResolveRobot(const std::string& name_or_path, const std::string& flag = "--robot");
+
+// The UR10e start configuration of the PASS experiment, [0, 0, −15, −75, 90, 225]° (radians).
+Eigen::VectorXd Ur10eStartJoints();
+
+}  // namespace wsd

@@ -1,0 +1,1 @@
+wsd_add_family(moments DEPS wsd_kinematics Boost::headers)

@@ -1,0 +1,16 @@
+include(GoogleTest)
+# One test executable per family, from every .cc in tests/<family>; it links that family's library.
+foreach(family core kinematics moments gmm density planning harness cli)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cc)
+  if(sources AND TARGET wsd_${family})
+    add_executable(wsd_${family}_tests ${sources})
+    target_link_libraries(wsd_${family}_tests PRIVATE wsd_${family} GTest::gtest GTest::gtest_main)
+    target_compile_definitions(wsd_${family}_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  endif()
+endforeach()
+# The command-line tests run the real `wsd` binary and check exit codes and messages.
+if(TARGET wsd_cli_tests)
+  add_dependencies(wsd_cli_tests wsd)
+  target_compile_definitions(wsd_cli_tests PRIVATE WSD_BINARY="$<TARGET_FILE:wsd>")
+endif()
