@@ -26,8 +26,12 @@ struct ExperimentKind {
 // The table `wsd run` dispatches on; a new kind adds one line to it (experiment.cc).
 const std::vector<ExperimentKind>& ExperimentKinds();
 
-// Reads the file, picks the runner by `kind`, makes the output folder (default
-// results/<name>/<UTC stamp>, name = the config's `name` or its folder's name) and runs it.
+// Reads the file, picks the runner by `kind` and runs it with the output folder (default
+// results/<name>/<UTC stamp>, name = the config's `name` or its folder's name).
 int RunExperimentFile(const std::string& path, const std::string& out_dir_override);
+
+// For runners, once the whole config is validated (so bad input leaves no folder behind): makes
+// the output folder and writes meta.json with `extra_json` (e.g. the seeds).
+void PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const std::string& extra_json = "{}");
 
 }  // namespace wsd

@@ -1,0 +1,146 @@
+#include "wsd/cli/args.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "wsd/core/errors.h"
+
+namespace wsd {
+namespace {
+[[noreturn]] void Bad(const std::string& flag, const std::string& value, const std::string& problem) {
+  throw InputError("command line", flag, value, problem);
+}
+}  // namespace
+
+ArgParser::ArgParser(std::string usage, std::string description)
+    : usage_(std::move(usage)), description_(std::move(description)) {}
+
+ArgParser& ArgParser::Option(const std::string& name, const std::string& value_name, const std::string& help,
+                             const std::string& fallback, bool optional) {
+  Spec spec;
+  spec.name = name;
+  spec.value_name = value_name;
+  spec.help = help;
+  spec.fallback = fallback;
+  spec.optional = optional || !fallback.empty();
+  specs_.push_back(spec);
+  return *this;
+}
+
+ArgParser& ArgParser::Flag(const std::string& name, const std::string& help) {
+  Spec spec;
+  spec.name = name;
+  spec.help = help;
+  spec.is_flag = spec.optional = true;
+  specs_.push_back(spec);
+  return *this;
+}
+
+ArgParser& ArgParser::Positional(const std::string& name, const std::string& help) {
+  Spec spec;
+  spec.name = name;
+  spec.help = help;
+  spec.positional = true;
+  specs_.push_back(spec);
+  return *this;
+}
+
+const ArgParser::Spec* ArgParser::Find(const std::string& name) const {
+  for (const Spec& spec : specs_)
+    if (spec.name == name) return &spec;
+  return nullptr;
+}
+
+bool ArgParser::Parse(const std::vector<std::string>& args) {
+  size_t next_positional = 0;
+  std::vector<const Spec*> positionals;
+  for (const Spec& spec : specs_)
+    if (spec.positional) positionals.push_back(&spec);
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(Help().c_str(), stdout);
+      return false;
+    }
+    if (arg.rfind("--", 0) == 0) {
+      const auto equals = arg.find('=');
+      const std::string name = arg.substr(0, equals);
+      const Spec* spec = Find(name);
+      if (!spec || spec->positional) Bad(name, "", "unknown option (see --help)");
+      if (spec->is_flag) {
+        if (equals != std::string::npos) Bad(name, arg.substr(equals + 1), "this flag takes no value");
+        values_[name] = "1";
+        continue;
+      }
+      if (equals != std::string::npos) values_[name] = arg.substr(equals + 1);
+      else if (i + 1 < args.size()) values_[name] = args[++i];
+      else Bad(name, "", "needs a value: " + name + " " + spec->value_name);
+      continue;
+    }
+    if (next_positional >= positionals.size()) Bad("argument", arg, "unexpected argument (see --help)");
+    values_[positionals[next_positional++]->name] = arg;
+  }
+  for (const Spec& spec : specs_) {
+    if (!spec.optional && !values_.count(spec.name)) {
+      Bad(spec.name, "", spec.positional ? "missing argument " + spec.name + " (see --help)"
+                                         : "required option is missing (see --help)");
+    }
+  }
+  return true;
+}
+
+bool ArgParser::Has(const std::string& name) const {
+  const Spec* spec = Find(name);
+  return values_.count(name) || (spec && !spec->fallback.empty());
+}
+
+bool ArgParser::FlagSet(const std::string& name) const { return values_.count(name) > 0; }
+
+std::string ArgParser::String(const std::string& name) const {
+  const auto found = values_.find(name);
+  if (found != values_.end()) return found->second;
+  const Spec* spec = Find(name);
+  WSD_CHECK(spec != nullptr, "undeclared option " + name);
+  return spec->fallback;
+}
+
+long long ArgParser::Int(const std::string& name) const {
+  const std::string text = String(name);
+  char* end = nullptr;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (!text.empty() && end == text.c_str() + text.size()) return value;
+  const double as_double = std::strtod(text.c_str(), &end);
+  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(as_double) &&
+      as_double == std::floor(as_double) && std::fabs(as_double) < 9e18)
+    return static_cast<long long>(as_double);
+  Bad(name, text, "expected an integer");
+}
+
+double ArgParser::Double(const std::string& name) const {
+  const std::string text = String(name);
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) Bad(name, text, "expected a number");
+  return value;
+}
+
+std::string ArgParser::Help() const {
+  std::string text = "usage: " + usage_ + "\n\n" + description_ + "\n";
+  bool header = false;
+  for (const Spec& spec : specs_) {
+    if (!header) {
+      text += "\narguments and options:\n";
+      header = true;
+    }
+    std::string left = "  " + spec.name + (spec.value_name.empty() ? "" : " " + spec.value_name);
+    if (left.size() < 26) left.resize(26, ' ');
+    else left += "\n" + std::string(26, ' ');
+    text += left + spec.help;
+    if (!spec.fallback.empty()) text += " (default: " + spec.fallback + ")";
+    text += "\n";
+  }
+  return text + "  --help                  this text\n";
+}
+
+}  // namespace wsd

@@ -1,0 +1,44 @@
+// The `wsd` command: dispatches to a subcommand; bad usage or bad input is one line on stderr and
+// exit code 2; an unexpected failure is exit code 1.
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "wsd/cli/commands.h"
+#include "wsd/core/errors.h"
+
+namespace {
+
+void PrintUsage(std::FILE* out) {
+  std::fputs("usage: wsd <command> [options]   (wsd <command> --help for its options)\n\n"
+             "Workspace density approximation and dexterity-aware planning for serial manipulators.\n\n"
+             "commands:\n", out);
+  for (const wsd::CommandEntry& command : wsd::Commands()) std::fprintf(out, "  %-9s %s\n", command.name, command.summary);
+  std::fputs("\nexit codes: 0 success, 1 a run failed, 2 bad usage or bad input\n", out);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    PrintUsage(stderr);
+    return 2;
+  }
+  const std::string name = argv[1];
+  if (name == "--help" || name == "-h" || name == "help") {
+    PrintUsage(stdout);
+    return 0;
+  }
+  try {
+    for (const wsd::CommandEntry& command : wsd::Commands()) {
+      if (name == command.name) return command.run(wsd::Args(argv + 2, argv + argc));
+    }
+    throw wsd::InputError("command line", "command", name, "unknown command (see wsd --help)");
+  } catch (const wsd::InputError& error) {
+    std::fprintf(stderr, "wsd: error: %s\n", error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    std::fprintf(stderr, "wsd: failed: %s\n", error.what());
+    return 1;
+  }
+}

@@ -1,0 +1,218 @@
+#include "wsd/harness/moments_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/timing.h"
+#include "wsd/harness/records.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+
+namespace wsd {
+namespace {
+
+struct RobotCase {
+  std::string label;
+  Chain chain;
+};
+
+struct BackendCase {
+  std::string name;
+  MomentOptions options;
+  std::vector<int> orders;  // empty: all orders of the experiment
+  bool random = false;
+};
+
+// A robot named in a config: a preset, or a file path relative to the config's folder.
+Chain ResolveConfigRobot(const ConfigNode& node, const std::string& config_dir) {
+  const std::string name = node.AsString();
+  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  if (MakePreset(name, &chain)) return chain;
+  const std::filesystem::path relative = std::filesystem::path(config_dir) / name;
+  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
+  if (std::filesystem::exists(name)) return LoadRobotFile(name);
+  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
+}
+
+RobotCase ParseRobot(const ConfigNode& node, const std::string& config_dir) {
+  if (node.IsScalar()) {
+    Chain chain = ResolveConfigRobot(node, config_dir);
+    return {chain.name(), chain};
+  }
+  node.RequireOnlyKeys({"robot", "label", "limits_deg"});
+  Chain chain = ResolveConfigRobot(node["robot"], config_dir);
+  const ConfigNode limits = node["limits_deg"];
+  if (!limits.IsNull()) {
+    std::vector<std::pair<double, double>> ranges;
+    const bool one_for_all = limits.IsSequence() && limits.size() == 2 && limits[0].IsScalar();
+    if (!one_for_all && limits.size() != static_cast<size_t>(chain.dof()))
+      limits.Fail("give one [lower, upper] for all joints or one per joint (" + std::to_string(chain.dof()) + ")");
+    for (int i = 0; i < chain.dof(); ++i) {
+      const ConfigNode entry = one_for_all ? limits : limits[i];
+      const std::vector<double> pair = entry.AsDoubles();
+      if (pair.size() != 2) entry.Fail("limits must be [lower, upper] in degrees");
+      if (!(pair[0] < pair[1])) entry.Fail("lower limit must be below upper limit");
+      ranges.emplace_back(pair[0] * M_PI / 180.0, pair[1] * M_PI / 180.0);
+    }
+    chain = chain.WithLimits(ranges);
+  }
+  return {node.Get("label", chain.name()), chain};
+}
+
+std::vector<ConfigNode> Values(const ConfigNode& node) {
+  std::vector<ConfigNode> values;
+  if (node.IsSequence()) for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i]);
+  else if (!node.IsNull()) values.push_back(node);
+  return values;
+}
+
+std::vector<int> ParseOrders(const ConfigNode& node) {
+  std::vector<int> orders;
+  for (const ConfigNode& value : Values(node)) {
+    const long long order = value.AsInt();
+    ValidateMomentOrder(order, value.source(), value.path());
+    orders.push_back(static_cast<int>(order));
+  }
+  return orders;
+}
+
+// One configuration per combination of list-valued options.
+std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed) {
+  BackendCase base;
+  base.options.source = node.source();
+  base.options.seed = seed;
+  ConfigNode name_node = node;
+  if (node.IsMap()) {
+    node.RequireOnlyKeys({"name", "samples", "sampler", "cells", "angular_nodes", "orders"});
+    name_node = node["name"];
+    base.orders = ParseOrders(node["orders"]);
+  }
+  base.name = name_node.AsString();
+  base.options.key_prefix = node.path() + ".";
+  std::vector<BackendCase> cases{base};
+  if (!node.IsMap()) return cases;
+  auto expand = [&](const std::string& key, auto apply) {
+    const std::vector<ConfigNode> values = Values(node[key]);
+    if (values.empty()) return;
+    std::vector<BackendCase> expanded;
+    for (const BackendCase& item : cases)
+      for (const ConfigNode& value : values) {
+        BackendCase copy = item;
+        apply(value, &copy.options);
+        expanded.push_back(copy);
+      }
+    cases = expanded;
+  };
+  expand("samples", [](const ConfigNode& v, MomentOptions* o) { o->samples = v.AsInt(); });
+  expand("sampler", [](const ConfigNode& v, MomentOptions* o) { o->sampler = v.AsString(); });
+  expand("cells", [](const ConfigNode& v, MomentOptions* o) { o->cells = static_cast<int>(v.AsInt()); });
+  expand("angular_nodes", [](const ConfigNode& v, MomentOptions* o) { o->angular_nodes = static_cast<int>(v.AsInt()); });
+  return cases;
+}
+
+std::string JointsText(const Chain& chain) { return std::to_string(chain.dof()); }
+
+}  // namespace
+
+int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& context) {
+  config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
+  const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
+  const std::string experiment = std::filesystem::path(context.out_dir).parent_path().filename().string();
+
+  // Validate everything before the first run.
+  std::vector<RobotCase> robots;
+  const ConfigNode robots_node = config["robots"];
+  if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
+  for (size_t i = 0; i < robots_node.size(); ++i) robots.push_back(ParseRobot(robots_node[i], config_dir));
+  const std::vector<int> orders = ParseOrders(config["orders"]);
+  if (orders.empty()) config["orders"].Fail("orders must be a non-empty list");
+  const long long repetitions = config.Get("repetitions", 1);
+  if (repetitions < 1) config["repetitions"].Fail("must be at least 1");
+  const long long seed = config.Get("seed", 1);
+  if (seed < 0) config["seed"].Fail("must be non-negative");
+  std::vector<BackendCase> backends;
+  const ConfigNode backends_node = config["backends"];
+  if (!backends_node.IsSequence() || backends_node.size() == 0) backends_node.Fail("backends must be a non-empty list");
+  for (size_t i = 0; i < backends_node.size(); ++i) {
+    for (BackendCase& item : ParseBackend(backends_node[i], static_cast<std::uint64_t>(seed))) {
+      const auto backend = MomentBackend::Create(item.name, item.options);  // throws on bad names/options
+      item.name = backend->name();
+      item.random = item.name == "monte-carlo";
+      backends.push_back(item);
+    }
+  }
+  const int max_order = *std::max_element(orders.begin(), orders.end());
+
+  PrepareOutput(context, config, "{\"seed\": " + std::to_string(seed) + "}");
+  std::vector<std::string> columns = {"experiment", "robot", "joints", "order", "backend", "samples", "sampler",
+                                      "cells", "angular_nodes", "repetition", "seed", "evaluations", "time_s",
+                                      "exact_time_s"};
+  for (int d = 1; d <= max_order; ++d) columns.push_back("err_" + std::to_string(d));
+  columns.insert(columns.end(), {"max_abs_z", "status", "error"});
+  CsvWriter rows(context.out_dir + "/rows.csv", columns);
+
+  long long total = 0, done = 0;
+  for (size_t r = 0; r < robots.size(); ++r)
+    for (int order : orders)
+      for (const BackendCase& item : backends)
+        if (item.orders.empty() || std::count(item.orders.begin(), item.orders.end(), order)) total += repetitions;
+
+  const auto exact = MomentBackend::Create("exact");
+  int failures = 0;
+  for (const RobotCase& robot : robots) {
+    for (int order : orders) {
+      Stopwatch exact_clock;
+      const MomentSet reference = exact->Compute(robot.chain, order).moments;
+      const double exact_time = exact_clock.Seconds();
+      for (const BackendCase& item : backends) {
+        if (!item.orders.empty() && !std::count(item.orders.begin(), item.orders.end(), order)) continue;
+        for (long long repetition = 0; repetition < repetitions; ++repetition) {
+          MomentOptions options = item.options;
+          options.seed = item.options.seed + static_cast<std::uint64_t>(repetition);
+          std::vector<std::string> row = {experiment, robot.label, JointsText(robot.chain), std::to_string(order),
+                                          item.name,
+                                          item.random ? std::to_string(options.samples) : "",
+                                          item.random ? options.sampler : "",
+                                          item.name == "convolution" ? std::to_string(options.cells) : "",
+                                          item.name == "convolution" ? std::to_string(options.angular_nodes) : "",
+                                          std::to_string(repetition), item.random ? std::to_string(options.seed) : ""};
+          std::string status = "ok", error;
+          try {
+            const auto backend = MomentBackend::Create(item.name, options);
+            Stopwatch clock;
+            const MomentResult result = backend->Compute(robot.chain, order);
+            const double seconds = clock.Seconds();
+            const std::vector<double> errors = MaxRelativeErrorPerOrder(result.moments, reference);
+            double max_z = 0.0;
+            for (int i = 1; i < reference.size(); ++i) {
+              const double se = result.moments.standard_errors()[i];
+              if (se > 0.0) max_z = std::max(max_z, std::fabs(result.moments.values()[i] - reference.values()[i]) / se);
+            }
+            row.insert(row.end(), {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time)});
+            for (int d = 1; d <= max_order; ++d) row.push_back(d <= order ? CsvNumber(errors[d - 1]) : "");
+            row.push_back(item.random ? CsvNumber(max_z) : "");
+          } catch (const std::exception& failure) {
+            status = "failed";
+            error = failure.what();
+            ++failures;
+            row.resize(columns.size() - 2);
+          }
+          row.push_back(status);
+          row.push_back(error);
+          rows.Row(row);
+          std::fprintf(stderr, "[%lld/%lld] %s order %d %s%s: %s\n", ++done, total, robot.label.c_str(), order,
+                       item.name.c_str(), item.random ? (" N=" + std::to_string(options.samples)).c_str() : "",
+                       status.c_str());
+        }
+      }
+    }
+  }
+  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed)\n", context.out_dir.c_str(), done, failures);
+  return failures ? 1 : 0;
+}
+
+}  // namespace wsd
