@@ -1,0 +1,363 @@
+#include "wsd/gmm/gaussian_mixture.h"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "wsd/core/errors.h"
+#include "wsd/core/parallel.h"
+#include "wsd/core/rng.h"
+#include "wsd/gmm/fast_exp.h"
+
+namespace wsd {
+namespace {
+
+constexpr long long kBlock = 256;          // points per vectorised block
+constexpr long long kParallelChunk = 8192;  // points per parallel chunk
+
+std::string ComponentKey(size_t i, const char* field) {
+  return "components[" + std::to_string(i) + "]." + field;
+}
+
+std::string MatrixText(const Eigen::MatrixXd& m) {
+  std::ostringstream out;
+  out.precision(6);
+  out << "[";
+  for (int i = 0; i < m.rows(); ++i) {
+    out << (i ? ", [" : "[");
+    for (int j = 0; j < m.cols(); ++j) out << (j ? ", " : "") << m(i, j);
+    out << "]";
+  }
+  out << "]";
+  return out.str();
+}
+
+}  // namespace
+
+GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, const std::string& source)
+    : components_(std::move(components)) {
+  if (components_.empty()) throw InputError(source, "components", "[]", "a mixture needs at least one component");
+  dim_ = static_cast<int>(components_[0].mean.size());
+  if (dim_ < 1 || dim_ > 3) {
+    throw InputError(source, ComponentKey(0, "mean"), ToText(dim_) + " entries", "the dimension must be 1, 2 or 3");
+  }
+  double total = 0.0;
+  for (size_t i = 0; i < components_.size(); ++i) {
+    const GaussianComponent& c = components_[i];
+    if (!(c.weight >= 0.0) || !std::isfinite(c.weight)) {
+      throw InputError(source, ComponentKey(i, "weight"), ToText(c.weight), "weights must be finite and >= 0");
+    }
+    total += c.weight;
+    if (c.mean.size() != dim_ || !c.mean.allFinite()) {
+      throw InputError(source, ComponentKey(i, "mean"), MatrixText(c.mean.transpose()),
+                       "expected " + ToText(dim_) + " finite entries");
+    }
+    if (c.covariance.rows() != dim_ || c.covariance.cols() != dim_ || !c.covariance.allFinite()) {
+      throw InputError(source, ComponentKey(i, "covariance"), MatrixText(c.covariance),
+                       "expected a finite " + ToText(dim_) + " x " + ToText(dim_) + " matrix");
+    }
+    const double size = c.covariance.cwiseAbs().maxCoeff();
+    if ((c.covariance - c.covariance.transpose()).cwiseAbs().maxCoeff() > 1e-9 * size) {
+      throw InputError(source, ComponentKey(i, "covariance"), MatrixText(c.covariance), "not symmetric");
+    }
+    Eigen::LLT<Eigen::MatrixXd> llt(c.covariance);
+    if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0)) {
+      throw InputError(source, ComponentKey(i, "covariance"), MatrixText(c.covariance), "not positive definite");
+    }
+    const Eigen::MatrixXd inverse = llt.matrixL().solve(Eigen::MatrixXd::Identity(dim_, dim_));
+    for (int row = 0; row < dim_; ++row) {
+      means_.push_back(c.mean[row]);
+      for (int col = 0; col <= row; ++col) inverse_factors_.push_back(inverse(row, col));
+    }
+    const Eigen::MatrixXd factor = llt.matrixL();
+    log_normalisers_.push_back(std::log(c.weight) - 0.5 * dim_ * std::log(2.0 * M_PI) -
+                               factor.diagonal().array().log().sum());
+  }
+  if (std::abs(total - 1.0) > 1e-9) {
+    throw InputError(source, "components[*].weight", "sum " + ToText(total), "weights must sum to 1");
+  }
+}
+
+// ℓ_i for `count` points of one block into out[i * stride + n].
+template <int Dim>
+void GaussianMixture::ComponentKernel(const double* const* columns, long long count, long long stride,
+                                      double* out) const {
+  constexpr int kTriangle = Dim * (Dim + 1) / 2;
+  const double* x = columns[0];
+  const double* y = Dim > 1 ? columns[1] : columns[0];
+  const double* z = Dim > 2 ? columns[2] : columns[0];
+  for (int i = 0; i < size(); ++i) {
+    const double* m = &means_[i * Dim];
+    const double* l = &inverse_factors_[i * kTriangle];
+    const double c = log_normalisers_[i];
+    double* row = out + i * stride;
+    if constexpr (Dim == 1) {
+#pragma omp simd
+      for (long long n = 0; n < count; ++n) {
+        const double u = l[0] * (x[n] - m[0]);
+        row[n] = c - 0.5 * u * u;
+      }
+    } else if constexpr (Dim == 2) {
+#pragma omp simd
+      for (long long n = 0; n < count; ++n) {
+        const double dx = x[n] - m[0], dy = y[n] - m[1];
+        const double u0 = l[0] * dx, u1 = l[1] * dx + l[2] * dy;
+        row[n] = c - 0.5 * (u0 * u0 + u1 * u1);
+      }
+    } else {
+#pragma omp simd
+      for (long long n = 0; n < count; ++n) {
+        const double dx = x[n] - m[0], dy = y[n] - m[1], dz = z[n] - m[2];
+        const double u0 = l[0] * dx, u1 = l[1] * dx + l[2] * dy, u2 = l[3] * dx + l[4] * dy + l[5] * dz;
+        row[n] = c - 0.5 * (u0 * u0 + u1 * u1 + u2 * u2);
+      }
+    }
+  }
+}
+
+template <int Dim>
+void GaussianMixture::LogDensityKernel(const double* const* columns, long long count, double* out) const {
+  std::vector<double> terms(size() * kBlock);
+  double peak[kBlock], sum[kBlock];
+  for (long long begin = 0; begin < count; begin += kBlock) {
+    const long long n_block = std::min(kBlock, count - begin);
+    const double* block[3] = {columns[0] + begin, columns[Dim > 1 ? 1 : 0] + begin, columns[Dim > 2 ? 2 : 0] + begin};
+    ComponentKernel<Dim>(block, n_block, kBlock, terms.data());
+    std::fill(peak, peak + n_block, -INFINITY);
+    std::fill(sum, sum + n_block, 0.0);
+    for (int i = 0; i < size(); ++i) {
+      const double* row = &terms[i * kBlock];
+#pragma omp simd
+      for (long long n = 0; n < n_block; ++n) peak[n] = std::max(peak[n], row[n]);
+    }
+    for (int i = 0; i < size(); ++i) {
+      const double* row = &terms[i * kBlock];
+#pragma omp simd
+      for (long long n = 0; n < n_block; ++n) sum[n] += FastExp(row[n] - peak[n]);
+    }
+    for (long long n = 0; n < n_block; ++n) out[begin + n] = peak[n] + std::log(sum[n]);
+  }
+}
+
+double GaussianMixture::LogDensity(const Eigen::VectorXd& point) const {
+  WSD_CHECK(point.size() == dim_, "point dimension");
+  return LogDensities(point.transpose())[0];
+}
+
+double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std::exp(LogDensity(point)); }
+
+Eigen::VectorXd GaussianMixture::LogDensities(const Eigen::MatrixXd& points) const {
+  WSD_CHECK(points.cols() == dim_, "points must be N x dim");
+  const long long count = points.rows();
+  Eigen::VectorXd result(count);
+  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
+  auto run = [&](long long chunk, int) {
+    const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
+    const double* columns[3];
+    for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + first;
+    if (dim_ == 1) LogDensityKernel<1>(columns, n, result.data() + first);
+    if (dim_ == 2) LogDensityKernel<2>(columns, n, result.data() + first);
+    if (dim_ == 3) LogDensityKernel<3>(columns, n, result.data() + first);
+  };
+  if (chunks <= 1) {
+    if (count > 0) run(0, 0);
+  } else {
+    ParallelFor(chunks, run);
+  }
+  return result;
+}
+
+Eigen::VectorXd GaussianMixture::Densities(const Eigen::MatrixXd& points) const {
+  return LogDensities(points).array().exp();
+}
+
+Eigen::MatrixXd GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& points) const {
+  WSD_CHECK(points.cols() == dim_, "points must be N x dim");
+  const long long count = points.rows();
+  Eigen::MatrixXd transposed(size(), count);  // K × N: each component's row is contiguous per block
+  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
+  ParallelFor(chunks, [&](long long chunk, int) {
+    const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
+    std::vector<double> terms(size() * kBlock);
+    for (long long begin = first; begin < first + n; begin += kBlock) {
+      const long long n_block = std::min(kBlock, first + n - begin);
+      const double* columns[3];
+      for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + begin;
+      if (dim_ == 1) ComponentKernel<1>(columns, n_block, kBlock, terms.data());
+      if (dim_ == 2) ComponentKernel<2>(columns, n_block, kBlock, terms.data());
+      if (dim_ == 3) ComponentKernel<3>(columns, n_block, kBlock, terms.data());
+      for (long long j = 0; j < n_block; ++j) {
+        for (int i = 0; i < size(); ++i) transposed(i, begin + j) = terms[i * kBlock + j];
+      }
+    }
+  });
+  return transposed.transpose();
+}
+
+Eigen::MatrixXd GaussianMixture::Sample(long long count, std::uint64_t seed) const {
+  std::vector<Eigen::MatrixXd> factors;
+  std::vector<double> cumulative;
+  double total = 0.0;
+  for (const GaussianComponent& c : components_) {
+    factors.push_back(Eigen::LLT<Eigen::MatrixXd>(c.covariance).matrixL());
+    cumulative.push_back(total += c.weight);
+  }
+  Eigen::MatrixXd samples(count, dim_);
+  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
+  ParallelFor(chunks, [&](long long chunk, int) {
+    Xoshiro256 rng(seed, static_cast<std::uint64_t>(chunk));
+    const long long first = chunk * kParallelChunk, last = std::min(count, first + kParallelChunk);
+    Eigen::VectorXd normal(dim_);
+    for (long long s = first; s < last; ++s) {
+      const double u = rng.Uniform() * total;
+      const int i = std::min<int>(size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
+      for (int axis = 0; axis < dim_; ++axis) normal[axis] = rng.Normal();
+      samples.row(s) = (components_[i].mean + factors[i] * normal).transpose();
+    }
+  });
+  return samples;
+}
+
+Eigen::VectorXd GaussianMixture::Mean() const {
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dim_);
+  for (const GaussianComponent& c : components_) mean += c.weight * c.mean;
+  return mean;
+}
+
+Eigen::MatrixXd GaussianMixture::Covariance() const {
+  const Eigen::VectorXd mean = Mean();
+  Eigen::MatrixXd second = Eigen::MatrixXd::Zero(dim_, dim_);
+  for (const GaussianComponent& c : components_) second += c.weight * (c.covariance + c.mean * c.mean.transpose());
+  return second - mean * mean.transpose();
+}
+
+GaussianMixture GaussianMixture::Marginal(const std::vector<int>& axes) const {
+  WSD_CHECK(!axes.empty() && std::is_sorted(axes.begin(), axes.end()) &&
+                std::adjacent_find(axes.begin(), axes.end()) == axes.end() && axes.front() >= 0 && axes.back() < dim_,
+            "marginal axes must be distinct, ascending and inside the dimension");
+  const int k = static_cast<int>(axes.size());
+  std::vector<GaussianComponent> marginal;
+  for (const GaussianComponent& c : components_) {
+    GaussianComponent m{c.weight, Eigen::VectorXd(k), Eigen::MatrixXd(k, k)};
+    for (int a = 0; a < k; ++a) {
+      m.mean[a] = c.mean[axes[a]];
+      for (int b = 0; b < k; ++b) m.covariance(a, b) = c.covariance(axes[a], axes[b]);
+    }
+    marginal.push_back(std::move(m));
+  }
+  return GaussianMixture(std::move(marginal));
+}
+
+GaussianMixture::Slice GaussianMixture::SliceAt(int axis, double value) const {
+  WSD_CHECK(dim_ >= 2 && axis >= 0 && axis < dim_, "slice axis");
+  std::vector<int> rest;
+  for (int a = 0; a < dim_; ++a) {
+    if (a != axis) rest.push_back(a);
+  }
+  const int k = dim_ - 1;
+  std::vector<GaussianComponent> conditional;
+  std::vector<double> log_terms;
+  for (const GaussianComponent& c : components_) {
+    const double variance = c.covariance(axis, axis), offset = value - c.mean[axis];
+    log_terms.push_back(std::log(c.weight) - 0.5 * std::log(2.0 * M_PI * variance) - 0.5 * offset * offset / variance);
+    GaussianComponent q{0.0, Eigen::VectorXd(k), Eigen::MatrixXd(k, k)};
+    for (int a = 0; a < k; ++a) {
+      const double cross_a = c.covariance(rest[a], axis);
+      q.mean[a] = c.mean[rest[a]] + cross_a * offset / variance;
+      for (int b = 0; b < k; ++b) {
+        q.covariance(a, b) = c.covariance(rest[a], rest[b]) - cross_a * c.covariance(axis, rest[b]) / variance;
+      }
+    }
+    conditional.push_back(std::move(q));
+  }
+  const double peak = *std::max_element(log_terms.begin(), log_terms.end());
+  double sum = 0.0;
+  for (double t : log_terms) sum += std::exp(t - peak);
+  for (size_t i = 0; i < conditional.size(); ++i) conditional[i].weight = std::exp(log_terms[i] - peak) / sum;
+  return Slice{GaussianMixture(std::move(conditional)), std::exp(peak) * sum};
+}
+
+std::string GaussianMixture::ToJson(const std::string& meta_json) const {
+  nlohmann::ordered_json root;
+  root["dim"] = dim_;
+  root["components"] = nlohmann::ordered_json::array();
+  for (const GaussianComponent& c : components_) {
+    nlohmann::ordered_json entry;
+    entry["weight"] = c.weight;
+    entry["mean"] = std::vector<double>(c.mean.data(), c.mean.data() + dim_);
+    nlohmann::ordered_json covariance = nlohmann::ordered_json::array();
+    for (int i = 0; i < dim_; ++i) {
+      std::vector<double> row(dim_);
+      for (int j = 0; j < dim_; ++j) row[j] = c.covariance(i, j);
+      covariance.push_back(row);
+    }
+    entry["covariance"] = covariance;
+    root["components"].push_back(entry);
+  }
+  root["meta"] = nlohmann::ordered_json::parse(meta_json);
+  return root.dump(2) + "\n";
+}
+
+GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::string& source) {
+  nlohmann::json root;
+  try {
+    root = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::parse_error& error) {
+    throw InputError(source, "(document)", "", std::string("malformed JSON: ") + error.what());
+  }
+  auto number = [&](const nlohmann::json& node, const std::string& key) {
+    if (!node.is_number()) throw InputError(source, key, node.dump(), "expected a number");
+    return node.get<double>();
+  };
+  if (!root.is_object() || !root.contains("dim") || !root["dim"].is_number_integer()) {
+    throw InputError(source, "dim", root.is_object() && root.contains("dim") ? root["dim"].dump() : "(missing)",
+                     "expected an integer 1, 2 or 3");
+  }
+  const int dim = root["dim"].get<int>();
+  if (dim < 1 || dim > 3) throw InputError(source, "dim", ToText(dim), "expected 1, 2 or 3");
+  if (!root.contains("components") || !root["components"].is_array()) {
+    throw InputError(source, "components", root.contains("components") ? root["components"].dump() : "(missing)",
+                     "expected a list of components");
+  }
+  std::vector<GaussianComponent> components;
+  const nlohmann::json& list = root["components"];
+  for (size_t i = 0; i < list.size(); ++i) {
+    const nlohmann::json& entry = list[i];
+    const std::string prefix = "components[" + std::to_string(i) + "].";
+    if (!entry.is_object()) throw InputError(source, "components[" + std::to_string(i) + "]", entry.dump(), "expected an object");
+    for (const char* key : {"weight", "mean", "covariance"}) {
+      if (!entry.contains(key)) throw InputError(source, prefix + key, "(missing)", "required");
+    }
+    GaussianComponent c{number(entry["weight"], prefix + "weight"), Eigen::VectorXd(dim), Eigen::MatrixXd(dim, dim)};
+    const nlohmann::json& mean = entry["mean"];
+    if (!mean.is_array() || static_cast<int>(mean.size()) != dim) {
+      throw InputError(source, prefix + "mean", mean.dump(), "expected " + ToText(dim) + " numbers (dim)");
+    }
+    for (int a = 0; a < dim; ++a) c.mean[a] = number(mean[a], prefix + "mean");
+    const nlohmann::json& covariance = entry["covariance"];
+    bool square = covariance.is_array() && static_cast<int>(covariance.size()) == dim;
+    for (int a = 0; square && a < dim; ++a) square = covariance[a].is_array() && static_cast<int>(covariance[a].size()) == dim;
+    if (!square) {
+      throw InputError(source, prefix + "covariance", covariance.dump(),
+                       "expected a " + ToText(dim) + " x " + ToText(dim) + " matrix (dim)");
+    }
+    for (int a = 0; a < dim; ++a) {
+      for (int b = 0; b < dim; ++b) c.covariance(a, b) = number(covariance[a][b], prefix + "covariance");
+    }
+    components.push_back(std::move(c));
+  }
+  return GaussianMixture(std::move(components), source);
+}
+
+GaussianMixture GaussianMixture::ReadJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "(file)", path, "cannot open the mixture file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return FromJson(text.str(), path);
+}
+
+}  // namespace wsd

@@ -1,0 +1,89 @@
+// A Gaussian mixture  p(x) = Σ_i w_i N(x | μ_i, Σ_i)  in r = 1, 2 or 3 dimensions (DESIGN §1.3),
+// the density type every method of the gmm family returns.
+//
+// Validated on construction: at least one component, every weight w_i >= 0 with Σ w_i = 1
+// (to 1e-9), every mean of length r and every covariance r × r, symmetric (to 1e-9 relative) and
+// positive definite. A violation is an InputError naming `source` and the key path
+// ("components[2].covariance"), so a bad mixture JSON is reported like any bad input.
+//
+// Evaluation uses precomputed factors: Σ_i = L_i L_iᵀ (Cholesky), and for each component
+//     log(w_i N(x | μ_i, Σ_i)) = c_i − ½ ‖L_i⁻¹ (x − μ_i)‖²,   c_i = log w_i − ½ r log 2π − Σ_j log L_i,jj,
+// combined by log-sum-exp  log p = m + log Σ_i e^{ℓ_i − m},  m = max_i ℓ_i, so far points do not
+// underflow. The batched kernel works on blocks of points in structure-of-arrays layout (the
+// columns of an N × r matrix), is vectorised over points and spread over all cores.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace wsd {
+
+struct GaussianComponent {
+  double weight = 1.0;
+  Eigen::VectorXd mean;
+  Eigen::MatrixXd covariance;
+};
+
+class GaussianMixture {
+ public:
+  explicit GaussianMixture(std::vector<GaussianComponent> components, const std::string& source = "mixture");
+
+  int dim() const { return dim_; }
+  int size() const { return static_cast<int>(components_.size()); }
+  const std::vector<GaussianComponent>& components() const { return components_; }
+  const GaussianComponent& component(int i) const { return components_[i]; }
+
+  // One point (length r).
+  double LogDensity(const Eigen::VectorXd& point) const;
+  double Density(const Eigen::VectorXd& point) const;
+  // Batches: `points` is N × r, one point per row; the result has length N.
+  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
+  Eigen::VectorXd Densities(const Eigen::MatrixXd& points) const;
+  // ℓ_i(x_n) = log(w_i N(x_n | μ_i, Σ_i)) as an N × K matrix (for EM's E-step).
+  Eigen::MatrixXd ComponentLogDensities(const Eigen::MatrixXd& points) const;
+
+  // `count` independent draws (count × r), deterministic in `seed`.
+  Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
+
+  // Mixture mean Σ w_i μ_i and covariance Σ w_i (Σ_i + μ_i μ_iᵀ) − μ μᵀ.
+  Eigen::VectorXd Mean() const;
+  Eigen::MatrixXd Covariance() const;
+
+  // The marginal density of the coordinates `axes` (distinct, ascending, in [0, r)): a mixture
+  // with the same weights and the sub-vectors / sub-matrices of the means and covariances.
+  GaussianMixture Marginal(const std::vector<int>& axes) const;
+
+  // The density restricted to the plane x_axis = value:  p(x_rest, value) = scale · q(x_rest), with
+  // scale = p_axis(value) the marginal density there and q the conditional mixture: weights
+  // ∝ w_i N(value | μ_i,a, Σ_i,aa), means μ_i,rest + Σ_i,ra (value − μ_i,a) / Σ_i,aa, covariances
+  // Σ_i,rr − Σ_i,ra Σ_i,arᵀ / Σ_i,aa. Requires r >= 2.
+  struct Slice;
+  Slice SliceAt(int axis, double value) const;
+
+  // Mixture JSON (DESIGN §3): {"dim": r, "components": [{"weight", "mean", "covariance"}], "meta": …};
+  // `meta_json` is a JSON object text. FromJson validates as the constructor does and names
+  // `source` (a file path) in every error, also for malformed JSON and wrong dimensions.
+  std::string ToJson(const std::string& meta_json = "{}") const;
+  static GaussianMixture FromJson(const std::string& text, const std::string& source);
+  static GaussianMixture ReadJsonFile(const std::string& path);
+
+ private:
+  template <int Dim>
+  void LogDensityKernel(const double* const* columns, long long count, double* out) const;
+  template <int Dim>
+  void ComponentKernel(const double* const* columns, long long count, long long stride, double* out) const;
+
+  int dim_ = 0;
+  std::vector<GaussianComponent> components_;
+  // Per component: the mean, the lower triangle of L⁻¹ row by row (r(r+1)/2 values) and c_i.
+  std::vector<double> means_, inverse_factors_, log_normalisers_;
+};
+
+struct GaussianMixture::Slice {
+  GaussianMixture conditional;
+  double scale;
+};
+
+}  // namespace wsd
