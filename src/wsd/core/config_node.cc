@@ -75,18 +75,19 @@ ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source)
   }
 }
 
-bool ConfigNode::IsMap() const { return impl_->node.IsMap(); }
-bool ConfigNode::IsSequence() const { return impl_->node.IsSequence(); }
-bool ConfigNode::IsScalar() const { return impl_->node.IsScalar(); }
+// A missing key yields an invalid yaml-cpp node, whose type queries throw: ask IsDefined first.
+bool ConfigNode::IsMap() const { return impl_->node.IsDefined() && impl_->node.IsMap(); }
+bool ConfigNode::IsSequence() const { return impl_->node.IsDefined() && impl_->node.IsSequence(); }
+bool ConfigNode::IsScalar() const { return impl_->node.IsDefined() && impl_->node.IsScalar(); }
 bool ConfigNode::IsNull() const { return !impl_->node.IsDefined() || impl_->node.IsNull(); }
 bool ConfigNode::Has(const std::string& key) const {
-  return impl_->node.IsMap() && impl_->node[key].IsDefined();
+  return IsMap() && impl_->node[key].IsDefined();
 }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
-  YAML::Node child;
-  if (impl_->node.IsMap()) child = impl_->node[key];
-  else if (!IsNull()) Fail("expected a map with key '" + key + "'");
+  if (!IsMap() && !IsNull()) Fail("expected a map with key '" + key + "'");
+  // Copy-construct: assigning an invalid node (a missing key) to a yaml-cpp node throws.
+  const YAML::Node child = IsMap() ? impl_->node[key] : YAML::Node();
   return ConfigNode(std::make_shared<Impl>(Impl{child}), source_, Join(path_, key));
 }
 

@@ -18,13 +18,13 @@ inline void FastSinCos(double x, double* sin_out, double* cos_out) {
   r = std::fma(-q, kPiOver2Low, r);
   const double r2 = r * r;
   // sin r = r Σ (−1)^n r^{2n} / (2n+1)!,  cos r = Σ (−1)^n r^{2n} / (2n)!
-  double s = -1.0 / 355687428096000.0;                      // −1/17!
-  s = std::fma(s, r2, 1.0 / 1307674368000.0);
-  s = std::fma(s, r2, -1.0 / 6227020800.0);
-  s = std::fma(s, r2, 1.0 / 39916800.0);
-  s = std::fma(s, r2, -1.0 / 362880.0);
-  s = std::fma(s, r2, 1.0 / 5040.0);
-  s = std::fma(s, r2, -1.0 / 120.0);
+  double s = 1.0 / 355687428096000.0;                       // 1/17!
+  s = std::fma(s, r2, -1.0 / 1307674368000.0);
+  s = std::fma(s, r2, 1.0 / 6227020800.0);
+  s = std::fma(s, r2, -1.0 / 39916800.0);
+  s = std::fma(s, r2, 1.0 / 362880.0);
+  s = std::fma(s, r2, -1.0 / 5040.0);
+  s = std::fma(s, r2, 1.0 / 120.0);
   s = std::fma(s, r2, -1.0 / 6.0);
   s = std::fma(s * r2, r, r);
   double c = -1.0 / 6402373705728000.0;                     // −1/18!

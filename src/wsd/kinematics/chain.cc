@@ -64,8 +64,9 @@ Eigen::MatrixXd Chain::TaskJacobian(const Eigen::VectorXd& q) const {
 }
 
 double Manipulability(const Eigen::MatrixXd& jacobian) {
-  const double det = (jacobian * jacobian.transpose()).determinant();
-  return det > 0.0 ? std::sqrt(det) : 0.0;
+  // √det(JJᵀ) = Π σ_i for rows <= cols (better conditioned than the determinant); 0 for rows > cols.
+  if (jacobian.rows() > jacobian.cols()) return 0.0;
+  return Eigen::JacobiSVD<Eigen::MatrixXd>(jacobian).singularValues().prod();
 }
 
 double InverseConditionNumber(const Eigen::MatrixXd& jacobian) {

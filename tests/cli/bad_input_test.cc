@@ -1,0 +1,157 @@
+// The `wsd` binary on bad input: exit code 2, one line on stderr naming the file or flag, the key
+// and the value, and no output file left behind.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome Run(const std::string& arguments) {
+  const std::string command = std::string(WSD_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+class CliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wsd_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Write(const std::string& name, const std::string& text) {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+  // Exit code 2, exactly one line, and every fragment in it.
+  void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) {
+    const Outcome outcome = Run(arguments);
+    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
+    for (const std::string& fragment : fragments)
+      EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
+  }
+  std::filesystem::path dir_;
+};
+
+const char* kGoodRobot = "name: arm\nconvention: planar\njoints:\n  - {length: 0.5, limits: [-90, 90]}\n";
+
+TEST_F(CliTest, MissingRobotFile) {
+  ExpectBadInput("moments --robot /nonexistent/arm.yaml --order 2", {"--robot", "/nonexistent/arm.yaml"});
+}
+
+TEST_F(CliTest, YamlSyntaxError) {
+  const std::string path = Write("broken.yaml", "name: arm\njoints: [\n  - {length: 1\n");
+  ExpectBadInput("moments --robot " + path + " --order 2", {path, "YAML syntax error"});
+}
+
+TEST_F(CliTest, UnknownConvention) {
+  const std::string path = Write("arm.yaml", "name: arm\nconvention: spherical\njoints:\n  - {length: 1}\n");
+  ExpectBadInput("moments --robot " + path + " --order 2", {path, "convention", "spherical", "dh, planar"});
+}
+
+TEST_F(CliTest, InvertedJointLimits) {
+  const std::string path = Write("arm.yaml", "name: arm\nconvention: dh\njoints:\n  - {d: 0.1, limits: [90, -90]}\n");
+  ExpectBadInput("moments --robot " + path + " --order 2", {path, "joints[0].limits", "90, -90", "lower limit"});
+}
+
+TEST_F(CliTest, OrderOutOfRange) {
+  ExpectBadInput("moments --robot ur10e --order 0", {"--order", "= 0", "between 1 and 12"});
+  ExpectBadInput("moments --robot ur10e --order -3", {"--order", "-3"});
+  ExpectBadInput("moments --robot ur10e --order 13", {"--order", "13", "supported maximum"});
+  ExpectBadInput("moments --robot ur10e --order two", {"--order", "two", "integer"});
+}
+
+TEST_F(CliTest, UnknownBackendListsValidNames) {
+  ExpectBadInput("moments --robot ur10e --order 2 --backend magic", {"--backend", "magic", "exact", "monte-carlo"});
+}
+
+TEST_F(CliTest, ZeroSamples) {
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples 0", {"--samples", "0"});
+}
+
+TEST_F(CliTest, UnknownOptionAndCommand) {
+  ExpectBadInput("moments --robot ur10e --order 2 --ordr 3", {"--ordr", "unknown option"});
+  ExpectBadInput("momnets", {"momnets", "unknown command"});
+}
+
+TEST_F(CliTest, FailedWriteLeavesNoFile) {
+  const std::string out = (dir_ / "missing_folder" / "m.csv").string();
+  ExpectBadInput("moments --robot ur10e --order 2 --out " + out, {out});
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "missing_folder"));
+}
+
+TEST_F(CliTest, WritesMomentsCsv) {
+  const std::string robot = Write("arm.yaml", kGoodRobot);
+  const std::string out = (dir_ / "m.csv").string();
+  const Outcome outcome = Run("moments --robot " + robot + " --order 3 --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "kx,ky,value,stderr");
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) ++rows;
+  EXPECT_EQ(rows, 10);  // C(3 + 2, 2)
+  // The single link x = 0.5(−sin θ, cos θ), θ ~ U(±90°): E[y] = 0.5 · 2/π.
+  const Outcome direct = Run("moments --robot " + robot + " --order 1");
+  EXPECT_NE(direct.output.find("0,1,0.3183098861837"), std::string::npos) << direct.output;
+}
+
+TEST_F(CliTest, HelpExitsZero) {
+  for (const char* command : {"--help", "moments --help", "run --help"}) {
+    const Outcome outcome = Run(command);
+    EXPECT_EQ(outcome.exit_code, 0) << command;
+    EXPECT_NE(outcome.output.find("usage"), std::string::npos) << command;
+  }
+}
+
+TEST_F(CliTest, RunWritesRowsAndMeta) {
+  const std::string config = Write("experiment.yaml", R"(kind: moments
+name: cli_test
+robots: [planar-2, {robot: ur10e, label: ur10e-narrow, limits_deg: [-30, 30]}]
+orders: [2, 3]
+backends: [exact, {name: monte-carlo, samples: [1000, 2000]}]
+)");
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = Run("run " + config + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_TRUE(std::filesystem::exists(out + "/meta.json"));
+  std::ifstream in(out + "/rows.csv");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header.rfind("experiment,robot,joints,order,backend", 0), 0u);
+  int rows = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++rows;
+    EXPECT_NE(line.find(",ok,"), std::string::npos) << line;
+  }
+  EXPECT_EQ(rows, 2 * 2 * 3);
+}
+
+TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
+  const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\nbackends: [exact, cut-magic]\n");
+  const std::string out = (dir_ / "out").string();
+  ExpectBadInput("run " + config + " --out " + out, {config, "backends[1]", "cut-magic", "exact"});
+  EXPECT_FALSE(std::filesystem::exists(out));
+  ExpectBadInput("run " + Write("k.yaml", "kind: nonsense\n"), {"kind", "nonsense", "moments"});
+}
+
+}  // namespace
