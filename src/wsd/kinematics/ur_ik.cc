@@ -1,0 +1,105 @@
+#include "wsd/kinematics/ur_ik.h"
+
+#include <cmath>
+
+#include "wsd/core/errors.h"
+
+namespace wsd {
+namespace {
+
+constexpr double kStructureTolerance = 1e-12;
+
+bool Near(double value, double target) { return std::abs(value - target) < kStructureTolerance; }
+
+}  // namespace
+
+double NearestRepresentative(double angle, double reference) {
+  return angle + 2.0 * M_PI * std::round((reference - angle) / (2.0 * M_PI));
+}
+
+bool UrIk::IsUrFamily(const Chain& chain, std::string* why) {
+  auto fail = [why](const std::string& reason) {
+    if (why) *why = reason;
+    return false;
+  };
+  if (chain.convention() != Convention::kDh) return fail("not a dh chain");
+  if (chain.dof() != 6) return fail("not six joints");
+  const double alpha[6] = {M_PI / 2, 0.0, 0.0, M_PI / 2, -M_PI / 2, 0.0};
+  for (int i = 0; i < 6; ++i) {
+    if (!Near(chain.joint(i).alpha, alpha[i])) return fail("twists differ from [90, 0, 0, 90, -90, 0] degrees");
+  }
+  const auto& j = chain.joints();
+  if (!Near(j[0].a, 0) || !Near(j[3].a, 0) || !Near(j[4].a, 0) || !Near(j[5].a, 0) || !Near(j[1].d, 0) ||
+      !Near(j[2].d, 0)) {
+    return fail("needs a1 = a4 = a5 = a6 = 0 and d2 = d3 = 0");
+  }
+  if (Near(j[1].a, 0) || Near(j[2].a, 0)) return fail("needs nonzero a2 and a3");
+  if (!Near(chain.tool().x(), 0) || !Near(chain.tool().y(), 0)) return fail("tool point off the flange z axis");
+  return true;
+}
+
+UrIk::UrIk(const Chain& chain) : chain_(chain) {
+  std::string why;
+  WSD_CHECK(IsUrFamily(chain, &why), "UrIk needs a UR-family chain: " + why);
+  d1_ = chain.joint(0).d;
+  a2_ = chain.joint(1).a;
+  a3_ = chain.joint(2).a;
+  d4_ = chain.joint(3).d;
+  d5_ = chain.joint(4).d;
+  d6_ = chain.joint(5).d + chain.tool().z();
+  for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
+}
+
+bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  const int shoulder = branch >> 2, wrist = (branch >> 1) & 1, elbow = branch & 1;
+  const Eigen::Matrix3d& rotation = pose.linear();
+  const Eigen::Vector3d x6 = rotation.col(0), y6 = rotation.col(1), z6 = rotation.col(2);
+  const Eigen::Vector3d wrist_centre = pose.translation() - d6_ * z6;
+  const double radius = std::hypot(wrist_centre.x(), wrist_centre.y());
+  if (radius < std::abs(d4_) || radius == 0.0) return false;
+  const double azimuth = std::atan2(wrist_centre.y(), wrist_centre.x());
+  const double lean = std::asin(d4_ / radius);
+  Vector6d u;
+  u[0] = shoulder == 0 ? azimuth + lean : azimuth + M_PI - lean;
+  const Eigen::Vector3d z1(std::sin(u[0]), -std::cos(u[0]), 0.0);
+  const double cos5 = std::clamp(z6.dot(z1), -1.0, 1.0);
+  u[4] = (wrist == 0 ? 1.0 : -1.0) * std::acos(cos5);
+  const double sin5 = std::sin(u[4]);
+  if (std::abs(sin5) < 1e-12) {
+    u[5] = reference[5] + offsets_[5];
+  } else {
+    u[5] = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
+  }
+  auto link = [](double theta, double d, double a, double alpha) {
+    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+    t.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
+    t.translate(Eigen::Vector3d(a, 0.0, d));
+    t.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
+    return t;
+  };
+  Eigen::Isometry3d flange = pose;
+  flange.translate(Eigen::Vector3d(0.0, 0.0, -chain_.tool().z()));
+  const Eigen::Isometry3d t14 = link(u[0], d1_, 0.0, M_PI / 2).inverse() * flange *
+                                link(u[5], chain_.joint(5).d, 0.0, 0.0).inverse() *
+                                link(u[4], d5_, 0.0, -M_PI / 2).inverse();
+  const double x = t14.translation().x(), y = t14.translation().y();
+  const double cos3 = (x * x + y * y - a2_ * a2_ - a3_ * a3_) / (2.0 * a2_ * a3_);
+  if (std::abs(cos3) > 1.0 + 1e-12) return false;
+  u[2] = (elbow == 0 ? 1.0 : -1.0) * std::acos(std::clamp(cos3, -1.0, 1.0));
+  u[1] = std::atan2(y, x) - std::atan2(a3_ * std::sin(u[2]), a2_ + a3_ * std::cos(u[2]));
+  u[3] = std::atan2(t14.linear()(1, 0), t14.linear()(0, 0)) - u[1] - u[2];
+  for (int i = 0; i < 6; ++i) (*joints)[i] = NearestRepresentative(u[i] - offsets_[i], reference[i]);
+  return true;
+}
+
+int UrIk::BranchOf(const Vector6d& joints) const {
+  const Eigen::Isometry3d pose = chain_.Pose(joints);
+  for (int branch = 0; branch < kBranches; ++branch) {
+    Vector6d solution;
+    if (Solve(pose, branch, joints, &solution) && (solution - joints).cwiseAbs().maxCoeff() < 1e-6) return branch;
+  }
+  return -1;
+}
+
+}  // namespace wsd
