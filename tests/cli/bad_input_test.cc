@@ -16,7 +16,7 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-Outcome Run(const std::string& arguments) {
+Outcome RunWsd(const std::string& arguments) {
   const std::string command = std::string(WSD_BINARY) + " " + arguments + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
@@ -42,7 +42,7 @@ class CliTest : public ::testing::Test {
   }
   // Exit code 2, exactly one line, and every fragment in it.
   void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) {
-    const Outcome outcome = Run(arguments);
+    const Outcome outcome = RunWsd(arguments);
     EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
     EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
     for (const std::string& fragment : fragments)
@@ -101,7 +101,7 @@ TEST_F(CliTest, FailedWriteLeavesNoFile) {
 TEST_F(CliTest, WritesMomentsCsv) {
   const std::string robot = Write("arm.yaml", kGoodRobot);
   const std::string out = (dir_ / "m.csv").string();
-  const Outcome outcome = Run("moments --robot " + robot + " --order 3 --out " + out);
+  const Outcome outcome = RunWsd("moments --robot " + robot + " --order 3 --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   std::ifstream in(out);
   std::string header;
@@ -111,13 +111,13 @@ TEST_F(CliTest, WritesMomentsCsv) {
   for (std::string line; std::getline(in, line);) ++rows;
   EXPECT_EQ(rows, 10);  // C(3 + 2, 2)
   // The single link x = 0.5(−sin θ, cos θ), θ ~ U(±90°): E[y] = 0.5 · 2/π.
-  const Outcome direct = Run("moments --robot " + robot + " --order 1");
+  const Outcome direct = RunWsd("moments --robot " + robot + " --order 1");
   EXPECT_NE(direct.output.find("0,1,0.3183098861837"), std::string::npos) << direct.output;
 }
 
 TEST_F(CliTest, HelpExitsZero) {
   for (const char* command : {"--help", "moments --help", "run --help"}) {
-    const Outcome outcome = Run(command);
+    const Outcome outcome = RunWsd(command);
     EXPECT_EQ(outcome.exit_code, 0) << command;
     EXPECT_NE(outcome.output.find("usage"), std::string::npos) << command;
   }
@@ -131,7 +131,7 @@ orders: [2, 3]
 backends: [exact, {name: monte-carlo, samples: [1000, 2000]}]
 )");
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = Run("run " + config + " --out " + out);
+  const Outcome outcome = RunWsd("run " + config + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_TRUE(std::filesystem::exists(out + "/meta.json"));
   std::ifstream in(out + "/rows.csv");
