@@ -1,9 +1,15 @@
 #include "wsd/moments/moment_backend.h"
 
+#include <algorithm>
 #include <functional>
 
 #include "wsd/core/errors.h"
+#include "wsd/moments/convolution_backend.h"
+#include "wsd/moments/cut_backend.h"
+#include "wsd/moments/cut_joint_backend.h"
+#include "wsd/moments/cut_rules.h"
 #include "wsd/moments/exact_backend.h"
+#include "wsd/moments/gauss_legendre_backend.h"
 #include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
@@ -31,10 +37,75 @@ std::unique_ptr<MomentBackend> CreateMonteCarlo(const std::string&, const Moment
   return std::make_unique<MonteCarloBackend>(options.samples, options.seed, sampler);
 }
 
+// The key of an option as the user wrote it: "--angular-nodes" on the command line, else
+// "<prefix>angular_nodes" (a config entry).
+std::string OptionKey(const MomentOptions& options, std::string key) {
+  if (options.key_prefix == "--") std::replace(key.begin(), key.end(), '_', '-');
+  return options.key_prefix + key;
+}
+
+// A short decimal count ("8"), or -1 for anything else.
+int ParseCount(const std::string& text) {
+  const bool digits = !text.empty() && text.size() <= 6 &&
+                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
+  return digits ? std::stoi(text) : -1;
+}
+
+// The integer after ':' in a back-end name, within [lowest, highest].
+int IntegerParameter(const MomentOptions& options, const std::string& name, const std::string& parameter,
+                     int lowest, int highest) {
+  const int value = ParseCount(parameter);
+  if (value < lowest || value > highest) {
+    FailOption(options, "backend", name + ":" + parameter,
+               "the parameter must be an integer from " + std::to_string(lowest) + " to " + std::to_string(highest));
+  }
+  return value;
+}
+
+// cut:K and cut-joint:K take K among the CUT orders of the rule table.
+int CutOrder(const MomentOptions& options, const std::string& name, const std::string& parameter) {
+  const std::vector<int> orders = CutOrders();
+  std::string valid;
+  for (int order : orders) valid += (valid.empty() ? "" : ", ") + std::to_string(order);
+  const int order = ParseCount(parameter);
+  if (std::find(orders.begin(), orders.end(), order) == orders.end()) {
+    FailOption(options, "backend", name + ":" + parameter, "no CUT rule of order " + parameter + " (valid K: " + valid + ")");
+  }
+  return order;
+}
+
+std::unique_ptr<MomentBackend> CreateGaussLegendre(const std::string& parameter, const MomentOptions& options) {
+  return std::make_unique<GaussLegendreBackend>(IntegerParameter(options, "gauss-legendre", parameter, 1, 1000));
+}
+
+std::unique_ptr<MomentBackend> CreateCut(const std::string& parameter, const MomentOptions& options) {
+  const int order = CutOrder(options, "cut", parameter);
+  return std::make_unique<CutBackend>(order, FindCutRule(order, 1));
+}
+
+std::unique_ptr<MomentBackend> CreateCutJoint(const std::string& parameter, const MomentOptions& options) {
+  return std::make_unique<CutJointBackend>(CutOrder(options, "cut-joint", parameter), options);
+}
+
+std::unique_ptr<MomentBackend> CreateConvolution(const std::string&, const MomentOptions& options) {
+  const std::string cells_key = OptionKey(options, "cells"), nodes_key = OptionKey(options, "angular_nodes");
+  if (options.cells < 2 || options.cells > 4096)
+    throw InputError(options.source, cells_key, ToText(options.cells), "grid cells per axis must be from 2 to 4096");
+  if (options.angular_nodes < 0 || options.angular_nodes > 100000)
+    throw InputError(options.source, nodes_key, ToText(options.angular_nodes),
+                     "angular nodes must be from 1 to 100000 (or 0 for automatic)");
+  return std::make_unique<ConvolutionBackend>(options.cells, options.angular_nodes, options.source, cells_key,
+                                              nodes_key);
+}
+
 const std::vector<BackendEntry>& Registry() {
   static const std::vector<BackendEntry> entries = {
       {"exact", "", [](const std::string&, const MomentOptions&) { return std::make_unique<ExactBackend>(); }},
       {"monte-carlo", "", CreateMonteCarlo},
+      {"gauss-legendre", "m", CreateGaussLegendre},
+      {"cut", "K", CreateCut},
+      {"cut-joint", "K", CreateCutJoint},
+      {"convolution", "", CreateConvolution},
   };
   return entries;
 }

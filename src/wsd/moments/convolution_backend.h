@@ -1,0 +1,75 @@
+// `convolution`: the grid density recursion (the convolution method, DESIGN §1.2), distal to base.
+//
+// The density of p_{i−1} = Rz(θ_i + o_i)(A_i p_i + t_i) (DH: A_i = Rx(α_i), t_i = [a_i, 0, d_i];
+// planar: A_i = I, t_i = [0, ℓ_i]) is the density of p_i pushed through the fixed affine map and
+// then averaged over the joint angle:
+//     ρ_{i−1}(x) = E_θ[ ρ_{A p + t}(Rz(θ + o)ᵀ x) ],
+// a convolution over the rotation group. On a grid: every occupied cell of p_i (its mass at its
+// centre) is mapped by the affine step and rotated to each of M angular nodes θ_j with weight
+// w_j, and each image deposits its mass on the 2^r surrounding cell centres of the grid of
+// p_{i−1} by multilinear (cloud-in-cell) weights — which conserves mass and the mean exactly. The
+// grid of p_{i−1} is fitted to the bounding box of those images, `cells` cells per axis (an axis
+// of zero extent gets one cell). Angular nodes: M equally spaced nodes with weights 1/M for a
+// full-circle joint (exact for e^{ikθ}, |k| < M), else the M-node Gauss–Legendre rule on the limits.
+// The raw moments are those of the final grid, Σ_c mass_c x_c^k. Error source: grid resolution
+// (cloud-in-cell adds up to h²/4 of variance per axis per joint, h the cell size) and, for partial
+// ranges, the angular rule. Work: O(Σ_i occupied cells · M); memory one grid per worker thread.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include "wsd/moments/moment_backend.h"
+
+namespace wsd {
+
+// A probability mass on a regular grid in the chain's task space (base frame, metres). Cell
+// (ix, iy, iz) is centred at origin + (ix, iy, iz) ∘ cell_size and holds mass[(ix·ny + iy)·nz + iz];
+// the masses sum to 1 and the density in a cell is mass / CellVolume(). Planar grids have
+// dim = 2 and counts[2] = 1.
+struct GridDensity {
+  int dim = 3;
+  std::array<double, 3> origin{{0.0, 0.0, 0.0}};
+  std::array<double, 3> cell_size{{1.0, 1.0, 1.0}};
+  std::array<int, 3> counts{{1, 1, 1}};
+  std::vector<double> mass;
+
+  long long size() const { return static_cast<long long>(counts[0]) * counts[1] * counts[2]; }
+  long long Index(int ix, int iy, int iz) const { return (static_cast<long long>(ix) * counts[1] + iy) * counts[2] + iz; }
+  double Centre(int axis, int i) const { return origin[axis] + i * cell_size[axis]; }
+  // Product of the cell sizes over the task axes (an axis with a single cell counts 1).
+  double CellVolume() const;
+};
+
+// The angular nodes and weights of one joint for the grid recursion (angles include the offset).
+void AngularRule(const Joint& joint, double offset, int nodes, std::vector<double>* angles,
+                 std::vector<double>* weights);
+
+// The grid density of the chain's end-effector point: `cells` >= 2 cells per axis, `angular_nodes`
+// >= 1 nodes per joint angle.
+GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes);
+
+// Raw moments Σ_c mass_c x_c^k of a grid density, |k| <= order.
+MomentSet GridMoments(const GridDensity& grid, int order);
+
+class ConvolutionBackend : public MomentBackend {
+ public:
+  // cells >= 2 and angular_nodes >= 0 are checked by the factory; `source` and the two keys name
+  // the options in error messages ("command line", "--cells", "--angular-nodes").
+  ConvolutionBackend(int cells, int angular_nodes, std::string source, std::string cells_key,
+                     std::string angular_nodes_key)
+      : cells_(cells), angular_nodes_(angular_nodes), source_(std::move(source)), cells_key_(std::move(cells_key)),
+        angular_nodes_key_(std::move(angular_nodes_key)) {}
+  std::string name() const override { return "convolution"; }
+  // An explicit angular node count below `order`, or a spatial grid of more than 256 cells per
+  // axis, is an InputError; angular_nodes = 0 picks max(order + 1, 2·cells).
+  MomentResult Compute(const Chain& chain, int order) const override;
+  // The grid density Compute takes its moments from.
+  GridDensity Density(const Chain& chain, int order) const;
+
+ private:
+  int cells_, angular_nodes_;
+  std::string source_, cells_key_, angular_nodes_key_;
+};
+
+}  // namespace wsd
