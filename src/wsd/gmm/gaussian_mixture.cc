@@ -177,7 +177,7 @@ Eigen::VectorXd GaussianMixture::Densities(const Eigen::MatrixXd& points) const 
 Eigen::MatrixXd GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& points) const {
   WSD_CHECK(points.cols() == dim_, "points must be N x dim");
   const long long count = points.rows();
-  Eigen::MatrixXd transposed(size(), count);  // K × N: each component's row is contiguous per block
+  Eigen::MatrixXd transposed(size(), count);
   const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
@@ -194,7 +194,7 @@ Eigen::MatrixXd GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& po
       }
     }
   });
-  return transposed.transpose();
+  return transposed;
 }
 
 Eigen::MatrixXd GaussianMixture::Sample(long long count, std::uint64_t seed) const {

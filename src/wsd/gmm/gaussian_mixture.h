@@ -41,7 +41,7 @@ class GaussianMixture {
   // Batches: `points` is N × r, one point per row; the result has length N.
   Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
   Eigen::VectorXd Densities(const Eigen::MatrixXd& points) const;
-  // ℓ_i(x_n) = log(w_i N(x_n | μ_i, Σ_i)) as an N × K matrix (for EM's E-step).
+  // ℓ_i(x_n) = log(w_i N(x_n | μ_i, Σ_i)) as a K × N matrix, column n for point n (EM's E-step).
   Eigen::MatrixXd ComponentLogDensities(const Eigen::MatrixXd& points) const;
 
   // `count` independent draws (count × r), deterministic in `seed`.

@@ -1,0 +1,23 @@
+// `ceres`: the moment fit as a nonlinear least-squares problem for Ceres Solver — residuals ρ_k of
+// moment_residual.h, Jacobian by forward-mode autodiff of the same template, trust region
+// Levenberg–Marquardt (default) or dogleg, dense QR. The problem is usually underdetermined
+// (K·P parameters, C(D + r, r) − 1 residuals); LM's damping picks a small step, so the fit stays
+// close to its start — which is what keeps the split structure of AGM-HOM.
+#pragma once
+
+#include "wsd/gmm/mixture_fitter.h"
+
+namespace wsd {
+
+class CeresFitter : public MixtureFitter {
+ public:
+  CeresFitter(FitOptions options, bool dogleg) : options_(std::move(options)), dogleg_(dogleg) {}
+  std::string name() const override { return dogleg_ ? "ceres:dogleg" : "ceres"; }
+  GaussianMixture Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const override;
+
+ private:
+  FitOptions options_;
+  bool dogleg_;
+};
+
+}  // namespace wsd

@@ -1,0 +1,60 @@
+// The mixture-fitter family (DESIGN §1.3): every way of fitting a Gaussian mixture's parameters to
+// target raw moments sits behind this interface, and all of them minimise the same objective
+//     F(θ) = Σ_{d=1..D} ω_d Σ_{|k|=d} (M_k(θ) − m_k)²
+// over the softmax / log-Cholesky parameters θ of moment_residual.h (weights on the simplex and
+// covariances positive definite by construction), starting from a given mixture and keeping its
+// component count.
+//
+// Contract: Fit works in whatever coordinates the target is given in; AGM-HOM (agm_hom.h) calls it
+// in standardised coordinates, where every order is O(1). Fit is const and thread-compatible. Not
+// converging is a status in the FitSummary, never an exception. Options are validated in Create.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/moments/moment_set.h"
+
+namespace wsd {
+
+struct FitOptions {
+  std::vector<double> order_weights;  // ω_1 … ω_D, each > 0; empty: DefaultOrderWeights(D)
+  int max_iterations = 200;           // ceres: solver iterations; nlopt gradient-based: evaluations
+  int max_evaluations = 20000;        // nlopt derivative-free: objective evaluations
+  double function_tolerance = 1e-12;  // stop when F changes by less than this fraction
+  // Where the options came from, for error messages (a file or "command line", key prefix).
+  std::string source = "command line";
+  std::string key_prefix = "--";
+};
+
+struct FitSummary {
+  std::string fitter;
+  int components = 0;
+  int iterations = 0;              // solver iterations (nlopt: objective evaluations)
+  double initial_residual = 0.0;   // F at the start
+  double final_residual = 0.0;     // F at the end
+  std::string termination;         // the solver's own word: CONVERGENCE, NO_CONVERGENCE, FTOL_REACHED, …
+  bool converged = false;          // the solver stopped on a tolerance, not on a limit or a failure
+  double seconds = 0.0;
+};
+
+class MixtureFitter {
+ public:
+  virtual ~MixtureFitter() = default;
+  virtual std::string name() const = 0;
+  // The fitted mixture (same size and dimension as `initial`); `summary` is filled.
+  virtual GaussianMixture Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const = 0;
+
+  // "ceres" (Levenberg–Marquardt, autodiff), "ceres:dogleg", or "nlopt:ALGORITHM" with ALGORITHM
+  // one of NloptAlgorithmNames(); anything else is an InputError listing the valid names.
+  static std::unique_ptr<MixtureFitter> Create(const std::string& name, const FitOptions& options = {});
+  static std::vector<std::string> Names();  // "ceres", "ceres:dogleg", "nlopt:LD_SLSQP", …
+
+ protected:
+  // The order weights to use for `target` (the options' or the default), validated against its order.
+  static std::vector<double> OrderWeights(const FitOptions& options, int order);
+};
+
+}  // namespace wsd

@@ -1,0 +1,85 @@
+// The moment-fit residual of AGM-HOM (DESIGN §1.3), one definition templated on the scalar: the
+// Ceres fitter differentiates it with autodiff Jets, the NLopt fitter takes its value and the
+// gradient of the same template (through Linearize).
+//
+// Parameters of a K-component mixture in r dimensions, P = 1 + r + r(r+1)/2 per component, block c:
+//     [a_c, μ_c (r values), ℓ_c (lower triangle of L_c row by row, diagonal entries stored as log L_jj)]
+// with weights w_c = e^{a_c} / Σ_j e^{a_j} (softmax: on the simplex by construction) and
+// Σ_c = L_c L_cᵀ (positive definite by construction). Residuals, one per monomial 1 <= |k| <= D:
+//     ρ_k = √ω_{|k|} (Σ_c w_c E_c[x^k] − m_k),   objective  F = Σ_k ρ_k².
+// Default order weights ω_d = 1 / (2d − 1)!!: a standard normal's degree-d moments are of size
+// √E[z^{2d}] ~ √((2d − 1)!!), so every order counts about equally in standardised coordinates.
+#pragma once
+
+#include <Eigen/Core>
+#include <cmath>
+#include <vector>
+
+#include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/gmm/mixture_moments.h"
+#include "wsd/moments/moment_set.h"
+
+namespace wsd {
+
+// ω_d = 1 / (2d − 1)!! for d = 1 … order (element d − 1).
+std::vector<double> DefaultOrderWeights(int order);
+
+class MomentResidual {
+ public:
+  // `target` holds the moments to match (in the fit's coordinates); order_weights has one entry
+  // per order 1 … target.order(), each > 0.
+  MomentResidual(const MomentSet& target, int components, std::vector<double> order_weights);
+
+  int dim() const { return dim_; }
+  int components() const { return components_; }
+  int block_size() const { return 1 + dim_ + dim_ * (dim_ + 1) / 2; }
+  int parameter_count() const { return components_ * block_size(); }
+  int residual_count() const { return plan_.basis().size() - 1; }
+
+  template <typename T>
+  void Evaluate(const T* params, T* residuals) const {
+    using std::exp;
+    const int r = dim_, m = plan_.basis().size();
+    std::vector<T> mixture(m, T(0.0)), component(m), mean(r), factor(r * r), covariance(r * r);
+    T normaliser(0.0);
+    for (int c = 0; c < components_; ++c) normaliser += exp(params[c * block_size()]);
+    for (int c = 0; c < components_; ++c) {
+      const T* block = params + c * block_size();
+      const T weight = exp(block[0]) / normaliser;
+      for (int i = 0; i < r; ++i) mean[i] = block[1 + i];
+      int next = 1 + r;
+      for (int i = 0; i < r; ++i) {
+        for (int j = 0; j < r; ++j) factor[i * r + j] = T(0.0);
+        for (int j = 0; j <= i; ++j, ++next) factor[i * r + j] = i == j ? exp(block[next]) : block[next];
+      }
+      for (int i = 0; i < r; ++i) {
+        for (int j = 0; j <= i; ++j) {
+          T sum(0.0);
+          for (int l = 0; l <= j; ++l) sum += factor[i * r + l] * factor[j * r + l];
+          covariance[i * r + j] = covariance[j * r + i] = sum;
+        }
+      }
+      plan_.Evaluate(mean.data(), covariance.data(), component.data());
+      for (int k = 1; k < m; ++k) mixture[k] += weight * component[k];
+    }
+    for (int k = 1; k < m; ++k) residuals[k - 1] = T(scales_[k]) * (mixture[k] - T(target_[k]));
+  }
+
+  // F at `params`.
+  double Objective(const double* params) const;
+  // Residuals (residual_count) and, when `jacobian` is not null, ∂ρ/∂θ row-major
+  // (residual_count × parameter_count), by forward-mode autodiff of Evaluate.
+  void Linearize(const double* params, double* residuals, double* jacobian) const;
+
+  // The parameter vector of a mixture of this dimension and size, and back.
+  Eigen::VectorXd Encode(const GaussianMixture& mixture) const;
+  GaussianMixture Decode(const double* params) const;
+
+ private:
+  int dim_, components_;
+  GaussianMomentPlan plan_;
+  Eigen::VectorXd target_;
+  std::vector<double> scales_;  // √ω_{|k|} per monomial
+};
+
+}  // namespace wsd

@@ -1,0 +1,30 @@
+// `nlopt:ALGORITHM`: the moment fit F(θ) minimised by an NLopt local optimiser. Gradient-based
+// algorithms (LD_*) get ∇F = 2 Jᵀρ from the autodiff Jacobian of the same residual template;
+// derivative-free ones (LN_*) see F only. Unconstrained, since the parameterisation already keeps
+// weights on the simplex and covariances positive definite.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "wsd/gmm/mixture_fitter.h"
+
+namespace wsd {
+
+// The supported algorithm names: LD_SLSQP, LD_LBFGS, LD_MMA, LD_CCSAQ, LD_TNEWTON_PRECOND_RESTART,
+// LD_VAR2, LN_BOBYQA, LN_NEWUOA, LN_COBYLA, LN_SBPLX, LN_NELDERMEAD, LN_PRAXIS.
+std::vector<std::string> NloptAlgorithmNames();
+
+class NloptFitter : public MixtureFitter {
+ public:
+  // `algorithm` must be one of NloptAlgorithmNames() (checked by MixtureFitter::Create).
+  NloptFitter(FitOptions options, std::string algorithm) : options_(std::move(options)), algorithm_(std::move(algorithm)) {}
+  std::string name() const override { return "nlopt:" + algorithm_; }
+  GaussianMixture Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const override;
+
+ private:
+  FitOptions options_;
+  std::string algorithm_;
+};
+
+}  // namespace wsd

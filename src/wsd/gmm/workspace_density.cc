@@ -1,0 +1,84 @@
+#include "wsd/gmm/workspace_density.h"
+
+#include <algorithm>
+
+#include "wsd/core/errors.h"
+#include "wsd/core/timing.h"
+#include "wsd/gmm/agm_hom.h"
+#include "wsd/gmm/batch_mixture.h"
+#include "wsd/gmm/em.h"
+#include "wsd/gmm/splitting.h"
+#include "wsd/moments/moment_backend.h"
+#include "wsd/moments/monte_carlo_backend.h"
+#include "wsd/moments/moment_recursion.h"
+
+namespace wsd {
+
+std::vector<std::string> DensityMethodNames() { return {"agm-hom", "gaussian", "batch", "em"}; }
+
+void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
+  const std::string& source = spec.fit.source;
+  const std::string& prefix = spec.fit.key_prefix;
+  const std::vector<std::string> methods = DensityMethodNames();
+  if (std::find(methods.begin(), methods.end(), spec.method) == methods.end()) {
+    throw InputError(source, prefix + "method", spec.method, "unknown method; valid: agm-hom, gaussian, batch, em");
+  }
+  if (spec.method == "agm-hom") {
+    ValidateMomentOrder(spec.order, source, prefix + "order");
+    if (spec.order < 2) throw InputError(source, prefix + "order", ToText(spec.order), "AGM-HOM needs order >= 2");
+    if (spec.depth < 1) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be >= 1");
+    if (spec.depth > 4) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be <= 4 ((2r)^4 components)");
+    ValidateSplitBeta(spec.beta, source, prefix + "beta");
+    MixtureFitter::Create(spec.fitter, spec.fit);
+  }
+  if (spec.method == "batch") ValidateBatches(chain, spec.batches, source, prefix + "batches");
+  if (spec.method == "em") {
+    if (spec.components < 1) throw InputError(source, prefix + "components", ToText(spec.components), "must be >= 1");
+    if (spec.samples < spec.components) {
+      throw InputError(source, prefix + "samples", ToText(spec.samples), "must be >= the component count");
+    }
+  }
+}
+
+WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& spec) {
+  ValidateDensitySpec(chain, spec);
+  const Stopwatch watch;
+  if (spec.method == "em") {
+    const Eigen::MatrixXd samples = SampleWorkspace(chain, spec.samples, spec.seed);
+    EmOptions options;
+    options.components = spec.components;
+    options.seed = spec.seed;
+    EmResult em = FitEm(samples, options);
+    return WorkspaceDensity{em.mixture, spec.method, {}, em.log_likelihood, em.iterations, em.converged,
+                            em.converged ? "CONVERGENCE" : "NO_CONVERGENCE", watch.Seconds()};
+  }
+  if (spec.method == "batch") {
+    GaussianMixture mixture = BatchMixture(chain, spec.batches);
+    return WorkspaceDensity{mixture, spec.method, {}, {}, 0, true, "exact", watch.Seconds()};
+  }
+  const int order = spec.method == "gaussian" ? 2 : spec.order;
+  const MomentSet moments = ChainMoments(chain, order, UniformCharacteristics(chain, order));
+  if (spec.method == "gaussian") {
+    return WorkspaceDensity{MomentGaussian(moments), spec.method, {}, {}, 0, true, "exact", watch.Seconds()};
+  }
+  AgmHomOptions options;
+  options.depth = spec.depth;
+  options.beta = spec.beta;
+  options.fitter = spec.fitter;
+  options.fit = spec.fit;
+  AgmHomResult fit = FitAgmHom(moments, options);
+  int iterations = 0;
+  bool converged = true;
+  for (const FitSummary& summary : fit.fits) {
+    iterations += summary.iterations;
+    converged = converged && summary.converged;
+  }
+  return WorkspaceDensity{fit.mixture, spec.method, fit.fits, {}, iterations, converged,
+                          fit.fits.back().termination, watch.Seconds()};
+}
+
+GaussianMixture FitWorkspaceDensity(const Chain& chain, const DensitySpec& spec) {
+  return BuildWorkspaceDensity(chain, spec).mixture;
+}
+
+}  // namespace wsd
