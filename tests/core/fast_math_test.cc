@@ -12,14 +12,12 @@ TEST(FastMathTest, SinCosAgreesWithLibmToAFewUlp) {
   double worst = 0.0;
   for (int i = 0; i < 200000; ++i) {
     const double x = (random.Uniform() - 0.5) * 2.0 * (i % 2 ? 10.0 : 1000.0);
-    double s, c;
-    FastSinCos(x, &s, &c);
+    const auto [s, c] = FastSinCos(x);
     worst = std::max({worst, std::fabs(s - std::sin(x)), std::fabs(c - std::cos(x))});
   }
   EXPECT_LT(worst, 1e-13);
   for (double x : {0.0, M_PI / 4, M_PI / 2, M_PI, -M_PI, 3 * M_PI / 2}) {
-    double s, c;
-    FastSinCos(x, &s, &c);
+    const auto [s, c] = FastSinCos(x);
     EXPECT_NEAR(s, std::sin(x), 1e-15);
     EXPECT_NEAR(c, std::cos(x), 1e-15);
   }

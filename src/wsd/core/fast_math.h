@@ -5,15 +5,23 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 namespace wsd {
 
-inline void FastSinCos(double x, double* sin_out, double* cos_out) {
+struct SinCos {
+  double sin, cos;
+};
+
+// Returns by value: output pointers would make the locals addressable and block vectorisation.
+inline SinCos FastSinCos(double x) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
   constexpr double kPiOver2High = 1.5707963267948966;       // π/2 rounded to double
   constexpr double kPiOver2Low = 6.123233995736766036e-17;  // π/2 − kPiOver2High
   constexpr double kRound = 6755399441055744.0;             // 1.5 · 2^52: adding it rounds to an integer
-  const double q = (x * kTwoOverPi + kRound) - kRound;
+  const double shifted = x * kTwoOverPi + kRound;  // its low mantissa bits hold q mod 2^51
+  const double q = shifted - kRound;
   double r = std::fma(-q, kPiOver2High, x);
   r = std::fma(-q, kPiOver2Low, r);
   const double r2 = r * r;
@@ -38,12 +46,12 @@ inline void FastSinCos(double x, double* sin_out, double* cos_out) {
   c = std::fma(c, r2, -0.5);
   c = std::fma(c, r2, 1.0);
   // Quadrant n = q mod 4:  (sin, cos) of x = (s, c), (c, −s), (−s, −c), (−c, s).
-  const double n = q - 4.0 * std::floor(q * 0.25);
-  const bool odd = n == 1.0 || n == 3.0;
-  const double sin_base = odd ? c : s;
-  const double cos_base = odd ? s : c;
-  *sin_out = n >= 2.0 ? -sin_base : sin_base;
-  *cos_out = (n == 1.0 || n == 2.0) ? -cos_base : cos_base;
+  std::int64_t bits;
+  std::memcpy(&bits, &shifted, sizeof bits);  // (no floor: it would block vectorisation)
+  const std::int64_t n = bits & 3;
+  const double sin_base = (n & 1) ? c : s;
+  const double cos_base = (n & 1) ? s : c;
+  return {(n & 2) ? -sin_base : sin_base, ((n + 1) & 2) ? -cos_base : cos_base};
 }
 
 }  // namespace wsd

@@ -36,7 +36,7 @@ class Xoshiro256 {
     return result;
   }
   // Uniform on [0, 1) with 53 random bits.
-  double Uniform() { return static_cast<double>((*this)() >> 11) * 0x1.0p-53; }
+  double Uniform() { return static_cast<double>(static_cast<std::int64_t>((*this)() >> 11)) * 0x1.0p-53; }
   // Standard normal by Box–Muller (one of the pair).
   double Normal();
 

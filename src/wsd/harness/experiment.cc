@@ -29,7 +29,7 @@ int RunExperimentFile(const std::string& path, const std::string& out_dir_overri
       std::string name = config.Get("name", "");
       if (name.empty()) name = std::filesystem::path(path).parent_path().filename().string();
       if (name.empty() || name == "." || name == "..") name = std::filesystem::path(path).stem().string();
-      ExperimentContext context{path, out_dir_override.empty() ? "results/" + name + "/" + UtcStamp() : out_dir_override};
+      ExperimentContext context{name, path, out_dir_override.empty() ? "results/" + name + "/" + UtcStamp() : out_dir_override};
       return entry.run(config, context);
     }
     valid += (valid.empty() ? "" : ", ") + std::string(entry.kind);

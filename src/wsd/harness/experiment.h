@@ -12,6 +12,7 @@ namespace wsd {
 class ConfigNode;
 
 struct ExperimentContext {
+  std::string name;         // the config's `name`, else its folder's name
   std::string config_path;  // the YAML file
   std::string out_dir;      // results/<experiment>/<UTC stamp>/ unless --out was given
 };

@@ -121,7 +121,7 @@ std::string JointsText(const Chain& chain) { return std::to_string(chain.dof());
 int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& context) {
   config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
   const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
-  const std::string experiment = std::filesystem::path(context.out_dir).parent_path().filename().string();
+  const std::string& experiment = context.name;
 
   // Validate everything before the first run.
   std::vector<RobotCase> robots;

@@ -21,8 +21,8 @@ void BatchPositions(const Chain& chain, const double* theta, int stride, int cou
       const double length = joint.length;
 #pragma omp simd
       for (int s = 0; s < count; ++s) {
-        double sin_t, cos_t;
-        FastSinCos(angle[s], &sin_t, &cos_t);
+        const SinCos t = FastSinCos(angle[s]);
+        const double sin_t = t.sin, cos_t = t.cos;
         const double px = x[s], py = y[s] + length;
         x[s] = cos_t * px - sin_t * py;
         y[s] = sin_t * px + cos_t * py;
@@ -32,8 +32,8 @@ void BatchPositions(const Chain& chain, const double* theta, int stride, int cou
       const double a = joint.a, d = joint.d, offset = joint.offset;
 #pragma omp simd
       for (int s = 0; s < count; ++s) {
-        double sin_t, cos_t;
-        FastSinCos(angle[s] + offset, &sin_t, &cos_t);
+        const SinCos t = FastSinCos(angle[s] + offset);
+        const double sin_t = t.sin, cos_t = t.cos;
         const double px = x[s] + a;
         const double py = cos_a * y[s] - sin_a * z[s];
         z[s] = sin_a * y[s] + cos_a * z[s] + d;

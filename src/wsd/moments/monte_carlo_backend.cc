@@ -28,8 +28,10 @@ class UnitSource {
   }
   void Fill(int count, double* unit) {
     if (sampler_ == Sampler::kPseudo) {
+      Xoshiro256 random = random_;  // a local copy stays in registers (unit cannot alias it)
       for (int i = 0; i < dof_; ++i)
-        for (int s = 0; s < count; ++s) unit[i * kBatch + s] = random_.Uniform();
+        for (int s = 0; s < count; ++s) unit[i * kBatch + s] = random.Uniform();
+      random_ = random;
       return;
     }
     for (int s = 0; s < count; ++s) {

@@ -1,0 +1,41 @@
+// Moment back ends on the same work: `exact` (the reference) and `monte-carlo` (FK + moment
+// accumulation), in samples per second. Run: build/bench/wsd_moments_bench
+#include <benchmark/benchmark.h>
+
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+
+namespace wsd {
+namespace {
+
+Chain Robot(const std::string& name) { return ResolveRobot(name); }
+
+void BM_Exact(benchmark::State& state, const std::string& robot) {
+  const Chain chain = Robot(robot);
+  const auto backend = MomentBackend::Create("exact");
+  const int order = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(backend->Compute(chain, order));
+}
+BENCHMARK_CAPTURE(BM_Exact, ur10e, std::string("ur10e"))->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_Exact, planar8, std::string("planar-8"))->Arg(8)->Unit(benchmark::kMicrosecond);
+
+// FK plus accumulation of every moment to `order` (and its square, for the standard errors).
+void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std::string& sampler) {
+  const Chain chain = Robot(robot);
+  MomentOptions options;
+  options.samples = state.range(1);
+  options.sampler = sampler;
+  const auto backend = MomentBackend::Create("monte-carlo", options);
+  const int order = static_cast<int>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(backend->Compute(chain, order));
+  state.SetItemsProcessed(state.iterations() * options.samples);
+}
+BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_pseudo, std::string("ur10e"), std::string("pseudo"))
+    ->Args({4, 4000000})->Args({8, 1000000})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_sobol, std::string("ur10e"), std::string("sobol"))
+    ->Args({4, 4000000})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace
+}  // namespace wsd
+
+BENCHMARK_MAIN();
