@@ -13,6 +13,7 @@ namespace wsd {
 namespace {
 
 constexpr long long kChunk = 8192;
+constexpr int kLloydIterations = 10;
 
 long long ChunkCount(long long n) { return (n + kChunk - 1) / kChunk; }
 
@@ -81,15 +82,28 @@ Eigen::MatrixXd KMeansLabels(const Eigen::MatrixXd& samples, int k, std::uint64_
   }
   std::vector<int> labels(n, 0);
   double previous_inertia = INFINITY;
-  for (int iteration = 0; iteration < 30; ++iteration) {
+  for (int iteration = 0; iteration < kLloydIterations; ++iteration) {
     std::vector<double> inertia(ChunkCount(n), 0.0);
     ParallelFor(ChunkCount(n), [&](long long chunk, int) {
       const long long first = chunk * kChunk, last = std::min(n, first + kChunk);
-      for (long long s = first; s < last; ++s) {
-        Eigen::Index best;
-        inertia[chunk] += (centres.rowwise() - samples.row(s)).rowwise().squaredNorm().minCoeff(&best);
-        labels[s] = static_cast<int>(best);
+      const long long count = last - first;
+      std::vector<double> best(count, INFINITY);
+      for (int c = 0; c < k; ++c) {
+        std::vector<double> distance(count, 0.0);
+        for (int axis = 0; axis < samples.cols(); ++axis) {
+          const double* x = samples.col(axis).data() + first;
+          const double centre = centres(c, axis);
+#pragma omp simd
+          for (long long j = 0; j < count; ++j) distance[j] += (x[j] - centre) * (x[j] - centre);
+        }
+        for (long long j = 0; j < count; ++j) {
+          if (distance[j] < best[j]) {
+            best[j] = distance[j];
+            labels[first + j] = c;
+          }
+        }
       }
+      for (double value : best) inertia[chunk] += value;
     });
     double total_inertia = 0.0;
     for (double value : inertia) total_inertia += value;
@@ -122,8 +136,9 @@ EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
   GaussianMixture mixture =
       MixtureFromSums(WeightedSums(KMeansLabels(samples, k, options.seed), features), r, n, options.covariance_floor);
   EmResult result{mixture, {}, 0, false, 0.0};
+  Eigen::MatrixXd terms;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    Eigen::MatrixXd terms = mixture.ComponentLogDensities(samples);  // K × N, becomes γ in place
+    mixture.ComponentLogDensities(samples, &terms);  // K × N, becomes γ in place
     std::vector<double> chunk_log_likelihood(ChunkCount(n), 0.0);
     ParallelFor(ChunkCount(n), [&](long long chunk, int) {
       const long long first = chunk * kChunk, last = std::min(n, first + kChunk);

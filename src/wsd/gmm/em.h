@@ -3,7 +3,7 @@
 //
 //  - Initialisation: k-means++ seeding (Arthur & Vassilvitskii: each next centre drawn with
 //    probability ∝ squared distance to the nearest chosen one), then Lloyd iterations until the
-//    inertia changes by less than 1e-4 relative (at most 30), then one M-step from the hard labels.
+//    inertia changes by less than 1e-4 relative (at most 10), then one M-step from the hard labels.
 //  - E-step: responsibilities γ_ni = exp(ℓ_i(x_n) − log p(x_n)) (log-sum-exp), and the mean
 //    log-likelihood L = (1/N) Σ_n log p(x_n) of the current parameters.
 //  - M-step: N_i = Σ_n γ_ni, w_i = N_i / N, μ_i = Σ γ_ni x_n / N_i,

@@ -174,10 +174,11 @@ Eigen::VectorXd GaussianMixture::Densities(const Eigen::MatrixXd& points) const 
   return LogDensities(points).array().exp();
 }
 
-Eigen::MatrixXd GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& points) const {
+void GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* out) const {
   WSD_CHECK(points.cols() == dim_, "points must be N x dim");
   const long long count = points.rows();
-  Eigen::MatrixXd transposed(size(), count);
+  Eigen::MatrixXd& transposed = *out;
+  transposed.resize(size(), count);
   const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
@@ -194,7 +195,6 @@ Eigen::MatrixXd GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& po
       }
     }
   });
-  return transposed;
 }
 
 Eigen::MatrixXd GaussianMixture::Sample(long long count, std::uint64_t seed) const {

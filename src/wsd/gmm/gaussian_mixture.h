@@ -42,7 +42,7 @@ class GaussianMixture {
   Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
   Eigen::VectorXd Densities(const Eigen::MatrixXd& points) const;
   // ℓ_i(x_n) = log(w_i N(x_n | μ_i, Σ_i)) as a K × N matrix, column n for point n (EM's E-step).
-  Eigen::MatrixXd ComponentLogDensities(const Eigen::MatrixXd& points) const;
+  void ComponentLogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* out) const;
 
   // `count` independent draws (count × r), deterministic in `seed`.
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
