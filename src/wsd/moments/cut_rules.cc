@@ -264,6 +264,7 @@ std::vector<std::vector<CutFamilySpec>> Layouts(int order, int dim) {
     case 82: return {{conjugate(1), conjugate(2), scaled(2), conjugate(1)}};        // 20
     case 83: return {{centre, conjugate(1), conjugate(2), conjugate(3), corners(3), scaled(3)}};  // 59
     case 84: return {{conjugate(1), conjugate(2), conjugate(3), conjugate(4), corners(4), scaled(4)}};  // 160
+    case 85: return {{centre, conjugate(2), conjugate(3), conjugate(4), conjugate(5), scaled(5)}};  // 393
     default: return {};
   }
 }
