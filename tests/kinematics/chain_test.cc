@@ -93,3 +93,29 @@ TEST(ChainTest, BatchForwardKinematicsMatchesScalar) {
 
 }  // namespace
 }  // namespace wsd
+
+namespace wsd {
+namespace {
+
+TEST(RobotFileTest, Ur10eFileMatchesPreset) {
+  const Chain from_file = LoadRobotFile(std::string(WSD_SOURCE_DIR) + "/configs/robots/ur10e.yaml");
+  const Chain preset = ResolveRobot("ur10e");
+  Xoshiro256 random(1);
+  for (int trial = 0; trial < 10; ++trial) {
+    Eigen::VectorXd q(6);
+    for (int i = 0; i < 6; ++i) q[i] = -M_PI + 2 * M_PI * random.Uniform();
+    EXPECT_LT((from_file.Pose(q).matrix() - preset.Pose(q).matrix()).norm(), 1e-15);
+  }
+}
+
+TEST(RobotFileTest, PlanarFileReadsDegreesAndLengths) {
+  const Chain chain = LoadRobotFile(std::string(WSD_SOURCE_DIR) + "/configs/robots/planar-3-half.yaml");
+  ASSERT_EQ(chain.dof(), 3);
+  EXPECT_EQ(chain.task_dim(), 2);
+  EXPECT_NEAR(chain.joint(1).lower, -M_PI / 2, 1e-15);
+  EXPECT_NEAR(chain.joint(2).upper, M_PI / 2, 1e-15);
+  EXPECT_NEAR(chain.joint(0).length, 1.0 / 3.0, 1e-15);
+}
+
+}  // namespace
+}  // namespace wsd
