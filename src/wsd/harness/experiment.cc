@@ -6,6 +6,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/harness/density_experiment.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/records.h"
 
@@ -14,6 +15,7 @@ namespace wsd {
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {
       {"moments", RunMomentsExperiment},
+      {"density", RunDensityExperiment},
   };
   return kinds;
 }

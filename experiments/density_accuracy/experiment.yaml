@@ -1,0 +1,24 @@
+# Density accuracy (issue 4): AGM-HOM (orders × depths × fitters) against the single Gaussian, the
+# batch mixture, EM on Monte Carlo samples and histograms, all scored on one independent Monte
+# Carlo reference per robot (held-out log-likelihood, Hellinger, TV, KL, ISE on a 32³ / 32² grid).
+# BOBYQA (derivative-free) runs depth 1 only: with (2r)^2·P = 360 parameters it needs > 700
+# evaluations just to build its first model.
+# Reproduce: build/bin/wsd run experiments/density_accuracy/experiment.yaml
+#            /usr/bin/python3 plotting/density_accuracy.py results/density_accuracy/<stamp>
+kind: density
+name: density_accuracy
+description: AGM-HOM vs single Gaussian, batch mixture, EM and histogram densities
+robots: [ur10e, planar-3]
+reference_samples: 1000000
+reference_seed: 987654321
+grid_cells: 32
+seed: 1
+agm_hom:
+  orders: [2, 4, 6, 8]
+  depths: [1, 2, 3]
+  beta: 0.5
+  fitters: [ceres, nlopt:LD_SLSQP, {name: nlopt:LN_BOBYQA, depths: [1]}]
+gaussian: true
+batch: {batches: [2, 3]}
+em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
+histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}

@@ -1,0 +1,192 @@
+#include "wsd/harness/density_experiment.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <functional>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/timing.h"
+#include "wsd/density/accuracy.h"
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/harness/records.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/monte_carlo_backend.h"
+
+namespace wsd {
+namespace {
+
+constexpr double kHistogramPseudocount = 0.5;
+
+const std::vector<std::string> kColumns = {
+    "experiment", "robot", "method", "fitter", "order", "depth", "beta", "components", "batches", "samples", "cells",
+    "time_s", "iterations", "converged", "termination", "initial_residual", "final_residual", "log_likelihood",
+    "hellinger", "total_variation", "kl", "ise", "status", "error"};
+
+struct Run {
+  DensitySpec spec;  // method "histogram" is handled here, not by the gmm family
+  int cells = 0;
+};
+
+Chain ConfigRobot(const ConfigNode& node, const std::string& config_dir) {
+  const std::string name = node.AsString();
+  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  if (MakePreset(name, &chain)) return chain;
+  const std::filesystem::path relative = std::filesystem::path(config_dir) / name;
+  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
+  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
+}
+
+std::vector<long long> Ints(const ConfigNode& node) {
+  std::vector<long long> values;
+  for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i].AsInt());
+  return values;
+}
+
+// Every run of one robot, validated before any work starts.
+std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uint64_t seed) {
+  std::vector<Run> runs;
+  auto base = [&](const ConfigNode& node, const std::string& method) {
+    Run run;
+    run.spec.method = method;
+    run.spec.seed = seed;
+    run.spec.fit.source = config.source();
+    run.spec.fit.key_prefix = node.path() + ".";
+    return run;
+  };
+  const ConfigNode agm = config["agm_hom"];
+  if (!agm.IsNull()) {
+    agm.RequireOnlyKeys({"orders", "depths", "beta", "fitters"});
+    const double beta = agm.Get("beta", 0.5);
+    for (size_t f = 0; f < agm["fitters"].size(); ++f) {
+      const ConfigNode entry = agm["fitters"][f];
+      if (entry.IsMap()) entry.RequireOnlyKeys({"name", "depths"});
+      const std::string fitter = entry.IsMap() ? entry["name"].AsString() : entry.AsString();
+      const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
+      for (long long order : Ints(agm["orders"])) {
+        for (long long depth : Ints(depths)) {
+          Run run = base(agm, "agm-hom");
+          run.spec.fitter = fitter;
+          run.spec.order = static_cast<int>(order);
+          run.spec.depth = static_cast<int>(depth);
+          run.spec.beta = beta;
+          ValidateDensitySpec(chain, run.spec);
+          runs.push_back(run);
+        }
+      }
+    }
+  }
+  if (config.Get("gaussian", false)) runs.push_back(base(config["gaussian"], "gaussian"));
+  if (!config["batch"].IsNull()) {
+    for (long long b : Ints(config["batch"]["batches"])) {
+      Run run = base(config["batch"], "batch");
+      run.spec.batches = static_cast<int>(b);
+      ValidateDensitySpec(chain, run.spec);
+      runs.push_back(run);
+    }
+  }
+  for (const char* method : {"em", "histogram"}) {
+    const ConfigNode node = config[method];
+    if (node.IsNull()) continue;
+    const bool em = std::string(method) == "em";
+    node.RequireOnlyKeys({em ? "components" : "cells", "samples"});
+    for (long long size : Ints(node[em ? "components" : "cells"])) {
+      for (size_t s = 0; s < node["samples"].size(); ++s) {
+        Run run = base(node, method);
+        run.spec.samples = static_cast<long long>(node["samples"][s].AsDouble());
+        if (em) {
+          run.spec.components = static_cast<int>(size);
+          ValidateDensitySpec(chain, run.spec);
+        } else {
+          if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
+          if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");
+          run.cells = static_cast<int>(size);
+        }
+        runs.push_back(run);
+      }
+    }
+  }
+  return runs;
+}
+
+}  // namespace
+
+int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& context) {
+  config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed", "grid_cells",
+                          "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
+  const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
+  const long long reference_samples = static_cast<long long>(config["reference_samples"].AsDouble());
+  if (reference_samples < 1000) config["reference_samples"].Fail("must be >= 1000");
+  const std::uint64_t seed = static_cast<std::uint64_t>(config.Get("seed", 1LL));
+  const std::uint64_t reference_seed = static_cast<std::uint64_t>(config.Get("reference_seed", 987654321LL));
+  if (reference_seed == seed) config["reference_seed"].Fail("must differ from seed");
+  const int grid_cells = static_cast<int>(config.Get("grid_cells", 32));
+  if (grid_cells < 1 || grid_cells > 256) config["grid_cells"].Fail("must be 1 ... 256");
+
+  std::vector<std::pair<Chain, std::vector<Run>>> plan;
+  const ConfigNode robots = config["robots"];
+  for (size_t i = 0; i < robots.size(); ++i) {
+    Chain chain = ConfigRobot(robots[i], config_dir);
+    std::vector<Run> runs = PlanRuns(config, chain, seed);
+    plan.emplace_back(chain, std::move(runs));
+  }
+
+  CsvWriter rows(context.out_dir + "/rows.csv", kColumns);
+  int failures = 0;
+  for (const auto& [chain, runs] : plan) {
+    const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, reference_seed);
+    const GridDensity reference_grid = GridDensity::FromSamples(reference, grid_cells, 0.0);
+    for (const Run& run : runs) {
+      const DensitySpec& spec = run.spec;
+      std::vector<std::string> row = {context.name, chain.name(), spec.method};
+      const bool agm = spec.method == "agm-hom";
+      row.push_back(agm ? spec.fitter : "");
+      row.push_back(agm ? ToText(spec.order) : spec.method == "gaussian" || spec.method == "batch" ? "2" : "");
+      row.push_back(agm ? ToText(spec.depth) : "");
+      row.push_back(agm ? ToText(spec.beta) : "");
+      try {
+        DensityAccuracy accuracy;
+        WorkspaceDensity density{GaussianMixture({{1.0, Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Ones(1, 1)}}), spec.method};
+        long long components = 0;
+        if (spec.method == "histogram") {
+          const Stopwatch watch;
+          const GridDensity histogram = GridDensity::FromSamplesOnGrid(
+              SampleWorkspace(chain, spec.samples, spec.seed),
+              GridDensity::FromSamples(reference, run.cells, 0.0), kHistogramPseudocount);
+          density.seconds = watch.Seconds();
+          density.termination = "exact";
+          components = histogram.cell_count();
+          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return histogram.LogDensities(x); };
+          accuracy = GridMetrics(model, reference_grid);
+          accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
+        } else {
+          density = BuildWorkspaceDensity(chain, spec);
+          components = density.mixture.size();
+          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density.mixture.LogDensities(x); };
+          accuracy = GridMetrics(model, reference_grid);
+          accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
+        }
+        const bool has_fits = !density.fits.empty();
+        row.insert(row.end(), {ToText(components), spec.method == "batch" ? ToText(spec.batches) : "",
+                               spec.method == "em" || spec.method == "histogram" ? ToText(spec.samples) : "",
+                               spec.method == "histogram" ? ToText(run.cells) : "", CsvNumber(density.seconds),
+                               ToText(density.iterations), density.converged ? "1" : "0", density.termination,
+                               has_fits ? CsvNumber(density.fits.back().initial_residual) : "",
+                               has_fits ? CsvNumber(density.fits.back().final_residual) : "",
+                               CsvNumber(accuracy.log_likelihood), CsvNumber(accuracy.hellinger),
+                               CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl), CsvNumber(accuracy.ise), "ok", ""});
+        std::printf("%-8s %-9s %-16s D=%-2s s=%-2s K=%-6lld t=%8.3fs  LL=%.4f\n", chain.name().c_str(), spec.method.c_str(),
+                    agm ? spec.fitter.c_str() : "", row[4].c_str(), row[5].c_str(), components, density.seconds,
+                    accuracy.log_likelihood);
+      } catch (const std::exception& error) {
+        ++failures;
+        row.resize(kColumns.size() - 2);
+        row.insert(row.end(), {"failed", CsvField(error.what())});
+      }
+      rows.Row(row);
+    }
+  }
+  return failures == 0 ? 0 : 1;
+}
+
+}  // namespace wsd

@@ -1,0 +1,32 @@
+// Experiment kind `density` (DESIGN §1.3, §1.4): workspace densities by AGM-HOM and the baselines,
+// scored against one independent Monte Carlo reference per robot.
+//
+//   kind: density
+//   name: density_accuracy
+//   robots: [ur10e, planar-3]              # presets or robot files (relative to this file)
+//   reference_samples: 1000000             # reference set, drawn with reference_seed
+//   reference_seed: 987654321              # must differ from `seed`
+//   grid_cells: 32                         # grid metrics: cells per axis over the reference box
+//   seed: 1                                # EM / histogram training samples
+//   agm_hom:
+//     orders: [2, 4, 6, 8]
+//     depths: [1, 2, 3]
+//     beta: 0.5
+//     fitters: [ceres, {name: nlopt:LN_BOBYQA, depths: [1]}]   # optional per-fitter depths
+//   gaussian: true
+//   batch: {batches: [2, 3]}
+//   em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
+//   histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}  # pseudocount 0.5, on the reference box
+//
+// rows.csv: experiment, robot, method, fitter, order, depth, beta, components, batches, samples,
+// cells, time_s, iterations, converged, termination, initial_residual, final_residual,
+// log_likelihood, hellinger, total_variation, kl, ise, status, error.
+#pragma once
+
+#include "wsd/harness/experiment.h"
+
+namespace wsd {
+
+int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& context);
+
+}  // namespace wsd
