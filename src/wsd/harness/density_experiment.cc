@@ -131,6 +131,8 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
     plan.emplace_back(chain, std::move(runs));
   }
 
+  PrepareOutput(context, config,
+                "{\"seed\": " + std::to_string(seed) + ", \"reference_seed\": " + std::to_string(reference_seed) + "}");
   CsvWriter rows(context.out_dir + "/rows.csv", kColumns);
   int failures = 0;
   for (const auto& [chain, runs] : plan) {
