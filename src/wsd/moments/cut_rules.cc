@@ -129,9 +129,15 @@ void AppendPoints(const CutFamily& family, int dim, std::vector<Eigen::VectorXd>
   }
 }
 
-// The table of layouts: for each order, the families tried in turn (first solvable one wins),
-// found by searching subsets of centre, conjugate m = 1 … n and scaled conjugate families with as
-// many unknowns as equations. n = 1: every family is ±r, so the rules are Gauss–Legendre's.
+// The table of layouts, one per (order, n), each solved at first use. Found by a search over every
+// subset of {centre; conjugate m = 1 … n with free radius; conjugate m = 1 … n with radius 1
+// ("corners", on the box surface); scaled conjugate m = 2 … n; a second axes family} with exactly
+// as many unknowns as equations, in increasing point count: the first subset with a positive-weight
+// solution inside the box is listed. The closed-form CUT4 (axes + diagonals) needs r1 > 1 from
+// n = 6 on, so CUT4 at n = 6 uses m = 2 conjugates instead; (6, 3) is the DESIGN check set (its
+// radius-1 diagonals carry the fixed weight 0.002). (8, 6): the search found no solution within
+// ten minutes, so there is no entry — not a proof that none exists. n = 1: every family is ±r, so
+// the rules are Gauss–Legendre's.
 std::vector<std::vector<CutFamilySpec>> Layouts(int order, int dim);
 
 }  // namespace

@@ -60,7 +60,8 @@ std::optional<CutRule> SolveCutLayout(int order, int dim, const std::vector<CutF
 
 // The framework's CUT rule of order K ∈ {4, 6, 8} in `dim` (1 … 6) dimensions, solved on first
 // use from the layout table in cut_rules.cc and cached; nullptr where no layout of the table has a
-// positive-weight rule or (order, dim) is outside the table. Thread-safe.
+// positive-weight rule — (8, 6), see cut_rules.cc — or (order, dim) is outside the table.
+// Thread-safe.
 const CutRule* FindCutRule(int order, int dim);
 
 // The orders with a table entry: 4, 6, 8.
