@@ -1,0 +1,39 @@
+// Mixture evaluation throughput, AGM-HOM fit time and EM time on ur10e (issue 4's figures).
+#include <benchmark/benchmark.h>
+
+#include "wsd/gmm/em.h"
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/monte_carlo_backend.h"
+
+namespace wsd {
+namespace {
+
+void BM_MixtureLogDensity(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  const GaussianMixture mixture = FitWorkspaceDensity(chain);  // 36 components in 3-D
+  const Eigen::MatrixXd points = SampleWorkspace(chain, state.range(0), 5);
+  for (auto _ : state) benchmark::DoNotOptimize(mixture.LogDensities(points).data());
+  state.SetItemsProcessed(state.iterations() * points.rows());
+}
+BENCHMARK(BM_MixtureLogDensity)->Arg(1 << 20)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_AgmHomFit(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  DensitySpec spec;
+  spec.order = static_cast<int>(state.range(0));
+  spec.depth = static_cast<int>(state.range(1));
+  for (auto _ : state) benchmark::DoNotOptimize(BuildWorkspaceDensity(chain, spec).seconds);
+}
+BENCHMARK(BM_AgmHomFit)->Args({4, 1})->Args({4, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_Em36(benchmark::State& state) {
+  const Eigen::MatrixXd samples = SampleWorkspace(ResolveRobot("ur10e"), 200000, 1);
+  for (auto _ : state) benchmark::DoNotOptimize(FitEm(samples, EmOptions{}).iterations);
+}
+BENCHMARK(BM_Em36)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+}  // namespace wsd
+
+BENCHMARK_MAIN();
