@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Moment accuracy: error against time, one marker style per back end, one panel per order.
+Writes moment_accuracy.png (every robot) and moment_accuracy_<robot>.png (one robot each).
 Usage: /usr/bin/python3 plotting/moment_accuracy.py RESULTS_DIR   (reads rows.csv, writes PNGs there)"""
 import csv
+import re
 import sys
 from collections import defaultdict
 from pathlib import Path
@@ -14,47 +16,56 @@ import matplotlib.pyplot as plt
 MARKERS = "osD^v<>pP*hX"
 
 
+def family(row):
+    """The back end without its parameter; Monte Carlo split by sampler."""
+    name = row["backend"].split(":")[0]
+    return f"{name} ({row['sampler']})" if row["sampler"] else name
+
+
+def figure(rows, orders, title, out):
+    families = sorted({family(r) for r in rows})
+    style = {name: (MARKERS[i % len(MARKERS)], f"C{i % 10}") for i, name in enumerate(families)}
+    columns = min(4, len(orders))
+    lines = (len(orders) + columns - 1) // columns
+    fig, axes = plt.subplots(lines, columns, figsize=(4.2 * columns, 3.5 * lines), squeeze=False)
+    for panel, order in zip(axes.flat, orders):
+        series = defaultdict(list)  # (family, robot) -> [(resolution, time, error)]
+        for r in rows:
+            if int(r["order"]) == order and r[f"err_{order}"]:
+                resolution = float(r["evaluations"] or 0)
+                series[(family(r), r["robot"])].append(
+                    (resolution, float(r["time_s"]), max(float(r[f"err_{order}"]), 1e-17)))
+        for (name, _), points in sorted(series.items()):
+            marker, colour = style[name]
+            points.sort()  # a line joins the settings of one back end in order of resolution
+            panel.loglog([p[1] for p in points], [p[2] for p in points], marker=marker, color=colour,
+                         linewidth=0.5, markersize=4, alpha=0.8)
+        panel.axhline(1e-3, color="grey", linewidth=0.6, linestyle=":")
+        panel.set_title(f"order {order}")
+        panel.set_xlabel("time [s]")
+        panel.set_ylabel("max relative error")
+    for panel in list(axes.flat)[len(orders):]:
+        panel.axis("off")
+    handles = [plt.Line2D([], [], marker=m, color=c, linestyle="", label=n) for n, (m, c) in style.items()]
+    fig.legend(handles=handles, loc="lower center", ncol=min(7, len(handles)), fontsize=8)
+    fig.suptitle(title)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.96))
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+    print(f"wrote {out}")
+
+
 def main(results_dir):
-    rows = [r for r in csv.DictReader(open(Path(results_dir) / "rows.csv")) if r["status"] == "ok"]
+    results = Path(results_dir)
+    rows = [r for r in csv.DictReader(open(results / "rows.csv")) if r["status"] == "ok" and r["backend"] != "exact"]
     if not rows:
-        sys.exit(f"{results_dir}/rows.csv has no successful rows")
+        sys.exit(f"{results}/rows.csv has no successful rows")
     orders = sorted({int(r["order"]) for r in rows})
-    robots = sorted({r["robot"] for r in rows})
-
-    def label(r):
-        return r["backend"] + (f" ({r['sampler']})" if r["sampler"] else "")
-
-    labels = sorted({label(r) for r in rows if r["backend"] != "exact"})
-    marker = {name: MARKERS[i % len(MARKERS)] for i, name in enumerate(labels)}
-    colour = {robot: f"C{i}" for i, robot in enumerate(robots)}
-    for robot_set, suffix in [(robots, "")]:
-        columns = min(4, len(orders))
-        rows_n = (len(orders) + columns - 1) // columns
-        fig, axes = plt.subplots(rows_n, columns, figsize=(4.2 * columns, 3.6 * rows_n), squeeze=False)
-        for panel, order in zip(axes.flat, orders):
-            points = defaultdict(list)
-            for r in rows:
-                if int(r["order"]) != order or r["backend"] == "exact" or r["robot"] not in robot_set:
-                    continue
-                error = float(r[f"err_{order}"])
-                points[(label(r), r["robot"])].append((float(r["time_s"]), max(error, 1e-17)))
-            for (name, robot), values in sorted(points.items()):
-                values.sort()
-                panel.loglog(*zip(*values), marker=marker[name], color=colour[robot], linestyle="-", linewidth=0.6,
-                             markersize=4)
-            panel.axhline(1e-3, color="grey", linewidth=0.5, linestyle=":")
-            panel.set_title(f"order {order}")
-            panel.set_xlabel("time [s]")
-            panel.set_ylabel(f"max relative error, order {order}")
-        for panel in list(axes.flat)[len(orders):]:
-            panel.axis("off")
-        handles = [plt.Line2D([], [], color="k", marker=marker[n], linestyle="", label=n) for n in labels]
-        handles += [plt.Line2D([], [], color=colour[r], label=r) for r in robots]
-        fig.legend(handles=handles, loc="lower center", ncol=min(6, len(handles)), fontsize=8)
-        fig.tight_layout(rect=(0, 0.08, 1, 1))
-        out = Path(results_dir) / f"moment_accuracy{suffix}.png"
-        fig.savefig(out, dpi=120)
-        print(f"wrote {out}")
+    figure(rows, orders, "moment error against time, every robot", results / "moment_accuracy.png")
+    for robot in sorted({r["robot"] for r in rows}):
+        slug = re.sub(r"[^A-Za-z0-9]+", "_", robot.replace("±", "pm")).strip("_")
+        figure([r for r in rows if r["robot"] == robot], orders, f"moment error against time, {robot}",
+               results / f"moment_accuracy_{slug}.png")
 
 
 if __name__ == "__main__":
