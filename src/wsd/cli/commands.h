@@ -11,6 +11,7 @@ using Args = std::vector<std::string>;
 
 int MomentsCommand(const Args& args);  // wsd moments
 int RunCommand(const Args& args);      // wsd run
+int PlanCommand(const Args& args);     // wsd plan
 int DensityCommand(const Args& args);  // wsd density
 
 struct CommandEntry {

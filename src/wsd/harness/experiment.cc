@@ -8,6 +8,7 @@
 #include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/moments_experiment.h"
+#include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
 
 namespace wsd {
@@ -16,6 +17,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {
       {"moments", RunMomentsExperiment},
       {"density", RunDensityExperiment},
+      {"plan", RunPlanKind},
   };
   return kinds;
 }

@@ -1,0 +1,78 @@
+// The density J2 is weighted by (DESIGN §1.5): any workspace density model behind one small
+// interface, and its normalisation p̃ = p / p_max to (0, 1] over the planning region.
+//
+// p_max is found numerically (MaximiseLogDensity): log p is evaluated on a full grid of the
+// region's parameter box when it has at most 2 dimensions (the task plane: azimuth ψ × radius ρ,
+// `samples` points in all), otherwise at `samples` uniform random points of the box; the best 4
+// points are then refined by compass search (step halved down to 1e-6 of the box size) inside the
+// box. If the true maximum is missed by this search, LogNormalised clamps log p̃ to ≤ 0, so costs
+// stay ≥ 0; the found value is recorded in the results.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "wsd/gmm/gaussian_mixture.h"
+
+namespace wsd {
+
+// log p(x) of the end-effector point x (base frame, metres); p > 0 everywhere.
+class DensityField {
+ public:
+  virtual ~DensityField() = default;
+  virtual double LogDensity(const Eigen::Vector3d& point) const = 0;
+};
+
+// A density given as a log-density function (closed forms in tests, constant densities).
+class FunctionDensity : public DensityField {
+ public:
+  explicit FunctionDensity(std::function<double(const Eigen::Vector3d&)> log_density)
+      : log_density_(std::move(log_density)) {}
+  double LogDensity(const Eigen::Vector3d& point) const override { return log_density_(point); }
+
+ private:
+  std::function<double(const Eigen::Vector3d&)> log_density_;
+};
+
+// A 3-D Gaussian mixture from the gmm family (AGM-HOM, EM, a mixture JSON, …), evaluated one point
+// at a time (the planner's access pattern) with fixed-size factors: per component
+// ℓ_i = c_i − ½‖L_i⁻¹(x − μ_i)‖², log p = log-sum-exp of the ℓ_i (as GaussianMixture::LogDensity).
+class MixtureDensity : public DensityField {
+ public:
+  explicit MixtureDensity(GaussianMixture mixture);
+  double LogDensity(const Eigen::Vector3d& point) const override;
+  const GaussianMixture& mixture() const { return mixture_; }
+
+ private:
+  GaussianMixture mixture_;
+  std::vector<Eigen::Vector3d> means_;
+  std::vector<Eigen::Matrix3d> inverse_factors_;
+  std::vector<double> log_normalisers_;
+};
+
+// log p̃(x) = min(0, log p(x) − log p_max).
+class NormalisedDensity {
+ public:
+  NormalisedDensity(std::shared_ptr<const DensityField> density, double log_max)
+      : density_(std::move(density)), log_max_(log_max) {}
+  double LogNormalised(const Eigen::Vector3d& point) const {
+    const double value = density_->LogDensity(point) - log_max_;
+    return value < 0.0 ? value : 0.0;
+  }
+  double log_max() const { return log_max_; }
+
+ private:
+  std::shared_ptr<const DensityField> density_;
+  double log_max_;
+};
+
+// max of log_density(map(u)) over the box lo ≤ u ≤ hi, by the search described above; the
+// maximiser is returned in *argmax when given.
+double MaximiseLogDensity(const std::function<double(const Eigen::VectorXd&)>& log_density_of_parameter,
+                          const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int samples, std::uint64_t seed,
+                          Eigen::VectorXd* argmax = nullptr);
+
+}  // namespace wsd

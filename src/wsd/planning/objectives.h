@@ -1,0 +1,48 @@
+// The path costs of DESIGN §1.5, on one motion sampled at a fixed resolution (samples x_0 … x_m
+// with joints θ_0 … θ_m; x_0 the motion's start, x_m its end):
+//   joint distance  L = Σ_k ‖θ_{k+1} − θ_k‖                      (joint distance travelled)
+//   j1              J1 = L
+//   j2, node        J2 = γ L − (1−γ) log p̃(x_m)                   (the paper's eq. 21)
+//   j2, integral    J2 = γ L + (1−γ)/ℓ Σ_k ½(−log p̃(x_k) − log p̃(x_{k+1})) ‖x_{k+1} − x_k‖
+//                   (trapezoid rule for ∫ −log p̃ ds, divided by the length scale ℓ — by default
+//                   the planner's range — so that with nodes ℓ apart both forms weigh density alike)
+// All are ≥ 0 because p̃ ≤ 1. A path's cost is the sum over its motions. The OMPL
+// OptimizationObjective wrapping these lives in ompl_planning.h, private to this family.
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "wsd/planning/density_field.h"
+
+namespace wsd {
+
+class ConfigNode;
+
+enum class CostKind { kJ1, kJ2 };
+enum class J2Form { kNode, kIntegral };
+
+struct ObjectiveSpec {
+  std::string name = "j1";  // the planner's name in the results
+  CostKind kind = CostKind::kJ1;
+  double gamma = 1.0;       // j2: weight of the joint distance, in [0, 1]
+  J2Form form = J2Form::kNode;
+  double length_scale = 0.1;  // j2 integral: ℓ [m]
+};
+
+// One sample of a motion or path: the joints and the end-effector point (base frame, metres).
+struct MotionSample {
+  Eigen::VectorXd joints;
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+};
+
+double JointDistance(const std::vector<MotionSample>& samples);
+// The cost of one motion; `density` may be null for j1 (required for j2).
+double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<MotionSample>& samples);
+
+// A planner entry {name, cost: j1 | j2, gamma, form: node | integral, length_scale}; γ outside
+// [0, 1], an unknown cost or form is an InputError naming the key. `default_length_scale` is the range.
+ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_scale);
+
+}  // namespace wsd

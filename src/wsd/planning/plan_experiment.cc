@@ -1,0 +1,417 @@
+#include "wsd/planning/plan_experiment.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/files.h"
+#include "wsd/gmm/agm_hom.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+#include "wsd/planning/path_metrics.h"
+#include "wsd/planning/spline.h"
+
+namespace wsd {
+namespace {
+
+using Json = nlohmann::json;
+
+double Radians(double degrees) { return degrees * M_PI / 180.0; }
+
+Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
+  const std::vector<double> degrees = node.AsDoubles();
+  if (static_cast<int>(degrees.size()) != dof) node.Fail("expected " + std::to_string(dof) + " joint angles in degrees");
+  Eigen::VectorXd joints(dof);
+  for (int i = 0; i < dof; ++i) joints[i] = Radians(degrees[i]);
+  return joints;
+}
+
+void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
+  if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | mixture-file | uniform, ...}");
+  const std::string method = node["method"].AsString();
+  experiment->density_method = method;
+  Json description = {{"method", method}};
+  const Chain& chain = experiment->chain;
+  if (method == "agm-hom" || method == "gaussian") {
+    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta"});
+    const long long order = node.Get("order", method == "gaussian" ? 2LL : 4LL);
+    ValidateMomentOrder(order, node.source(), node["order"].path());
+    if (chain.task_dim() != 3) node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
+    const MomentSet moments = MomentBackend::Create("exact")->Compute(chain, static_cast<int>(order)).moments;
+    description["order"] = order;
+    if (method == "gaussian") {
+      experiment->density = std::make_shared<MixtureDensity>(MomentGaussian(moments));
+    } else {
+      AgmHomOptions options;
+      options.depth = static_cast<int>(node.Get("depth", 2LL));
+      options.beta = node.Get("beta", 0.5);
+      options.fitter = node.Get("fitter", "ceres");
+      options.fit.source = node.source();
+      options.fit.key_prefix = node.path() + ".";
+      const AgmHomResult fit = FitAgmHom(moments, options);
+      experiment->density = std::make_shared<MixtureDensity>(fit.mixture);
+      description["depth"] = options.depth;
+      description["fitter"] = options.fitter;
+      description["beta"] = options.beta;
+      description["components"] = fit.mixture.size();
+      description["fit_seconds"] = fit.seconds;
+      if (!fit.fits.empty()) {
+        description["final_residual"] = fit.fits.back().final_residual;
+        description["termination"] = fit.fits.back().termination;
+      }
+    }
+  } else if (method == "mixture-file") {
+    node.RequireOnlyKeys({"method", "file"});
+    const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
+    if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
+    experiment->density = std::make_shared<MixtureDensity>(mixture);
+    description["file"] = node["file"].AsString();
+  } else if (method == "uniform") {
+    node.RequireOnlyKeys({"method"});
+    experiment->density = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
+  } else {
+    node["method"].Fail("unknown density method (valid: agm-hom, gaussian, mixture-file, uniform)");
+  }
+  experiment->density_description = description.dump();
+}
+
+// p_max over the planning region (density_field.h): the task-plane annulus, one full turn, or the
+// joint box through forward kinematics.
+double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
+  const DensityField& density = *experiment.density;
+  if (experiment.task_plane) {
+    const TaskPlaneModel& plane = *experiment.plane;
+    Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
+    return MaximiseLogDensity(
+        [&](const Eigen::VectorXd& u) { return density.LogDensity(plane.Point({u[0], u[1]})); }, lo, hi, 360 * 120, 1,
+        argmax);
+  }
+  const Chain& chain = experiment.chain;
+  Eigen::VectorXd lo(chain.dof()), hi(chain.dof());
+  for (int i = 0; i < chain.dof(); ++i) std::tie(lo[i], hi[i]) = std::make_pair(chain.joint(i).lower, chain.joint(i).upper);
+  return MaximiseLogDensity([&](const Eigen::VectorXd& q) { return density.LogDensity(chain.Position(q)); }, lo, hi,
+                            20000, 1, argmax);
+}
+
+void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
+  const ConfigNode task = config["task"];
+  if (!task.IsMap()) task.Fail("task is a map {space: task-plane | joint, ...}");
+  const std::string space = task.Get("space", "task-plane");
+  const Chain& chain = experiment->chain;
+  experiment->goal = GoalFromConfig(task["goal"]);
+  const ConfigNode start_node = task["start_joints_deg"];
+  const Eigen::VectorXd start = ReadJoints(start_node, chain.dof());
+  if (space == "task-plane") {
+    task.RequireOnlyKeys({"space", "plane_z", "start_joints_deg", "goal", "joint_limits_deg", "resolution",
+                          "max_joint_step_deg"});
+    std::string why;
+    if (!UrIk::IsUrFamily(chain, &why)) config["robot"].Fail("task-plane planning needs a UR-family robot: " + why);
+    TaskPlaneOptions options;
+    options.plane_z = task["plane_z"].AsDouble();
+    options.start_joints = start;
+    const double limit = Radians(task.Get("joint_limits_deg", 360.0));
+    if (!(limit > 0.0 && limit <= 2.0 * M_PI)) task["joint_limits_deg"].Fail("must lie in (0, 360] degrees");
+    options.limits.assign(6, {-limit, limit});
+    options.resolution = task.Get("resolution", 0.01);
+    if (!(options.resolution > 0.0)) task["resolution"].Fail("must be positive (metres)");
+    options.max_joint_step = Radians(task.Get("max_joint_step_deg", 11.5));
+    if (!(options.max_joint_step > 0.0)) task["max_joint_step_deg"].Fail("must be positive (degrees)");
+    for (int i = 0; i < 6; ++i) {
+      if (std::abs(start[i]) > limit) start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
+    }
+    const Eigen::Isometry3d start_pose = chain.Pose(start);
+    if (std::abs(start_pose.translation().z() - options.plane_z) > 1e-3) {
+      task["plane_z"].Fail("the start's flange is at z = " + ToText(start_pose.translation().z()) + " m, not on the plane");
+    }
+    if (experiment->scene.PointInCollision(start_pose.translation().head<2>())) {
+      start_node.Fail("the start's flange (x, y) lies inside an obstacle");
+    }
+    experiment->plane = std::make_unique<TaskPlaneModel>(chain, options, experiment->scene);
+    const TaskPlaneModel& plane = *experiment->plane;
+    // Some valid state inside the goal disc, on any sheet: a polar grid of the disc.
+    bool reachable = false;
+    const GoalDisc& goal = experiment->goal;
+    for (int ring = 0; ring <= 20 && !reachable; ++ring) {
+      for (int spoke = 0; spoke < 36 && !reachable; ++spoke) {
+        const double r = goal.radius * ring / 20.0, angle = 2.0 * M_PI * spoke / 36.0;
+        const Eigen::Vector2d point = goal.center + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        const double base = std::atan2(point.y(), point.x());
+        for (int sheet = -2; sheet <= 2 && !reachable; ++sheet) {
+          const PolarState state{base + 2.0 * M_PI * sheet, point.norm()};
+          reachable = state.psi >= plane.psi_min() && state.psi <= plane.psi_max() && plane.Valid(state);
+        }
+      }
+    }
+    if (!reachable) task["goal"].Fail("no point of the goal disc is reachable (IK, joint limits, obstacles)");
+  } else if (space == "joint") {
+    task.RequireOnlyKeys({"space", "start_joints_deg", "goal", "resolution_deg"});
+    for (int i = 0; i < chain.dof(); ++i) {
+      if (start[i] < chain.joint(i).lower || start[i] > chain.joint(i).upper) {
+        start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
+      }
+    }
+    if (experiment->scene.ChainInCollision(chain, start)) start_node.Fail("the start configuration is in collision");
+    experiment->task_plane = false;
+    experiment->joint_problem = std::make_unique<JointSpaceProblem>(
+        JointSpaceProblem{chain, experiment->scene, start, experiment->goal, Radians(task.Get("resolution_deg", 0.5))});
+  } else {
+    task["space"].Fail("unknown task space (valid: task-plane, joint)");
+  }
+}
+
+Json Number(double value) { return std::isfinite(value) ? Json(value) : Json(nullptr); }
+
+double Median(std::vector<double> values) {
+  values.erase(std::remove_if(values.begin(), values.end(), [](double v) { return !std::isfinite(v); }), values.end());
+  if (values.empty()) return NAN;
+  std::sort(values.begin(), values.end());
+  const size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+std::string Csv(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string SampleRow(const MotionSample& sample) {
+  std::string row = Csv(sample.point.x()) + "," + Csv(sample.point.y()) + "," + Csv(sample.point.z());
+  for (int i = 0; i < sample.joints.size(); ++i) row += "," + Csv(sample.joints[i]);
+  return row;
+}
+
+std::string JointHeader(const std::string& prefix, int dof) {
+  std::string header;
+  for (int i = 1; i <= dof; ++i) header += "," + prefix + std::to_string(i);
+  return header;
+}
+
+void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir) {
+  const double extent = experiment.plane->rho_max() + 0.1, step = 0.02;
+  std::string text = "x,y,density\n";
+  for (double y = -extent; y <= extent + 1e-9; y += step) {
+    for (double x = -extent; x <= extent + 1e-9; x += step) {
+      const Eigen::Vector3d point(x, y, experiment.plane->options().plane_z);
+      text += Csv(x) + "," + Csv(y) + "," + Csv(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
+    }
+  }
+  WriteFileAtomically(out_dir + "/density_plane.csv", text);
+}
+
+}  // namespace
+
+PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "rrtstar",
+                          "seeds", "trajectory"});
+  PlanExperiment experiment;
+  experiment.source = config.source();
+  const ConfigNode robot = config["robot"];
+  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveRobot(robot.AsString(), robot.path());
+  experiment.scene = SceneFromConfig(config["scene"]);
+
+  const ConfigNode rrtstar = config["rrtstar"];
+  if (!rrtstar.IsNull()) rrtstar.RequireOnlyKeys({"iterations", "range", "goal_bias", "record_every"});
+  experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
+  experiment.rrtstar.range = rrtstar.Get("range", 0.1);
+  experiment.rrtstar.goal_bias = rrtstar.Get("goal_bias", 0.05);
+  experiment.rrtstar.record_every = rrtstar.Get("record_every", 100LL);
+  if (experiment.rrtstar.iterations < 1) rrtstar["iterations"].Fail("must be at least 1");
+  if (!(experiment.rrtstar.range > 0.0)) rrtstar["range"].Fail("must be positive");
+  if (!(experiment.rrtstar.goal_bias >= 0.0 && experiment.rrtstar.goal_bias <= 1.0)) {
+    rrtstar["goal_bias"].Fail("must lie in [0, 1]");
+  }
+  if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
+
+  const ConfigNode planners = config["planners"];
+  if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
+  bool have_j2 = false;
+  for (size_t i = 0; i < planners.size(); ++i) {
+    const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.rrtstar.range);
+    for (const ObjectiveSpec& other : experiment.planners) {
+      if (other.name == spec.name) planners[i]["name"].Fail("planner names must be unique");
+    }
+    if (spec.kind == CostKind::kJ2 && !have_j2) {
+      experiment.evaluation_j2 = spec;
+      have_j2 = true;
+    }
+    experiment.planners.push_back(spec);
+  }
+  if (!have_j2) {
+    experiment.evaluation_j2.kind = CostKind::kJ2;
+    experiment.evaluation_j2.gamma = 0.3;
+    experiment.evaluation_j2.length_scale = experiment.rrtstar.range;
+  }
+
+  const ConfigNode seeds = config["seeds"];
+  if (seeds.IsNull()) {
+    experiment.seeds = {1};
+  } else {
+    if (!seeds.IsSequence() || seeds.size() == 0) seeds.Fail("expected a non-empty list of seeds");
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      const long long seed = seeds[i].AsInt();
+      if (seed < 0) seeds[i].Fail("seeds must be non-negative");
+      experiment.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+  }
+  const ConfigNode trajectory = config["trajectory"];
+  if (!trajectory.IsNull()) trajectory.RequireOnlyKeys({"simulate", "rate_hz", "lag_s", "max_time_s", "log_every"});
+  experiment.simulate = trajectory.Get("simulate", true);
+  experiment.leader.rate_hz = trajectory.Get("rate_hz", 500.0);
+  experiment.leader.lag_s = trajectory.Get("lag_s", 0.02);
+  experiment.leader.max_time_s = trajectory.Get("max_time_s", 300.0);
+  experiment.leader.log_every = static_cast<int>(trajectory.Get("log_every", 10LL));
+  if (!(experiment.leader.rate_hz > 0.0)) trajectory["rate_hz"].Fail("must be positive");
+  if (!(experiment.leader.lag_s > 0.0)) trajectory["lag_s"].Fail("must be positive");
+  if (!(experiment.leader.max_time_s > 0.0)) trajectory["max_time_s"].Fail("must be positive");
+  if (experiment.leader.log_every < 1) trajectory["log_every"].Fail("must be at least 1");
+  if (experiment.chain.dof() != 6) experiment.leader.speed_limits = Eigen::VectorXd::Constant(experiment.chain.dof(), M_PI);
+
+  ReadTask(config, &experiment);
+  ReadDensity(config["density"], &experiment);
+  Eigen::VectorXd argmax;
+  const double log_max = FindLogMax(experiment, &argmax);
+  experiment.normalised = std::make_unique<NormalisedDensity>(experiment.density, log_max);
+  Json description = Json::parse(experiment.density_description);
+  description["log_max"] = log_max;
+  description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
+  description["max_search"] = experiment.task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"
+                                                    : "20000 random joint samples + compass search";
+  experiment.density_description = description.dump();
+  return experiment;
+}
+
+int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_dir) {
+  const Chain& chain = experiment.chain;
+  const NormalisedDensity* density = experiment.normalised.get();
+  if (experiment.task_plane) WriteDensityPlane(experiment, out_dir);
+
+  Json summary;
+  summary["config"] = experiment.source;
+  summary["density"] = Json::parse(experiment.density_description);
+  summary["evaluation"] = {{"gamma", experiment.evaluation_j2.gamma},
+                           {"resample_spacing_m", experiment.rrtstar.range},
+                           {"j2_planner", experiment.evaluation_j2.name}};
+  if (experiment.task_plane) {
+    const TaskPlaneModel& plane = *experiment.plane;
+    summary["task_plane"] = {{"plane_z", plane.options().plane_z}, {"rho_min", plane.rho_min()},
+                             {"rho_max", plane.rho_max()}, {"psi_start", plane.start().psi},
+                             {"rho_start", plane.start().rho}};
+  }
+  const std::vector<std::string> fields = {"J1", "J2", "J2_nodes", "J2_integral", "cost", "waypoints", "nodes",
+                                           "length_m", "min_radius", "mean_radius", "mean_density",
+                                           "mean_manipulability", "min_manipulability", "mean_inverse_condition",
+                                           "planning_seconds", "iterations"};
+  Json planners = Json::object();
+  std::map<std::string, std::map<std::uint64_t, Json>> by_seed;
+  for (const ObjectiveSpec& spec : experiment.planners) {
+    Json runs = Json::array();
+    for (const std::uint64_t seed : experiment.seeds) {
+      const PlanResult result =
+          experiment.task_plane
+              ? PlanOnTaskPlane(*experiment.plane, experiment.goal, spec, experiment.evaluation_j2, density,
+                                experiment.rrtstar, seed)
+              : PlanInJointSpace(*experiment.joint_problem, spec, experiment.evaluation_j2, density,
+                                 experiment.rrtstar, seed);
+      const PathMetrics metrics =
+          EvaluatePath(chain, result.dense, result.nodes, experiment.evaluation_j2, density, experiment.rrtstar.range);
+      const std::string stem = spec.name + "_" + std::to_string(seed);
+      Json run = {{"seed", seed}, {"status", result.status}, {"reached", result.reached},
+                  {"J1", Number(metrics.j1)}, {"J2", Number(metrics.j2)}, {"J2_nodes", Number(metrics.j2_nodes)},
+                  {"J2_integral", Number(metrics.j2_integral)}, {"cost", Number(result.cost)},
+                  {"waypoints", metrics.waypoints}, {"nodes", result.nodes.size()},
+                  {"length_m", Number(metrics.length)}, {"min_radius", Number(metrics.min_radius)},
+                  {"mean_radius", Number(metrics.mean_radius)}, {"mean_density", Number(metrics.mean_density)},
+                  {"mean_manipulability", Number(metrics.mean_manipulability)},
+                  {"min_manipulability", Number(metrics.min_manipulability)},
+                  {"mean_inverse_condition", Number(metrics.mean_inverse_condition)},
+                  {"planning_seconds", result.seconds}, {"iterations", result.iterations},
+                  {"tree_edges", result.tree.size()}};
+
+      std::string path_csv = "x,y,z" + JointHeader("q", chain.dof()) + ",density,manipulability,inverse_condition\n";
+      for (const MotionSample& node : result.nodes) {
+        const WaypointDexterity dexterity = DexterityAt(chain, density, node);
+        path_csv += SampleRow(node) + "," + Csv(dexterity.density) + "," + Csv(dexterity.manipulability) + "," +
+                    Csv(dexterity.inverse_condition) + "\n";
+      }
+      WriteFileAtomically(out_dir + "/path_" + stem + ".csv", path_csv);
+      std::string tree_csv = "x1,y1,z1,x2,y2,z2\n";
+      for (const TreeEdge& edge : result.tree) {
+        tree_csv += Csv(edge.from.x()) + "," + Csv(edge.from.y()) + "," + Csv(edge.from.z()) + "," + Csv(edge.to.x()) +
+                    "," + Csv(edge.to.y()) + "," + Csv(edge.to.z()) + "\n";
+      }
+      WriteFileAtomically(out_dir + "/tree_" + stem + ".csv", tree_csv);
+      std::string costs_csv = "iteration,J1,J2,cost\n";
+      for (const CostRecord& record : result.costs) {
+        costs_csv += std::to_string(record.iteration) + "," + Csv(record.j1) + "," + Csv(record.j2) + "," +
+                     Csv(record.cost) + "\n";
+      }
+      WriteFileAtomically(out_dir + "/costs_" + stem + ".csv", costs_csv);
+
+      if (experiment.simulate && result.reached) {
+        std::vector<Eigen::VectorXd> waypoints;
+        for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.rrtstar.range)) waypoints.push_back(w.joints);
+        if (waypoints.size() >= 2) {
+          const JointSpline spline(waypoints);
+          const TrajectoryLog log = SimulateVirtualLeader(spline, waypoints.front(), experiment.leader);
+          std::string text = "t,s" + JointHeader("leader_q", chain.dof()) + JointHeader("robot_q", chain.dof()) + "\n";
+          for (size_t k = 0; k < log.time.size(); ++k) {
+            text += Csv(log.time[k]) + "," + Csv(log.s[k]);
+            for (int i = 0; i < chain.dof(); ++i) text += "," + Csv(log.leader[k][i]);
+            for (int i = 0; i < chain.dof(); ++i) text += "," + Csv(log.robot[k][i]);
+            text += "\n";
+          }
+          WriteFileAtomically(out_dir + "/trajectory_" + stem + ".csv", text);
+          run["trajectory"] = {{"finished", log.finished}, {"duration_s", log.duration},
+                               {"max_tracking_error_rad", log.max_tracking_error}, {"segments", spline.segments()}};
+        }
+      }
+      by_seed[spec.name][seed] = run;
+      runs.push_back(run);
+    }
+    Json medians = Json::object();
+    int reached = 0;
+    for (const Json& run : runs) reached += run["reached"].get<bool>() ? 1 : 0;
+    for (const std::string& field : fields) {
+      std::vector<double> values;
+      for (const Json& run : runs) values.push_back(run[field].is_number() ? run[field].get<double>() : NAN);
+      medians[field] = Number(Median(values));
+    }
+    planners[spec.name] = {{"cost", spec.kind == CostKind::kJ1 ? "j1" : "j2"},
+                           {"gamma", spec.gamma},
+                           {"form", spec.form == J2Form::kNode ? "node" : "integral"},
+                           {"reached", reached},
+                           {"runs", runs},
+                           {"medians", medians}};
+  }
+  summary["planners"] = planners;
+  // The paper's comparison: the first j1 planner against the first j2 planner, seed by seed.
+  const auto j1 = std::find_if(experiment.planners.begin(), experiment.planners.end(),
+                               [](const ObjectiveSpec& s) { return s.kind == CostKind::kJ1; });
+  const auto j2 = std::find_if(experiment.planners.begin(), experiment.planners.end(),
+                               [](const ObjectiveSpec& s) { return s.kind == CostKind::kJ2; });
+  if (j1 != experiment.planners.end() && j2 != experiment.planners.end()) {
+    std::vector<double> j2_ratio, j1_ratio, time_ratio;
+    for (const std::uint64_t seed : experiment.seeds) {
+      const Json& a = by_seed[j1->name][seed];
+      const Json& b = by_seed[j2->name][seed];
+      auto value = [](const Json& run, const char* key) { return run[key].is_number() ? run[key].get<double>() : NAN; };
+      j2_ratio.push_back(value(a, "J2") / value(b, "J2"));
+      j1_ratio.push_back(value(a, "J1") / value(b, "J1"));
+      time_ratio.push_back(value(b, "planning_seconds") / value(a, "planning_seconds"));
+    }
+    summary["comparison"] = {{"j1_planner", j1->name}, {"j2_planner", j2->name},
+                             {"median_J2_ratio_Pj1_over_Pj2", Number(Median(j2_ratio))},
+                             {"median_J1_ratio_Pj1_over_Pj2", Number(Median(j1_ratio))},
+                             {"median_time_ratio_j2_over_j1", Number(Median(time_ratio))}};
+  }
+  WriteFileAtomically(out_dir + "/summary.json", summary.dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace wsd

@@ -1,0 +1,369 @@
+#include "wsd/planning/rrt_star.h"
+
+#include <ompl/base/Goal.h>
+#include <ompl/base/OptimizationObjective.h>
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <memory>
+
+#include "wsd/core/rng.h"
+#include "wsd/core/timing.h"
+
+namespace wsd {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+using MotionSampler = std::function<bool(const ob::State*, const ob::State*, std::vector<MotionSample>*)>;
+using StateSampler = std::function<MotionSample(const ob::State*)>;
+
+const double* Values(const ob::State* state) { return state->as<ob::RealVectorStateSpace::StateType>()->values; }
+PolarState ToPolar(const ob::State* state) { return {Values(state)[0], Values(state)[1]}; }
+
+// The costs of objectives.h as an OMPL objective: motion costs only (state costs are the identity).
+class SampledObjective : public ob::OptimizationObjective {
+ public:
+  SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, const NormalisedDensity* density,
+                   MotionSampler sampler)
+      : ob::OptimizationObjective(si), spec_(std::move(spec)), density_(density), sampler_(std::move(sampler)) {
+    description_ = spec_.name;
+  }
+  ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    if (!sampler_(s1, s2, &samples_)) return infiniteCost();
+    return ob::Cost(MotionCost(spec_, density_, samples_));
+  }
+  // The node form charges the motion's end, so it differs by direction.
+  bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
+
+ private:
+  ObjectiveSpec spec_;
+  const NormalisedDensity* density_;
+  MotionSampler sampler_;
+  mutable std::vector<MotionSample> samples_;
+};
+
+class SampledMotionValidator : public ob::MotionValidator {
+ public:
+  SampledMotionValidator(const ob::SpaceInformationPtr& si, MotionSampler sampler)
+      : ob::MotionValidator(si), sampler_(std::move(sampler)) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const bool valid = sampler_(s1, s2, &samples_);
+    valid ? ++valid_ : ++invalid_;
+    return valid;
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    if (checkMotion(s1, s2)) return true;
+    // Conservative: the motion's start is the last state known to be valid.
+    last_valid.second = 0.0;
+    if (last_valid.first) si_->copyState(last_valid.first, s1);
+    return false;
+  }
+
+ private:
+  MotionSampler sampler_;
+  mutable std::vector<MotionSample> samples_;
+};
+
+// Uniform by area on the task-plane annulus: ψ uniform, ρ² uniform.
+class AreaSampler : public ob::StateSampler {
+ public:
+  AreaSampler(const ob::StateSpace* space, const TaskPlaneModel* model, std::uint64_t seed)
+      : ob::StateSampler(space), model_(model), rng_(seed, 1) {}
+  void sampleUniform(ob::State* state) override {
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    v[0] = model_->psi_min() + (model_->psi_max() - model_->psi_min()) * rng_.Uniform();
+    const double lo = model_->rho_min() * model_->rho_min(), hi = model_->rho_max() * model_->rho_max();
+    v[1] = std::sqrt(lo + (hi - lo) * rng_.Uniform());
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* c = Values(near);
+    v[1] = std::clamp(c[1] + distance * (2.0 * rng_.Uniform() - 1.0), model_->rho_min(), model_->rho_max());
+    v[0] = std::clamp(c[0] + distance / std::max(v[1], 1e-3) * (2.0 * rng_.Uniform() - 1.0), model_->psi_min(),
+                      model_->psi_max());
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double* c = Values(mean);
+    v[1] = std::clamp(c[1] + stddev * rng_.Normal(), model_->rho_min(), model_->rho_max());
+    v[0] = std::clamp(c[0] + stddev / std::max(v[1], 1e-3) * rng_.Normal(), model_->psi_min(), model_->psi_max());
+  }
+
+ private:
+  const TaskPlaneModel* model_;
+  Xoshiro256 rng_;
+};
+
+// (ψ, ρ) with the arc-length metric of TaskPlaneModel::Distance (not a true metric, hence exact
+// linear nearest-neighbour search) and area-uniform seeded sampling.
+class PolarPlaneSpace : public ob::RealVectorStateSpace {
+ public:
+  PolarPlaneSpace(const TaskPlaneModel* model, std::uint64_t seed) : ob::RealVectorStateSpace(2), model_(model), seed_(seed) {
+    ob::RealVectorBounds bounds(2);
+    bounds.setLow(0, model->psi_min());
+    bounds.setHigh(0, model->psi_max());
+    bounds.setLow(1, model->rho_min());
+    bounds.setHigh(1, model->rho_max());
+    setBounds(bounds);
+  }
+  double distance(const ob::State* a, const ob::State* b) const override {
+    return model_->Distance(ToPolar(a), ToPolar(b));
+  }
+  bool isMetricSpace() const override { return false; }
+  ob::StateSamplerPtr allocDefaultStateSampler() const override {
+    return std::make_shared<AreaSampler>(this, model_, seed_ + 7919 * samplers_++);
+  }
+
+ private:
+  const TaskPlaneModel* model_;
+  std::uint64_t seed_;
+  mutable std::uint64_t samplers_ = 0;
+};
+
+// The goal disc on every sheet ψ + 2πk inside the state bounds.
+class TaskPlaneGoal : public ob::GoalSampleableRegion {
+ public:
+  TaskPlaneGoal(const ob::SpaceInformationPtr& si, const TaskPlaneModel* model, GoalDisc goal, std::uint64_t seed)
+      : ob::GoalSampleableRegion(si), model_(model), goal_(goal), rng_(seed, 2) {
+    setThreshold(std::nextafter(goal.radius, INFINITY));  // OMPL tests distance < threshold
+  }
+  double distanceGoal(const ob::State* state) const override {
+    return (model_->Point(ToPolar(state)).head<2>() - goal_.center).norm();
+  }
+  void sampleGoal(ob::State* state) const override {
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      const double r = goal_.radius * std::sqrt(rng_.Uniform()), angle = 2.0 * M_PI * rng_.Uniform();
+      const Eigen::Vector2d point = goal_.center + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+      const double base = std::atan2(point.y(), point.x());
+      const double first = base + 2.0 * M_PI * std::ceil((model_->psi_min() - base) / (2.0 * M_PI));
+      const int sheets = 1 + static_cast<int>(std::floor((model_->psi_max() - first) / (2.0 * M_PI)));
+      v[0] = first + 2.0 * M_PI * std::min(sheets - 1, static_cast<int>(rng_.Uniform() * sheets));
+      v[1] = std::clamp(point.norm(), model_->rho_min(), model_->rho_max());
+      if (model_->Valid(ToPolar(state))) return;
+    }
+  }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+
+ private:
+  const TaskPlaneModel* model_;
+  GoalDisc goal_;
+  mutable Xoshiro256 rng_;
+};
+
+class JointSpaceGoal : public ob::GoalRegion {
+ public:
+  JointSpaceGoal(const ob::SpaceInformationPtr& si, const Chain* chain, GoalDisc goal)
+      : ob::GoalRegion(si), chain_(chain), goal_(goal) {
+    setThreshold(std::nextafter(goal.radius, INFINITY));
+  }
+  double distanceGoal(const ob::State* state) const override {
+    const Eigen::VectorXd q = Eigen::Map<const Eigen::VectorXd>(Values(state), chain_->dof());
+    return (chain_->Position(q).head<2>() - goal_.center).norm();
+  }
+
+ private:
+  const Chain* chain_;
+  GoalDisc goal_;
+};
+
+// Uniform in the joint box, seeded.
+class BoxSampler : public ob::StateSampler {
+ public:
+  BoxSampler(const ob::StateSpace* space, std::uint64_t seed) : ob::StateSampler(space), rng_(seed, 3) {}
+  void sampleUniform(ob::State* state) override {
+    const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (size_t i = 0; i < bounds.low.size(); ++i) v[i] = bounds.low[i] + (bounds.high[i] - bounds.low[i]) * rng_.Uniform();
+  }
+  void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
+    const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (size_t i = 0; i < bounds.low.size(); ++i) {
+      v[i] = std::clamp(Values(near)[i] + distance * (2.0 * rng_.Uniform() - 1.0), bounds.low[i], bounds.high[i]);
+    }
+  }
+  void sampleGaussian(ob::State* state, const ob::State* mean, double stddev) override {
+    const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    for (size_t i = 0; i < bounds.low.size(); ++i) {
+      v[i] = std::clamp(Values(mean)[i] + stddev * rng_.Normal(), bounds.low[i], bounds.high[i]);
+    }
+  }
+
+ private:
+  Xoshiro256 rng_;
+};
+
+class SeededRrtStar : public og::RRTstar {
+ public:
+  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRTstar(si) {
+    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 2654435761ULL + 1));
+  }
+};
+
+double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<const ob::State*>& states,
+                const MotionSampler& sampler) {
+  if (spec.kind == CostKind::kJ2 && density == nullptr) return NAN;
+  double cost = 0.0;
+  std::vector<MotionSample> samples;
+  for (size_t k = 1; k < states.size(); ++k) {
+    if (!sampler(states[k - 1], states[k], &samples)) return INFINITY;
+    cost += MotionCost(spec, density, samples);
+  }
+  return cost;
+}
+
+PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
+                      const std::vector<double>& start, const MotionSampler& sampler, const StateSampler& state_sample,
+                      const ObjectiveSpec& objective, const ObjectiveSpec& record_j2, const NormalisedDensity* density,
+                      const RrtStarOptions& options, std::uint64_t seed) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::ScopedState<> start_state(si->getStateSpace());
+  for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
+  pdef->addStartState(start_state);
+  pdef->setGoal(goal);
+  pdef->setOptimizationObjective(std::make_shared<SampledObjective>(si, objective, density, sampler));
+  auto planner = std::make_shared<SeededRrtStar>(si, seed);
+  planner->setRange(options.range);
+  planner->setGoalBias(options.goal_bias);
+  planner->setKNearest(false);  // r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d))
+  planner->setDelayCC(true);
+  planner->setProblemDefinition(pdef);
+  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+
+  PlanResult result;
+  const ObjectiveSpec j1_spec;
+  ob::PlannerStatus status;
+  std::vector<const ob::State*> best;
+  for (long long target = 0; target < options.iterations;) {
+    target = std::min(options.iterations, target + options.record_every);
+    pdef->clearSolutionPaths();
+    const Stopwatch watch;
+    status = planner->solve(ob::PlannerTerminationCondition([&] { return planner->numIterations() >= target; }));
+    result.seconds += watch.Seconds();
+    CostRecord record;
+    record.iteration = planner->numIterations();
+    best.clear();
+    if (pdef->hasExactSolution()) {
+      for (const ob::State* state : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) best.push_back(state);
+      record.j1 = PathCost(j1_spec, density, best, sampler);
+      record.j2 = PathCost(record_j2, density, best, sampler);
+      record.cost = planner->bestCost().value();
+    }
+    result.costs.push_back(record);
+  }
+  result.status = status.asString();
+  result.iterations = planner->numIterations();
+  result.reached = pdef->hasExactSolution();
+  if (!result.reached && pdef->hasSolution()) {
+    for (const ob::State* state : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) best.push_back(state);
+  }
+  if (!best.empty()) {
+    result.cost = PathCost(objective, density, best, sampler);
+    std::vector<MotionSample> samples;
+    result.nodes.push_back(state_sample(best.front()));
+    result.dense.push_back(result.nodes.back());
+    for (size_t k = 1; k < best.size(); ++k) {
+      result.nodes.push_back(state_sample(best[k]));
+      if (sampler(best[k - 1], best[k], &samples)) {
+        result.dense.insert(result.dense.end(), samples.begin() + 1, samples.end());
+      } else {
+        result.dense.push_back(result.nodes.back());
+      }
+    }
+  }
+  ob::PlannerData data(si);
+  planner->getPlannerData(data);
+  for (unsigned int v = 0; v < data.numVertices(); ++v) {
+    std::vector<unsigned int> children;
+    data.getEdges(v, children);
+    const Eigen::Vector3d from = state_sample(data.getVertex(v).getState()).point;
+    for (unsigned int child : children) {
+      result.tree.push_back({from, state_sample(data.getVertex(child).getState()).point});
+    }
+  }
+  return result;
+}
+
+}  // namespace
+
+PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, const ObjectiveSpec& objective,
+                           const ObjectiveSpec& record_j2, const NormalisedDensity* density,
+                           const RrtStarOptions& options, std::uint64_t seed) {
+  auto space = std::make_shared<PolarPlaneSpace>(&model, seed);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  const MotionSampler sampler = [&model](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
+    return model.SampleMotion(ToPolar(a), ToPolar(b), samples);
+  };
+  const StateSampler state_sample = [&model](const ob::State* state) {
+    Vector6d joints = Vector6d::Constant(NAN);
+    model.Joints(ToPolar(state), &joints);
+    return MotionSample{joints, model.Point(ToPolar(state))};
+  };
+  si->setStateValidityChecker([&model](const ob::State* state) { return model.Valid(ToPolar(state)); });
+  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, sampler));
+  si->setup();
+  auto goal_region = std::make_shared<TaskPlaneGoal>(si, &model, goal, seed);
+  return RunRrtStar(si, goal_region, {model.start().psi, model.start().rho}, sampler, state_sample, objective,
+                    record_j2, density, options, seed);
+}
+
+PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpec& objective,
+                            const ObjectiveSpec& record_j2, const NormalisedDensity* density,
+                            const RrtStarOptions& options, std::uint64_t seed) {
+  const Chain& chain = problem.chain;
+  const int dof = chain.dof();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  ob::RealVectorBounds bounds(dof);
+  for (int i = 0; i < dof; ++i) {
+    bounds.setLow(i, chain.joint(i).lower);
+    bounds.setHigh(i, chain.joint(i).upper);
+  }
+  space->setBounds(bounds);
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  auto to_joints = [dof](const ob::State* state) { return Eigen::Map<const Eigen::VectorXd>(Values(state), dof).eval(); };
+  const MotionSampler sampler = [&, to_joints](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
+    const Eigen::VectorXd qa = to_joints(a), qb = to_joints(b);
+    const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / problem.resolution)));
+    samples->clear();
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::VectorXd q = qa + (qb - qa) * (static_cast<double>(k) / steps);
+      if (problem.scene.ChainInCollision(chain, q)) return false;
+      samples->push_back({q, chain.Position(q)});
+    }
+    return true;
+  };
+  const StateSampler state_sample = [&, to_joints](const ob::State* state) {
+    const Eigen::VectorXd q = to_joints(state);
+    return MotionSample{q, chain.Position(q)};
+  };
+  si->setStateValidityChecker([&, to_joints](const ob::State* state) {
+    return !problem.scene.ChainInCollision(chain, to_joints(state));
+  });
+  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, sampler));
+  auto samplers = std::make_shared<std::uint64_t>(0);
+  space->setStateSamplerAllocator([seed, samplers](const ob::StateSpace* s) -> ob::StateSamplerPtr {
+    return std::make_shared<BoxSampler>(s, seed + 7919 * (*samplers)++);
+  });
+  si->setup();
+  auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
+  return RunRrtStar(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), sampler,
+                    state_sample, objective, record_j2, density, options, seed);
+}
+
+}  // namespace wsd

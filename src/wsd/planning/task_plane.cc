@@ -1,0 +1,73 @@
+#include "wsd/planning/task_plane.h"
+
+#include <cmath>
+
+#include "wsd/core/errors.h"
+
+namespace wsd {
+
+TaskPlaneModel::TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& options, Scene scene)
+    : chain_(chain), options_(options), scene_(std::move(scene)), ik_(chain) {
+  if (options_.limits.empty()) options_.limits.assign(6, {-2.0 * M_PI, 2.0 * M_PI});
+  WSD_CHECK(options_.limits.size() == 6, "one limit pair per joint");
+  branch_ = ik_.BranchOf(options_.start_joints);
+  WSD_CHECK(branch_ >= 0, "the start configuration has no IK branch");
+  start_pose_ = chain_.Pose(options_.start_joints);
+  theta6_sign_ = start_pose_.linear()(2, 2) >= 0.0 ? 1.0 : -1.0;
+  const Eigen::Vector3d start_point = start_pose_.translation();
+  start_.psi = std::atan2(start_point.y(), start_point.x());
+  start_.rho = std::hypot(start_point.x(), start_point.y());
+  constexpr double kScanStep = 1e-3;
+  rho_min_ = rho_max_ = start_.rho;
+  Vector6d joints;
+  while (rho_min_ - kScanStep > 0.0 && Joints({start_.psi, rho_min_ - kScanStep}, &joints)) rho_min_ -= kScanStep;
+  while (Joints({start_.psi, rho_max_ + kScanStep}, &joints)) rho_max_ += kScanStep;
+}
+
+Eigen::Vector3d TaskPlaneModel::Point(const PolarState& state) const {
+  return Eigen::Vector3d(state.rho * std::cos(state.psi), state.rho * std::sin(state.psi), options_.plane_z);
+}
+
+bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
+  Eigen::Isometry3d target = start_pose_;
+  target.translation() = Point(state);
+  const double turn = state.psi - start_.psi;
+  Vector6d reference = options_.start_joints;
+  reference[0] += turn;
+  reference[5] -= theta6_sign_ * turn;
+  if (!ik_.Solve(target, branch_, reference, joints)) return false;
+  for (int i = 0; i < 6; ++i) {
+    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
+  }
+  return true;
+}
+
+bool TaskPlaneModel::Valid(const PolarState& state) const {
+  Vector6d joints;
+  return Joints(state, &joints) && !scene_.PointInCollision(Point(state).head<2>());
+}
+
+double TaskPlaneModel::Distance(const PolarState& a, const PolarState& b) const {
+  return std::hypot(b.rho - a.rho, 0.5 * (a.rho + b.rho) * (b.psi - a.psi));
+}
+
+bool TaskPlaneModel::SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const {
+  const int steps = std::max(1, static_cast<int>(std::ceil(Distance(a, b) / options_.resolution)));
+  samples->clear();
+  samples->reserve(steps + 1);
+  Vector6d joints;
+  for (int k = 0; k <= steps; ++k) {
+    const double t = static_cast<double>(k) / steps;
+    const PolarState state{a.psi + t * (b.psi - a.psi), a.rho + t * (b.rho - a.rho)};
+    if (!Joints(state, &joints)) return false;
+    const Eigen::Vector3d point = Point(state);
+    if (scene_.PointInCollision(point.head<2>())) return false;
+    if (!samples->empty() && (joints - samples->back().joints).cwiseAbs().maxCoeff() > options_.max_joint_step) {
+      return false;
+    }
+    samples->push_back({joints, point});
+  }
+  return true;
+}
+
+}  // namespace wsd

@@ -1,0 +1,81 @@
+// The task plane of the PASS experiment (DESIGN §1.5, §1.6): the flange moves on the plane z = z0
+// with the tool orientation fixed to the start's, joints from the analytic UR-family IK on the
+// start configuration's branch.
+//
+// State (ψ, ρ): the point x = (ρ cos ψ, ρ sin ψ, z0), with the azimuth ψ UNWRAPPED — the plane
+// minus the base axis is not simply connected and UR joints span ±360°, so ψ and ψ + 2π are
+// different states (different sheets, θ1 differing by 2π). Joints(ψ, ρ) takes each angle as the
+// representative nearest to the start rotated by Δψ = ψ − ψ_start about the base axis, i.e. the
+// reference θ_ref = θ_start + Δψ·(1, 0, 0, 0, 0, −s), s = sign of the tool z axis's vertical part
+// (rotating the arm about the base changes only θ1 and, to keep the orientation, θ6). A state is
+// valid when the IK succeeds, every joint is within its limits and x is outside every obstacle.
+//
+// Motions interpolate (ψ, ρ) linearly (arcs about the base axis, spirals in general) and are
+// checked at m = ⌈d / resolution⌉ equal steps (d = Distance, resolution 0.01 m): every sample
+// valid and no joint changing by more than max_joint_step between samples (no branch jump).
+// Distance(a, b) = √(Δρ² + (ρ̄ Δψ)²), ρ̄ = (ρ_a + ρ_b)/2, approximates the motion's arc length.
+#pragma once
+
+#include <Eigen/Core>
+#include <utility>
+#include <vector>
+
+#include "wsd/kinematics/chain.h"
+#include "wsd/kinematics/ur_ik.h"
+#include "wsd/planning/objectives.h"
+#include "wsd/planning/scene.h"
+
+namespace wsd {
+
+struct TaskPlaneOptions {
+  double plane_z = 0.0;                              // z0 [m]
+  Vector6d start_joints = Vector6d::Zero();          // radians; its flange must lie on the plane
+  std::vector<std::pair<double, double>> limits;     // per joint [rad]; empty: ±2π (UR hardware)
+  double resolution = 0.01;                          // motion check spacing [m]
+  double max_joint_step = 0.2;                       // largest joint change between samples [rad]
+};
+
+struct PolarState {
+  double psi = 0.0;  // unwrapped azimuth [rad]
+  double rho = 0.0;  // radius from the base axis [m]
+};
+
+class TaskPlaneModel {
+ public:
+  // Requires a UR-family chain (UrIk::IsUrFamily) and a start on its own branch; the caller
+  // validates user input first (ValidateTaskPlane in plan_experiment.h).
+  TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& options, Scene scene);
+
+  const Chain& chain() const { return chain_; }
+  const Scene& scene() const { return scene_; }
+  const TaskPlaneOptions& options() const { return options_; }
+  PolarState start() const { return start_; }
+  // State bounds: ρ over the reachable interval around ρ_start (IK success and joint limits at
+  // ψ_start, scanned every 1 mm), ψ within ψ_start ± 2π.
+  double rho_min() const { return rho_min_; }
+  double rho_max() const { return rho_max_; }
+  double psi_min() const { return start_.psi - 2.0 * M_PI; }
+  double psi_max() const { return start_.psi + 2.0 * M_PI; }
+
+  Eigen::Vector3d Point(const PolarState& state) const;
+  // IK on the start branch with the representatives above; false if unreachable or out of limits.
+  bool Joints(const PolarState& state, Vector6d* joints) const;
+  bool Valid(const PolarState& state) const;
+  double Distance(const PolarState& a, const PolarState& b) const;
+  // The samples a … b (both included) at the check resolution; false at the first check that fails
+  // (samples then holds what was computed so far).
+  bool SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const;
+
+ private:
+  Chain chain_;
+  TaskPlaneOptions options_;
+  Scene scene_;
+  UrIk ik_;
+  int branch_ = -1;
+  Eigen::Isometry3d start_pose_;
+  double theta6_sign_ = 1.0;
+  PolarState start_;
+  double rho_min_ = 0.0, rho_max_ = 0.0;
+};
+
+}  // namespace wsd
