@@ -67,26 +67,39 @@ INSTANTIATE_TEST_SUITE_P(AllFitters, FitterConformance,
                            return name;
                          });
 
-TEST(MomentResidual, AutodiffJacobianMatchesFiniteDifferences) {
-  Eigen::Matrix3d a;
-  a << 0.5, 0.1, 0.0, 0.1, 0.3, 0.05, 0.0, 0.05, 0.2;
-  const GaussianMixture start({{0.4, Eigen::Vector3d(-0.5, 0.5, 0.2), a}, {0.6, Eigen::Vector3d(0.6, -0.2, -0.3), 0.5 * a}});
-  const GaussianMixture truth = SplitMixture(start, 0.5);
-  const MomentResidual residual(MixtureMoments(start, 4), truth.size(), DefaultOrderWeights(4));
-  const Eigen::VectorXd params = residual.Encode(truth);
-  const int m = residual.residual_count(), n = residual.parameter_count();
-  Eigen::VectorXd value(m);
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(m, n);
-  residual.Linearize(params.data(), value.data(), jacobian.data());
-  const double h = 1e-6;
-  for (int j = 0; j < n; ++j) {
-    Eigen::VectorXd plus = params, minus = params, r_plus(m), r_minus(m);
-    plus[j] += h;
-    minus[j] -= h;
-    residual.Linearize(plus.data(), r_plus.data(), nullptr);
-    residual.Linearize(minus.data(), r_minus.data(), nullptr);
-    const Eigen::VectorXd central = (r_plus - r_minus) / (2.0 * h);
-    EXPECT_LT((central - jacobian.col(j)).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + jacobian.col(j).cwiseAbs().maxCoeff())) << j;
+// The per-component Jacobian (autodiff of each component's moments, softmax by hand) against
+// central differences of the residual values, in 1, 2 and 3 dimensions, with unequal weights.
+TEST(MomentResidual, JacobianMatchesFiniteDifferencesInEveryDimension) {
+  for (int r = 1; r <= 3; ++r) {
+    Eigen::Matrix3d a;
+    a << 0.5, 0.1, 0.0, 0.1, 0.3, 0.05, 0.0, 0.05, 0.2;
+    const Eigen::Vector3d m0(-0.5, 0.5, 0.2), m1(0.6, -0.2, -0.3);
+    const GaussianMixture start({{0.4, m0.head(r), a.topLeftCorner(r, r)}, {0.6, m1.head(r), 0.5 * a.topLeftCorner(r, r)}});
+    std::vector<GaussianComponent> children = SplitMixture(start, 0.5).components();
+    for (size_t c = 0; c < children.size(); ++c) children[c].weight *= 1.0 + 0.1 * static_cast<double>(c);
+    double total = 0.0;
+    for (const GaussianComponent& c : children) total += c.weight;
+    for (GaussianComponent& c : children) c.weight /= total;
+    const GaussianMixture point(children);
+    const MomentResidual residual(MixtureMoments(start, 4), point.size(), DefaultOrderWeights(4));
+    const Eigen::VectorXd params = residual.Encode(point);
+    const int m = residual.residual_count(), n = residual.parameter_count();
+    Eigen::VectorXd value(m), plain(m);
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> jacobian(m, n);
+    residual.Linearize(params.data(), value.data(), jacobian.data());
+    residual.Linearize(params.data(), plain.data(), nullptr);
+    EXPECT_LT((value - plain).cwiseAbs().maxCoeff(), 1e-14) << r;
+    const double h = 1e-6;
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd plus = params, minus = params, r_plus(m), r_minus(m);
+      plus[j] += h;
+      minus[j] -= h;
+      residual.Linearize(plus.data(), r_plus.data(), nullptr);
+      residual.Linearize(minus.data(), r_minus.data(), nullptr);
+      const Eigen::VectorXd central = (r_plus - r_minus) / (2.0 * h);
+      EXPECT_LT((central - jacobian.col(j)).cwiseAbs().maxCoeff(), 1e-6 * (1.0 + jacobian.col(j).cwiseAbs().maxCoeff()))
+          << "r = " << r << ", parameter " << j;
+    }
   }
 }
 

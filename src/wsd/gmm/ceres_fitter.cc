@@ -2,20 +2,41 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "wsd/core/timing.h"
 #include "wsd/gmm/moment_residual.h"
 
 namespace wsd {
 namespace {
 
+// One residual block over K parameter blocks, one per component ([a_c, μ_c, ℓ_c]), so that the
+// Jacobian reaches Ceres in per-component column blocks.
 class MomentCost : public ceres::CostFunction {
  public:
   explicit MomentCost(const MomentResidual* residual) : residual_(residual) {
-    mutable_parameter_block_sizes()->push_back(residual->parameter_count());
+    for (int c = 0; c < residual->components(); ++c) mutable_parameter_block_sizes()->push_back(residual->block_size());
     set_num_residuals(residual->residual_count());
   }
   bool Evaluate(double const* const* parameters, double* residuals, double** jacobians) const override {
-    residual_->Linearize(parameters[0], residuals, jacobians ? jacobians[0] : nullptr);
+    const int p = residual_->block_size(), k = residual_->components(), m = residual_->residual_count();
+    const int n = residual_->parameter_count();
+    std::vector<double> params(n);
+    for (int c = 0; c < k; ++c) std::copy(parameters[c], parameters[c] + p, params.begin() + c * p);
+    if (jacobians == nullptr) {
+      residual_->Linearize(params.data(), residuals, nullptr);
+      return true;
+    }
+    std::vector<double> jacobian(static_cast<size_t>(m) * n);
+    residual_->Linearize(params.data(), residuals, jacobian.data());
+    for (int c = 0; c < k; ++c) {
+      if (jacobians[c] == nullptr) continue;
+      for (int row = 0; row < m; ++row) {
+        const double* source = &jacobian[static_cast<size_t>(row) * n + c * p];
+        std::copy(source, source + p, jacobians[c] + row * p);
+      }
+    }
     return true;
   }
 
@@ -33,10 +54,17 @@ GaussianMixture CeresFitter::Fit(const MomentSet& target, const GaussianMixture&
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;
   ceres::Problem problem(problem_options);
   MomentCost cost(&residual);
-  problem.AddResidualBlock(&cost, nullptr, params.data());
+  std::vector<double*> blocks;
+  for (int c = 0; c < residual.components(); ++c) blocks.push_back(params.data() + c * residual.block_size());
+  problem.AddResidualBlock(&cost, nullptr, blocks);
   ceres::Solver::Options solver_options;
   solver_options.trust_region_strategy_type = dogleg_ ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
-  solver_options.linear_solver_type = ceres::DENSE_QR;
+  // LM: conjugate gradients on the normal equations with a per-component block-Jacobi
+  // preconditioner (J has at most C(D + r, r) − 1 rows, so CG converges in few products with J
+  // and Jᵀ, O(m·n) each); a factorisation of the n × n normal matrix would cost O(n³) per step.
+  // Dogleg needs an exact solve: dense normal Cholesky.
+  solver_options.linear_solver_type = dogleg_ ? ceres::DENSE_NORMAL_CHOLESKY : ceres::CGNR;
+  solver_options.preconditioner_type = ceres::JACOBI;
   solver_options.max_num_iterations = options_.max_iterations;
   solver_options.function_tolerance = options_.function_tolerance;
   solver_options.gradient_tolerance = 1e-16;

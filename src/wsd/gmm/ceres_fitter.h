@@ -1,6 +1,9 @@
 // `ceres`: the moment fit as a nonlinear least-squares problem for Ceres Solver — residuals ρ_k of
-// moment_residual.h, Jacobian by forward-mode autodiff of the same template, trust region
-// Levenberg–Marquardt (default) or dogleg, dense QR. The problem is usually underdetermined
+// moment_residual.h in one residual block over one parameter block per component, Jacobian from
+// MomentResidual::Linearize (per-component autodiff, softmax chain rule). Trust region
+// Levenberg–Marquardt (default; inexact steps by CGNR with block-Jacobi preconditioning, cost
+// O(m·n) per CG iteration for m residuals and n parameters) or dogleg (exact steps by dense normal
+// Cholesky, O(n³): use it for small mixtures only). The problem is usually underdetermined
 // (K·P parameters, C(D + r, r) − 1 residuals); LM's damping picks a small step, so the fit stays
 // close to its start — which is what keeps the split structure of AGM-HOM.
 #pragma once

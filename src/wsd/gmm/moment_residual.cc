@@ -1,24 +1,15 @@
 #include "wsd/gmm/moment_residual.h"
 
 #include <Eigen/Cholesky>
-#include <ceres/dynamic_autodiff_cost_function.h>
+#include <ceres/jet.h>
 
 #include "wsd/core/errors.h"
 
 namespace wsd {
 namespace {
 
-constexpr int kStride = 10;  // derivative lanes per autodiff pass (one 3-D component block)
-
-// The adapter from Ceres' calling convention to the residual template.
-struct ResidualFunctor {
-  const MomentResidual* residual;
-  template <typename T>
-  bool operator()(T const* const* parameters, T* residuals) const {
-    residual->Evaluate(parameters[0], residuals);
-    return true;
-  }
-};
+constexpr int kMaxShape = 9;  // shape parameters of a 3-D component: 3 mean + 6 factor entries
+using ShapeJet = ceres::Jet<double, kMaxShape>;
 
 }  // namespace
 
@@ -35,6 +26,7 @@ std::vector<double> DefaultOrderWeights(int order) {
 MomentResidual::MomentResidual(const MomentSet& target, int components, std::vector<double> order_weights)
     : dim_(target.dim()), components_(components), plan_(target.basis()), target_(target.values()) {
   WSD_CHECK(components >= 1, "at least one component");
+  WSD_CHECK(dim_ >= 1 && dim_ <= 3, "mixtures have 1, 2 or 3 dimensions");
   WSD_CHECK(static_cast<int>(order_weights.size()) == target.order(), "one order weight per order");
   for (int k = 0; k < target.size(); ++k) {
     const int degree = Degree(target.basis().exponent(k));
@@ -53,12 +45,31 @@ void MomentResidual::Linearize(const double* params, double* residuals, double* 
     Evaluate(params, residuals);
     return;
   }
-  ceres::DynamicAutoDiffCostFunction<ResidualFunctor, kStride> cost(new ResidualFunctor{this});
-  cost.AddParameterBlock(parameter_count());
-  cost.SetNumResiduals(residual_count());
-  const double* parameter_blocks[] = {params};
-  double* jacobians[] = {jacobian};
-  cost.Evaluate(parameter_blocks, residuals, jacobians);
+  const int m = plan_.basis().size(), n = parameter_count(), q = shape_size(), p = block_size();
+  // Per component: moments and their derivatives in lanes 0 … q − 1, and the weight.
+  std::vector<ShapeJet> shape(q), moments(static_cast<size_t>(components_) * m);
+  std::vector<double> weights(components_);
+  double normaliser = 0.0;
+  for (int c = 0; c < components_; ++c) normaliser += std::exp(params[c * p]);
+  std::vector<double> mixture(m, 0.0);
+  for (int c = 0; c < components_; ++c) {
+    const double* block = params + c * p;
+    weights[c] = std::exp(block[0]) / normaliser;
+    for (int j = 0; j < q; ++j) shape[j] = ShapeJet(block[1 + j], j);
+    ShapeJet* out = &moments[static_cast<size_t>(c) * m];
+    ComponentMoments(shape.data(), out);
+    for (int k = 1; k < m; ++k) mixture[k] += weights[c] * out[k].a;
+  }
+  for (int k = 1; k < m; ++k) {
+    residuals[k - 1] = scales_[k] * (mixture[k] - target_[k]);
+    double* row = jacobian + static_cast<size_t>(k - 1) * n;
+    for (int c = 0; c < components_; ++c) {
+      const ShapeJet& moment = moments[static_cast<size_t>(c) * m + k];
+      const double scale = scales_[k] * weights[c];
+      row[c * p] = scale * (moment.a - mixture[k]);
+      for (int j = 0; j < q; ++j) row[c * p + 1 + j] = scale * moment.v[j];
+    }
+  }
 }
 
 Eigen::VectorXd MomentResidual::Encode(const GaussianMixture& mixture) const {

@@ -1,11 +1,11 @@
 // The moment-fit residual of AGM-HOM (DESIGN §1.3), one definition templated on the scalar: the
-// Ceres fitter differentiates it with autodiff Jets, the NLopt fitter takes its value and the
-// gradient of the same template (through Linearize).
+// Ceres fitter and the NLopt fitter both take the value and the Jacobian from Linearize, which
+// differentiates the same template (per component with autodiff Jets, through the softmax by hand).
 //
 // Parameters of a K-component mixture in r dimensions, P = 1 + r + r(r+1)/2 per component, block c:
 //     [a_c, μ_c (r values), ℓ_c (lower triangle of L_c row by row, diagonal entries stored as log L_jj)]
 // with weights w_c = e^{a_c} / Σ_j e^{a_j} (softmax: on the simplex by construction) and
-// Σ_c = L_c L_cᵀ (positive definite by construction). Residuals, one per monomial 1 <= |k| <= D:
+// Σ_c = L_c L_cᵀ (positive definite by construction), r <= 3. Residuals, one per monomial 1 <= |k| <= D:
 //     ρ_k = √ω_{|k|} (Σ_c w_c E_c[x^k] − m_k),   objective  F = Σ_k ρ_k².
 // Default order weights ω_d = 1 / (2d − 1)!!: a standard normal's degree-d moments are of size
 // √E[z^{2d}] ~ √((2d − 1)!!), so every order counts about equally in standardised coordinates.
@@ -36,30 +36,46 @@ class MomentResidual {
   int parameter_count() const { return components_ * block_size(); }
   int residual_count() const { return plan_.basis().size() - 1; }
 
+  // Number of shape parameters per component, q = r + r(r+1)/2: the block without its logit.
+  int shape_size() const { return block_size() - 1; }
+
+  // E_c[x^k] for every monomial of the basis (element 0 is E[1] = 1) of the component with shape
+  // parameters `shape` = [μ_c, ℓ_c]: Σ_c = L_c L_cᵀ, then the recursion of mixture_moments.h.
+  // T is double or an autodiff scalar. This and the softmax in Evaluate are the whole residual.
+  template <typename T>
+  void ComponentMoments(const T* shape, T* out) const {
+    using std::exp;
+    const int r = dim_;
+    T factor[9], covariance[9];
+    for (int i = 0; i < r; ++i) {
+      for (int j = 0; j < r; ++j) factor[i * r + j] = T(0.0);
+    }
+    int next = r;
+    for (int i = 0; i < r; ++i) {
+      for (int j = 0; j <= i; ++j, ++next) factor[i * r + j] = i == j ? exp(shape[next]) : shape[next];
+    }
+    for (int i = 0; i < r; ++i) {
+      for (int j = 0; j <= i; ++j) {
+        T sum(0.0);
+        for (int l = 0; l <= j; ++l) sum += factor[i * r + l] * factor[j * r + l];
+        covariance[i * r + j] = covariance[j * r + i] = sum;
+      }
+    }
+    plan_.Evaluate(shape, covariance, out);
+  }
+
+  // ρ at `params` (parameter_count values) into `residuals` (residual_count values).
   template <typename T>
   void Evaluate(const T* params, T* residuals) const {
     using std::exp;
-    const int r = dim_, m = plan_.basis().size();
-    std::vector<T> mixture(m, T(0.0)), component(m), mean(r), factor(r * r), covariance(r * r);
+    const int m = plan_.basis().size();
+    std::vector<T> mixture(m, T(0.0)), component(m);
     T normaliser(0.0);
     for (int c = 0; c < components_; ++c) normaliser += exp(params[c * block_size()]);
     for (int c = 0; c < components_; ++c) {
       const T* block = params + c * block_size();
       const T weight = exp(block[0]) / normaliser;
-      for (int i = 0; i < r; ++i) mean[i] = block[1 + i];
-      int next = 1 + r;
-      for (int i = 0; i < r; ++i) {
-        for (int j = 0; j < r; ++j) factor[i * r + j] = T(0.0);
-        for (int j = 0; j <= i; ++j, ++next) factor[i * r + j] = i == j ? exp(block[next]) : block[next];
-      }
-      for (int i = 0; i < r; ++i) {
-        for (int j = 0; j <= i; ++j) {
-          T sum(0.0);
-          for (int l = 0; l <= j; ++l) sum += factor[i * r + l] * factor[j * r + l];
-          covariance[i * r + j] = covariance[j * r + i] = sum;
-        }
-      }
-      plan_.Evaluate(mean.data(), covariance.data(), component.data());
+      ComponentMoments(block + 1, component.data());
       for (int k = 1; k < m; ++k) mixture[k] += weight * component[k];
     }
     for (int k = 1; k < m; ++k) residuals[k - 1] = T(scales_[k]) * (mixture[k] - T(target_[k]));
@@ -68,7 +84,11 @@ class MomentResidual {
   // F at `params`.
   double Objective(const double* params) const;
   // Residuals (residual_count) and, when `jacobian` is not null, ∂ρ/∂θ row-major
-  // (residual_count × parameter_count), by forward-mode autodiff of Evaluate.
+  // (residual_count × parameter_count). Component c's moments depend on its own shape only, so the
+  // Jacobian is built one component at a time: forward-mode autodiff of ComponentMoments (q lanes)
+  // gives ∂E_c/∂(μ_c, ℓ_c), and the softmax ∂w_c/∂a_j = w_c (δ_cj − w_j) gives the logit columns:
+  //     ∂ρ_k/∂a_c = √ω_{|k|} w_c (E_c[x^k] − M_k),   ∂ρ_k/∂(μ_c, ℓ_c) = √ω_{|k|} w_c ∂E_c[x^k]/∂(μ_c, ℓ_c),
+  // M_k = Σ_j w_j E_j[x^k]. Cost ∝ K (one q-lane pass per component), not K² as for the whole vector.
   void Linearize(const double* params, double* residuals, double* jacobian) const;
 
   // The parameter vector of a mixture of this dimension and size, and back.

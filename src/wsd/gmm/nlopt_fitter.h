@@ -1,5 +1,5 @@
 // `nlopt:ALGORITHM`: the moment fit F(θ) minimised by an NLopt local optimiser. Gradient-based
-// algorithms (LD_*) get ∇F = 2 Jᵀρ from the autodiff Jacobian of the same residual template;
+// algorithms (LD_*) get ∇F = 2 Jᵀρ from MomentResidual::Linearize (the same residual template);
 // derivative-free ones (LN_*) see F only. Unconstrained, since the parameterisation already keeps
 // weights on the simplex and covariances positive definite.
 #pragma once
