@@ -180,6 +180,15 @@ class JointSpaceGoal : public ob::GoalRegion {
   GoalDisc goal_;
 };
 
+// The joint box. No default projection: RRT* needs none, and OMPL's random projection matrix is an
+// Eigen object whose inline code, compiled here with other vector flags than libompl, must not be
+// mixed with the library's (it corrupts the heap under -march=native).
+class JointBoxSpace : public ob::RealVectorStateSpace {
+ public:
+  explicit JointBoxSpace(int dof) : ob::RealVectorStateSpace(dof) {}
+  void registerProjections() override {}
+};
+
 // Uniform in the joint box, seeded.
 class BoxSampler : public ob::StateSampler {
  public:
@@ -328,7 +337,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
                             const RrtStarOptions& options, std::uint64_t seed) {
   const Chain& chain = problem.chain;
   const int dof = chain.dof();
-  auto space = std::make_shared<ob::RealVectorStateSpace>(dof);
+  auto space = std::make_shared<JointBoxSpace>(dof);
   ob::RealVectorBounds bounds(dof);
   for (int i = 0; i < dof; ++i) {
     bounds.setLow(i, chain.joint(i).lower);

@@ -52,7 +52,9 @@ double TaskPlaneModel::Distance(const PolarState& a, const PolarState& b) const 
 }
 
 bool TaskPlaneModel::SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const {
-  const int steps = std::max(1, static_cast<int>(std::ceil(Distance(a, b) / options_.resolution)));
+  // |dx/dt| ≤ √(Δρ² + (max ρ · Δψ)²) along the motion, so these steps are at most `resolution` apart.
+  const double length_bound = std::hypot(b.rho - a.rho, std::max(a.rho, b.rho) * (b.psi - a.psi));
+  const int steps = std::max(1, static_cast<int>(std::ceil(length_bound / options_.resolution)));
   samples->clear();
   samples->reserve(steps + 1);
   Vector6d joints;

@@ -11,7 +11,8 @@
 // valid when the IK succeeds, every joint is within its limits and x is outside every obstacle.
 //
 // Motions interpolate (ψ, ρ) linearly (arcs about the base axis, spirals in general) and are
-// checked at m = ⌈d / resolution⌉ equal steps (d = Distance, resolution 0.01 m): every sample
+// checked at m = ⌈√(Δρ² + (max ρ · Δψ)²) / resolution⌉ equal steps in t (that length bounds the
+// arc length, so samples are at most `resolution` = 0.01 m apart in the plane): every sample
 // valid and no joint changing by more than max_joint_step between samples (no branch jump).
 // Distance(a, b) = √(Δρ² + (ρ̄ Δψ)²), ρ̄ = (ρ_a + ρ_b)/2, approximates the motion's arc length.
 #pragma once

@@ -1,0 +1,126 @@
+// The costs of objectives.h against closed forms and their defining properties.
+#include "wsd/planning/objectives.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/rng.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/task_plane.h"
+
+namespace wsd {
+namespace {
+
+// A Gaussian bump in the plane, log p̃ ≤ 0 with its maximum 0 at (0.6, 0).
+NormalisedDensity Bump() {
+  auto field = std::make_shared<FunctionDensity>(
+      [](const Eigen::Vector3d& x) { return -0.5 * ((x.head<2>() - Eigen::Vector2d(0.6, 0.0)) / 0.3).squaredNorm(); });
+  return NormalisedDensity(field, 0.0);
+}
+
+TaskPlaneModel PassPlane() {
+  TaskPlaneOptions options;
+  options.plane_z = ResolveRobot("ur10e").Position(Ur10eStartJoints()).z();
+  options.start_joints = Ur10eStartJoints();
+  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene());
+}
+
+TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {
+  auto constant = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return -2.0; });
+  const NormalisedDensity density(constant, -2.0);  // p̃ = 1 everywhere
+  const TaskPlaneModel plane = PassPlane();
+  std::vector<MotionSample> samples;
+  ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
+  ObjectiveSpec j1, j2;
+  j2.kind = CostKind::kJ2;
+  for (double gamma : {0.0, 0.3, 1.0}) {
+    j2.gamma = gamma;
+    for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
+      j2.form = form;
+      EXPECT_NEAR(MotionCost(j2, &density, samples), gamma * MotionCost(j1, nullptr, samples), 1e-12);
+    }
+  }
+}
+
+TEST(ObjectivesTest, JointDistanceIsTheSumOfJointSteps) {
+  std::vector<MotionSample> samples(3);
+  samples[0].joints = Eigen::Vector2d(0.0, 0.0);
+  samples[1].joints = Eigen::Vector2d(3.0, 4.0);
+  samples[2].joints = Eigen::Vector2d(3.0, 5.0);
+  EXPECT_DOUBLE_EQ(MotionCost(ObjectiveSpec(), nullptr, samples), 6.0);
+}
+
+TEST(ObjectivesTest, CostsAreNonNegative) {
+  const NormalisedDensity density = Bump();
+  const TaskPlaneModel plane = PassPlane();
+  Xoshiro256 rng(3);
+  std::vector<MotionSample> samples;
+  ObjectiveSpec j2;
+  j2.kind = CostKind::kJ2;
+  int checked = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const PolarState a{plane.start().psi + 6.0 * rng.Uniform(), 0.4 + 0.8 * rng.Uniform()};
+    const PolarState b{a.psi + 0.2 * (rng.Uniform() - 0.5), a.rho + 0.1 * (rng.Uniform() - 0.5)};
+    if (!plane.SampleMotion(a, b, &samples)) continue;
+    ++checked;
+    j2.gamma = rng.Uniform();
+    for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
+      j2.form = form;
+      EXPECT_GE(MotionCost(j2, &density, samples), 0.0);
+    }
+    EXPECT_GE(MotionCost(ObjectiveSpec(), nullptr, samples), 0.0);
+  }
+  EXPECT_GT(checked, 50);
+}
+
+TEST(ObjectivesTest, IntegralFormDoesNotChangeWhenAMotionIsSplit) {
+  const NormalisedDensity density = Bump();
+  const TaskPlaneModel plane = PassPlane();
+  ObjectiveSpec j2;
+  j2.kind = CostKind::kJ2;
+  j2.gamma = 0.3;
+  j2.form = J2Form::kIntegral;
+  const PolarState a{plane.start().psi + 1.0, 1.0}, b{plane.start().psi + 1.16, 0.9};
+  for (double split : {0.5, 0.37}) {
+    const PolarState m{a.psi + split * (b.psi - a.psi), a.rho + split * (b.rho - a.rho)};
+    std::vector<MotionSample> whole, first, second;
+    ASSERT_TRUE(plane.SampleMotion(a, b, &whole));
+    ASSERT_TRUE(plane.SampleMotion(a, m, &first));
+    ASSERT_TRUE(plane.SampleMotion(m, b, &second));
+    const double parts = MotionCost(j2, &density, first) + MotionCost(j2, &density, second);
+    // Equal up to the trapezoid rule's O(h²) error at h ≤ 0.01 m.
+    EXPECT_NEAR(parts, MotionCost(j2, &density, whole), 1e-4 * parts) << split;
+  }
+  // The node form, by contrast, charges one node per motion, so splitting adds a density term.
+  j2.form = J2Form::kNode;
+  std::vector<MotionSample> whole, first, second;
+  const PolarState m{0.5 * (a.psi + b.psi), 0.5 * (a.rho + b.rho)};
+  plane.SampleMotion(a, b, &whole);
+  plane.SampleMotion(a, m, &first);
+  plane.SampleMotion(m, b, &second);
+  EXPECT_GT(MotionCost(j2, &density, first) + MotionCost(j2, &density, second), MotionCost(j2, &density, whole) + 1e-3);
+}
+
+TEST(ObjectivesTest, ConfigRejectsGammaOutsideTheUnitIntervalAndUnknownCosts) {
+  auto parse = [](const std::string& text) {
+    return ObjectiveFromConfig(ConfigNode::Parse(text, "planners.yaml"), 0.1);
+  };
+  EXPECT_EQ(parse("{name: a, cost: j2, gamma: 0.3, form: integral}").form, J2Form::kIntegral);
+  EXPECT_THROW(parse("{cost: j2, gamma: 1.5}"), InputError);
+  EXPECT_THROW(parse("{cost: j2, gamma: -0.1}"), InputError);
+  EXPECT_THROW(parse("{cost: j3}"), InputError);
+  EXPECT_THROW(parse("{cost: j2, gamma: 0.3, form: edge}"), InputError);
+  try {
+    parse("{cost: j2, gamma: 2}");
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.source(), "planners.yaml");
+    EXPECT_EQ(error.value(), "2");
+    EXPECT_NE(std::string(error.what()).find("gamma"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace wsd

@@ -1,0 +1,134 @@
+// RRT* on the task plane and in joint space: goals reached in free and cluttered scenes, both ways
+// around the base, best cost never increasing. Small iteration counts keep the suite fast.
+#include "wsd/planning/rrt_star.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+
+#include "wsd/kinematics/robot_file.h"
+
+namespace wsd {
+namespace {
+
+Obstacle Box(double x, double y, double w, double h) {
+  Obstacle box;
+  box.type = Obstacle::Type::kBox;
+  box.center = Eigen::Vector2d(x, y);
+  box.size = Eigen::Vector2d(w, h);
+  return box;
+}
+
+Obstacle Disc(double x, double y, double r) {
+  Obstacle disc;
+  disc.center = Eigen::Vector2d(x, y);
+  disc.radius = r;
+  return disc;
+}
+
+TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, Vector6d start = Ur10eStartJoints()) {
+  TaskPlaneOptions options;
+  options.plane_z = ResolveRobot("ur10e").Position(start).z();
+  options.start_joints = start;
+  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene(obstacles));
+}
+
+GoalDisc PassGoal() { return GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}; }
+
+void ExpectValidReachingPath(const TaskPlaneModel& plane, const GoalDisc& goal, const PlanResult& result) {
+  ASSERT_TRUE(result.reached) << result.status;
+  EXPECT_TRUE(goal.Contains(result.nodes.back().point.head<2>()));
+  EXPECT_LT((result.nodes.front().joints - plane.options().start_joints).norm(), 1e-9);
+  for (size_t k = 1; k < result.dense.size(); ++k) {
+    EXPECT_FALSE(plane.scene().PointInCollision(result.dense[k].point.head<2>()));
+    EXPECT_LE((result.dense[k].joints - result.dense[k - 1].joints).cwiseAbs().maxCoeff(),
+              plane.options().max_joint_step + 1e-12);
+    EXPECT_LE((result.dense[k].point - result.dense[k - 1].point).norm(), plane.options().resolution + 1e-12);
+  }
+}
+
+void ExpectNonIncreasingCost(const PlanResult& result) {
+  double previous = INFINITY;
+  for (const CostRecord& record : result.costs) {
+    if (std::isnan(record.cost)) continue;
+    EXPECT_LE(record.cost, previous + 1e-12) << "iteration " << record.iteration;
+    previous = record.cost;
+  }
+  EXPECT_TRUE(std::isfinite(previous));
+}
+
+TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) {
+  const TaskPlaneModel plane = Plane({});
+  RrtStarOptions options;
+  options.iterations = 1500;
+  const ObjectiveSpec j1;
+  const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j1, ObjectiveSpec(), nullptr, options, 1);
+  ExpectValidReachingPath(plane, PassGoal(), result);
+  ExpectNonIncreasingCost(result);
+  EXPECT_EQ(result.iterations, 1500);
+  EXPECT_EQ(result.costs.size(), 15u);
+  // The planner's J1 is the joint distance along its own dense path.
+  EXPECT_NEAR(result.cost, JointDistance(result.dense), 1e-9 * result.cost);
+}
+
+TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
+  const TaskPlaneModel plane = Plane({Disc(0, 0, 0.3), Box(0, -0.95, 0.6, 0.5), Box(0, 1.05, 0.5, 0.4),
+                                      Box(-0.75, 0.75, 0.35, 0.35)});
+  auto field = std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
+  const NormalisedDensity density(field, 0.0);
+  ObjectiveSpec j2;
+  j2.kind = CostKind::kJ2;
+  j2.gamma = 0.3;
+  RrtStarOptions options;
+  options.iterations = 2000;
+  const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j2, j2, &density, options, 2);
+  ExpectValidReachingPath(plane, PassGoal(), result);
+  ExpectNonIncreasingCost(result);
+}
+
+TEST(RrtStarTest, GoalIsReachableGoingAroundTheBaseBothWays) {
+  // θ6 = 45° leaves room for ±180° about the base; a wall on one side forces the other.
+  Vector6d start = Ur10eStartJoints();
+  start[5] -= M_PI;
+  RrtStarOptions options;
+  options.iterations = 2000;
+  const Obstacle column = Disc(0, 0, 0.3);
+  for (double side : {1.0, -1.0}) {
+    const TaskPlaneModel plane = Plane({column, Box(0.0, side * 0.8, 0.2, 1.2)}, start);
+    const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
+    ExpectValidReachingPath(plane, PassGoal(), result);
+    // Blocking +y forces the way through −y: the azimuth increases (θ1 up), and vice versa.
+    const double turn = result.nodes.back().joints[0] - start[0];
+    if (side > 0) {
+      EXPECT_GT(turn, 2.5) << "around through -y";
+    } else {
+      EXPECT_LT(turn, -2.5) << "around through +y";
+    }
+    for (const MotionSample& sample : result.dense) EXPECT_LT(side * sample.point.y(), 0.3);
+  }
+}
+
+TEST(RrtStarTest, JointSpaceReachesTheGoalInFreeAndClutteredScenes) {
+  const Chain chain = ResolveRobot("planar-3");
+  Eigen::VectorXd start(3);
+  start << M_PI / 2, 0.3, 0.3;  // tip on the −x side
+  const GoalDisc goal{Eigen::Vector2d(0.7, 0.2), 0.1};
+  RrtStarOptions options;
+  options.iterations = 1500;
+  options.range = 0.3;
+  for (const bool cluttered : {false, true}) {
+    Scene scene;
+    if (cluttered) scene = Scene({Box(0.0, 0.6, 0.2, 0.5), Disc(0.5, -0.5, 0.15)});
+    ASSERT_FALSE(scene.ChainInCollision(chain, start));
+    const PlanResult result =
+        PlanInJointSpace({chain, scene, start, goal, 0.01}, ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 4);
+    ASSERT_TRUE(result.reached) << result.status << (cluttered ? " cluttered" : " free");
+    EXPECT_TRUE(goal.Contains(chain.Position(result.nodes.back().joints).head<2>()));
+    for (const MotionSample& sample : result.dense) EXPECT_FALSE(scene.ChainInCollision(chain, sample.joints));
+    ExpectNonIncreasingCost(result);
+    EXPECT_NEAR(result.cost, JointDistance(result.nodes), 1e-9);  // linear motions: J1 = Σ‖Δθ‖ exactly
+  }
+}
+
+}  // namespace
+}  // namespace wsd
