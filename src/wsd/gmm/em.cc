@@ -7,7 +7,6 @@
 #include "wsd/core/parallel.h"
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
-#include "wsd/gmm/fast_exp.h"
 
 namespace wsd {
 namespace {
@@ -32,16 +31,26 @@ Eigen::MatrixXd Features(const Eigen::MatrixXd& samples) {
 }
 
 // Σ over chunks (in chunk order, so the result does not depend on the thread count) of
-// weights.middleCols(chunk) * features.middleRows(chunk): K × F.
-Eigen::MatrixXd WeightedSums(const Eigen::MatrixXd& weights, const Eigen::MatrixXd& features) {
+// gamma.middleRows(chunk)ᵀ * features.middleRows(chunk): K × F.
+Eigen::MatrixXd WeightedSums(const Eigen::MatrixXd& gamma, const Eigen::MatrixXd& features) {
   const long long n = features.rows(), chunks = ChunkCount(n);
   std::vector<Eigen::MatrixXd> partial(chunks);
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kChunk, count = std::min(kChunk, n - first);
-    partial[chunk].noalias() = weights.middleCols(first, count) * features.middleRows(first, count);
+    partial[chunk].noalias() = gamma.middleRows(first, count).transpose() * features.middleRows(first, count);
   });
-  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(weights.rows(), features.cols());
+  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(gamma.cols(), features.cols());
   for (const Eigen::MatrixXd& p : partial) total += p;
+  return total;
+}
+
+// The same sums for hard labels (γ_ni = 1 if labels[n] = i): K × F.
+Eigen::MatrixXd LabelSums(const std::vector<int>& labels, int k, const Eigen::MatrixXd& features) {
+  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(k, features.cols());
+  for (int f = 0; f < features.cols(); ++f) {
+    const double* column = features.col(f).data();
+    for (size_t s = 0; s < labels.size(); ++s) total(labels[s], f) += column[s];
+  }
   return total;
 }
 
@@ -64,38 +73,58 @@ GaussianMixture MixtureFromSums(const Eigen::MatrixXd& sums, int r, double total
   return GaussianMixture(std::move(components), "em");
 }
 
-// k-means++ seeding and Lloyd iterations; returns one-hot labels as a K × N weight matrix.
-Eigen::MatrixXd KMeansLabels(const Eigen::MatrixXd& samples, int k, std::uint64_t seed) {
-  const long long n = samples.rows();
+// Squared distances of samples [first, first + count) to `centre` into distance[0, count).
+void SquaredDistances(const Eigen::MatrixXd& samples, long long first, long long count, const double* centre,
+                      double* distance) {
+  std::fill(distance, distance + count, 0.0);
+  for (int axis = 0; axis < samples.cols(); ++axis) {
+    const double* x = samples.col(axis).data() + first;
+    const double c = centre[axis];
+#pragma omp simd
+    for (long long j = 0; j < count; ++j) distance[j] += (x[j] - c) * (x[j] - c);
+  }
+}
+
+// k-means++ seeding and Lloyd iterations; returns the label of every sample.
+std::vector<int> KMeansLabels(const Eigen::MatrixXd& samples, int k, std::uint64_t seed) {
+  const long long n = samples.rows(), chunks = ChunkCount(n);
+  const int r = static_cast<int>(samples.cols());
   Xoshiro256 rng(seed, 0x6b6d65616e73ULL);
-  Eigen::MatrixXd centres(k, samples.cols());
-  centres.row(0) = samples.row(std::min<long long>(n - 1, static_cast<long long>(rng.Uniform() * n)));
-  Eigen::VectorXd nearest = (samples.rowwise() - centres.row(0)).rowwise().squaredNorm();
+  // Centres row by row (k × r, row-major) so that one centre is r contiguous values.
+  std::vector<double> centres(static_cast<size_t>(k) * r);
+  auto set_centre = [&](int c, long long sample) {
+    for (int axis = 0; axis < r; ++axis) centres[c * r + axis] = samples(sample, axis);
+  };
+  set_centre(0, std::min<long long>(n - 1, static_cast<long long>(rng.Uniform() * n)));
+  std::vector<double> nearest(n), cumulative(n);
+  ParallelFor(chunks, [&](long long chunk, int) {
+    const long long first = chunk * kChunk;
+    SquaredDistances(samples, first, std::min(kChunk, n - first), centres.data(), nearest.data() + first);
+  });
   for (int c = 1; c < k; ++c) {
-    std::vector<double> cumulative(n);
     double total = 0.0;
     for (long long s = 0; s < n; ++s) cumulative[s] = total += nearest[s];
     const long long pick = std::min<long long>(
         n - 1, std::upper_bound(cumulative.begin(), cumulative.end(), rng.Uniform() * total) - cumulative.begin());
-    centres.row(c) = samples.row(pick);
-    nearest = nearest.cwiseMin((samples.rowwise() - centres.row(c)).rowwise().squaredNorm());
+    set_centre(c, pick);
+    ParallelFor(chunks, [&](long long chunk, int) {
+      const long long first = chunk * kChunk, count = std::min(kChunk, n - first);
+      std::vector<double> distance(count);
+      SquaredDistances(samples, first, count, &centres[c * r], distance.data());
+      for (long long j = 0; j < count; ++j) nearest[first + j] = std::min(nearest[first + j], distance[j]);
+    });
   }
   std::vector<int> labels(n, 0);
+  // Per chunk: inertia, and per centre the coordinate sums (r) and the count, for the update.
+  std::vector<double> inertia(chunks);
+  std::vector<std::vector<double>> partial(chunks, std::vector<double>(static_cast<size_t>(k) * (r + 1)));
   double previous_inertia = INFINITY;
   for (int iteration = 0; iteration < kLloydIterations; ++iteration) {
-    std::vector<double> inertia(ChunkCount(n), 0.0);
-    ParallelFor(ChunkCount(n), [&](long long chunk, int) {
-      const long long first = chunk * kChunk, last = std::min(n, first + kChunk);
-      const long long count = last - first;
-      std::vector<double> best(count, INFINITY);
+    ParallelFor(chunks, [&](long long chunk, int) {
+      const long long first = chunk * kChunk, count = std::min(kChunk, n - first);
+      std::vector<double> best(count, INFINITY), distance(count);
       for (int c = 0; c < k; ++c) {
-        std::vector<double> distance(count, 0.0);
-        for (int axis = 0; axis < samples.cols(); ++axis) {
-          const double* x = samples.col(axis).data() + first;
-          const double centre = centres(c, axis);
-#pragma omp simd
-          for (long long j = 0; j < count; ++j) distance[j] += (x[j] - centre) * (x[j] - centre);
-        }
+        SquaredDistances(samples, first, count, &centres[c * r], distance.data());
         for (long long j = 0; j < count; ++j) {
           if (distance[j] < best[j]) {
             best[j] = distance[j];
@@ -103,25 +132,31 @@ Eigen::MatrixXd KMeansLabels(const Eigen::MatrixXd& samples, int k, std::uint64_
           }
         }
       }
-      for (double value : best) inertia[chunk] += value;
+      std::vector<double>& sums = partial[chunk];
+      std::fill(sums.begin(), sums.end(), 0.0);
+      inertia[chunk] = 0.0;
+      for (long long j = 0; j < count; ++j) {
+        inertia[chunk] += best[j];
+        double* entry = &sums[labels[first + j] * (r + 1)];
+        for (int axis = 0; axis < r; ++axis) entry[axis] += samples(first + j, axis);
+        entry[r] += 1.0;
+      }
     });
     double total_inertia = 0.0;
-    for (double value : inertia) total_inertia += value;
-    Eigen::MatrixXd sums = Eigen::MatrixXd::Zero(k, samples.cols());
-    Eigen::VectorXd counts = Eigen::VectorXd::Zero(k);
-    for (long long s = 0; s < n; ++s) {
-      sums.row(labels[s]) += samples.row(s);
-      counts[labels[s]] += 1.0;
+    std::vector<double> sums(static_cast<size_t>(k) * (r + 1), 0.0);
+    for (long long chunk = 0; chunk < chunks; ++chunk) {
+      total_inertia += inertia[chunk];
+      for (size_t i = 0; i < sums.size(); ++i) sums[i] += partial[chunk][i];
     }
     for (int c = 0; c < k; ++c) {
-      if (counts[c] > 0) centres.row(c) = sums.row(c) / counts[c];
+      const double count = sums[c * (r + 1) + r];
+      if (count == 0.0) continue;
+      for (int axis = 0; axis < r; ++axis) centres[c * r + axis] = sums[c * (r + 1) + axis] / count;
     }
     if (previous_inertia - total_inertia <= 1e-4 * total_inertia) break;
     previous_inertia = total_inertia;
   }
-  Eigen::MatrixXd one_hot = Eigen::MatrixXd::Zero(k, n);
-  for (long long s = 0; s < n; ++s) one_hot(labels[s], s) = 1.0;
-  return one_hot;
+  return labels;
 }
 
 }  // namespace
@@ -134,30 +169,13 @@ EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
   WSD_CHECK(options.max_iterations >= 1 && options.tolerance > 0.0 && options.covariance_floor >= 0.0, "EM options");
   const Eigen::MatrixXd features = Features(samples);
   GaussianMixture mixture =
-      MixtureFromSums(WeightedSums(KMeansLabels(samples, k, options.seed), features), r, n, options.covariance_floor);
+      MixtureFromSums(LabelSums(KMeansLabels(samples, k, options.seed), k, features), r, n, options.covariance_floor);
   EmResult result{mixture, {}, 0, false, 0.0};
-  Eigen::MatrixXd terms;
+  Eigen::MatrixXd gamma;  // N × K, reused by every E-step
+  Eigen::VectorXd log_densities;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
-    mixture.ComponentLogDensities(samples, &terms);  // K × N, becomes γ in place
-    std::vector<double> chunk_log_likelihood(ChunkCount(n), 0.0);
-    ParallelFor(ChunkCount(n), [&](long long chunk, int) {
-      const long long first = chunk * kChunk, last = std::min(n, first + kChunk);
-      for (long long s = first; s < last; ++s) {
-        double* column = terms.col(s).data();
-        double peak = column[0];
-        for (int i = 1; i < k; ++i) peak = std::max(peak, column[i]);
-        double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-        for (int i = 0; i < k; ++i) sum += FastExp(column[i] - peak);
-        const double log_density = peak + std::log(sum);
-#pragma omp simd
-        for (int i = 0; i < k; ++i) column[i] = FastExp(column[i] - log_density);
-        chunk_log_likelihood[chunk] += log_density;
-      }
-    });
-    double log_likelihood = 0.0;
-    for (double value : chunk_log_likelihood) log_likelihood += value;
-    log_likelihood /= static_cast<double>(n);
+    mixture.Responsibilities(samples, &gamma, &log_densities);
+    const double log_likelihood = log_densities.mean();
     result.log_likelihood.push_back(log_likelihood);
     result.iterations = iteration + 1;
     result.mixture = mixture;
@@ -165,7 +183,7 @@ EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
       result.converged = true;
       break;
     }
-    mixture = MixtureFromSums(WeightedSums(terms, features), r, n, options.covariance_floor);
+    mixture = MixtureFromSums(WeightedSums(gamma, features), r, n, options.covariance_floor);
   }
   result.seconds = watch.Seconds();
   return result;

@@ -5,7 +5,10 @@
 //    probability ∝ squared distance to the nearest chosen one), then Lloyd iterations until the
 //    inertia changes by less than 1e-4 relative (at most 10), then one M-step from the hard labels.
 //  - E-step: responsibilities γ_ni = exp(ℓ_i(x_n) − log p(x_n)) (log-sum-exp), and the mean
-//    log-likelihood L = (1/N) Σ_n log p(x_n) of the current parameters.
+//    log-likelihood L = (1/N) Σ_n log p(x_n) of the current parameters, by the batched kernel of
+//    GaussianMixture::Responsibilities. E-step, M-step sums and k-means assignment run in fixed
+//    chunks over all cores (ParallelFor), combined in chunk order: results do not depend on the
+//    thread count.
 //  - M-step: N_i = Σ_n γ_ni, w_i = N_i / N, μ_i = Σ γ_ni x_n / N_i,
 //    Σ_i = Σ γ_ni x_n x_nᵀ / N_i − μ_i μ_iᵀ + floor · I.
 //  - Stop when L changes by less than `tolerance` nats per sample (scikit-learn's defaults:

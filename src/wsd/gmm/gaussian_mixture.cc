@@ -119,7 +119,8 @@ void GaussianMixture::ComponentKernel(const double* const* columns, long long co
 }
 
 template <int Dim>
-void GaussianMixture::LogDensityKernel(const double* const* columns, long long count, double* out) const {
+void GaussianMixture::LogDensityKernel(const double* const* columns, long long count, double* out, double* gamma,
+                                       long long gamma_stride) const {
   std::vector<double> terms(size() * kBlock);
   double peak[kBlock], sum[kBlock];
   for (long long begin = 0; begin < count; begin += kBlock) {
@@ -134,11 +135,44 @@ void GaussianMixture::LogDensityKernel(const double* const* columns, long long c
       for (long long n = 0; n < n_block; ++n) peak[n] = std::max(peak[n], row[n]);
     }
     for (int i = 0; i < size(); ++i) {
-      const double* row = &terms[i * kBlock];
+      double* row = &terms[i * kBlock];
 #pragma omp simd
-      for (long long n = 0; n < n_block; ++n) sum[n] += FastExp(row[n] - peak[n]);
+      for (long long n = 0; n < n_block; ++n) {
+        row[n] = FastExp(row[n] - peak[n]);
+        sum[n] += row[n];
+      }
     }
     for (long long n = 0; n < n_block; ++n) out[begin + n] = peak[n] + std::log(sum[n]);
+    if (gamma == nullptr) continue;
+    for (long long n = 0; n < n_block; ++n) sum[n] = 1.0 / sum[n];
+    for (int i = 0; i < size(); ++i) {
+      const double* row = &terms[i * kBlock];
+      double* target = gamma + i * gamma_stride + begin;
+#pragma omp simd
+      for (long long n = 0; n < n_block; ++n) target[n] = row[n] * sum[n];
+    }
+  }
+}
+
+// Runs the kernel over `points` in parallel chunks of kParallelChunk; log p into `log_densities`
+// (length N), and γ into `gamma` (N × K, column-major) unless null.
+void GaussianMixture::EvaluateBatch(const Eigen::MatrixXd& points, double* log_densities, double* gamma) const {
+  WSD_CHECK(points.cols() == dim_, "points must be N x dim");
+  const long long count = points.rows();
+  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
+  auto run = [&](long long chunk, int) {
+    const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
+    const double* columns[3];
+    for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + first;
+    double* gamma_chunk = gamma == nullptr ? nullptr : gamma + first;
+    if (dim_ == 1) LogDensityKernel<1>(columns, n, log_densities + first, gamma_chunk, count);
+    if (dim_ == 2) LogDensityKernel<2>(columns, n, log_densities + first, gamma_chunk, count);
+    if (dim_ == 3) LogDensityKernel<3>(columns, n, log_densities + first, gamma_chunk, count);
+  };
+  if (chunks <= 1) {
+    if (count > 0) run(0, 0);
+  } else {
+    ParallelFor(chunks, run);
   }
 }
 
@@ -150,23 +184,8 @@ double GaussianMixture::LogDensity(const Eigen::VectorXd& point) const {
 double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std::exp(LogDensity(point)); }
 
 Eigen::VectorXd GaussianMixture::LogDensities(const Eigen::MatrixXd& points) const {
-  WSD_CHECK(points.cols() == dim_, "points must be N x dim");
-  const long long count = points.rows();
-  Eigen::VectorXd result(count);
-  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
-  auto run = [&](long long chunk, int) {
-    const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
-    const double* columns[3];
-    for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + first;
-    if (dim_ == 1) LogDensityKernel<1>(columns, n, result.data() + first);
-    if (dim_ == 2) LogDensityKernel<2>(columns, n, result.data() + first);
-    if (dim_ == 3) LogDensityKernel<3>(columns, n, result.data() + first);
-  };
-  if (chunks <= 1) {
-    if (count > 0) run(0, 0);
-  } else {
-    ParallelFor(chunks, run);
-  }
+  Eigen::VectorXd result(points.rows());
+  EvaluateBatch(points, result.data(), nullptr);
   return result;
 }
 
@@ -174,27 +193,11 @@ Eigen::VectorXd GaussianMixture::Densities(const Eigen::MatrixXd& points) const 
   return LogDensities(points).array().exp();
 }
 
-void GaussianMixture::ComponentLogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* out) const {
-  WSD_CHECK(points.cols() == dim_, "points must be N x dim");
-  const long long count = points.rows();
-  Eigen::MatrixXd& transposed = *out;
-  transposed.resize(size(), count);
-  const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
-  ParallelFor(chunks, [&](long long chunk, int) {
-    const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
-    std::vector<double> terms(size() * kBlock);
-    for (long long begin = first; begin < first + n; begin += kBlock) {
-      const long long n_block = std::min(kBlock, first + n - begin);
-      const double* columns[3];
-      for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + begin;
-      if (dim_ == 1) ComponentKernel<1>(columns, n_block, kBlock, terms.data());
-      if (dim_ == 2) ComponentKernel<2>(columns, n_block, kBlock, terms.data());
-      if (dim_ == 3) ComponentKernel<3>(columns, n_block, kBlock, terms.data());
-      for (long long j = 0; j < n_block; ++j) {
-        for (int i = 0; i < size(); ++i) transposed(i, begin + j) = terms[i * kBlock + j];
-      }
-    }
-  });
+void GaussianMixture::Responsibilities(const Eigen::MatrixXd& points, Eigen::MatrixXd* gamma,
+                                       Eigen::VectorXd* log_densities) const {
+  gamma->resize(points.rows(), size());
+  log_densities->resize(points.rows());
+  EvaluateBatch(points, log_densities->data(), gamma->data());
 }
 
 Eigen::MatrixXd GaussianMixture::Sample(long long count, std::uint64_t seed) const {

@@ -41,8 +41,9 @@ class GaussianMixture {
   // Batches: `points` is N × r, one point per row; the result has length N.
   Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
   Eigen::VectorXd Densities(const Eigen::MatrixXd& points) const;
-  // ℓ_i(x_n) = log(w_i N(x_n | μ_i, Σ_i)) as a K × N matrix, column n for point n (EM's E-step).
-  void ComponentLogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* out) const;
+  // EM's E-step in the same batched kernel: responsibilities γ_ni = w_i N(x_n | μ_i, Σ_i) / p(x_n)
+  // as an N × K matrix (column i for component i; rows sum to 1) and log p(x_n) (length N).
+  void Responsibilities(const Eigen::MatrixXd& points, Eigen::MatrixXd* gamma, Eigen::VectorXd* log_densities) const;
 
   // `count` independent draws (count × r), deterministic in `seed`.
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
@@ -70,8 +71,11 @@ class GaussianMixture {
   static GaussianMixture ReadJsonFile(const std::string& path);
 
  private:
+  void EvaluateBatch(const Eigen::MatrixXd& points, double* log_densities, double* gamma) const;
+  // log p for `count` points into out; with gamma != null also γ_i into gamma[i * gamma_stride + n].
   template <int Dim>
-  void LogDensityKernel(const double* const* columns, long long count, double* out) const;
+  void LogDensityKernel(const double* const* columns, long long count, double* out, double* gamma,
+                        long long gamma_stride) const;
   template <int Dim>
   void ComponentKernel(const double* const* columns, long long count, long long stride, double* out) const;
 
