@@ -303,6 +303,18 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
                              {"rho_max", plane.rho_max()}, {"psi_start", plane.start().psi},
                              {"rho_start", plane.start().rho}};
   }
+  Json obstacles = Json::array();
+  for (const Obstacle& obstacle : experiment.scene.obstacles()) {
+    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
+    if (obstacle.type == Obstacle::Type::kDisc) {
+      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
+    } else {
+      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
+    }
+  }
+  summary["scene"] = {{"obstacles", obstacles}};
+  summary["goal"] = {{"center", {experiment.goal.center.x(), experiment.goal.center.y()}},
+                     {"radius", experiment.goal.radius}};
   const std::vector<std::string> fields = {"J1", "J2", "J2_nodes", "J2_integral", "cost", "waypoints", "nodes",
                                            "length_m", "min_radius", "mean_radius", "mean_density",
                                            "mean_manipulability", "min_manipulability", "mean_inverse_condition",

@@ -1,0 +1,39 @@
+"""The paper's Fig. 5: RRT* trees and best paths of the J1 and J2 planners over the obstacles, on
+the density, for one seed of a `wsd plan` run.
+Usage: /usr/bin/python3 plotting/pass_trees.py OUT_DIR [SEED]   -> OUT_DIR/pass_trees_<seed>.png"""
+import csv
+import json
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+from matplotlib.collections import LineCollection
+import numpy as np
+
+from pass_common import draw_scene
+
+folder = sys.argv[1]
+seed = sys.argv[2] if len(sys.argv) > 2 else "1"
+summary = json.load(open(f"{folder}/summary.json"))
+names = list(summary["planners"])
+rows = list(csv.DictReader(open(f"{folder}/density_plane.csv")))
+xs = np.unique([float(r["x"]) for r in rows])
+ys = np.unique([float(r["y"]) for r in rows])
+grid = np.array([float(r["density"]) for r in rows]).reshape(len(ys), len(xs))
+fig, axes = plt.subplots(1, len(names), figsize=(6 * len(names), 5.5), squeeze=False)
+for ax, name in zip(axes[0], names):
+    ax.pcolormesh(xs, ys, grid, shading="auto", cmap="Greys", alpha=0.5, vmin=0, vmax=1.5)
+    edges = [((float(e["x1"]), float(e["y1"])), (float(e["x2"]), float(e["y2"])))
+             for e in csv.DictReader(open(f"{folder}/tree_{name}_{seed}.csv"))]
+    ax.add_collection(LineCollection(edges, colors="tab:blue", linewidths=0.3, alpha=0.5))
+    path = list(csv.DictReader(open(f"{folder}/path_{name}_{seed}.csv")))
+    ax.plot([float(p["x"]) for p in path], [float(p["y"]) for p in path], "-o", color="tab:orange", ms=2.5, lw=2,
+            zorder=6)
+    draw_scene(ax, summary)
+    run = next(r for r in summary["planners"][name]["runs"] if str(r["seed"]) == seed)
+    ax.set_title(f"{name}: J1 = {run['J1']:.2f}, J2 = {run['J2']:.2f}, mean p~ = {run['mean_density']:.2f}")
+    ax.set_xlim(xs[0], xs[-1])
+    ax.set_ylim(ys[0], ys[-1])
+fig.tight_layout()
+fig.savefig(f"{folder}/pass_trees_{seed}.png", dpi=150)
