@@ -43,11 +43,13 @@ TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::Vect
       break;
     }
     const double s_dot = std::clamp(options.delta * (n - s) - options.epsilon * error, options.sdot_min, options.sdot_max);
-    const Eigen::VectorXd command = spline.Evaluate(s, 1) * s_dot + gains.cwiseProduct(leader - theta);
+    const double s_next = std::clamp(s + dt * s_dot, 0.0, n);
+    const Eigen::VectorXd feed_forward = (spline.Evaluate(s_next) - leader) / dt;
+    const Eigen::VectorXd command = feed_forward + gains.cwiseProduct(leader - theta);
     const Eigen::VectorXd saturated = command.cwiseMax(-limits).cwiseMin(limits);
     theta_dot += (dt / options.lag_s) * (saturated - theta_dot);
     theta += dt * theta_dot;
-    s = std::clamp(s + dt * s_dot, 0.0, n);
+    s = s_next;
   }
   return log;
 }

@@ -6,6 +6,9 @@
 //   command       v = dθ_l/ds · ṡ + K (θ_l(s) − θ)
 //   robot         each joint velocity command saturated at the speed limit, then a first-order lag
 //                 τ θ̈ = v_sat − θ̇, integrated by explicit Euler at `rate_hz`.
+// The feed-forward dθ_l/ds · ṡ is discretised as (θ_l(s_{k+1}) − θ_l(s_k)) / Δt, which sums exactly
+// to the leader's displacement: with K₆₆ = 0 joint 6 has no feedback, and the plain Euler product
+// would leave an O(Δt) drift e that stalls s short of n by ε‖e‖/δ.
 // The simulation stops when n − s ≤ finish_tolerance (finished) or after max_time_s. The paper's
 // gains: K = 0.25·I with K₆₆ = 0, δ = 0.1, ε = 1, ṡ ∈ [−1, 1]; UR10e speed limits 120, 120, 180,
 // 180, 180, 180 °/s; 500 Hz.
