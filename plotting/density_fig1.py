@@ -13,6 +13,11 @@ b = list(range(1, 7))
 ax.semilogy(b, [x ** n for x in b], "^-", label=f"batch mixture, b^{n}")
 s = list(range(0, 5))
 ax.semilogy(s, [(2 * r) ** x for x in s], "o-", label=f"AGM-HOM, (2r)^s, r = {r}")
+for xs, f, dy in ((b, lambda x: x ** n, 8), (s, lambda x: (2 * r) ** x, -14)):
+    for x in xs:
+        ax.annotate(f"{f(x):,}", (x, f(x)), textcoords="offset points", xytext=(-4, dy), fontsize=7, ha="right")
+ax.grid(alpha=0.3, which="both")
+ax.set_title("components: batch mixture vs AGM-HOM (ur10e, n = 6, r = 3)", fontsize=9)
 ax.set_xlabel("batches per joint b  /  depth s")
 ax.set_ylabel("components")
 ax.legend()

@@ -28,6 +28,16 @@ struct Run {
   int cells = 0;
 };
 
+// "agm-hom ceres D=4 s=2", "em K=36 N=100000", … for the progress lines.
+std::string RunLabel(const Run& run) {
+  const DensitySpec& spec = run.spec;
+  if (spec.method == "agm-hom") return "agm-hom " + spec.fitter + " D=" + ToText(spec.order) + " s=" + ToText(spec.depth);
+  if (spec.method == "batch") return "batch b=" + ToText(spec.batches);
+  if (spec.method == "em") return "em K=" + ToText(spec.components) + " N=" + ToText(spec.samples);
+  if (spec.method == "histogram") return "histogram cells=" + ToText(run.cells) + " N=" + ToText(spec.samples);
+  return spec.method;
+}
+
 Chain ConfigRobot(const ConfigNode& node, const std::string& config_dir) {
   const std::string name = node.AsString();
   Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
@@ -124,10 +134,12 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
   if (grid_cells < 1 || grid_cells > 256) config["grid_cells"].Fail("must be 1 ... 256");
 
   std::vector<std::pair<Chain, std::vector<Run>>> plan;
+  long long total = 0, done = 0;
   const ConfigNode robots = config["robots"];
   for (size_t i = 0; i < robots.size(); ++i) {
     Chain chain = ConfigRobot(robots[i], config_dir);
     std::vector<Run> runs = PlanRuns(config, chain, seed);
+    total += static_cast<long long>(runs.size());
     plan.emplace_back(chain, std::move(runs));
   }
 
@@ -177,17 +189,19 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
                                has_fits ? CsvNumber(density.fits.back().final_residual) : "",
                                CsvNumber(accuracy.log_likelihood), CsvNumber(accuracy.hellinger),
                                CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl), CsvNumber(accuracy.ise), "ok", ""});
-        std::printf("%-8s %-9s %-16s D=%-2s s=%-2s K=%-6lld t=%8.3fs  LL=%.4f\n", chain.name().c_str(), spec.method.c_str(),
-                    agm ? spec.fitter.c_str() : "", row[4].c_str(), row[5].c_str(), components, density.seconds,
-                    accuracy.log_likelihood);
+        std::fprintf(stderr, "[%lld/%lld] %s %s: K=%lld t=%.3fs LL=%.4f\n", ++done, total, chain.name().c_str(),
+                     RunLabel(run).c_str(), components, density.seconds, accuracy.log_likelihood);
       } catch (const std::exception& error) {
         ++failures;
         row.resize(kColumns.size() - 2);
         row.insert(row.end(), {"failed", CsvField(error.what())});
+        std::fprintf(stderr, "[%lld/%lld] %s %s: failed: %s\n", ++done, total, chain.name().c_str(), RunLabel(run).c_str(),
+                     error.what());
       }
       rows.Row(row);
     }
   }
+  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed)\n", context.out_dir.c_str(), done, failures);
   return failures == 0 ? 0 : 1;
 }
 
