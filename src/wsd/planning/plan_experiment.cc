@@ -9,9 +9,8 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
-#include "wsd/gmm/agm_hom.h"
+#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/moments/moment_backend.h"
 #include "wsd/planning/path_metrics.h"
 #include "wsd/planning/spline.h"
 
@@ -31,39 +30,36 @@ Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
 }
 
 void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
-  if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | mixture-file | uniform, ...}");
+  if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | batch | em | mixture-file | uniform, ...}");
   const std::string method = node["method"].AsString();
   experiment->density_method = method;
   Json description = {{"method", method}};
-  const Chain& chain = experiment->chain;
-  if (method == "agm-hom" || method == "gaussian") {
-    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta"});
-    const long long order = node.Get("order", method == "gaussian" ? 2LL : 4LL);
-    ValidateMomentOrder(order, node.source(), node["order"].path());
-    if (chain.task_dim() != 3) node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
-    const MomentSet moments = MomentBackend::Create("exact")->Compute(chain, static_cast<int>(order)).moments;
-    description["order"] = order;
-    if (method == "gaussian") {
-      experiment->density = std::make_shared<MixtureDensity>(MomentGaussian(moments));
-    } else {
-      AgmHomOptions options;
-      options.depth = static_cast<int>(node.Get("depth", 2LL));
-      options.beta = node.Get("beta", 0.5);
-      options.fitter = node.Get("fitter", "ceres");
-      options.fit.source = node.source();
-      options.fit.key_prefix = node.path() + ".";
-      const AgmHomResult fit = FitAgmHom(moments, options);
-      experiment->density = std::make_shared<MixtureDensity>(fit.mixture);
-      description["depth"] = options.depth;
-      description["fitter"] = options.fitter;
-      description["beta"] = options.beta;
-      description["components"] = fit.mixture.size();
-      description["fit_seconds"] = fit.seconds;
-      if (!fit.fits.empty()) {
-        description["final_residual"] = fit.fits.back().final_residual;
-        description["termination"] = fit.fits.back().termination;
-      }
-    }
+  const std::vector<std::string> fitted = DensityMethodNames();
+  if (std::find(fitted.begin(), fitted.end(), method) != fitted.end()) {
+    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
+    if (experiment->chain.task_dim() != 3) node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
+    DensitySpec spec;
+    spec.method = method;
+    spec.order = static_cast<int>(node.Get("order", static_cast<long long>(spec.order)));
+    spec.depth = static_cast<int>(node.Get("depth", static_cast<long long>(spec.depth)));
+    spec.fitter = node.Get("fitter", spec.fitter);
+    spec.beta = node.Get("beta", spec.beta);
+    spec.components = static_cast<int>(node.Get("components", static_cast<long long>(spec.components)));
+    spec.batches = static_cast<int>(node.Get("batches", static_cast<long long>(spec.batches)));
+    spec.samples = node.Get("samples", spec.samples);
+    spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
+    spec.fit.source = node.source();
+    spec.fit.key_prefix = node.path() + ".";
+    ValidateDensitySpec(experiment->chain, spec);
+    const WorkspaceDensity density = BuildWorkspaceDensity(experiment->chain, spec);
+    experiment->density = std::make_shared<MixtureDensity>(density.mixture);
+    description["order"] = spec.order;
+    description["depth"] = spec.depth;
+    description["fitter"] = spec.fitter;
+    description["components"] = density.mixture.size();
+    description["fit_seconds"] = density.seconds;
+    description["converged"] = density.converged;
+    description["termination"] = density.termination;
   } else if (method == "mixture-file") {
     node.RequireOnlyKeys({"method", "file"});
     const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
@@ -74,7 +70,9 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
     node.RequireOnlyKeys({"method"});
     experiment->density = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
   } else {
-    node["method"].Fail("unknown density method (valid: agm-hom, gaussian, mixture-file, uniform)");
+    std::string valid;
+    for (const std::string& name : fitted) valid += name + ", ";
+    node["method"].Fail("unknown density method (valid: " + valid + "mixture-file, uniform)");
   }
   experiment->density_description = description.dump();
 }
