@@ -1,0 +1,93 @@
+// Planning costs (issue 5): per-state task-plane IK, one 0.1 m motion check, one density point,
+// and the whole PASS RRT* (5000 iterations) under J1 and J2 — the J2 overhead over J1.
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/rrt_star.h"
+
+namespace wsd {
+namespace {
+
+Obstacle Box(double x, double y, double w, double h) {
+  Obstacle box;
+  box.type = Obstacle::Type::kBox;
+  box.center = Eigen::Vector2d(x, y);
+  box.size = Eigen::Vector2d(w, h);
+  return box;
+}
+
+// The PASS task with the assumed scene of experiments/pass_ur10e.
+const TaskPlaneModel& PassPlane() {
+  static const TaskPlaneModel plane = [] {
+    TaskPlaneOptions options;
+    options.plane_z = 0.4452;
+    options.start_joints = Ur10eStartJoints();
+    Obstacle column;
+    column.radius = 0.3;
+    return TaskPlaneModel(ResolveRobot("ur10e"), options,
+                          Scene({column, Box(0, -0.95, 0.6, 0.5), Box(0, 1.05, 0.5, 0.4), Box(-0.75, 0.75, 0.35, 0.35)}));
+  }();
+  return plane;
+}
+
+const NormalisedDensity& PassDensity() {
+  static const auto field = std::make_shared<MixtureDensity>(FitWorkspaceDensity(ResolveRobot("ur10e")));
+  static const NormalisedDensity density(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, 0.4452)));
+  return density;
+}
+
+void BM_TaskPlaneIk(benchmark::State& state) {
+  const TaskPlaneModel& plane = PassPlane();
+  Vector6d joints;
+  double psi = plane.start().psi;
+  for (auto _ : state) {
+    psi += 1e-4;
+    benchmark::DoNotOptimize(plane.Joints({psi, 1.0}, &joints));
+  }
+}
+BENCHMARK(BM_TaskPlaneIk);
+
+void BM_MotionCheck10cm(benchmark::State& state) {
+  const TaskPlaneModel& plane = PassPlane();
+  std::vector<MotionSample> samples;
+  const PolarState a{plane.start().psi + 1.0, 1.0}, b{plane.start().psi + 1.1, 1.0};
+  for (auto _ : state) benchmark::DoNotOptimize(plane.SampleMotion(a, b, &samples));
+}
+BENCHMARK(BM_MotionCheck10cm);
+
+void BM_DensityPoint(benchmark::State& state) {
+  const NormalisedDensity& density = PassDensity();
+  Eigen::Vector3d point(0.6, -0.2, 0.4452);
+  for (auto _ : state) {
+    point.x() += 1e-7;
+    benchmark::DoNotOptimize(density.LogNormalised(point));
+  }
+}
+BENCHMARK(BM_DensityPoint);
+
+// Arg 0: J1, arg 1: J2 (γ = 0.3, node form). One full 5000-iteration plan per benchmark iteration.
+void BM_PassRrtStar(benchmark::State& state) {
+  ObjectiveSpec objective;
+  if (state.range(0) == 1) {
+    objective.kind = CostKind::kJ2;
+    objective.gamma = 0.3;
+  }
+  ObjectiveSpec record = objective;
+  record.kind = CostKind::kJ2;
+  record.gamma = 0.3;
+  const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const PlanResult result = PlanOnTaskPlane(PassPlane(), goal, objective, record, &PassDensity(), RrtStarOptions(), seed++);
+    state.counters["reached"] = result.reached;
+  }
+}
+BENCHMARK(BM_PassRrtStar)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+}  // namespace
+}  // namespace wsd
+
+BENCHMARK_MAIN();
