@@ -1,0 +1,115 @@
+// `wsd density` through the real binary: bad options exit with code 2, one line on stderr naming
+// the flag and the value, and leave no output file; a good run writes a valid mixture whose
+// held-out log-likelihood is checked against independent bounds. (The density command reads no
+// mixture JSON; bad mixture files are library tests in tests/gmm/gaussian_mixture_test.cc.)
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#include "wsd/gmm/gaussian_mixture.h"
+
+namespace {
+
+struct Outcome {
+  int exit_code;
+  std::string output;
+};
+
+// Runs `wsd ARGUMENTS`; stdout only, or stdout and stderr together when `merge_stderr`.
+Outcome RunWsd(const std::string& arguments, bool merge_stderr = true) {
+  const std::string command = std::string(WSD_BINARY) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+// The value of a `name value` metrics line, NaN if absent.
+double Metric(const std::string& output, const std::string& name) {
+  std::istringstream lines(output);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.rfind(name + " ", 0) == 0) return std::stod(line.substr(name.size() + 1));
+  }
+  return NAN;
+}
+
+class DensityCliTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("wsd_density_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::string Out() const { return (dir_ / "mixture.json").string(); }
+  // Exit code 2, exactly one line containing every fragment, and no mixture file written.
+  void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) {
+    const Outcome outcome = RunWsd("density " + arguments + " --out " + Out());
+    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
+    for (const std::string& fragment : fragments) {
+      EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
+    }
+    EXPECT_FALSE(std::filesystem::exists(Out())) << arguments;
+  }
+  std::filesystem::path dir_;
+};
+
+TEST_F(DensityCliTest, UnknownFitterListsTheValidOnes) {
+  ExpectBadInput("--robot ur10e --fitter levmar",
+                 {"--fitter", "levmar", "unknown fitter", "ceres", "ceres:dogleg", "nlopt:LD_SLSQP", "nlopt:LN_BOBYQA"});
+}
+
+TEST_F(DensityCliTest, UnknownNloptAlgorithmListsTheValidOnes) {
+  ExpectBadInput("--robot ur10e --fitter nlopt:LD_NOPE", {"--fitter", "nlopt:LD_NOPE", "NLopt", "LD_SLSQP", "LN_BOBYQA"});
+}
+
+TEST_F(DensityCliTest, BetaOutsideTheOpenUnitInterval) {
+  for (const char* beta : {"0", "1", "1.5", "-0.25"}) {
+    ExpectBadInput(std::string("--robot ur10e --beta ") + beta, {"--beta", std::string("= ") + beta, "(0, 1)"});
+  }
+}
+
+TEST_F(DensityCliTest, DepthZero) { ExpectBadInput("--robot ur10e --depth 0", {"--depth", "= 0", ">= 1"}); }
+
+TEST_F(DensityCliTest, UnknownMethod) {
+  ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});
+}
+
+// The single Gaussian has the exact mean μ and covariance Σ, so its expected log-likelihood under
+// the true workspace law is −½ (r log 2πe + log |Σ|) whatever that law is (E[(x − μ)ᵀ Σ⁻¹ (x − μ)] = r);
+// its held-out value on 2·10⁵ reference samples must agree to sampling error. AGM-HOM (order 4,
+// depth 2) must beat it by more than that error: it matches the same two moments and two more orders.
+TEST_F(DensityCliTest, AgmHomBeatsTheMomentGaussianOnHeldOutSamples) {
+  const std::string common = " --robot ur10e --metrics --reference-samples 200000";
+  const std::string gaussian_file = (dir_ / "gaussian.json").string();
+  const Outcome gaussian = RunWsd("density --method gaussian --out " + gaussian_file + common, false);
+  ASSERT_EQ(gaussian.exit_code, 0) << gaussian.output;
+  const wsd::GaussianMixture single = wsd::GaussianMixture::ReadJsonFile(gaussian_file);
+  ASSERT_EQ(single.size(), 1);
+  const double entropy_bound =
+      -0.5 * (3.0 * std::log(2.0 * M_PI * M_E) + std::log(single.component(0).covariance.determinant()));
+  const double gaussian_ll = Metric(gaussian.output, "log_likelihood");
+  EXPECT_NEAR(gaussian_ll, entropy_bound, 0.01) << gaussian.output;
+
+  const Outcome agm = RunWsd("density --order 4 --depth 2 --fitter ceres --out " + Out() + common, false);
+  ASSERT_EQ(agm.exit_code, 0) << agm.output;
+  const wsd::GaussianMixture mixture = wsd::GaussianMixture::ReadJsonFile(Out());  // validates the file
+  EXPECT_EQ(mixture.size(), 36);
+  EXPECT_EQ(Metric(agm.output, "components"), 36.0);
+  EXPECT_LT((mixture.Mean() - single.component(0).mean).norm(), 1e-3);
+  EXPECT_GT(Metric(agm.output, "log_likelihood"), gaussian_ll + 0.02) << agm.output;
+}
+
+}  // namespace
