@@ -117,6 +117,29 @@ TEST(Splitting, RejectsBetaOutsideTheOpenUnitInterval) {
   EXPECT_NO_THROW(ValidateSplitBeta(0.5, "command line", "--beta"));
 }
 
+// EM's E-step kernel against the direct formula per component: γ_ni = w_i N_i(x_n) / p(x_n), over
+// more points than one parallel chunk and a split (12-component) mixture, so every code path runs.
+TEST(GaussianMixture, ResponsibilitiesMatchTheDirectFormula) {
+  const GaussianMixture mixture = SplitMixture(ThreeDimensional(), 0.6);
+  const Eigen::MatrixXd points = mixture.Sample(20000, 17);
+  Eigen::MatrixXd gamma;
+  Eigen::VectorXd log_densities;
+  mixture.Responsibilities(points, &gamma, &log_densities);
+  ASSERT_EQ(gamma.rows(), points.rows());
+  ASSERT_EQ(gamma.cols(), mixture.size());
+  EXPECT_LT((log_densities - mixture.LogDensities(points)).cwiseAbs().maxCoeff(), 1e-12);
+  for (long long n = 0; n < points.rows(); n += 97) {
+    const Eigen::VectorXd x = points.row(n).transpose();
+    const double p = DirectDensity(mixture, x);
+    EXPECT_NEAR(log_densities[n], std::log(p), 1e-10) << n;
+    for (int i = 0; i < mixture.size(); ++i) {
+      const GaussianMixture one({{1.0, mixture.component(i).mean, mixture.component(i).covariance}});
+      EXPECT_NEAR(gamma(n, i), mixture.component(i).weight * DirectDensity(one, x) / p, 1e-12) << n << " " << i;
+    }
+  }
+  EXPECT_LT((gamma.rowwise().sum().array() - 1.0).abs().maxCoeff(), 1e-12);
+}
+
 TEST(MixtureJson, RoundTripsAndRejectsBadMixtures) {
   const GaussianMixture m = ThreeDimensional();
   const GaussianMixture back = GaussianMixture::FromJson(m.ToJson(), "test.json");
