@@ -7,7 +7,7 @@
 //                   (trapezoid rule for ∫ −log p̃ ds, divided by the length scale ℓ — by default
 //                   the planner's range — so that with nodes ℓ apart both forms weigh density alike)
 // All are ≥ 0 because p̃ ≤ 1. A path's cost is the sum over its motions. The OMPL
-// OptimizationObjective wrapping these lives in ompl_planning.h, private to this family.
+// OptimizationObjective wrapping these lives in rrt_star.cc, private to this family.
 #pragma once
 
 #include <Eigen/Core>

@@ -146,7 +146,7 @@ void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
     }
     if (!reachable) task["goal"].Fail("no point of the goal disc is reachable (IK, joint limits, obstacles)");
   } else if (space == "joint") {
-    task.RequireOnlyKeys({"space", "start_joints_deg", "goal", "resolution_deg"});
+    task.RequireOnlyKeys({"space", "start_joints_deg", "goal", "resolution_deg", "resample_spacing"});
     for (int i = 0; i < chain.dof(); ++i) {
       if (start[i] < chain.joint(i).lower || start[i] > chain.joint(i).upper) {
         start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
@@ -226,11 +226,18 @@ PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
   }
   if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
 
+  const ConfigNode task = config["task"];
+  experiment.spacing = experiment.rrtstar.range;
+  if (task.IsMap() && task.Get("space", "task-plane") == "joint") {
+    experiment.spacing = task.Get("resample_spacing", 0.05);
+    if (!(experiment.spacing > 0.0)) task["resample_spacing"].Fail("must be positive (metres)");
+  }
+
   const ConfigNode planners = config["planners"];
   if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
   bool have_j2 = false;
   for (size_t i = 0; i < planners.size(); ++i) {
-    const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.rrtstar.range);
+    const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.spacing);
     for (const ObjectiveSpec& other : experiment.planners) {
       if (other.name == spec.name) planners[i]["name"].Fail("planner names must be unique");
     }
@@ -243,7 +250,7 @@ PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
   if (!have_j2) {
     experiment.evaluation_j2.kind = CostKind::kJ2;
     experiment.evaluation_j2.gamma = 0.3;
-    experiment.evaluation_j2.length_scale = experiment.rrtstar.range;
+    experiment.evaluation_j2.length_scale = experiment.spacing;
   }
 
   const ConfigNode seeds = config["seeds"];
@@ -293,7 +300,7 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
   summary["config"] = experiment.source;
   summary["density"] = Json::parse(experiment.density_description);
   summary["evaluation"] = {{"gamma", experiment.evaluation_j2.gamma},
-                           {"resample_spacing_m", experiment.rrtstar.range},
+                           {"resample_spacing_m", experiment.spacing},
                            {"j2_planner", experiment.evaluation_j2.name}};
   if (experiment.task_plane) {
     const TaskPlaneModel& plane = *experiment.plane;
@@ -329,7 +336,7 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
               : PlanInJointSpace(*experiment.joint_problem, spec, experiment.evaluation_j2, density,
                                  experiment.rrtstar, seed);
       const PathMetrics metrics =
-          EvaluatePath(chain, result.dense, result.nodes, experiment.evaluation_j2, density, experiment.rrtstar.range);
+          EvaluatePath(chain, result.dense, result.nodes, experiment.evaluation_j2, density, experiment.spacing);
       const std::string stem = spec.name + "_" + std::to_string(seed);
       Json run = {{"seed", seed}, {"status", result.status}, {"reached", result.reached},
                   {"J1", Number(metrics.j1)}, {"J2", Number(metrics.j2)}, {"J2_nodes", Number(metrics.j2_nodes)},
@@ -365,7 +372,7 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
 
       if (experiment.simulate && result.reached) {
         std::vector<Eigen::VectorXd> waypoints;
-        for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.rrtstar.range)) waypoints.push_back(w.joints);
+        for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.spacing)) waypoints.push_back(w.joints);
         if (waypoints.size() >= 2) {
           const JointSpline spline(waypoints);
           const TrajectoryLog log = SimulateVirtualLeader(spline, waypoints.front(), experiment.leader);

@@ -9,7 +9,7 @@
 //            # or {method: mixture-file, file: m.json} (a 3-D mixture JSON), or {method: uniform}
 //   task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [...], goal: {center: [x, y], radius: r},
 //          joint_limits_deg: 360, resolution: 0.01, max_joint_step_deg: 11.5}
-//         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5}
+//         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5, resample_spacing: 0.05}
 //   scene: {obstacles: [...]}                      # scene.h
 //   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node}]
 //   rrtstar: {iterations: 5000, range: 0.1, goal_bias: 0.05, record_every: 100}
@@ -60,6 +60,9 @@ struct PlanExperiment {
   std::vector<ObjectiveSpec> planners;
   ObjectiveSpec evaluation_j2;  // the first j2 planner's spec (γ = 0.3 node form if there is none)
   RrtStarOptions rrtstar;
+  // Task-space spacing [m] of the resampled path (J1, J2, waypoints, spline) and the default j2
+  // integral length scale: the range on the task plane, task.resample_spacing (0.05) in joint space.
+  double spacing = 0.1;
   std::vector<std::uint64_t> seeds;
   bool simulate = true;
   LeaderOptions leader;
