@@ -18,5 +18,6 @@ scene:
 planners:
   - {name: j1, cost: j1}
   - {name: j2, cost: j2, gamma: 0.3, form: node}
+  - {name: j2-integral, cost: j2, gamma: 0.3, form: integral}
 rrtstar: {iterations: 5000, range: 0.1, goal_bias: 0.05}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
