@@ -83,3 +83,33 @@ TEST(TaskPlaneTest, MotionsAreSampledAtTheResolutionAndStopAtObstacles) {
 
 }  // namespace
 }  // namespace wsd
+
+namespace wsd {
+namespace {
+
+TEST(TaskPlaneTest, ExactUrChainNeedsNoRefinementAPerturbedOneIsRefinedByDls) {
+  EXPECT_FALSE(PassPlane().refines());
+  // A "calibrated" UR10e: twist and offsets off the ideal structure by 1e-5 (rad, m).
+  const Chain ideal = ResolveRobot("ur10e");
+  std::vector<Joint> joints = ideal.joints();
+  joints[3].alpha += 1e-5;
+  joints[4].a = 1e-5;
+  const Chain calibrated("ur10e-calibrated", Convention::kDh, joints, Eigen::Vector3d::Zero());
+  ASSERT_TRUE(UrIk::IsUrFamily(calibrated));
+  TaskPlaneOptions options;
+  options.start_joints = Ur10eStartJoints();
+  options.plane_z = calibrated.Position(options.start_joints).z();
+  const TaskPlaneModel plane(calibrated, options, Scene());
+  EXPECT_TRUE(plane.refines());
+  const Eigen::Matrix3d orientation = calibrated.Pose(options.start_joints).linear();
+  for (double turn : {0.3, 1.7, -2.2}) {
+    const PolarState state{plane.start().psi + turn, 1.0};
+    Vector6d q;
+    ASSERT_TRUE(plane.Joints(state, &q));
+    EXPECT_LT((calibrated.Position(q) - plane.Point(state)).norm(), 1e-9);
+    EXPECT_LT((calibrated.Pose(q).linear() - orientation).cwiseAbs().maxCoeff(), 1e-9);
+  }
+}
+
+}  // namespace
+}  // namespace wsd

@@ -7,7 +7,7 @@
 namespace wsd {
 namespace {
 
-constexpr double kStructureTolerance = 1e-12;
+constexpr double kStructureTolerance = 1e-4;
 
 bool Near(double value, double target) { return std::abs(value - target) < kStructureTolerance; }
 
@@ -95,11 +95,18 @@ bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& refe
 
 int UrIk::BranchOf(const Vector6d& joints) const {
   const Eigen::Isometry3d pose = chain_.Pose(joints);
+  int best = -1;
+  double best_deviation = 1e-3;
   for (int branch = 0; branch < kBranches; ++branch) {
     Vector6d solution;
-    if (Solve(pose, branch, joints, &solution) && (solution - joints).cwiseAbs().maxCoeff() < 1e-6) return branch;
+    if (!Solve(pose, branch, joints, &solution)) continue;
+    const double deviation = (solution - joints).cwiseAbs().maxCoeff();
+    if (deviation < best_deviation) {
+      best = branch;
+      best_deviation = deviation;
+    }
   }
-  return -1;
+  return best;
 }
 
 }  // namespace wsd

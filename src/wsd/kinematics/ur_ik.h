@@ -11,6 +11,10 @@
 //   T14 = T1⁻¹ T06 T6⁻¹ T5⁻¹ = Rz(u2) Tx(a2) Rz(u3) Tx(a3) Rz(u4) Tz(d4) Rx(90°), a planar 3R problem:
 //   cos u3 = (x² + y² − a2² − a3²) / (2 a2 a3),  u2 = atan2(y, x) − atan2(a3 sin u3, a2 + a3 cos u3),
 //   u4 = atan2(T14(1,0), T14(0,0)) − u2 − u3.
+// The solver uses the ideal structure (those twists and zeros exactly) with the chain's d1, a2, a3,
+// d4, d5, d6: exact for a UR-family chain; a chain within 1e-4 (rad, m) of the structure — a
+// calibrated robot file, say — still counts as UR family, and its answers are then approximate and
+// meant to be refined by damped least squares (dls_ik.h).
 // Branch b ∈ [0, 8) = 4·shoulder + 2·wrist + elbow picks the first/second u1, the sign of u5
 // (wrist = 0: u5 ≥ 0) and the sign of u3 (elbow = 0: u3 ≥ 0). Wrist singularity (sin u5 ≈ 0): u6 is
 // free and set to the reference's value.
@@ -40,8 +44,8 @@ class UrIk {
   // angle taken as the representative θ + 2πk nearest to reference[i]. False when the pose is out
   // of reach on that branch. Limits are not checked here.
   bool Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const;
-  // The branch whose solution for Pose(joints) equals `joints` modulo 2π (the branch of a
-  // configuration); −1 when none matches to 1e-6 rad (a bug for a UR-family chain).
+  // The branch whose solution for Pose(joints) is nearest to `joints` modulo 2π (the branch of a
+  // configuration); −1 when none is within 1e-3 rad.
   int BranchOf(const Vector6d& joints) const;
 
  private:

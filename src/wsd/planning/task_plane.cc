@@ -3,8 +3,14 @@
 #include <cmath>
 
 #include "wsd/core/errors.h"
+#include "wsd/kinematics/dls_ik.h"
 
 namespace wsd {
+namespace {
+
+constexpr double kRefineTolerance = 1e-9;
+
+}  // namespace
 
 TaskPlaneModel::TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& options, Scene scene)
     : chain_(chain), options_(options), scene_(std::move(scene)), ik_(chain) {
@@ -22,6 +28,18 @@ TaskPlaneModel::TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& optio
   Vector6d joints;
   while (rho_min_ - kScanStep > 0.0 && Joints({start_.psi, rho_min_ - kScanStep}, &joints)) rho_min_ -= kScanStep;
   while (Joints({start_.psi, rho_max_ + kScanStep}, &joints)) rho_max_ += kScanStep;
+  for (int i = 0; i < 24 && !refine_; ++i) {
+    for (int j = 0; j < 16 && !refine_; ++j) {
+      const PolarState state{start_.psi + 2.0 * M_PI * i / 24.0, rho_min_ + (rho_max_ - rho_min_) * (j + 0.5) / 16.0};
+      if (Joints(state, &joints)) refine_ = Residual(state, joints) > kRefineTolerance;
+    }
+  }
+}
+
+double TaskPlaneModel::Residual(const PolarState& state, const Vector6d& joints) const {
+  const Eigen::Isometry3d pose = chain_.Pose(joints);
+  return std::max((pose.translation() - Point(state)).norm(),
+                  (pose.linear() - start_pose_.linear()).cwiseAbs().maxCoeff());
 }
 
 Eigen::Vector3d TaskPlaneModel::Point(const PolarState& state) const {
@@ -36,6 +54,11 @@ bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
   reference[0] += turn;
   reference[5] -= theta6_sign_ * turn;
   if (!ik_.Solve(target, branch_, reference, joints)) return false;
+  if (refine_ && Residual(state, *joints) > kRefineTolerance) {
+    const DlsResult refined = SolveDls(chain_, target, *joints);
+    if (!refined.converged) return false;
+    *joints = refined.joints;
+  }
   for (int i = 0; i < 6; ++i) {
     if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
   }

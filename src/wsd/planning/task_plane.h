@@ -9,6 +9,9 @@
 // reference θ_ref = θ_start + Δψ·(1, 0, 0, 0, 0, −s), s = sign of the tool z axis's vertical part
 // (rotating the arm about the base changes only θ1 and, to keep the orientation, θ6). A state is
 // valid when the IK succeeds, every joint is within its limits and x is outside every obstacle.
+// The analytic IK is exact for a UR-family chain; the constructor checks its pose residual on a
+// 24 × 16 grid of (ψ, ρ), and only if some residual exceeds 1e-9 are the analytic joints refined
+// by damped least squares (dls_ik.h) whenever their residual does.
 //
 // Motions interpolate (ψ, ρ) linearly (arcs about the base axis, spirals in general) and are
 // checked at m = ⌈√(Δρ² + (max ρ · Δψ)²) / resolution⌉ equal steps in t (that length bounds the
@@ -62,17 +65,22 @@ class TaskPlaneModel {
   // IK on the start branch with the representatives above; false if unreachable or out of limits.
   bool Joints(const PolarState& state, Vector6d* joints) const;
   bool Valid(const PolarState& state) const;
+  bool refines() const { return refine_; }
   double Distance(const PolarState& a, const PolarState& b) const;
   // The samples a … b (both included) at the check resolution; false at the first check that fails
   // (samples then holds what was computed so far).
   bool SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const;
 
  private:
+  // max(‖position error‖, max |rotation error|) of `joints` against the state's target pose.
+  double Residual(const PolarState& state, const Vector6d& joints) const;
+
   Chain chain_;
   TaskPlaneOptions options_;
   Scene scene_;
   UrIk ik_;
   int branch_ = -1;
+  bool refine_ = false;  // analytic residuals above 1e-9 were seen: refine by DLS
   Eigen::Isometry3d start_pose_;
   double theta6_sign_ = 1.0;
   PolarState start_;
