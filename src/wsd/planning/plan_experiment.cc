@@ -394,9 +394,14 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
     Json medians = Json::object();
     int reached = 0;
     for (const Json& run : runs) reached += run["reached"].get<bool>() ? 1 : 0;
+    // Path measures over the runs that reached the goal; time and iterations over all runs.
     for (const std::string& field : fields) {
+      const bool every_run = field == "planning_seconds" || field == "iterations";
       std::vector<double> values;
-      for (const Json& run : runs) values.push_back(run[field].is_number() ? run[field].get<double>() : NAN);
+      for (const Json& run : runs) {
+        if (!every_run && !run["reached"].get<bool>()) continue;
+        values.push_back(run[field].is_number() ? run[field].get<double>() : NAN);
+      }
       medians[field] = Number(Median(values));
     }
     planners[spec.name] = {{"cost", spec.kind == CostKind::kJ1 ? "j1" : "j2"},
@@ -417,10 +422,11 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
     for (const std::uint64_t seed : experiment.seeds) {
       const Json& a = by_seed[j1->name][seed];
       const Json& b = by_seed[j2->name][seed];
+      time_ratio.push_back(b["planning_seconds"].get<double>() / a["planning_seconds"].get<double>());
+      if (!a["reached"].get<bool>() || !b["reached"].get<bool>()) continue;  // path ratios need both paths
       auto value = [](const Json& run, const char* key) { return run[key].is_number() ? run[key].get<double>() : NAN; };
       j2_ratio.push_back(value(a, "J2") / value(b, "J2"));
       j1_ratio.push_back(value(a, "J1") / value(b, "J1"));
-      time_ratio.push_back(value(b, "planning_seconds") / value(a, "planning_seconds"));
     }
     summary["comparison"] = {{"j1_planner", j1->name}, {"j2_planner", j2->name},
                              {"median_J2_ratio_Pj1_over_Pj2", Number(Median(j2_ratio))},

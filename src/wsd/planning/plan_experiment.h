@@ -21,7 +21,8 @@
 // [0, 1], an unknown cost, form, obstacle type, density method or key is an InputError naming the
 // file, key and value. A goal not reached within the iteration budget is a status in summary.json.
 //
-// Outputs in out_dir: summary.json (per planner and seed, medians per planner, ratios),
+// Outputs in out_dir: summary.json (per planner and seed; medians per planner — path measures over
+// the runs that reached the goal, time and iterations over all; seed-wise ratios j1 vs j2),
 // path_<planner>_<seed>.csv (the planner's nodes: x, y, z, q1…qn, density, manipulability,
 // inverse_condition), tree_<planner>_<seed>.csv (x1, y1, z1, x2, y2, z2), costs_<planner>_<seed>.csv
 // (iteration, J1, J2, cost), trajectory_<planner>_<seed>.csv (t, s, leader joints, robot joints),
