@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <Eigen/Cholesky>
+#include <Eigen/LU>
 #include <cmath>
 
 #include "wsd/core/errors.h"
@@ -11,6 +13,7 @@
 #include "wsd/gmm/splitting.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/affine_moments.h"
 #include "wsd/moments/moment_recursion.h"
 
 namespace wsd {
@@ -57,6 +60,26 @@ TEST_P(FitterConformance, ReducesTheUr10eResidualBelowTheSplit) {
   EXPECT_LT(result.fits[0].final_residual, result.fits[0].initial_residual);
   // The fitted mixture still has the target's mean and covariance (to the fit's accuracy).
   EXPECT_LT((result.mixture.Mean() - moments.Mean()).norm(), 0.05);
+}
+
+// With the target already standardised, the fit's coordinates are the target's, so every fitted
+// component's Cholesky diagonal must respect the floor (checked by an independent factorisation).
+TEST_P(FitterConformance, KeepsCholeskyDiagonalAboveTheFloor) {
+  const Chain chain = ResolveRobot("planar-3");
+  const MomentSet raw = ChainMoments(chain, 4, UniformCharacteristics(chain, 4));
+  const Eigen::MatrixXd lower = Eigen::LLT<Eigen::MatrixXd>(raw.Covariance()).matrixL();
+  const Eigen::MatrixXd inverse = lower.inverse();
+  const MomentSet standardised = AffineMoments(raw, inverse, -inverse * raw.Mean());
+  AgmHomOptions options;
+  options.depth = 1;
+  options.fitter = GetParam();
+  options.fit.max_evaluations = 3000;
+  options.fit.min_cholesky_diagonal = 0.3;
+  const AgmHomResult result = FitAgmHom(standardised, options);
+  for (int c = 0; c < result.mixture.size(); ++c) {
+    const Eigen::MatrixXd factor = Eigen::LLT<Eigen::MatrixXd>(result.mixture.component(c).covariance).matrixL();
+    for (int j = 0; j < factor.rows(); ++j) EXPECT_GE(factor(j, j), 0.3 * (1.0 - 1e-6)) << "component " << c;
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(AllFitters, FitterConformance,

@@ -3,6 +3,7 @@
 #include <ceres/ceres.h>
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "wsd/core/timing.h"
@@ -57,6 +58,15 @@ GaussianMixture CeresFitter::Fit(const MomentSet& target, const GaussianMixture&
   std::vector<double*> blocks;
   for (int c = 0; c < residual.components(); ++c) blocks.push_back(params.data() + c * residual.block_size());
   problem.AddResidualBlock(&cost, nullptr, blocks);
+  if (options_.min_cholesky_diagonal > 0.0) {
+    const double floor = std::log(options_.min_cholesky_diagonal);
+    for (double* block : blocks) {
+      for (int offset : residual.LogDiagonalOffsets()) {
+        block[offset] = std::max(block[offset], floor);  // start inside the feasible set
+        problem.SetParameterLowerBound(block, offset, floor);
+      }
+    }
+  }
   ceres::Solver::Options solver_options;
   solver_options.trust_region_strategy_type = dogleg_ ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
   // LM: conjugate gradients on the normal equations with a per-component block-Jacobi

@@ -32,6 +32,10 @@ std::unique_ptr<MixtureFitter> MixtureFitter::Create(const std::string& name, co
   if (options.max_evaluations < 1) {
     throw InputError(options.source, options.key_prefix + "max_evaluations", ToText(options.max_evaluations), "must be >= 1");
   }
+  if (!(options.min_cholesky_diagonal >= 0.0 && options.min_cholesky_diagonal < 1.0)) {
+    throw InputError(options.source, options.key_prefix + "min_cholesky_diagonal", ToText(options.min_cholesky_diagonal),
+                     "must be in [0, 1) (standardised coordinates)");
+  }
   if (!(options.function_tolerance > 0.0)) {
     throw InputError(options.source, options.key_prefix + "function_tolerance", ToText(options.function_tolerance), "must be > 0");
   }

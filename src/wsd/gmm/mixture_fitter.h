@@ -24,6 +24,12 @@ struct FitOptions {
   int max_iterations = 200;           // ceres: solver iterations; nlopt gradient-based: evaluations
   int max_evaluations = 20000;        // nlopt derivative-free: objective evaluations
   double function_tolerance = 1e-12;  // stop when F changes by less than this fraction
+  // Lower bound on every diagonal entry L_jj of a component's Cholesky factor, in the fit's
+  // coordinates (standardised in AGM-HOM, where the workspace covariance is I), imposed as a bound
+  // on log L_jj by every fitter. Without it a fit can match the moments with a component collapsed
+  // onto a line (seen: nlopt:LD_SLSQP on planar-3 at order 4, variances ~1e-14 and a held-out
+  // log-likelihood of −4e11). 0 disables the bound.
+  double min_cholesky_diagonal = 1e-2;
   // Where the options came from, for error messages (a file or "command line", key prefix).
   std::string source = "command line";
   std::string key_prefix = "--";

@@ -93,6 +93,12 @@ class MomentResidual {
 
   // The parameter vector of a mixture of this dimension and size, and back.
   Eigen::VectorXd Encode(const GaussianMixture& mixture) const;
+  // Positions, within one block, of the log L_jj entries (j = 0 … r − 1).
+  std::vector<int> LogDiagonalOffsets() const {
+    std::vector<int> offsets;
+    for (int i = 0; i < dim_; ++i) offsets.push_back(1 + dim_ + i * (i + 1) / 2 + i);
+    return offsets;
+  }
   GaussianMixture Decode(const double* params) const;
 
  private:

@@ -2,6 +2,10 @@
 
 #include <nlopt.h>
 
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
 #include "wsd/core/errors.h"
 #include "wsd/core/timing.h"
 #include "wsd/gmm/moment_residual.h"
@@ -67,6 +71,18 @@ GaussianMixture NloptFitter::Fit(const MomentSet& target, const GaussianMixture&
   nlopt_set_xtol_rel(opt, 1e-12);
   nlopt_set_maxeval(opt, gradient_based ? options_.max_iterations : options_.max_evaluations);
   nlopt_set_initial_step1(opt, 0.05);  // parameters are O(1) in standardised coordinates
+  if (options_.min_cholesky_diagonal > 0.0) {
+    const double floor = std::log(options_.min_cholesky_diagonal);
+    std::vector<double> lower(n, -HUGE_VAL);
+    for (int c = 0; c < residual.components(); ++c) {
+      for (int offset : residual.LogDiagonalOffsets()) {
+        const int index = c * residual.block_size() + offset;
+        lower[index] = floor;
+        params[index] = std::max(params[index], floor);  // start inside the feasible set
+      }
+    }
+    nlopt_set_lower_bounds(opt, lower.data());
+  }
   const double initial_value = residual.Objective(params.data());
   double final_value = initial_value;
   const nlopt_result result = nlopt_optimize(opt, params.data(), &final_value);
