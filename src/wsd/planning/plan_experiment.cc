@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -306,6 +306,7 @@ int RunPlanExperiment(const PlanExperiment& experiment, const std::string& out_d
     const TaskPlaneModel& plane = *experiment.plane;
     summary["task_plane"] = {{"plane_z", plane.options().plane_z}, {"rho_min", plane.rho_min()},
                              {"rho_max", plane.rho_max()}, {"psi_start", plane.start().psi},
+                             {"psi_min", plane.psi_min()}, {"psi_max", plane.psi_max()},
                              {"rho_start", plane.start().rho}};
   }
   Json obstacles = Json::array();

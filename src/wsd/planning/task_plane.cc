@@ -1,5 +1,6 @@
 #include "wsd/planning/task_plane.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "wsd/core/errors.h"
@@ -28,6 +29,16 @@ TaskPlaneModel::TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& optio
   Vector6d joints;
   while (rho_min_ - kScanStep > 0.0 && Joints({start_.psi, rho_min_ - kScanStep}, &joints)) rho_min_ -= kScanStep;
   while (Joints({start_.psi, rho_max_ + kScanStep}, &joints)) rho_max_ += kScanStep;
+  constexpr double kTurnStep = 0.01;
+  psi_min_ = psi_max_ = start_.psi;
+  for (int j = 0; j < 16; ++j) {
+    const double rho = rho_min_ + (rho_max_ - rho_min_) * (j + 0.5) / 16.0;
+    double low = start_.psi, high = start_.psi;
+    while (low - kTurnStep >= start_.psi - 2.0 * M_PI && Joints({low - kTurnStep, rho}, &joints)) low -= kTurnStep;
+    while (high + kTurnStep <= start_.psi + 2.0 * M_PI && Joints({high + kTurnStep, rho}, &joints)) high += kTurnStep;
+    psi_min_ = std::min(psi_min_, low);
+    psi_max_ = std::max(psi_max_, high);
+  }
   for (int i = 0; i < 24 && !refine_; ++i) {
     for (int j = 0; j < 16 && !refine_; ++j) {
       const PolarState state{start_.psi + 2.0 * M_PI * i / 24.0, rho_min_ + (rho_max_ - rho_min_) * (j + 0.5) / 16.0};

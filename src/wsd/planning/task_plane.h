@@ -55,11 +55,12 @@ class TaskPlaneModel {
   const TaskPlaneOptions& options() const { return options_; }
   PolarState start() const { return start_; }
   // State bounds: ρ over the reachable interval around ρ_start (IK success and joint limits at
-  // ψ_start, scanned every 1 mm), ψ within ψ_start ± 2π.
+  // ψ_start, scanned every 1 mm); ψ over the widest interval around ψ_start (within ± 2π) that
+  // the joint limits allow at any of 16 radii in [ρ_min, ρ_max], scanned every 0.01 rad.
   double rho_min() const { return rho_min_; }
   double rho_max() const { return rho_max_; }
-  double psi_min() const { return start_.psi - 2.0 * M_PI; }
-  double psi_max() const { return start_.psi + 2.0 * M_PI; }
+  double psi_min() const { return psi_min_; }
+  double psi_max() const { return psi_max_; }
 
   Eigen::Vector3d Point(const PolarState& state) const;
   // IK on the start branch with the representatives above; false if unreachable or out of limits.
@@ -84,7 +85,7 @@ class TaskPlaneModel {
   Eigen::Isometry3d start_pose_;
   double theta6_sign_ = 1.0;
   PolarState start_;
-  double rho_min_ = 0.0, rho_max_ = 0.0;
+  double rho_min_ = 0.0, rho_max_ = 0.0, psi_min_ = 0.0, psi_max_ = 0.0;
 };
 
 }  // namespace wsd
