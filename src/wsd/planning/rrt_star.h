@@ -6,8 +6,8 @@
 // reproduces a run.
 //
 // The tree grows for `iterations` RRT* iterations; every `record_every` iterations the current
-// best path's J1 and J2 (J2 under `record_j2`, node sums over the path's motions) and the planner's
-// own best cost are recorded. The best cost never increases (RRT* only accepts improvements).
+// best path's J1 and J2 (J2 under `record_j2` in its own form, summed over the path's motions) and
+// the planner's own best cost are recorded. The best cost never increases (RRT* only accepts improvements).
 #pragma once
 
 #include <Eigen/Core>
