@@ -2,12 +2,13 @@
 // and in joint space. The objective only supplies motion costs (objectives.h), so a difference
 // between J1 and J2 results comes from the cost alone. Planner settings: range (steering step δ,
 // θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s − θ_p‖ in the state metric), goal bias, rewiring within the
-// ball r = min(range, r_RRT* (log n / n)^(1/d)) (Karaman & Frazzoli), delayed collision checking, exact (linear) nearest neighbours; sampling is seeded, so a seed
-// reproduces a run.
+// ball r = min(range, r_RRT* (log n / n)^(1/d)) (Karaman & Frazzoli), delayed collision checking,
+// exact (linear) nearest neighbours; sampling is seeded, so a seed reproduces a run.
 //
 // The tree grows for `iterations` RRT* iterations; every `record_every` iterations the current
 // best path's J1 and J2 (J2 under `record_j2` in its own form, summed over the path's motions) and
-// the planner's own best cost are recorded. The best cost never increases (RRT* only accepts improvements).
+// the planner's own best cost are recorded. The best cost never increases (RRT* only accepts
+// improvements).
 #pragma once
 
 #include <Eigen/Core>
