@@ -1,18 +1,39 @@
 #!/usr/bin/env bash
 # The main job: set-up and build as test.sh does, then run the experiments and draw their
-# figures. Each experiment writes results/<experiment>/<UTC stamp>/ (rows.csv, meta.json, plots).
+# figures. Each experiment writes results/<experiment>/<UTC stamp>/ (rows.csv or summary.json,
+# meta.json, per-run artifacts and PNG figures). A single experiment: scripts/reproduce.sh NAME.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 bash scripts/setup.sh
 wsd=${WSD_BUILD_DIR:-build}/bin/wsd
+python=/usr/bin/python3
+stamp=$(date -u +%Y%m%dT%H%M%SZ)
+only=${1:-}
+failed=0
 
-run_experiment() {  # run_experiment NAME PLOT_SCRIPT
-  local name=$1 plot=$2 out
-  out=results/$name/$(date -u +%Y%m%dT%H%M%SZ)
+# run_experiment NAME: runs experiments/NAME/experiment.yaml into results/NAME/<stamp>; prints the folder.
+run_experiment() {
+  local name=$1 out=results/$1/$stamp
   echo "== $name -> $out" >&2
-  "$wsd" run "experiments/$name/experiment.yaml" --out "$out"
-  /usr/bin/python3 "$plot" "$out"
-  echo "== $name: results in $out" >&2
+  "$wsd" run "experiments/$name/experiment.yaml" --out "$out" >&2 || { echo "== $name: some runs failed (see rows)" >&2; failed=1; }
+  echo "$out"
 }
 
-run_experiment moment_accuracy plotting/moment_accuracy.py
+if [ -z "$only" ] || [ "$only" = moment_accuracy ]; then
+  out=$(run_experiment moment_accuracy)
+  $python plotting/moment_accuracy.py "$out" >&2
+fi
+if [ -z "$only" ] || [ "$only" = density_accuracy ]; then
+  out=$(run_experiment density_accuracy)
+  $python plotting/density_accuracy.py "$out" >&2
+  $python plotting/density_fig1.py "$out/fig1_components.png" >&2
+  $python plotting/density_fig2.py "$wsd" "$out/fig2_planar.png" >&2
+fi
+if [ -z "$only" ] || [ "$only" = pass_ur10e ]; then
+  out=$(run_experiment pass_ur10e)
+  $python plotting/pass_density.py "$out" >&2
+  $python plotting/pass_trees.py "$out" 1 >&2
+  $python plotting/pass_tracking.py "$out" 1 >&2
+fi
+echo "results are in results/*/$stamp" >&2
+exit $failed
