@@ -11,24 +11,15 @@
 namespace wsd {
 namespace {
 
-Obstacle Box(double x, double y, double w, double h) {
-  Obstacle box;
-  box.type = Obstacle::Type::kBox;
-  box.center = Eigen::Vector2d(x, y);
-  box.size = Eigen::Vector2d(w, h);
-  return box;
-}
-
 // The PASS task with the assumed scene of experiments/pass_ur10e.
 const TaskPlaneModel& PassPlane() {
   static const TaskPlaneModel plane = [] {
     TaskPlaneOptions options;
     options.plane_z = 0.4452;
     options.start_joints = Ur10eStartJoints();
-    Obstacle column;
-    column.radius = 0.3;
     return TaskPlaneModel(ResolveRobot("ur10e"), options,
-                          Scene({column, Box(0, -0.95, 0.6, 0.5), Box(0, 1.05, 0.5, 0.4), Box(-0.75, 0.75, 0.35, 0.35)}));
+                          Scene({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5),
+                                 Obstacle::Box(0, 1.05, 0.5, 0.4), Obstacle::Box(-0.75, 0.75, 0.35, 0.35)}));
   }();
   return plane;
 }

@@ -2,53 +2,21 @@
 // and the value, and no output file left behind.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
+
+#include "cli_harness.h"
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
+using wsd::cli_test::CliFixture;
+using wsd::cli_test::Outcome;
+using wsd::cli_test::RunWsd;
 
-Outcome RunWsd(const std::string& arguments) {
-  const std::string command = std::string(WSD_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
-
-class CliTest : public ::testing::Test {
+class CliTest : public CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wsd_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Write(const std::string& name, const std::string& text) {
-    const std::string path = (dir_ / name).string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  // Exit code 2, exactly one line, and every fragment in it.
-  void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) {
-    const Outcome outcome = RunWsd(arguments);
-    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
-    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
-    for (const std::string& fragment : fragments)
-      EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
-  }
-  std::filesystem::path dir_;
+  CliTest() : CliFixture("wsd_cli_") {}
 };
 
 const char* kGoodRobot = "name: arm\nconvention: planar\njoints:\n  - {length: 0.5, limits: [-90, 90]}\n";

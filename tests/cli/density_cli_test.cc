@@ -5,34 +5,20 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
-#include <array>
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
+#include "cli_harness.h"
 #include "wsd/gmm/gaussian_mixture.h"
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;
-};
-
-// Runs `wsd ARGUMENTS`; stdout only, or stdout and stderr together when `merge_stderr`.
-Outcome RunWsd(const std::string& arguments, bool merge_stderr = true) {
-  const std::string command = std::string(WSD_BINARY) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using wsd::cli_test::CliFixture;
+using wsd::cli_test::Outcome;
+using wsd::cli_test::RunWsd;
 
 // The value of a `name value` metrics line, NaN if absent.
 double Metric(const std::string& output, const std::string& name) {
@@ -43,27 +29,15 @@ double Metric(const std::string& output, const std::string& name) {
   return NAN;
 }
 
-class DensityCliTest : public ::testing::Test {
+class DensityCliTest : public CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wsd_density_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
+  DensityCliTest() : CliFixture("wsd_density_cli_") {}
   std::string Out() const { return (dir_ / "mixture.json").string(); }
-  // Exit code 2, exactly one line containing every fragment, and no mixture file written.
-  void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) {
-    const Outcome outcome = RunWsd("density " + arguments + " --out " + Out());
-    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
-    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
-    for (const std::string& fragment : fragments) {
-      EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
-    }
+  // `wsd density ARGUMENTS --out Out()`: the one-line error, and no mixture file written.
+  void ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) const {
+    CliFixture::ExpectBadInput("density " + arguments + " --out " + Out(), fragments);
     EXPECT_FALSE(std::filesystem::exists(Out())) << arguments;
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(DensityCliTest, UnknownFitterListsTheValidOnes) {

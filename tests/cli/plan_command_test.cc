@@ -2,31 +2,19 @@
 // file, key and value and no output folder; an unreached goal is a status in summary.json.
 #include <gtest/gtest.h>
 
-#include <array>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
-#include <sys/wait.h>
+#include <vector>
+
+#include "cli_harness.h"
 
 namespace {
 
-struct Outcome {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-Outcome RunWsd(const std::string& arguments) {
-  const std::string command = std::string(WSD_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
-}
+using wsd::cli_test::CliFixture;
+using wsd::cli_test::Outcome;
+using wsd::cli_test::RunWsd;
 
 // A small PASS-like task: uniform density (no fit), few iterations.
 std::string Config(const std::string& obstacles = "[{type: disc, center: [0.0, 0.0], radius: 0.30}]",
@@ -40,33 +28,18 @@ std::string Config(const std::string& obstacles = "[{type: disc, center: [0.0, 0
          "trajectory: {simulate: false}\n";
 }
 
-class PlanCommandTest : public ::testing::Test {
+class PlanCommandTest : public CliFixture {
  protected:
-  void SetUp() override {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("wsd_plan_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    std::filesystem::remove_all(dir_);
-    std::filesystem::create_directories(dir_);
-  }
-  void TearDown() override { std::filesystem::remove_all(dir_); }
-  std::string Write(const std::string& text) {
-    const std::string path = (dir_ / "plan.yaml").string();
-    std::ofstream(path) << text;
-    return path;
-  }
-  void ExpectBadInput(const std::string& config, const std::vector<std::string>& fragments) {
-    const std::string path = Write(config);
+  PlanCommandTest() : CliFixture("wsd_plan_") {}
+  std::string WriteConfig(const std::string& text) const { return Write("plan.yaml", text); }
+  // The one-line error also names the config file, and no output folder is left.
+  void ExpectBadInput(const std::string& config, const std::vector<std::string>& fragments) const {
+    const std::string path = WriteConfig(config);
     const std::string out = (dir_ / "out").string();
-    const Outcome outcome = RunWsd("plan --config " + path + " --out " + out);
-    EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
-    EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
-    for (const std::string& fragment : fragments) {
-      EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
-    }
+    const Outcome outcome = CliFixture::ExpectBadInput("plan --config " + path + " --out " + out, fragments);
     EXPECT_NE(outcome.output.find(path), std::string::npos) << outcome.output;
     EXPECT_FALSE(std::filesystem::exists(out));
   }
-  std::filesystem::path dir_;
 };
 
 TEST_F(PlanCommandTest, StartInCollision) {
@@ -92,7 +65,7 @@ TEST_F(PlanCommandTest, UnknownObstacleType) {
 
 TEST_F(PlanCommandTest, UnreachedGoalIsAStatusNotAnError) {
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("plan --config " + Write(Config("[]", "{center: [1.28, 0.17], radius: 0.1}",
+  const Outcome outcome = RunWsd("plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}",
                                                                  "[{name: j1, cost: j1}]", 5)) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   std::ifstream file(out + "/summary.json");
@@ -105,7 +78,7 @@ TEST_F(PlanCommandTest, UnreachedGoalIsAStatusNotAnError) {
 
 TEST_F(PlanCommandTest, RunDispatchesPlanExperiments) {
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("run " + Write(Config()) + " --out " + out);
+  const Outcome outcome = RunWsd("run " + WriteConfig(Config()) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   for (const char* file : {"/summary.json", "/meta.json", "/path_j1_1.csv", "/tree_j2_1.csv", "/costs_j2_1.csv",
                            "/density_plane.csv"}) {

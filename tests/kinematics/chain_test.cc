@@ -9,14 +9,8 @@
 namespace wsd {
 namespace {
 
-Chain Preset(const std::string& name) {
-  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(MakePreset(name, &chain));
-  return chain;
-}
-
 TEST(ChainTest, Ur10eStartConfigurationPutsFlangeAtPaperPoint) {
-  const Eigen::Isometry3d pose = Preset("ur10e").Pose(Ur10eStartJoints());
+  const Eigen::Isometry3d pose = ResolveRobot("ur10e").Pose(Ur10eStartJoints());
   EXPECT_NEAR(pose.translation().x(), -1.2846, 1e-4);
   EXPECT_NEAR(pose.translation().y(), -0.1742, 1e-4);
   EXPECT_NEAR(pose.translation().z(), 0.4452, 1e-4);
@@ -25,7 +19,7 @@ TEST(ChainTest, Ur10eStartConfigurationPutsFlangeAtPaperPoint) {
 
 TEST(ChainTest, PlanarForwardKinematicsMatchesHandComputation) {
   // Two links of 0.5 m: x = −ℓ1 sin θ1 − ℓ2 sin(θ1 + θ2), y = ℓ1 cos θ1 + ℓ2 cos(θ1 + θ2).
-  const Chain chain = Preset("planar-2");
+  const Chain chain = ResolveRobot("planar-2");
   const double t1 = 0.3, t2 = -1.1;
   Eigen::VectorXd q(2);
   q << t1, t2;
@@ -40,7 +34,7 @@ TEST(ChainTest, PlanarForwardKinematicsMatchesHandComputation) {
 TEST(ChainTest, JacobianMatchesFiniteDifferences) {
   Xoshiro256 random(7);
   for (const char* name : {"ur10e", "planar-3"}) {
-    const Chain chain = Preset(name);
+    const Chain chain = ResolveRobot(name);
     Eigen::VectorXd q(chain.dof());
     for (int i = 0; i < chain.dof(); ++i) q[i] = -M_PI + 2 * M_PI * random.Uniform();
     const auto jacobian = chain.Jacobian(q);
@@ -62,7 +56,7 @@ TEST(ChainTest, JacobianMatchesFiniteDifferences) {
 
 TEST(ChainTest, ManipulabilityOfTwoLinkArmIsClosedForm) {
   // Planar 2R with lengths ℓ1, ℓ2: √det(JJᵀ) = ℓ1 ℓ2 |sin θ2|.
-  const Chain chain = Preset("planar-2");
+  const Chain chain = ResolveRobot("planar-2");
   Eigen::VectorXd q(2);
   q << 0.4, 0.9;
   const Eigen::MatrixXd jacobian = chain.TaskJacobian(q);
@@ -75,7 +69,7 @@ TEST(ChainTest, ManipulabilityOfTwoLinkArmIsClosedForm) {
 TEST(ChainTest, BatchForwardKinematicsMatchesScalar) {
   Xoshiro256 random(3);
   for (const char* name : {"ur10e", "planar-5"}) {
-    const Chain chain = Preset(name);
+    const Chain chain = ResolveRobot(name);
     const int count = 37;
     std::vector<double> theta(chain.dof() * count), x(count), y(count), z(count);
     for (double& angle : theta) angle = -2 * M_PI + 4 * M_PI * random.Uniform();

@@ -10,15 +10,9 @@
 namespace wsd {
 namespace {
 
-Chain Preset(const std::string& name) {
-  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
-  EXPECT_TRUE(MakePreset(name, &chain));
-  return chain;
-}
-
 TEST(MonteCarloBackendTest, StandardErrorsAreCalibrated) {
   // Over independent seeds, z = (m̂ − m) / stderr must have mean ≈ 0 and variance ≈ 1.
-  const Chain chain = Preset("planar-3");
+  const Chain chain = ResolveRobot("planar-3");
   const MomentSet exact = ExactBackend().Compute(chain, 3).moments;
   double sum = 0.0, square = 0.0;
   int count = 0;
@@ -37,7 +31,7 @@ TEST(MonteCarloBackendTest, StandardErrorsAreCalibrated) {
 }
 
 TEST(MonteCarloBackendTest, ResultDependsOnSeedNotOnThreadCount) {
-  const Chain chain = Preset("ur10e");
+  const Chain chain = ResolveRobot("ur10e");
   setenv("WSD_THREADS", "1", 1);
   const MomentSet one = MonteCarloBackend(300000, 9, Sampler::kPseudo).Compute(chain, 2).moments;
   setenv("WSD_THREADS", "3", 1);
@@ -51,7 +45,7 @@ TEST(MonteCarloBackendTest, ResultDependsOnSeedNotOnThreadCount) {
 TEST(MonteCarloBackendTest, SobolIsUnbiasedAndMoreAccurateThanPseudo) {
   // Randomised QMC: averaged over shifts it is unbiased, and its spread over shifts is well below
   // the pseudo-random stderr at the same N.
-  const Chain chain = Preset("planar-2");
+  const Chain chain = ResolveRobot("planar-2");
   const MomentSet exact = ExactBackend().Compute(chain, 2).moments;
   const int index = exact.basis().Index(0, 2);
   double mean = 0.0, square = 0.0;
@@ -68,7 +62,7 @@ TEST(MonteCarloBackendTest, SobolIsUnbiasedAndMoreAccurateThanPseudo) {
 }
 
 TEST(MonteCarloBackendTest, SampleWorkspaceMatchesExactMean) {
-  const Chain chain = Preset("ur10e");
+  const Chain chain = ResolveRobot("ur10e");
   const Eigen::MatrixXd points = SampleWorkspace(chain, 400000, 3);
   const MomentSet exact = ExactBackend().Compute(chain, 2).moments;
   const Eigen::VectorXd mean = points.colwise().mean();

@@ -11,21 +11,6 @@
 namespace wsd {
 namespace {
 
-Obstacle Box(double x, double y, double w, double h) {
-  Obstacle box;
-  box.type = Obstacle::Type::kBox;
-  box.center = Eigen::Vector2d(x, y);
-  box.size = Eigen::Vector2d(w, h);
-  return box;
-}
-
-Obstacle Disc(double x, double y, double r) {
-  Obstacle disc;
-  disc.center = Eigen::Vector2d(x, y);
-  disc.radius = r;
-  return disc;
-}
-
 TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, Vector6d start = Ur10eStartJoints()) {
   TaskPlaneOptions options;
   options.plane_z = ResolveRobot("ur10e").Position(start).z();
@@ -72,8 +57,8 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) 
 }
 
 TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
-  const TaskPlaneModel plane = Plane({Disc(0, 0, 0.3), Box(0, -0.95, 0.6, 0.5), Box(0, 1.05, 0.5, 0.4),
-                                      Box(-0.75, 0.75, 0.35, 0.35)});
+  const TaskPlaneModel plane = Plane({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5),
+                                      Obstacle::Box(0, 1.05, 0.5, 0.4), Obstacle::Box(-0.75, 0.75, 0.35, 0.35)});
   auto field = std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
   const NormalisedDensity density(field, 0.0);
   ObjectiveSpec j2;
@@ -92,9 +77,9 @@ TEST(RrtStarTest, GoalIsReachableGoingAroundTheBaseBothWays) {
   start[5] -= M_PI;
   RrtStarOptions options;
   options.iterations = 2000;
-  const Obstacle column = Disc(0, 0, 0.3);
+  const Obstacle column = Obstacle::Disc(0, 0, 0.3);
   for (double side : {1.0, -1.0}) {
-    const TaskPlaneModel plane = Plane({column, Box(0.0, side * 0.8, 0.2, 1.2)}, start);
+    const TaskPlaneModel plane = Plane({column, Obstacle::Box(0.0, side * 0.8, 0.2, 1.2)}, start);
     const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
     ExpectValidReachingPath(plane, PassGoal(), result);
     // Blocking +y forces the way through −y: the azimuth increases (θ1 up), and vice versa.
@@ -118,7 +103,7 @@ TEST(RrtStarTest, JointSpaceReachesTheGoalInFreeAndClutteredScenes) {
   options.range = 0.3;
   for (const bool cluttered : {false, true}) {
     Scene scene;
-    if (cluttered) scene = Scene({Box(0.0, 0.6, 0.2, 0.5), Disc(0.5, -0.5, 0.15)});
+    if (cluttered) scene = Scene({Obstacle::Box(0.0, 0.6, 0.2, 0.5), Obstacle::Disc(0.5, -0.5, 0.15)});
     ASSERT_FALSE(scene.ChainInCollision(chain, start));
     const PlanResult result =
         PlanInJointSpace({chain, scene, start, goal, 0.01}, ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 4);

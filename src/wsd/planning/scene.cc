@@ -21,6 +21,22 @@ double ReadPositive(const ConfigNode& node) {
 
 }  // namespace
 
+Obstacle Obstacle::Box(double x, double y, double width, double height) {
+  Obstacle box;
+  box.type = Type::kBox;
+  box.center = Eigen::Vector2d(x, y);
+  box.size = Eigen::Vector2d(width, height);
+  return box;
+}
+
+Obstacle Obstacle::Disc(double x, double y, double radius) {
+  Obstacle disc;
+  disc.type = Type::kDisc;
+  disc.center = Eigen::Vector2d(x, y);
+  disc.radius = radius;
+  return disc;
+}
+
 bool Obstacle::Contains(const Eigen::Vector2d& point) const {
   if (type == Type::kDisc) return (point - center).norm() <= radius;
   return ((point - center).cwiseAbs() - 0.5 * size).maxCoeff() <= 0.0;

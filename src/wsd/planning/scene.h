@@ -25,6 +25,10 @@ struct Obstacle {
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  // box: width (x) and height (y)
   double radius = 0.0;                               // disc
 
+  // Named constructors, so a box cannot be left with the default disc type.
+  static Obstacle Box(double x, double y, double width, double height);
+  static Obstacle Disc(double x, double y, double radius);
+
   bool Contains(const Eigen::Vector2d& point) const;
   // The segment a–b touches the obstacle (Liang–Barsky clipping for boxes, point–segment
   // distance for discs).

@@ -1,0 +1,79 @@
+// Shared harness for the command-line tests: runs the real `wsd` binary (WSD_BINARY, defined for
+// wsd_cli_tests only), gives each test a fresh temporary folder, and checks the bad-input contract
+// (exit code 2, exactly one line, naming every expected fragment). Header-only.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+#include <utility>
+#include <vector>
+
+namespace wsd::cli_test {
+
+struct Outcome {
+  int exit_code;
+  std::string output;  // stdout, and stderr too when merged
+};
+
+// Runs `wsd ARGUMENTS`; stdout and stderr together when `merge_stderr`, else stdout only.
+inline Outcome RunWsd(const std::string& arguments, bool merge_stderr = true) {
+  const std::string command = std::string(WSD_BINARY) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WEXITSTATUS(status), output};
+}
+
+// Exit code 2, exactly one line, and every fragment in it.
+inline void ExpectOneLineError(const Outcome& outcome, const std::vector<std::string>& fragments) {
+  EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
+  EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
+  for (const std::string& fragment : fragments) {
+    EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
+  }
+}
+
+// A fixture with an empty folder `dir_` = <temp>/<prefix><test name>, removed after the test.
+class CliFixture : public ::testing::Test {
+ protected:
+  explicit CliFixture(std::string prefix) : prefix_(std::move(prefix)) {}
+
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           (prefix_ + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+
+  // Writes `text` to dir_/name and returns the path.
+  std::string Write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir_ / name).string();
+    std::ofstream(path) << text;
+    return path;
+  }
+
+  // Runs `wsd ARGUMENTS` (stderr merged) and expects the one-line bad-input error; returns the
+  // outcome for further checks.
+  Outcome ExpectBadInput(const std::string& arguments, const std::vector<std::string>& fragments) const {
+    const Outcome outcome = RunWsd(arguments);
+    ExpectOneLineError(outcome, fragments);
+    return outcome;
+  }
+
+  std::filesystem::path dir_;
+
+ private:
+  std::string prefix_;
+};
+
+}  // namespace wsd::cli_test
