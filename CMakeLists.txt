@@ -34,9 +34,12 @@ if(WSD_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -Wno-maybe-uninitialized -fopenmp-simd)
+add_compile_options(-Wall -Wextra -Wno-unused-parameter -fopenmp-simd)
 if(WSD_NATIVE)
   add_compile_options(-march=native)
+  # GCC 12 reports false positives inside its own AVX-512 intrinsics when it inlines Eigen's
+  # vectorised kernels (uninitialised '__Y', array bounds of a Vector3d load).
+  add_compile_options(-Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
 endif()
 
 # The git commit and build description recorded in every results folder's meta.json.
