@@ -34,7 +34,9 @@ TEST(SceneTest, SegmentTestsAgreeWithDenseSampling) {
       const bool exact = obstacle.IntersectsSegment(a, b);
       hits += exact;
       // Dense sampling can only miss grazing contacts, never invent one.
-      if (SampledIntersection(obstacle, a, b)) EXPECT_TRUE(exact) << trial;
+      if (SampledIntersection(obstacle, a, b)) {
+        EXPECT_TRUE(exact) << trial;
+      }
     }
   }
   EXPECT_GT(hits, 50);

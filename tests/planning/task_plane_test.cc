@@ -63,7 +63,9 @@ TEST(TaskPlaneTest, TurningAboutTheBaseChangesOnlyTheFirstAndLastJoint) {
   }
   // The same point one sheet over is a different configuration (θ1 differs by 2π) — or out of limits.
   Vector6d other;
-  if (plane.Joints({state.psi + 2.0 * M_PI, state.rho}, &other)) EXPECT_NEAR(other[0] - base[0], 2.0 * M_PI, 1e-9);
+  if (plane.Joints({state.psi + 2.0 * M_PI, state.rho}, &other)) {
+    EXPECT_NEAR(other[0] - base[0], 2.0 * M_PI, 1e-9);
+  }
 }
 
 TEST(TaskPlaneTest, MotionsAreSampledAtTheResolutionAndStopAtObstacles) {
