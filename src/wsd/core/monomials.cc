@@ -23,12 +23,6 @@ MonomialBasis::MonomialBasis(int dim, int order) : dim_(dim), order_(order) {
   degree_begin_.push_back(size());
 }
 
-int MonomialBasis::Index(const Exponent& k) const {
-  if (k[0] < 0 || k[1] < 0 || k[2] < 0 || Degree(k) > order_) return -1;
-  const int side = order_ + 1;
-  return table_[(k[0] * side + k[1]) * side + k[2]];
-}
-
 int MonomialBasis::Count(int dim, int order) {
   return static_cast<int>(Binomial(order + dim, dim) + 0.5);
 }

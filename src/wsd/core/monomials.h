@@ -24,7 +24,11 @@ class MonomialBasis {
   const Exponent& exponent(int index) const { return exponents_[index]; }
   const std::vector<Exponent>& exponents() const { return exponents_; }
   // Index of x^k; -1 when |k| > order or k has a component beyond dim.
-  int Index(const Exponent& k) const;
+  int Index(const Exponent& k) const {
+    if (k[0] < 0 || k[1] < 0 || k[2] < 0 || k[0] + k[1] + k[2] > order_) return -1;
+    const int side = order_ + 1;
+    return table_[(k[0] * side + k[1]) * side + k[2]];
+  }
   int Index(int kx, int ky, int kz = 0) const { return Index(Exponent{kx, ky, kz}); }
   // The indices [begin, end) of the monomials of degree d.
   int DegreeBegin(int d) const { return degree_begin_[d]; }

@@ -8,6 +8,24 @@
 
 namespace wsd {
 
+namespace {
+
+// Row n of Pascal's triangle, C(n, 0 … n), for n <= 2·kMaxMomentOrder.
+const double* BinomialRow(int n) {
+  static const auto table = [] {
+    std::vector<std::vector<double>> rows;
+    for (int row = 0; row <= 2 * kMaxMomentOrder; ++row) {
+      std::vector<double> values(row + 1);
+      for (int j = 0; j <= row; ++j) values[j] = Binomial(row, j);
+      rows.push_back(values);
+    }
+    return rows;
+  }();
+  return table[n].data();
+}
+
+}  // namespace
+
 MomentSet AffineMoments(const MomentSet& p, const Eigen::MatrixXd& A, const Eigen::VectorXd& t) {
   const int dim = p.dim();
   WSD_CHECK(A.rows() == dim && A.cols() == dim && t.size() == dim, "affine map of the wrong size");
@@ -42,7 +60,8 @@ MomentSet AffineMoments(const MomentSet& p, const Eigen::MatrixXd& A, const Eige
 void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::VectorXd* moments) {
   if (t == 0.0) return;
   const int order = basis.order();
-  std::vector<double> powers(order + 1, 1.0);
+  double powers[2 * kMaxMomentOrder + 1];
+  powers[0] = 1.0;
   for (int i = 1; i <= order; ++i) powers[i] = powers[i - 1] * t;
   Eigen::VectorXd& m = *moments;
   // Highest exponent along `axis` first, so each update reads only moments not yet overwritten.
@@ -50,10 +69,11 @@ void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::Vec
     Exponent k = basis.exponent(index);
     const int top = k[axis];
     if (top == 0) continue;
+    const double* binomial = BinomialRow(top);
     double sum = 0.0;
     for (int j = 0; j <= top; ++j) {
       k[axis] = j;
-      sum += Binomial(top, j) * powers[top - j] * m[basis.Index(k)];
+      sum += binomial[j] * powers[top - j] * m[basis.Index(k)];
     }
     m[index] = sum;
   }

@@ -13,11 +13,14 @@ MomentSet ChainMoments(const Chain& chain, int order, const CharacteristicTable&
   MomentSet moments(dim, order);
   const MonomialBasis& basis = moments.basis();
   Eigen::VectorXd& m = moments.values();
-  for (int index = 0; index < basis.size(); ++index) {  // the tool point is deterministic
+  double tool_powers[3][2 * kMaxMomentOrder + 1];  // the tool point is deterministic: m_k = tool^k
+  for (int axis = 0; axis < 3; ++axis) {
+    tool_powers[axis][0] = 1.0;
+    for (int e = 1; e <= order; ++e) tool_powers[axis][e] = tool_powers[axis][e - 1] * chain.tool()[axis];
+  }
+  for (int index = 0; index < basis.size(); ++index) {
     const Exponent& k = basis.exponent(index);
-    double value = 1.0;
-    for (int axis = 0; axis < dim; ++axis) value *= std::pow(chain.tool()[axis], k[axis]);
-    m[index] = value;
+    m[index] = tool_powers[0][k[0]] * tool_powers[1][k[1]] * tool_powers[2][k[2]];
   }
   std::vector<std::complex<double>> twist(order + 1);
   for (int i = chain.dof() - 1; i >= 0; --i) {
