@@ -11,26 +11,25 @@ stamp=$(date -u +%Y%m%dT%H%M%SZ)
 only=${1:-}
 failed=0
 
-# run_experiment NAME: runs experiments/NAME/experiment.yaml into results/NAME/<stamp>; prints the folder.
+# run_experiment NAME: runs experiments/NAME/experiment.yaml into out=results/NAME/<stamp>.
 run_experiment() {
-  local name=$1 out=results/$1/$stamp
-  echo "== $name -> $out" >&2
-  "$wsd" run "experiments/$name/experiment.yaml" --out "$out" >&2 || { echo "== $name: some runs failed (see rows)" >&2; failed=1; }
-  echo "$out"
+  out=results/$1/$stamp
+  echo "== $1 -> $out" >&2
+  "$wsd" run "experiments/$1/experiment.yaml" --out "$out" || { echo "== $1: some runs failed (see its records)" >&2; failed=1; }
 }
 
 if [ -z "$only" ] || [ "$only" = moment_accuracy ]; then
-  out=$(run_experiment moment_accuracy)
+  run_experiment moment_accuracy
   $python plotting/moment_accuracy.py "$out" >&2
 fi
 if [ -z "$only" ] || [ "$only" = density_accuracy ]; then
-  out=$(run_experiment density_accuracy)
+  run_experiment density_accuracy
   $python plotting/density_accuracy.py "$out" >&2
   $python plotting/density_fig1.py "$out/fig1_components.png" >&2
   $python plotting/density_fig2.py "$wsd" "$out/fig2_planar.png" >&2
 fi
 if [ -z "$only" ] || [ "$only" = pass_ur10e ]; then
-  out=$(run_experiment pass_ur10e)
+  run_experiment pass_ur10e
   $python plotting/pass_density.py "$out" >&2
   $python plotting/pass_trees.py "$out" 1 >&2
   $python plotting/pass_tracking.py "$out" 1 >&2

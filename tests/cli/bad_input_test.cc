@@ -114,6 +114,25 @@ backends: [exact, {name: monte-carlo, samples: [1000, 2000]}]
   EXPECT_EQ(rows, 2 * 2 * 3);
 }
 
+TEST_F(CliTest, RunRecordsUnsupportedChainsAndGoesOn) {
+  // cut-joint:4 has no rule for 8 joints: that row is `unsupported`, the sweep goes on and succeeds.
+  const std::string config = Write("experiment.yaml", R"(kind: moments
+robots: [planar-8, planar-2]
+orders: [2]
+backends: [cut-joint:4, exact]
+)");
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("run " + config + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream in(out + "/rows.csv");
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_NE(lines[1].find(",unsupported,"), std::string::npos) << lines[1];
+  EXPECT_NE(lines[1].find("8 joints"), std::string::npos) << lines[1];
+  for (int i = 2; i < 5; ++i) EXPECT_NE(lines[i].find(",ok,"), std::string::npos) << lines[i];
+}
+
 TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
   const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\nbackends: [exact, cut-magic]\n");
   const std::string out = (dir_ / "out").string();

@@ -162,7 +162,7 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
         if (item.orders.empty() || std::count(item.orders.begin(), item.orders.end(), order)) total += repetitions;
 
   const auto exact = MomentBackend::Create("exact");
-  int failures = 0;
+  int failures = 0, unsupported_runs = 0;
   for (const RobotCase& robot : robots) {
     for (int order : orders) {
       Stopwatch exact_clock;
@@ -195,6 +195,11 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
             row.insert(row.end(), {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time)});
             for (int d = 1; d <= max_order; ++d) row.push_back(d <= order ? CsvNumber(errors[d - 1]) : "");
             row.push_back(item.random ? CsvNumber(max_z) : "");
+          } catch (const InputError& unsupported) {  // the back end cannot serve this chain
+            status = "unsupported";
+            error = unsupported.what();
+            ++unsupported_runs;
+            row.resize(columns.size() - 2);
           } catch (const std::exception& failure) {
             status = "failed";
             error = failure.what();
@@ -211,7 +216,8 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
       }
     }
   }
-  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed)\n", context.out_dir.c_str(), done, failures);
+  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed, %d unsupported)\n", context.out_dir.c_str(), done,
+               failures, unsupported_runs);
   return failures ? 1 : 0;
 }
 

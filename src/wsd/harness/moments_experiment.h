@@ -18,6 +18,8 @@
 // rows.csv columns: experiment, robot, joints, order, backend, samples, sampler, cells,
 // angular_nodes, repetition, seed, evaluations, time_s, exact_time_s, err_1 … err_<max order>,
 // max_abs_z (max |m̂ − m| / stderr over moments with a standard error), status, error.
+// status: ok; unsupported (the back end cannot serve this chain, e.g. cut-joint:K has no rule for
+// that many joints — recorded, not a failure); failed (counted: the exit code is then 1).
 #pragma once
 
 #include "wsd/harness/experiment.h"
