@@ -29,7 +29,15 @@ struct FitOptions {
   // on log L_jj by every fitter. Without it a fit can match the moments with a component collapsed
   // onto a line (seen: nlopt:LD_SLSQP on planar-3 at order 4, variances ~1e-14 and a held-out
   // log-likelihood of −4e11). 0 disables the bound.
-  double min_cholesky_diagonal = 1e-2;
+  // Default 0.2 (was 1e-2), measured on held-out log-likelihood (AGM-HOM depth 2, ceres, 200k
+  // reference samples): ur10e order 6 −2.508 → −2.018 and order 8 −2.492 → −2.019 (order 4: −2.083
+  // either way; EM-36 −1.968), planar-8 order 8 −0.213 → −0.072, planar-3 order 8 −1.045 → −1.035;
+  // orders 2 and 4 unchanged on ur10e, planar-3 and planar-8 (the bound is inactive there), depth 3
+  // order 4 unchanged. At higher orders the under-determined fit otherwise matches the moments with
+  // a few needle-thin components that the held-out samples punish; 0.2 keeps every component at
+  // least a fifth of the workspace's spread along each Cholesky direction. 0.1: half the gain;
+  // 0.3–0.4: order 4 starts to move and ur10e order 6 falls back (−2.06, −2.09).
+  double min_cholesky_diagonal = 0.2;
   // Where the options came from, for error messages (a file or "command line", key prefix).
   std::string source = "command line";
   std::string key_prefix = "--";
