@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -56,6 +57,31 @@ TEST_F(DensityCliTest, BetaOutsideTheOpenUnitInterval) {
 }
 
 TEST_F(DensityCliTest, DepthZero) { ExpectBadInput("--robot ur10e --depth 0", {"--depth", "= 0", ">= 1"}); }
+
+TEST_F(DensityCliTest, IntegerOutOfRangeIsNotWrappedAround) {
+  ExpectBadInput("--robot ur10e --depth 4294967297", {"--depth", "4294967297", "out of range"});
+  ExpectBadInput("--robot ur10e --metrics --reference-samples 1e12", {"--reference-samples", "1000000000000"});
+}
+
+TEST_F(DensityCliTest, FlatWorkspaceHasNoDensity) {
+  // Every α = 0: the end effector stays on one plane, so the 3-D workspace is degenerate.
+  const std::string robot = Write("flat.yaml", "name: flat\nconvention: dh\njoints:\n"
+                                               "  - {d: 0.1, a: 0.5}\n  - {a: 0.4}\n");
+  for (const char* method : {"agm-hom", "gaussian", "em"})
+    ExpectBadInput("--robot " + robot + " --method " + method, {"--robot", "flat", "degenerate"});
+}
+
+TEST_F(DensityCliTest, RobotNameWithQuotesIsValidJson) {
+  const std::string robot = Write("arm.yaml", "name: 'my \"arm\"'\nconvention: dh\njoints:\n"
+                                              "  - {d: 0.1, a: 0.5, alpha: 90}\n  - {a: 0.4}\n");
+  const Outcome outcome = RunWsd("density --robot " + robot + " --method gaussian --out " + Out());
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream in(Out());
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_NO_THROW(wsd::GaussianMixture::FromJson(text.str(), Out()));
+  EXPECT_NE(text.str().find("my \\\"arm\\\""), std::string::npos) << text.str();
+}
 
 TEST_F(DensityCliTest, UnknownMethod) {
   ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});

@@ -117,6 +117,12 @@ long long ArgParser::Int(const std::string& name) const {
   Bad(name, text, "expected an integer");
 }
 
+int ArgParser::Int32(const std::string& name) const {
+  const long long value = Int(name);
+  if (value < -2147483647LL || value > 2147483647LL) Bad(name, String(name), "integer out of range");
+  return static_cast<int>(value);
+}
+
 double ArgParser::Double(const std::string& name) const {
   const std::string text = String(name);
   char* end = nullptr;

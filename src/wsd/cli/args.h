@@ -26,6 +26,7 @@ class ArgParser {
   bool FlagSet(const std::string& name) const;
   std::string String(const std::string& name) const;
   long long Int(const std::string& name) const;        // integer; "1e6" accepted when integral
+  int Int32(const std::string& name) const;            // an integer that fits in int, else an error
   double Double(const std::string& name) const;
   std::string Help() const;
 

@@ -2,6 +2,7 @@
 //             [--fitter NAME] [--beta B] [--components K] [--batches b] [--samples N] [--seed S]
 //             [--out FILE] [--metrics] [--reference-samples N] [--grid-cells C]
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <iostream>
 
 #include "wsd/cli/args.h"
@@ -52,23 +53,26 @@ int DensityCommand(const Args& args) {
   const Chain chain = ResolveRobot(parser.String("--robot"));
   DensitySpec spec;
   spec.method = parser.String("--method");
-  spec.order = static_cast<int>(parser.Int("--order"));
-  spec.depth = static_cast<int>(parser.Int("--depth"));
+  spec.order = parser.Int32("--order");
+  spec.depth = parser.Int32("--depth");
   spec.fitter = parser.String("--fitter");
   spec.beta = parser.Double("--beta");
-  spec.components = static_cast<int>(parser.Int("--components"));
-  spec.batches = static_cast<int>(parser.Int("--batches"));
+  spec.components = parser.Int32("--components");
+  spec.batches = parser.Int32("--batches");
   spec.samples = parser.Int("--samples");
   spec.seed = static_cast<std::uint64_t>(NonNegative(parser, "--seed"));
   const long long reference_samples = parser.Int("--reference-samples");
-  if (reference_samples < 1) throw InputError("command line", "--reference-samples", ToText(reference_samples), "must be >= 1");
+  if (reference_samples < 1 || reference_samples > kMaxHeldSamples)
+    throw InputError("command line", "--reference-samples", ToText(reference_samples), "must be from 1 to " + ToText(kMaxHeldSamples));
   const long long grid_cells = parser.Int("--grid-cells");
   if (grid_cells < 1 || grid_cells > 256) throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
   ValidateDensitySpec(chain, spec);
 
   const WorkspaceDensity density = BuildWorkspaceDensity(chain, spec);
-  const std::string meta = "{\"robot\": \"" + chain.name() + "\", \"method\": \"" + spec.method + "\", \"seconds\": " +
-                           ToText(density.seconds) + ", \"termination\": \"" + density.termination + "\"}";
+  const std::string meta = nlohmann::ordered_json{{"robot", chain.name()},
+                                                  {"method", spec.method},
+                                                  {"seconds", density.seconds},
+                                                  {"termination", density.termination}}.dump();
   const std::string json = density.mixture.ToJson(meta);
   if (parser.FlagSet("--out")) WriteFileAtomically(parser.String("--out"), json, "--out");
   else std::fputs(json.c_str(), stdout);

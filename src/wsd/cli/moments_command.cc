@@ -37,8 +37,8 @@ int MomentsCommand(const Args& args) {
   if (seed < 0) throw InputError("command line", "--seed", ToText(seed), "must be non-negative");
   options.seed = static_cast<std::uint64_t>(seed);
   options.sampler = parser.String("--sampler");
-  options.cells = static_cast<int>(parser.Int("--cells"));
-  options.angular_nodes = static_cast<int>(parser.Int("--angular-nodes"));
+  options.cells = parser.Int32("--cells");
+  options.angular_nodes = parser.Int32("--angular-nodes");
   const auto backend = MomentBackend::Create(parser.String("--backend"), options);
   const Chain chain = ResolveRobot(parser.String("--robot"));
 

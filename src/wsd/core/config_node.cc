@@ -133,6 +133,12 @@ long long ConfigNode::AsInt() const {
   return value;
 }
 
+int ConfigNode::AsInt32() const {
+  const long long value = AsInt();
+  if (value < -2147483647LL || value > 2147483647LL) Fail("integer out of range");
+  return static_cast<int>(value);
+}
+
 bool ConfigNode::AsBool() const {
   if (IsNull()) Fail("required boolean is missing");
   const std::string text = IsScalar() ? impl_->node.Scalar() : "";

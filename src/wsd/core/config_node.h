@@ -32,6 +32,7 @@ class ConfigNode {
   // Typed scalars; a wrong type or a missing required key is an InputError.
   double AsDouble() const;
   long long AsInt() const;
+  int AsInt32() const;  // an integer that fits in int, else an InputError
   bool AsBool() const;
   std::string AsString() const;
   std::vector<double> AsDoubles() const;  // a sequence of numbers

@@ -1,5 +1,7 @@
 #include "wsd/gmm/workspace_density.h"
 
+#include <Eigen/Eigenvalues>
+
 #include <algorithm>
 
 #include "wsd/core/errors.h"
@@ -32,10 +34,24 @@ void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
     MixtureFitter::Create(spec.fitter, spec.fit);
   }
   if (spec.method == "batch") ValidateBatches(chain, spec.batches, source, prefix + "batches");
+  // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in
+  // its task space: standardising would divide by a rounding-level variance.
+  const MomentSet second = ChainMoments(chain, 2, UniformCharacteristics(chain, 2));
+  const Eigen::VectorXd variances = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(second.Covariance()).eigenvalues();
+  if (!(variances.minCoeff() > 1e-10 * variances.sum())) {
+    throw InputError(source, prefix + "robot", chain.name(),
+                     "the workspace is degenerate (its covariance has an eigenvalue " + ToText(variances.minCoeff()) +
+                         " m², flat along some direction): it has no density in " + std::to_string(chain.task_dim()) +
+                         "-D");
+  }
   if (spec.method == "em") {
     if (spec.components < 1) throw InputError(source, prefix + "components", ToText(spec.components), "must be >= 1");
     if (spec.samples < spec.components) {
       throw InputError(source, prefix + "samples", ToText(spec.samples), "must be >= the component count");
+    }
+    if (spec.samples > kMaxHeldSamples) {
+      throw InputError(source, prefix + "samples", ToText(spec.samples),
+                       "must be <= " + ToText(kMaxHeldSamples) + " (EM holds every sample in memory)");
     }
   }
 }

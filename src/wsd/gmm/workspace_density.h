@@ -19,6 +19,10 @@
 
 namespace wsd {
 
+// The most Monte Carlo samples held in memory at once (EM training sets, reference sets): 1e8
+// spatial points are 2.4 GB.
+inline constexpr long long kMaxHeldSamples = 100000000;
+
 struct DensitySpec {
   std::string method = "agm-hom";  // agm-hom | gaussian | batch | em
   int order = 4;                   // agm-hom: moment order D, 2 … kMaxMomentOrder

@@ -47,9 +47,9 @@ Chain ConfigRobot(const ConfigNode& node, const std::string& config_dir) {
   node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
 }
 
-std::vector<long long> Ints(const ConfigNode& node) {
-  std::vector<long long> values;
-  for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i].AsInt());
+std::vector<int> Ints(const ConfigNode& node) {
+  std::vector<int> values;
+  for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i].AsInt32());
   return values;
 }
 
@@ -73,12 +73,12 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
       if (entry.IsMap()) entry.RequireOnlyKeys({"name", "depths"});
       const std::string fitter = entry.IsMap() ? entry["name"].AsString() : entry.AsString();
       const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
-      for (long long order : Ints(agm["orders"])) {
-        for (long long depth : Ints(depths)) {
+      for (int order : Ints(agm["orders"])) {
+        for (int depth : Ints(depths)) {
           Run run = base(agm, "agm-hom");
           run.spec.fitter = fitter;
-          run.spec.order = static_cast<int>(order);
-          run.spec.depth = static_cast<int>(depth);
+          run.spec.order = order;
+          run.spec.depth = depth;
           run.spec.beta = beta;
           ValidateDensitySpec(chain, run.spec);
           runs.push_back(run);
@@ -88,9 +88,9 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
   }
   if (config.Get("gaussian", false)) runs.push_back(base(config["gaussian"], "gaussian"));
   if (!config["batch"].IsNull()) {
-    for (long long b : Ints(config["batch"]["batches"])) {
+    for (int b : Ints(config["batch"]["batches"])) {
       Run run = base(config["batch"], "batch");
-      run.spec.batches = static_cast<int>(b);
+      run.spec.batches = b;
       ValidateDensitySpec(chain, run.spec);
       runs.push_back(run);
     }
@@ -100,17 +100,17 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
     if (node.IsNull()) continue;
     const bool em = std::string(method) == "em";
     node.RequireOnlyKeys({em ? "components" : "cells", "samples"});
-    for (long long size : Ints(node[em ? "components" : "cells"])) {
+    for (int size : Ints(node[em ? "components" : "cells"])) {
       for (size_t s = 0; s < node["samples"].size(); ++s) {
         Run run = base(node, method);
-        run.spec.samples = static_cast<long long>(node["samples"][s].AsDouble());
+        run.spec.samples = node["samples"][s].AsInt();
         if (em) {
-          run.spec.components = static_cast<int>(size);
+          run.spec.components = size;
           ValidateDensitySpec(chain, run.spec);
         } else {
           if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
           if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");
-          run.cells = static_cast<int>(size);
+          run.cells = size;
         }
         runs.push_back(run);
       }
@@ -125,12 +125,13 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
   config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed", "grid_cells",
                           "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
   const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
-  const long long reference_samples = static_cast<long long>(config["reference_samples"].AsDouble());
-  if (reference_samples < 1000) config["reference_samples"].Fail("must be >= 1000");
+  const long long reference_samples = config["reference_samples"].AsInt();
+  if (reference_samples < 1000 || reference_samples > kMaxHeldSamples)
+    config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
   const std::uint64_t seed = static_cast<std::uint64_t>(config.Get("seed", 1LL));
   const std::uint64_t reference_seed = static_cast<std::uint64_t>(config.Get("reference_seed", 987654321LL));
   if (reference_seed == seed) config["reference_seed"].Fail("must differ from seed");
-  const int grid_cells = static_cast<int>(config.Get("grid_cells", 32));
+  const int grid_cells = config.Has("grid_cells") ? config["grid_cells"].AsInt32() : 32;
   if (grid_cells < 1 || grid_cells > 256) config["grid_cells"].Fail("must be 1 ... 256");
 
   std::vector<std::pair<Chain, std::vector<Run>>> plan;

@@ -109,8 +109,8 @@ std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed
   };
   expand("samples", [](const ConfigNode& v, MomentOptions* o) { o->samples = v.AsInt(); });
   expand("sampler", [](const ConfigNode& v, MomentOptions* o) { o->sampler = v.AsString(); });
-  expand("cells", [](const ConfigNode& v, MomentOptions* o) { o->cells = static_cast<int>(v.AsInt()); });
-  expand("angular_nodes", [](const ConfigNode& v, MomentOptions* o) { o->angular_nodes = static_cast<int>(v.AsInt()); });
+  expand("cells", [](const ConfigNode& v, MomentOptions* o) { o->cells = v.AsInt32(); });
+  expand("angular_nodes", [](const ConfigNode& v, MomentOptions* o) { o->angular_nodes = v.AsInt32(); });
   return cases;
 }
 

@@ -40,12 +40,12 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
     if (experiment->chain.task_dim() != 3) node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
     DensitySpec spec;
     spec.method = method;
-    spec.order = static_cast<int>(node.Get("order", static_cast<long long>(spec.order)));
-    spec.depth = static_cast<int>(node.Get("depth", static_cast<long long>(spec.depth)));
+    if (node.Has("order")) spec.order = node["order"].AsInt32();
+    if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
     spec.fitter = node.Get("fitter", spec.fitter);
     spec.beta = node.Get("beta", spec.beta);
-    spec.components = static_cast<int>(node.Get("components", static_cast<long long>(spec.components)));
-    spec.batches = static_cast<int>(node.Get("batches", static_cast<long long>(spec.batches)));
+    if (node.Has("components")) spec.components = node["components"].AsInt32();
+    if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
     spec.samples = node.Get("samples", spec.samples);
     spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
     spec.fit.source = node.source();
