@@ -65,14 +65,14 @@ TEST(GaussianMixture, SliceAndMarginalMatchDirectIntegration) {
   const GaussianMixture m = ThreeDimensional();
   const double z0 = 0.1;
   const GaussianMixture::Slice slice = m.SliceAt(2, z0);
-  for (const Eigen::Vector2d xy : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.7, 0.9), Eigen::Vector2d(1.1, -0.4)}) {
+  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.7, 0.9), Eigen::Vector2d(1.1, -0.4)}) {
     EXPECT_NEAR(slice.scale * slice.conditional.Density(xy), DirectDensity(m, Eigen::Vector3d(xy[0], xy[1], z0)), 1e-12);
   }
   // The marginal over (x, z) against ∫ p dy by the midpoint rule.
   const GaussianMixture marginal = m.Marginal({0, 2});
   const int n = 2000;
   const double lo = -8.0, hi = 8.0, h = (hi - lo) / n;
-  for (const Eigen::Vector2d xz : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.8, -0.5)}) {
+  for (const Eigen::Vector2d& xz : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.8, -0.5)}) {
     double integral = 0.0;
     for (int j = 0; j < n; ++j) integral += DirectDensity(m, Eigen::Vector3d(xz[0], lo + (j + 0.5) * h, xz[1])) * h;
     EXPECT_NEAR(marginal.Density(xz), integral, 1e-9);

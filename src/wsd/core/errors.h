@@ -27,6 +27,14 @@ class InputError : public std::runtime_error {
   std::string source_, key_, value_, problem_;
 };
 
+// Input that is valid but that one back end cannot serve (e.g. cut-joint:K has no rule for that
+// many joints). The CLI treats it as bad input (exit 2); a sweep records the run as `unsupported`
+// and goes on, where any other error in a run is `failed`.
+class UnsupportedError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 // Formats anything streamable, for error values: ToText(3.5) == "3.5".
 template <typename T>
 std::string ToText(const T& value) {

@@ -195,7 +195,7 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
             row.insert(row.end(), {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time)});
             for (int d = 1; d <= max_order; ++d) row.push_back(d <= order ? CsvNumber(errors[d - 1]) : "");
             row.push_back(item.random ? CsvNumber(max_z) : "");
-          } catch (const InputError& unsupported) {  // the back end cannot serve this chain
+          } catch (const UnsupportedError& unsupported) {  // the back end cannot serve this chain
             status = "unsupported";
             error = unsupported.what();
             ++unsupported_runs;

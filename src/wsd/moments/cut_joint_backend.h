@@ -6,7 +6,7 @@
 // degree <= K + 1 in θ, which it never is; the error is that of a degree-(K + 1) rule in n
 // dimensions — small for narrow joint ranges, large for full ±180° joints.
 // A chain with more joints than the rule table covers, or one for which no positive-weight rule
-// exists, is an InputError naming the back end. Work: the rule's point count (FK evaluations).
+// exists, is an UnsupportedError (an InputError) naming the back end. Work: the rule's point count (FK evaluations).
 #pragma once
 
 #include "wsd/moments/moment_backend.h"
