@@ -2,6 +2,7 @@
 
 #include <boost/random/sobol.hpp>
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "wsd/core/errors.h"
@@ -19,9 +20,10 @@ constexpr int kBatch = 256;            // samples per structure-of-arrays batch
 class UnitSource {
  public:
   UnitSource(Sampler sampler, int dof, std::uint64_t seed, long long chunk, long long first)
-      : sampler_(sampler), dof_(dof), random_(seed, static_cast<std::uint64_t>(chunk)), sobol_(dof) {
+      : sampler_(sampler), dof_(dof), random_(seed, static_cast<std::uint64_t>(chunk)) {
     if (sampler_ == Sampler::kSobol) {
-      sobol_.seed(static_cast<boost::uintmax_t>(first));
+      sobol_.emplace(dof);
+      sobol_->seed(static_cast<boost::uintmax_t>(first));
       Xoshiro256 shift_source(seed, ~0ULL);  // one random shift per joint, the same for all chunks
       for (int i = 0; i < dof; ++i) shift_.push_back(shift_source.Uniform());
     }
@@ -36,7 +38,7 @@ class UnitSource {
     }
     for (int s = 0; s < count; ++s) {
       for (int i = 0; i < dof_; ++i) {
-        double u = static_cast<double>(sobol_() >> 11) * 0x1.0p-53 + shift_[i];
+        double u = static_cast<double>((*sobol_)() >> 11) * 0x1.0p-53 + shift_[i];
         unit[i * kBatch + s] = u >= 1.0 ? u - 1.0 : u;
       }
     }
@@ -46,7 +48,7 @@ class UnitSource {
   Sampler sampler_;
   int dof_;
   Xoshiro256 random_;
-  boost::random::sobol sobol_;
+  std::optional<boost::random::sobol> sobol_;  // only for Sobol: its tables are costly to build
   std::vector<double> shift_;
 };
 
