@@ -1,6 +1,6 @@
 // Bad input to the quadrature and convolution back ends is an InputError naming the source, the
 // key and the value (the CLI turns it into exit code 2 and one line): an order with no CUT rule, a
-// grid of zero cells, an angular node count below the moment order, a chain with no CUT rule.
+// grid of zero cells, an angular node count below the moment order + 1, a chain with no CUT rule.
 #include <gtest/gtest.h>
 
 #include "wsd/core/errors.h"
@@ -53,13 +53,16 @@ TEST(BackendOptions, ZeroGridCellsAreRejected) {
   }
 }
 
-TEST(BackendOptions, AngularNodesBelowTheOrderAreRejected) {
+TEST(BackendOptions, AngularNodesNotAboveTheOrderAreRejected) {
   MomentOptions options;
   options.angular_nodes = 3;
   const auto backend = MomentBackend::Create("convolution", options);
   const Chain chain = ResolveRobot("planar-2");
   ExpectInputError([&] { backend->Compute(chain, 4); }, "--angular-nodes", "3");
-  EXPECT_NO_THROW(backend->Compute(chain, 3));
+  // M nodes are exact only for |k| < M: M = order is one too few.
+  const std::string problem = ExpectInputError([&] { backend->Compute(chain, 3); }, "--angular-nodes", "3");
+  EXPECT_NE(problem.find("order + 1 = 4"), std::string::npos) << problem;
+  EXPECT_NO_THROW(backend->Compute(chain, 2));
   options.angular_nodes = -1;
   ExpectInputError([&] { MomentBackend::Create("convolution", options); }, "--angular-nodes", "-1");
   options.angular_nodes = 2;

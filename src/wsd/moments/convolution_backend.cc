@@ -133,24 +133,48 @@ double GridDensity::CellVolume() const {
   return volume;
 }
 
-void AngularRule(const Joint& joint, double offset, int nodes, std::vector<double>* angles,
+namespace {
+
+int GaussLegendreNodesFor(int order, double width) {
+  // Average of f over [−1, 1] by the n-node rule: |error| <= 2^{2n} (n!)^4 / ((2n+1) ((2n)!)^3)
+  // · max |f^{(2n)}|, and f = cos or sin(ω ξ) with ω = order · width / 2 has |f^{(2n)}| <= ω^{2n}.
+  const double omega = 0.5 * order * width;
+  if (omega <= 0.0) return 1;
+  const double log_tolerance = std::log(1e-15), log_omega = std::log(omega);
+  int n = 1;
+  while (2 * n * std::log(2.0) + 4 * std::lgamma(n + 1.0) - std::log(2.0 * n + 1.0) - 3 * std::lgamma(2.0 * n + 1.0) +
+             2 * n * log_omega >
+         log_tolerance)
+    ++n;
+  return n;
+}
+
+}  // namespace
+
+void AngularRule(const Joint& joint, double offset, int nodes, int order, std::vector<double>* angles,
                  std::vector<double>* weights) {
-  angles->assign(nodes, 0.0);
-  weights->assign(nodes, 1.0 / nodes);
   const double width = joint.upper - joint.lower;
-  if (width >= 2.0 * M_PI * (1.0 - 1e-12)) {
-    for (int j = 0; j < nodes; ++j) (*angles)[j] = joint.lower + offset + (j + 0.5) * width / nodes;
+  const double turns = width / (2.0 * M_PI), whole = std::round(turns);
+  if (whole >= 1.0 && std::fabs(turns - whole) <= 1e-9) {
+    // θ mod 2π is uniform on one turn: M equally spaced nodes there, exact for |k| < M.
+    angles->assign(nodes, 0.0);
+    weights->assign(nodes, 1.0 / nodes);
+    for (int j = 0; j < nodes; ++j) (*angles)[j] = joint.lower + offset + (j + 0.5) * 2.0 * M_PI / nodes;
     return;
   }
-  const QuadratureRule rule = GaussLegendreRule(nodes);
-  for (int j = 0; j < nodes; ++j) {
+  const int count = std::max(nodes, GaussLegendreNodesFor(order, width));
+  const QuadratureRule rule = GaussLegendreRule(count);
+  angles->assign(count, 0.0);
+  weights->assign(count, 0.0);
+  for (int j = 0; j < count; ++j) {
     (*angles)[j] = 0.5 * (joint.lower + joint.upper) + offset + 0.5 * width * rule.points(0, j);
     (*weights)[j] = rule.weights[j];
   }
 }
 
-GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes) {
-  WSD_CHECK(cells >= 2 && angular_nodes >= 1, "a grid needs two cells per axis and one angular node");
+GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order) {
+  WSD_CHECK(cells >= 2 && order >= 0 && angular_nodes >= order + 1,
+            "a grid needs two cells per axis and more angular nodes than the moment order");
   const int dim = chain.task_dim();
   PointMasses points;
   points.x = {chain.tool().x()};
@@ -158,12 +182,16 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes) 
   points.z = {dim == 3 ? chain.tool().z() : 0.0};
   points.mass = {1.0};
   GridDensity grid;
-  std::vector<double> angles, weights, cosines(angular_nodes), sines(angular_nodes);
+  std::vector<double> angles, weights, cosines, sines;
   for (int i = chain.dof() - 1; i >= 0; --i) {
     const Joint& joint = chain.joint(i);
     AffineStep(chain, joint, &points);
-    AngularRule(joint, chain.convention() == Convention::kDh ? joint.offset : 0.0, angular_nodes, &angles, &weights);
-    for (int j = 0; j < angular_nodes; ++j) {
+    AngularRule(joint, chain.convention() == Convention::kDh ? joint.offset : 0.0, angular_nodes, order, &angles,
+                &weights);
+    const int nodes = static_cast<int>(angles.size());
+    cosines.resize(nodes);
+    sines.resize(nodes);
+    for (int j = 0; j < nodes; ++j) {
       cosines[j] = std::cos(angles[j]);
       sines[j] = std::sin(angles[j]);
     }
@@ -173,7 +201,7 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes) 
       upper[2] = *std::max_element(points.z.begin(), points.z.end());
     }
     for (size_t s = 0; s < points.size(); ++s) {
-      for (int j = 0; j < angular_nodes; ++j) {
+      for (int j = 0; j < nodes; ++j) {
         const double x = cosines[j] * points.x[s] - sines[j] * points.y[s];
         const double y = sines[j] * points.x[s] + cosines[j] * points.y[s];
         lower[0] = std::min(lower[0], x);
@@ -238,16 +266,17 @@ MomentSet GridMoments(const GridDensity& grid, int order) {
 }
 
 GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
-  if (angular_nodes_ != 0 && angular_nodes_ < order) {
+  if (angular_nodes_ != 0 && angular_nodes_ < order + 1) {
     throw InputError(source_, angular_nodes_key_, std::to_string(angular_nodes_),
-                     "angular nodes must be at least the moment order " + std::to_string(order) + " (or 0 for automatic)");
+                     "angular nodes must be at least the moment order + 1 = " + std::to_string(order + 1) +
+                         " (or 0 for automatic)");
   }
   if (chain.task_dim() == 3 && cells_ > 256) {
     throw InputError(source_, cells_key_, std::to_string(cells_),
                      "a spatial grid has at most 256 cells per axis (256³ cells take 128 MiB per thread)");
   }
   const int nodes = angular_nodes_ != 0 ? angular_nodes_ : std::max(order + 1, 2 * cells_);
-  return ConvolveWorkspace(chain, cells_, nodes);
+  return ConvolveWorkspace(chain, cells_, nodes, order);
 }
 
 MomentResult ConvolutionBackend::Compute(const Chain& chain, int order) const {

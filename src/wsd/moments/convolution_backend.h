@@ -9,11 +9,16 @@
 // w_j, and each image deposits its mass on the 2^r surrounding cell centres of the grid of
 // p_{i−1} by multilinear (cloud-in-cell) weights — which conserves mass and the mean exactly. The
 // grid of p_{i−1} is fitted to the bounding box of those images, `cells` cells per axis (an axis
-// of zero extent gets one cell). Angular nodes: M equally spaced nodes with weights 1/M for a
-// full-circle joint (exact for e^{ikθ}, |k| < M), else the M-node Gauss–Legendre rule on the limits.
-// The raw moments are those of the final grid, Σ_c mass_c x_c^k. Error source: grid resolution
-// (cloud-in-cell adds up to h²/4 of variance per axis per joint, h the cell size) and, for partial
-// ranges, the angular rule. Work: O(Σ_i occupied cells · M); memory one grid per worker thread.
+// of zero extent gets one cell). Angular nodes, for moments of order <= D: when the range is a
+// whole number q >= 1 of turns (width/2π within 1e-9 of q), θ mod 2π is uniform on one turn and
+// the rule is M equally spaced nodes on [lower, lower + 2π) with weights 1/M, exact for e^{ikθ},
+// |k| < M — so M >= D + 1 is required (M = D leaves the top-order characteristic value at ±1, not
+// 0; nodes spread over q > 1 turns would repeat modulo 2π). Any other range takes the
+// Gauss–Legendre rule on [lower, upper] with max(M, n_D) nodes, n_D the fewest whose error bound
+// for e^{ikθ}, |k| <= D, is below 1e-15. The angular rule is then exact for every moment of
+// order <= D, and the raw moments are those of the final grid, Σ_c mass_c x_c^k. Error source:
+// grid resolution only (cloud-in-cell adds up to h²/4 of variance per axis per joint, h the cell
+// size). Work: O(Σ_i occupied cells · M); memory one grid per worker thread.
 #pragma once
 
 #include <array>
@@ -41,13 +46,15 @@ struct GridDensity {
   double CellVolume() const;
 };
 
-// The angular nodes and weights of one joint for the grid recursion (angles include the offset).
-void AngularRule(const Joint& joint, double offset, int nodes, std::vector<double>* angles,
+// The angular nodes and weights of one joint for the grid recursion (angles include the offset),
+// for moments of order <= `order`: `nodes` periodic nodes on a whole-turn range, else at least
+// `nodes` Gauss–Legendre nodes (more when the order and width need them), as described above.
+void AngularRule(const Joint& joint, double offset, int nodes, int order, std::vector<double>* angles,
                  std::vector<double>* weights);
 
-// The grid density of the chain's end-effector point: `cells` >= 2 cells per axis, `angular_nodes`
-// >= 1 nodes per joint angle.
-GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes);
+// The grid density of the chain's end-effector point, with the angular rules exact to moment
+// order `order`: `cells` >= 2 cells per axis, `angular_nodes` >= order + 1 nodes per joint angle.
+GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order);
 
 // Raw moments Σ_c mass_c x_c^k of a grid density, |k| <= order.
 MomentSet GridMoments(const GridDensity& grid, int order);
@@ -61,7 +68,7 @@ class ConvolutionBackend : public MomentBackend {
       : cells_(cells), angular_nodes_(angular_nodes), source_(std::move(source)), cells_key_(std::move(cells_key)),
         angular_nodes_key_(std::move(angular_nodes_key)) {}
   std::string name() const override { return "convolution"; }
-  // An explicit angular node count below `order`, or a spatial grid of more than 256 cells per
+  // An explicit angular node count below order + 1, or a spatial grid of more than 256 cells per
   // axis, is an InputError; angular_nodes = 0 picks max(order + 1, 2·cells).
   MomentResult Compute(const Chain& chain, int order) const override;
   // The grid density Compute takes its moments from.
