@@ -26,9 +26,9 @@ std::string ExpectInputError(Action action, const std::string& key, const std::s
 }
 
 TEST(BackendOptions, CutOrderWithoutARuleIsRejected) {
-  for (const std::string& name : {"cut:5", "cut:10", "cut-joint:3", "cut:x", "cut-joint:"}) {
+  for (const char* name : {"cut:5", "cut:10", "cut-joint:3", "cut:x", "cut-joint:"}) {
     const std::string problem = ExpectInputError([&] { MomentBackend::Create(name); }, "--backend", name);
-    if (name != "cut-joint:") {
+    if (std::string(name) != "cut-joint:") {
       EXPECT_NE(problem.find("valid K: 4, 6, 8"), std::string::npos) << problem;
     }
   }
