@@ -103,10 +103,14 @@ TEST_P(BackendConformance, ConvergesToExact) {
       const MomentSet estimate = MomentBackend::Create(rung.name, rung.options)->Compute(chain, order).moments;
       const double error = MaxError(estimate, reference);
       SCOPED_TRACE(chain.name() + " " + rung.name + " cells " + std::to_string(rung.options.cells));
-      if (rung.name != "exact") EXPECT_LT(error, previous);
+      if (rung.name != "exact") {
+        EXPECT_LT(error, previous);
+      }
       if (placeholder == "convolution") {
         EXPECT_LT(MaxRelativeErrorPerOrder(estimate, reference)[0], 1e-12);
-        if (chain.task_dim() == 2 && std::isfinite(previous)) EXPECT_LT(error * 2.5, previous);
+        if (chain.task_dim() == 2 && std::isfinite(previous)) {
+          EXPECT_LT(error * 2.5, previous);
+        }
       }
       previous = error;
     }

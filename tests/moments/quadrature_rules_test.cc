@@ -18,7 +18,9 @@ TEST(GaussLegendreRule, IsExactToDegreeTwoMMinusOneAndNoFurther) {
     const int degree = ExactDegree(rule, 2 * nodes + 1, 1e-13);
     EXPECT_GE(degree, 2 * nodes - 1) << nodes << " nodes";
     // The degree-2m error, (m!)⁴ 2^{2m} / ((2m+1) ((2m)!)²), drops below the tolerance past m = 12.
-    if (nodes <= 12) EXPECT_EQ(degree, 2 * nodes - 1) << nodes << " nodes";
+    if (nodes <= 12) {
+      EXPECT_EQ(degree, 2 * nodes - 1) << nodes << " nodes";
+    }
   }
 }
 

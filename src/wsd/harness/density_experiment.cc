@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <optional>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -161,37 +162,39 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
       row.push_back(agm ? ToText(spec.beta) : "");
       try {
         DensityAccuracy accuracy;
-        WorkspaceDensity density{GaussianMixture({{1.0, Eigen::VectorXd::Zero(1), Eigen::MatrixXd::Ones(1, 1)}}), spec.method};
+        std::optional<WorkspaceDensity> density;  // the mixture methods; empty for the histogram
         long long components = 0;
+        double seconds = 0.0;
         if (spec.method == "histogram") {
           const Stopwatch watch;
           const GridDensity histogram = GridDensity::FromSamplesOnGrid(
               SampleWorkspace(chain, spec.samples, spec.seed),
               GridDensity::FromSamples(reference, run.cells, 0.0), kHistogramPseudocount);
-          density.seconds = watch.Seconds();
-          density.termination = "exact";
+          seconds = watch.Seconds();
           components = histogram.cell_count();
           const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return histogram.LogDensities(x); };
           accuracy = GridMetrics(model, reference_grid);
           accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
         } else {
           density = BuildWorkspaceDensity(chain, spec);
-          components = density.mixture.size();
-          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density.mixture.LogDensities(x); };
+          seconds = density->seconds;
+          components = density->mixture.size();
+          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density->mixture.LogDensities(x); };
           accuracy = GridMetrics(model, reference_grid);
           accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
         }
-        const bool has_fits = !density.fits.empty();
+        const bool has_fits = density && !density->fits.empty();
         row.insert(row.end(), {ToText(components), spec.method == "batch" ? ToText(spec.batches) : "",
                                spec.method == "em" || spec.method == "histogram" ? ToText(spec.samples) : "",
-                               spec.method == "histogram" ? ToText(run.cells) : "", CsvNumber(density.seconds),
-                               ToText(density.iterations), density.converged ? "1" : "0", density.termination,
-                               has_fits ? CsvNumber(density.fits.back().initial_residual) : "",
-                               has_fits ? CsvNumber(density.fits.back().final_residual) : "",
+                               spec.method == "histogram" ? ToText(run.cells) : "", CsvNumber(seconds),
+                               density ? ToText(density->iterations) : "0", !density || density->converged ? "1" : "0",
+                               density ? density->termination : "exact",
+                               has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
+                               has_fits ? CsvNumber(density->fits.back().final_residual) : "",
                                CsvNumber(accuracy.log_likelihood), CsvNumber(accuracy.hellinger),
                                CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl), CsvNumber(accuracy.ise), "ok", ""});
         std::fprintf(stderr, "[%lld/%lld] %s %s: K=%lld t=%.3fs LL=%.4f\n", ++done, total, chain.name().c_str(),
-                     RunLabel(run).c_str(), components, density.seconds, accuracy.log_likelihood);
+                     RunLabel(run).c_str(), components, seconds, accuracy.log_likelihood);
       } catch (const std::exception& error) {
         ++failures;
         row.resize(kColumns.size() - 2);
