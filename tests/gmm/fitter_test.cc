@@ -82,6 +82,20 @@ TEST_P(FitterConformance, KeepsCholeskyDiagonalAboveTheFloor) {
   }
 }
 
+// The softmax is invariant to a common shift of the logits; a large one must not overflow.
+TEST(MomentResidual, WeightsSurviveLargeLogits) {
+  const GaussianMixture mixture = OneDimensional(0.3, -1.5, 0.25, 1.0, 0.36);
+  const MomentResidual residual(MixtureMoments(mixture, 4), 2, DefaultOrderWeights(4));
+  Eigen::VectorXd params = residual.Encode(mixture);
+  for (int c = 0; c < 2; ++c) params[c * residual.block_size()] += 1000.0;
+  const GaussianMixture decoded = residual.Decode(params.data());
+  EXPECT_NEAR(decoded.component(0).weight, 0.3, 1e-12);
+  EXPECT_NEAR(decoded.component(1).weight, 0.7, 1e-12);
+  Eigen::VectorXd residuals(residual.residual_count());
+  residual.Linearize(params.data(), residuals.data(), nullptr);
+  EXPECT_LT(residuals.norm(), 1e-12);
+}
+
 INSTANTIATE_TEST_SUITE_P(AllFitters, FitterConformance,
                          ::testing::Values("ceres", "ceres:dogleg", "nlopt:LD_SLSQP", "nlopt:LD_LBFGS", "nlopt:LN_BOBYQA"),
                          [](const ::testing::TestParamInfo<std::string>& info) {

@@ -49,12 +49,10 @@ void MomentResidual::Linearize(const double* params, double* residuals, double* 
   // Per component: moments and their derivatives in lanes 0 … q − 1, and the weight.
   std::vector<ShapeJet> shape(q), moments(static_cast<size_t>(components_) * m);
   std::vector<double> weights(components_);
-  double normaliser = 0.0;
-  for (int c = 0; c < components_; ++c) normaliser += std::exp(params[c * p]);
+  SoftmaxWeights(params, weights.data());
   std::vector<double> mixture(m, 0.0);
   for (int c = 0; c < components_; ++c) {
     const double* block = params + c * p;
-    weights[c] = std::exp(block[0]) / normaliser;
     for (int j = 0; j < q; ++j) shape[j] = ShapeJet(block[1 + j], j);
     ShapeJet* out = &moments[static_cast<size_t>(c) * m];
     ComponentMoments(shape.data(), out);
@@ -90,12 +88,12 @@ Eigen::VectorXd MomentResidual::Encode(const GaussianMixture& mixture) const {
 }
 
 GaussianMixture MomentResidual::Decode(const double* params) const {
-  double normaliser = 0.0;
-  for (int c = 0; c < components_; ++c) normaliser += std::exp(params[c * block_size()]);
+  std::vector<double> weights(components_);
+  SoftmaxWeights(params, weights.data());
   std::vector<GaussianComponent> components;
   for (int c = 0; c < components_; ++c) {
     const double* block = params + c * block_size();
-    GaussianComponent component{std::exp(block[0]) / normaliser, Eigen::VectorXd(dim_), Eigen::MatrixXd(dim_, dim_)};
+    GaussianComponent component{weights[c], Eigen::VectorXd(dim_), Eigen::MatrixXd(dim_, dim_)};
     Eigen::MatrixXd factor = Eigen::MatrixXd::Zero(dim_, dim_);
     for (int i = 0; i < dim_; ++i) component.mean[i] = block[1 + i];
     int next = 1 + dim_;

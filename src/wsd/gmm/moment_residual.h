@@ -67,18 +67,29 @@ class MomentResidual {
   // ρ at `params` (parameter_count values) into `residuals` (residual_count values).
   template <typename T>
   void Evaluate(const T* params, T* residuals) const {
-    using std::exp;
     const int m = plan_.basis().size();
-    std::vector<T> mixture(m, T(0.0)), component(m);
-    T normaliser(0.0);
-    for (int c = 0; c < components_; ++c) normaliser += exp(params[c * block_size()]);
+    std::vector<T> mixture(m, T(0.0)), component(m), weights(components_);
+    SoftmaxWeights(params, weights.data());
     for (int c = 0; c < components_; ++c) {
-      const T* block = params + c * block_size();
-      const T weight = exp(block[0]) / normaliser;
-      ComponentMoments(block + 1, component.data());
-      for (int k = 1; k < m; ++k) mixture[k] += weight * component[k];
+      ComponentMoments(params + c * block_size() + 1, component.data());
+      for (int k = 1; k < m; ++k) mixture[k] += weights[c] * component[k];
     }
     for (int k = 1; k < m; ++k) residuals[k - 1] = T(scales_[k]) * (mixture[k] - T(target_[k]));
+  }
+
+  // w_c = e^{a_c − a_max} / Σ_j e^{a_j − a_max}: the softmax of the logits, shifted by the largest
+  // so that no exponential overflows (the shift cancels, also in the derivatives).
+  template <typename T>
+  void SoftmaxWeights(const T* params, T* weights) const {
+    using std::exp;
+    int top = 0;
+    for (int c = 1; c < components_; ++c) {
+      if (params[c * block_size()] > params[top * block_size()]) top = c;
+    }
+    const T shift = params[top * block_size()];
+    T normaliser(0.0);
+    for (int c = 0; c < components_; ++c) normaliser += (weights[c] = exp(params[c * block_size()] - shift));
+    for (int c = 0; c < components_; ++c) weights[c] /= normaliser;
   }
 
   // F at `params`.
