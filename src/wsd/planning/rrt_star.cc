@@ -33,12 +33,34 @@ const double* Values(const ob::State* state) { return state->as<ob::RealVectorSt
 PolarState ToPolar(const ob::State* state) { return {Values(state)[0], Values(state)[1]}; }
 
 // The costs of objectives.h as an OMPL objective: motion costs only (state costs are the identity).
+// Admissible heuristics (for informed sampling): a path's J1 is at least the joint-space chord
+// ‖θ_b − θ_a‖ (the sampled polyline is no shorter), every cost is at least its J1 times the weight
+// (γ for j2: the density term is ≥ 0); `joints` maps a state to θ (false if it has none).
+struct JointHeuristic {
+  std::function<bool(const ob::State*, Eigen::VectorXd*)> joints;
+  Eigen::VectorXd goal_low, goal_high;  // a box holding every goal state's joints
+};
+
 class SampledObjective : public ob::OptimizationObjective {
  public:
   SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, const NormalisedDensity* density,
-                   MotionSampler sampler)
-      : ob::OptimizationObjective(si), spec_(std::move(spec)), density_(density), sampler_(std::move(sampler)) {
+                   MotionSampler sampler, const JointHeuristic* heuristic)
+      : ob::OptimizationObjective(si), spec_(std::move(spec)), density_(density), sampler_(std::move(sampler)),
+        heuristic_(heuristic) {
     description_ = spec_.name;
+    if (heuristic_ != nullptr) {
+      setCostToGoHeuristic([this](const ob::State* state, const ob::Goal*) {
+        Eigen::VectorXd q;
+        if (!heuristic_->joints(state, &q)) return identityCost();
+        const Eigen::VectorXd gap = (heuristic_->goal_low - q).cwiseMax(q - heuristic_->goal_high).cwiseMax(0.0);
+        return ob::Cost(Weight() * gap.norm());
+      });
+    }
+  }
+  ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
+    Eigen::VectorXd q1, q2;
+    if (heuristic_ == nullptr || !heuristic_->joints(s1, &q1) || !heuristic_->joints(s2, &q2)) return identityCost();
+    return ob::Cost(Weight() * (q2 - q1).norm());
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
@@ -52,7 +74,9 @@ class SampledObjective : public ob::OptimizationObjective {
   ObjectiveSpec spec_;
   const NormalisedDensity* density_;
   MotionSampler sampler_;
+  const JointHeuristic* heuristic_;
   mutable std::vector<MotionSample> samples_;
+  double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
 class SampledMotionValidator : public ob::MotionValidator {
@@ -239,19 +263,22 @@ double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density, con
 PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
                       const std::vector<double>& start, const MotionSampler& sampler, const StateSampler& state_sample,
                       const ObjectiveSpec& objective, const ObjectiveSpec& record_j2, const NormalisedDensity* density,
-                      const RrtStarOptions& options, std::uint64_t seed) {
+                      const RrtStarOptions& options, std::uint64_t seed, const JointHeuristic* heuristic) {
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start_state(si->getStateSpace());
   for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
-  pdef->setOptimizationObjective(std::make_shared<SampledObjective>(si, objective, density, sampler));
+  pdef->setOptimizationObjective(std::make_shared<SampledObjective>(si, objective, density, sampler, heuristic));
   auto planner = std::make_shared<SeededRrtStar>(si, seed);
   planner->setRange(options.range);
   planner->setGoalBias(options.goal_bias);
   planner->setKNearest(false);  // r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d))
   planner->setDelayCC(true);
+  // Informed (rejection) sampling: once a path exists, samples whose heuristic start-to-goal cost
+  // exceeds the best cost are redrawn (up to OMPL's 100 attempts).
+  if (heuristic != nullptr) planner->setInformedSampling(true);
   planner->setProblemDefinition(pdef);
   planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
 
@@ -328,8 +355,39 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, sampler));
   si->setup();
   auto goal_region = std::make_shared<TaskPlaneGoal>(si, &model, goal, seed);
+  JointHeuristic heuristic;
+  heuristic.joints = [&model](const ob::State* state, Eigen::VectorXd* q) {
+    Vector6d joints;
+    if (!model.Joints(ToPolar(state), &joints)) return false;
+    *q = joints;
+    return true;
+  };
+  heuristic.goal_low = Eigen::VectorXd::Constant(6, INFINITY);
+  heuristic.goal_high = Eigen::VectorXd::Constant(6, -INFINITY);
+  {
+    // The goal disc on every sheet, on a polar grid of 40 radii × 120 angles (plus the centre).
+    for (int i = 0; i <= 40; ++i) {
+      for (int j = 0; j < (i == 0 ? 1 : 120); ++j) {
+        const double r = goal.radius * i / 40.0, angle = 2.0 * M_PI * j / 120.0;
+        const Eigen::Vector2d point = goal.center + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        const double base = std::atan2(point.y(), point.x());
+        for (int k = -3; k <= 3; ++k) {
+          const PolarState state{base + 2.0 * M_PI * k, point.norm()};
+          if (state.psi < model.psi_min() || state.psi > model.psi_max()) continue;
+          Vector6d joints;
+          if (!model.Valid(state) || !model.Joints(state, &joints)) continue;
+          heuristic.goal_low = heuristic.goal_low.cwiseMin(joints);
+          heuristic.goal_high = heuristic.goal_high.cwiseMax(joints);
+        }
+      }
+    }
+  }
+  const bool have_goal = (heuristic.goal_low.array() <= heuristic.goal_high.array()).all();
+  // Grid points miss the disc's extreme joints by at most a step: widen the box by 0.02 rad.
+  heuristic.goal_low.array() -= 0.02;
+  heuristic.goal_high.array() += 0.02;
   return RunRrtStar(si, goal_region, {model.start().psi, model.start().rho}, sampler, state_sample, objective,
-                    record_j2, density, options, seed);
+                    record_j2, density, options, seed, have_goal ? &heuristic : nullptr);
 }
 
 PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpec& objective,
@@ -372,7 +430,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
   return RunRrtStar(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), sampler,
-                    state_sample, objective, record_j2, density, options, seed);
+                    state_sample, objective, record_j2, density, options, seed, nullptr);
 }
 
 }  // namespace wsd
