@@ -133,6 +133,21 @@ backends: [cut-joint:4, exact]
   for (int i = 2; i < 5; ++i) EXPECT_NE(lines[i].find(",ok,"), std::string::npos) << lines[i];
 }
 
+TEST_F(CliTest, RunFindsRobotFilesBesideTheConfig) {
+  Write("arm.yaml", kGoodRobot);  // the test runs in another folder: only the config's folder has it
+  const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [arm.yaml]\norders: [1]\nbackends: [exact]\n");
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("run " + config + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream in(out + "/rows.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_NE(row.find(",arm,1,1,exact,"), std::string::npos) << row;
+  ExpectBadInput("run " + Write("bad.yaml", "kind: moments\nrobots: [nothere.yaml]\norders: [1]\nbackends: [exact]\n"),
+                 {"bad.yaml", "robots[0]", "nothere.yaml", "preset"});
+}
+
 TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
   const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\nbackends: [exact, cut-magic]\n");
   const std::string out = (dir_ / "out").string();

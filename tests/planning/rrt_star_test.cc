@@ -52,8 +52,10 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) 
   ExpectNonIncreasingCost(result);
   EXPECT_EQ(result.iterations, 1500);
   EXPECT_EQ(result.costs.size(), 15u);
-  // The planner's J1 is the joint distance along its own dense path.
+  // The planner's J1 is the joint distance along its own dense path, and — independently, by the
+  // triangle inequality — at least the straight joint-space distance from start to end.
   EXPECT_NEAR(result.cost, JointDistance(result.dense), 1e-9 * result.cost);
+  EXPECT_GE(result.cost, (result.dense.back().joints - result.dense.front().joints).norm() - 1e-12);
 }
 
 TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {

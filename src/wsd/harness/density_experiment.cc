@@ -1,7 +1,6 @@
 #include "wsd/harness/density_experiment.h"
 
 #include <cstdio>
-#include <filesystem>
 #include <functional>
 #include <optional>
 
@@ -37,15 +36,6 @@ std::string RunLabel(const Run& run) {
   if (spec.method == "em") return "em K=" + ToText(spec.components) + " N=" + ToText(spec.samples);
   if (spec.method == "histogram") return "histogram cells=" + ToText(run.cells) + " N=" + ToText(spec.samples);
   return spec.method;
-}
-
-Chain ConfigRobot(const ConfigNode& node, const std::string& config_dir) {
-  const std::string name = node.AsString();
-  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
-  if (MakePreset(name, &chain)) return chain;
-  const std::filesystem::path relative = std::filesystem::path(config_dir) / name;
-  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
-  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
 }
 
 std::vector<int> Ints(const ConfigNode& node) {
@@ -125,7 +115,6 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
 int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& context) {
   config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed", "grid_cells",
                           "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
-  const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
   const long long reference_samples = config["reference_samples"].AsInt();
   if (reference_samples < 1000 || reference_samples > kMaxHeldSamples)
     config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
@@ -139,7 +128,7 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
   long long total = 0, done = 0;
   const ConfigNode robots = config["robots"];
   for (size_t i = 0; i < robots.size(); ++i) {
-    Chain chain = ConfigRobot(robots[i], config_dir);
+    Chain chain = ResolveConfigRobot(robots[i]);
     std::vector<Run> runs = PlanRuns(config, chain, seed);
     total += static_cast<long long>(runs.size());
     plan.emplace_back(chain, std::move(runs));

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -27,24 +26,13 @@ struct BackendCase {
   bool random = false;
 };
 
-// A robot named in a config: a preset, or a file path relative to the config's folder.
-Chain ResolveConfigRobot(const ConfigNode& node, const std::string& config_dir) {
-  const std::string name = node.AsString();
-  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
-  if (MakePreset(name, &chain)) return chain;
-  const std::filesystem::path relative = std::filesystem::path(config_dir) / name;
-  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
-  if (std::filesystem::exists(name)) return LoadRobotFile(name);
-  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
-}
-
-RobotCase ParseRobot(const ConfigNode& node, const std::string& config_dir) {
+RobotCase ParseRobot(const ConfigNode& node) {
   if (node.IsScalar()) {
-    Chain chain = ResolveConfigRobot(node, config_dir);
+    Chain chain = ResolveConfigRobot(node);
     return {chain.name(), chain};
   }
   node.RequireOnlyKeys({"robot", "label", "limits_deg"});
-  Chain chain = ResolveConfigRobot(node["robot"], config_dir);
+  Chain chain = ResolveConfigRobot(node["robot"]);
   const ConfigNode limits = node["limits_deg"];
   if (!limits.IsNull()) {
     std::vector<std::pair<double, double>> ranges;
@@ -120,14 +108,13 @@ std::string JointsText(const Chain& chain) { return std::to_string(chain.dof());
 
 int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& context) {
   config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
-  const std::string config_dir = std::filesystem::path(context.config_path).parent_path().string();
   const std::string& experiment = context.name;
 
   // Validate everything before the first run.
   std::vector<RobotCase> robots;
   const ConfigNode robots_node = config["robots"];
   if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
-  for (size_t i = 0; i < robots_node.size(); ++i) robots.push_back(ParseRobot(robots_node[i], config_dir));
+  for (size_t i = 0; i < robots_node.size(); ++i) robots.push_back(ParseRobot(robots_node[i]));
   const std::vector<int> orders = ParseOrders(config["orders"]);
   if (orders.empty()) config["orders"].Fail("orders must be a non-empty list");
   const long long repetitions = config.Get("repetitions", 1);

@@ -1,6 +1,7 @@
 #include "wsd/kinematics/robot_file.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 
 #include "wsd/core/config_node.h"
@@ -112,6 +113,16 @@ Chain ResolveRobot(const std::string& name_or_path, const std::string& flag) {
   if (std::ifstream(name_or_path).good()) return LoadRobotFile(name_or_path);
   throw InputError("command line", flag, name_or_path,
                    "neither a preset (ur10e, planar-N) nor a readable robot file");
+}
+
+Chain ResolveConfigRobot(const ConfigNode& node) {
+  const std::string name = node.AsString();
+  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  if (MakePreset(name, &chain)) return chain;
+  const std::filesystem::path relative = std::filesystem::path(node.source()).parent_path() / name;
+  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
+  if (std::filesystem::exists(name)) return LoadRobotFile(name);
+  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
 }
 
 Eigen::VectorXd Ur10eStartJoints() {

@@ -30,6 +30,10 @@ std::vector<std::string> PresetNames();  // for help texts: "ur10e", "planar-N"
 // A preset name or a robot file path; `flag` names the option in errors ("--robot").
 Chain ResolveRobot(const std::string& name_or_path, const std::string& flag = "--robot");
 
+// A robot named in a config file: a preset, or a robot file path relative to the config file's
+// folder (node.source()), then to the working directory. Errors name the config file and key.
+Chain ResolveConfigRobot(const ConfigNode& node);
+
 // The UR10e start configuration of the PASS experiment, [0, 0, −15, −75, 90, 225]° (radians).
 Eigen::VectorXd Ur10eStartJoints();
 

@@ -210,7 +210,7 @@ PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
   PlanExperiment experiment;
   experiment.source = config.source();
   const ConfigNode robot = config["robot"];
-  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveRobot(robot.AsString(), robot.path());
+  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
   experiment.scene = SceneFromConfig(config["scene"]);
 
   const ConfigNode rrtstar = config["rrtstar"];
