@@ -1,4 +1,4 @@
-// Mixture evaluation throughput, AGM-HOM fit time and EM time on ur10e (issue 4's figures).
+// Mixture evaluation throughput, AGM-HOM fit time and EM time on ur10e.
 #include <benchmark/benchmark.h>
 
 #include "wsd/gmm/em.h"

@@ -1,5 +1,5 @@
-// Moment back ends on the same work (DESIGN §1.2), one benchmark per (robot, back end, order,
-// options), registered at run time from the table below. Targets (issue 3): cut-joint:6 on ur10e
+// Moment back ends on the same work (docs/mathematics.md, "Moment back ends"), one benchmark per (robot, back end, order,
+// options), registered at run time from the table below. Targets: cut-joint:6 on ur10e
 // <= 1 ms; cut:K and gauss-legendre:m within 2× of exact; convolution on ur10e at 64³ <= 2 s and
 // planar-3 at 256² <= 0.2 s. Each benchmark reports its max relative error per order against
 // exact as counters err_1 … err_D, and the work (evaluations).

@@ -1,4 +1,4 @@
-// Planning costs (issue 5): per-state task-plane IK, one 0.1 m motion check, one density point,
+// Planning costs: per-state task-plane IK, one 0.1 m motion check, one density point,
 // and the whole PASS RRT* (5000 iterations) under J1 and J2 — the J2 overhead over J1.
 #include <benchmark/benchmark.h>
 

@@ -1,4 +1,4 @@
-"""Density accuracy (issue 4), one row of panels per robot:
+"""Density accuracy, one row of panels per robot:
   left:  AGM-HOM held-out log-likelihood against the moment order D, one line per fitter and depth,
          with the baselines (single Gaussian, batch, best EM, best histogram) as horizontal lines;
   right: held-out log-likelihood against fit time for every run, one marker per method.

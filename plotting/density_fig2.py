@@ -1,5 +1,5 @@
 """The paper's Fig. 2 on a planar chain: Monte Carlo samples, the initial split components (the
-split of the moment Gaussian, DESIGN §1.3) and the AGM-HOM depth-1 fit, as 2σ ellipses.
+split of the moment Gaussian, docs/mathematics.md, "Gaussian mixtures from moments") and the AGM-HOM depth-1 fit, as 2σ ellipses.
 Usage: /usr/bin/python3 plotting/density_fig2.py WSD_BINARY OUT.png [ROBOT]  (planar-N preset)"""
 import json
 import subprocess

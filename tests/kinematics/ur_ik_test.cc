@@ -52,7 +52,7 @@ TEST(UrIkTest, StartConfigurationIsRecoveredOnItsBranch) {
   Vector6d solution;
   ASSERT_TRUE(ik.Solve(chain.Pose(start), branch, start, &solution));
   EXPECT_LT((solution - start).cwiseAbs().maxCoeff(), 1e-9);
-  // The PASS start's flange (DESIGN §1.6) with the tool z axis up.
+  // The PASS start's flange (docs/mathematics.md, "The UR10e / PASS experiment") with the tool z axis up.
   const Eigen::Isometry3d pose = chain.Pose(start);
   EXPECT_NEAR(pose.translation().x(), -1.2846, 5e-4);
   EXPECT_NEAR(pose.translation().y(), -0.1742, 5e-4);

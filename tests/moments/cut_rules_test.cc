@@ -1,5 +1,5 @@
 // CUT rules: each rule of the table integrates every monomial up to its degree exactly, has the
-// point count of its families, positive weights and points in the box; the DESIGN §1.2 check values
+// point count of its families, positive weights and points in the box; the check values of docs/mathematics.md, "CUT rules"
 // (closed-form CUT4 for n = 2 … 5, the CUT6 set for n = 3) are reproduced; 1-D rules are
 // Gauss–Legendre's; and the (order, n) without a positive-weight rule are pinned.
 #include "wsd/moments/cut_rules.h"
@@ -64,7 +64,7 @@ INSTANTIATE_TEST_SUITE_P(AllOrdersAndDims, CutRuleTable, ::testing::ValuesIn(All
                            return "cut" + std::to_string(info.param.order) + "_n" + std::to_string(info.param.dim);
                          });
 
-// DESIGN §1.2: r1 = √((4+5n)/30), w1 = 40/(4+5n)² on the axes, r2 = √((4+5n)/(15n−12)),
+// docs/mathematics.md, "CUT rules": r1 = √((4+5n)/30), w1 = 40/(4+5n)² on the axes, r2 = √((4+5n)/(15n−12)),
 // w2 = 2^{−n}(4−5n)²/(4+5n)² on the 2^n diagonals.
 TEST(CutRule, Cut4MatchesTheClosedForm) {
   for (int n = 2; n <= 5; ++n) {
@@ -90,7 +90,7 @@ TEST(CutRule, Cut4AxesAndDiagonalsLeaveTheBoxInSixDimensions) {
   EXPECT_TRUE(SolveCutLayout(4, 5, {{CutFamilyKind::kConjugate, 1}, {CutFamilyKind::kConjugate, 5}}).has_value());
 }
 
-// DESIGN §1.2 check value: uniform CUT6, n = 3, 35 points; radii (axes, diagonals, m = 2
+// docs/mathematics.md, "CUT rules", check value: uniform CUT6, n = 3, 35 points; radii (axes, diagonals, m = 2
 // conjugates, second diagonals) ≈ (0.92819, 0.59082, 0.92213, 1), weights ≈ (0.036405, 0.061823,
 // 0.012048, 0.002), centre weight 1 − the rest.
 TEST(CutRule, Cut6ReproducesTheThreeDimensionalCheckValues) {

@@ -41,7 +41,7 @@ TEST(UniformBoxMoment, IsTheProductOfOneDimensionalMoments) {
   EXPECT_EQ(UniformBoxMoment({2, 1}), 0.0);
 }
 
-// With enough nodes the per-joint rule reproduces φ(k) = e^{ik(c + o)} sin(kh)/(kh) of DESIGN §1.1.
+// With enough nodes the per-joint rule reproduces φ(k) = e^{ik(c + o)} sin(kh)/(kh) of docs/mathematics.md, "Exact moment recursion".
 TEST(RuleCharacteristics, ConvergeToTheUniformClosedForm) {
   Chain chain = ResolveRobot("ur10e");
   chain = chain.WithLimits({{-M_PI, M_PI}, {-1.0, 2.0}, {-0.1, 0.1}, {0.0, M_PI}, {-2.0, 0.5}, {-M_PI, M_PI}});

@@ -1,4 +1,4 @@
-// Errors, three tiers (DESIGN §2):
+// Errors, three tiers (docs/architecture.md, "Errors"):
 //  - a bug is an assertion (WSD_CHECK): it aborts with file and line;
 //  - bad user input is an InputError carrying the source (file or flag), the key path and the
 //    offending value; the CLI turns it into exit code 2 and one line;

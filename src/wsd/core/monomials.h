@@ -1,6 +1,6 @@
 // Graded indexing of the monomials x^k = x^kx y^ky z^kz with |k| = kx + ky + kz <= D, in r = 2
 // (kz = 0) or r = 3 dimensions. Order: by degree, then kx descending, then ky descending —
-// the row order of the moments CSV (DESIGN §3). Index lookup is O(1) through a dense table.
+// the row order of the moments CSV (docs/formats.md, "Moments CSV"). Index lookup is O(1) through a dense table.
 #pragma once
 
 #include <array>

@@ -1,4 +1,4 @@
-// Density accuracy metrics (DESIGN §1.4), against an independent Monte Carlo reference set
+// Density accuracy metrics (docs/mathematics.md, "Density accuracy metrics"), against an independent Monte Carlo reference set
 // (drawn with a seed different from anything used in fitting).
 //
 //  - held-out mean log-likelihood  L = (1/N) Σ_n log p(x_n), nats per sample (primary: no grid);

@@ -1,4 +1,4 @@
-// AGM-HOM (DESIGN §1.3): a Gaussian mixture whose raw moments up to order D match given ones.
+// AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"): a Gaussian mixture whose raw moments up to order D match given ones.
 //
 //  1. Standardise: μ, Σ = L Lᵀ from the target's orders 1–2; target moments of z = L⁻¹(x − μ) by
 //     the exact affine map (affine_moments.h), so E[z] = 0, E[z zᵀ] = I and every order is O(1).

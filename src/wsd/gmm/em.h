@@ -1,4 +1,4 @@
-// `em`: a Gaussian mixture fitted to samples by expectation–maximisation (DESIGN §1.3 baseline),
+// `em`: a Gaussian mixture fitted to samples by expectation–maximisation (a baseline of docs/mathematics.md, "Gaussian mixtures from moments"),
 // full covariances, in Eigen.
 //
 //  - Initialisation: k-means++ seeding (Arthur & Vassilvitskii: each next centre drawn with

@@ -1,4 +1,4 @@
-// The mixture-fitter family (DESIGN §1.3): every way of fitting a Gaussian mixture's parameters to
+// The mixture-fitter family (docs/mathematics.md, "Gaussian mixtures from moments"): every way of fitting a Gaussian mixture's parameters to
 // target raw moments sits behind this interface, and all of them minimise the same objective
 //     F(θ) = Σ_{d=1..D} ω_d Σ_{|k|=d} (M_k(θ) − m_k)²
 // over the softmax / log-Cholesky parameters θ of moment_residual.h (weights on the simplex and

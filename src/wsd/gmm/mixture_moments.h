@@ -1,4 +1,4 @@
-// Raw moments of Gaussians and Gaussian mixtures in closed form, to any order (DESIGN §1.3).
+// Raw moments of Gaussians and Gaussian mixtures in closed form, to any order (docs/mathematics.md, "Gaussian mixtures from moments").
 //
 // For x ~ N(μ, Σ) the raw moments E[x^k] obey, for every axis i,
 //     E[x^{k+e_i}] = μ_i E[x^k] + Σ_j Σ_ij k_j E[x^{k−e_j}],

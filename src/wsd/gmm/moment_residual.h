@@ -1,4 +1,4 @@
-// The moment-fit residual of AGM-HOM (DESIGN §1.3), one definition templated on the scalar: the
+// The moment-fit residual of AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"), one definition templated on the scalar: the
 // Ceres fitter and the NLopt fitter both take the value and the Jacobian from Linearize, which
 // differentiates the same template (per component with autodiff Jets, through the softmax by hand).
 //

@@ -1,4 +1,4 @@
-// Experiment kind `density` (DESIGN §1.3, §1.4): workspace densities by AGM-HOM and the baselines,
+// Experiment kind `density` (docs/mathematics.md, "Gaussian mixtures from moments" and "Density accuracy metrics"): workspace densities by AGM-HOM and the baselines,
 // scored against one independent Monte Carlo reference per robot.
 //
 //   kind: density

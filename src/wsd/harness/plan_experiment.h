@@ -1,4 +1,4 @@
-// Experiment kind `plan` (issue 5): the planning experiment of wsd/planning/plan_experiment.h —
+// Experiment kind `plan`: the planning experiment of wsd/planning/plan_experiment.h —
 // validated in full, then the output folder and meta.json, then every planner on every seed.
 #pragma once
 

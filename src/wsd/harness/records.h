@@ -1,4 +1,4 @@
-// Result records (DESIGN §3): rows.csv, one row per run, flushed as each row finishes so a crash
+// Result records (docs/formats.md, "Results folder"): rows.csv, one row per run, flushed as each row finishes so a crash
 // keeps what is done; and meta.json (git commit, build type, compiler, CPU, date, seeds, config).
 #pragma once
 

@@ -1,4 +1,4 @@
-// A serial chain of revolute joints (DESIGN §1, §3).
+// A serial chain of revolute joints (docs/mathematics.md, "Chain"; docs/formats.md, "Robot file").
 //
 //  planar: frame i is rotated by θ_i about z and the link vector in frame i is [0, ℓ_i]
 //          (along local +y at θ = 0):  T_i = Rz(θ_i) · Ty(ℓ_i).  Task space r = 2 (x, y).
@@ -6,7 +6,7 @@
 //          Task space r = 3.
 // End-effector point = T_1 ⋯ T_n · [tool, 1]ᵀ. Angles are radians and lengths metres inside the
 // library (robot files are in degrees). Each joint angle θ_i is an independent random variable,
-// uniform over its limits [lower, upper] (the workspace density of DESIGN §1.1).
+// uniform over its limits [lower, upper] (the workspace density of docs/mathematics.md, "The method").
 #pragma once
 
 #include <Eigen/Core>

@@ -1,4 +1,4 @@
-// Damped least squares inverse kinematics (DESIGN §1.5), for refinement and for general chains:
+// Damped least squares inverse kinematics (docs/mathematics.md, "Planning"), for refinement and for general chains:
 //     Δθ = (JᵀJ + λI)⁻¹ Jᵀ e,   θ ← θ + Δθ,   λ = 1e-3 by default,
 // iterated from a start guess until ‖e‖ ≤ tolerance. The error e is the task error of the tool
 // point: position only (3 rows of the geometric Jacobian; 2 for planar chains), or position and

@@ -1,4 +1,4 @@
-// Robots from YAML files (DESIGN §3; degrees and metres) and built-in presets.
+// Robots from YAML files (docs/formats.md, "Robot file"; degrees and metres) and built-in presets.
 //
 //   name: my-arm
 //   convention: dh            # dh | planar
@@ -22,7 +22,7 @@ class ConfigNode;
 Chain LoadRobotFile(const std::string& path);
 Chain RobotFromConfig(const ConfigNode& node);
 
-// Presets: "ur10e" (manufacturer DH, DESIGN §1.6, limits ±180°) and "planar-N" (N ≥ 1 links of
+// Presets: "ur10e" (manufacturer DH, docs/mathematics.md, "The UR10e / PASS experiment", limits ±180°) and "planar-N" (N ≥ 1 links of
 // length 1/N m, limits ±180°). Returns false when `name` is not a preset.
 bool MakePreset(const std::string& name, Chain* chain);
 std::vector<std::string> PresetNames();  // for help texts: "ur10e", "planar-N"

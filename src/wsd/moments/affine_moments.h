@@ -1,4 +1,4 @@
-// Exact maps of raw moments under the steps of the moment recursion (DESIGN §1.1).
+// Exact maps of raw moments under the steps of the moment recursion (docs/mathematics.md, "Exact moment recursion").
 //
 // Affine step  q = A p + t: every raw moment of q of order <= D is a fixed linear combination of
 // raw moments of p of order <= D, from the multinomial expansion of Π_i (Σ_j A_ij p_j + t_i)^{k_i}.

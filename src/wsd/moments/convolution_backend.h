@@ -1,4 +1,4 @@
-// `convolution`: the grid density recursion (the convolution method, DESIGN §1.2), distal to base.
+// `convolution`: the grid density recursion (the convolution method, docs/mathematics.md, "Moment back ends"), distal to base.
 //
 // The density of p_{i−1} = Rz(θ_i + o_i)(A_i p_i + t_i) (DH: A_i = Rx(α_i), t_i = [a_i, 0, d_i];
 // planar: A_i = I, t_i = [0, ℓ_i]) is the density of p_i pushed through the fixed affine map and

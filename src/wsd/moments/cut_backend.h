@@ -1,4 +1,4 @@
-// `cut:K` (K = 4, 6, 8): the exact recursion of DESIGN §1.1 with each joint's characteristic
+// `cut:K` (K = 4, 6, 8): the exact recursion of docs/mathematics.md, "Exact moment recursion" with each joint's characteristic
 // function from the 1-D CUT rule of order K on its limits (the paper's choice):
 //     φ_i(k) ≈ Σ_j w_j e^{ik(c_i + h_i ξ_j + o_i)}.
 // In one dimension every CUT family is a pair ±r, so the generated rule (exact to degree K + 1

@@ -134,7 +134,7 @@ void AppendPoints(const CutFamily& family, int dim, std::vector<Eigen::VectorXd>
 // ("corners", on the box surface); scaled conjugate m = 2 … n; a second axes family} with exactly
 // as many unknowns as equations, in increasing point count: the first subset with a positive-weight
 // solution inside the box is listed. The closed-form CUT4 (axes + diagonals) needs r1 > 1 from
-// n = 6 on, so CUT4 at n = 6 uses m = 2 conjugates instead; (6, 3) is the DESIGN check set (its
+// n = 6 on, so CUT4 at n = 6 uses m = 2 conjugates instead; (6, 3) is the check set of docs/mathematics.md, "CUT rules" (its
 // radius-1 diagonals carry the fixed weight 0.002). (8, 6): the search found no solution within
 // ten minutes, so there is no entry — not a proof that none exists. n = 1: every family is ±r, so
 // the rules are Gauss–Legendre's.
@@ -261,7 +261,7 @@ std::vector<std::vector<CutFamilySpec>> Layouts(int order, int dim) {
     case 46: return {{conjugate(2), conjugate(6)}};                                 // 124; axes would need r > 1
     case 61: return {{conjugate(1), conjugate(1)}};                                 // 4 (= Gauss–Legendre 4)
     case 62: return {{centre, conjugate(1), conjugate(2), corners(2)}};             // 13
-    case 63:                                                                        // 35: the DESIGN check set
+    case 63:                                                                        // 35: the documented check set
       return {{centre, conjugate(1), conjugate(3), conjugate(2), CutFamilySpec{CutFamilyKind::kConjugate, 3, 1.0, 0.0, 0.002}}};
     case 64: return {{centre, conjugate(1), conjugate(3), conjugate(4)}};           // 57
     case 65: return {{centre, conjugate(2), conjugate(4), conjugate(5)}};           // 153

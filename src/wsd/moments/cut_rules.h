@@ -1,5 +1,5 @@
 // Conjugate Unscented Transformation (CUT) rules for the uniform distribution on [−1, 1]^n
-// (Adurthi, Singla, Singh; DESIGN §1.2), built by solving their moment-constraint equations.
+// (Adurthi, Singla, Singh; docs/mathematics.md, "CUT rules"), built by solving their moment-constraint equations.
 //
 // A CUT rule is a union of symmetric point families; each family shares one radius and one weight:
 //  - centre:              the origin (1 point);

@@ -1,4 +1,4 @@
-// `exact`: the recursion of DESIGN §1.1 with the closed-form characteristic functions of uniform
+// `exact`: the recursion of docs/mathematics.md, "Exact moment recursion" with the closed-form characteristic functions of uniform
 // joints — rounding error only. The reference every other back end is measured against.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The moment back-end family (DESIGN §1.2): every way of computing the raw workspace moments of a
+// The moment back-end family (docs/mathematics.md, "Moment back ends"): every way of computing the raw workspace moments of a
 // chain sits behind this one interface, so the harness measures them on the same work.
 //
 // Contract: Compute(chain, order) returns E[x^k] for every |k| <= order (1 <= order <=

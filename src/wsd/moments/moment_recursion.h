@@ -1,4 +1,4 @@
-// The exact moment recursion (DESIGN §1.1), distal to base.
+// The exact moment recursion (docs/mathematics.md, "Exact moment recursion"), distal to base.
 //
 // With p_n = tool and, for DH,  p_{i−1} = Rz(θ_i + o_i) (Rx(α_i) p_i + [a_i, 0, d_i]ᵀ)
 // (planar: p_{i−1} = C(θ_i)([0, ℓ_i]ᵀ + p_i)), θ_i is independent of p_i, so the raw moments of

@@ -32,7 +32,7 @@ class MomentSet {
   // The same moments cut to a lower order.
   MomentSet Truncated(int order) const;
 
-  // Moments CSV of DESIGN §3: header kx,ky,kz,value,stderr (planar: kx,ky,value,stderr).
+  // Moments CSV of docs/formats.md, "Moments CSV": header kx,ky,kz,value,stderr (planar: kx,ky,value,stderr).
   std::string ToCsv() const;
 
  private:

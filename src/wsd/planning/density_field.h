@@ -1,4 +1,4 @@
-// The density J2 is weighted by (DESIGN §1.5): any workspace density model behind one small
+// The density J2 is weighted by (docs/mathematics.md, "Planning"): any workspace density model behind one small
 // interface, and its normalisation p̃ = p / p_max to (0, 1] over the planning region.
 //
 // p_max is found numerically (MaximiseLogDensity): log p is evaluated on a full grid of the

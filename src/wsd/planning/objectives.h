@@ -1,4 +1,4 @@
-// The path costs of DESIGN §1.5, on one motion sampled at a fixed resolution (samples x_0 … x_m
+// The path costs of docs/mathematics.md, "Planning", on one motion sampled at a fixed resolution (samples x_0 … x_m
 // with joints θ_0 … θ_m; x_0 the motion's start, x_m its end):
 //   joint distance  L = Σ_k ‖θ_{k+1} − θ_k‖                      (joint distance travelled)
 //   j1              J1 = L

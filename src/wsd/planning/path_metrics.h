@@ -1,4 +1,4 @@
-// Measures of a planned path that favour neither planner (issue 5): costs over the path resampled
+// Measures of a planned path that favour neither planner: costs over the path resampled
 // at a uniform task-space spacing, density and dexterity along it.
 //
 // ResampleByArcLength walks the dense path (samples at the check resolution) by the task-space arc

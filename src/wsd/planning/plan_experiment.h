@@ -1,4 +1,4 @@
-// The `plan` experiment (issue 5; DESIGN §1.5, §1.6): every planner of the config on every seed,
+// The `plan` experiment (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"): every planner of the config on every seed,
 // on the task plane (UR family) or in joint space (any chain), with the path measures of
 // path_metrics.h, the joint spline and the virtual-leader simulation of each path.
 //

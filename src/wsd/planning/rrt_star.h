@@ -1,4 +1,4 @@
-// RRT* (OMPL's ompl::geometric::RRTstar, one planner for every cost — DESIGN §1.5) on the task plane
+// RRT* (OMPL's ompl::geometric::RRTstar, one planner for every cost — docs/mathematics.md, "Planning") on the task plane
 // and in joint space. The objective only supplies motion costs (objectives.h), so a difference
 // between J1 and J2 results comes from the cost alone. Planner settings: range (steering step δ,
 // θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s − θ_p‖ in the state metric), goal bias, rewiring within the

@@ -1,4 +1,4 @@
-// The planning scene on the task plane (DESIGN §1.5): obstacles — axis-aligned boxes and discs, in
+// The planning scene on the task plane (docs/mathematics.md, "Planning"): obstacles — axis-aligned boxes and discs, in
 // the plane's (x, y) coordinates of the robot's base frame, metres — and the goal region, a disc.
 //
 //   scene:   {obstacles: [{type: box, center: [x, y], size: [w, h]}, {type: disc, center: [x, y], radius: r}]}

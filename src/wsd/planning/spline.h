@@ -1,4 +1,4 @@
-// The joint spline of DESIGN §1.5: through the waypoints θ_0 … θ_n at knots s = 0, 1, …, n, C³
+// The joint spline of docs/mathematics.md, "Planning": through the waypoints θ_0 … θ_n at knots s = 0, 1, …, n, C³
 // continuous, with velocity, acceleration and jerk zero at both ends.
 //
 // Each segment [k, k+1] is the septic Hermite polynomial matching position, first, second and

@@ -1,4 +1,4 @@
-// The task plane of the PASS experiment (DESIGN §1.5, §1.6): the flange moves on the plane z = z0
+// The task plane of the PASS experiment (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"): the flange moves on the plane z = z0
 // with the tool orientation fixed to the start's, joints from the analytic UR-family IK on the
 // start configuration's branch.
 //

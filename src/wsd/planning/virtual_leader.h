@@ -1,4 +1,4 @@
-// The virtual-leader tracking controller (DESIGN §1.5, the paper's eqs. 24–27, with the corrected
+// The virtual-leader tracking controller (docs/mathematics.md, "Planning"; the paper's eqs. 24–27, with the corrected
 // sign of the distance term) and a simulation of the robot following it.
 //
 //   leader        θ_l(s) = the joint spline, s ∈ [0, n]
