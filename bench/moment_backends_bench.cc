@@ -37,8 +37,8 @@ const std::vector<Case>& Cases() {
 
 void RunCase(benchmark::State& state, const Case& item) {
   const Chain chain = ResolveRobot(item.robot);
-  MomentOptions options;
-  options.cells = item.cells;
+  const OptionValues options =
+      item.backend == "convolution" ? OptionValues{{"cells", static_cast<long long>(item.cells)}} : OptionValues{};
   const auto backend = MomentBackend::Create(item.backend, options);
   const MomentSet reference = MomentBackend::Create("exact")->Compute(chain, item.order).moments;
   MomentResult result = backend->Compute(chain, item.order);  // generates and caches any rule first

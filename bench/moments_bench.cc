@@ -22,13 +22,11 @@ BENCHMARK_CAPTURE(BM_Exact, planar8, std::string("planar-8"))->Arg(8)->Unit(benc
 // FK plus accumulation of every moment to `order` (and its square, for the standard errors).
 void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std::string& sampler) {
   const Chain chain = Robot(robot);
-  MomentOptions options;
-  options.samples = state.range(1);
-  options.sampler = sampler;
-  const auto backend = MomentBackend::Create("monte-carlo", options);
+  const long long samples = state.range(1);
+  const auto backend = MomentBackend::Create("monte-carlo", {{"samples", samples}, {"sampler", sampler}});
   const int order = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(backend->Compute(chain, order));
-  state.SetItemsProcessed(state.iterations() * options.samples);
+  state.SetItemsProcessed(state.iterations() * samples);
 }
 BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_pseudo, std::string("ur10e"), std::string("pseudo"))
     ->Args({4, 4000000})->Args({8, 1000000})->Unit(benchmark::kMillisecond)->UseRealTime();

@@ -2,6 +2,7 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 
 #include "wsd/core/errors.h"
@@ -32,7 +33,7 @@ TEST_P(FitterConformance, RecoversAKnownMixtureFromItsExactMoments) {
   const MomentSet target = MixtureMoments(truth, 6);
   const GaussianMixture start = OneDimensional(0.45, -1.2, 0.4, 0.8, 0.5);
   FitOptions options;
-  options.max_iterations = 500;
+  options.max_iterations = 5000;
   options.max_evaluations = 20000;
   options.function_tolerance = 1e-14;
   FitSummary summary;
@@ -54,7 +55,7 @@ TEST_P(FitterConformance, ReducesTheUr10eResidualBelowTheSplit) {
   AgmHomOptions options;
   options.depth = 1;
   options.fitter = GetParam();
-  options.fit.max_evaluations = 5000;
+  options.fit.max_evaluations = 1000;
   const AgmHomResult result = FitAgmHom(moments, options);
   ASSERT_EQ(result.mixture.size(), 6);
   EXPECT_LT(result.fits[0].final_residual, result.fits[0].initial_residual);
@@ -96,8 +97,13 @@ TEST(MomentResidual, WeightsSurviveLargeLogits) {
   EXPECT_LT(residuals.norm(), 1e-12);
 }
 
-INSTANTIATE_TEST_SUITE_P(AllFitters, FitterConformance,
-                         ::testing::Values("ceres", "ceres:dogleg", "nlopt:LD_SLSQP", "nlopt:LD_LBFGS", "nlopt:LN_BOBYQA"),
+TEST(MixtureFitter, TheLmAliasIsListedAndIsCeres) {
+  const std::vector<std::string> names = MixtureFitter::Names();
+  EXPECT_NE(std::find(names.begin(), names.end(), "ceres:lm"), names.end());
+  EXPECT_EQ(MixtureFitter::Create("ceres:lm")->name(), "ceres");
+}
+
+INSTANTIATE_TEST_SUITE_P(AllFitters, FitterConformance, ::testing::ValuesIn(MixtureFitter::Names()),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            std::string name;
                            for (char c : info.param) name += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
@@ -145,8 +151,9 @@ TEST(MixtureFitter, RejectsUnknownNamesListingTheValidOnes) {
     MixtureFitter::Create("levmar");
     ADD_FAILURE();
   } catch (const InputError& error) {
-    EXPECT_EQ(error.key(), "--fitter");
-    EXPECT_NE(error.problem().find("ceres"), std::string::npos);
+    EXPECT_EQ(error.key(), "name");
+    EXPECT_EQ(error.source(), "");
+    EXPECT_NE(error.problem().find("ceres:lm"), std::string::npos);
     EXPECT_NE(error.problem().find("nlopt:LN_BOBYQA"), std::string::npos);
   }
   try {

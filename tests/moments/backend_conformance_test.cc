@@ -37,7 +37,7 @@ double MaxError(const MomentSet& estimate, const MomentSet& reference) {
 
 struct Rung {
   std::string name;
-  MomentOptions options;
+  OptionValues options;
 };
 
 // The resolution ladder of a back end (by its placeholder name) and the bound at its top.
@@ -50,7 +50,7 @@ struct Ladder {
 Ladder LadderFor(const std::string& placeholder) {
   Ladder ladder;
   ladder.found = true;
-  MomentOptions options;
+  const OptionValues options;
   if (placeholder == "exact") {
     ladder = {{{"exact", options}}, 1e-13, true};
   } else if (placeholder == "gauss-legendre:m") {
@@ -63,10 +63,7 @@ Ladder LadderFor(const std::string& placeholder) {
     for (int k : {4, 6}) ladder.rungs.push_back({"cut-joint:" + std::to_string(k), options});
     ladder.final_bound = 5e-2;
   } else if (placeholder == "convolution") {
-    for (int cells : {16, 32, 64}) {
-      options.cells = cells;
-      ladder.rungs.push_back({"convolution", options});
-    }
+    for (long long cells : {16, 32, 64}) ladder.rungs.push_back({"convolution", {{"cells", cells}}});
     ladder.final_bound = 1e-2;
   } else {
     ladder.found = placeholder == "monte-carlo";
@@ -84,10 +81,8 @@ TEST_P(BackendConformance, ConvergesToExact) {
     const Chain chain = WithQuarterLimits(ResolveRobot("ur10e"));
     const MomentSet reference = exact->Compute(chain, order).moments;
     for (long long samples : {10000LL, 100000LL}) {
-      MomentOptions options;
-      options.samples = samples;
-      options.seed = 7;
-      const MomentSet estimate = MomentBackend::Create("monte-carlo", options)->Compute(chain, order).moments;
+      const MomentSet estimate =
+          MomentBackend::Create("monte-carlo", {{"samples", samples}, {"seed", 7LL}})->Compute(chain, order).moments;
       for (int i = 1; i < reference.size(); ++i)
         EXPECT_LE(std::fabs(estimate.values()[i] - reference.values()[i]), 5.0 * estimate.standard_errors()[i])
             << samples << " samples, moment " << i;
@@ -102,7 +97,7 @@ TEST_P(BackendConformance, ConvergesToExact) {
     for (const Rung& rung : ladder.rungs) {
       const MomentSet estimate = MomentBackend::Create(rung.name, rung.options)->Compute(chain, order).moments;
       const double error = MaxError(estimate, reference);
-      SCOPED_TRACE(chain.name() + " " + rung.name + " cells " + std::to_string(rung.options.cells));
+      SCOPED_TRACE(chain.name() + " " + rung.name + " cells " + rung.options.Format("cells"));
       if (rung.name != "exact") {
         EXPECT_LT(error, previous);
       }

@@ -46,9 +46,7 @@ TEST(ConvolutionGrid, IsAProbabilityMassCoveringThePlanarWorkspace) {
 TEST(ConvolutionGrid, Ur10eSecondMomentsAtSixtyFourCellsAreWithinOnePercent) {
   const Chain chain = ResolveRobot("ur10e");
   const MomentSet reference = MomentBackend::Create("exact")->Compute(chain, 2).moments;
-  MomentOptions options;
-  options.cells = 64;
-  const MomentSet estimate = MomentBackend::Create("convolution", options)->Compute(chain, 2).moments;
+  const MomentSet estimate = MomentBackend::Create("convolution", {{"cells", 64LL}})->Compute(chain, 2).moments;
   const std::vector<double> errors = MaxRelativeErrorPerOrder(estimate, reference);
   EXPECT_LT(errors[0], 1e-12);
   EXPECT_LT(errors[1], 0.01);
@@ -56,9 +54,7 @@ TEST(ConvolutionGrid, Ur10eSecondMomentsAtSixtyFourCellsAreWithinOnePercent) {
 
 TEST(ConvolutionGrid, DensityMatchesTheMomentsItReports) {
   const Chain chain = ResolveRobot("planar-2");
-  MomentOptions options;
-  options.cells = 32;
-  const auto backend = MomentBackend::Create("convolution", options);
+  const auto backend = MomentBackend::Create("convolution", {{"cells", 32LL}});
   const GridDensity grid = dynamic_cast<const ConvolutionBackend&>(*backend).Density(chain, 2);
   double second = 0.0;  // E[x²] summed by hand over the cells
   for (int ix = 0; ix < grid.counts[0]; ++ix)
@@ -108,15 +104,16 @@ std::vector<double> MaxAbsoluteErrorPerDegree(const MomentSet& estimate, const M
 // Compares the convolution moments (256 cells, `angular_nodes`) with `exact` degree by degree.
 void ExpectWithinGridBound(const Chain& chain, int order, int angular_nodes) {
   const MomentSet reference = MomentBackend::Create("exact")->Compute(chain, order).moments;
-  MomentOptions options;
-  options.cells = 256;
-  options.angular_nodes = angular_nodes;
-  const MomentSet estimate = MomentBackend::Create("convolution", options)->Compute(chain, order).moments;
+  const long long cells = 256;
+  const MomentSet estimate =
+      MomentBackend::Create("convolution", {{"cells", cells}, {"angular_nodes", static_cast<long long>(angular_nodes)}})
+          ->Compute(chain, order)
+          .moments;
   const std::vector<double> errors = MaxAbsoluteErrorPerDegree(estimate, reference);
   EXPECT_LT(errors[0], 1e-12);  // mass and mean are conserved by every deposit
   EXPECT_LT(errors[1], 1e-12);
   for (int n = 2; n <= order; ++n)
-    EXPECT_LE(errors[n], GridMomentBound(n, 1.5, chain.dof(), options.cells))
+    EXPECT_LE(errors[n], GridMomentBound(n, 1.5, chain.dof(), cells))
         << "degree " << n << " of order " << order << ", " << angular_nodes << " angular nodes";
 }
 
@@ -131,16 +128,14 @@ TEST(ConvolutionGrid, UnequalLinksAtOrderPlusOneNodesMatchExact) {
 
 TEST(ConvolutionGrid, AngularNodesEqualToTheOrderAreRejected) {
   const Chain chain = UnequalPlanar(-M_PI, M_PI, -M_PI, M_PI);
-  MomentOptions options;
-  options.cells = 32;
   for (int order = 1; order <= 4; ++order) {
-    options.angular_nodes = order;
-    const auto backend = MomentBackend::Create("convolution", options);
+    const auto backend =
+        MomentBackend::Create("convolution", {{"cells", 32LL}, {"angular_nodes", static_cast<long long>(order)}});
     try {
       backend->Compute(chain, order);
       ADD_FAILURE() << order << " angular nodes accepted at order " << order;
     } catch (const InputError& error) {
-      EXPECT_EQ(error.key(), "--angular-nodes");
+      EXPECT_EQ(error.key(), "angular_nodes");
       EXPECT_EQ(error.value(), std::to_string(order));
       EXPECT_NE(error.problem().find("order + 1"), std::string::npos) << error.problem();
     }

@@ -1,10 +1,9 @@
 #include "wsd/cli/args.h"
 
-#include <cmath>
 #include <cstdio>
-#include <cstdlib>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/parse.h"
 
 namespace wsd {
 namespace {
@@ -68,6 +67,7 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
       const std::string name = arg.substr(0, equals);
       const Spec* spec = Find(name);
       if (!spec || spec->positional) Bad(name, "", "unknown option (see --help)");
+      if (values_.count(name)) Bad(name, values_[name], "given twice (once is enough)");
       if (spec->is_flag) {
         if (equals != std::string::npos) Bad(name, arg.substr(equals + 1), "this flag takes no value");
         values_[name] = "1";
@@ -107,14 +107,9 @@ std::string ArgParser::String(const std::string& name) const {
 
 long long ArgParser::Int(const std::string& name) const {
   const std::string text = String(name);
-  char* end = nullptr;
-  const long long value = std::strtoll(text.c_str(), &end, 10);
-  if (!text.empty() && end == text.c_str() + text.size()) return value;
-  const double as_double = std::strtod(text.c_str(), &end);
-  if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(as_double) &&
-      as_double == std::floor(as_double) && std::fabs(as_double) < 9e18)
-    return static_cast<long long>(as_double);
-  Bad(name, text, "expected an integer");
+  const ParsedInteger parsed = ParseInteger(text);
+  if (!parsed.value) Bad(name, text, parsed.problem);
+  return *parsed.value;
 }
 
 int ArgParser::Int32(const std::string& name) const {
@@ -125,10 +120,9 @@ int ArgParser::Int32(const std::string& name) const {
 
 double ArgParser::Double(const std::string& name) const {
   const std::string text = String(name);
-  char* end = nullptr;
-  const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) Bad(name, text, "expected a number");
-  return value;
+  const ParsedNumber parsed = ParseNumber(text);
+  if (!parsed.value) Bad(name, text, parsed.problem);
+  return *parsed.value;
 }
 
 std::string ArgParser::Help() const {
@@ -147,6 +141,24 @@ std::string ArgParser::Help() const {
     text += "\n";
   }
   return text + "  --help                  this text\n";
+}
+
+void AddRegistryOptions(const RegistryBase& registry, ArgParser* parser) {
+  for (const OptionSpec& spec : registry.AllOptions()) {
+    std::string owners;
+    for (const EntrySpec& entry : registry.specs())
+      for (const OptionSpec& option : entry.options)
+        if (option.name == spec.name) owners += (owners.empty() ? "" : ", ") + entry.Placeholder();
+    parser->Option(FlagName(spec.name), "VALUE", owners + ": " + spec.help + " (default " + spec.fallback + ")", "",
+                   true);
+  }
+}
+
+std::map<std::string, std::string> RegistryFlags(const RegistryBase& registry, const ArgParser& parser) {
+  std::map<std::string, std::string> given;
+  for (const OptionSpec& spec : registry.AllOptions())
+    if (parser.FlagSet(FlagName(spec.name))) given[spec.name] = parser.String(FlagName(spec.name));
+  return given;
 }
 
 }  // namespace wsd

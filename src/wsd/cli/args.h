@@ -1,11 +1,14 @@
 // A small command-line parser for the `wsd` subcommands: long options with values
-// ("--order 4" or "--order=4"), flags, positionals, and a generated --help. Every bad value is an
-// InputError("command line", "--flag", value, problem), which main turns into exit code 2.
+// ("--order 4" or "--order=4"), flags, positionals, and a generated --help. Every bad value — and
+// an option given twice — is an InputError("command line", "--flag", value, problem), which main
+// turns into exit code 2. Numbers are read by the one parser of core/parse.h.
 #pragma once
 
 #include <map>
 #include <string>
 #include <vector>
+
+#include "wsd/core/registry.h"
 
 namespace wsd {
 
@@ -25,7 +28,7 @@ class ArgParser {
   bool Has(const std::string& name) const;  // given on the command line, or has a fallback
   bool FlagSet(const std::string& name) const;
   std::string String(const std::string& name) const;
-  long long Int(const std::string& name) const;        // integer; "1e6" accepted when integral
+  long long Int(const std::string& name) const;        // integer (ParseInteger: "1e6" when integral)
   int Int32(const std::string& name) const;            // an integer that fits in int, else an error
   double Double(const std::string& name) const;
   std::string Help() const;
@@ -40,5 +43,10 @@ class ArgParser {
   std::vector<Spec> specs_;
   std::map<std::string, std::string> values_;
 };
+
+// Declares one optional flag per option of a registry (RegistryBase::AllOptions), e.g. --cells.
+void AddRegistryOptions(const RegistryBase& registry, ArgParser* parser);
+// The registry's option flags that were given, option name → text, for RegistryBase::Select.
+std::map<std::string, std::string> RegistryFlags(const RegistryBase& registry, const ArgParser& parser);
 
 }  // namespace wsd

@@ -66,7 +66,11 @@ int DensityCommand(const Args& args) {
     throw InputError("command line", "--reference-samples", ToText(reference_samples), "must be from 1 to " + ToText(kMaxHeldSamples));
   const long long grid_cells = parser.Int("--grid-cells");
   if (grid_cells < 1 || grid_cells > 256) throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
-  ValidateDensitySpec(chain, spec);
+  try {
+    ValidateDensitySpec(chain, spec);
+  } catch (const InputError& error) {
+    RethrowLocated(error, OptionOrigin::Flags("--method"));
+  }
 
   const WorkspaceDensity density = BuildWorkspaceDensity(chain, spec);
   const std::string meta = nlohmann::ordered_json{{"robot", chain.name()},

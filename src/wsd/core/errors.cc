@@ -8,7 +8,7 @@ namespace {
 std::string Describe(const std::string& source, const std::string& key, const std::string& value,
                      const std::string& problem) {
   std::string text = source;
-  if (!key.empty()) text += ": " + key;
+  if (!key.empty()) text += (text.empty() ? "" : ": ") + key;
   if (!value.empty()) text += " = " + value;
   return text + ": " + problem;
 }

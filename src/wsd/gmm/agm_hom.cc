@@ -27,12 +27,19 @@ GaussianMixture MomentGaussian(const MomentSet& target) {
   return GaussianMixture({{1.0, target.Mean(), target.Covariance()}}, "moment Gaussian");
 }
 
+std::unique_ptr<MixtureFitter> CreateFitter(const std::string& name, const FitOptions& options) {
+  try {
+    return MixtureFitter::Create(name, options);
+  } catch (const InputError& error) {  // the fitter's name is the option `fitter` here
+    throw InputError("", error.key() == "name" ? "fitter" : error.key(), error.value(), error.problem());
+  }
+}
+
 AgmHomResult FitAgmHom(const MomentSet& target, const AgmHomOptions& options) {
   const Stopwatch watch;
-  const std::string& source = options.fit.source;
-  if (options.depth < 1) throw InputError(source, options.fit.key_prefix + "depth", ToText(options.depth), "must be >= 1");
-  ValidateSplitBeta(options.beta, source, options.fit.key_prefix + "beta");
-  const std::unique_ptr<MixtureFitter> fitter = MixtureFitter::Create(options.fitter, options.fit);
+  if (options.depth < 1) throw InputError("", "depth", ToText(options.depth), "must be >= 1");
+  ValidateSplitBeta(options.beta, "", "beta");
+  const std::unique_ptr<MixtureFitter> fitter = CreateFitter(options.fitter, options.fit);
   WSD_CHECK(target.order() >= 2, "AGM-HOM needs moments of order >= 2");
   const int r = target.dim();
   const Eigen::VectorXd mean = target.Mean();

@@ -33,7 +33,11 @@ struct AgmHomResult {
 };
 
 // The target must have order >= 2 and a positive definite covariance. Bad options (depth < 1,
-// β outside (0, 1), an unknown fitter) are InputErrors naming options.fit.source and key prefix.
+// β outside (0, 1), an unknown fitter) are InputErrors with an empty source, keyed "depth", "beta",
+// "fitter" or the fitter option's name (RethrowLocated names where they came from).
+// MixtureFitter::Create, with a bad name reported as the option "fitter".
+std::unique_ptr<MixtureFitter> CreateFitter(const std::string& name, const FitOptions& options);
+
 AgmHomResult FitAgmHom(const MomentSet& target, const AgmHomOptions& options);
 
 // The single Gaussian matching orders 1–2 of `target` (the `gaussian` baseline).

@@ -49,7 +49,7 @@ class MomentCost : public ceres::CostFunction {
 
 GaussianMixture CeresFitter::Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const {
   const Stopwatch watch;
-  const MomentResidual residual(target, initial.size(), OrderWeights(options_, target.order()));
+  const MomentResidual residual(target, initial.size(), DefaultOrderWeights(target.order()));
   Eigen::VectorXd params = residual.Encode(initial);
   ceres::Problem::Options problem_options;
   problem_options.cost_function_ownership = ceres::DO_NOT_TAKE_OWNERSHIP;

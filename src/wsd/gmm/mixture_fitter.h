@@ -7,20 +7,22 @@
 //
 // Contract: Fit works in whatever coordinates the target is given in; AGM-HOM (agm_hom.h) calls it
 // in standardised coordinates, where every order is O(1). Fit is const and thread-compatible. Not
-// converging is a status in the FitSummary, never an exception. Options are validated in Create.
+// converging is a status in the FitSummary, never an exception. Fitters and their options are
+// declared in one registry (MixtureFitters(), core/registry.h), which validates them in Create.
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "wsd/core/registry.h"
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/moments/moment_set.h"
 
 namespace wsd {
 
+// The order weights ω_d are DefaultOrderWeights(D) (moment_residual.h).
 struct FitOptions {
-  std::vector<double> order_weights;  // ω_1 … ω_D, each > 0; empty: DefaultOrderWeights(D)
   int max_iterations = 200;           // ceres: solver iterations; nlopt gradient-based: evaluations
   int max_evaluations = 20000;        // nlopt derivative-free: objective evaluations
   double function_tolerance = 1e-12;  // stop when F changes by less than this fraction
@@ -38,9 +40,6 @@ struct FitOptions {
   // least a fifth of the workspace's spread along each Cholesky direction. 0.1: half the gain;
   // 0.3–0.4: order 4 starts to move and ur10e order 6 falls back (−2.06, −2.09).
   double min_cholesky_diagonal = 0.2;
-  // Where the options came from, for error messages (a file or "command line", key prefix).
-  std::string source = "command line";
-  std::string key_prefix = "--";
 };
 
 struct FitSummary {
@@ -61,14 +60,15 @@ class MixtureFitter {
   // The fitted mixture (same size and dimension as `initial`); `summary` is filled.
   virtual GaussianMixture Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const = 0;
 
-  // "ceres" (Levenberg–Marquardt, autodiff), "ceres:dogleg", or "nlopt:ALGORITHM" with ALGORITHM
-  // one of NloptAlgorithmNames(); anything else is an InputError listing the valid names.
+  // "ceres" (= "ceres:lm", Levenberg–Marquardt, autodiff), "ceres:dogleg", or "nlopt:ALGORITHM"
+  // with ALGORITHM one of NloptAlgorithmNames(); anything else, or an option out of its range, is
+  // an InputError with an empty source keyed "name" or by the option's name (RethrowLocated).
   static std::unique_ptr<MixtureFitter> Create(const std::string& name, const FitOptions& options = {});
-  static std::vector<std::string> Names();  // "ceres", "ceres:dogleg", "nlopt:LD_SLSQP", …
-
- protected:
-  // The order weights to use for `target` (the options' or the default), validated against its order.
-  static std::vector<double> OrderWeights(const FitOptions& options, int order);
+  // MixtureFitters().Names(): "ceres", "ceres:lm", "ceres:dogleg", "nlopt:LD_SLSQP", …
+  static std::vector<std::string> Names();
 };
+
+// The registry of every mixture fitter; each declares the options of FitOptions.
+const Registry<MixtureFitter>& MixtureFitters();
 
 }  // namespace wsd

@@ -54,7 +54,7 @@ std::vector<std::string> NloptAlgorithmNames() {
 
 GaussianMixture NloptFitter::Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const {
   const Stopwatch watch;
-  const MomentResidual residual(target, initial.size(), OrderWeights(options_, target.order()));
+  const MomentResidual residual(target, initial.size(), DefaultOrderWeights(target.order()));
   Eigen::VectorXd params = residual.Encode(initial);
   nlopt_algorithm id = NLOPT_LD_SLSQP;
   for (const Algorithm& algorithm : kAlgorithms) {

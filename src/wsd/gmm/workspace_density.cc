@@ -19,8 +19,8 @@ namespace wsd {
 std::vector<std::string> DensityMethodNames() { return {"agm-hom", "gaussian", "batch", "em"}; }
 
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
-  const std::string& source = spec.fit.source;
-  const std::string& prefix = spec.fit.key_prefix;
+  const std::string source;  // the caller names where the spec came from (RethrowLocated)
+  const std::string prefix;
   const std::vector<std::string> methods = DensityMethodNames();
   if (std::find(methods.begin(), methods.end(), spec.method) == methods.end()) {
     throw InputError(source, prefix + "method", spec.method, "unknown method; valid: agm-hom, gaussian, batch, em");
@@ -31,7 +31,7 @@ void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
     if (spec.depth < 1) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be >= 1");
     if (spec.depth > 4) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be <= 4 ((2r)^4 components)");
     ValidateSplitBeta(spec.beta, source, prefix + "beta");
-    MixtureFitter::Create(spec.fitter, spec.fit);
+    CreateFitter(spec.fitter, spec.fit);
   }
   if (spec.method == "batch") ValidateBatches(chain, spec.batches, source, prefix + "batches");
   // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in

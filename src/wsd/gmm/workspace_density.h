@@ -33,7 +33,7 @@ struct DensitySpec {
   int batches = 2;                 // batch: b per joint
   long long samples = 200000;      // em: Monte Carlo samples
   std::uint64_t seed = 1;          // em: samples and k-means++ seed
-  FitOptions fit;                  // agm-hom fitter options; fit.source / fit.key_prefix name errors
+  FitOptions fit;                  // agm-hom fitter options
 };
 
 struct WorkspaceDensity {
@@ -48,7 +48,8 @@ struct WorkspaceDensity {
 };
 
 // Rejects bad values (unknown method or fitter, order, depth, β, components, batches, samples)
-// with InputErrors naming spec.fit.source and spec.fit.key_prefix + the option's name.
+// with InputErrors with an empty source, keyed by the field's name ("order", "fitter", …; the
+// degenerate-workspace error "robot"): the caller names where the spec came from (RethrowLocated).
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec);
 std::vector<std::string> DensityMethodNames();
 

@@ -26,7 +26,16 @@ const std::vector<std::string> kColumns = {
 struct Run {
   DensitySpec spec;  // method "histogram" is handled here, not by the gmm family
   int cells = 0;
+  OptionOrigin origin;  // the config block, for errors
 };
+
+void Validate(const Chain& chain, const Run& run) {
+  try {
+    ValidateDensitySpec(chain, run.spec);
+  } catch (const InputError& error) {
+    RethrowLocated(error, run.origin);
+  }
+}
 
 // "agm-hom ceres D=4 s=2", "em K=36 N=100000", … for the progress lines.
 std::string RunLabel(const Run& run) {
@@ -51,8 +60,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
     Run run;
     run.spec.method = method;
     run.spec.seed = seed;
-    run.spec.fit.source = config.source();
-    run.spec.fit.key_prefix = node.path() + ".";
+    run.origin = {config.source(), node.path() + ".method", node.path() + "."};
     return run;
   };
   const ConfigNode agm = config["agm_hom"];
@@ -71,7 +79,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
           run.spec.order = order;
           run.spec.depth = depth;
           run.spec.beta = beta;
-          ValidateDensitySpec(chain, run.spec);
+          Validate(chain, run);
           runs.push_back(run);
         }
       }
@@ -82,7 +90,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
     for (int b : Ints(config["batch"]["batches"])) {
       Run run = base(config["batch"], "batch");
       run.spec.batches = b;
-      ValidateDensitySpec(chain, run.spec);
+      Validate(chain, run);
       runs.push_back(run);
     }
   }
@@ -97,7 +105,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
         run.spec.samples = node["samples"][s].AsInt();
         if (em) {
           run.spec.components = size;
-          ValidateDensitySpec(chain, run.spec);
+          Validate(chain, run);
         } else {
           if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
           if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");

@@ -20,8 +20,8 @@ struct RobotCase {
 };
 
 struct BackendCase {
-  std::string name;
-  MomentOptions options;
+  Selection selection;      // name and options, validated by the registry
+  OptionOrigin origin;      // the config entry, for errors a back end raises while computing
   std::vector<int> orders;  // empty: all orders of the experiment
   bool random = false;
 };
@@ -68,37 +68,16 @@ std::vector<int> ParseOrders(const ConfigNode& node) {
   return orders;
 }
 
-// One configuration per combination of list-valued options.
+// One case per combination of list-valued options (MomentBackends().Expand); the seed of a random
+// back end is the experiment's unless the entry gives its own.
 std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed) {
-  BackendCase base;
-  base.options.source = node.source();
-  base.options.seed = seed;
-  ConfigNode name_node = node;
-  if (node.IsMap()) {
-    node.RequireOnlyKeys({"name", "samples", "sampler", "cells", "angular_nodes", "orders"});
-    name_node = node["name"];
-    base.orders = ParseOrders(node["orders"]);
+  const std::vector<int> orders = node.IsMap() ? ParseOrders(node["orders"]) : std::vector<int>{};
+  std::vector<BackendCase> cases;
+  for (Selection& selection : MomentBackends().Expand(node, {"orders"})) {
+    if (selection.options.Has("seed") && !node.Has("seed"))
+      selection.options.Set("seed", static_cast<long long>(seed));
+    cases.push_back({selection, OptionOrigin::Config(node), orders, false});
   }
-  base.name = name_node.AsString();
-  base.options.key_prefix = node.path() + ".";
-  std::vector<BackendCase> cases{base};
-  if (!node.IsMap()) return cases;
-  auto expand = [&](const std::string& key, auto apply) {
-    const std::vector<ConfigNode> values = Values(node[key]);
-    if (values.empty()) return;
-    std::vector<BackendCase> expanded;
-    for (const BackendCase& item : cases)
-      for (const ConfigNode& value : values) {
-        BackendCase copy = item;
-        apply(value, &copy.options);
-        expanded.push_back(copy);
-      }
-    cases = expanded;
-  };
-  expand("samples", [](const ConfigNode& v, MomentOptions* o) { o->samples = v.AsInt(); });
-  expand("sampler", [](const ConfigNode& v, MomentOptions* o) { o->sampler = v.AsString(); });
-  expand("cells", [](const ConfigNode& v, MomentOptions* o) { o->cells = v.AsInt32(); });
-  expand("angular_nodes", [](const ConfigNode& v, MomentOptions* o) { o->angular_nodes = v.AsInt32(); });
   return cases;
 }
 
@@ -126,18 +105,21 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
   if (!backends_node.IsSequence() || backends_node.size() == 0) backends_node.Fail("backends must be a non-empty list");
   for (size_t i = 0; i < backends_node.size(); ++i) {
     for (BackendCase& item : ParseBackend(backends_node[i], static_cast<std::uint64_t>(seed))) {
-      const auto backend = MomentBackend::Create(item.name, item.options);  // throws on bad names/options
-      item.name = backend->name();
-      item.random = item.name == "monte-carlo";
+      item.selection.name = MomentBackends().Create(item.selection)->name();
+      item.random = item.selection.options.Has("seed");
       backends.push_back(item);
     }
   }
   const int max_order = *std::max_element(orders.begin(), orders.end());
 
   PrepareOutput(context, config, "{\"seed\": " + std::to_string(seed) + "}");
-  std::vector<std::string> columns = {"experiment", "robot", "joints", "order", "backend", "samples", "sampler",
-                                      "cells", "angular_nodes", "repetition", "seed", "evaluations", "time_s",
-                                      "exact_time_s"};
+  // The option columns are the registry's options (the seed has its own column, after repetition).
+  std::vector<std::string> option_columns;
+  for (const OptionSpec& spec : MomentBackends().AllOptions())
+    if (spec.name != "seed") option_columns.push_back(spec.name);
+  std::vector<std::string> columns = {"experiment", "robot", "joints", "order", "backend"};
+  columns.insert(columns.end(), option_columns.begin(), option_columns.end());
+  columns.insert(columns.end(), {"repetition", "seed", "evaluations", "time_s", "exact_time_s"});
   for (int d = 1; d <= max_order; ++d) columns.push_back("err_" + std::to_string(d));
   columns.insert(columns.end(), {"max_abs_z", "status", "error"});
   CsvWriter rows(context.out_dir + "/rows.csv", columns);
@@ -158,20 +140,27 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
       for (const BackendCase& item : backends) {
         if (!item.orders.empty() && !std::count(item.orders.begin(), item.orders.end(), order)) continue;
         for (long long repetition = 0; repetition < repetitions; ++repetition) {
-          MomentOptions options = item.options;
-          options.seed = item.options.seed + static_cast<std::uint64_t>(repetition);
+          Selection selection = item.selection;
+          if (item.random) {
+            const auto base = static_cast<std::uint64_t>(selection.options.Int("seed"));
+            selection.options.Set("seed", static_cast<long long>(base + static_cast<std::uint64_t>(repetition)));
+          }
+          const OptionValues& options = selection.options;
           std::vector<std::string> row = {experiment, robot.label, JointsText(robot.chain), std::to_string(order),
-                                          item.name,
-                                          item.random ? std::to_string(options.samples) : "",
-                                          item.random ? options.sampler : "",
-                                          item.name == "convolution" ? std::to_string(options.cells) : "",
-                                          item.name == "convolution" ? std::to_string(options.angular_nodes) : "",
-                                          std::to_string(repetition), item.random ? std::to_string(options.seed) : ""};
+                                          selection.name};
+          for (const std::string& column : option_columns) row.push_back(options.Format(column));
+          row.insert(row.end(), {std::to_string(repetition), options.Format("seed")});
           std::string status = "ok", error;
           try {
-            const auto backend = MomentBackend::Create(item.name, options);
+            const auto backend = MomentBackends().Create(selection);
             Stopwatch clock;
-            const MomentResult result = backend->Compute(robot.chain, order);
+            const MomentResult result = [&] {
+              try {
+                return backend->Compute(robot.chain, order);
+              } catch (const InputError& error) {
+                RethrowLocated(error, item.origin);
+              }
+            }();
             const double seconds = clock.Seconds();
             const std::vector<double> errors = MaxRelativeErrorPerOrder(result.moments, reference);
             double max_z = 0.0;
@@ -197,7 +186,7 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
           row.push_back(error);
           rows.Row(row);
           std::fprintf(stderr, "[%lld/%lld] %s order %d %s%s: %s\n", ++done, total, robot.label.c_str(), order,
-                       item.name.c_str(), item.random ? (" N=" + std::to_string(options.samples)).c_str() : "",
+                       selection.name.c_str(), item.random ? (" N=" + options.Format("samples")).c_str() : "",
                        status.c_str());
         }
       }

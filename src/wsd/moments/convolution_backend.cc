@@ -267,12 +267,12 @@ MomentSet GridMoments(const GridDensity& grid, int order) {
 
 GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
   if (angular_nodes_ != 0 && angular_nodes_ < order + 1) {
-    throw InputError(source_, angular_nodes_key_, std::to_string(angular_nodes_),
+    throw InputError("", "angular_nodes", std::to_string(angular_nodes_),
                      "angular nodes must be at least the moment order + 1 = " + std::to_string(order + 1) +
                          " (or 0 for automatic)");
   }
   if (chain.task_dim() == 3 && cells_ > 256) {
-    throw InputError(source_, cells_key_, std::to_string(cells_),
+    throw InputError("", "cells", std::to_string(cells_),
                      "a spatial grid has at most 256 cells per axis (256³ cells take 128 MiB per thread)");
   }
   const int nodes = angular_nodes_ != 0 ? angular_nodes_ : std::max(order + 1, 2 * cells_);

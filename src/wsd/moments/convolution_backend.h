@@ -61,22 +61,18 @@ MomentSet GridMoments(const GridDensity& grid, int order);
 
 class ConvolutionBackend : public MomentBackend {
  public:
-  // cells >= 2 and angular_nodes >= 0 are checked by the factory; `source` and the two keys name
-  // the options in error messages ("command line", "--cells", "--angular-nodes").
-  ConvolutionBackend(int cells, int angular_nodes, std::string source, std::string cells_key,
-                     std::string angular_nodes_key)
-      : cells_(cells), angular_nodes_(angular_nodes), source_(std::move(source)), cells_key_(std::move(cells_key)),
-        angular_nodes_key_(std::move(angular_nodes_key)) {}
+  // cells >= 2 and angular_nodes >= 0 are checked by the registry.
+  ConvolutionBackend(int cells, int angular_nodes) : cells_(cells), angular_nodes_(angular_nodes) {}
   std::string name() const override { return "convolution"; }
   // An explicit angular node count below order + 1, or a spatial grid of more than 256 cells per
-  // axis, is an InputError; angular_nodes = 0 picks max(order + 1, 2·cells).
+  // axis, is an InputError about the option ("angular_nodes", "cells"; see RethrowLocated);
+  // angular_nodes = 0 picks max(order + 1, 2·cells).
   MomentResult Compute(const Chain& chain, int order) const override;
   // The grid density Compute takes its moments from.
   GridDensity Density(const Chain& chain, int order) const;
 
  private:
   int cells_, angular_nodes_;
-  std::string source_, cells_key_, angular_nodes_key_;
 };
 
 }  // namespace wsd

@@ -12,7 +12,7 @@ MomentResult CutJointBackend::Compute(const Chain& chain, int order) const {
   const int dof = chain.dof();
   const CutRule* cut = dof <= kMaxCutDim ? FindCutRule(order_, dof) : nullptr;
   if (cut == nullptr) {
-    throw UnsupportedError(options_.source, options_.key_prefix + "backend", name(),
+    throw UnsupportedError("", "name", name(),
                      "no positive-weight CUT rule of order " + std::to_string(order_) + " for " +
                          std::to_string(dof) + " joints (the rule table covers 1 … " + std::to_string(kMaxCutDim) +
                          " joints; see cut_rules.h)");

@@ -15,13 +15,12 @@ namespace wsd {
 
 class CutJointBackend : public MomentBackend {
  public:
-  CutJointBackend(int order, MomentOptions options) : order_(order), options_(std::move(options)) {}
+  explicit CutJointBackend(int order) : order_(order) {}
   std::string name() const override { return "cut-joint:" + std::to_string(order_); }
   MomentResult Compute(const Chain& chain, int order) const override;
 
  private:
   int order_;
-  MomentOptions options_;  // for the source and key of error messages
 };
 
 }  // namespace wsd

@@ -1,8 +1,5 @@
 #include "wsd/moments/moment_backend.h"
 
-#include <algorithm>
-#include <functional>
-
 #include "wsd/core/errors.h"
 #include "wsd/moments/convolution_backend.h"
 #include "wsd/moments/cut_backend.h"
@@ -15,137 +12,79 @@
 namespace wsd {
 namespace {
 
-// A back end's entry in the factory: the name before ':' and, when it takes one, the meaning of
-// the parameter after it (e.g. "cut" with parameter "K").
-struct BackendEntry {
-  std::string name;
-  std::string parameter;  // empty: takes no parameter
-  std::function<std::unique_ptr<MomentBackend>(const std::string& parameter, const MomentOptions&)> create;
-};
-
-[[noreturn]] void FailOption(const MomentOptions& options, const std::string& key, const std::string& value,
-                             const std::string& problem) {
-  throw InputError(options.source, options.key_prefix + key, value, problem);
+// K of cut:K and cut-joint:K: one of the CUT orders of the rule table.
+OptionSpec CutOrderParameter() {
+  OptionSpec spec{"K", OptionType::kInteger, "", 1, 1000, {}, "CUT rule order"};
+  for (int order : CutOrders()) spec.choices.push_back(std::to_string(order));
+  return spec;
 }
 
-std::unique_ptr<MomentBackend> CreateMonteCarlo(const std::string&, const MomentOptions& options) {
-  if (options.samples < 1) FailOption(options, "samples", ToText(options.samples), "must be at least 1");
-  Sampler sampler;
-  if (options.sampler == "pseudo") sampler = Sampler::kPseudo;
-  else if (options.sampler == "sobol") sampler = Sampler::kSobol;
-  else FailOption(options, "sampler", options.sampler, "unknown sampler (valid: pseudo, sobol)");
-  return std::make_unique<MonteCarloBackend>(options.samples, options.seed, sampler);
-}
-
-// The key of an option as the user wrote it: "--angular-nodes" on the command line, else
-// "<prefix>angular_nodes" (a config entry).
-std::string OptionKey(const MomentOptions& options, std::string key) {
-  if (options.key_prefix == "--") std::replace(key.begin(), key.end(), '_', '-');
-  return options.key_prefix + key;
-}
-
-// A short decimal count ("8"), or -1 for anything else.
-int ParseCount(const std::string& text) {
-  const bool digits = !text.empty() && text.size() <= 6 &&
-                      std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; });
-  return digits ? std::stoi(text) : -1;
-}
-
-// The integer after ':' in a back-end name, within [lowest, highest].
-int IntegerParameter(const MomentOptions& options, const std::string& name, const std::string& parameter,
-                     int lowest, int highest) {
-  const int value = ParseCount(parameter);
-  if (value < lowest || value > highest) {
-    FailOption(options, "backend", name + ":" + parameter,
-               "the parameter must be an integer from " + std::to_string(lowest) + " to " + std::to_string(highest));
-  }
-  return value;
-}
-
-// cut:K and cut-joint:K take K among the CUT orders of the rule table.
-int CutOrder(const MomentOptions& options, const std::string& name, const std::string& parameter) {
-  const std::vector<int> orders = CutOrders();
-  std::string valid;
-  for (int order : orders) valid += (valid.empty() ? "" : ", ") + std::to_string(order);
-  const int order = ParseCount(parameter);
-  if (std::find(orders.begin(), orders.end(), order) == orders.end()) {
-    FailOption(options, "backend", name + ":" + parameter, "no CUT rule of order " + parameter + " (valid K: " + valid + ")");
-  }
-  return order;
-}
-
-std::unique_ptr<MomentBackend> CreateGaussLegendre(const std::string& parameter, const MomentOptions& options) {
-  return std::make_unique<GaussLegendreBackend>(IntegerParameter(options, "gauss-legendre", parameter, 1, 1000));
-}
-
-std::unique_ptr<MomentBackend> CreateCut(const std::string& parameter, const MomentOptions& options) {
-  const int order = CutOrder(options, "cut", parameter);
-  return std::make_unique<CutBackend>(order, FindCutRule(order, 1));
-}
-
-std::unique_ptr<MomentBackend> CreateCutJoint(const std::string& parameter, const MomentOptions& options) {
-  return std::make_unique<CutJointBackend>(CutOrder(options, "cut-joint", parameter), options);
-}
-
-std::unique_ptr<MomentBackend> CreateConvolution(const std::string&, const MomentOptions& options) {
-  const std::string cells_key = OptionKey(options, "cells"), nodes_key = OptionKey(options, "angular_nodes");
-  if (options.cells < 2 || options.cells > 4096)
-    throw InputError(options.source, cells_key, ToText(options.cells), "grid cells per axis must be from 2 to 4096");
-  if (options.angular_nodes < 0 || options.angular_nodes > 100000)
-    throw InputError(options.source, nodes_key, ToText(options.angular_nodes),
-                     "angular nodes must be from 1 to 100000 (or 0 for automatic)");
-  return std::make_unique<ConvolutionBackend>(options.cells, options.angular_nodes, options.source, cells_key,
-                                              nodes_key);
-}
-
-const std::vector<BackendEntry>& Registry() {
-  static const std::vector<BackendEntry> entries = {
-      {"exact", "", [](const std::string&, const MomentOptions&) { return std::make_unique<ExactBackend>(); }},
-      {"monte-carlo", "", CreateMonteCarlo},
-      {"gauss-legendre", "m", CreateGaussLegendre},
-      {"cut", "K", CreateCut},
-      {"cut-joint", "K", CreateCutJoint},
-      {"convolution", "", CreateConvolution},
-  };
-  return entries;
-}
-
-std::string ValidNames() {
-  std::string text;
-  for (const std::string& name : MomentBackend::Names()) text += (text.empty() ? "" : ", ") + name;
-  return text;
+Registry<MomentBackend> Build() {
+  using Entry = Registry<MomentBackend>::Entry;
+  const OptionSpec none;
+  std::vector<Entry> entries;
+  entries.push_back({{"exact", none, "the exact recursion with closed-form characteristic functions", {}},
+                     [](const Selection&) { return std::make_unique<ExactBackend>(); }});
+  entries.push_back(
+      {{"monte-carlo",
+        none,
+        "sample moments of N joint samples, with standard errors",
+        {{"samples", OptionType::kInteger, "100000", 1, 1e11, {}, "number of samples N"},
+         {"seed", OptionType::kInteger, "1", 0, 9.2e18, {}, "seed of the generator (sobol: of its random shift)"},
+         {"sampler", OptionType::kText, "pseudo", 0, 0, {"pseudo", "sobol"}, "pseudo-random or Sobol points"}}},
+       [](const Selection& selection) {
+         const OptionValues& o = selection.options;
+         return std::make_unique<MonteCarloBackend>(o.Int("samples"), static_cast<std::uint64_t>(o.Int("seed")),
+                                                    o.Text("sampler") == "sobol" ? Sampler::kSobol : Sampler::kPseudo);
+       }});
+  entries.push_back({{"gauss-legendre",
+                      {"m", OptionType::kInteger, "", 1, 1000, {}, "nodes per joint"},
+                      "the recursion with an m-node Gauss-Legendre rule per joint",
+                      {}},
+                     [](const Selection& selection) {
+                       return std::make_unique<GaussLegendreBackend>(static_cast<int>(selection.options.Int("m")));
+                     }});
+  entries.push_back({{"cut", CutOrderParameter(), "the recursion with a 1-D CUT rule of order K per joint", {}},
+                     [](const Selection& selection) {
+                       const int order = static_cast<int>(selection.options.Int("K"));
+                       return std::make_unique<CutBackend>(order, FindCutRule(order, 1));
+                     }});
+  entries.push_back({{"cut-joint", CutOrderParameter(), "one n-D CUT rule of order K over the joint box", {}},
+                     [](const Selection& selection) {
+                       return std::make_unique<CutJointBackend>(static_cast<int>(selection.options.Int("K")));
+                     }});
+  entries.push_back(
+      {{"convolution",
+        none,
+        "moments of a grid density pushed from tip to base",
+        {{"cells", OptionType::kInteger, "64", 2, 4096, {}, "grid cells per axis"},
+         {"angular_nodes", OptionType::kInteger, "0", 0, 100000, {}, "nodes per joint angle (0: from the order)"}}},
+       [](const Selection& selection) {
+         const OptionValues& o = selection.options;
+         return std::make_unique<ConvolutionBackend>(static_cast<int>(o.Int("cells")),
+                                                     static_cast<int>(o.Int("angular_nodes")));
+       }});
+  return Registry<MomentBackend>("moment back end", std::move(entries));
 }
 
 }  // namespace
 
-std::vector<std::string> MomentBackend::Names() {
-  std::vector<std::string> names;
-  for (const BackendEntry& entry : Registry())
-    names.push_back(entry.parameter.empty() ? entry.name : entry.name + ":" + entry.parameter);
-  return names;
+const Registry<MomentBackend>& MomentBackends() {
+  static const Registry<MomentBackend> registry = Build();
+  return registry;
 }
 
-std::unique_ptr<MomentBackend> MomentBackend::Create(const std::string& name, const MomentOptions& options) {
-  const auto colon = name.find(':');
-  const std::string base = name.substr(0, colon);
-  const std::string parameter = colon == std::string::npos ? "" : name.substr(colon + 1);
-  for (const BackendEntry& entry : Registry()) {
-    if (entry.name != base) continue;
-    if (entry.parameter.empty() != parameter.empty()) {
-      FailOption(options, "backend", name,
-                 entry.parameter.empty() ? "'" + base + "' takes no parameter"
-                                         : "'" + base + "' needs a parameter: " + base + ":" + entry.parameter);
-    }
-    return entry.create(parameter, options);
-  }
-  FailOption(options, "backend", name, "unknown moment back end (valid: " + ValidNames() + ")");
+std::vector<std::string> MomentBackend::Names() { return MomentBackends().Names(); }
+
+std::unique_ptr<MomentBackend> MomentBackend::Create(const std::string& name, const OptionValues& options) {
+  return MomentBackends().Create(MomentBackends().Select(name, options));
 }
 
 void ValidateMomentOrder(long long order, const std::string& source, const std::string& key) {
   if (order < 1 || order > kMaxMomentOrder) {
-    throw InputError(source, key, ToText(order),
-                     "moment order must be between 1 and " + std::to_string(kMaxMomentOrder) +
-                         " (the supported maximum)");
+    throw InputError(
+        source, key, ToText(order),
+        "moment order must be between 1 and " + std::to_string(kMaxMomentOrder) + " (the supported maximum)");
   }
 }
 

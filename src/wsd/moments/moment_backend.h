@@ -1,11 +1,14 @@
-// The moment back-end family (docs/mathematics.md, "Moment back ends"): every way of computing the raw workspace moments of a
-// chain sits behind this one interface, so the harness measures them on the same work.
+// The moment back-end family (docs/mathematics.md, "Moment back ends"): every way of computing the
+// raw workspace moments of a chain sits behind this one interface, so the harness measures them on
+// the same work.
 //
 // Contract: Compute(chain, order) returns E[x^k] for every |k| <= order (1 <= order <=
 // kMaxMomentOrder) of the chain's end-effector point, in the base frame, metres; with a standard
 // error per moment where the back end is random (0 otherwise) and the work done (FK evaluations or
-// grid cells). It is const and thread-compatible. A back end's options are validated in Create, so
-// a misconfiguration is reported before any work starts.
+// grid cells). It is const and thread-compatible. Back ends and their options are declared in one
+// registry (MomentBackends(), core/registry.h), which validates every option before a back end is
+// built; an input a back end cannot serve is an InputError about one of its options, with an empty
+// source (RethrowLocated names where the option came from).
 #pragma once
 
 #include <cstdint>
@@ -13,22 +16,11 @@
 #include <string>
 #include <vector>
 
+#include "wsd/core/registry.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/moments/moment_set.h"
 
 namespace wsd {
-
-struct MomentOptions {
-  long long samples = 100000;      // monte-carlo: sample count N >= 1
-  std::uint64_t seed = 1;          // monte-carlo: seed of the generator (sobol: of its random shift)
-  std::string sampler = "pseudo";  // monte-carlo: pseudo | sobol
-  int cells = 64;                  // convolution: grid cells per axis
-  int angular_nodes = 0;           // convolution: nodes per joint angle (0: chosen from the order)
-  // Where the options came from, for error messages: a file or "command line", and the prefix of
-  // the key names ("--" for flags, "backends[2]." for a config entry).
-  std::string source = "command line";
-  std::string key_prefix = "--";
-};
 
 struct MomentResult {
   MomentSet moments;
@@ -42,12 +34,17 @@ class MomentBackend {
   virtual std::string name() const = 0;
   virtual MomentResult Compute(const Chain& chain, int order) const = 0;
 
-  // Turns a config name ("exact", "monte-carlo", "gauss-legendre:8", …) into a back end; an
-  // unknown name or a bad option is an InputError that lists the valid names.
-  static std::unique_ptr<MomentBackend> Create(const std::string& name, const MomentOptions& options = {});
-  // The valid names, with parameters as placeholders ("cut:K").
+  // A back end by name ("exact", "gauss-legendre:8", …) with typed options ({{"samples", 1000LL}});
+  // options not given take their defaults. A bad name or option is an InputError with an empty
+  // source, keyed by the option's name.
+  static std::unique_ptr<MomentBackend> Create(const std::string& name, const OptionValues& options = {});
+  // MomentBackends().Names().
   static std::vector<std::string> Names();
 };
+
+// The registry of every moment back end: exact, monte-carlo (samples, seed, sampler),
+// gauss-legendre:m, cut:K, cut-joint:K, convolution (cells, angular_nodes).
+const Registry<MomentBackend>& MomentBackends();
 
 // Rejects an order outside 1 … kMaxMomentOrder with an InputError naming source, key and value.
 void ValidateMomentOrder(long long order, const std::string& source, const std::string& key);

@@ -48,9 +48,11 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
     if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
     spec.samples = node.Get("samples", spec.samples);
     spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
-    spec.fit.source = node.source();
-    spec.fit.key_prefix = node.path() + ".";
-    ValidateDensitySpec(experiment->chain, spec);
+    try {
+      ValidateDensitySpec(experiment->chain, spec);
+    } catch (const InputError& error) {
+      RethrowLocated(error, OptionOrigin::Config(node));
+    }
     const WorkspaceDensity density = BuildWorkspaceDensity(experiment->chain, spec);
     experiment->density = std::make_shared<MixtureDensity>(density.mixture);
     description["order"] = spec.order;
