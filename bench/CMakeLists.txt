@@ -8,3 +8,12 @@ foreach(suite ${suites})
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.libs libraries)
   target_link_libraries(wsd_${stem} PRIVATE ${libraries})
 endforeach()
+
+# The instruction-count workloads (bench/workloads.cc), counted under callgrind by scripts/bench.sh.
+find_path(WSD_CALLGRIND_INCLUDE_DIR valgrind/callgrind.h)
+if(NOT WSD_CALLGRIND_INCLUDE_DIR)
+  message(FATAL_ERROR "valgrind/callgrind.h not found: install the Debian package valgrind (scripts/setup.sh does)")
+endif()
+add_executable(wsd_workloads workloads.cc)
+target_include_directories(wsd_workloads PRIVATE ${WSD_CALLGRIND_INCLUDE_DIR})
+target_link_libraries(wsd_workloads PRIVATE wsd_planning wsd_gmm wsd_moments)

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
     if (item.backend == "convolution") name += "/cells" + std::to_string(item.cells);
     auto* benchmark = benchmark::RegisterBenchmark(name.c_str(), [item](benchmark::State& state) { wsd::RunCase(state, item); });
     benchmark->Unit(benchmark::kMicrosecond);
-    if (item.backend == "convolution") benchmark->Unit(benchmark::kMillisecond)->Iterations(3);
+    if (item.backend == "convolution") benchmark->Unit(benchmark::kMillisecond)->Iterations(1);
   }
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

@@ -59,7 +59,7 @@ void BM_DensityPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_DensityPoint);
 
-// Arg 0: J1, arg 1: J2 (γ = 0.3, node form). One full 5000-iteration plan per benchmark iteration.
+// Arg 0: J1, arg 1: J2 (γ = 0.3, node form). One full 5000-iteration plan (seed 1) per repetition.
 void BM_PassRrtStar(benchmark::State& state) {
   ObjectiveSpec objective;
   if (state.range(0) == 1) {
@@ -76,7 +76,7 @@ void BM_PassRrtStar(benchmark::State& state) {
     state.counters["reached"] = result.reached;
   }
 }
-BENCHMARK(BM_PassRrtStar)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_PassRrtStar)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 }  // namespace wsd

@@ -1,0 +1,129 @@
+// Fixed, representative workloads for the instruction-count regression gate: one per case, the
+// same library calls the benchmark suites make, with fixed sizes and seeds so that a run under
+// `valgrind --tool=callgrind --collect-atstart=no` with WSD_THREADS=1 counts the same
+// instructions every time. Only the workload itself is counted (CALLGRIND_TOGGLE_COLLECT around
+// it); robot presets, sample sets and the PASS scene are built before collection starts.
+//
+//   wsd_workloads --list          the case names, one per line
+//   wsd_workloads --case NAME     runs one case once and prints its result checksum
+//
+// Cases: exact-moments (ur10e, order 8), monte-carlo (ur10e, 1e5 pseudo-random samples, order 8),
+// convolution (ur10e, 32³ grid, order 4), agm-hom (ur10e, D = 4, s = 2, ceres), em (36 components
+// on 20000 fixed ur10e samples), rrt-star (1000 J2 iterations on the PASS task).
+#include <valgrind/callgrind.h>
+
+#include <cstdio>
+#include <functional>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "wsd/gmm/em.h"
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+#include "wsd/moments/monte_carlo_backend.h"
+#include "wsd/planning/rrt_star.h"
+
+namespace wsd {
+namespace {
+
+// A case prepares its inputs, then returns the counted part: a function whose result (a number
+// derived from the output) is printed so that the work cannot be optimised away.
+using Workload = std::function<double()>;
+using Case = std::function<Workload()>;
+
+Workload Moments(const std::string& robot, const std::string& backend_name, int order, MomentOptions options) {
+  const Chain chain = ResolveRobot(robot);
+  std::shared_ptr<const MomentBackend> backend = MomentBackend::Create(backend_name, options);
+  return [chain, backend, order] { return backend->Compute(chain, order).moments.values().sum(); };
+}
+
+Workload AgmHom() {
+  const Chain chain = ResolveRobot("ur10e");
+  return [chain] {
+    DensitySpec spec;
+    spec.order = 4;
+    spec.depth = 2;
+    spec.fitter = "ceres";
+    return BuildWorkspaceDensity(chain, spec).mixture.LogDensities(Eigen::MatrixXd::Zero(1, 3)).sum();
+  };
+}
+
+Workload Em() {
+  const Eigen::MatrixXd samples = SampleWorkspace(ResolveRobot("ur10e"), 20000, 1);
+  return [samples] { return FitEm(samples, EmOptions{}).log_likelihood.back(); };
+}
+
+// The PASS task with the assumed scene of experiments/pass_ur10e, planned under J2 (γ = 0.3).
+Workload RrtStar() {
+  TaskPlaneOptions plane_options;
+  plane_options.plane_z = 0.4452;
+  plane_options.start_joints = Ur10eStartJoints();
+  auto plane = std::make_shared<TaskPlaneModel>(
+      ResolveRobot("ur10e"), plane_options,
+      Scene({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5), Obstacle::Box(0, 1.05, 0.5, 0.4),
+             Obstacle::Box(-0.75, 0.75, 0.35, 0.35)}));
+  const auto field = std::make_shared<MixtureDensity>(FitWorkspaceDensity(ResolveRobot("ur10e")));
+  auto density =
+      std::make_shared<NormalisedDensity>(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, plane_options.plane_z)));
+  return [plane, density] {
+    ObjectiveSpec objective;
+    objective.kind = CostKind::kJ2;
+    objective.gamma = 0.3;
+    RrtStarOptions options;
+    options.iterations = 1000;
+    const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
+    return PlanOnTaskPlane(*plane, goal, objective, objective, density.get(), options, 1).tree.size();
+  };
+}
+
+const std::map<std::string, Case>& Cases() {
+  static const std::map<std::string, Case> cases = {
+      {"exact-moments", [] { return Moments("ur10e", "exact", 8, {}); }},
+      {"monte-carlo",
+       [] {
+         MomentOptions options;
+         options.samples = 100000;
+         return Moments("ur10e", "monte-carlo", 8, options);
+       }},
+      {"convolution",
+       [] {
+         MomentOptions options;
+         options.cells = 32;
+         return Moments("ur10e", "convolution", 4, options);
+       }},
+      {"agm-hom", AgmHom},
+      {"em", Em},
+      {"rrt-star", RrtStar},
+  };
+  return cases;
+}
+
+int Usage() {
+  std::fprintf(stderr, "usage: wsd_workloads --list | --case NAME\n");
+  return 2;
+}
+
+}  // namespace
+}  // namespace wsd
+
+int main(int argc, char** argv) {
+  const auto& cases = wsd::Cases();
+  if (argc == 2 && std::string(argv[1]) == "--list") {
+    for (const auto& [name, unused] : cases) std::printf("%s\n", name.c_str());
+    return 0;
+  }
+  if (argc != 3 || std::string(argv[1]) != "--case") return wsd::Usage();
+  const auto found = cases.find(argv[2]);
+  if (found == cases.end()) {
+    std::fprintf(stderr, "wsd_workloads: --case: unknown case '%s' (wsd_workloads --list names them)\n", argv[2]);
+    return 2;
+  }
+  const wsd::Workload workload = found->second();
+  CALLGRIND_TOGGLE_COLLECT;
+  const double checksum = workload();
+  CALLGRIND_TOGGLE_COLLECT;
+  std::printf("%s %.17g\n", found->first.c_str(), checksum);
+  return 0;
+}

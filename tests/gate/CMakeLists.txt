@@ -1,0 +1,9 @@
+# The regression gate's tests (tools/gate, scripts/bench.sh, scripts/accuracy-gate.sh).
+add_test(NAME gate.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR} -t ${CMAKE_CURRENT_SOURCE_DIR})
+# A fresh quick run of the accuracy reference's experiments, gated against results/accuracy.
+add_test(NAME gate.accuracy_reference COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/accuracy-gate.sh)
+set_tests_properties(gate.accuracy_reference PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_FILE:wsd>" TIMEOUT 300)
+# Instruction mode end to end: one workload counted twice (builds the portable build-instructions
+# the first time; ccache makes later builds cheap).
+add_test(NAME gate.instructions_twice COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions_twice.sh)
+set_tests_properties(gate.instructions_twice PROPERTIES TIMEOUT 900 RESOURCE_LOCK build-instructions)

@@ -1,0 +1,337 @@
+"""Tests of the regression gate (tools/gate) on synthetic bench runs and results folders.
+
+Synthetic time-mode runs draw each repetition's time from a known distribution, so whether a
+slowdown must be detected follows from the construction (a 10 % shift against 1 % noise is
+many standard deviations; against 30 % noise with 3 repetitions the exact U test cannot reach
+p < 0.05, since its smallest two-sided p is 2 / C(6, 3) = 0.1). The U test itself is checked
+against its exact distribution computed by enumeration here.
+"""
+
+import contextlib
+import csv
+import io
+import itertools
+import json
+import os
+import random
+import subprocess
+import sys
+import tempfile
+import unittest
+
+ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+GATE = os.path.join(ROOT, "scripts", "gate.sh")
+sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
+import gate  # noqa: E402
+
+CASES = {"wsd_moments_bench": {"BM_Exact/ur10e/8": 40e-6, "BM_MonteCarlo/ur10e/4": 0.1},
+         "wsd_gmm_bench": {"BM_AgmHomFit/4/2": 0.017}}
+CALIBRATION = {"BM_CalibrationCompute": 0.02, "BM_CalibrationMemory": 0.004}
+
+
+def write_json(path, data):
+    with open(path, "w", encoding="utf-8") as stream:
+        json.dump(data, stream)
+
+
+def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0, mode="time", meta=None):
+    """A time-mode run: every case and calibration time times `speed`, cases in `slowdown` times
+    their factor, each repetition with relative Gaussian noise."""
+    rng = random.Random(seed)
+    os.makedirs(folder)
+    suites = dict(CASES, wsd_calibration_bench=CALIBRATION)
+    for suite, cases in suites.items():
+        rows = []
+        for name, seconds in cases.items():
+            factor = speed * (slowdown or {}).get(name, 1.0)
+            for i in range(repetitions):
+                rows.append({"name": name, "run_name": name, "run_type": "iteration", "repetition_index": i,
+                             "cpu_time": seconds * factor * (1 + noise * rng.gauss(0, 1)) * 1e3,
+                             "real_time": 0.0, "time_unit": "ms", "iterations": 10})
+            rows.append({"name": name + "_median", "run_name": name, "run_type": "aggregate",
+                         "aggregate_name": "median", "cpu_time": 0.0, "time_unit": "ms"})
+        write_json(os.path.join(folder, suite + ".json"), {"context": {}, "benchmarks": rows})
+    write_json(os.path.join(folder, "meta.json"), dict({"mode": mode, "commit": "x"}, **(meta or {})))
+    return folder
+
+
+def instruction_run(folder, counts, toolchain_flags=("-O3",)):
+    os.makedirs(folder)
+    rows = [{"name": n, "run_name": n, "run_type": "iteration", "instructions": c} for n, c in counts.items()]
+    write_json(os.path.join(folder, "workloads.json"), {"benchmarks": rows})
+    write_json(os.path.join(folder, "meta.json"), {"mode": "instructions", "compiler": {"id": "GNU", "version": "12"},
+                                                    "flags": list(toolchain_flags), "libraries": {}})
+    return folder
+
+
+def run_gate(*args):
+    """The gate's exit code, stdout and stderr, run in this process (see Command for scripts/gate.sh)."""
+    out, err = io.StringIO(), io.StringIO()
+    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
+        try:
+            code = gate.run(list(args))
+        except gate.BadInput as error:
+            print("gate: %s" % error, file=sys.stderr)
+            code = 2
+    return code, out.getvalue(), err.getvalue()
+
+
+class Folders(unittest.TestCase):
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.addCleanup(self.tmp.cleanup)
+
+    def path(self, name):
+        return os.path.join(self.tmp.name, name)
+
+    def report(self, *args):
+        report = self.path("report.json")
+        code, out, err = run_gate(*(list(args) + ["--report", report]))
+        with open(report, encoding="utf-8") as stream:
+            return code, json.load(stream), out
+
+    def verdicts(self, report):
+        return {case["case"].split("/", 1)[1]: case["verdict"] for case in report["cases"]}
+
+
+class TimeMode(Folders):
+    def test_identical_runs_pass(self):
+        run = bench_run(self.path("a"), 1)
+        code, report, out = self.report(run, run)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+        self.assertIn("PASS", out)
+
+    def test_ten_percent_slowdown_with_low_noise_fails(self):
+        base = bench_run(self.path("a"), 1)
+        cur = bench_run(self.path("b"), 2, slowdown={"BM_MonteCarlo/ur10e/4": 1.10})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
+        self.assertEqual(self.verdicts(report)["BM_MonteCarlo/ur10e/4"], "REGRESSION")
+        self.assertEqual(self.verdicts(report)["BM_Exact/ur10e/8"], "ok")
+        self.assertTrue(out.splitlines()[4].startswith("wsd_moments_bench/BM_MonteCarlo"), out)  # regressions first
+        case = [c for c in report["cases"] if c["verdict"] == "REGRESSION"][0]
+        self.assertAlmostEqual(case["change"], 0.10, delta=0.02)
+        self.assertLess(case["p_value"], 1e-3)
+
+    def test_slowdown_inside_heavy_noise_with_three_repetitions_is_inconclusive(self):
+        base = bench_run(self.path("a"), 3, repetitions=3, noise=0.3)
+        cur = bench_run(self.path("b"), 4, repetitions=3, noise=0.3, slowdown={"BM_MonteCarlo/ur10e/4": 1.10})
+        code, report, out = self.report(base, cur, "--filter", "MonteCarlo")
+        self.assertEqual(code, 0, out)
+        case = report["cases"][0]
+        self.assertGreaterEqual(case["p_value"], 0.1 - 1e-12)
+        self.assertEqual(case["verdict"], "inconclusive")
+        self.assertIn("INCONCLUSIVE", out)
+
+    def test_three_repetitions_never_decide_a_change_beyond_the_threshold(self):
+        for seed in range(10):
+            base = bench_run(self.path("a%d" % seed), seed, repetitions=3, noise=0.3)
+            cur = bench_run(self.path("b%d" % seed), 100 + seed, repetitions=3, noise=0.3,
+                            slowdown={"BM_MonteCarlo/ur10e/4": 1.10})
+            code, report, out = self.report(base, cur)
+            self.assertEqual(code, 0, out)
+            for case in report["cases"]:
+                expected = "inconclusive" if abs(case["change"]) > 0.05 else "ok"
+                self.assertEqual(case["verdict"], expected, case)
+
+    def test_uniformly_slower_machine_passes(self):
+        base = bench_run(self.path("a"), 1)
+        cur = bench_run(self.path("b"), 2, speed=1.5)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"], 1 / 1.5, delta=0.02)
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+
+    def test_improvements_are_reported_and_pass(self):
+        base = bench_run(self.path("a"), 1)
+        cur = bench_run(self.path("b"), 2, slowdown={"BM_AgmHomFit/4/2": 0.8})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(self.verdicts(report)["BM_AgmHomFit/4/2"], "improvement")
+        self.assertIn("1 improved", out)
+
+
+class BadInput(Folders):
+    def assert_bad(self, *args, mentions):
+        code, out, err = run_gate(*args)
+        self.assertEqual(code, 2, out + err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertIn(mentions, err)
+        self.assertEqual(out, "")
+
+    def test_missing_folder(self):
+        base = bench_run(self.path("a"), 1)
+        self.assert_bad(base, self.path("nowhere"), mentions="nowhere: no such folder")
+
+    def test_mode_mismatch(self):
+        base = bench_run(self.path("a"), 1)
+        cur = instruction_run(self.path("b"), {"monte-carlo": 10})
+        self.assert_bad(base, cur, mentions="mode differs")
+
+    def test_case_present_in_one_run_only(self):
+        base = bench_run(self.path("a"), 1)
+        cur = bench_run(self.path("b"), 2)
+        os.remove(os.path.join(cur, "wsd_gmm_bench.json"))
+        self.assert_bad(base, cur, mentions="case 'wsd_gmm_bench/BM_AgmHomFit/4/2' is missing from " + cur)
+
+    def test_corrupt_json(self):
+        base = bench_run(self.path("a"), 1)
+        cur = bench_run(self.path("b"), 2)
+        with open(os.path.join(cur, "wsd_moments_bench.json"), "w") as stream:
+            stream.write('{"benchmarks": [')
+        self.assert_bad(base, cur, mentions="wsd_moments_bench.json: not valid JSON")
+
+    def test_bench_run_against_results_folder(self):
+        base = bench_run(self.path("a"), 1)
+        cur = self.path("b")
+        os.makedirs(cur)
+        write_rows(cur, [{"robot": "ur10e", "err_1": 0.1, "status": "ok"}], ["robot", "err_1", "status"])
+        self.assert_bad(base, cur, mentions="mismatched runs")
+
+    def test_no_report_left_behind(self):
+        base = bench_run(self.path("a"), 1)
+        report = self.path("report.json")
+        code, _, _ = run_gate(base, self.path("nowhere"), "--report", report)
+        self.assertEqual(code, 2)
+        self.assertFalse(os.path.exists(report))
+
+
+class InstructionMode(Folders):
+    def test_increase_beyond_two_percent_fails(self):
+        base = instruction_run(self.path("a"), {"monte-carlo": 1000000, "em": 500})
+        cur = instruction_run(self.path("b"), {"monte-carlo": 1021000, "em": 509})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
+        self.assertEqual(self.verdicts(report), {"monte-carlo": "REGRESSION", "em": "ok"})
+
+    def test_counts_of_different_flags_are_refused(self):
+        base = instruction_run(self.path("a"), {"monte-carlo": 1000})
+        cur = instruction_run(self.path("b"), {"monte-carlo": 1000}, toolchain_flags=("-O3", "-march=native"))
+        code, out, err = run_gate(base, cur)
+        self.assertEqual(code, 2)
+        self.assertIn("different toolchains are not comparable: flags differs", err)
+
+
+def write_rows(folder, rows, columns):
+    os.makedirs(folder, exist_ok=True)
+    with open(os.path.join(folder, "rows.csv"), "w", newline="") as stream:
+        writer = csv.DictWriter(stream, fieldnames=columns)
+        writer.writeheader()
+        writer.writerows(rows)
+
+
+MOMENT_COLUMNS = ["experiment", "robot", "order", "backend", "samples", "time_s", "err_1", "err_2", "status", "error"]
+MOMENT_ROWS = [
+    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "exact", "samples": "", "time_s": 1e-5,
+     "err_1": 0, "err_2": 0, "status": "ok", "error": ""},
+    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "monte-carlo", "samples": 100000, "time_s": 0.01,
+     "err_1": 0.0048, "err_2": 0.0063, "status": "ok", "error": ""},
+    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "monte-carlo", "samples": 1000, "time_s": 0.001,
+     "err_1": 0.05, "err_2": 0.07, "status": "ok", "error": ""},
+]
+
+
+class Accuracy(Folders):
+    def test_identical_and_reordered_rows_pass(self):
+        base = self.path("a")
+        write_rows(os.path.join(base, "moments"), MOMENT_ROWS, MOMENT_COLUMNS)
+        cur = self.path("b")
+        shuffled = [dict(r, time_s=2 * r["time_s"]) for r in reversed(MOMENT_ROWS)]
+        write_rows(os.path.join(cur, "moments"), shuffled, MOMENT_COLUMNS)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(report["summary"]["ok"], 6)  # 3 runs x 2 error columns; times are ignored
+
+    def test_one_error_doubled_fails_naming_the_run(self):
+        base, cur = self.path("a"), self.path("b")
+        write_rows(base, MOMENT_ROWS, MOMENT_COLUMNS)
+        changed = [dict(r) for r in MOMENT_ROWS]
+        changed[1]["err_2"] = 2 * changed[1]["err_2"]
+        write_rows(cur, changed, MOMENT_COLUMNS)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
+        failed = [c["case"] for c in report["cases"] if c["verdict"] == "REGRESSION"]
+        self.assertEqual(failed, [".: experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=100000 err_2"])
+        self.assertIn("samples=100000 err_2", out)
+
+    def test_status_ok_to_failed_and_log_likelihood_drop_fail(self):
+        columns = ["run_key", "method", "log_likelihood", "status", "error"]
+        base_rows = [{"run_key": "k1", "method": "agm-hom", "log_likelihood": -2.07, "status": "ok", "error": ""},
+                     {"run_key": "k2", "method": "em", "log_likelihood": -1.96, "status": "ok", "error": ""}]
+        cur_rows = [{"run_key": "k2", "method": "em", "log_likelihood": -1.985, "status": "ok", "error": ""},
+                    {"run_key": "k1", "method": "agm-hom", "log_likelihood": "", "status": "failed", "error": "boom"}]
+        write_rows(self.path("a"), base_rows, columns)
+        write_rows(self.path("b"), cur_rows, columns)
+        code, report, out = self.report(self.path("a"), self.path("b"))
+        self.assertEqual(code, 1, out)
+        self.assertEqual(sorted(c["case"] for c in report["cases"] if c["verdict"] == "REGRESSION"),
+                         [".: run_key=k1 status", ".: run_key=k2 log_likelihood"])
+
+    def test_tolerance_file_and_missing_run(self):
+        base, cur = self.path("a"), self.path("b")
+        write_rows(base, MOMENT_ROWS, MOMENT_COLUMNS)
+        write_json(os.path.join(base, "tolerances.json"), {"columns": {"err_[0-9]+": {"worse": "higher", "relative": 1.5}}})
+        changed = [dict(r) for r in MOMENT_ROWS]
+        changed[1]["err_2"] = 2 * changed[1]["err_2"]
+        write_rows(cur, changed, MOMENT_COLUMNS)
+        self.assertEqual(run_gate(base, cur)[0], 0)
+        write_rows(cur, changed[:2], MOMENT_COLUMNS)
+        code, out, err = run_gate(base, cur)
+        self.assertEqual(code, 2)
+        self.assertIn("no run experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=1000 ", err)
+
+
+class Command(Folders):
+    """scripts/gate.sh itself: exit codes, one line on stderr for bad input."""
+
+    def test_exit_codes_and_one_line_errors(self):
+        base = bench_run(self.path("a"), 1)
+        slow = bench_run(self.path("b"), 2, slowdown={"BM_Exact/ur10e/8": 1.2})
+        for args, code in (((base, base), 0), ((base, slow), 1), ((base, self.path("nowhere")), 2),
+                           ((base, base, "--threshold", "x"), 2)):
+            result = subprocess.run([GATE] + list(args), capture_output=True, text=True)
+            self.assertEqual(result.returncode, code, result.stdout + result.stderr)
+            if code == 2:
+                self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+                self.assertTrue(result.stderr.startswith("gate: "), result.stderr)
+
+
+class MannWhitney(unittest.TestCase):
+    def exact_p(self, x, y):
+        """Two-sided exact p of U by enumerating every split of the pooled sample (no ties)."""
+        pooled = x + y
+        u = sum(a > b for a in x for b in y)
+        n, m = len(x), len(y)
+        mean = n * m / 2.0
+        splits = list(itertools.combinations(range(n + m), n))
+        extreme = 0
+        for split in splits:
+            xs = [pooled[i] for i in split]
+            ys = [pooled[i] for i in range(n + m) if i not in split]
+            extreme += abs(sum(a > b for a in xs for b in ys) - mean) >= abs(u - mean)
+        return extreme / len(splits)
+
+    def test_against_enumeration(self):
+        rng = random.Random(5)
+        for _ in range(5):
+            x = [rng.gauss(0, 1) for _ in range(4)]
+            y = [rng.gauss(0.8, 1) for _ in range(5)]
+            self.assertAlmostEqual(gate.mann_whitney(x, y), self.exact_p(x, y), places=12)
+        self.assertAlmostEqual(gate.mann_whitney([1, 2, 3], [4, 5, 6]), 0.1, places=12)
+
+    def test_against_scipy(self):
+        from scipy.stats import mannwhitneyu
+        rng = random.Random(6)
+        for n, m, ties in ((10, 10, False), (12, 9, True), (30, 25, False), (10, 10, True)):
+            x = [rng.gauss(0, 1) for _ in range(n)]
+            y = [rng.gauss(0.7, 1) for _ in range(m)]
+            if ties:
+                x, y = [round(v, 1) for v in x], [round(v, 1) for v in y]
+            method = "exact" if not ties and n + m <= 40 else "asymptotic"
+            expected = mannwhitneyu(x, y, alternative="two-sided", method=method).pvalue
+            self.assertAlmostEqual(gate.mann_whitney(x, y), expected, delta=1e-9 * max(1.0, expected))
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,315 @@
+"""The regression gate: compares two bench runs (scripts/bench.sh) or two experiment results
+folders (rows.csv) and says whether anything regressed (README, "Regression gate").
+
+  gate.py BASELINE CURRENT [--threshold PCT] [--report FILE] [--filter REGEX] [--alpha A]
+
+Exit 0: nothing regressed (inconclusive cases are reported but do not fail), 1: a regression,
+2: bad input (one line on stderr, no report written).
+
+Time mode: a case's calibrated time is its CPU time per iteration divided by the calibration
+time of its run (the geometric mean of the medians of wsd_calibration_bench's cases). It
+regresses when its calibrated median is slower than the baseline's by more than the threshold
+(default 5 %) and a two-sided Mann-Whitney U test over the repetitions gives p < alpha (0.05).
+A change beyond the threshold that is not significant is "inconclusive" with fewer than 9
+repetitions on either side (the exact test cannot reach small p-values with few samples, as
+Google Benchmark's compare.py warns) and "ok" otherwise.
+Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
+any increase above the threshold (default 2 %) regresses.
+Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
+"""
+
+import argparse
+import json
+import math
+import os
+import re
+import sys
+
+import accuracy
+from common import BadInput, load_json, write_report
+
+CALIBRATION_SUITE = "wsd_calibration_bench"
+OPTIMAL_REPETITIONS = 9
+UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
+ORDER = {"REGRESSION": 0, "inconclusive": 1, "improvement": 2, "ok": 3}
+
+
+def median(values):
+    ordered = sorted(values)
+    n = len(ordered)
+    return ordered[n // 2] if n % 2 else 0.5 * (ordered[n // 2 - 1] + ordered[n // 2])
+
+
+def load_run(folder):
+    """(meta, {case: [values]}) of a bench run; values are seconds (time) or counts."""
+    if not os.path.isdir(folder):
+        raise BadInput("%s: no such folder" % folder)
+    meta_path = os.path.join(folder, "meta.json")
+    if not os.path.isfile(meta_path):
+        raise BadInput("%s: no meta.json and no rows.csv (not a bench run or a results folder)" % folder)
+    meta = load_json(meta_path)
+    mode = meta.get("mode") if isinstance(meta, dict) else None
+    if mode not in ("time", "instructions"):
+        raise BadInput("%s: key 'mode' is %r, expected 'time' or 'instructions'" % (meta_path, mode))
+    names = sorted(f for f in os.listdir(folder) if f.endswith(".json") and f != "meta.json"
+                   and (f.startswith("wsd_") or f == "workloads.json"))
+    if not names:
+        raise BadInput("%s: no benchmark JSON files (wsd_*.json or workloads.json)" % folder)
+    cases = {}
+    for name in names:
+        path = os.path.join(folder, name)
+        data = load_json(path)
+        rows = data.get("benchmarks") if isinstance(data, dict) else None
+        if not isinstance(rows, list):
+            raise BadInput("%s: key 'benchmarks' missing or not a list" % path)
+        suite = name[:-len(".json")]
+        for row in rows:
+            if not isinstance(row, dict) or row.get("run_type", "iteration") != "iteration":
+                continue
+            try:
+                case = "%s/%s" % (suite, row.get("run_name", row["name"]))
+                if mode == "instructions":
+                    value = float(row["instructions"])
+                else:
+                    if row.get("error_occurred"):
+                        raise BadInput("%s: case '%s' reported an error: %s" % (path, case, row.get("error_message", "")))
+                    value = float(row["cpu_time"]) * UNITS[row["time_unit"]]
+            except (KeyError, TypeError, ValueError):
+                raise BadInput("%s: a row lacks name, cpu_time/time_unit or instructions: %s" % (path, json.dumps(row)[:120]))
+            cases.setdefault(case, []).append(value)
+    return meta, cases
+
+
+def calibration(cases, folder):
+    calibration_cases = [values for case, values in cases.items() if case.startswith(CALIBRATION_SUITE + "/")]
+    if not calibration_cases:
+        raise BadInput("%s: no %s.json (time mode needs its calibration run)" % (folder, CALIBRATION_SUITE))
+    return math.exp(sum(math.log(median(v)) for v in calibration_cases) / len(calibration_cases))
+
+
+def check_toolchains(base_meta, cur_meta, baseline, current):
+    for key in ("compiler", "flags", "libraries"):
+        if base_meta.get(key) != cur_meta.get(key):
+            raise BadInput("instruction counts of different toolchains are not comparable: %s differs between %s "
+                           "(%s) and %s (%s); record a baseline with this toolchain (scripts/update-baseline.sh)"
+                           % (key, baseline, json.dumps(base_meta.get(key)), current, json.dumps(cur_meta.get(key))))
+
+
+def match_cases(base, cur, baseline, current, pattern):
+    if pattern:
+        base = {k: v for k, v in base.items() if pattern.search(k) or k.startswith(CALIBRATION_SUITE + "/")}
+        cur = {k: v for k, v in cur.items() if pattern.search(k) or k.startswith(CALIBRATION_SUITE + "/")}
+    for one, other, name in ((base, cur, current), (cur, base, baseline)):
+        missing = sorted(set(one) - set(other))
+        if missing:
+            more = " and %d more" % (len(missing) - 1) if len(missing) > 1 else ""
+            raise BadInput("case '%s'%s is missing from %s (runs of different case sets; gate a subset with --filter)"
+                           % (missing[0], more, name))
+    return base, cur
+
+
+def u_statistic(x, y):
+    return sum(1.0 if a > b else 0.5 if a == b else 0.0 for a in x for b in y)
+
+
+def exact_u_counts(n, m):
+    """counts[u] = the number of the C(n+m, n) orderings of two untied samples with U = u."""
+    table = {(0, j): [1] for j in range(m + 1)}
+    for i in range(1, n + 1):
+        table[(i, 0)] = [1]
+        for j in range(1, m + 1):
+            with_x_last, with_y_last = table[(i - 1, j)], table[(i, j - 1)]
+            counts = [0] * (i * j + 1)
+            for u, ways in enumerate(with_x_last):  # the largest value is an x: it beats all j y's
+                counts[u + j] += ways
+            for u, ways in enumerate(with_y_last):
+                counts[u] += ways
+            table[(i, j)] = counts
+    return table[(n, m)]
+
+
+def mann_whitney(x, y):
+    """Two-sided p-value of the Mann-Whitney U test; None when it cannot be computed.
+
+    Exact (the distribution of U by recursion) when there are no ties and n + m <= 40, else the
+    normal approximation with tie and continuity corrections (as scipy.stats.mannwhitneyu).
+    """
+    n, m = len(x), len(y)
+    if n < 2 or m < 2:
+        return None
+    u = u_statistic(x, y)
+    pooled = sorted(x + y)
+    tied = len(set(pooled)) < len(pooled)
+    if not tied and n + m <= 40:
+        counts = exact_u_counts(n, m)
+        upper = int(max(u, n * m - u))
+        return min(1.0, 2.0 * sum(counts[upper:]) / sum(counts))
+    ties = {}
+    for value in pooled:
+        ties[value] = ties.get(value, 0) + 1
+    total = n + m
+    variance = n * m / 12.0 * ((total + 1) - sum(t ** 3 - t for t in ties.values()) / (total * (total - 1)))
+    if variance <= 0:
+        return None
+    z = (abs(u - n * m / 2.0) - 0.5) / math.sqrt(variance)
+    return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
+
+
+def time_verdict(change, p, n, threshold, alpha):
+    if abs(change) <= threshold:
+        return "ok"
+    if p is not None and p < alpha:
+        return "REGRESSION" if change > 0 else "improvement"
+    return "inconclusive" if n < OPTIMAL_REPETITIONS else "ok"
+
+
+def compare_time(base, cur, baseline, current, threshold, alpha):
+    base_cal, cur_cal = calibration(base, baseline), calibration(cur, current)
+    rows = []
+    for case in sorted(base):
+        if case.startswith(CALIBRATION_SUITE + "/"):
+            continue
+        b = [v / base_cal for v in base[case]]
+        c = [v / cur_cal for v in cur[case]]
+        change = median(c) / median(b) - 1.0
+        p = mann_whitney(b, c)
+        rows.append({"case": case, "baseline": median(base[case]), "current": median(cur[case]),
+                     "unit": "s", "change": change, "p_value": p, "repetitions": [len(b), len(c)],
+                     "verdict": time_verdict(change, p, min(len(b), len(c)), threshold, alpha)})
+    return rows, {"baseline_calibration_s": base_cal, "current_calibration_s": cur_cal,
+                  "machine_speed_ratio": base_cal / cur_cal}
+
+
+def compare_instructions(base, cur, threshold):
+    rows = []
+    for case in sorted(base):
+        b, c = median(base[case]), median(cur[case])
+        change = c / b - 1.0 if b > 0 else 0.0
+        verdict = "REGRESSION" if change > threshold else "improvement" if change < -threshold else "ok"
+        rows.append({"case": case, "baseline": b, "current": c, "unit": "instructions", "change": change,
+                     "p_value": None, "verdict": verdict})
+    return rows
+
+
+def format_value(value, unit):
+    if isinstance(value, str):
+        return value
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "-"
+    if unit == "s":
+        for name, scale in (("s", 1.0), ("ms", 1e-3), ("us", 1e-6), ("ns", 1e-9)):
+            if abs(value) >= scale or name == "ns":
+                return "%.4g %s" % (value / scale, name)
+    if unit == "instructions":
+        return "{:,.0f}".format(value)
+    return "%.6g" % value
+
+
+def print_table(report, stream):
+    rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
+    shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
+    header = ("case", "baseline", "current", "change", "p-value", "verdict")
+    lines = [header]
+    for r in shown:
+        change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
+        p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
+        lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
+                      change, p, r["verdict"]))
+    if len(lines) == 1:
+        print("every compared value is within its tolerance", file=stream)
+    else:
+        widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
+        for i, line in enumerate(lines):
+            cells = [line[0].ljust(widths[0])] + [c.rjust(w) for c, w in zip(line[1:5], widths[1:5])] + [line[5]]
+            print("  ".join(cells), file=stream)
+            if i == 0:
+                print("  ".join("-" * w for w in widths), file=stream)
+    summary = report["summary"]
+    if report["threshold"] is None:
+        criterion = "tolerances per column"
+    else:
+        criterion = "threshold %.3g%%" % (100.0 * report["threshold"])
+    print("gate (%s, %s): %d regressed, %d inconclusive, %d improved, %d ok -> %s"
+          % (report["kind"], criterion, summary["REGRESSION"], summary["inconclusive"],
+             summary["improvement"], summary["ok"],
+             "FAIL" if summary["REGRESSION"] else "INCONCLUSIVE (not a failure)" if summary["inconclusive"] else "PASS"),
+          file=stream)
+
+
+class Parser(argparse.ArgumentParser):
+    def error(self, message):
+        raise BadInput("%s (usage: scripts/gate.sh BASELINE CURRENT [--threshold PCT] [--report FILE])" % message)
+
+
+def run(argv):
+    parser = Parser(prog="gate.sh", description=__doc__.split("\n\n")[0])
+    parser.add_argument("baseline")
+    parser.add_argument("current")
+    parser.add_argument("--threshold", type=float, help="percent (default 5 time, 2 instructions, per column accuracy)")
+    parser.add_argument("--report", help="also write the report as JSON to this file")
+    parser.add_argument("--filter", help="compare only the cases whose name matches this regular expression")
+    parser.add_argument("--alpha", type=float, default=0.05, help="significance level of the U test (default 0.05)")
+    args = parser.parse_args(argv)
+    if args.threshold is not None and not (0.0 <= args.threshold < 1000.0):
+        raise BadInput("--threshold: %r is not a percentage in [0, 1000)" % args.threshold)
+    if not 0.0 < args.alpha < 1.0:
+        raise BadInput("--alpha: %r is not in (0, 1)" % args.alpha)
+    try:
+        pattern = re.compile(args.filter) if args.filter else None
+    except re.error as error:
+        raise BadInput("--filter: %r is not a regular expression (%s)" % (args.filter, error))
+    for folder in (args.baseline, args.current):
+        if not os.path.isdir(folder):
+            raise BadInput("%s: no such folder" % folder)
+    kinds = [accuracy.is_results_folder(f) for f in (args.baseline, args.current)]
+    if kinds[0] != kinds[1]:
+        raise BadInput("%s is %s but %s is %s: mismatched runs" % (
+            args.baseline, "a results folder" if kinds[0] else "a bench run",
+            args.current, "a results folder" if kinds[1] else "a bench run"))
+    report = {"baseline": args.baseline, "current": args.current}
+    if kinds[0]:
+        report["kind"] = "accuracy"
+        report["threshold"] = None if args.threshold is None else args.threshold / 100.0
+        report["cases"] = accuracy.compare(args.baseline, args.current, args.threshold, pattern)
+    else:
+        base_meta, base = load_run(args.baseline)
+        cur_meta, cur = load_run(args.current)
+        if base_meta["mode"] != cur_meta["mode"]:
+            raise BadInput("mode differs: %s is %s mode, %s is %s mode" % (
+                args.baseline, base_meta["mode"], args.current, cur_meta["mode"]))
+        base, cur = match_cases(base, cur, args.baseline, args.current, pattern)
+        report["kind"] = base_meta["mode"]
+        report["baseline_commit"], report["current_commit"] = base_meta.get("commit"), cur_meta.get("commit")
+        if base_meta["mode"] == "instructions":
+            check_toolchains(base_meta, cur_meta, args.baseline, args.current)
+            report["toolchain"] = cur_meta.get("toolchain")
+            report["threshold"] = (2.0 if args.threshold is None else args.threshold) / 100.0
+            report["cases"] = compare_instructions(base, cur, report["threshold"])
+        else:
+            report["threshold"] = (5.0 if args.threshold is None else args.threshold) / 100.0
+            report["alpha"] = args.alpha
+            report["cases"], report["calibration"] = compare_time(base, cur, args.baseline, args.current,
+                                                                  report["threshold"], args.alpha)
+    report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
+    print("gate: %s -> %s" % (args.baseline, args.current))
+    if "calibration" in report:
+        print("calibration: current machine runs the fixed kernels at %.3fx the baseline's speed; "
+              "times are CPU-time medians, change is calibrated" % report["calibration"]["machine_speed_ratio"])
+    print_table(report, sys.stdout)
+    code = 1 if report["summary"]["REGRESSION"] else 0
+    report["exit"] = code
+    if args.report:
+        write_report(args.report, report)
+    return code
+
+
+def main():
+    try:
+        sys.exit(run(sys.argv[1:]))
+    except BadInput as error:
+        print("gate: %s" % error, file=sys.stderr)
+        sys.exit(2)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,125 @@
+"""Writes meta.json of a bench run (scripts/bench.sh), and in instruction mode workloads.json.
+
+meta.json: mode, commit, dirty, date, cpu, cores, threads, repetitions, filter, build_type,
+compiler, flags (the code-generation flags of the library's compile commands), libraries (Debian
+versions of the libraries the measured code links), toolchain (an id of compiler + flags +
+libraries: instruction counts are only comparable within one toolchain) and, in instruction mode,
+valgrind. workloads.json holds the counts in Google Benchmark's JSON form, one "iteration" row
+per case and repetition with the count in "instructions".
+"""
+
+import argparse
+import datetime
+import glob
+import hashlib
+import json
+import os
+import re
+import shlex
+import subprocess
+
+LIBRARIES = ["libceres-dev", "libompl-dev", "libnlopt-cxx-dev", "libeigen3-dev", "libbenchmark-dev", "libc6"]
+
+
+def cmake_cache(build):
+    values = {}
+    with open(os.path.join(build, "CMakeCache.txt"), encoding="utf-8") as cache:
+        for line in cache:
+            match = re.match(r"^([A-Za-z_0-9]+):[A-Z]+=(.*)$", line.strip())
+            if match:
+                values[match.group(1)] = match.group(2)
+    return values
+
+
+def compiler(build, cache):
+    found = glob.glob(os.path.join(build, "CMakeFiles", "*", "CMakeCXXCompiler.cmake"))
+    ident = version = "unknown"
+    if found:
+        text = open(found[0], encoding="utf-8").read()
+        ident = re.search(r'set\(CMAKE_CXX_COMPILER_ID "([^"]*)"\)', text).group(1)
+        version = re.search(r'set\(CMAKE_CXX_COMPILER_VERSION "([^"]*)"\)', text).group(1)
+    path = cache.get("CMAKE_CXX_COMPILER", "c++")
+    banner = subprocess.run([path, "--version"], capture_output=True, text=True).stdout.splitlines()
+    return {"id": ident, "version": version, "path": path, "banner": banner[0] if banner else ""}
+
+
+def codegen_flags(build):
+    """The flags that shape generated code (-O, -m, -f, -g, -std, -D but not the -DWSD_ build info)
+    of a library source file."""
+    with open(os.path.join(build, "compile_commands.json"), encoding="utf-8") as commands:
+        entries = json.load(commands)
+    library = [e for e in entries if "/src/wsd/" in e["file"]]
+    if not library:
+        return []
+    words = shlex.split(library[0]["command"])[1:]
+    flags = []
+    for word in words:
+        if re.match(r"^-(O|m|f|g|std=|D)", word) and not word.startswith("-DWSD_") and word not in flags:
+            flags.append(word)
+    return flags
+
+
+def library_versions():
+    versions = {}
+    for package in LIBRARIES:
+        result = subprocess.run(["dpkg-query", "-W", "-f=${Version}", package], capture_output=True, text=True)
+        versions[package] = result.stdout.strip() if result.returncode == 0 else "absent"
+    return versions
+
+
+def cpu_model():
+    with open("/proc/cpuinfo", encoding="utf-8") as info:
+        for line in info:
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    return "unknown"
+
+
+def write_workloads(staging, meta):
+    rows = []
+    with open(os.path.join(staging, "counts.txt"), encoding="utf-8") as counts:
+        for line in counts:
+            name, repetition, count = line.split()
+            rows.append({"name": name, "run_name": name, "run_type": "iteration",
+                         "repetition_index": int(repetition), "instructions": int(count)})
+    os.remove(os.path.join(staging, "counts.txt"))
+    with open(os.path.join(staging, "workloads.json"), "w", encoding="utf-8") as out:
+        json.dump({"context": {"toolchain": meta["toolchain"]}, "benchmarks": rows}, out, indent=1)
+        out.write("\n")
+
+
+def main():
+    parser = argparse.ArgumentParser()
+    for name in ["mode", "build", "commit", "dirty", "repetitions", "filter", "staging"]:
+        parser.add_argument("--" + name, required=True)
+    args = parser.parse_args()
+    cache = cmake_cache(args.build)
+    meta = {
+        "mode": args.mode,
+        "commit": args.commit,
+        "dirty": args.dirty == "true",
+        "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "cpu": cpu_model(),
+        "cores": os.cpu_count(),
+        "threads": os.environ.get("WSD_THREADS", ""),
+        "repetitions": int(args.repetitions),
+        "filter": args.filter,
+        "build_type": cache.get("CMAKE_BUILD_TYPE", ""),
+        "compiler": compiler(args.build, cache),
+        "flags": codegen_flags(args.build),
+        "libraries": library_versions(),
+    }
+    key = json.dumps([meta["compiler"]["id"], meta["compiler"]["version"], meta["flags"], meta["libraries"]])
+    meta["toolchain"] = "%s-%s-%s" % (meta["compiler"]["id"].lower(), meta["compiler"]["version"],
+                                      hashlib.sha1(key.encode()).hexdigest()[:8])
+    if args.mode == "instructions":
+        banner = subprocess.run(["valgrind", "--version"], capture_output=True, text=True).stdout.strip()
+        meta["valgrind"] = banner
+        write_workloads(args.staging, meta)
+    with open(os.path.join(args.staging, "meta.json"), "w", encoding="utf-8") as out:
+        json.dump(meta, out, indent=1, sort_keys=True)
+        out.write("\n")
+
+
+if __name__ == "__main__":
+    main()
