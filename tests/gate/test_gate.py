@@ -276,7 +276,14 @@ class Accuracy(Folders):
         changed[1]["err_2"] = 2 * changed[1]["err_2"]
         write_rows(cur, changed, MOMENT_COLUMNS)
         self.assertEqual(run_gate(base, cur)[0], 0)
+        renamed = [dict(r, experiment="m2") for r in changed]
+        write_rows(cur, renamed, MOMENT_COLUMNS)
+        os.remove(os.path.join(base, "tolerances.json"))
+        self.assertEqual(run_gate(base, cur)[0], 2)  # the experiment column is part of the default key
+        write_json(os.path.join(base, "tolerances.json"), {"key": ["robot", "order", "backend", "samples"]})
+        self.assertEqual(run_gate(base, cur)[0], 1)  # matched without it; err_2 doubled beats the default 50 %
         write_rows(cur, changed[:2], MOMENT_COLUMNS)
+        os.remove(os.path.join(base, "tolerances.json"))
         code, out, err = run_gate(base, cur)
         self.assertEqual(code, 2)
         self.assertIn("no run experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=1000 ", err)

@@ -7,8 +7,8 @@ from ok to anything else, or when a compared column moves in its worse direction
 its tolerance: |current - baseline| > max(absolute, relative * |baseline|). The tolerances per
 column (regular expressions over column names) are DEFAULTS below, overridden by a
 tolerances.json beside the baseline's rows.csv ({"columns": {REGEX: {"worse": "higher"|"lower",
-"relative": R, "absolute": A}}, "ignore": [REGEX…]}); --threshold PCT sets every relative
-tolerance.
+"relative": R, "absolute": A}}, "ignore": [REGEX…], "key": [COLUMN…]} — "key" names the
+parameter columns when there is no run_key); --threshold PCT sets every relative tolerance.
 """
 
 import csv
@@ -46,7 +46,7 @@ def is_results_folder(folder):
 
 
 def tolerances(folder, threshold):
-    spec = {"columns": dict(DEFAULTS), "ignore": list(IGNORED)}
+    spec = {"columns": dict(DEFAULTS), "ignore": list(IGNORED), "key": []}
     path = os.path.join(folder, "tolerances.json")
     if os.path.isfile(path):
         extra = load_json(path)
@@ -58,6 +58,7 @@ def tolerances(folder, threshold):
             spec["columns"][pattern] = {"worse": rule["worse"], "relative": float(rule.get("relative", 0.0)),
                                         "absolute": float(rule.get("absolute", 0.0))}
         spec["ignore"] += list(extra.get("ignore", []))
+        spec["key"] = list(extra.get("key", []))
     if threshold is not None:
         for rule in spec["columns"].values():
             rule["relative"] = threshold / 100.0
@@ -114,6 +115,11 @@ def compare_file(relative, baseline, current, threshold, pattern):
         raise BadInput("%s: column '%s' is missing (present in %s)" % (cur_path, missing[0], base_path))
     if "run_key" in base_columns and "run_key" in cur_columns:
         key_columns = ["run_key"]
+    elif spec["key"]:
+        key_columns = spec["key"]
+        absent = [c for c in key_columns if c not in base_columns or c not in cur_columns]
+        if absent:
+            raise BadInput("%s: key column '%s' (tolerances.json) is missing" % (base_path, absent[0]))
     else:
         ignored = set(compared) | {"status", "error", "run_key"}
         key_columns = [c for c in base_columns if c not in ignored
