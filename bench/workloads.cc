@@ -33,7 +33,7 @@ namespace {
 using Workload = std::function<double()>;
 using Case = std::function<Workload()>;
 
-Workload Moments(const std::string& robot, const std::string& backend_name, int order, MomentOptions options) {
+Workload Moments(const std::string& robot, const std::string& backend_name, int order, const OptionValues& options) {
   const Chain chain = ResolveRobot(robot);
   std::shared_ptr<const MomentBackend> backend = MomentBackend::Create(backend_name, options);
   return [chain, backend, order] { return backend->Compute(chain, order).moments.values().sum(); };
@@ -81,18 +81,8 @@ Workload RrtStar() {
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
       {"exact-moments", [] { return Moments("ur10e", "exact", 8, {}); }},
-      {"monte-carlo",
-       [] {
-         MomentOptions options;
-         options.samples = 100000;
-         return Moments("ur10e", "monte-carlo", 8, options);
-       }},
-      {"convolution",
-       [] {
-         MomentOptions options;
-         options.cells = 32;
-         return Moments("ur10e", "convolution", 4, options);
-       }},
+      {"monte-carlo", [] { return Moments("ur10e", "monte-carlo", 8, {{"samples", 100000LL}}); }},
+      {"convolution", [] { return Moments("ur10e", "convolution", 4, {{"cells", 32LL}}); }},
       {"agm-hom", AgmHom},
       {"em", Em},
       {"rrt-star", RrtStar},
