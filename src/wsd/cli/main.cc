@@ -6,6 +6,7 @@
 
 #include "wsd/cli/commands.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/resource_limits.h"
 
 namespace {
 
@@ -14,6 +15,8 @@ void PrintUsage(std::FILE* out) {
              "Workspace density approximation and dexterity-aware planning for serial manipulators.\n\n"
              "commands:\n", out);
   for (const wsd::CommandEntry& command : wsd::Commands()) std::fprintf(out, "  %-9s %s\n", command.name, command.summary);
+  std::fputs("\nevery command takes --max-memory SIZE (default 4G) and --max-work OPS (default 1e13): the limits a\n"
+             "run's estimated memory and a command's estimated work must stay within (docs/limits.md)\n", out);
   std::fputs("\nexit codes: 0 success, 1 a run failed, 2 bad usage or bad input\n", out);
 }
 
@@ -31,7 +34,7 @@ int main(int argc, char** argv) {
   }
   try {
     for (const wsd::CommandEntry& command : wsd::Commands()) {
-      if (name == command.name) return command.run(wsd::Args(argv + 2, argv + argc));
+      if (name == command.name) return command.run(wsd::ParseLimitFlags(wsd::Args(argv + 2, argv + argc)));
     }
     throw wsd::InputError("command line", "command", name, "unknown command (see wsd --help)");
   } catch (const wsd::InputError& error) {

@@ -8,6 +8,7 @@
 #include "wsd/core/files.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
+#include "wsd/moments/moment_cost.h"
 
 namespace wsd {
 
@@ -29,9 +30,10 @@ int MomentsCommand(const Args& args) {
   const long long order = parser.Int("--order");
   ValidateMomentOrder(order, "command line", "--order");
   const OptionOrigin origin = OptionOrigin::Flags("--backend");
-  const auto backend =
-      backends.Create(backends.Select(parser.String("--backend"), RegistryFlags(backends, parser), origin));
+  const Selection selection = backends.Select(parser.String("--backend"), RegistryFlags(backends, parser), origin);
+  const auto backend = backends.Create(selection);
   const Chain chain = ResolveRobot(parser.String("--robot"));
+  CheckMomentCost(selection, origin, chain, static_cast<int>(order));
 
   std::string csv;
   try {

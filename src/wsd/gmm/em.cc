@@ -161,6 +161,12 @@ std::vector<int> KMeansLabels(const Eigen::MatrixXd& samples, int k, std::uint64
 
 }  // namespace
 
+ResourceEstimate EmCost(double samples, double components, int dim, int max_iterations) {
+  const double features = 1.0 + dim + dim * (dim + 1) / 2.0;
+  return {8.0 * samples * (dim + features + components),
+          samples * components * (dim * dim + 10.0) * (max_iterations + 10.0)};
+}
+
 EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
   const Stopwatch watch;
   const long long n = samples.rows();

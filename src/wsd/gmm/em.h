@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "wsd/core/resource_limits.h"
 #include "wsd/gmm/gaussian_mixture.h"
 
 namespace wsd {
@@ -39,6 +40,11 @@ struct EmResult {
   bool converged = false;
   double seconds = 0.0;
 };
+
+// What FitEm holds and does (docs/limits.md): the samples, their features (1 + r + r(r+1)/2
+// columns) and the N × K responsibilities, bytes ≈ 8 N (2 r + 1 + r(r+1)/2 + K); operations
+// ≈ N K (r² + 10) per E/M step, for the iterations plus 10 k-means rounds.
+ResourceEstimate EmCost(double samples, double components, int dim, int max_iterations = EmOptions{}.max_iterations);
 
 // samples: N × r (N >= components). Bad options are WSD_CHECKs: callers validate user input.
 EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options);

@@ -18,6 +18,19 @@ namespace wsd {
 
 std::vector<std::string> DensityMethodNames() { return {"agm-hom", "gaussian", "batch", "em"}; }
 
+void RequireSpatialWorkspace(const Chain& chain, const std::string& source, const std::string& key) {
+  // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in
+  // its task space: standardising would divide by a rounding-level variance.
+  const MomentSet second = ChainMoments(chain, 2, UniformCharacteristics(chain, 2));
+  const Eigen::VectorXd variances = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(second.Covariance()).eigenvalues();
+  if (!(variances.minCoeff() > 1e-10 * variances.sum())) {
+    throw InputError(source, key, chain.name(),
+                     "the workspace is degenerate (its covariance has an eigenvalue " + ToText(variances.minCoeff()) +
+                         " m², flat along some direction): it has no density in " + std::to_string(chain.task_dim()) +
+                         "-D");
+  }
+}
+
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
   const std::string source;  // the caller names where the spec came from (RethrowLocated)
   const std::string prefix;
@@ -34,16 +47,7 @@ void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
     CreateFitter(spec.fitter, spec.fit);
   }
   if (spec.method == "batch") ValidateBatches(chain, spec.batches, source, prefix + "batches");
-  // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in
-  // its task space: standardising would divide by a rounding-level variance.
-  const MomentSet second = ChainMoments(chain, 2, UniformCharacteristics(chain, 2));
-  const Eigen::VectorXd variances = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(second.Covariance()).eigenvalues();
-  if (!(variances.minCoeff() > 1e-10 * variances.sum())) {
-    throw InputError(source, prefix + "robot", chain.name(),
-                     "the workspace is degenerate (its covariance has an eigenvalue " + ToText(variances.minCoeff()) +
-                         " m², flat along some direction): it has no density in " + std::to_string(chain.task_dim()) +
-                         "-D");
-  }
+  RequireSpatialWorkspace(chain, source, prefix + "robot");
   if (spec.method == "em") {
     if (spec.components < 1) throw InputError(source, prefix + "components", ToText(spec.components), "must be >= 1");
     if (spec.samples < spec.components) {
@@ -53,6 +57,9 @@ void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
       throw InputError(source, prefix + "samples", ToText(spec.samples),
                        "must be <= " + ToText(kMaxHeldSamples) + " (EM holds every sample in memory)");
     }
+    CheckResources(EmCost(static_cast<double>(spec.samples), spec.components, chain.task_dim()), source,
+                   prefix + "components", ToText(spec.components),
+                   "EM with " + ToText(spec.components) + " components on " + ToText(spec.samples) + " samples");
   }
 }
 

@@ -52,6 +52,9 @@ struct WorkspaceDensity {
 // degenerate-workspace error "robot"): the caller names where the spec came from (RethrowLocated).
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec);
 std::vector<std::string> DensityMethodNames();
+// A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in its
+// task space: an InputError(source, key, chain name) then.
+void RequireSpatialWorkspace(const Chain& chain, const std::string& source, const std::string& key);
 
 WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& spec);
 // The mixture only; the default spec gives the paper's density.

@@ -6,11 +6,13 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/accuracy.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_cost.h"
 #include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
@@ -109,6 +111,10 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
         } else {
           if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
           if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");
+          RequireSpatialWorkspace(chain, config.source(), node.path() + ".robot");
+          CheckResources(SampleWorkspaceCost(chain, static_cast<double>(run.spec.samples)), config.source(),
+                         node["samples"][s].path(), ToText(run.spec.samples),
+                         "histogram samples of " + chain.name());
           run.cells = size;
         }
         runs.push_back(run);
@@ -142,8 +148,8 @@ int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& cont
     plan.emplace_back(chain, std::move(runs));
   }
 
-  PrepareOutput(context, config,
-                "{\"seed\": " + std::to_string(seed) + ", \"reference_seed\": " + std::to_string(reference_seed) + "}");
+  if (!PrepareOutput(context, config,
+                "{\"seed\": " + std::to_string(seed) + ", \"reference_seed\": " + std::to_string(reference_seed) + "}")) return 0;
   CsvWriter rows(context.out_dir + "/rows.csv", kColumns);
   int failures = 0;
   for (const auto& [chain, runs] : plan) {

@@ -22,7 +22,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
   return kinds;
 }
 
-int RunExperimentFile(const std::string& path, const std::string& out_dir_override) {
+int RunExperimentFile(const std::string& path, const std::string& out_dir_override, bool validate_only) {
   const ConfigNode config = ConfigNode::LoadFile(path);
   if (!config.IsMap()) config.Fail("an experiment file must be a map with a `kind`");
   const ConfigNode kind = config["kind"];
@@ -33,7 +33,8 @@ int RunExperimentFile(const std::string& path, const std::string& out_dir_overri
       std::string name = config.Get("name", "");
       if (name.empty()) name = std::filesystem::path(path).parent_path().filename().string();
       if (name.empty() || name == "." || name == "..") name = std::filesystem::path(path).stem().string();
-      ExperimentContext context{name, path, out_dir_override.empty() ? "results/" + name + "/" + UtcStamp() : out_dir_override};
+      ExperimentContext context{name, path, out_dir_override.empty() ? "results/" + name + "/" + UtcStamp() : out_dir_override,
+                                validate_only};
       return entry.run(config, context);
     }
     valid += (valid.empty() ? "" : ", ") + std::string(entry.kind);
@@ -41,9 +42,11 @@ int RunExperimentFile(const std::string& path, const std::string& out_dir_overri
   kind.Fail("unknown experiment kind (valid: " + valid + ")");
 }
 
-void PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const std::string& extra_json) {
+bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const std::string& extra_json) {
+  if (context.validate_only) return false;
   MakeDirectories(context.out_dir, "--out");
   WriteMetaJson(context.out_dir, config, extra_json);
+  return true;
 }
 
 }  // namespace wsd

@@ -6,10 +6,12 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
+#include "wsd/moments/moment_cost.h"
 
 namespace wsd {
 namespace {
@@ -111,8 +113,22 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
     }
   }
   const int max_order = *std::max_element(orders.begin(), orders.end());
+  // Every run's memory and the whole sweep's work, before the first run (docs/limits.md).
+  double operations = 0.0;
+  for (const RobotCase& robot : robots)
+    for (int order : orders)
+      for (const BackendCase& item : backends) {
+        if (!item.orders.empty() && !std::count(item.orders.begin(), item.orders.end(), order)) continue;
+        CheckMomentCost(item.selection, item.origin, robot.chain, order);
+        operations += (EstimateMomentCost(item.selection, robot.chain, order).operations + kOperationsPerRun) *
+                      static_cast<double>(repetitions);
+      }
+  CheckResources({0.0, operations}, config.source(), repetitions > 1 ? "repetitions" : "backends",
+                 repetitions > 1 ? ToText(repetitions) : ToText(backends.size()) + " cases",
+                 "the whole sweep of " + ToText(robots.size()) + " robots x " + ToText(orders.size()) + " orders x " +
+                     ToText(backends.size()) + " back-end cases x " + ToText(repetitions) + " repetitions");
 
-  PrepareOutput(context, config, "{\"seed\": " + std::to_string(seed) + "}");
+  if (!PrepareOutput(context, config, "{\"seed\": " + std::to_string(seed) + "}")) return 0;
   // The option columns are the registry's options (the seed has its own column, after repetition).
   std::vector<std::string> option_columns;
   for (const OptionSpec& spec : MomentBackends().AllOptions())

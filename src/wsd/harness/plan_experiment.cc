@@ -11,7 +11,7 @@ int RunPlanKind(const ConfigNode& config, const ExperimentContext& context) {
   const PlanExperiment experiment = PlanExperiment::FromConfig(config);
   std::string seeds;
   for (const auto seed : experiment.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(seed);
-  PrepareOutput(context, config, "{\"seeds\": [" + seeds + "]}");
+  if (!PrepareOutput(context, config, "{\"seeds\": [" + seeds + "]}")) return 0;
   return RunPlanExperiment(experiment, context.out_dir);
 }
 

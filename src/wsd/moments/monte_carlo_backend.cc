@@ -107,13 +107,16 @@ void AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sam
   }
 }
 
+// ⌈samples / kChunk⌉ without the overflow of samples + kChunk − 1 near LLONG_MAX.
+long long ChunkCount(long long samples) { return samples / kChunk + (samples % kChunk != 0 ? 1 : 0); }
+
 }  // namespace
 
 MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
   MomentSet moments(chain.task_dim(), order);
   const MonomialBasis& basis = moments.basis();
   const int size = basis.size();
-  const long long chunks = (samples_ + kChunk - 1) / kChunk;
+  const long long chunks = ChunkCount(samples_);
   std::vector<double> sums(chunks * size, 0.0), squares(chunks * size, 0.0);
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kChunk;
@@ -140,7 +143,7 @@ MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
 Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed) {
   const int dof = chain.dof();
   Eigen::MatrixXd points(samples, chain.task_dim());
-  const long long chunks = (samples + kChunk - 1) / kChunk;
+  const long long chunks = ChunkCount(samples);
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kChunk, count = std::min(kChunk, samples - first);
     UnitSource source(Sampler::kPseudo, dof, seed, chunk, first);

@@ -1,0 +1,37 @@
+// One libFuzzer target per reader of fuzz_oracle.h, chosen at build time by WSD_FUZZ_READER
+// (fuzz/CMakeLists.txt): it applies the oracle to each input and aborts on a defect, so libFuzzer
+// keeps the input as a finding.
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "fuzz_oracle.h"
+
+namespace {
+
+std::string CheckInput(const std::string& text) {
+#if WSD_FUZZ_READER == 1
+  return wsd::fuzz::CheckRobotFile(text);
+#elif WSD_FUZZ_READER == 2
+  return wsd::fuzz::CheckExperimentConfig(text, WSD_SOURCE_DIR "/configs");
+#elif WSD_FUZZ_READER == 3
+  return wsd::fuzz::CheckScene(text);
+#elif WSD_FUZZ_READER == 4
+  return wsd::fuzz::CheckMixtureJson(text);
+#else
+#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene) or 4 (mixture JSON)"
+#endif
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string defect = CheckInput(std::string(reinterpret_cast<const char*>(data), size));
+  if (!defect.empty()) {
+    std::fprintf(stderr, "wsd fuzz oracle: %.4096s\n", defect.c_str());
+    std::abort();
+  }
+  return 0;
+}

@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Short libFuzzer runs of every reader of fuzz/ (docs/limits.md, "Fuzzing"): a clang build with
+# ASan + UBSan in ${WSD_FUZZ_BUILD_DIR:-build-fuzz} (no tests, no benchmarks), then each target
+# from its seed corpus fuzz/corpus/<target>/ (read only; new inputs go to <build>/corpus/<target>/)
+# for ${WSD_FUZZ_SECONDS:-40} seconds, or for exactly ${WSD_FUZZ_RUNS} inputs when that is set.
+# A crash, sanitizer report, hang or oracle failure fails the script (exit 1) and leaves the input
+# in <build>/findings/<target>/: fix the reader and commit the input to fuzz/regressions/<target>/
+# (ctest replays it). Usage: scripts/fuzz.sh [TARGET...]  (robot_file experiment_config scene mixture_json)
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+build_dir=${WSD_FUZZ_BUILD_DIR:-build-fuzz}
+targets=("$@")
+[ ${#targets[@]} -gt 0 ] || targets=(robot_file experiment_config scene mixture_json)
+export CCACHE_BASEDIR="$PWD"
+export CCACHE_NOHASHDIR=1
+if [ ! -f "$build_dir/build.ninja" ]; then
+  CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSD_BUILD_FUZZ=ON \
+    -DWSD_BUILD_TESTS=OFF -DWSD_BUILD_BENCH=OFF >/dev/null
+else
+  cmake "$build_dir" >/dev/null
+fi
+cmake --build "$build_dir" --target "${targets[@]/#/wsd_fuzz_}" -- -j"$(nproc)"
+
+if [ -n "${WSD_FUZZ_RUNS:-}" ]; then budget=(-runs="$WSD_FUZZ_RUNS"); else budget=(-max_total_time="${WSD_FUZZ_SECONDS:-40}"); fi
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+status=0
+for target in "${targets[@]}"; do
+  mkdir -p "$build_dir/corpus/$target" "$build_dir/findings/$target"
+  log="$build_dir/findings/$target.log"
+  # -timeout: one input may take 10 s (a plan config fits its density); -rss_limit_mb: the
+  # resource guards keep every accepted input far below it.
+  if "$build_dir/fuzz/wsd_fuzz_$target" "${budget[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+      -artifact_prefix="$build_dir/findings/$target/" -print_final_stats=1 \
+      "$build_dir/corpus/$target" "fuzz/corpus/$target" >"$log" 2>&1; then
+    result=ok
+  else
+    result="FAILED (input in $build_dir/findings/$target/, log $log)"
+    status=1
+  fi
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  seconds=$(sed -n 's/^Done [0-9]* runs in \([0-9]*\) second.*/\1/p' "$log" | tail -1)
+  echo "wsd fuzz: $target: ${runs:-?} executions in ${seconds:-?} s: $result" >&2
+done
+exit $status
