@@ -1,4 +1,4 @@
-// Hostile inputs through the real `wsd` binary (docs/limits.md): every one ends with exit code 2
+// Hostile inputs through the real `wsd` binary (docs/limits.md, "Resource guards"): every one ends with exit code 2
 // (bad input) or 1 (an I/O fault), exactly one line on stderr, and no results folder or file that
 // claims to be complete. Resource guards refuse a run from its estimated cost before any work, so
 // each case here returns at once.

@@ -1,4 +1,4 @@
-// Resource guards (docs/limits.md): before any work starts, a command estimates what each run will
+// Resource guards (docs/limits.md, "Resource guards"): before any work starts, a command estimates what each run will
 // hold in memory and how many operations it will do, from its inputs alone (samples × dimension,
 // components × samples, cells³, sweep size, …), and refuses a run over a limit with an InputError
 // that names the key, the value, the estimate and the limit — instead of allocating for minutes

@@ -41,7 +41,7 @@ struct EmResult {
   double seconds = 0.0;
 };
 
-// What FitEm holds and does (docs/limits.md): the samples, their features (1 + r + r(r+1)/2
+// What FitEm holds and does (docs/limits.md, "Resource guards"): the samples, their features (1 + r + r(r+1)/2
 // columns) and the N × K responsibilities, bytes ≈ 8 N (2 r + 1 + r(r+1)/2 + K); operations
 // ≈ N K (r² + 10) per E/M step, for the iterations plus 10 k-means rounds.
 ResourceEstimate EmCost(double samples, double components, int dim, int max_iterations = EmOptions{}.max_iterations);

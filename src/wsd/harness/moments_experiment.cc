@@ -113,7 +113,8 @@ int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& cont
     }
   }
   const int max_order = *std::max_element(orders.begin(), orders.end());
-  // Every run's memory and the whole sweep's work, before the first run (docs/limits.md).
+  // Every run's memory and the whole sweep's work, before the first run (docs/limits.md,
+  // "Resource guards")..
   double operations = 0.0;
   for (const RobotCase& robot : robots)
     for (int order : orders)

@@ -1,4 +1,4 @@
-// Resource estimates of the moment back ends (docs/limits.md), from their inputs alone, so a
+// Resource estimates of the moment back ends (docs/limits.md, "Resource guards"), from their inputs alone, so a
 // command refuses a run that would not fit before it starts (core/resource_limits.h).
 //
 //   monte-carlo   N samples in ⌈N / 65536⌉ chunks, each holding its sums of x^k and (x^k)² for
