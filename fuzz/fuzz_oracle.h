@@ -75,7 +75,8 @@ inline std::string CheckMixtureJson(const std::string& text) {
 // files named relative to the config resolve as they do in the repository.
 inline std::string CheckExperimentConfig(const std::string& text, const std::string& configs_dir) {
   static const std::filesystem::path path = [&] {
-    const std::filesystem::path root = std::filesystem::temp_directory_path() / ("wsd_fuzz_" + std::to_string(getpid()));
+    const std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("wsd_fuzz_" + std::to_string(getpid()));
     std::filesystem::create_directories(root / "experiments" / "fuzz");
     std::filesystem::remove_all(root / "configs");
     std::filesystem::copy(configs_dir, root / "configs", std::filesystem::copy_options::recursive);

@@ -26,11 +26,16 @@ double ParseSize(const std::string& flag, const std::string& text) {
   const double number = text.empty() ? NAN : std::strtod(text.c_str(), &end);
   double scale = 1.0;
   const std::string suffix = end ? std::string(end) : "";
-  if (suffix == "K" || suffix == "KiB") scale = 1024.0;
-  else if (suffix == "M" || suffix == "MiB") scale = 1024.0 * 1024;
-  else if (suffix == "G" || suffix == "GiB") scale = 1024.0 * 1024 * 1024;
-  else if (suffix == "T" || suffix == "TiB") scale = 1024.0 * 1024 * 1024 * 1024;
-  else if (!suffix.empty()) scale = NAN;
+  if (suffix == "K" || suffix == "KiB")
+    scale = 1024.0;
+  else if (suffix == "M" || suffix == "MiB")
+    scale = 1024.0 * 1024;
+  else if (suffix == "G" || suffix == "GiB")
+    scale = 1024.0 * 1024 * 1024;
+  else if (suffix == "T" || suffix == "TiB")
+    scale = 1024.0 * 1024 * 1024 * 1024;
+  else if (!suffix.empty())
+    scale = NAN;
   const double bytes = number * scale;
   if (!(std::isfinite(bytes) && bytes >= 1.0 && text.find_first_of(" \t") == std::string::npos))
     throw InputError("command line", flag, text, "expected a positive size in bytes, e.g. 512M, 16G or 2.5e9");
@@ -62,14 +67,19 @@ std::vector<std::string> ParseLimitFlags(const std::vector<std::string>& args) {
       continue;
     }
     std::string value;
-    if (name.size() < arg.size()) value = arg.substr(name.size() + 1);
-    else if (i + 1 < args.size()) value = args[++i];
-    else throw InputError("command line", name, "", "needs a value");
+    if (name.size() < arg.size())
+      value = arg.substr(name.size() + 1);
+    else if (i + 1 < args.size())
+      value = args[++i];
+    else
+      throw InputError("command line", name, "", "needs a value");
     bool& seen = name == "--max-memory" ? memory_seen : work_seen;
     if (seen) throw InputError("command line", name, value, "given twice");
     seen = true;
-    if (name == "--max-memory") limits.memory_bytes = ParseSize(name, value);
-    else limits.work_operations = ParseOperations(name, value);
+    if (name == "--max-memory")
+      limits.memory_bytes = ParseSize(name, value);
+    else
+      limits.work_operations = ParseOperations(name, value);
   }
   SetLimits(limits);
   return rest;
@@ -95,8 +105,7 @@ void CheckResources(const ResourceEstimate& estimate, const std::string& source,
   if (!(estimate.operations <= limits.work_operations)) {
     throw InputError(source, key, value,
                      "needs about " + Significant(estimate.operations) + " operations (" + what +
-                         "), over the limit of " + Significant(limits.work_operations) +
-                         " (raise it with --max-work)");
+                         "), over the limit of " + Significant(limits.work_operations) + " (raise it with --max-work)");
   }
 }
 
