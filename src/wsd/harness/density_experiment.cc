@@ -111,7 +111,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
         } else {
           if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
           if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");
-          RequireSpatialWorkspace(chain, config.source(), node.path() + ".robot");
+          RequireSpatialWorkspace(chain, config.source(), node.path());
           CheckResources(SampleWorkspaceCost(chain, static_cast<double>(run.spec.samples)), config.source(),
                          node["samples"][s].path(), ToText(run.spec.samples),
                          "histogram samples of " + chain.name());
