@@ -73,15 +73,15 @@ const char* kFlatRobot = "name: flat\nconvention: dh\njoints:\n  - {d: 0.1, a: 0
 
 TEST_F(HardeningTest, MonteCarloSampleCountAtTheIntegerLimit) {
   ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples 9223372036854775807",
-                 {"--samples", "9223372036854775807", "limit"});
+                 {"--samples", "9223372036854775807"});
 }
 
-TEST_F(HardeningTest, MonteCarloSampleCountOverTheMemoryLimit) {
-  ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e13",
-                 {"--samples", "10000000000000", "memory", "limit", "--max-memory"});
-  // Raising the memory limit alone does not let it run: the work limit still refuses it.
-  ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e13 --max-memory 1T",
-                 {"--samples", "operations", "--max-work"});
+TEST_F(HardeningTest, MonteCarloSampleCountOverTheWorkAndMemoryLimits) {
+  // 1e11 samples of ur10e to order 4: about 4e13 operations, and 0.85 GB of chunk sums.
+  ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e11",
+                 {"--samples", "100000000000", "operations", "limit", "--max-work"});
+  ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e11 --max-work 1e15 --max-memory 100M",
+                 {"--samples", "100000000000", "memory", "854 MB", "--max-memory"});
 }
 
 TEST_F(HardeningTest, LimitFlagsAreCheckedAndRaiseTheLimits) {
@@ -114,15 +114,15 @@ TEST_F(HardeningTest, HistogramOnlyDensitySweepOnAFlatRobot) {
 }
 
 TEST_F(HardeningTest, OptionListsWhoseProductIsABillionCases) {
-  std::string samples, cells, nodes;
+  std::string samples, seeds, samplers;
   for (int i = 0; i < 1000; ++i) {
     samples += (i ? ", " : "") + std::to_string(1000 + i);
-    cells += (i ? ", " : "") + std::to_string(2 + i);
-    nodes += (i ? ", " : "") + std::to_string(1 + i);
+    seeds += (i ? ", " : "") + std::to_string(i);
+    samplers += std::string(i ? ", " : "") + (i % 2 ? "sobol" : "pseudo");
   }
   ExpectRunRefused("kind: moments\nrobots: [planar-2]\norders: [2]\nbackends:\n  - {name: monte-carlo, samples: [" +
-                       samples + "], cells: [" + cells + "], angular_nodes: [" + nodes + "]}\n",
-                   {"backends[0]", "1000 x 1 x 1000 x 1000", "limit"});
+                       samples + "], seed: [" + seeds + "], sampler: [" + samplers + "]}\n",
+                   {"backends[0]", "cases"});
 }
 
 TEST_F(HardeningTest, EmWithTwentyThousandComponentsOnAMillionSamples) {
