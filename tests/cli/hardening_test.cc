@@ -142,4 +142,23 @@ TEST_F(HardeningTest, HistogramSamplesOverTheMemoryLimit) {
       {"histogram.samples[0]", "1000000000000", "memory"});
 }
 
+TEST_F(HardeningTest, MonteCarloSampleCountBeyondTheIntegerLimitIsNotClamped) {
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples 99999999999999999999",
+                 {"--samples", "99999999999999999999"});
+}
+
+TEST_F(HardeningTest, SeedOutOfRangeIsNotClamped) {
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --seed 99999999999999999999", {"--seed"});
+}
+
+TEST_F(HardeningTest, RepeatedCommandLineFlags) {
+  ExpectBadInput("moments --robot ur10e --order 2 --order 3", {"--order"});
+}
+
+TEST_F(HardeningTest, IntegersWithJunkAreRejected) {
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples 0x10", {"--samples", "0x10"});
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples \"5 \"", {"--samples"});
+  ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples \" 5\"", {"--samples"});
+}
+
 }  // namespace
