@@ -81,8 +81,14 @@ Workload RrtStar() {
 const std::map<std::string, Case>& Cases() {
   static const std::map<std::string, Case> cases = {
       {"exact-moments", [] { return Moments("ur10e", "exact", 8, {}); }},
-      {"monte-carlo", [] { return Moments("ur10e", "monte-carlo", 8, {{"samples", 100000LL}}); }},
-      {"convolution", [] { return Moments("ur10e", "convolution", 4, {{"cells", 32LL}}); }},
+      {"monte-carlo",
+       [] {
+         return Moments("ur10e", "monte-carlo", 8, {{"samples", 100000LL}});
+       }},
+      {"convolution",
+       [] {
+         return Moments("ur10e", "convolution", 4, {{"cells", 32LL}});
+       }},
       {"agm-hom", AgmHom},
       {"em", Em},
       {"rrt-star", RrtStar},
