@@ -1,6 +1,6 @@
 include(GoogleTest)
 # One test executable per family, from every .cc in tests/<family>; it links that family's library.
-foreach(family core kinematics moments gmm density planning harness cli)
+foreach(family core kinematics moments gmm density planning dexterity harness cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cc)
   if(sources AND TARGET wsd_${family})
     add_executable(wsd_${family}_tests ${sources})
