@@ -7,6 +7,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
+#include "wsd/harness/dexterity_experiment.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
@@ -18,6 +19,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
       {"moments", RunMomentsExperiment},
       {"density", RunDensityExperiment},
       {"plan", RunPlanKind},
+      {"dexterity-maps", RunDexterityMapsKind},
   };
   return kinds;
 }

@@ -35,6 +35,8 @@ bool WrapIntoLimits(const Vector6d& joints, const JointLimits& limits, Vector6d*
 UrDexterity::UrDexterity(const Chain& chain, JointLimits limits)
     : chain_(chain), limits_(std::move(limits)), ik_(chain) {
   WSD_CHECK(limits_.size() == 6, "one limit pair per joint");
+  full_turns_ = std::all_of(limits_.begin(), limits_.end(),
+                            [](const std::pair<double, double>& l) { return l.second - l.first >= 2.0 * M_PI; });
 }
 
 unsigned UrDexterity::Solutions(const Eigen::Isometry3d& pose,
@@ -53,7 +55,7 @@ unsigned UrDexterity::Solutions(const Eigen::Isometry3d& pose,
 bool UrDexterity::Reachable(const Eigen::Isometry3d& pose) const {
   const Vector6d reference = Vector6d::Zero();
   Vector6d joints, wrapped;
-  for (int branch = 0; branch < UrIk::kBranches; ++branch) {
+  for (int branch = 0; branch < UrIk::kBranches; branch += full_turns_ ? 2 : 1) {
     if (ik_.Solve(pose, branch, reference, &joints) && WrapIntoLimits(joints, limits_, &wrapped)) return true;
   }
   return false;

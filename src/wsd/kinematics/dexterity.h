@@ -54,7 +54,9 @@ class UrDexterity {
 
   // The branches reaching `pose` within the limits: solutions[b] is valid when bit b of the result is set.
   unsigned Solutions(const Eigen::Isometry3d& pose, std::array<Vector6d, UrIk::kBranches>* solutions) const;
-  // Whether any branch reaches `pose` within the limits (stops at the first).
+  // Whether any branch reaches `pose` within the limits (stops at the first). The analytic IK fails
+  // only on the wrist-centre radius and |cos u3| > 1, neither of which depends on the elbow sign, so
+  // when every limit spans a full turn (every angle fits) only the elbow-up branches are tried.
   bool Reachable(const Eigen::Isometry3d& pose) const;
   // R(point) over `rotations` (tool-frame orientations in the base frame); requires rotations non-empty.
   double ReachabilityIndex(const Eigen::Vector3d& point, const std::vector<Eigen::Matrix3d>& rotations) const;
@@ -65,6 +67,7 @@ class UrDexterity {
   Chain chain_;
   JointLimits limits_;
   UrIk ik_;
+  bool full_turns_ = false;
 };
 
 }  // namespace wsd

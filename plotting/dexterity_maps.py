@@ -1,0 +1,96 @@
+"""Dexterity maps of the PASS task plane side by side, one panel per measure (maps.csv of a
+`wsd run experiments/dexterity_maps/experiment.yaml` folder), with the scene and the start from its
+summary.json and, optionally, the planned paths of a pass_ur10e (or dexterity_paths) results folder:
+every path_<planner>_<seed>.csv of its summary's planners, for one seed.
+Usage: /usr/bin/python3 plotting/dexterity_maps.py MAPS_DIR [PATHS_DIR [SEED]]  -> MAPS_DIR/dexterity_maps.png"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.patches as patches
+import matplotlib.pyplot as plt
+import numpy as np
+
+LABELS = {
+    "density": "AGM-HOM density p~",
+    "density_mc": "Monte Carlo density p~ (slab)",
+    "reachability": "reachability index R",
+    "branches": "IK branches at the task orientation",
+    "manipulability": "manipulability w (best branch)",
+    "inverse_condition": "inverse condition 1/k (best branch)",
+    "manipulability_branch": "manipulability w (planner's branch)",
+    "inverse_condition_branch": "inverse condition 1/k (planner's branch)",
+}
+PATH_COLOURS = ["w", "m", "c", "orange", "lime", "r"]
+
+
+def draw_scene(ax, summary):
+    for obstacle in summary["scene"]["obstacles"]:
+        cx, cy = obstacle["center"]
+        if obstacle["type"] == "disc":
+            shape = patches.Circle((cx, cy), obstacle["radius"])
+        else:
+            w, h = obstacle["size"]
+            shape = patches.Rectangle((cx - w / 2, cy - h / 2), w, h)
+        shape.set(facecolor="0.55", edgecolor="k", alpha=0.8, zorder=3)
+        ax.add_patch(shape)
+    start = summary["start_flange"]
+    ax.plot(start[0], start[1], "r*", ms=10, zorder=5)
+
+
+def read_paths(folder, seed):
+    if folder is None:
+        return [], None
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    paths = []
+    for name in summary["planners"]:
+        path = os.path.join(folder, f"path_{name}_{seed}.csv")
+        if os.path.exists(path):
+            rows = list(csv.DictReader(open(path)))
+            paths.append((name, [float(r["x"]) for r in rows], [float(r["y"]) for r in rows]))
+    return paths, summary.get("goal")
+
+
+def main():
+    folder = sys.argv[1]
+    paths_folder = sys.argv[2] if len(sys.argv) > 2 else None
+    seed = sys.argv[3] if len(sys.argv) > 3 else "1"
+    rows = list(csv.DictReader(open(os.path.join(folder, "maps.csv"))))
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    measures = [name for name in rows[0] if name not in ("x", "y")]
+    x = np.array([float(r["x"]) for r in rows])
+    y = np.array([float(r["y"]) for r in rows])
+    xs, ys = np.unique(x), np.unique(y)
+    paths, goal = read_paths(paths_folder, seed)
+    columns = min(4, len(measures))
+    lines = (len(measures) + columns - 1) // columns
+    fig, axes = plt.subplots(lines, columns, figsize=(4.2 * columns, 3.9 * lines), squeeze=False)
+    for ax, name in zip(axes.flat, measures):
+        values = np.array([float(r[name]) for r in rows]).reshape(len(ys), len(xs))
+        mesh = ax.pcolormesh(xs, ys, values, shading="auto", cmap="viridis")
+        fig.colorbar(mesh, ax=ax, shrink=0.85)
+        draw_scene(ax, summary)
+        for k, (planner, px, py) in enumerate(paths):
+            ax.plot(px, py, "-", color=PATH_COLOURS[k % len(PATH_COLOURS)], lw=1.5, zorder=6, label=planner)
+        if goal:
+            ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.5, zorder=4))
+        ax.set_title(LABELS.get(name, name), fontsize=10)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [m]")
+        ax.set_ylabel("y [m]")
+    for ax in list(axes.flat)[len(measures):]:
+        ax.axis("off")
+    if paths:
+        axes.flat[0].legend(loc="lower left", fontsize=7)
+    grid = summary["grid"]
+    fig.suptitle(f"UR10e dexterity on the plane z0 = {grid['plane_z']} m, {grid['step']} m grid, "
+                 f"R over {summary['orientations']} orientations" + (f"; paths: seed {seed}" if paths else ""))
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "dexterity_maps.png"), dpi=120)
+    print(os.path.join(folder, "dexterity_maps.png"))
+
+
+main()

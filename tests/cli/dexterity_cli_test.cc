@@ -1,0 +1,81 @@
+// `wsd run` on dexterity-maps experiments: bad input (an unknown measure, a grid step <= 0, an empty
+// orientation set) is exit code 2 with one line naming the file, key and value and no output folder;
+// a small map run writes every output, with R in [0, 1] and p~ in [0, 1].
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_harness.h"
+
+namespace {
+
+using wsd::cli_test::CliFixture;
+using wsd::cli_test::Outcome;
+using wsd::cli_test::RunWsd;
+
+std::string Config(const std::string& grid = "{step: 0.2, half_width: 1.4}", const std::string& orientations = "32",
+                   const std::string& measures = "[density, density_mc, reachability, manipulability]") {
+  return "kind: dexterity-maps\nrobot: ur10e\ndensity: {method: gaussian}\n"
+         "task: {plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225]}\n"
+         "grid: " + grid + "\norientations: " + orientations + "\nmonte_carlo: {samples: 20000, slab: 0.05}\n"
+         "measures: " + measures + "\nscene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}\n";
+}
+
+class DexterityCliTest : public CliFixture {
+ protected:
+  DexterityCliTest() : CliFixture("wsd_dexterity_") {}
+  void ExpectBadInput(const std::string& config, const std::vector<std::string>& fragments) const {
+    const std::string path = Write("maps.yaml", config);
+    const std::string out = (dir_ / "out").string();
+    const Outcome outcome = CliFixture::ExpectBadInput("run " + path + " --out " + out, fragments);
+    EXPECT_NE(outcome.output.find(path), std::string::npos) << outcome.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+};
+
+TEST_F(DexterityCliTest, UnknownMeasure) {
+  ExpectBadInput(Config("{step: 0.2}", "32", "[reachability, dexterousness]"), {"measures[1]", "dexterousness"});
+}
+
+TEST_F(DexterityCliTest, GridStepNotPositive) {
+  ExpectBadInput(Config("{step: 0}"), {"grid.step", "0"});
+  ExpectBadInput(Config("{step: -0.02}"), {"grid.step", "-0.02"});
+}
+
+TEST_F(DexterityCliTest, EmptyOrientationSet) { ExpectBadInput(Config("{step: 0.2}", "0"), {"orientations", "0"}); }
+
+TEST_F(DexterityCliTest, SmallMapRunWritesEveryOutput) {
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("run " + Write("maps.yaml", Config()) + " --out " + out, false);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_NE(outcome.output.find("density"), std::string::npos) << outcome.output;
+  for (const char* file : {"/maps.csv", "/correlations.csv", "/disagreements.csv", "/rows.csv", "/summary.json",
+                           "/meta.json"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
+  }
+  std::ifstream maps(out + "/maps.csv");
+  std::string line;
+  std::getline(maps, line);
+  EXPECT_EQ(line, "x,y,density,density_mc,reachability,manipulability");
+  int rows = 0, reachable = 0;
+  while (std::getline(maps, line)) {
+    std::stringstream fields(line);
+    std::vector<double> values;
+    for (std::string field; std::getline(fields, field, ',');) values.push_back(std::stod(field));
+    ASSERT_EQ(values.size(), 6u);
+    for (int column = 2; column <= 4; ++column) {
+      EXPECT_GE(values[column], 0.0);
+      EXPECT_LE(values[column], 1.0);
+    }
+    reachable += values[4] > 0.0 ? 1 : 0;
+    ++rows;
+  }
+  EXPECT_EQ(rows, 15 * 15);
+  EXPECT_GT(reachable, 50);
+}
+
+}  // namespace
