@@ -1,5 +1,5 @@
-// Dexterity measures of a UR-family arm (ur_ik.h) at an end-effector point (README "Dexterity
-// measures"; experiments/dexterity_maps):
+// Dexterity measures of a UR-family arm (ur_ik.h) at an end-effector point (docs/mathematics.md,
+// "Dexterity measures"):
 //
 //   reachability index  R(x) = |{R_j ∈ S : some IK branch reaches (x, R_j) within the joint limits}| / |S|
 //                       over a deterministic near-uniform set S ⊂ SO(3) (SuperFibonacciRotations), as
