@@ -11,6 +11,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/parallel.h"
+#include "wsd/core/registry.h"
 #include "wsd/core/timing.h"
 #include "wsd/dexterity/rank_correlation.h"
 #include "wsd/kinematics/robot_file.h"
@@ -153,24 +154,24 @@ Json SceneJson(const Scene& scene) {
 
 DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain) {
   DensitySpec spec;
-  spec.fit.source = node.source();
-  spec.fit.key_prefix = node.path() + ".";
-  if (node.IsNull()) {
-    ValidateDensitySpec(chain, spec);
-    return spec;
+  if (!node.IsNull()) {
+    if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | batch | em, ...}");
+    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
+    spec.method = node.Get("method", spec.method);
+    if (node.Has("order")) spec.order = node["order"].AsInt32();
+    if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
+    spec.fitter = node.Get("fitter", spec.fitter);
+    spec.beta = node.Get("beta", spec.beta);
+    if (node.Has("components")) spec.components = node["components"].AsInt32();
+    if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
+    spec.samples = node.Get("samples", spec.samples);
+    spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
   }
-  if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | batch | em, ...}");
-  node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
-  spec.method = node.Get("method", spec.method);
-  if (node.Has("order")) spec.order = node["order"].AsInt32();
-  if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
-  spec.fitter = node.Get("fitter", spec.fitter);
-  spec.beta = node.Get("beta", spec.beta);
-  if (node.Has("components")) spec.components = node["components"].AsInt32();
-  if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
-  spec.samples = node.Get("samples", spec.samples);
-  spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
-  ValidateDensitySpec(chain, spec);
+  try {
+    ValidateDensitySpec(chain, spec);
+  } catch (const InputError& error) {
+    RethrowLocated(error, OptionOrigin::Config(node));
+  }
   return spec;
 }
 
