@@ -78,4 +78,36 @@ TEST_F(DexterityCliTest, SmallMapRunWritesEveryOutput) {
   EXPECT_GT(reachable, 50);
 }
 
+std::string PlanConfig() {
+  return "kind: plan\nrobot: ur10e\ndensity: {method: gaussian}\n"
+         "task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], "
+         "goal: {center: [1.28, 0.17], radius: 0.1}}\n"
+         "scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}\n"
+         "planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]\n"
+         "rrtstar: {iterations: 400, range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: false}\n";
+}
+
+TEST_F(DexterityCliTest, PathsWithAnEmptyOrientationSet) {
+  Write("plan.yaml", PlanConfig());
+  ExpectBadInput("kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 0}\n", {"scoring.orientations", "0"});
+}
+
+TEST_F(DexterityCliTest, PathsScoreEveryPlannedPath) {
+  Write("plan.yaml", PlanConfig());
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd(
+      "run " + Write("paths.yaml", "kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 64}\n") +
+          " --out " + out,
+      false);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  for (const char* file : {"/rows.csv", "/table.csv", "/summary.json", "/path_j1_1.csv", "/path_j2_1.csv"}) {
+    EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
+  }
+  std::ifstream rows(out + "/rows.csv");
+  std::string line;
+  int count = 0;
+  while (std::getline(rows, line)) ++count;
+  EXPECT_EQ(count, 3);  // header + j1 + j2
+}
+
 }  // namespace

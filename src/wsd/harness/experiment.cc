@@ -20,6 +20,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
       {"density", RunDensityExperiment},
       {"plan", RunPlanKind},
       {"dexterity-maps", RunDexterityMapsKind},
+      {"dexterity-paths", RunDexterityPathsKind},
   };
   return kinds;
 }

@@ -1,0 +1,71 @@
+"""The dexterity study's figure (a `wsd run experiments/dexterity_paths/experiment.yaml` folder):
+the paths of every planner and seed on the task plane, and for each measure the per-seed path mean
+(dots) and median (bar) by planner, from rows.csv, path_*.csv and summary.json.
+Usage: /usr/bin/python3 plotting/dexterity_paths.py OUT_DIR   -> OUT_DIR/dexterity_paths.png"""
+import csv
+import json
+import os
+import sys
+
+import matplotlib
+matplotlib.use("Agg")
+import matplotlib.patches as patches
+import matplotlib.pyplot as plt
+import numpy as np
+
+MEASURES = [("mean_density", "mean p~"), ("mean_reachability", "mean R"),
+            ("mean_manipulability", "mean w (path branch)"), ("min_manipulability", "min w"),
+            ("mean_inverse_condition", "mean 1/k"), ("J1", "J1 [rad]")]
+COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+
+
+def main():
+    folder = sys.argv[1]
+    summary = json.load(open(os.path.join(folder, "summary.json")))
+    rows = list(csv.DictReader(open(os.path.join(folder, "rows.csv"))))
+    planners = list(summary["planners"])
+    fig, axes = plt.subplots(1, len(MEASURES) + 1, figsize=(3.0 * (len(MEASURES) + 1) + 2, 4.2),
+                             gridspec_kw={"width_ratios": [2.2] + [1] * len(MEASURES)})
+    ax = axes[0]
+    for obstacle in summary["scene"]["obstacles"]:
+        cx, cy = obstacle["center"]
+        if obstacle["type"] == "disc":
+            shape = patches.Circle((cx, cy), obstacle["radius"])
+        else:
+            w, h = obstacle["size"]
+            shape = patches.Rectangle((cx - w / 2, cy - h / 2), w, h)
+        shape.set(facecolor="0.6", edgecolor="k", zorder=1)
+        ax.add_patch(shape)
+    goal = summary["goal"]
+    ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.5))
+    ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=10)
+    for k, planner in enumerate(planners):
+        for seed in summary["seeds"]:
+            path = os.path.join(folder, f"path_{planner}_{seed}.csv")
+            points = list(csv.DictReader(open(path)))
+            if points:
+                ax.plot([float(p["x"]) for p in points], [float(p["y"]) for p in points], "-", lw=0.8,
+                        color=COLOURS[k % len(COLOURS)], alpha=0.6, label=planner if seed == summary["seeds"][0] else None)
+    ax.set_aspect("equal")
+    ax.set_xlim(-1.5, 1.5)
+    ax.set_ylim(-1.5, 1.5)
+    ax.legend(fontsize=7, loc="lower left")
+    ax.set_title("paths, every seed")
+    for ax, (column, label) in zip(axes[1:], MEASURES):
+        for k, planner in enumerate(planners):
+            values = [float(r[column]) for r in rows if r["planner"] == planner and r["reached"] == "1"]
+            if values:
+                ax.bar(k, np.median(values), color=COLOURS[k % len(COLOURS)], alpha=0.35)
+                ax.plot(np.full(len(values), k) + np.linspace(-0.2, 0.2, len(values)), values, ".",
+                        color=COLOURS[k % len(COLOURS)])
+        ax.set_xticks(range(len(planners)))
+        ax.set_xticklabels(planners, rotation=45, fontsize=8)
+        ax.set_title(label, fontsize=10)
+    fig.suptitle(f"UR10e / PASS: paths scored by every dexterity measure (resampled every "
+                 f"{summary['scoring']['spacing_m']} m, R over {summary['scoring']['orientations']} orientations)")
+    fig.tight_layout()
+    fig.savefig(os.path.join(folder, "dexterity_paths.png"), dpi=120)
+    print(os.path.join(folder, "dexterity_paths.png"))
+
+
+main()
