@@ -21,8 +21,11 @@ std::string Config(const std::string& grid = "{step: 0.2, half_width: 1.4}", con
                    const std::string& measures = "[density, density_mc, reachability, manipulability]") {
   return "kind: dexterity-maps\nrobot: ur10e\ndensity: {method: gaussian}\n"
          "task: {plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225]}\n"
-         "grid: " + grid + "\norientations: " + orientations + "\nmonte_carlo: {samples: 20000, slab: 0.05}\n"
-         "measures: " + measures + "\nscene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}\n";
+         "grid: " +
+         grid + "\norientations: " + orientations +
+         "\nmonte_carlo: {samples: 20000, slab: 0.05}\n"
+         "measures: " +
+         measures + "\nscene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}\n";
 }
 
 class DexterityCliTest : public CliFixture {
@@ -53,8 +56,8 @@ TEST_F(DexterityCliTest, SmallMapRunWritesEveryOutput) {
   const Outcome outcome = RunWsd("run " + Write("maps.yaml", Config()) + " --out " + out, false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("density"), std::string::npos) << outcome.output;
-  for (const char* file : {"/maps.csv", "/correlations.csv", "/disagreements.csv", "/rows.csv", "/summary.json",
-                           "/meta.json"}) {
+  for (const char* file :
+       {"/maps.csv", "/correlations.csv", "/disagreements.csv", "/rows.csv", "/summary.json", "/meta.json"}) {
     EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
   }
   std::ifstream maps(out + "/maps.csv");
@@ -95,10 +98,10 @@ TEST_F(DexterityCliTest, PathsWithAnEmptyOrientationSet) {
 TEST_F(DexterityCliTest, PathsScoreEveryPlannedPath) {
   Write("plan.yaml", PlanConfig());
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd(
-      "run " + Write("paths.yaml", "kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 64}\n") +
-          " --out " + out,
-      false);
+  const Outcome outcome =
+      RunWsd("run " + Write("paths.yaml", "kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 64}\n") +
+                 " --out " + out,
+             false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   for (const char* file : {"/rows.csv", "/table.csv", "/summary.json", "/path_j1_1.csv", "/path_j2_1.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(out + file)) << file;

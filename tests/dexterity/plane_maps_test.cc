@@ -26,8 +26,8 @@ TEST(PlaneMapsTest, MapsDoNotDependOnTheThreadCount) {
   const std::vector<Eigen::Matrix3d> rotations = SuperFibonacciRotations(40);
   auto compute = [&](const char* threads) {
     setenv("WSD_THREADS", threads, 1);
-    auto maps = std::make_pair(ReachabilityMap(dexterity, grid, rotations),
-                               MonteCarloDensityMap(chain, grid, 0.05, 300000, 9));
+    auto maps =
+        std::make_pair(ReachabilityMap(dexterity, grid, rotations), MonteCarloDensityMap(chain, grid, 0.05, 300000, 9));
     unsetenv("WSD_THREADS");
     return maps;
   };

@@ -54,8 +54,8 @@ TEST(ReachabilityIndexTest, OneEverywhereInsideASphericalWristArmsReach) {
   const UrDexterity dexterity(SphericalWristArm(), FullTurn());
   const std::vector<Eigen::Matrix3d> rotations = SuperFibonacciRotations(500);
   // Distances from the shoulder (0, 0, 0.2) strictly between |a2 − a3| = 0.1 and a2 + a3 = 0.9 m.
-  for (const Eigen::Vector3d& point : {Eigen::Vector3d(0.5, 0.2, 0.3), Eigen::Vector3d(-0.3, 0.4, -0.1),
-                                       Eigen::Vector3d(0.1, -0.6, 0.5)}) {
+  for (const Eigen::Vector3d& point :
+       {Eigen::Vector3d(0.5, 0.2, 0.3), Eigen::Vector3d(-0.3, 0.4, -0.1), Eigen::Vector3d(0.1, -0.6, 0.5)}) {
     EXPECT_EQ(dexterity.ReachabilityIndex(point, rotations), 1.0) << point.transpose();
   }
   EXPECT_EQ(dexterity.ReachabilityIndex(Eigen::Vector3d(0.65, 0.6, 0.5), rotations), 0.0);  // 0.93 m away
@@ -82,13 +82,14 @@ TEST(ReachabilityIndexTest, MatchesABruteForceCountByDampedLeastSquares) {
     for (int i = 0; i < 6; ++i) start[i] = (2.0 * rng.Uniform() - 1.0) * M_PI;
   }
   int partial = 0;  // points where some but not all orientations are reachable
-  for (const Eigen::Vector3d& point : {Eigen::Vector3d(0.6, -0.4, 0.4452), Eigen::Vector3d(-1.2, 0.3, 0.4452),
-                                       Eigen::Vector3d(0.05, 0.1, 0.4452)}) {
+  for (const Eigen::Vector3d& point :
+       {Eigen::Vector3d(0.6, -0.4, 0.4452), Eigen::Vector3d(-1.2, 0.3, 0.4452), Eigen::Vector3d(0.05, 0.1, 0.4452)}) {
     int brute = 0;
     for (const Eigen::Matrix3d& rotation : rotations) {
       const Eigen::Isometry3d pose = PoseOf(point, rotation);
       bool reached = false;
-      for (size_t s = 0; s < starts.size() && !reached; ++s) reached = SolveDls(chain, pose, starts[s], options).converged;
+      for (size_t s = 0; s < starts.size() && !reached; ++s)
+        reached = SolveDls(chain, pose, starts[s], options).converged;
       brute += reached ? 1 : 0;
     }
     const double index = dexterity.ReachabilityIndex(point, rotations);

@@ -79,8 +79,7 @@ Maps ComputeMaps(const DexterityMapsExperiment& experiment) {
   }
   if (Wanted(experiment, "reachability")) {
     Stopwatch watch;
-    maps.values["reachability"] =
-        ReachabilityMap(dexterity, grid, SuperFibonacciRotations(experiment.orientations));
+    maps.values["reachability"] = ReachabilityMap(dexterity, grid, SuperFibonacciRotations(experiment.orientations));
     maps.seconds["reachability"] = watch.Seconds();
     progress(("reachability index, " + std::to_string(experiment.orientations) + " orientations").c_str(),
              maps.seconds["reachability"]);
@@ -285,16 +284,17 @@ int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::strin
     for (size_t j = i + 1; j < experiment.measures.size(); ++j) {
       const std::string &a = experiment.measures[i], &b = experiment.measures[j];
       const Agreement agreement = Compare(maps, a, b);
-      correlations += a + "," + b + "," + Number(agreement.spearman) + "," + std::to_string(maps.reachable.size()) + "\n";
+      correlations +=
+          a + "," + b + "," + Number(agreement.spearman) + "," + std::to_string(maps.reachable.size()) + "\n";
       Json worst = Json::array();
       for (size_t n = 0; n < agreement.disagreements.size(); ++n) {
         const Agreement::Point& p = agreement.disagreements[n];
         const Eigen::Vector3d point = grid.Point(p.index);
-        disagreements += a + "," + b + "," + std::to_string(n + 1) + "," + Number(point.x()) + "," +
-                         Number(point.y()) + "," + Number(maps.values.at(a)[p.index]) + "," +
-                         Number(maps.values.at(b)[p.index]) + "," + Number(p.quantile_a) + "," +
-                         Number(p.quantile_b) + "\n";
-        worst.push_back({{"x", point.x()}, {"y", point.y()}, {"quantile_a", p.quantile_a}, {"quantile_b", p.quantile_b}});
+        disagreements += a + "," + b + "," + std::to_string(n + 1) + "," + Number(point.x()) + "," + Number(point.y()) +
+                         "," + Number(maps.values.at(a)[p.index]) + "," + Number(maps.values.at(b)[p.index]) + "," +
+                         Number(p.quantile_a) + "," + Number(p.quantile_b) + "\n";
+        worst.push_back(
+            {{"x", point.x()}, {"y", point.y()}, {"quantile_a", p.quantile_a}, {"quantile_b", p.quantile_b}});
       }
       correlation_json.push_back({{"measure_a", a},
                                   {"measure_b", b},
@@ -316,21 +316,25 @@ int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::strin
   const Eigen::Vector3d flange = experiment.chain.Position(experiment.start_joints);
   Json seconds = Json::object();
   for (const auto& [name, value] : maps.seconds) seconds[name] = value;
-  Json summary = {{"config", experiment.source},
-                  {"grid", {{"plane_z", grid.z}, {"step", grid.step}, {"half_width", grid.half_width},
-                            {"points_per_side", grid.nx()}, {"points", grid.size()}}},
-                  {"orientations", experiment.orientations},
-                  {"orientation_set", "super-Fibonacci"},
-                  {"joint_limit_deg", experiment.joint_limit * 180.0 / M_PI},
-                  {"planner_branch", UrIk(experiment.chain).BranchOf(experiment.start_joints)},
-                  {"reachable_points", maps.reachable.size()},
-                  {"threads", WorkerCount()},
-                  {"seconds", seconds},
-                  {"monte_carlo", {{"samples", experiment.mc_samples}, {"slab", experiment.mc_slab},
-                                   {"seed", experiment.mc_seed}}},
-                  {"correlations", correlation_json},
-                  {"scene", {{"obstacles", SceneJson(experiment.scene)}}},
-                  {"start_flange", {flange.x(), flange.y(), flange.z()}}};
+  Json summary = {
+      {"config", experiment.source},
+      {"grid",
+       {{"plane_z", grid.z},
+        {"step", grid.step},
+        {"half_width", grid.half_width},
+        {"points_per_side", grid.nx()},
+        {"points", grid.size()}}},
+      {"orientations", experiment.orientations},
+      {"orientation_set", "super-Fibonacci"},
+      {"joint_limit_deg", experiment.joint_limit * 180.0 / M_PI},
+      {"planner_branch", UrIk(experiment.chain).BranchOf(experiment.start_joints)},
+      {"reachable_points", maps.reachable.size()},
+      {"threads", WorkerCount()},
+      {"seconds", seconds},
+      {"monte_carlo", {{"samples", experiment.mc_samples}, {"slab", experiment.mc_slab}, {"seed", experiment.mc_seed}}},
+      {"correlations", correlation_json},
+      {"scene", {{"obstacles", SceneJson(experiment.scene)}}},
+      {"start_flange", {flange.x(), flange.y(), flange.z()}}};
   WriteFileAtomically(out_dir + "/summary.json", summary.dump(2) + "\n");
   return 0;
 }

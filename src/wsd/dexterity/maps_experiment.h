@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
+#include "wsd/dexterity/plane_maps.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/kinematics/ur_ik.h"
-#include "wsd/dexterity/plane_maps.h"
 #include "wsd/planning/scene.h"
 
 namespace wsd {

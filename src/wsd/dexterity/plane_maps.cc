@@ -24,9 +24,9 @@ void NormaliseByMaximum(std::vector<double>* values) {
 }  // namespace
 
 const std::vector<std::string>& DexterityMeasureNames() {
-  static const std::vector<std::string> names = {"density",           "density_mc",           "reachability",
-                                                 "branches",          "manipulability",       "inverse_condition",
-                                                 "manipulability_branch", "inverse_condition_branch"};
+  static const std::vector<std::string> names = {
+      "density",        "density_mc",        "reachability",          "branches",
+      "manipulability", "inverse_condition", "manipulability_branch", "inverse_condition_branch"};
   return names;
 }
 

@@ -22,8 +22,12 @@ namespace {
 using Json = nlohmann::json;
 
 const std::vector<std::string>& PathMeasureNames() {
-  static const std::vector<std::string> names = {"density",           "reachability",        "branches",
-                                                 "manipulability",    "inverse_condition",   "manipulability_best",
+  static const std::vector<std::string> names = {"density",
+                                                 "reachability",
+                                                 "branches",
+                                                 "manipulability",
+                                                 "inverse_condition",
+                                                 "manipulability_best",
                                                  "inverse_condition_best"};
   return names;
 }
@@ -59,7 +63,8 @@ class PathScorer {
 };
 
 std::string SampleText(const MotionSample& sample) {
-  std::string text = CsvNumber(sample.point.x()) + "," + CsvNumber(sample.point.y()) + "," + CsvNumber(sample.point.z());
+  std::string text =
+      CsvNumber(sample.point.x()) + "," + CsvNumber(sample.point.y()) + "," + CsvNumber(sample.point.z());
   for (int i = 0; i < sample.joints.size(); ++i) text += "," + CsvNumber(sample.joints[i]);
   return text;
 }
@@ -124,8 +129,8 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
     std::map<std::string, std::vector<double>> by_column;
     int reached = 0;
     for (const std::uint64_t seed : plan.seeds) {
-      const PlanResult result = PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2,
-                                                plan.normalised.get(), plan.rrtstar, seed);
+      const PlanResult result =
+          PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2, plan.normalised.get(), plan.rrtstar, seed);
       const std::string stem = spec.name + "_" + std::to_string(seed);
       std::string path_csv = "x,y,z" + joint_header + "\n";
       for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
@@ -199,15 +204,16 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
     }
   }
   const Eigen::Vector3d flange = plan.chain.Position(plan.plane->options().start_joints);
-  const Json summary = {{"config", config.source()},
-                        {"plan", plan_path},
-                        {"scoring", {{"spacing_m", spacing}, {"orientations", orientations}}},
-                        {"planners", planners},
-                        {"seeds", plan.seeds},
-                        {"table", table},
-                        {"goal", {{"center", {plan.goal.center.x(), plan.goal.center.y()}}, {"radius", plan.goal.radius}}},
-                        {"scene", {{"obstacles", obstacles}}},
-                        {"start_flange", {flange.x(), flange.y(), flange.z()}}};
+  const Json summary = {
+      {"config", config.source()},
+      {"plan", plan_path},
+      {"scoring", {{"spacing_m", spacing}, {"orientations", orientations}}},
+      {"planners", planners},
+      {"seeds", plan.seeds},
+      {"table", table},
+      {"goal", {{"center", {plan.goal.center.x(), plan.goal.center.y()}}, {"radius", plan.goal.radius}}},
+      {"scene", {{"obstacles", obstacles}}},
+      {"start_flange", {flange.x(), flange.y(), flange.z()}}};
   WriteFileAtomically(context.out_dir + "/summary.json", summary.dump(2) + "\n");
   return 0;
 }

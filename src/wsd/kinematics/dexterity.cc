@@ -39,8 +39,7 @@ UrDexterity::UrDexterity(const Chain& chain, JointLimits limits)
                             [](const std::pair<double, double>& l) { return l.second - l.first >= 2.0 * M_PI; });
 }
 
-unsigned UrDexterity::Solutions(const Eigen::Isometry3d& pose,
-                                std::array<Vector6d, UrIk::kBranches>* solutions) const {
+unsigned UrDexterity::Solutions(const Eigen::Isometry3d& pose, std::array<Vector6d, UrIk::kBranches>* solutions) const {
   unsigned mask = 0;
   const Vector6d reference = Vector6d::Zero();
   Vector6d joints;
@@ -61,7 +60,8 @@ bool UrDexterity::Reachable(const Eigen::Isometry3d& pose) const {
   return false;
 }
 
-double UrDexterity::ReachabilityIndex(const Eigen::Vector3d& point, const std::vector<Eigen::Matrix3d>& rotations) const {
+double UrDexterity::ReachabilityIndex(const Eigen::Vector3d& point,
+                                      const std::vector<Eigen::Matrix3d>& rotations) const {
   WSD_CHECK(!rotations.empty(), "a non-empty orientation set");
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.translation() = point;

@@ -37,11 +37,11 @@ using JointLimits = std::vector<std::pair<double, double>>;
 bool WrapIntoLimits(const Vector6d& joints, const JointLimits& limits, Vector6d* wrapped);
 
 struct PointDexterity {
-  int branches = 0;                                // at the task pose
-  double manipulability = 0.0;                     // best over those branches
-  double inverse_condition = 0.0;                  // best over those branches
-  double branch_manipulability = 0.0;              // on the given branch
-  double branch_inverse_condition = 0.0;           // on the given branch
+  int branches = 0;                       // at the task pose
+  double manipulability = 0.0;            // best over those branches
+  double inverse_condition = 0.0;         // best over those branches
+  double branch_manipulability = 0.0;     // on the given branch
+  double branch_inverse_condition = 0.0;  // on the given branch
 };
 
 class UrDexterity {
