@@ -304,6 +304,25 @@ class Command(Folders):
                 self.assertTrue(result.stderr.startswith("gate: "), result.stderr)
 
 
+class BenchUsage(Folders):
+    """scripts/bench.sh refuses bad arguments before building or writing anything."""
+
+    def test_bad_arguments_exit_2_with_one_line(self):
+        bench = os.path.join(ROOT, "scripts", "bench.sh")
+        taken = self.path("taken")
+        os.makedirs(taken)
+        open(os.path.join(taken, "notes.txt"), "w").close()
+        for args, mentions in (([], "--out DIR is required"), (["--out", self.path("o"), "--mode", "wall"], "--mode"),
+                               (["--out", self.path("o"), "--repetitions", "0"], "--repetitions"),
+                               (["--out", self.path("o"), "--filter", "("], "--filter"),
+                               (["--out", taken], "not a bench run"), (["--bogus"], "unknown argument")):
+            result = subprocess.run(["bash", bench] + args, capture_output=True, text=True)
+            self.assertEqual(result.returncode, 2, result.stderr)
+            self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+            self.assertIn(mentions, result.stderr)
+        self.assertFalse(os.path.exists(self.path("o")))
+
+
 class MannWhitney(unittest.TestCase):
     def exact_p(self, x, y):
         """Two-sided exact p of U by enumerating every split of the pooled sample (no ties)."""
