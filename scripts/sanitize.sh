@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The whole test suite under AddressSanitizer + UndefinedBehaviorSanitizer: a separate
-# RelWithDebInfo build in ${WSD_ASAN_BUILD_DIR:-build-asan} (no benchmarks), every finding fatal
-# (-fno-sanitize-recover), then every ctest test. Extra arguments go to ctest (e.g. -R CutRange).
+# RelWithDebInfo build in ${WSD_ASAN_BUILD_DIR:-build-asan} (no benchmarks; line tables only, -g1,
+# which is all the sanitizers' stack traces need and compiles much faster than -g), every finding
+# fatal (-fno-sanitize-recover), then every ctest test. Extra arguments go to ctest (e.g. -R CutRange).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 build_dir=${WSD_ASAN_BUILD_DIR:-build-asan}
@@ -9,7 +10,7 @@ export CCACHE_BASEDIR="$PWD"
 export CCACHE_NOHASHDIR=1
 flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
 if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSD_BUILD_BENCH=OFF \
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O2 -g1 -DNDEBUG" -DWSD_BUILD_BENCH=OFF \
     -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="$flags" -DCMAKE_SHARED_LINKER_FLAGS="$flags" >/dev/null
 else
   cmake "$build_dir" >/dev/null
