@@ -83,7 +83,7 @@ Json Number(double value) { return std::isfinite(value) ? Json(value) : Json(); 
 
 int RunDexterityMapsKind(const ConfigNode& config, const ExperimentContext& context) {
   const DexterityMapsExperiment experiment = DexterityMapsExperiment::FromConfig(config);
-  PrepareOutput(context, config);
+  if (!PrepareOutput(context, config)) return 0;
   return RunDexterityMaps(experiment, context.out_dir);
 }
 
@@ -103,7 +103,7 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
   if (orientations < 1) scoring["orientations"].Fail("the orientation set needs at least 1 rotation");
   const PlanExperiment plan = PlanExperiment::FromConfig(plan_config);
   if (!plan.task_plane) plan_config["task"].Fail("dexterity paths are scored on the task plane (space: task-plane)");
-  PrepareOutput(context, config);
+  if (!PrepareOutput(context, config)) return 0;
 
   const PathScorer scorer(plan, orientations);
   const std::vector<std::string>& measures = PathMeasureNames();

@@ -36,6 +36,7 @@ int RunExperimentFile(const std::string& path, const std::string& out_dir_overri
 // For runners, once the whole config is validated (so bad input leaves no folder behind): makes
 // the output folder and writes meta.json with `extra_json` (e.g. the seeds). Returns false, and
 // writes nothing, when the context is validate_only: the runner then returns 0 without running.
-bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const std::string& extra_json = "{}");
+[[nodiscard]] bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config,
+                                 const std::string& extra_json = "{}");
 
 }  // namespace wsd
