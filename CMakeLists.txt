@@ -28,6 +28,13 @@ find_package(Boost 1.74 REQUIRED COMPONENTS serialization filesystem system)
 find_package(Ceres 2 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(ompl REQUIRED)
+find_package(urdfdom REQUIRED)
+if(WSD_BUILD_TESTS OR WSD_BUILD_BENCH)
+  # orocos-KDL and kdl_parser: the independent FK peer of the tests and benchmarks (kdl_parser's
+  # own CMake config needs ROS's ament tooling, so its library is found directly).
+  find_package(orocos_kdl REQUIRED)
+  find_library(KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+endif()
 if(WSD_BUILD_TESTS)
   find_package(GTest REQUIRED)
 endif()

@@ -9,6 +9,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libboost-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libceres-dev libnlopt-cxx-dev libompl-dev libgtest-dev libbenchmark-dev
+  liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
   python3-matplotlib python3-numpy python3-scipy valgrind
   clang libclang-rt-14-dev)  # clang and its libFuzzer runtime: scripts/fuzz.sh
 

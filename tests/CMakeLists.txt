@@ -23,3 +23,7 @@ if(TARGET wsd_harness)
   target_compile_definitions(wsd_fuzz_regression_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(wsd_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()
+# The kinematics tests check wsd's FK against orocos-KDL (an independent peer).
+if(TARGET wsd_kinematics_tests)
+  target_link_libraries(wsd_kinematics_tests PRIVATE ${orocos_kdl_LIBRARIES} ${KDL_PARSER_LIBRARY} urdfdom::urdfdom_model)
+endif()

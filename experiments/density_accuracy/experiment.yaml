@@ -5,12 +5,13 @@
 # ≤ 6 s); SLSQP keeps a dense n × n quasi-Newton matrix and solves an n-variable QP per step (≈ 10 s
 # at depth 2 already), so it runs depths 1–2. BOBYQA (derivative-free) runs depth 1 only: with
 # (2r)^2·P = 360 parameters it needs > 700 evaluations just to build its first model.
-# Reproduce: build/bin/wsd run experiments/density_accuracy/experiment.yaml   (≈ 40 s on 2 cores)
+# Robots: the ur10e preset, planar-3, the UR10e URDF and the redundant 7-joint Franka Panda.
+# Reproduce: build/bin/wsd run experiments/density_accuracy/experiment.yaml   (≈ 80 s on 2 cores)
 #            /usr/bin/python3 plotting/density_accuracy.py results/density_accuracy/<stamp>
 kind: density
 name: density_accuracy
 description: AGM-HOM vs single Gaussian, batch mixture, EM and histogram densities
-robots: [ur10e, planar-3]
+robots: [ur10e, planar-3, ../../configs/robots/ur10e.urdf, ../../configs/robots/panda.yaml]
 reference_samples: 1000000
 reference_seed: 987654321
 grid_cells: 32

@@ -1,6 +1,7 @@
 # Moment accuracy: every moment back end against `exact`, error against time.
 # Robots: planar chains of 2 … 10 links with ±90° and ±180° limits, and ur10e with full (±180°)
-# and narrow (±10°) limits; orders 2 … 8. rows.csv carries err_1 … err_8 (max relative error per
+# and narrow (±10°) limits, the UR10e URDF (configs/robots/ur10e.urdf, ±360°) and the redundant
+# 7-joint Franka Panda (configs/robots/panda.yaml, its published limits); orders 2 … 8. rows.csv carries err_1 … err_8 (max relative error per
 # order against exact), evaluations (FK evaluations, quadrature nodes or grid cells) and time_s.
 # cut-joint:K has rules for 1 … 6 joints (none for K = 8 at 6 joints): its rows for longer chains
 # are recorded as failed with the reason.
@@ -30,6 +31,8 @@ robots:
   - {robot: planar-10, label: planar-10 ±180}
   - {robot: ur10e, label: ur10e ±180}
   - {robot: ur10e, label: ur10e ±10, limits_deg: [-10, 10]}
+  - {robot: ../../configs/robots/ur10e.urdf, label: ur10e urdf ±360}
+  - {robot: ../../configs/robots/panda.yaml, label: panda}
 orders: [2, 3, 4, 5, 6, 7, 8]
 backends:
   - exact

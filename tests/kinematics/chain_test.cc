@@ -108,7 +108,7 @@ TEST(RobotFileTest, PlanarFileReadsDegreesAndLengths) {
   EXPECT_EQ(chain.task_dim(), 2);
   EXPECT_NEAR(chain.joint(1).lower, -M_PI / 2, 1e-15);
   EXPECT_NEAR(chain.joint(2).upper, M_PI / 2, 1e-15);
-  EXPECT_NEAR(chain.joint(0).length, 1.0 / 3.0, 1e-15);
+  EXPECT_NEAR(chain.joint(0).link.translation.y(), 1.0 / 3.0, 1e-15);
 }
 
 }  // namespace

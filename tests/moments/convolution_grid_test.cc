@@ -64,14 +64,12 @@ TEST(ConvolutionGrid, DensityMatchesTheMomentsItReports) {
 
 // A planar chain built in code: links 1.0 m (base) and 0.5 m, the given limits (radians), no tool.
 Chain UnequalPlanar(double lower0, double upper0, double lower1, double upper1) {
-  Joint base, distal;
-  base.length = 1.0;
+  Joint base = PlanarJoint(1.0), distal = PlanarJoint(0.5);
   base.lower = lower0;
   base.upper = upper0;
-  distal.length = 0.5;
   distal.lower = lower1;
   distal.upper = upper1;
-  return Chain("unequal-planar", Convention::kPlanar, {base, distal}, Eigen::Vector3d::Zero());
+  return Chain::Planar("unequal-planar", {base, distal});
 }
 
 // The bound on |grid moment − exact moment| of degree n for a planar chain of total reach L and

@@ -16,13 +16,12 @@ constexpr double kDeg = M_PI / 180.0;
 Chain Planar(const std::vector<double>& lengths, const std::vector<std::pair<double, double>>& limits_deg) {
   std::vector<Joint> joints;
   for (size_t i = 0; i < lengths.size(); ++i) {
-    Joint joint;
-    joint.length = lengths[i];
+    Joint joint = PlanarJoint(lengths[i]);
     joint.lower = limits_deg[i].first * kDeg;
     joint.upper = limits_deg[i].second * kDeg;
     joints.push_back(joint);
   }
-  return Chain("planar", Convention::kPlanar, joints, Eigen::Vector3d::Zero());
+  return Chain::Planar("planar", joints);
 }
 
 // E[cos kθ], E[sin kθ] for θ ~ U[lo, hi].
@@ -96,7 +95,7 @@ void ExpectMatchesMonteCarlo(const Chain& chain, int order, long long samples, d
 }
 
 TEST(ExactBackendTest, Ur10eFullRangeMatchesMonteCarlo) {
-  Chain chain("", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  Chain chain = Chain::Planar("", {Joint{}});
   ASSERT_TRUE(MakePreset("ur10e", &chain));
   ExpectMatchesMonteCarlo(chain, 4, 2000000, 5.0);
 }

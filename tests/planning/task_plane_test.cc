@@ -94,9 +94,9 @@ TEST(TaskPlaneTest, ExactUrChainNeedsNoRefinementAPerturbedOneIsRefinedByDls) {
   // A "calibrated" UR10e: twist and offsets off the ideal structure by 1e-5 (rad, m).
   const Chain ideal = ResolveRobot("ur10e");
   std::vector<Joint> joints = ideal.joints();
-  joints[3].alpha += 1e-5;
-  joints[4].a = 1e-5;
-  const Chain calibrated("ur10e-calibrated", Convention::kDh, joints, Eigen::Vector3d::Zero());
+  joints[3].link.beta += 1e-5;
+  joints[4].link.translation.x() = 1e-5;
+  const Chain calibrated("ur10e-calibrated", joints, Eigen::Vector3d::Zero());
   ASSERT_TRUE(UrIk::IsUrFamily(calibrated));
   TaskPlaneOptions options;
   options.start_joints = Ur10eStartJoints();

@@ -37,7 +37,9 @@ int MomentsCommand(const Args& args) {
 
   std::string csv;
   try {
-    csv = backend->Compute(chain, static_cast<int>(order)).moments.ToCsv();
+    const MomentSet moments = backend->Compute(chain, static_cast<int>(order)).moments;
+    if (!moments.values().allFinite()) throw std::runtime_error("the moments of " + chain.name() + " are not finite");
+    csv = moments.ToCsv();
   } catch (const InputError& error) {
     RethrowLocated(error, origin);
   }

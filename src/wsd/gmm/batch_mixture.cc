@@ -23,9 +23,9 @@ GaussianMixture BatchMixture(const Chain& chain, int batches) {
   for (int i = 0; i < n; ++i) {
     const Joint& joint = chain.joint(i);
     const double width = (joint.upper - joint.lower) / batches;
-    const double shift = chain.convention() == Convention::kDh ? joint.offset : 0.0;
+    const auto law = joint.type == JointType::kRevolute ? UniformCharacteristic : UniformRawMoments;
     for (int j = 0; j < batches; ++j) {
-      characteristic[i].push_back(UniformCharacteristic(joint.lower + j * width, joint.lower + (j + 1) * width, shift, 2));
+      characteristic[i].push_back(law(joint.lower + j * width, joint.lower + (j + 1) * width, joint.offset, 2));
     }
   }
   long long count = 1;

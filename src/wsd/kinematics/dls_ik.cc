@@ -21,7 +21,7 @@ Eigen::VectorXd TaskError(const Chain& chain, const Eigen::Isometry3d& target, c
 
 DlsResult SolveDls(const Chain& chain, const Eigen::Isometry3d& target, const Eigen::VectorXd& guess,
                    const DlsOptions& options) {
-  const bool orientation = options.orientation && chain.convention() == Convention::kDh;
+  const bool orientation = options.orientation && !chain.planar();
   DlsResult result;
   result.joints = guess;
   Eigen::VectorXd error = TaskError(chain, target, result.joints, orientation);

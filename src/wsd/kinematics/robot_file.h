@@ -6,8 +6,11 @@
 //     - {d: 0.1807, a: 0.0, alpha: 90, offset: 0, limits: [-180, 180]}
 //   tool: [0, 0, 0]           # optional; planar: [x, y]
 //   planar joints: {length: 1.0, limits: [-90, 90]}; optional per joint: distribution: {type: uniform}
+// or a YAML naming a URDF (urdf_robot.h):  {name: panda, urdf: panda.urdf, base: LINK, tip: LINK}
 //
-// Every problem is an InputError naming the file, the key path and the value.
+// Every problem is an InputError naming the file, the key path and the value. Guards: at most
+// kMaxRobotJoints joints; lengths finite within ±kMaxRobotLength m; angles finite within
+// ±kMaxRobotAngleDegrees; a joint range that is empty once converted to radians is rejected.
 #pragma once
 
 #include <string>
@@ -19,7 +22,15 @@ namespace wsd {
 
 class ConfigNode;
 
+constexpr int kMaxRobotJoints = 64;
+constexpr double kMaxRobotLength = 1000.0;         // [m]
+constexpr double kMaxRobotAngleDegrees = 1e4;      // [deg]
+constexpr double kMinJointWidthRadians = 1e-9;     // [rad]
+
+// A robot YAML, or a URDF when the path ends in .urdf (urdf_robot.h: base the root link, tip the
+// only leaf).
 Chain LoadRobotFile(const std::string& path);
+bool IsUrdfPath(const std::string& path);
 Chain RobotFromConfig(const ConfigNode& node);
 
 // Presets: "ur10e" (manufacturer DH, docs/mathematics.md, "The UR10e / PASS experiment", limits ±180°) and "planar-N" (N ≥ 1 links of

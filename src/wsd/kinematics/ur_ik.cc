@@ -22,18 +22,23 @@ bool UrIk::IsUrFamily(const Chain& chain, std::string* why) {
     if (why) *why = reason;
     return false;
   };
-  if (chain.convention() != Convention::kDh) return fail("not a dh chain");
+  if (chain.planar() || !chain.base().IsIdentity()) return fail("not a dh chain");
   if (chain.dof() != 6) return fail("not six joints");
+  for (const Joint& joint : chain.joints()) {
+    const RigidLink& link = joint.link;
+    if (joint.type != JointType::kRevolute || link.gamma != 0.0 || link.delta != 0.0 || link.translation.y() != 0.0)
+      return fail("not a dh chain");
+  }
   const double alpha[6] = {M_PI / 2, 0.0, 0.0, M_PI / 2, -M_PI / 2, 0.0};
   for (int i = 0; i < 6; ++i) {
-    if (!Near(chain.joint(i).alpha, alpha[i])) return fail("twists differ from [90, 0, 0, 90, -90, 0] degrees");
+    if (!Near(chain.joint(i).link.beta, alpha[i])) return fail("twists differ from [90, 0, 0, 90, -90, 0] degrees");
   }
-  const auto& j = chain.joints();
-  if (!Near(j[0].a, 0) || !Near(j[3].a, 0) || !Near(j[4].a, 0) || !Near(j[5].a, 0) || !Near(j[1].d, 0) ||
-      !Near(j[2].d, 0)) {
+  auto a = [&chain](int i) { return chain.joint(i).link.translation.x(); };
+  auto d = [&chain](int i) { return chain.joint(i).link.translation.z(); };
+  if (!Near(a(0), 0) || !Near(a(3), 0) || !Near(a(4), 0) || !Near(a(5), 0) || !Near(d(1), 0) || !Near(d(2), 0)) {
     return fail("needs a1 = a4 = a5 = a6 = 0 and d2 = d3 = 0");
   }
-  if (Near(j[1].a, 0) || Near(j[2].a, 0)) return fail("needs nonzero a2 and a3");
+  if (Near(a(1), 0) || Near(a(2), 0)) return fail("needs nonzero a2 and a3");
   if (!Near(chain.tool().x(), 0) || !Near(chain.tool().y(), 0)) return fail("tool point off the flange z axis");
   return true;
 }
@@ -41,12 +46,12 @@ bool UrIk::IsUrFamily(const Chain& chain, std::string* why) {
 UrIk::UrIk(const Chain& chain) : chain_(chain) {
   std::string why;
   WSD_CHECK(IsUrFamily(chain, &why), "UrIk needs a UR-family chain: " + why);
-  d1_ = chain.joint(0).d;
-  a2_ = chain.joint(1).a;
-  a3_ = chain.joint(2).a;
-  d4_ = chain.joint(3).d;
-  d5_ = chain.joint(4).d;
-  d6_ = chain.joint(5).d + chain.tool().z();
+  d1_ = chain.joint(0).link.translation.z();
+  a2_ = chain.joint(1).link.translation.x();
+  a3_ = chain.joint(2).link.translation.x();
+  d4_ = chain.joint(3).link.translation.z();
+  d5_ = chain.joint(4).link.translation.z();
+  d6_ = chain.joint(5).link.translation.z() + chain.tool().z();
   for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
 }
 
@@ -81,7 +86,7 @@ bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& refe
   Eigen::Isometry3d flange = pose;
   flange.translate(Eigen::Vector3d(0.0, 0.0, -chain_.tool().z()));
   const Eigen::Isometry3d t14 = link(u[0], d1_, 0.0, M_PI / 2).inverse() * flange *
-                                link(u[5], chain_.joint(5).d, 0.0, 0.0).inverse() *
+                                link(u[5], chain_.joint(5).link.translation.z(), 0.0, 0.0).inverse() *
                                 link(u[4], d5_, 0.0, -M_PI / 2).inverse();
   const double x = t14.translation().x(), y = t14.translation().y();
   const double cos3 = (x * x + y * y - a2_ * a2_ - a3_ * a3_) / (2.0 * a2_ * a3_);

@@ -57,12 +57,11 @@ MomentSet AffineMoments(const MomentSet& p, const Eigen::MatrixXd& A, const Eige
   return q;
 }
 
-void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::VectorXd* moments) {
-  if (t == 0.0) return;
-  const int order = basis.order();
-  double powers[2 * kMaxMomentOrder + 1];
-  powers[0] = 1.0;
-  for (int i = 1; i <= order; ++i) powers[i] = powers[i - 1] * t;
+namespace {
+
+// E[(x_axis + s)^k ⋯] = Σ_j C(k_axis, j) E[s^{k_axis − j}] E[x_axis^j ⋯] for s independent of the
+// point, given shift_moments[e] = E[s^e], in place.
+void ShiftAlongAxis(const MonomialBasis& basis, int axis, const double* shift_moments, Eigen::VectorXd* moments) {
   Eigen::VectorXd& m = *moments;
   // Highest exponent along `axis` first, so each update reads only moments not yet overwritten.
   for (int index = basis.size() - 1; index >= 0; --index) {
@@ -73,10 +72,27 @@ void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::Vec
     double sum = 0.0;
     for (int j = 0; j <= top; ++j) {
       k[axis] = j;
-      sum += binomial[j] * powers[top - j] * m[basis.Index(k)];
+      sum += binomial[j] * shift_moments[top - j] * m[basis.Index(k)];
     }
     m[index] = sum;
   }
+}
+
+}  // namespace
+
+void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::VectorXd* moments) {
+  if (t == 0.0) return;
+  const int order = basis.order();
+  double powers[2 * kMaxMomentOrder + 1];
+  powers[0] = 1.0;
+  for (int i = 1; i <= order; ++i) powers[i] = powers[i - 1] * t;
+  ShiftAlongAxis(basis, axis, powers, moments);
+}
+
+void ShiftMomentsRandomly(const MonomialBasis& basis, int axis, const std::vector<double>& shift_moments,
+                          Eigen::VectorXd* moments) {
+  WSD_CHECK(static_cast<int>(shift_moments.size()) > basis.order(), "shift moments needed up to the order");
+  ShiftAlongAxis(basis, axis, shift_moments.data(), moments);
 }
 
 namespace {

@@ -6,7 +6,8 @@
 // (the result has stderr 0).
 //
 // The recursion uses two cheaper special cases of the same map, in place:
-//  - translation along one axis:  E[(x_a + t)^k ⋯] = Σ_j C(k_a, j) t^{k_a − j} E[x_a^j ⋯];
+//  - translation along one axis:  E[(x_a + t)^k ⋯] = Σ_j C(k_a, j) t^{k_a − j} E[x_a^j ⋯], and with
+//    a random shift s independent of p (a prismatic joint) t^e becomes E[s^e];
 //  - a (random) rotation by angle θ in the coordinate plane (u, v), θ independent of p: with
 //    w = u + i v, the rotation maps w → e^{iθ} w and leaves the other axis alone, so
 //        E[w^a w̄^b c^k]  ↦  φ(a − b) · E[w^a w̄^b c^k],     φ(k) = E[e^{ikθ}],
@@ -26,6 +27,11 @@ MomentSet AffineMoments(const MomentSet& p, const Eigen::MatrixXd& A, const Eige
 
 // Moments of p + t·e_axis, in place on the value vector of `basis`.
 void TranslateMoments(const MonomialBasis& basis, int axis, double t, Eigen::VectorXd* moments);
+
+// Moments of p + s·e_axis for a random s independent of p, shift_moments[e] = E[s^e] for
+// e = 0 … basis.order(), in place.
+void ShiftMomentsRandomly(const MonomialBasis& basis, int axis, const std::vector<double>& shift_moments,
+                          Eigen::VectorXd* moments);
 
 // Moments of the point rotated by θ in the (u, v) plane (positive from u towards v), in place.
 // phi[k] = E[e^{ikθ}] for k = 0 … basis.order() (φ(−k) = conj φ(k) since θ is real).

@@ -5,6 +5,7 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
+#include "wsd/moments/affine_moments.h"
 #include "wsd/moments/quadrature_rules.h"
 
 namespace wsd {
@@ -31,18 +32,25 @@ PointMasses OccupiedCells(const GridDensity& grid) {
   return points;
 }
 
-// The fixed affine step q = A p + t of joint i, in place.
-void AffineStep(const Chain& chain, const Joint& joint, PointMasses* points) {
-  if (chain.convention() == Convention::kPlanar) {
-    for (double& y : points->y) y += joint.length;
+// The fixed link step q = R p + t of a joint, in place (R = Rx(β) for DH and planar links).
+void AffineStep(const RigidLink& link, PointMasses* points) {
+  const Eigen::Vector3d& t = link.translation;
+  if (link.gamma == 0.0 && link.delta == 0.0) {
+    const double cos_a = std::cos(link.beta), sin_a = std::sin(link.beta);
+    for (size_t s = 0; s < points->size(); ++s) {
+      const double y = points->y[s], z = points->z[s];
+      points->x[s] += t.x();
+      points->y[s] = cos_a * y - sin_a * z + t.y();
+      points->z[s] = sin_a * y + cos_a * z + t.z();
+    }
     return;
   }
-  const double cos_a = std::cos(joint.alpha), sin_a = std::sin(joint.alpha);
+  const Eigen::Matrix3d r = link.Isometry().linear();
   for (size_t s = 0; s < points->size(); ++s) {
-    const double y = points->y[s], z = points->z[s];
-    points->x[s] += joint.a;
-    points->y[s] = cos_a * y - sin_a * z;
-    points->z[s] = sin_a * y + cos_a * z + joint.d;
+    const Eigen::Vector3d p = r * Eigen::Vector3d(points->x[s], points->y[s], points->z[s]) + t;
+    points->x[s] = p.x();
+    points->y[s] = p.y();
+    points->z[s] = p.z();
   }
 }
 
@@ -175,6 +183,7 @@ void AngularRule(const Joint& joint, double offset, int nodes, int order, std::v
 GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order) {
   WSD_CHECK(cells >= 2 && order >= 0 && angular_nodes >= order + 1,
             "a grid needs two cells per axis and more angular nodes than the moment order");
+  WSD_CHECK(!chain.HasPrismatic(), "the grid recursion serves revolute joints");
   const int dim = chain.task_dim();
   PointMasses points;
   points.x = {chain.tool().x()};
@@ -185,9 +194,8 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
   std::vector<double> angles, weights, cosines, sines;
   for (int i = chain.dof() - 1; i >= 0; --i) {
     const Joint& joint = chain.joint(i);
-    AffineStep(chain, joint, &points);
-    AngularRule(joint, chain.convention() == Convention::kDh ? joint.offset : 0.0, angular_nodes, order, &angles,
-                &weights);
+    AffineStep(joint.link, &points);
+    AngularRule(joint, joint.offset, angular_nodes, order, &angles, &weights);
     const int nodes = static_cast<int>(angles.size());
     cosines.resize(nodes);
     sines.resize(nodes);
@@ -265,7 +273,7 @@ MomentSet GridMoments(const GridDensity& grid, int order) {
   return moments;
 }
 
-GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
+int ConvolutionBackend::AngularNodes(const Chain& chain, int order) const {
   if (angular_nodes_ != 0 && angular_nodes_ < order + 1) {
     throw InputError("", "angular_nodes", std::to_string(angular_nodes_),
                      "angular nodes must be at least the moment order + 1 = " + std::to_string(order + 1) +
@@ -275,13 +283,32 @@ GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
     throw InputError("", "cells", std::to_string(cells_),
                      "a spatial grid has at most 256 cells per axis (256³ cells take 128 MiB per thread)");
   }
-  const int nodes = angular_nodes_ != 0 ? angular_nodes_ : std::max(order + 1, 2 * cells_);
-  return ConvolveWorkspace(chain, cells_, nodes, order);
+  if (chain.HasPrismatic()) {
+    throw UnsupportedError("", "name", name(),
+                           "serves revolute joints only (" + chain.name() + " has a prismatic joint)");
+  }
+  return angular_nodes_ != 0 ? angular_nodes_ : std::max(order + 1, 2 * cells_);
+}
+
+GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
+  const int nodes = AngularNodes(chain, order);
+  if (chain.base().HasRotation()) {
+    throw UnsupportedError("", "name", name(),
+                           "no grid density for a chain with a rotated base frame (" + chain.name() + "; its moments are available)");
+  }
+  GridDensity grid = ConvolveWorkspace(chain, cells_, nodes, order);
+  for (int axis = 0; axis < grid.dim; ++axis) grid.origin[axis] += chain.base().translation[axis];
+  return grid;
 }
 
 MomentResult ConvolutionBackend::Compute(const Chain& chain, int order) const {
-  const GridDensity grid = Density(chain, order);
-  return {GridMoments(grid, order), grid.size()};
+  const GridDensity grid = ConvolveWorkspace(chain, cells_, AngularNodes(chain, order), order);
+  MomentSet moments = GridMoments(grid, order);
+  if (!chain.base().IsIdentity()) {
+    const Eigen::Isometry3d base = chain.base().Isometry();
+    moments = AffineMoments(moments, base.linear(), base.translation());
+  }
+  return {moments, grid.size()};
 }
 
 }  // namespace wsd

@@ -1,7 +1,8 @@
 // `convolution`: the grid density recursion (the convolution method, docs/mathematics.md, "Moment back ends"), distal to base.
 //
-// The density of p_{i−1} = Rz(θ_i + o_i)(A_i p_i + t_i) (DH: A_i = Rx(α_i), t_i = [a_i, 0, d_i];
-// planar: A_i = I, t_i = [0, ℓ_i]) is the density of p_i pushed through the fixed affine map and
+// The density of p_{i−1} = Rz(θ_i + o_i)(A_i p_i + t_i) (the joint's fixed link, chain.h; DH:
+// A_i = Rx(α_i), t_i = [a_i, 0, d_i]; planar: A_i = I, t_i = [0, ℓ_i]) is the density of p_i pushed
+// through the fixed affine map and
 // then averaged over the joint angle:
 //     ρ_{i−1}(x) = E_θ[ ρ_{A p + t}(Rz(θ + o)ᵀ x) ],
 // a convolution over the rotation group. On a grid: every occupied cell of p_i (its mass at its
@@ -18,7 +19,10 @@
 // for e^{ikθ}, |k| <= D, is below 1e-15. The angular rule is then exact for every moment of
 // order <= D, and the raw moments are those of the final grid, Σ_c mass_c x_c^k. Error source:
 // grid resolution only (cloud-in-cell adds up to h²/4 of variance per axis per joint, h the cell
-// size). Work: O(Σ_i occupied cells · M); memory one grid per worker thread.
+// size). Work: O(Σ_i occupied cells · M); memory one grid per worker thread. The grid recursion
+// ends at the first joint's frame; the base transform B is applied to the moments exactly
+// (affine_moments.h), and to the grid only when B is a translation. Revolute joints only: a chain
+// with a prismatic joint is `unsupported` here (the exact and quadrature back ends serve it).
 #pragma once
 
 #include <array>
@@ -52,8 +56,9 @@ struct GridDensity {
 void AngularRule(const Joint& joint, double offset, int nodes, int order, std::vector<double>* angles,
                  std::vector<double>* weights);
 
-// The grid density of the chain's end-effector point, with the angular rules exact to moment
-// order `order`: `cells` >= 2 cells per axis, `angular_nodes` >= order + 1 nodes per joint angle.
+// The grid density of B⁻¹ x (x the chain's end-effector point, B its base transform), with the
+// angular rules exact to moment order `order`: `cells` >= 2 cells per axis, `angular_nodes` >=
+// order + 1 nodes per joint angle; revolute joints only.
 GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order);
 
 // Raw moments Σ_c mass_c x_c^k of a grid density, |k| <= order.
@@ -66,12 +71,14 @@ class ConvolutionBackend : public MomentBackend {
   std::string name() const override { return "convolution"; }
   // An explicit angular node count below order + 1, or a spatial grid of more than 256 cells per
   // axis, is an InputError about the option ("angular_nodes", "cells"; see RethrowLocated);
-  // angular_nodes = 0 picks max(order + 1, 2·cells).
+  // angular_nodes = 0 picks max(order + 1, 2·cells); a prismatic joint is an UnsupportedError.
   MomentResult Compute(const Chain& chain, int order) const override;
-  // The grid density Compute takes its moments from.
+  // The grid density of the end-effector point in the base frame (Compute's grid moved by the base
+  // translation); a base with a rotation is an UnsupportedError.
   GridDensity Density(const Chain& chain, int order) const;
 
  private:
+  int AngularNodes(const Chain& chain, int order) const;
   int cells_, angular_nodes_;
 };
 

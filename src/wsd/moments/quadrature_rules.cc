@@ -80,8 +80,7 @@ CharacteristicTable RuleCharacteristics(const Chain& chain, const QuadratureRule
     const double centre = 0.5 * (joint.lower + joint.upper), half_width = 0.5 * (joint.upper - joint.lower);
     std::vector<double> angles(rule.size());
     for (int j = 0; j < rule.size(); ++j) angles[j] = centre + half_width * rule.points(0, j);
-    const double shift = chain.convention() == Convention::kDh ? joint.offset : 0.0;
-    table.push_back(RuleCharacteristic(angles, weights, shift, order));
+    table.push_back(RuleCharacteristic(joint.type, angles, weights, joint.offset, order));
   }
   return table;
 }

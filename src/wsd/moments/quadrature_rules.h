@@ -33,7 +33,8 @@ double UniformBoxMoment(const std::vector<int>& exponents);
 int ExactDegree(const QuadratureRule& rule, int max_degree, double tolerance);
 
 // The characteristic table of a chain whose joints each take the 1-D `rule` mapped to their
-// limits:  φ_i(k) = Σ_j w_j e^{ik(θ_ij + o_i)},  θ_ij = c_i + h_i ξ_j  (o_i the DH offset).
+// limits:  φ_i(k) = Σ_j w_j e^{ik(θ_ij + o_i)},  θ_ij = c_i + h_i ξ_j  (o_i the joint offset);
+// prismatic joints μ_i(k) = Σ_j w_j (q_ij + o_i)^k (moment_recursion.h).
 // ChainMoments with this table is the exact recursion with quadrature in place of E[e^{ikθ}].
 CharacteristicTable RuleCharacteristics(const Chain& chain, const QuadratureRule& rule, int order);
 

@@ -48,7 +48,7 @@ class ConfigNode;
 
 struct PlanExperiment {
   std::string source;  // the config file
-  Chain chain = Chain("none", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  Chain chain = Chain::Planar("none", {Joint{}});
   std::string density_method;
   std::shared_ptr<const DensityField> density;
   std::unique_ptr<NormalisedDensity> normalised;  // p̃, normalised over the planning region

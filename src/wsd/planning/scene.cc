@@ -75,7 +75,7 @@ bool Scene::SegmentInCollision(const Eigen::Vector2d& a, const Eigen::Vector2d& 
 }
 
 bool Scene::ChainInCollision(const Chain& chain, const Eigen::VectorXd& joints) const {
-  if (chain.convention() != Convention::kPlanar) return PointInCollision(chain.Position(joints).head<2>());
+  if (!chain.planar()) return PointInCollision(chain.Position(joints).head<2>());
   Eigen::Isometry3d frame = Eigen::Isometry3d::Identity();
   Eigen::Vector2d previous = Eigen::Vector2d::Zero();
   for (int i = 0; i < chain.dof(); ++i) {
