@@ -17,8 +17,8 @@ endif()
 add_executable(wsd_workloads workloads.cc)
 target_include_directories(wsd_workloads PRIVATE ${WSD_CALLGRIND_INCLUDE_DIR})
 target_link_libraries(wsd_workloads PRIVATE wsd_planning wsd_gmm wsd_moments)
-# FK peer: orocos-KDL's recursive solver beside wsd's batched FK (bench/peers/kdl_fk_bench.cc).
+# URDF robots and the FK peer: orocos-KDL's recursive solver beside wsd's batched FK (bench/peers/kdl_fk_bench.cc).
 add_executable(wsd_kdl_fk_bench ${CMAKE_CURRENT_SOURCE_DIR}/peers/kdl_fk_bench.cc)
-target_link_libraries(wsd_kdl_fk_bench PRIVATE benchmark::benchmark wsd_kinematics ${orocos_kdl_LIBRARIES}
+target_link_libraries(wsd_kdl_fk_bench PRIVATE benchmark::benchmark wsd_moments ${orocos_kdl_LIBRARIES}
                       ${KDL_PARSER_LIBRARY} urdfdom::urdfdom_model)
 target_compile_definitions(wsd_kdl_fk_bench PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,6 +1,7 @@
-// FK peer: orocos-KDL's ChainFkSolverPos_recursive against wsd's batched FK on the same URDFs, in
-// the same run. Items are end-effector positions, so items_per_second compares per position.
-//   build/bench/wsd_kdl_fk_bench --benchmark_filter='ur10e|panda'
+// URDF robots: orocos-KDL's ChainFkSolverPos_recursive (the FK peer) against wsd's batched FK on
+// the same URDFs, in the same run — items are end-effector positions, so items_per_second compares
+// per position — and, beside them, loading a URDF and the exact moments of the 7-joint Panda.
+//   build/bench/wsd_kdl_fk_bench
 #include <benchmark/benchmark.h>
 
 #include <kdl/chain.hpp>
@@ -13,6 +14,7 @@
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/urdf_robot.h"
+#include "wsd/moments/moment_recursion.h"
 
 namespace {
 
@@ -83,6 +85,30 @@ void BM_KdlFk(benchmark::State& state, const std::string& name) {
   state.SetItemsProcessed(state.iterations() * kConfigurations);
 }
 
+void BM_LoadUrdf(benchmark::State& state, const std::string& name) {
+  const Robot robot = RobotNamed(name);
+  wsd::UrdfOptions options;
+  options.base = robot.base;
+  options.tip = robot.tip;
+  for (auto _ : state) benchmark::DoNotOptimize(wsd::LoadUrdfFile(robot.file, options).dof());
+}
+
+void BM_ExactMoments(benchmark::State& state, const std::string& name) {
+  const Robot robot = RobotNamed(name);
+  wsd::UrdfOptions options;
+  options.base = robot.base;
+  options.tip = robot.tip;
+  const wsd::Chain chain = wsd::LoadUrdfFile(robot.file, options);
+  const int order = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(wsd::ChainMoments(chain, order, wsd::UniformCharacteristics(chain, order)).values().data());
+  }
+}
+
+BENCHMARK_CAPTURE(BM_LoadUrdf, ur10e, std::string("ur10e"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_LoadUrdf, panda, std::string("panda"))->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ExactMoments, panda, std::string("panda"))->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ExactMoments, ur10e, std::string("ur10e"))->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_WsdBatchedFk, ur10e, std::string("ur10e"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_KdlFk, ur10e, std::string("ur10e"))->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_WsdBatchedFk, panda, std::string("panda"))->Unit(benchmark::kMicrosecond);

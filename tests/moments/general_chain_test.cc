@@ -76,10 +76,8 @@ TEST(GeneralChainMoments, EveryBackEndServesAPrismaticChainOrSaysUnsupported) {
   // Gauss–Legendre with m nodes is exact for polynomials of degree 2m − 1 in s; θ spans a full turn,
   // where the m-node error in E[e^{ikθ}] is about (kπ)^{2m} / (2m)! (tiny for m = 40, k <= 4).
   EXPECT_LT(MaxRelativeError(MomentBackend::Create("gauss-legendre:40")->Compute(chain, order).moments, exact), 1e-12);
-  MomentOptions options;
-  options.samples = 200000;
-  options.seed = 3;
-  const MomentSet sampled = MomentBackend::Create("monte-carlo", options)->Compute(chain, order).moments;
+  const MomentSet sampled =
+      MomentBackend::Create("monte-carlo", {{"samples", 200000LL}, {"seed", 3LL}})->Compute(chain, order).moments;
   for (int i = 1; i < exact.size(); ++i)  // z = 0.1 is deterministic: its moments have stderr 0
     EXPECT_LE(std::fabs(sampled.values()[i] - exact.values()[i]), 5.0 * sampled.standard_errors()[i] + 1e-14) << i;
   const MomentSet cut_joint = MomentBackend::Create("cut-joint:8")->Compute(chain, 2).moments;
@@ -92,10 +90,8 @@ TEST(GeneralChainMoments, PandaExactMatchesMonteCarloWithinFiveSigma) {
   const Chain chain = LoadRobotFile(kRobots + "panda.urdf");
   const int order = 6;
   const MomentSet exact = MomentBackend::Create("exact")->Compute(chain, order).moments;
-  MomentOptions options;
-  options.samples = 10000000;
-  options.seed = 17;
-  const MomentSet sampled = MomentBackend::Create("monte-carlo", options)->Compute(chain, order).moments;
+  const MomentSet sampled =
+      MomentBackend::Create("monte-carlo", {{"samples", 10000000LL}, {"seed", 17LL}})->Compute(chain, order).moments;
   for (int i = 1; i < exact.size(); ++i) {
     EXPECT_LE(std::fabs(sampled.values()[i] - exact.values()[i]), 5.0 * sampled.standard_errors()[i])
         << "moment " << i << ": exact " << exact.values()[i] << ", sampled " << sampled.values()[i];
@@ -109,12 +105,11 @@ TEST(GeneralChainMoments, QuadratureAndConvolutionConvergeOnThePanda) {
   const MomentSet exact = MomentBackend::Create("exact")->Compute(chain, order).moments;
   EXPECT_LT(MaxRelativeError(MomentBackend::Create("gauss-legendre:16")->Compute(chain, order).moments, exact), 1e-12);
   EXPECT_LT(MaxRelativeError(MomentBackend::Create("cut:8")->Compute(chain, order).moments, exact), 1e-4);
-  MomentOptions options;
   const MomentSet second = MomentBackend::Create("exact")->Compute(chain, 2).moments;
-  options.cells = 24;
-  const double coarse = MaxRelativeError(MomentBackend::Create("convolution", options)->Compute(chain, 2).moments, second);
-  options.cells = 48;
-  const double fine = MaxRelativeError(MomentBackend::Create("convolution", options)->Compute(chain, 2).moments, second);
+  const double coarse =
+      MaxRelativeError(MomentBackend::Create("convolution", {{"cells", 24LL}})->Compute(chain, 2).moments, second);
+  const double fine =
+      MaxRelativeError(MomentBackend::Create("convolution", {{"cells", 48LL}})->Compute(chain, 2).moments, second);
   EXPECT_LT(fine, coarse);
   EXPECT_LT(fine, 2e-2);
 }
