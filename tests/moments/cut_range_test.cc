@@ -48,7 +48,7 @@ double OrderFourBound(const QuadratureRule& rule, int exact_degree, const Chain&
   const double remainder = 2.0 * std::pow(4.0 * h, exact_degree + 1) / std::tgamma(exact_degree + 2.0);
   const double delta = residual + remainder + 8.0 * std::numeric_limits<double>::epsilon();
   double reach = 0.0;
-  for (int i = 0; i < chain.dof(); ++i) reach += std::fabs(chain.joint(i).a) + std::fabs(chain.joint(i).d) + std::fabs(chain.joint(i).length);
+  for (int i = 0; i < chain.dof(); ++i) reach += chain.joint(i).link.translation.cwiseAbs().sum();
   const MomentSet reference = MomentBackend::Create("exact")->Compute(chain, 4).moments;
   const double sigma[3] = {std::sqrt(reference.Value({2, 0, 0})), std::sqrt(reference.Value({0, 2, 0})),
                            std::sqrt(reference.Value({0, 0, 2}))};
