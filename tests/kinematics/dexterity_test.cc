@@ -25,13 +25,11 @@ Eigen::Isometry3d PoseOf(const Eigen::Vector3d& point, const Eigen::Matrix3d& ro
 // A UR-family chain with d4 = d5 = d6 = 0: joints 4–6 meet in one point, so every orientation is
 // reachable wherever the 3R arm reaches that point.
 Chain SphericalWristArm() {
-  std::vector<Joint> joints(6);
+  const double d[6] = {0.2, 0.0, 0.0, 0.0, 0.0, 0.0}, a[6] = {0.0, -0.5, -0.4, 0.0, 0.0, 0.0};
   const double alpha[6] = {M_PI / 2, 0.0, 0.0, M_PI / 2, -M_PI / 2, 0.0};
-  for (int i = 0; i < 6; ++i) joints[i].alpha = alpha[i];
-  joints[0].d = 0.2;
-  joints[1].a = -0.5;
-  joints[2].a = -0.4;
-  return Chain("spherical-wrist", Convention::kDh, joints, Eigen::Vector3d::Zero());
+  std::vector<Joint> joints;
+  for (int i = 0; i < 6; ++i) joints.push_back(DhJoint(d[i], a[i], alpha[i]));
+  return Chain("spherical-wrist", joints, Eigen::Vector3d::Zero());
 }
 
 TEST(SuperFibonacciTest, RotationsAreProperAndMatchHaarMoments) {

@@ -39,7 +39,7 @@ class ConfigNode;
 
 struct DexterityMapsExperiment {
   std::string source;
-  Chain chain = Chain("none", Convention::kPlanar, {Joint{}}, Eigen::Vector3d::Zero());
+  Chain chain = Chain::Planar("none", {Joint{}});
   DensitySpec density;
   Vector6d start_joints = Vector6d::Zero();
   double joint_limit = 2.0 * M_PI;  // R and branches: |θ_i| ≤ joint_limit
