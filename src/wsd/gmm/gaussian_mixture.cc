@@ -308,7 +308,7 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& error) {
+  } catch (const nlohmann::json::exception& error) {  // syntax errors, and numbers beyond double's range
     throw InputError(source, "(document)", "", std::string("malformed JSON: ") + error.what());
   }
   auto number = [&](const nlohmann::json& node, const std::string& key) {
