@@ -16,7 +16,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/gmm/gaussian_mixture.h"
-#include "wsd/harness/experiment.h"
+#include "wsd/harness/run_engine.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/scene.h"
 
@@ -70,7 +70,7 @@ inline std::string CheckMixtureJson(const std::string& text) {
 }
 
 // An experiment config of any kind, through its runner's whole validation but not run
-// (validate_only: no folder is made). The text is written to
+// (ValidateExperimentFile: no folder is made). The text is written to
 // <temp>/wsd_fuzz_<pid>/experiments/fuzz/experiment.yaml beside a copy of `configs_dir`, so robot
 // files named relative to the config resolve as they do in the repository.
 inline std::string CheckExperimentConfig(const std::string& text, const std::string& configs_dir) {
@@ -83,7 +83,7 @@ inline std::string CheckExperimentConfig(const std::string& text, const std::str
     return root / "experiments" / "fuzz" / "experiment.yaml";
   }();
   std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-  return Check([&] { RunExperimentFile(path.string(), "", /*validate_only=*/true); });
+  return Check([&] { ValidateExperimentFile(path.string()); });
 }
 
 }  // namespace wsd::fuzz

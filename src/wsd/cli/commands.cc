@@ -8,6 +8,7 @@ const std::vector<CommandEntry>& Commands() {
       {"density", "a Gaussian-mixture workspace density (AGM-HOM or a baseline), as mixture JSON", DensityCommand},
       {"plan", "RRT* with the J1 and J2 costs on the task plane or in joint space (kind: plan YAML)", PlanCommand},
       {"run", "an experiment or sweep from YAML, into results/<experiment>/<UTC stamp>/", RunCommand},
+      {"merge", "the results folders of a sweep's shards into one (every run exactly once)", MergeCommand},
   };
   return commands;
 }

@@ -13,6 +13,7 @@ int MomentsCommand(const Args& args);  // wsd moments
 int RunCommand(const Args& args);      // wsd run
 int PlanCommand(const Args& args);     // wsd plan
 int DensityCommand(const Args& args);  // wsd density
+int MergeCommand(const Args& args);    // wsd merge
 
 struct CommandEntry {
   const char* name;

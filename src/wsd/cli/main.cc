@@ -6,6 +6,7 @@
 
 #include "wsd/cli/commands.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/core/resource_limits.h"
 
 namespace {
@@ -34,7 +35,10 @@ int main(int argc, char** argv) {
   }
   try {
     for (const wsd::CommandEntry& command : wsd::Commands()) {
-      if (name == command.name) return command.run(wsd::ParseLimitFlags(wsd::Args(argv + 2, argv + argc)));
+      if (name != command.name) continue;
+      const int code = command.run(wsd::ParseLimitFlags(wsd::Args(argv + 2, argv + argc)));
+      wsd::CheckStdout();  // a failed write to stdout (a full disk, a closed pipe) is exit 1
+      return code;
     }
     throw wsd::InputError("command line", "command", name, "unknown command (see wsd --help)");
   } catch (const wsd::InputError& error) {

@@ -1,11 +1,8 @@
 // wsd plan --config FILE [--out DIR]
-#include <filesystem>
-
 #include "wsd/cli/args.h"
 #include "wsd/cli/commands.h"
-#include "wsd/core/build_info.h"
 #include "wsd/core/config_node.h"
-#include "wsd/harness/plan_experiment.h"
+#include "wsd/harness/run_engine.h"
 
 namespace wsd {
 
@@ -17,15 +14,13 @@ int PlanCommand(const Args& args) {
                    "  wsd plan --config experiments/pass_ur10e/experiment.yaml --out /tmp/pass");
   parser.Option("--config", "FILE", "plan experiment YAML").Option("--out", "DIR", "output folder", "", true);
   if (!parser.Parse(args)) return 0;
-  const std::string path = parser.String("--config");
-  const ConfigNode config = ConfigNode::LoadFile(path);
+  RunOptions options;
+  options.file = parser.String("--config");
+  const ConfigNode config = ConfigNode::LoadFile(options.file);
   if (!config.IsMap()) config.Fail("a plan file must be a map with `kind: plan`");
-  if (config.Get("kind", "plan") != "plan") config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
-  std::string name = config.Get("name", "");
-  if (name.empty()) name = std::filesystem::path(path).parent_path().filename().string();
-  if (name.empty() || name == "." || name == "..") name = std::filesystem::path(path).stem().string();
-  const std::string out_dir = parser.FlagSet("--out") ? parser.String("--out") : "results/" + name + "/" + UtcStamp();
-  return RunPlanKind(config, ExperimentContext{name, path, out_dir});
+  if (config["kind"].AsString() != "plan") config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
+  if (parser.FlagSet("--out")) options.out_dir = parser.String("--out");
+  return RunExperimentFile(options);
 }
 
 }  // namespace wsd

@@ -200,6 +200,62 @@ std::string ConfigNode::Text() const {
 
 std::string ConfigNode::ToJson() const { return NodeJson(impl_->node); }
 
+ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& value,
+                                const std::string& error_key) const {
+  const YAML::Node root = YAML::Clone(impl_->node);
+  YAML::Node parent = root;
+  std::string last_key;
+  long long last_index = -1;
+  auto unknown = [&](const std::string& why) -> void { throw InputError(source_, error_key, key_path, why); };
+  auto descend = [&]() {
+    if (last_index >= 0) {
+      if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size()) unknown("unknown key path (no such list element)");
+      parent.reset(parent[static_cast<size_t>(last_index)]);
+    } else if (!last_key.empty()) {
+      if (!parent.IsMap() || !parent[last_key].IsDefined()) unknown("unknown key path (no key '" + last_key + "' in the config)");
+      parent.reset(parent[last_key]);
+    }
+    last_key.clear();
+    last_index = -1;
+  };
+  size_t i = 0;
+  while (i < key_path.size()) {
+    if (key_path[i] == '.') {
+      descend();
+      ++i;
+    } else if (key_path[i] == '[') {
+      descend();
+      const size_t close = key_path.find(']', i);
+      if (close == std::string::npos) unknown("malformed key path");
+      const std::string digits = key_path.substr(i + 1, close - i - 1);
+      if (digits.empty() || digits.find_first_not_of("0123456789") != std::string::npos || digits.size() > 9)
+        unknown("malformed key path (list index)");
+      last_index = std::stoll(digits);
+      i = close + 1;
+    } else {
+      const size_t end = key_path.find_first_of(".[", i);
+      last_key = key_path.substr(i, end == std::string::npos ? std::string::npos : end - i);
+      i = end == std::string::npos ? key_path.size() : end;
+    }
+  }
+  if (last_index < 0 && last_key.empty()) unknown("malformed key path");
+  const YAML::Node copy = YAML::Clone(value.impl_->node);
+  if (last_index >= 0) {
+    if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size()) unknown("unknown key path (no such list element)");
+    parent[static_cast<size_t>(last_index)] = copy;
+  } else {
+    if (!parent.IsMap() || !parent[last_key].IsDefined()) unknown("unknown key path (no key '" + last_key + "' in the config)");
+    parent[last_key] = copy;
+  }
+  return ConfigNode(std::make_shared<Impl>(Impl{root}), source_, path_);
+}
+
+ConfigNode ConfigNode::Without(const std::string& key) const {
+  YAML::Node copy = YAML::Clone(impl_->node);
+  if (copy.IsMap()) copy.remove(key);
+  return ConfigNode(std::make_shared<Impl>(Impl{copy}), source_, path_);
+}
+
 void ConfigNode::Fail(const std::string& problem) const {
   throw InputError(source_, path_.empty() ? "(top level)" : path_, Text(), problem);
 }

@@ -54,6 +54,13 @@ class ConfigNode {
   // The node as JSON text (maps, sequences, scalars: numbers stay numbers), for meta.json.
   std::string ToJson() const;
 
+  // A copy of this document with the node at `key_path` ("robots[0].limits_deg", "agm_hom.depths")
+  // replaced by `value` (for sweep points). The path must name an existing node: otherwise an
+  // InputError naming `error_key` (the option that gave the path) and the path.
+  ConfigNode Replaced(const std::string& key_path, const ConfigNode& value, const std::string& error_key) const;
+  // A copy of this map without `key`.
+  ConfigNode Without(const std::string& key) const;
+
   // Throws an InputError naming this node's source, key path and value.
   [[noreturn]] void Fail(const std::string& problem) const;
 

@@ -1,7 +1,7 @@
 #include "wsd/harness/density_experiment.h"
 
-#include <cstdio>
 #include <functional>
+#include <memory>
 #include <optional>
 
 #include "wsd/core/config_node.h"
@@ -20,33 +20,18 @@ namespace {
 
 constexpr double kHistogramPseudocount = 0.5;
 
-const std::vector<std::string> kColumns = {
-    "experiment", "robot", "method", "fitter", "order", "depth", "beta", "components", "batches", "samples", "cells",
-    "time_s", "iterations", "converged", "termination", "initial_residual", "final_residual", "log_likelihood",
-    "hellinger", "total_variation", "kl", "ise", "status", "error"};
-
-struct Run {
+struct DensityRun {
   DensitySpec spec;  // method "histogram" is handled here, not by the gmm family
   int cells = 0;
   OptionOrigin origin;  // the config block, for errors
 };
 
-void Validate(const Chain& chain, const Run& run) {
+void Validate(const Chain& chain, const DensityRun& run) {
   try {
     ValidateDensitySpec(chain, run.spec);
   } catch (const InputError& error) {
     RethrowLocated(error, run.origin);
   }
-}
-
-// "agm-hom ceres D=4 s=2", "em K=36 N=100000", … for the progress lines.
-std::string RunLabel(const Run& run) {
-  const DensitySpec& spec = run.spec;
-  if (spec.method == "agm-hom") return "agm-hom " + spec.fitter + " D=" + ToText(spec.order) + " s=" + ToText(spec.depth);
-  if (spec.method == "batch") return "batch b=" + ToText(spec.batches);
-  if (spec.method == "em") return "em K=" + ToText(spec.components) + " N=" + ToText(spec.samples);
-  if (spec.method == "histogram") return "histogram cells=" + ToText(run.cells) + " N=" + ToText(spec.samples);
-  return spec.method;
 }
 
 std::vector<int> Ints(const ConfigNode& node) {
@@ -56,10 +41,10 @@ std::vector<int> Ints(const ConfigNode& node) {
 }
 
 // Every run of one robot, validated before any work starts.
-std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uint64_t seed) {
-  std::vector<Run> runs;
+std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, std::uint64_t seed) {
+  std::vector<DensityRun> runs;
   auto base = [&](const ConfigNode& node, const std::string& method) {
-    Run run;
+    DensityRun run;
     run.spec.method = method;
     run.spec.seed = seed;
     run.origin = {config.source(), node.path() + ".method", node.path() + "."};
@@ -76,7 +61,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
       const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
       for (int order : Ints(agm["orders"])) {
         for (int depth : Ints(depths)) {
-          Run run = base(agm, "agm-hom");
+          DensityRun run = base(agm, "agm-hom");
           run.spec.fitter = fitter;
           run.spec.order = order;
           run.spec.depth = depth;
@@ -90,7 +75,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
   if (config.Get("gaussian", false)) runs.push_back(base(config["gaussian"], "gaussian"));
   if (!config["batch"].IsNull()) {
     for (int b : Ints(config["batch"]["batches"])) {
-      Run run = base(config["batch"], "batch");
+      DensityRun run = base(config["batch"], "batch");
       run.spec.batches = b;
       Validate(chain, run);
       runs.push_back(run);
@@ -103,7 +88,7 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
     node.RequireOnlyKeys({em ? "components" : "cells", "samples"});
     for (int size : Ints(node[em ? "components" : "cells"])) {
       for (size_t s = 0; s < node["samples"].size(); ++s) {
-        Run run = base(node, method);
+        DensityRun run = base(node, method);
         run.spec.samples = node["samples"][s].AsInt();
         if (em) {
           run.spec.components = size;
@@ -124,92 +109,111 @@ std::vector<Run> PlanRuns(const ConfigNode& config, const Chain& chain, std::uin
   return runs;
 }
 
-}  // namespace
-
-int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& context) {
-  config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed", "grid_cells",
-                          "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
-  const long long reference_samples = config["reference_samples"].AsInt();
-  if (reference_samples < 1000 || reference_samples > kMaxHeldSamples)
-    config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
-  const std::uint64_t seed = static_cast<std::uint64_t>(config.Get("seed", 1LL));
-  const std::uint64_t reference_seed = static_cast<std::uint64_t>(config.Get("reference_seed", 987654321LL));
-  if (reference_seed == seed) config["reference_seed"].Fail("must differ from seed");
-  const int grid_cells = config.Has("grid_cells") ? config["grid_cells"].AsInt32() : 32;
-  if (grid_cells < 1 || grid_cells > 256) config["grid_cells"].Fail("must be 1 ... 256");
-
-  std::vector<std::pair<Chain, std::vector<Run>>> plan;
-  long long total = 0, done = 0;
-  const ConfigNode robots = config["robots"];
-  for (size_t i = 0; i < robots.size(); ++i) {
-    Chain chain = ResolveConfigRobot(robots[i]);
-    std::vector<Run> runs = PlanRuns(config, chain, seed);
-    total += static_cast<long long>(runs.size());
-    plan.emplace_back(chain, std::move(runs));
-  }
-
-  if (!PrepareOutput(context, config,
-                "{\"seed\": " + std::to_string(seed) + ", \"reference_seed\": " + std::to_string(reference_seed) + "}")) return 0;
-  CsvWriter rows(context.out_dir + "/rows.csv", kColumns);
-  int failures = 0;
-  for (const auto& [chain, runs] : plan) {
-    const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, reference_seed);
-    const GridDensity reference_grid = GridDensity::FromSamples(reference, grid_cells, 0.0);
-    for (const Run& run : runs) {
-      const DensitySpec& spec = run.spec;
-      std::vector<std::string> row = {context.name, chain.name(), spec.method};
-      const bool agm = spec.method == "agm-hom";
-      row.push_back(agm ? spec.fitter : "");
-      row.push_back(agm ? ToText(spec.order) : spec.method == "gaussian" || spec.method == "batch" ? "2" : "");
-      row.push_back(agm ? ToText(spec.depth) : "");
-      row.push_back(agm ? ToText(spec.beta) : "");
-      try {
-        DensityAccuracy accuracy;
-        std::optional<WorkspaceDensity> density;  // the mixture methods; empty for the histogram
-        long long components = 0;
-        double seconds = 0.0;
-        if (spec.method == "histogram") {
-          const Stopwatch watch;
-          const GridDensity histogram = GridDensity::FromSamplesOnGrid(
-              SampleWorkspace(chain, spec.samples, spec.seed),
-              GridDensity::FromSamples(reference, run.cells, 0.0), kHistogramPseudocount);
-          seconds = watch.Seconds();
-          components = histogram.cell_count();
-          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return histogram.LogDensities(x); };
-          accuracy = GridMetrics(model, reference_grid);
-          accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
-        } else {
-          density = BuildWorkspaceDensity(chain, spec);
-          seconds = density->seconds;
-          components = density->mixture.size();
-          const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density->mixture.LogDensities(x); };
-          accuracy = GridMetrics(model, reference_grid);
-          accuracy.log_likelihood = HeldOutLogLikelihood(model, reference);
-        }
-        const bool has_fits = density && !density->fits.empty();
-        row.insert(row.end(), {ToText(components), spec.method == "batch" ? ToText(spec.batches) : "",
-                               spec.method == "em" || spec.method == "histogram" ? ToText(spec.samples) : "",
-                               spec.method == "histogram" ? ToText(run.cells) : "", CsvNumber(seconds),
-                               density ? ToText(density->iterations) : "0", !density || density->converged ? "1" : "0",
-                               density ? density->termination : "exact",
-                               has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
-                               has_fits ? CsvNumber(density->fits.back().final_residual) : "",
-                               CsvNumber(accuracy.log_likelihood), CsvNumber(accuracy.hellinger),
-                               CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl), CsvNumber(accuracy.ise), "ok", ""});
-        std::fprintf(stderr, "[%lld/%lld] %s %s: K=%lld t=%.3fs LL=%.4f\n", ++done, total, chain.name().c_str(),
-                     RunLabel(run).c_str(), components, seconds, accuracy.log_likelihood);
-      } catch (const std::exception& error) {
-        ++failures;
-        row.resize(kColumns.size() - 2);
-        row.insert(row.end(), {"failed", CsvField(error.what())});
-        std::fprintf(stderr, "[%lld/%lld] %s %s: failed: %s\n", ++done, total, chain.name().c_str(), RunLabel(run).c_str(),
-                     error.what());
-      }
-      rows.Row(row);
+// The runs of one config: per robot (in order) the runs of PlanRuns. The Monte Carlo reference of
+// a robot is drawn by its first run in a process and kept for the robot's other runs.
+class DensityPlan : public RunPlan {
+ public:
+  DensityPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
+    config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed",
+                            "grid_cells", "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
+    reference_samples_ = config["reference_samples"].AsInt();
+    if (reference_samples_ < 1000 || reference_samples_ > kMaxHeldSamples)
+      config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
+    const std::uint64_t seed = static_cast<std::uint64_t>(config.Get("seed", 1LL));
+    reference_seed_ = static_cast<std::uint64_t>(config.Get("reference_seed", 987654321LL));
+    if (reference_seed_ == seed) config["reference_seed"].Fail("must differ from seed");
+    grid_cells_ = config.Has("grid_cells") ? config["grid_cells"].AsInt32() : 32;
+    if (grid_cells_ < 1 || grid_cells_ > 256) config["grid_cells"].Fail("must be 1 ... 256");
+    const ConfigNode robots = config["robots"];
+    if (!robots.IsSequence() || robots.size() == 0) robots.Fail("robots must be a non-empty list");
+    for (size_t i = 0; i < robots.size(); ++i) {
+      Chain chain = ResolveConfigRobot(robots[i]);
+      for (DensityRun& run : PlanRuns(config, chain, seed)) runs_.push_back({chains_.size(), std::move(run)});
+      chains_.push_back(std::move(chain));
     }
   }
-  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed)\n", context.out_dir.c_str(), done, failures);
-  return failures == 0 ? 0 : 1;
+
+  long long size() const override { return static_cast<long long>(runs_.size()); }
+
+  std::vector<std::string> ParameterColumns() const override {
+    return {"experiment", "robot", "method", "fitter", "order", "depth", "beta", "batches", "samples", "cells"};
+  }
+
+  std::vector<std::string> ResultColumns() const override {
+    return {"components", "time_s", "iterations", "converged", "termination", "initial_residual", "final_residual",
+            "log_likelihood", "hellinger", "total_variation", "kl", "ise"};
+  }
+
+  std::vector<std::string> Describe(long long index) const override {
+    const auto& [robot, run] = runs_[static_cast<size_t>(index)];
+    const DensitySpec& spec = run.spec;
+    const bool agm = spec.method == "agm-hom";
+    return {experiment_, chains_[robot].name(), spec.method, agm ? spec.fitter : "",
+            agm ? ToText(spec.order) : spec.method == "gaussian" || spec.method == "batch" ? "2" : "",
+            agm ? ToText(spec.depth) : "", agm ? ToText(spec.beta) : "",
+            spec.method == "batch" ? ToText(spec.batches) : "",
+            spec.method == "em" || spec.method == "histogram" ? ToText(spec.samples) : "",
+            spec.method == "histogram" ? ToText(run.cells) : ""};
+  }
+
+  RunResult Run(long long index, const ExperimentContext&) override {
+    const auto& [robot, run] = runs_[static_cast<size_t>(index)];
+    const Chain& chain = chains_[robot];
+    if (reference_robot_ != robot) {
+      reference_ = SampleWorkspace(chain, reference_samples_, reference_seed_);
+      reference_grid_.emplace(GridDensity::FromSamples(reference_, grid_cells_, 0.0));
+      reference_robot_ = robot;
+    }
+    const DensitySpec& spec = run.spec;
+    DensityAccuracy accuracy;
+    std::optional<WorkspaceDensity> density;  // the mixture methods; empty for the histogram
+    long long components = 0;
+    double seconds = 0.0;
+    if (spec.method == "histogram") {
+      const Stopwatch watch;
+      const GridDensity histogram =
+          GridDensity::FromSamplesOnGrid(SampleWorkspace(chain, spec.samples, spec.seed),
+                                         GridDensity::FromSamples(reference_, run.cells, 0.0), kHistogramPseudocount);
+      seconds = watch.Seconds();
+      components = histogram.cell_count();
+      const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return histogram.LogDensities(x); };
+      accuracy = GridMetrics(model, *reference_grid_);
+      accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
+    } else {
+      density = BuildWorkspaceDensity(chain, spec);
+      seconds = density->seconds;
+      components = density->mixture.size();
+      const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density->mixture.LogDensities(x); };
+      accuracy = GridMetrics(model, *reference_grid_);
+      accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
+    }
+    const bool has_fits = density && !density->fits.empty();
+    RunResult result;
+    result.values = {ToText(components), CsvNumber(seconds), density ? ToText(density->iterations) : "0",
+                     !density || density->converged ? "1" : "0", density ? density->termination : "exact",
+                     has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
+                     has_fits ? CsvNumber(density->fits.back().final_residual) : "", CsvNumber(accuracy.log_likelihood),
+                     CsvNumber(accuracy.hellinger), CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl),
+                     CsvNumber(accuracy.ise)};
+    return result;
+  }
+
+ private:
+  std::string experiment_;
+  long long reference_samples_ = 0;
+  std::uint64_t reference_seed_ = 0;
+  int grid_cells_ = 32;
+  std::vector<Chain> chains_;
+  std::vector<std::pair<size_t, DensityRun>> runs_;  // robot index, run
+  size_t reference_robot_ = static_cast<size_t>(-1);
+  Eigen::MatrixXd reference_;
+  std::optional<GridDensity> reference_grid_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunPlan> MakeDensityPlan(const ConfigNode& config, const ExperimentContext& context) {
+  return std::make_unique<DensityPlan>(config, context);
 }
 
 }  // namespace wsd

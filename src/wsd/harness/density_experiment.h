@@ -18,8 +18,8 @@
 //   em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
 //   histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}  # pseudocount 0.5, on the reference box
 //
-// rows.csv: experiment, robot, method, fitter, order, depth, beta, components, batches, samples,
-// cells, time_s, iterations, converged, termination, initial_residual, final_residual,
+// rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
+// order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination, initial_residual, final_residual,
 // log_likelihood, hellinger, total_variation, kl, ise, status, error.
 #pragma once
 
@@ -27,6 +27,7 @@
 
 namespace wsd {
 
-int RunDensityExperiment(const ConfigNode& config, const ExperimentContext& context);
+// The run list of one `density` config (see experiment.h for the RunPlan contract).
+std::unique_ptr<RunPlan> MakeDensityPlan(const ConfigNode& config, const ExperimentContext& context);
 
 }  // namespace wsd

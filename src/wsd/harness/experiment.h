@@ -1,9 +1,29 @@
-// `wsd run FILE`: an experiment or sweep from YAML. The file's `kind` picks the runner; every
-// runner validates the whole config before its first run, writes its outputs under `out_dir`,
-// records a failed run as a status and goes on, and returns the process exit code (0 all runs
-// succeeded, 1 some run failed).
+// Experiment kinds (docs/ "Runs and sweeps"): how `wsd run FILE` turns a config into runs.
+//
+// A kind implements RunPlan for ONE config (a sweep point; the engine of run_engine.h substitutes
+// the `sweep:` values and removes the `sweep` key before the kind sees it):
+//
+//   - MakePlan(config, context) parses and validates the whole config and throws InputError on bad
+//     input. It must be cheap — no fits, no sampling: the engine plans every sweep point before the
+//     first run (so bad input leaves no folder behind), and again, lazily, when it reaches a point.
+//     Put expensive shared work (a reference sample, a fitted density) in a cache of the plan,
+//     filled by the first Run that needs it.
+//   - size() runs, numbered 0 … size() − 1 in a fixed order (the run list of this config).
+//   - ParameterColumns() / Describe(i): the run's resolved parameters, as CSV values. They make the
+//     run's key (canonical JSON of the non-empty parameters plus the sweep values), so two runs of
+//     one config must differ in some parameter. Describe does no work.
+//   - ResultColumns() / Run(i, context): does run i and returns its result values (fewer than the
+//     columns leave the rest empty) and status. Throwing UnsupportedError records the run as
+//     `unsupported`, any other exception as `failed` with its message; the sweep goes on. Per-run
+//     artifacts go into context.out_dir, named after the run's parameters (use SafeFileName).
+//
+// A new kind is one RunPlan subclass and one line in ExperimentKinds() (experiment.cc); the engine
+// provides everything else — rows.csv (run, run_key, sweep.<path> columns, the kind's columns,
+// status, error), meta.json, --list, --shard, --resume, --retry-failed, --max-runs, merge and
+// progress.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,29 +34,55 @@ class ConfigNode;
 struct ExperimentContext {
   std::string name;         // the config's `name`, else its folder's name
   std::string config_path;  // the YAML file
-  std::string out_dir;      // results/<experiment>/<UTC stamp>/ unless --out was given
-  bool validate_only = false;  // validate the whole config, then stop: no folder, no run
+  std::string out_dir;      // the results folder (empty while only planning or listing)
+  bool validate_only = false;  // whole-experiment kinds: validate, then stop in PrepareOutput
 };
 
-using ExperimentRunner = int (*)(const ConfigNode& config, const ExperimentContext& context);
+struct RunResult {
+  std::vector<std::string> values;  // in ResultColumns() order; missing trailing values stay empty
+  std::string status = "ok";        // ok | failed | unsupported | a kind's own outcome
+  std::string error;
+};
+
+class RunPlan {
+ public:
+  virtual ~RunPlan() = default;
+  virtual long long size() const = 0;
+  virtual std::vector<std::string> ParameterColumns() const = 0;
+  virtual std::vector<std::string> ResultColumns() const = 0;
+  virtual std::vector<std::string> Describe(long long index) const = 0;
+  virtual RunResult Run(long long index, const ExperimentContext& context) = 0;
+};
+
+using PlanFactory = std::unique_ptr<RunPlan> (*)(const ConfigNode& config, const ExperimentContext& context);
+
+// A kind not (yet) on the run-list engine runs its whole experiment in one call: it validates the
+// whole config, calls PrepareOutput, writes its own rows.csv (CsvWriter) and returns the exit code.
+// --list, --shard and --resume are refused for such kinds.
+using WholeExperimentRunner = int (*)(const ConfigNode& config, const ExperimentContext& context);
 
 struct ExperimentKind {
   const char* kind;
-  ExperimentRunner run;
+  PlanFactory make_plan;            // run-list kinds
+  WholeExperimentRunner run_whole;  // else: whole-experiment kinds
 };
 
-// The table `wsd run` dispatches on; a new kind adds one line to it (experiment.cc).
-const std::vector<ExperimentKind>& ExperimentKinds();
-
-// Reads the file, picks the runner by `kind` and runs it with the output folder (default
-// results/<name>/<UTC stamp>, name = the config's `name` or its folder's name). With
-// `validate_only` the runner stops after validating the whole config (returns 0, writes nothing).
-int RunExperimentFile(const std::string& path, const std::string& out_dir_override, bool validate_only = false);
-
-// For runners, once the whole config is validated (so bad input leaves no folder behind): makes
-// the output folder and writes meta.json with `extra_json` (e.g. the seeds). Returns false, and
-// writes nothing, when the context is validate_only: the runner then returns 0 without running.
+// For whole-experiment kinds, once the whole config is validated: creates context.out_dir and
+// writes meta.json (with `extra_json`). With context.validate_only it throws ValidationDone
+// instead, so validation stops before anything is written.
+struct ValidationDone {};
 [[nodiscard]] bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config,
                                  const std::string& extra_json = "{}");
+
+// The table `wsd run` dispatches on.
+const std::vector<ExperimentKind>& ExperimentKinds();
+// The entry for `config`'s `kind` key; an InputError listing the valid kinds otherwise.
+const ExperimentKind& FindExperimentKind(const ConfigNode& config);
+// The experiment's name: the config's `name`, else the config file's folder name, else its stem.
+std::string ExperimentName(const ConfigNode& config, const std::string& path);
+
+// Saturating product for run counts: a × b, or kRunCountCap when that is larger.
+constexpr long long kRunCountCap = 1LL << 62;
+long long RunCountProduct(long long a, long long b);
 
 }  // namespace wsd

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <optional>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -85,133 +87,147 @@ std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed
 
 std::string JointsText(const Chain& chain) { return std::to_string(chain.dof()); }
 
+// The runs of one config: robots × orders × back-end configurations (those that take the order)
+// × repetitions, in that nesting order.
+class MomentsPlan : public RunPlan {
+ public:
+  MomentsPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
+    config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
+    const ConfigNode robots_node = config["robots"];
+    if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
+    for (size_t i = 0; i < robots_node.size(); ++i) robots_.push_back(ParseRobot(robots_node[i]));
+    const std::vector<int> orders = ParseOrders(config["orders"]);
+    if (orders.empty()) config["orders"].Fail("orders must be a non-empty list");
+    repetitions_ = config.Get("repetitions", 1);
+    if (repetitions_ < 1) config["repetitions"].Fail("must be at least 1");
+    const long long seed = config.Get("seed", 1);
+    if (seed < 0) config["seed"].Fail("must be non-negative");
+    const ConfigNode backends_node = config["backends"];
+    if (!backends_node.IsSequence() || backends_node.size() == 0) backends_node.Fail("backends must be a non-empty list");
+    for (size_t i = 0; i < backends_node.size(); ++i) {
+      for (BackendCase& item : ParseBackend(backends_node[i], static_cast<std::uint64_t>(seed))) {
+        item.selection.name = MomentBackends().Create(item.selection)->name();
+        item.random = item.selection.options.Has("seed");
+        backends_.push_back(item);
+      }
+    }
+    // The option columns are the registry's options (the seed has its own column, after repetition).
+    for (const OptionSpec& spec : MomentBackends().AllOptions())
+      if (spec.name != "seed") option_columns_.push_back(spec.name);
+    max_order_ = *std::max_element(orders.begin(), orders.end());
+    for (size_t r = 0; r < robots_.size(); ++r)
+      for (int order : orders)
+        for (size_t b = 0; b < backends_.size(); ++b)
+          if (backends_[b].orders.empty() || std::count(backends_[b].orders.begin(), backends_[b].orders.end(), order))
+            cases_.push_back({r, order, b});
+    // Every run's memory and the whole list's work, before the first run (docs/limits.md,
+    // "Resource guards").
+    double operations = 0.0;
+    for (const Case& run : cases_) {
+      const BackendCase& item = backends_[run.backend];
+      CheckMomentCost(item.selection, item.origin, robots_[run.robot].chain, run.order);
+      operations += (EstimateMomentCost(item.selection, robots_[run.robot].chain, run.order).operations +
+                     kOperationsPerRun) * static_cast<double>(repetitions_);
+    }
+    CheckResources({0.0, operations}, config.source(), repetitions_ > 1 ? "repetitions" : "backends",
+                   repetitions_ > 1 ? ToText(repetitions_) : ToText(backends_.size()) + " cases",
+                   "the whole sweep of " + ToText(robots_.size()) + " robots x " + ToText(orders.size()) + " orders x " +
+                       ToText(backends_.size()) + " back-end cases x " + ToText(repetitions_) + " repetitions");
+  }
+
+  long long size() const override { return RunCountProduct(static_cast<long long>(cases_.size()), repetitions_); }
+
+  std::vector<std::string> ParameterColumns() const override {
+    std::vector<std::string> columns = {"experiment", "robot", "joints", "order", "backend"};
+    columns.insert(columns.end(), option_columns_.begin(), option_columns_.end());
+    columns.insert(columns.end(), {"repetition", "seed"});
+    return columns;
+  }
+
+  std::vector<std::string> ResultColumns() const override {
+    std::vector<std::string> columns = {"evaluations", "time_s", "exact_time_s"};
+    for (int d = 1; d <= max_order_; ++d) columns.push_back("err_" + std::to_string(d));
+    columns.push_back("max_abs_z");
+    return columns;
+  }
+
+  std::vector<std::string> Describe(long long index) const override {
+    const Case& run = cases_[static_cast<size_t>(index / repetitions_)];
+    const Selection selection = RunSelection(run, index % repetitions_);
+    std::vector<std::string> row = {experiment_, robots_[run.robot].label, JointsText(robots_[run.robot].chain),
+                                    std::to_string(run.order), selection.name};
+    for (const std::string& column : option_columns_) row.push_back(selection.options.Format(column));
+    row.insert(row.end(), {std::to_string(index % repetitions_), selection.options.Format("seed")});
+    return row;
+  }
+
+  RunResult Run(long long index, const ExperimentContext&) override {
+    const Case& run = cases_[static_cast<size_t>(index / repetitions_)];
+    const BackendCase& item = backends_[run.backend];
+    const RobotCase& robot = robots_[run.robot];
+    if (reference_robot_ != run.robot || reference_order_ != run.order) {  // runs come robot-, then order-major
+      Stopwatch exact_clock;
+      reference_.emplace(exact_->Compute(robot.chain, run.order).moments);
+      exact_time_ = exact_clock.Seconds();
+      reference_robot_ = run.robot;
+      reference_order_ = run.order;
+    }
+    const auto backend = MomentBackends().Create(RunSelection(run, index % repetitions_));
+    Stopwatch clock;
+    const MomentResult result = [&] {
+      try {
+        return backend->Compute(robot.chain, run.order);
+      } catch (const InputError& error) {
+        RethrowLocated(error, item.origin);
+      }
+    }();
+    const double seconds = clock.Seconds();
+    const std::vector<double> errors = MaxRelativeErrorPerOrder(result.moments, *reference_);
+    double max_z = 0.0;
+    for (int i = 1; i < reference_->size(); ++i) {
+      const double se = result.moments.standard_errors()[i];
+      if (se > 0.0) max_z = std::max(max_z, std::fabs(result.moments.values()[i] - reference_->values()[i]) / se);
+    }
+    RunResult outcome;
+    outcome.values = {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time_)};
+    for (int d = 1; d <= max_order_; ++d) outcome.values.push_back(d <= run.order ? CsvNumber(errors[d - 1]) : "");
+    outcome.values.push_back(item.random ? CsvNumber(max_z) : "");
+    return outcome;
+  }
+
+ private:
+  struct Case {
+    size_t robot;
+    int order;
+    size_t backend;
+  };
+  // The back end of a case at one repetition: random back ends take seed + repetition.
+  Selection RunSelection(const Case& run, long long repetition) const {
+    Selection selection = backends_[run.backend].selection;
+    if (backends_[run.backend].random) {
+      const auto base = static_cast<std::uint64_t>(selection.options.Int("seed"));
+      selection.options.Set("seed", static_cast<long long>(base + static_cast<std::uint64_t>(repetition)));
+    }
+    return selection;
+  }
+  std::string experiment_;
+  std::vector<RobotCase> robots_;
+  std::vector<BackendCase> backends_;
+  std::vector<Case> cases_;
+  std::vector<std::string> option_columns_;
+  long long repetitions_ = 1;
+  int max_order_ = 0;
+  const std::unique_ptr<MomentBackend> exact_ = MomentBackend::Create("exact");
+  size_t reference_robot_ = static_cast<size_t>(-1);
+  int reference_order_ = -1;
+  std::optional<MomentSet> reference_;
+  double exact_time_ = 0.0;
+};
+
 }  // namespace
 
-int RunMomentsExperiment(const ConfigNode& config, const ExperimentContext& context) {
-  config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
-  const std::string& experiment = context.name;
-
-  // Validate everything before the first run.
-  std::vector<RobotCase> robots;
-  const ConfigNode robots_node = config["robots"];
-  if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
-  for (size_t i = 0; i < robots_node.size(); ++i) robots.push_back(ParseRobot(robots_node[i]));
-  const std::vector<int> orders = ParseOrders(config["orders"]);
-  if (orders.empty()) config["orders"].Fail("orders must be a non-empty list");
-  const long long repetitions = config.Get("repetitions", 1);
-  if (repetitions < 1) config["repetitions"].Fail("must be at least 1");
-  const long long seed = config.Get("seed", 1);
-  if (seed < 0) config["seed"].Fail("must be non-negative");
-  std::vector<BackendCase> backends;
-  const ConfigNode backends_node = config["backends"];
-  if (!backends_node.IsSequence() || backends_node.size() == 0) backends_node.Fail("backends must be a non-empty list");
-  for (size_t i = 0; i < backends_node.size(); ++i) {
-    for (BackendCase& item : ParseBackend(backends_node[i], static_cast<std::uint64_t>(seed))) {
-      item.selection.name = MomentBackends().Create(item.selection)->name();
-      item.random = item.selection.options.Has("seed");
-      backends.push_back(item);
-    }
-  }
-  const int max_order = *std::max_element(orders.begin(), orders.end());
-  // Every run's memory and the whole sweep's work, before the first run (docs/limits.md,
-  // "Resource guards")..
-  double operations = 0.0;
-  for (const RobotCase& robot : robots)
-    for (int order : orders)
-      for (const BackendCase& item : backends) {
-        if (!item.orders.empty() && !std::count(item.orders.begin(), item.orders.end(), order)) continue;
-        CheckMomentCost(item.selection, item.origin, robot.chain, order);
-        operations += (EstimateMomentCost(item.selection, robot.chain, order).operations + kOperationsPerRun) *
-                      static_cast<double>(repetitions);
-      }
-  CheckResources({0.0, operations}, config.source(), repetitions > 1 ? "repetitions" : "backends",
-                 repetitions > 1 ? ToText(repetitions) : ToText(backends.size()) + " cases",
-                 "the whole sweep of " + ToText(robots.size()) + " robots x " + ToText(orders.size()) + " orders x " +
-                     ToText(backends.size()) + " back-end cases x " + ToText(repetitions) + " repetitions");
-
-  if (!PrepareOutput(context, config, "{\"seed\": " + std::to_string(seed) + "}")) return 0;
-  // The option columns are the registry's options (the seed has its own column, after repetition).
-  std::vector<std::string> option_columns;
-  for (const OptionSpec& spec : MomentBackends().AllOptions())
-    if (spec.name != "seed") option_columns.push_back(spec.name);
-  std::vector<std::string> columns = {"experiment", "robot", "joints", "order", "backend"};
-  columns.insert(columns.end(), option_columns.begin(), option_columns.end());
-  columns.insert(columns.end(), {"repetition", "seed", "evaluations", "time_s", "exact_time_s"});
-  for (int d = 1; d <= max_order; ++d) columns.push_back("err_" + std::to_string(d));
-  columns.insert(columns.end(), {"max_abs_z", "status", "error"});
-  CsvWriter rows(context.out_dir + "/rows.csv", columns);
-
-  long long total = 0, done = 0;
-  for (size_t r = 0; r < robots.size(); ++r)
-    for (int order : orders)
-      for (const BackendCase& item : backends)
-        if (item.orders.empty() || std::count(item.orders.begin(), item.orders.end(), order)) total += repetitions;
-
-  const auto exact = MomentBackend::Create("exact");
-  int failures = 0, unsupported_runs = 0;
-  for (const RobotCase& robot : robots) {
-    for (int order : orders) {
-      Stopwatch exact_clock;
-      const MomentSet reference = exact->Compute(robot.chain, order).moments;
-      const double exact_time = exact_clock.Seconds();
-      for (const BackendCase& item : backends) {
-        if (!item.orders.empty() && !std::count(item.orders.begin(), item.orders.end(), order)) continue;
-        for (long long repetition = 0; repetition < repetitions; ++repetition) {
-          Selection selection = item.selection;
-          if (item.random) {
-            const auto base = static_cast<std::uint64_t>(selection.options.Int("seed"));
-            selection.options.Set("seed", static_cast<long long>(base + static_cast<std::uint64_t>(repetition)));
-          }
-          const OptionValues& options = selection.options;
-          std::vector<std::string> row = {experiment, robot.label, JointsText(robot.chain), std::to_string(order),
-                                          selection.name};
-          for (const std::string& column : option_columns) row.push_back(options.Format(column));
-          row.insert(row.end(), {std::to_string(repetition), options.Format("seed")});
-          std::string status = "ok", error;
-          try {
-            const auto backend = MomentBackends().Create(selection);
-            Stopwatch clock;
-            const MomentResult result = [&] {
-              try {
-                return backend->Compute(robot.chain, order);
-              } catch (const InputError& error) {
-                RethrowLocated(error, item.origin);
-              }
-            }();
-            const double seconds = clock.Seconds();
-            const std::vector<double> errors = MaxRelativeErrorPerOrder(result.moments, reference);
-            double max_z = 0.0;
-            for (int i = 1; i < reference.size(); ++i) {
-              const double se = result.moments.standard_errors()[i];
-              if (se > 0.0) max_z = std::max(max_z, std::fabs(result.moments.values()[i] - reference.values()[i]) / se);
-            }
-            row.insert(row.end(), {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time)});
-            for (int d = 1; d <= max_order; ++d) row.push_back(d <= order ? CsvNumber(errors[d - 1]) : "");
-            row.push_back(item.random ? CsvNumber(max_z) : "");
-          } catch (const UnsupportedError& unsupported) {  // the back end cannot serve this chain
-            status = "unsupported";
-            error = unsupported.what();
-            ++unsupported_runs;
-            row.resize(columns.size() - 2);
-          } catch (const std::exception& failure) {
-            status = "failed";
-            error = failure.what();
-            ++failures;
-            row.resize(columns.size() - 2);
-          }
-          row.push_back(status);
-          row.push_back(error);
-          rows.Row(row);
-          std::fprintf(stderr, "[%lld/%lld] %s order %d %s%s: %s\n", ++done, total, robot.label.c_str(), order,
-                       selection.name.c_str(), item.random ? (" N=" + options.Format("samples")).c_str() : "",
-                       status.c_str());
-        }
-      }
-    }
-  }
-  std::fprintf(stderr, "wrote %s/rows.csv (%lld runs, %d failed, %d unsupported)\n", context.out_dir.c_str(), done,
-               failures, unsupported_runs);
-  return failures ? 1 : 0;
+std::unique_ptr<RunPlan> MakeMomentsPlan(const ConfigNode& config, const ExperimentContext& context) {
+  return std::make_unique<MomentsPlan>(config, context);
 }
 
 }  // namespace wsd

@@ -6,13 +6,30 @@
 #include "wsd/planning/plan_experiment.h"
 
 namespace wsd {
+namespace {
 
-int RunPlanKind(const ConfigNode& config, const ExperimentContext& context) {
-  const PlanExperiment experiment = PlanExperiment::FromConfig(config);
-  std::string seeds;
-  for (const auto seed : experiment.seeds) seeds += (seeds.empty() ? "" : ", ") + std::to_string(seed);
-  if (!PrepareOutput(context, config, "{\"seeds\": [" + seeds + "]}")) return 0;
-  return RunPlanExperiment(experiment, context.out_dir);
+class PlanKindPlan : public RunPlan {
+ public:
+  PlanKindPlan(const ConfigNode& config, const ExperimentContext& context)
+      : experiment_(PlanExperiment::FromConfig(config)), name_(context.name) {}
+  long long size() const override { return 1; }
+  std::vector<std::string> ParameterColumns() const override { return {"experiment"}; }
+  std::vector<std::string> ResultColumns() const override { return {}; }
+  std::vector<std::string> Describe(long long) const override { return {name_}; }
+  RunResult Run(long long, const ExperimentContext& context) override {
+    RunPlanExperiment(experiment_, context.out_dir);
+    return {};
+  }
+
+ private:
+  PlanExperiment experiment_;
+  std::string name_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context) {
+  return std::make_unique<PlanKindPlan>(config, context);
 }
 
 }  // namespace wsd

@@ -1,38 +1,35 @@
 #include "wsd/harness/records.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <thread>
 
 #include "wsd/core/build_info.h"
 #include "wsd/core/config_node.h"
-#include "wsd/core/errors.h"
-#include "wsd/core/files.h"
 #include "wsd/core/parallel.h"
 
 namespace wsd {
 
 CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
-    : out_(path), columns_(columns.size()) {
-  if (!out_) throw InputError(path, "", "", "cannot write file");
-  Row(columns);
+    : file_(path, true), columns_(columns.size()) {
+  file_.Append(CsvLine(columns));
 }
 
-void CsvWriter::Row(const std::vector<std::string>& values) {
-  WSD_CHECK(values.size() <= columns_, "more values than columns");
-  for (size_t i = 0; i < columns_; ++i) {
-    if (i) out_ << ',';
-    if (i < values.size()) out_ << CsvField(values[i]);
-  }
-  out_ << '\n';
-  out_.flush();
+void CsvWriter::Row(std::vector<std::string> values) {
+  values.resize(columns_);
+  file_.Append(CsvLine(values));
 }
 
 std::string CsvField(const std::string& text) {
-  if (text.find_first_of(",\"\n") == std::string::npos) return text;
+  bool quote = false;
+  std::string field;
+  field.reserve(text.size());
+  for (char c : text) {
+    if (c == ',' || c == '"') quote = true;
+    field += static_cast<unsigned char>(c) < 0x20 || c == 0x7f ? ' ' : c;
+  }
+  if (!quote) return field;
   std::string quoted = "\"";
-  for (char c : text) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  for (char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
 }
 
@@ -42,19 +39,55 @@ std::string CsvNumber(double value) {
   return text;
 }
 
-void WriteMetaJson(const std::string& out_dir, const ConfigNode& config, const std::string& extra_json) {
+std::string CsvLine(const std::vector<std::string>& fields) {
+  std::string line;
+  for (size_t i = 0; i < fields.size(); ++i) {
+    if (i) line += ',';
+    line += CsvField(fields[i]);
+  }
+  line += '\n';
+  return line;
+}
+
+std::vector<std::string> ParseCsvLine(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        fields.back() += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        fields.back() += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.emplace_back();
+    } else {
+      fields.back() += c;
+    }
+  }
+  return fields;
+}
+
+nlohmann::json BuildJson() {
+  return {{"git_commit", GitCommit()}, {"build_type", BuildType()}, {"compiler", CompilerName()}};
+}
+
+nlohmann::json MetaJson(const ConfigNode& config) {
   nlohmann::json meta;
-  meta["git_commit"] = GitCommit();
-  meta["build_type"] = BuildType();
-  meta["compiler"] = CompilerName();
+  meta["build"] = BuildJson();
   meta["cpu"] = CpuModel();
   meta["hardware_threads"] = std::thread::hardware_concurrency();
   meta["worker_threads"] = WorkerCount();
   meta["date_utc"] = UtcIsoTime();
   meta["config_file"] = config.source();
   meta["config"] = nlohmann::json::parse(config.ToJson());
-  meta["extra"] = nlohmann::json::parse(extra_json);
-  WriteFileAtomically(out_dir + "/meta.json", meta.dump(2) + "\n");
+  return meta;
 }
 
 }  // namespace wsd
