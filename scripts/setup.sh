@@ -10,8 +10,8 @@ packages=(build-essential cmake ninja-build ccache pkg-config git
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libceres-dev libnlopt-cxx-dev libompl-dev libgtest-dev libbenchmark-dev
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
-  python3-matplotlib python3-numpy python3-scipy valgrind
-  clang libclang-rt-14-dev)  # clang and its libFuzzer runtime: scripts/fuzz.sh
+  python3-matplotlib python3-numpy python3-scipy valgrind parallel
+  clang libclang-rt-14-dev)  # clang and its libFuzzer runtime: scripts/fuzz.sh; parallel: scripts/sweep-parallel.sh
 
 missing=()
 for package in "${packages[@]}"; do

@@ -105,7 +105,7 @@ backends: [exact, {name: monte-carlo, samples: [1000, 2000]}]
   std::ifstream in(out + "/rows.csv");
   std::string header;
   std::getline(in, header);
-  EXPECT_EQ(header.rfind("experiment,robot,joints,order,backend", 0), 0u);
+  EXPECT_EQ(header.rfind("run,run_key,experiment,robot,joints,order,backend", 0), 0u);
   int rows = 0;
   for (std::string line; std::getline(in, line);) {
     ++rows;

@@ -206,7 +206,7 @@ ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& v
   YAML::Node parent = root;
   std::string last_key;
   long long last_index = -1;
-  auto unknown = [&](const std::string& why) -> void { throw InputError(source_, error_key, key_path, why); };
+  auto unknown = [&](const std::string& why) -> void { throw InputError(source_, error_key, "", why); };
   auto descend = [&]() {
     if (last_index >= 0) {
       if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size()) unknown("unknown key path (no such list element)");

@@ -128,7 +128,13 @@ void CheckStdout() {
 }
 
 std::string SafeFileName(const std::string& name, const std::string& source, const std::string& key) {
-  const std::string shown = name.size() > 40 ? name.substr(0, 40) + "..." : name;
+  std::string shown;  // the value as shown in the message: cut, control characters escaped
+  for (char c : name.substr(0, 40)) {
+    char escaped[8];
+    std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+    shown += static_cast<unsigned char>(c) < 0x20 ? std::string(escaped) : std::string(1, c);
+  }
+  if (name.size() > 40) shown += "...";
   if (name.size() > kMaxFileNameLength)
     throw InputError(source, key, shown,
                      "is longer than " + std::to_string(kMaxFileNameLength) + " characters, too long for a file name");
@@ -144,6 +150,9 @@ std::string SafeFileName(const std::string& name, const std::string& source, con
 AppendFile::AppendFile(const std::string& path, bool create) : path_(path) {
   fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | (create ? O_CREAT | O_EXCL : 0), 0644);
   if (fd_ < 0) throw IoError(path, "cannot open for appending: " + ErrnoText());
+  struct stat info;
+  if (::fstat(fd_, &info) != 0) throw IoError(path, "cannot read its size: " + ErrnoText());
+  size_ = info.st_size;
   last_sync_ = MonotonicSeconds();
 }
 
@@ -158,7 +167,12 @@ void AppendFile::Append(const std::string& record) {
     WriteAll(fd_, record.data(), record.size() / 2);
     std::raise(SIGKILL);
   }
-  if (!WriteAll(fd_, record.data(), record.size())) throw IoError(path_, "writing failed: " + ErrnoText());
+  if (!WriteAll(fd_, record.data(), record.size())) {
+    const std::string reason = ErrnoText();
+    if (::ftruncate(fd_, size_) != 0) throw IoError(path_, "writing failed: " + reason + "; the last line is torn");
+    throw IoError(path_, "writing failed: " + reason);
+  }
+  size_ += static_cast<off_t>(record.size());
   if (MonotonicSeconds() - last_sync_ >= kSyncInterval) Sync();
 }
 

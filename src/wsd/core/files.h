@@ -10,6 +10,8 @@
 // anything else (FIFO, device, socket, a link to one) is refused.
 #pragma once
 
+#include <sys/types.h>
+
 #include <stdexcept>
 #include <string>
 
@@ -51,7 +53,8 @@ std::string SafeFileName(const std::string& name, const std::string& source, con
 
 // A file opened for appending whole records (rows.csv). Each Append is one write(2) of the whole
 // record (retried on a short write, every return checked), so a process killed at any instant
-// leaves only whole records plus at most one torn tail that a reader can drop. Records are
+// leaves only whole records plus at most one torn tail that a reader can drop; a failed write (full
+// disk) is truncated back to the last whole record before the IoError is thrown. Records are
 // flushed to the kernel at once (SIGKILL loses nothing appended) and made durable with fdatasync
 // at most kSyncInterval seconds apart and at Close, so a power failure loses at most that window
 // (an fdatasync per record costs ~5 ms on an ext4 virtual disk).
@@ -73,6 +76,7 @@ class AppendFile {
   void Sync();
   std::string path_;
   int fd_ = -1;
+  off_t size_ = 0;  // bytes of whole records: a failed Append truncates back to it
   double last_sync_ = 0.0;
 };
 

@@ -137,7 +137,8 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
   for (const std::string& dir : shard_dirs) {
     for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
       const std::string file = entry.path().filename().string();
-      if (file == "rows.csv" || file == "meta.json" || !entry.is_regular_file()) continue;
+      const bool leftover = file.find(".tmp.") != std::string::npos;  // of an atomic write killed midway
+      if (file == "rows.csv" || file == "meta.json" || leftover || !entry.is_regular_file()) continue;
       const std::string content = ReadFile(entry.path().string(), "DIR");
       const auto [found, inserted] = artifacts.emplace(file, content);
       if (!inserted && found->second != content)

@@ -56,6 +56,10 @@ Recorded ReadForResume(const std::string& dir, const std::string& hash, const Ru
   if (ShardText(meta) != shard)
     throw InputError(meta_path, "shard", ShardText(meta), "the folder holds another shard than --shard " + shard);
   const std::string rows_path = dir + "/rows.csv";
+  if (!fs::exists(rows_path)) {  // killed between meta.json and the header
+    WriteFileAtomically(rows_path, CsvLine(header));
+    return {};
+  }
   std::string text = ReadFile(rows_path, "--resume");
   const size_t end = text.rfind('\n');
   const size_t kept = end == std::string::npos ? 0 : end + 1;

@@ -1,0 +1,317 @@
+// The sweep engine through the real `wsd` binary: run lists and sweep axes, crash safety and
+// resume (SIGKILL at random instants and inside a row write), shards and merge, progress on stderr.
+// The reference for every interrupted or sharded run is the same sweep run in one go: rows must
+// agree in every column except timings (columns ending in "time_s").
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "cli_harness.h"
+
+namespace {
+
+using wsd::cli_test::CliFixture;
+using wsd::cli_test::ExpectOneLineError;
+using wsd::cli_test::Outcome;
+
+namespace fs = std::filesystem;
+
+// Runs a shell command line; stdout, and stderr too when merged.
+Outcome Shell(const std::string& command, bool merge_stderr = true) {
+  FILE* pipe = popen((command + (merge_stderr ? " 2>&1" : "")).c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+}
+
+std::string Wsd() { return WSD_BINARY; }
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A CSV record split into fields (quoted fields hold commas; quotes doubled).
+std::vector<std::string> Fields(const std::string& line) {
+  std::vector<std::string> fields(1);
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    if (quoted && line[i] == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+      fields.back() += '"';
+      ++i;
+    } else if (line[i] == '"') {
+      quoted = !quoted;
+    } else if (line[i] == ',' && !quoted) {
+      fields.emplace_back();
+    } else {
+      fields.back() += line[i];
+    }
+  }
+  return fields;
+}
+
+// rows.csv with the timing columns blanked: the comparable content of a results folder.
+std::vector<std::string> RowsWithoutTimings(const std::string& dir) {
+  std::ifstream in(dir + "/rows.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  std::vector<std::string> lines = Lines(text.str());
+  if (lines.empty()) return lines;
+  const std::vector<std::string> header = Fields(lines[0]);
+  std::vector<std::string> rows;
+  for (const std::string& line : lines) {
+    std::vector<std::string> fields = Fields(line);
+    std::string joined;
+    for (size_t i = 0; i < fields.size(); ++i) {
+      const std::string& column = i < header.size() ? header[i] : "";
+      const bool timing = column.size() >= 6 && column.compare(column.size() - 6, 6, "time_s") == 0;
+      joined += (i ? "|" : "") + ((timing && &line != &lines[0]) ? std::string("T") : fields[i]);
+    }
+    rows.push_back(joined);
+  }
+  return rows;
+}
+
+nlohmann::json Meta(const std::string& dir) {
+  std::ifstream in(dir + "/meta.json");
+  return nlohmann::json::parse(in);
+}
+
+// 24 Monte Carlo and exact runs over planar chains: deterministic given the seeds, fast.
+const char* kSweep =
+    "kind: moments\nname: tiny\nrobots: [planar-2]\norders: [2]\n"
+    "backends: [exact, {name: monte-carlo, samples: [2000, 4000]}]\nrepetitions: 2\nseed: 5\n"
+    "sweep:\n  robots[0]: [planar-2, planar-3]\n  orders: [[2], [3]]\n";
+
+class SweepCliTest : public CliFixture {
+ protected:
+  SweepCliTest() : CliFixture("wsd_sweep_") {}
+  void SetUp() override {
+    CliFixture::SetUp();
+    config_ = Write("sweep.yaml", kSweep);
+    reference_ = (dir_ / "reference").string();
+    const Outcome outcome = Shell(Wsd() + " run " + config_ + " --out " + reference_);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  }
+  std::string Out(const std::string& name) const { return (dir_ / name).string(); }
+  std::string config_, reference_;
+};
+
+TEST_F(SweepCliTest, ListShowsEveryRunInOrderWithItsKeyAndTheCount) {
+  const Outcome listed = Shell(Wsd() + " run " + config_ + " --list", false);
+  ASSERT_EQ(listed.exit_code, 0);
+  const std::vector<std::string> lines = Lines(listed.output);
+  ASSERT_EQ(lines.size(), 25u);  // 2 robots × 2 orders × (1 exact + 2 monte-carlo) × 2 repetitions
+  EXPECT_EQ(lines.back(), "# 24 runs");
+  // Robot outermost (first axis), then order, then the kind's own list (back end, repetition).
+  const std::vector<std::pair<std::string, std::string>> expected_blocks = {
+      {"planar-2", "2"}, {"planar-2", "3"}, {"planar-3", "2"}, {"planar-3", "3"}};
+  for (size_t i = 0; i < 24; ++i) {
+    EXPECT_EQ(lines[i].substr(0, lines[i].find('\t')), std::to_string(i));
+    const nlohmann::json key = nlohmann::json::parse(lines[i].substr(lines[i].find('\t') + 1));
+    EXPECT_EQ(key["run"]["robot"], expected_blocks[i / 6].first) << lines[i];
+    EXPECT_EQ(key["run"]["order"], expected_blocks[i / 6].second) << lines[i];
+    EXPECT_EQ(key["run"]["joints"], expected_blocks[i / 6].first.substr(7)) << lines[i];
+    EXPECT_EQ(key["sweep"]["robots[0]"], expected_blocks[i / 6].first);
+    EXPECT_EQ(key["run"]["backend"], i % 6 < 2 ? "exact" : "monte-carlo");
+  }
+  // Every key differs.
+  std::set<std::string> keys;
+  for (size_t i = 0; i < 24; ++i) keys.insert(lines[i].substr(lines[i].find('\t') + 1));
+  EXPECT_EQ(keys.size(), 24u);
+  // The rows of the run carry the same keys.
+  std::ifstream in(reference_ + "/rows.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> rows = Lines(text.str());
+  ASSERT_EQ(rows.size(), 25u);
+  for (size_t i = 0; i < 24; ++i) EXPECT_EQ(Fields(rows[i + 1])[1], lines[i].substr(lines[i].find('\t') + 1));
+}
+
+TEST_F(SweepCliTest, ZipGroupVariesItsAxesTogether) {
+  const std::string config = Write("zip.yaml",
+                                   "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\nrepetitions: 1\n"
+                                   "sweep:\n  zip:\n    robots[0]: [planar-2, planar-5, planar-9]\n"
+                                   "    orders: [[2], [4], [6]]\n  repetitions: [1, 2]\n");
+  const Outcome listed = Shell(Wsd() + " run " + config + " --list", false);
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  const std::vector<std::string> lines = Lines(listed.output);
+  ASSERT_EQ(lines.size(), 10u);  // 3 zipped points × (1 + 2 repetitions)
+  const std::vector<std::pair<std::string, std::string>> expected = {{"2", "2"}, {"2", "2"}, {"2", "2"},
+                                                                     {"5", "4"}, {"5", "4"}, {"5", "4"},
+                                                                     {"9", "6"}, {"9", "6"}, {"9", "6"}};
+  for (size_t i = 0; i < 9; ++i) {
+    const nlohmann::json key = nlohmann::json::parse(lines[i].substr(lines[i].find('\t') + 1));
+    EXPECT_EQ(key["run"]["joints"], expected[i].first);
+    EXPECT_EQ(key["run"]["order"], expected[i].second);
+  }
+}
+
+TEST_F(SweepCliTest, BadAxesAreOneLineErrorsNamingTheKeyAndLeaveNoFolder) {
+  const std::string base = "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases = {
+      {"sweep:\n  ordres: [[2]]", {"sweep.ordres", "unknown key path"}},
+      {"sweep:\n  robots[3]: [planar-2]", {"sweep.robots[3]", "unknown key path"}},
+      {"sweep:\n  orders: []", {"sweep.orders", "non-empty list"}},
+      {"sweep:\n  orders: 4", {"sweep.orders", "non-empty list"}},
+      {"sweep:\n  zip:\n    orders: [[2], [3]]\n    robots[0]: [planar-2]", {"sweep.robots[0]", "one length"}},
+      {"sweep:\n  orders: [[2], [13]]", {"orders", "13", "sweep point", "sweep.orders"}},
+      {"sweep:\n  robots[0]: [planar-2, planar-99999]", {"planar-99999", "sweep.robots[0]"}},
+  };
+  for (const auto& [sweep, fragments] : cases) {
+    const std::string config = Write("bad.yaml", base + sweep + "\n");
+    ExpectBadInput("run " + config + " --out " + Out("bad"), fragments);
+    EXPECT_FALSE(fs::exists(Out("bad"))) << sweep;
+  }
+}
+
+TEST_F(SweepCliTest, RunCountLimitRefusedBeforeRunningUnlessRaised) {
+  ExpectBadInput("run " + config_ + " --max-runs 23 --out " + Out("limited"), {"24", "--max-runs", "23"});
+  EXPECT_FALSE(fs::exists(Out("limited")));
+  EXPECT_EQ(Shell(Wsd() + " run " + config_ + " --max-runs 24 --out " + Out("limited")).exit_code, 0);
+  // A run count beyond 64-bit range is refused, not overflowed.
+  const std::string huge = Write("huge.yaml", "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n"
+                                              "repetitions: 9000000000000000000\n"
+                                              "sweep: {orders: [[2], [3], [4]]}\n");
+  ExpectBadInput("run " + huge + " --out " + Out("huge"), {"--max-runs"});
+  EXPECT_FALSE(fs::exists(Out("huge")));
+}
+
+TEST_F(SweepCliTest, KilledInsideARowWriteThenResumedGivesTheUninterruptedRows) {
+  const std::vector<std::string> expected = RowsWithoutTimings(reference_);
+  for (int record : {1, 2, 9, 25}) {  // 1: the header itself; 25: the last row
+    const std::string out = Out("torn" + std::to_string(record));
+    const Outcome killed =
+        Shell("WSD_TEST_TEAR_RECORD=" + std::to_string(record) + " " + Wsd() + " run " + config_ + " --out " + out);
+    EXPECT_EQ(killed.exit_code, 128 + SIGKILL) << killed.output;
+    EXPECT_FALSE(Meta(out)["complete"].get<bool>());
+    const Outcome resumed = Shell(Wsd() + " run " + config_ + " --resume " + out);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    EXPECT_EQ(RowsWithoutTimings(out), expected) << "torn record " << record;
+    EXPECT_TRUE(Meta(out)["complete"].get<bool>());
+  }
+}
+
+TEST_F(SweepCliTest, KilledAtRandomInstantsThenResumedGivesTheUninterruptedRows) {
+  // Slower runs (10^5 samples each) so that the kills land inside the sweep.
+  const std::string config =
+      Write("slow.yaml", std::string(kSweep).replace(std::string(kSweep).find("2000, 4000"), 10, "100000, 200000"));
+  const std::string whole = Out("whole");
+  ASSERT_EQ(Shell(Wsd() + " run " + config + " --out " + whole).exit_code, 0);
+  const std::vector<std::string> expected = RowsWithoutTimings(whole);
+  std::mt19937 random(12345);
+  for (int attempt = 0; attempt < 6; ++attempt) {
+    const std::string out = Out("killed" + std::to_string(attempt));
+    std::string mode = "--out";
+    for (int kill = 0; kill < 3; ++kill) {  // killed up to three times, resumed after each
+      const pid_t child = fork();
+      if (child == 0) {
+        const std::string out_arg = out;
+        execl(WSD_BINARY, WSD_BINARY, "run", config.c_str(), mode.c_str(), out_arg.c_str(), static_cast<char*>(nullptr));
+        _exit(127);
+      }
+      usleep(std::uniform_int_distribution<int>(0, 40000)(random));
+      ::kill(child, SIGKILL);
+      int status = 0;
+      waitpid(child, &status, 0);
+      if (fs::exists(out + "/meta.json")) {
+        mode = "--resume";
+      } else {
+        fs::remove_all(out);  // killed before anything was recorded: start afresh
+      }
+    }
+    const Outcome finished = Shell(Wsd() + " run " + config + " " + mode + " " + out);
+    ASSERT_EQ(finished.exit_code, 0) << finished.output;
+    EXPECT_EQ(RowsWithoutTimings(out), expected) << "attempt " << attempt;
+  }
+}
+
+TEST_F(SweepCliTest, TornLastLineIsDroppedAndRerun) {
+  const std::string out = Out("torn");
+  fs::create_directories(out);
+  fs::copy(reference_, out, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const std::string rows = out + "/rows.csv";
+  const auto size = fs::file_size(rows);
+  fs::resize_file(rows, size - 30);  // cut inside the last row
+  const Outcome resumed = Shell(Wsd() + " run " + config_ + " --resume " + out);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("1 run now"), std::string::npos) << resumed.output;
+  EXPECT_EQ(RowsWithoutTimings(out), RowsWithoutTimings(reference_));
+}
+
+TEST_F(SweepCliTest, ResumeWithAChangedConfigIsRefusedOnOneLine) {
+  const std::string changed = Write("changed.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
+  const Outcome outcome = Shell(Wsd() + " run " + changed + " --resume " + reference_);
+  ExpectOneLineError(outcome, {"meta.json", "config_hash", "different config"});
+  EXPECT_EQ(RowsWithoutTimings(reference_).size(), 25u);
+}
+
+TEST_F(SweepCliTest, ThreeShardsMergedEqualTheUnshardedRows) {
+  std::string shards;
+  for (int k = 0; k < 3; ++k) {
+    const std::string out = Out("shard" + std::to_string(k));
+    const Outcome outcome = Shell(Wsd() + " run " + config_ + " --shard " + std::to_string(k) + "/3 --out " + out);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    EXPECT_EQ(RowsWithoutTimings(out).size(), 9u);  // header + 8 of 24 runs
+    shards += " " + out;
+  }
+  const std::string merged = Out("merged");
+  const Outcome outcome = Shell(Wsd() + " merge " + merged + shards);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_EQ(RowsWithoutTimings(merged), RowsWithoutTimings(reference_));
+  const nlohmann::json meta = Meta(merged);
+  EXPECT_EQ(meta["config_hash"], Meta(reference_)["config_hash"]);
+  EXPECT_EQ(meta["merged_from"].size(), 3u);
+  EXPECT_TRUE(meta["complete"].get<bool>());
+
+  // A missing shard: the runs of shard 2 (i mod 3 = 2) are listed; nothing is written.
+  const Outcome missing = Shell(Wsd() + " merge " + Out("m2") + " " + Out("shard0") + " " + Out("shard1"));
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_NE(missing.output.find("missing runs 2, 5, 8, 11, 14, 17, 20, 23"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(Out("m2")));
+  // A doubled shard.
+  const Outcome doubled = Shell(Wsd() + " merge " + Out("m3") + shards + " " + Out("shard1"));
+  EXPECT_EQ(doubled.exit_code, 1);
+  EXPECT_NE(doubled.output.find("recorded twice 1, 4, 7, 10, 13, 16, 19, 22"), std::string::npos) << doubled.output;
+  EXPECT_FALSE(fs::exists(Out("m3")));
+}
+
+TEST_F(SweepCliTest, ShardsOfDifferentConfigsAreRefused) {
+  const std::string other = Write("other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
+  ASSERT_EQ(Shell(Wsd() + " run " + config_ + " --shard 0/2 --out " + Out("a")).exit_code, 0);
+  ASSERT_EQ(Shell(Wsd() + " run " + other + " --shard 1/2 --out " + Out("b")).exit_code, 0);
+  const Outcome outcome = Shell(Wsd() + " merge " + Out("ab") + " " + Out("a") + " " + Out("b"));
+  ExpectOneLineError(outcome, {"config_hash", "different configs"});
+  EXPECT_FALSE(fs::exists(Out("ab")));
+}
+
+TEST_F(SweepCliTest, BadShardFlagsAreRefused) {
+  for (const char* shard : {"3/3", "1", "a/2", "-1/2", "0/0"})
+    ExpectBadInput("run " + config_ + " --shard " + shard + " --out " + Out("x"), {"--shard", shard});
+}
+
+TEST_F(SweepCliTest, ProgressGoesToStderrOnly) {
+  const Outcome stdout_only = Shell(Wsd() + " run " + config_ + " --out " + Out("p1") + " 2>/dev/null", false);
+  EXPECT_EQ(stdout_only.exit_code, 0);
+  EXPECT_EQ(stdout_only.output, "");
+  const Outcome stderr_only = Shell(Wsd() + " run " + config_ + " --out " + Out("p2") + " 2>&1 >/dev/null", false);
+  EXPECT_NE(stderr_only.output.find("tiny: 24/24 runs, 0 failed"), std::string::npos) << stderr_only.output;
+}
+
+}  // namespace
