@@ -1,4 +1,4 @@
-// Experiment kinds (docs/ "Runs and sweeps"): how `wsd run FILE` turns a config into runs.
+// Experiment kinds (docs/formats.md, "Runs and sweeps"): how `wsd run FILE` turns a config into runs.
 //
 // A kind implements RunPlan for ONE config (a sweep point; the engine of run_engine.h substitutes
 // the `sweep:` values and removes the `sweep` key before the kind sees it):

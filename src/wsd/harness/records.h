@@ -1,4 +1,4 @@
-// Result records (docs/ "Results folders"): the one CSV format of the project and meta.json.
+// Result records (docs/formats.md, "Results folder"): the one CSV format of the project and meta.json.
 //
 // CSV: comma-separated, one record per line; a field holding a comma or a quote is quoted with
 // quotes doubled; line breaks and other control characters inside a field are written as spaces,

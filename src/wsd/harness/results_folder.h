@@ -1,4 +1,4 @@
-// Results folders (docs/ "Results folders"): rows.csv + meta.json + per-run artifacts, and the
+// Results folders (docs/formats.md, "Results folder"): rows.csv + meta.json + per-run artifacts, and the
 // checks shared by `wsd run` (new folders, --resume) and `wsd merge`.
 #pragma once
 

@@ -1,4 +1,4 @@
-// `wsd run FILE`: the sweep engine (docs/ "Runs and sweeps", "Results folders").
+// `wsd run FILE`: the sweep engine (docs/formats.md, "Runs and sweeps" and "Results folder").
 //
 // 1. The whole run list is planned and validated (run_list.h) before anything is written, so bad
 //    input leaves no folder behind; a list longer than max_runs (this shard's runs) is refused.

@@ -1,4 +1,4 @@
-// The run list of an experiment (docs/ "Runs and sweeps"): every sweep point's config planned by
+// The run list of an experiment (docs/formats.md, "Runs and sweeps"): every sweep point's config planned by
 // its kind, concatenated in point order. Run i has a stable key — canonical JSON (keys sorted,
 // compact) of its non-empty parameters and its sweep values:
 //   {"run":{"backend":"exact","order":"2","robot":"planar-3",...},"sweep":{"orders":"[2]"}}

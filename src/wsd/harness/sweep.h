@@ -1,4 +1,4 @@
-// The `sweep:` block of an experiment (docs/ "Runs and sweeps"): config key paths mapped to lists
+// The `sweep:` block of an experiment (docs/formats.md, "Runs and sweeps"): config key paths mapped to lists
 // of values. Axes combine as a cartesian product, the first axis outermost (varying slowest); the
 // paths of one `zip:` group take their i-th values together and count as one axis:
 //
