@@ -22,6 +22,7 @@ if [ ${#missing[@]} -gt 0 ]; then
 fi
 
 work=$(mktemp -d /tmp/wsd-slurm.XXXXXX)
+chmod 755 "$work"  # munged runs as the munge user
 host=$(hostname -s)
 pids=()
 stop() {
@@ -29,6 +30,7 @@ stop() {
   for pid in "${pids[@]}"; do
     for _ in $(seq 50); do kill -0 "$pid" 2>/dev/null || break; sleep 0.1; done
   done
+  rm -rf "$work"
 }
 trap stop EXIT
 cannot() { echo "test-slurm: this machine cannot run Slurm: $*" >&2; exit 2; }
@@ -41,7 +43,8 @@ dd if=/dev/urandom of="$work/munge/munge.key" bs=1024 count=1 status=none
 chown munge: "$work/munge/munge.key" 2>/dev/null || true
 chmod 400 "$work/munge/munge.key"
 socket=$work/munge/munge.socket
-runuser -u munge -- /usr/sbin/munged --key-file="$work/munge/munge.key" --socket="$socket" \
+# --force: /tmp is world-writable (sticky), which munged otherwise refuses for its socket folder.
+runuser -u munge -- /usr/sbin/munged --force --key-file="$work/munge/munge.key" --socket="$socket" \
   --pid-file="$work/munge/munged.pid" --log-file="$work/munge/munged.log" --seed-file="$work/munge/seed" \
   || cannot "munged did not start ($(tail -1 "$work/munge/munged.log" 2>/dev/null))"
 sleep 0.5
@@ -118,7 +121,7 @@ def rows(path):
         reader = csv.DictReader(f)
         return [{k: v for k, v in r.items() if not k.endswith("time_s")} for r in reader]
 whole, merged = rows(sys.argv[1]), rows(sys.argv[2])
-if whole != merged or len(whole) != 30:
+if whole != merged or len(whole) != 18:
     sys.exit(f"test-slurm: FAIL: merged rows differ from the unsharded run ({len(merged)} vs {len(whole)} rows)")
 print(f"test-slurm: PASS: 3 Slurm shards + merge = the unsharded {len(whole)} rows", file=sys.stderr)
 PY

@@ -292,6 +292,15 @@ TEST_F(SweepCliTest, ThreeShardsMergedEqualTheUnshardedRows) {
   EXPECT_FALSE(fs::exists(Out("m3")));
 }
 
+TEST_F(SweepCliTest, GnuParallelShardsMergedEqualTheUnshardedRows) {
+  const std::string merged = Out("parallel");
+  const Outcome outcome = Shell("WSD=" + Wsd() + " bash " + WSD_SOURCE_DIR + "/scripts/sweep-parallel.sh " + config_ +
+                                " 2 " + merged);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_NE(outcome.output.find("WSD_THREADS="), std::string::npos) << outcome.output;  // cores / shards each
+  EXPECT_EQ(RowsWithoutTimings(merged), RowsWithoutTimings(reference_));
+}
+
 TEST_F(SweepCliTest, ShardsOfDifferentConfigsAreRefused) {
   const std::string other = Write("other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
   ASSERT_EQ(Shell(Wsd() + " run " + config_ + " --shard 0/2 --out " + Out("a")).exit_code, 0);
