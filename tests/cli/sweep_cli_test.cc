@@ -185,11 +185,11 @@ TEST_F(SweepCliTest, RunCountLimitRefusedBeforeRunningUnlessRaised) {
   ExpectBadInput("run " + config_ + " --max-runs 23 --out " + Out("limited"), {"24", "--max-runs", "23"});
   EXPECT_FALSE(fs::exists(Out("limited")));
   EXPECT_EQ(Shell(Wsd() + " run " + config_ + " --max-runs 24 --out " + Out("limited")).exit_code, 0);
-  // A run count beyond 64-bit range is refused, not overflowed.
+  // A run count beyond 64-bit range is refused (by the work guard, docs/limits.md), not overflowed.
   const std::string huge = Write("huge.yaml", "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n"
                                               "repetitions: 9000000000000000000\n"
                                               "sweep: {orders: [[2], [3], [4]]}\n");
-  ExpectBadInput("run " + huge + " --out " + Out("huge"), {"--max-runs"});
+  ExpectBadInput("run " + huge + " --out " + Out("huge"), {"repetitions", "9000000000000000000"});
   EXPECT_FALSE(fs::exists(Out("huge")));
 }
 
