@@ -14,6 +14,8 @@ import matplotlib.patches as patches
 import matplotlib.pyplot as plt
 import numpy as np
 
+from pass_common import draw_obstacles
+
 LABELS = {
     "density": "AGM-HOM density p~",
     "density_mc": "Monte Carlo density p~ (slab)",
@@ -28,15 +30,7 @@ PATH_COLOURS = ["w", "m", "c", "orange", "lime", "r"]
 
 
 def draw_scene(ax, summary):
-    for obstacle in summary["scene"]["obstacles"]:
-        cx, cy = obstacle["center"]
-        if obstacle["type"] == "disc":
-            shape = patches.Circle((cx, cy), obstacle["radius"])
-        else:
-            w, h = obstacle["size"]
-            shape = patches.Rectangle((cx - w / 2, cy - h / 2), w, h)
-        shape.set(facecolor="0.55", edgecolor="k", alpha=0.8, zorder=3)
-        ax.add_patch(shape)
+    draw_obstacles(ax, summary["scene"])
     start = summary["start_flange"]
     ax.plot(start[0], start[1], "r*", ms=10, zorder=5)
 

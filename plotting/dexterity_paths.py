@@ -13,6 +13,8 @@ import matplotlib.patches as patches
 import matplotlib.pyplot as plt
 import numpy as np
 
+from pass_common import draw_obstacles
+
 MEASURES = [("mean_density", "mean p~"), ("mean_reachability", "mean R"),
             ("mean_manipulability", "mean w (path branch)"), ("min_manipulability", "min w"),
             ("mean_inverse_condition", "mean 1/k"), ("J1", "J1 [rad]")]
@@ -27,15 +29,7 @@ def main():
     fig, axes = plt.subplots(1, len(MEASURES) + 1, figsize=(3.0 * (len(MEASURES) + 1) + 2, 4.2),
                              gridspec_kw={"width_ratios": [2.2] + [1] * len(MEASURES)})
     ax = axes[0]
-    for obstacle in summary["scene"]["obstacles"]:
-        cx, cy = obstacle["center"]
-        if obstacle["type"] == "disc":
-            shape = patches.Circle((cx, cy), obstacle["radius"])
-        else:
-            w, h = obstacle["size"]
-            shape = patches.Rectangle((cx - w / 2, cy - h / 2), w, h)
-        shape.set(facecolor="0.6", edgecolor="k", zorder=1)
-        ax.add_patch(shape)
+    draw_obstacles(ax, summary["scene"], facecolor="0.6", alpha=1.0, zorder=1)
     goal = summary["goal"]
     ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.5))
     ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=10)

@@ -5,16 +5,22 @@ import math
 import matplotlib.patches as patches
 
 
-def draw_scene(ax, summary):
-    for obstacle in summary["scene"]["obstacles"]:
+def draw_obstacles(ax, scene, **style):
+    """The discs and boxes of a summary's `scene`, grey with a black edge unless `style` says otherwise."""
+    style = {"facecolor": "0.55", "edgecolor": "k", "alpha": 0.8, "zorder": 3, **style}
+    for obstacle in scene["obstacles"]:
         cx, cy = obstacle["center"]
         if obstacle["type"] == "disc":
             shape = patches.Circle((cx, cy), obstacle["radius"])
         else:
             w, h = obstacle["size"]
             shape = patches.Rectangle((cx - w / 2, cy - h / 2), w, h)
-        shape.set(facecolor="0.55", edgecolor="k", alpha=0.8, zorder=3)
+        shape.set(**style)
         ax.add_patch(shape)
+
+
+def draw_scene(ax, summary):
+    draw_obstacles(ax, summary["scene"])
     goal = summary["goal"]
     ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=2, zorder=4))
     plane = summary["task_plane"]
