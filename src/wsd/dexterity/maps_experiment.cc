@@ -151,29 +151,6 @@ Json SceneJson(const Scene& scene) {
 
 }  // namespace
 
-DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain) {
-  DensitySpec spec;
-  if (!node.IsNull()) {
-    if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | batch | em, ...}");
-    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
-    spec.method = node.Get("method", spec.method);
-    if (node.Has("order")) spec.order = node["order"].AsInt32();
-    if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
-    spec.fitter = node.Get("fitter", spec.fitter);
-    spec.beta = node.Get("beta", spec.beta);
-    if (node.Has("components")) spec.components = node["components"].AsInt32();
-    if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
-    spec.samples = node.Get("samples", spec.samples);
-    spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
-  }
-  try {
-    ValidateDensitySpec(chain, spec);
-  } catch (const InputError& error) {
-    RethrowLocated(error, OptionOrigin::Config(node));
-  }
-  return spec;
-}
-
 DexterityMapsExperiment DexterityMapsExperiment::FromConfig(const ConfigNode& config) {
   config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "grid", "orientations",
                           "monte_carlo", "measures", "scene"});

@@ -55,10 +55,6 @@ struct DexterityMapsExperiment {
   static DexterityMapsExperiment FromConfig(const ConfigNode& config);
 };
 
-// The `density` map of a config (missing: the paper's AGM-HOM order 4, depth 2); shared by the
-// dexterity experiments.
-DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain);
-
 // Computes the maps and writes the outputs into out_dir (which must exist); prints the correlations.
 int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::string& out_dir);
 

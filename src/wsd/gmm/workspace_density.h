@@ -19,6 +19,8 @@
 
 namespace wsd {
 
+class ConfigNode;
+
 // The most Monte Carlo samples held in memory at once (EM training sets, reference sets): 1e8
 // spatial points are 2.4 GB.
 inline constexpr long long kMaxHeldSamples = 100000000;
@@ -51,6 +53,9 @@ struct WorkspaceDensity {
 // with InputErrors with an empty source, keyed by the field's name ("order", "fitter", …; the
 // degenerate-workspace error "robot"): the caller names where the spec came from (RethrowLocated).
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec);
+// The `density` map of a config, validated for `chain` (missing: the defaults, AGM-HOM order 4,
+// depth 2); errors name the config file, key path and value. Shared by the plan and dexterity kinds.
+DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain);
 std::vector<std::string> DensityMethodNames();
 // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in its
 // task space: an InputError(source, key, chain name) then.

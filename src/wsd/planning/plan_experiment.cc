@@ -36,23 +36,8 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
   Json description = {{"method", method}};
   const std::vector<std::string> fitted = DensityMethodNames();
   if (std::find(fitted.begin(), fitted.end(), method) != fitted.end()) {
-    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
     if (experiment->chain.task_dim() != 3) node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
-    DensitySpec spec;
-    spec.method = method;
-    if (node.Has("order")) spec.order = node["order"].AsInt32();
-    if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
-    spec.fitter = node.Get("fitter", spec.fitter);
-    spec.beta = node.Get("beta", spec.beta);
-    if (node.Has("components")) spec.components = node["components"].AsInt32();
-    if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
-    spec.samples = node.Get("samples", spec.samples);
-    spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
-    try {
-      ValidateDensitySpec(experiment->chain, spec);
-    } catch (const InputError& error) {
-      RethrowLocated(error, OptionOrigin::Config(node));
-    }
+    const DensitySpec spec = DensitySpecFromConfig(node, experiment->chain);
     const WorkspaceDensity density = BuildWorkspaceDensity(experiment->chain, spec);
     experiment->density = std::make_shared<MixtureDensity>(density.mixture);
     description["order"] = spec.order;
