@@ -1,4 +1,9 @@
 include(GoogleTest)
+# Every test writes its scratch files under the build tree, so that test runs of several build
+# trees (worktrees, CI beside a developer) never share a folder in /tmp.
+set(WSD_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
+file(MAKE_DIRECTORY ${WSD_TEST_TMPDIR})
+set(WSD_TEST_ENVIRONMENT "TMPDIR=${WSD_TEST_TMPDIR};TEST_TMPDIR=${WSD_TEST_TMPDIR}")
 # One test executable per family, from every .cc in tests/<family>; it links that family's library.
 foreach(family core kinematics moments gmm density planning dexterity harness cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cc)
@@ -6,7 +11,7 @@ foreach(family core kinematics moments gmm density planning dexterity harness cl
     add_executable(wsd_${family}_tests ${sources})
     target_link_libraries(wsd_${family}_tests PRIVATE wsd_${family} GTest::gtest GTest::gtest_main)
     target_compile_definitions(wsd_${family}_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+    gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 # The command-line tests run the real `wsd` binary and check exit codes and messages.
@@ -21,7 +26,7 @@ if(TARGET wsd_harness)
   target_link_libraries(wsd_fuzz_regression_tests PRIVATE wsd_harness GTest::gtest GTest::gtest_main)
   target_include_directories(wsd_fuzz_regression_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   target_compile_definitions(wsd_fuzz_regression_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(wsd_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  gtest_discover_tests(wsd_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
 endif()
 # The kinematics tests check wsd's FK against orocos-KDL (an independent peer).
 if(TARGET wsd_kinematics_tests)
