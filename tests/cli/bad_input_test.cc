@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "cli_harness.h"
@@ -154,6 +155,57 @@ TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
   ExpectBadInput("run " + config + " --out " + out, {config, "backends[1]", "cut-magic", "exact"});
   EXPECT_FALSE(std::filesystem::exists(out));
   ExpectBadInput("run " + Write("k.yaml", "kind: nonsense\n"), {"kind", "nonsense", "moments"});
+}
+
+TEST_F(CliTest, NumbersAreReadByOneStrictParser) {
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples 0x10", {"--samples", "0x10", "hexadecimal"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples ' 5'", {"--samples"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples '5 '", {"--samples"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed 99999999999999999999",
+                 {"--seed", "out of range"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed -1", {"--seed", "-1", "from 0"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend exact --samples 10", {"--samples", "not an option of exact"});
+}
+
+TEST_F(CliTest, RepeatedFlagsAreErrors) {
+  ExpectBadInput("moments --robot planar-2 --order 2 --order 3", {"--order", "given twice"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed 1 --seed=2", {"--seed", "given twice"});
+}
+
+TEST_F(CliTest, ValidYamlScalarsRunAndLandInMetaAsValues) {
+  const std::string config = Write("experiment.yaml",
+                                   "kind: moments\nname: scalars\ndescription: \"tab\\there, ü, \\\"quoted\\\"\"\n"
+                                   "robots: [planar-2]\norders: [02, +3]\nbackends: [exact]\nseed: +1\nrepetitions: 1.\n");
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("run " + config + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream in(out + "/meta.json");
+  const std::string meta((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(meta.find("\"seed\": 1"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("\"orders\": [\n      2,\n      3\n    ]"), std::string::npos) << meta;
+  EXPECT_NE(meta.find("tab\\there, ü, \\\"quoted\\\""), std::string::npos) << meta;
+}
+
+TEST_F(CliTest, BadYamlStructureIsRefusedBeforeAnyFolder) {
+  const std::string out = (dir_ / "out").string();
+  std::string bomb = "a: &a [lol, lol, lol, lol, lol, lol, lol, lol, lol, lol]\n";
+  for (char level = 'b'; level <= 'i'; ++level) {
+    bomb += std::string(1, level) + ": &" + level + " [";
+    for (int i = 0; i < 10; ++i) bomb += std::string(i ? ", " : "") + "*" + static_cast<char>(level - 1);
+    bomb += "]\n";
+  }
+  ExpectBadInput("run " + Write("bomb.yaml", "kind: moments\n" + bomb + "description: *i\n") + " --out " + out,
+                 {"bomb.yaml", "expands to more than"});
+  ExpectBadInput("run " + Write("dup.yaml", "kind: moments\nrobots: [ur10e]\nrobots: [planar-2]\n") + " --out " + out,
+                 {"dup.yaml", "robots", "duplicate key"});
+  ExpectBadInput("run " + Write("two.yaml", "kind: moments\n---\nkind: plan\n") + " --out " + out,
+                 {"two.yaml", "second YAML document"});
+  ExpectBadInput("run " + Write("empty.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\n"
+                                              "backends: [{name: monte-carlo, samples: []}]\n") + " --out " + out,
+                 {"empty.yaml", "backends[0].samples", "empty list"});
+  ExpectBadInput("run " + Write("key.yaml", "kind: moments\n\"bad\\nkey\": 1\n") + " --out " + out,
+                 {"key.yaml", "bad\\nkey"});
+  EXPECT_FALSE(std::filesystem::exists(out));
 }
 
 }  // namespace

@@ -52,9 +52,13 @@ TEST_F(RobotCliTest, GuardsRejectDegenerateAndAbsurdRobots) {
   const std::string huge = Write("huge.yaml", "convention: planar\njoints:\n  - {length: 1e308}\n");
   ExpectBadInput("moments --robot " + huge + " --order 2", {huge, "joints[0].length = 1e308", "1000 m"});
   std::string text = "convention: dh\njoints:\n";
-  for (int i = 0; i < 100000; ++i) text += "  - {d: 0.1}\n";
+  for (int i = 0; i < 1000; ++i) text += "  - {d: 0.1}\n";
   const std::string many = Write("many.yaml", text);
-  ExpectBadInput("moments --robot " + many + " --order 2", {many, "joints = 100000 joints", "at most 64"});
+  ExpectBadInput("moments --robot " + many + " --order 2", {many, "joints = 1000 joints", "at most 64"});
+  // A file of 10^5 joints is refused earlier, by the bound on a document's size.
+  for (int i = 1000; i < 100000; ++i) text += "  - {d: 0.1}\n";
+  const std::string huge_file = Write("many_more.yaml", text);
+  ExpectBadInput("moments --robot " + huge_file + " --order 2", {huge_file, "more than 100000 nodes"});
 }
 
 }  // namespace

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "wsd: error: %s\n", error.what());
     return 2;
   } catch (const std::exception& error) {
-    std::fprintf(stderr, "wsd: failed: %s\n", error.what());
+    std::fprintf(stderr, "wsd: failed: %s\n", wsd::OneLine(error.what(), 4 * wsd::kMaxMessageField).c_str());
     return 1;
   }
 }

@@ -2,57 +2,86 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/parse.h"
 
 namespace wsd {
 
 struct ConfigNode::Impl {
   YAML::Node node;
+  nlohmann::json json;  // the node as values, converted once (null for child views)
 };
 
 namespace {
 std::string Join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
-std::string ScalarJson(const YAML::Node& node) {
-  const std::string& text = node.Scalar();
-  if (node.Tag() != "!") {  // plain (unquoted) scalars may be numbers or booleans
-    if (text == "true" || text == "false") return text;
-    if (text == "null" || text == "~") return "null";
-    char* end = nullptr;
-    double value = std::strtod(text.c_str(), &end);
-    if (!text.empty() && end == text.c_str() + text.size() && std::isfinite(value)) return text;
-  }
-  std::string out = "\"";
-  for (char c : text) {
-    if (c == '"' || c == '\\') out += '\\';
-    if (c == '\n') { out += "\\n"; continue; }
-    out += c;
-  }
-  return out + "\"";
+bool IsPlainInteger(const std::string& text) {
+  size_t i = text.size() > 1 && (text[0] == '+' || text[0] == '-') ? 1 : 0;
+  if (i == text.size()) return false;
+  for (; i < text.size(); ++i)
+    if (text[i] < '0' || text[i] > '9') return false;
+  return true;
 }
 
-std::string NodeJson(const YAML::Node& node) {
-  if (!node.IsDefined() || node.IsNull()) return "null";
-  if (node.IsScalar()) return ScalarJson(node);
-  std::string out;
-  if (node.IsSequence()) {
-    out = "[";
-    for (size_t i = 0; i < node.size(); ++i) out += (i ? ", " : "") + NodeJson(node[i]);
-    return out + "]";
+// A scalar as a JSON value: plain (unquoted) scalars may be null, booleans, integers or numbers
+// (read by the one parser of parse.h); everything else, and every quoted scalar, is text.
+nlohmann::json ScalarJson(const YAML::Node& node) {
+  const std::string& text = node.Scalar();
+  if (node.Tag() == "!") return text;
+  if (text.empty() || text == "~" || text == "null" || text == "Null" || text == "NULL") return nullptr;
+  if (text == "true" || text == "True" || text == "TRUE") return true;
+  if (text == "false" || text == "False" || text == "FALSE") return false;
+  if (IsPlainInteger(text)) {
+    const ParsedInteger integer = ParseInteger(text);
+    if (integer.value) return *integer.value;
   }
-  out = "{";
-  bool first = true;
-  for (const auto& entry : node) {
-    out += (first ? "\"" : ", \"") + entry.first.Scalar() + "\": " + NodeJson(entry.second);
-    first = false;
-  }
-  return out + "}";
+  const ParsedNumber number = ParseNumber(text);
+  if (number.value) return *number.value;
+  return text;
 }
+
+// Converts a YAML tree to JSON once, counting every node visited: an alias is expanded where it
+// is used, so a small file can stand for an exponentially large tree ("billion laughs"); the walk
+// stops at kMaxConfigNodes. Duplicate keys and non-text keys are errors.
+class JsonConverter {
+ public:
+  explicit JsonConverter(std::string source) : source_(std::move(source)) {}
+
+  nlohmann::json Convert(const YAML::Node& node, const std::string& path) {
+    if (++visited_ > kMaxConfigNodes) {
+      throw InputError(source_, path.empty() ? "(top level)" : path, "",
+                       "the document expands to more than " + std::to_string(kMaxConfigNodes) +
+                           " nodes (aliases are expanded where they are used)");
+    }
+    if (!node.IsDefined() || node.IsNull()) return nullptr;
+    if (node.IsScalar()) return ScalarJson(node);
+    if (node.IsSequence()) {
+      nlohmann::json list = nlohmann::json::array();
+      for (size_t i = 0; i < node.size(); ++i) list.push_back(Convert(node[i], path + "[" + std::to_string(i) + "]"));
+      return list;
+    }
+    nlohmann::json map = nlohmann::json::object();
+    for (const auto& entry : node) {
+      if (!entry.first.IsScalar()) throw InputError(source_, path.empty() ? "(top level)" : path, "", "a map key must be text");
+      const std::string& key = entry.first.Scalar();
+      const std::string child = Join(path, key);
+      if (map.contains(key)) throw InputError(source_, child, "", "duplicate key '" + key + "' (each key once)");
+      map[key] = Convert(entry.second, child);
+    }
+    return map;
+  }
+
+ private:
+  std::string source_;
+  long long visited_ = 0;
+};
 }  // namespace
 
 ConfigNode::ConfigNode(std::shared_ptr<const Impl> impl, std::string source, std::string path)
@@ -67,12 +96,20 @@ ConfigNode ConfigNode::LoadFile(const std::string& path) {
 }
 
 ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
+  std::vector<YAML::Node> documents;
   try {
-    return ConfigNode(std::make_shared<Impl>(Impl{YAML::Load(text)}), source, "");
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& error) {
-    throw InputError(source, "line " + std::to_string(error.mark.line + 1), "",
-                     "YAML syntax error: " + error.msg);
+    throw InputError(source, "line " + std::to_string(error.mark.line + 1), "", "YAML syntax error: " + error.msg);
   }
+  if (documents.size() > 1) {
+    throw InputError(source, "document 2", "",
+                     "a second YAML document (after '---') is not allowed: one document per file");
+  }
+  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+  // The one conversion to values: it also rejects alias bombs and duplicate keys up front.
+  auto impl = std::make_shared<Impl>(Impl{root, JsonConverter(source).Convert(root, "")});
+  return ConfigNode(std::move(impl), source, "");
 }
 
 // A missing key yields an invalid yaml-cpp node, whose type queries throw: ask IsDefined first.
@@ -88,17 +125,29 @@ ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (!IsMap() && !IsNull()) Fail("expected a map with key '" + key + "'");
   // Copy-construct: assigning an invalid node (a missing key) to a yaml-cpp node throws.
   const YAML::Node child = IsMap() ? impl_->node[key] : YAML::Node();
-  return ConfigNode(std::make_shared<Impl>(Impl{child}), source_, Join(path_, key));
+  return ConfigNode(std::make_shared<Impl>(Impl{child, nullptr}), source_, Join(path_, key));
 }
 
 ConfigNode ConfigNode::operator[](size_t index) const {
   if (!IsSequence()) Fail("expected a list");
   if (index >= impl_->node.size()) Fail("list has no element " + std::to_string(index));
-  return ConfigNode(std::make_shared<Impl>(Impl{impl_->node[index]}), source_,
+  return ConfigNode(std::make_shared<Impl>(Impl{impl_->node[index], nullptr}), source_,
                     path_ + "[" + std::to_string(index) + "]");
 }
 
-size_t ConfigNode::size() const { return IsNull() ? 0 : impl_->node.size(); }
+size_t ConfigNode::size() const {
+  if (IsScalar()) Fail("expected a list, not a single value (write [value] for a list of one)");
+  return IsNull() ? 0 : impl_->node.size();
+}
+
+std::vector<ConfigNode> ConfigNode::Items() const {
+  if (IsNull()) Fail("required list is missing");
+  if (!IsSequence()) Fail("expected a list (write [value] for a list of one)");
+  if (size() == 0) Fail("an empty list: give at least one value");
+  std::vector<ConfigNode> items;
+  for (size_t i = 0; i < size(); ++i) items.push_back((*this)[i]);
+  return items;
+}
 
 std::vector<std::string> ConfigNode::Keys() const {
   std::vector<std::string> keys;
@@ -110,27 +159,17 @@ std::vector<std::string> ConfigNode::Keys() const {
 double ConfigNode::AsDouble() const {
   if (IsNull()) Fail("required number is missing");
   if (!IsScalar()) Fail("expected a number");
-  const std::string& text = impl_->node.Scalar();
-  char* end = nullptr;
-  double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size() || !std::isfinite(value)) Fail("expected a finite number");
-  return value;
+  const ParsedNumber parsed = ParseNumber(impl_->node.Scalar());
+  if (!parsed.value) Fail(parsed.problem);
+  return *parsed.value;
 }
 
 long long ConfigNode::AsInt() const {
   if (IsNull()) Fail("required integer is missing");
   if (!IsScalar()) Fail("expected an integer");
-  const std::string& text = impl_->node.Scalar();
-  char* end = nullptr;
-  long long value = std::strtoll(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size()) {
-    double as_double = std::strtod(text.c_str(), &end);  // accept 1e6 and 1000.0 when integral
-    if (end == text.c_str() + text.size() && std::isfinite(as_double) && as_double == std::floor(as_double) &&
-        std::fabs(as_double) < 9e18)
-      return static_cast<long long>(as_double);
-    Fail("expected an integer");
-  }
-  return value;
+  const ParsedInteger parsed = ParseInteger(impl_->node.Scalar());
+  if (!parsed.value) Fail(parsed.problem);
+  return *parsed.value;
 }
 
 int ConfigNode::AsInt32() const {
@@ -198,7 +237,10 @@ std::string ConfigNode::Text() const {
   return out.c_str();
 }
 
-std::string ConfigNode::ToJson() const { return NodeJson(impl_->node); }
+nlohmann::json ConfigNode::ToJson() const {
+  if (path_.empty()) return impl_->json;
+  return JsonConverter(source_).Convert(impl_->node, path_);
+}
 
 ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& value,
                                 const std::string& error_key) const {
@@ -247,13 +289,13 @@ ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& v
     if (!parent.IsMap() || !parent[last_key].IsDefined()) unknown("unknown key path (no key '" + last_key + "' in the config)");
     parent[last_key] = copy;
   }
-  return ConfigNode(std::make_shared<Impl>(Impl{root}), source_, path_);
+  return ConfigNode(std::make_shared<Impl>(Impl{root, JsonConverter(source_).Convert(root, path_)}), source_, path_);
 }
 
 ConfigNode ConfigNode::Without(const std::string& key) const {
   YAML::Node copy = YAML::Clone(impl_->node);
   if (copy.IsMap()) copy.remove(key);
-  return ConfigNode(std::make_shared<Impl>(Impl{copy}), source_, path_);
+  return ConfigNode(std::make_shared<Impl>(Impl{copy, JsonConverter(source_).Convert(copy, path_)}), source_, path_);
 }
 
 void ConfigNode::Fail(const std::string& problem) const {

@@ -1,13 +1,23 @@
 // A read-only view of one node of a YAML document that remembers where it came from, so every
 // error names the file, the key path and the value ("robot.yaml: joints[1].limits = [90, -90]: ...").
 // yaml-cpp stays behind this seam: no other header includes it.
+//
+// Parse accepts one YAML document and converts it once into JSON values (ToJson): plain scalars
+// become null, booleans, integers or numbers by the one parser of parse.h (".5", "+1", "1.", "02"),
+// anything else text. A second document, a duplicate key, a non-text key or a tree that expands
+// (through aliases) to more than kMaxConfigNodes nodes is an InputError before any work starts.
+// Numbers are read by that same parser (ParseInteger / ParseNumber): no overflow, no trailing text.
 #pragma once
 
 #include <memory>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 namespace wsd {
+
+// The most nodes a config may expand to.
+inline constexpr long long kMaxConfigNodes = 100000;
 
 class ConfigNode {
  public:
@@ -26,7 +36,11 @@ class ConfigNode {
   ConfigNode operator[](const std::string& key) const;
   // A sequence element.
   ConfigNode operator[](size_t index) const;
+  // Elements of a sequence or entries of a map (0 for a missing key); a scalar is an InputError
+  // ("orders: 4" where a list is expected).
   size_t size() const;
+  // The elements of a required, non-empty list; a missing key, a scalar or [] is an InputError.
+  std::vector<ConfigNode> Items() const;
   std::vector<std::string> Keys() const;
 
   // Typed scalars; a wrong type or a missing required key is an InputError.
@@ -51,8 +65,8 @@ class ConfigNode {
   const std::string& path() const { return path_; }
   // The node written back as compact YAML ("[90, -90]"), for error messages and meta.json.
   std::string Text() const;
-  // The node as JSON text (maps, sequences, scalars: numbers stay numbers), for meta.json.
-  std::string ToJson() const;
+  // The node as JSON values (converted once at Parse for the document), for meta.json.
+  nlohmann::json ToJson() const;
 
   // A copy of this document with the node at `key_path` ("robots[0].limits_deg", "agm_hom.depths")
   // replaced by `value` (for sweep points). The path must name an existing node: otherwise an

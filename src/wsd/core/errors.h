@@ -35,6 +35,13 @@ class UnsupportedError : public InputError {
   using InputError::InputError;
 };
 
+// The longest source, key or value shown in a message, in bytes (the problem text: 4×).
+inline constexpr size_t kMaxMessageField = 200;
+// `text` on one line: control characters escaped (\n, \t, \r, \xNN), cut after max_bytes (on a
+// UTF-8 character boundary) with the count of bytes left out. Every InputError message is built
+// from it, so an error is always one line of bounded length.
+std::string OneLine(const std::string& text, size_t max_bytes);
+
 // Formats anything streamable, for error values: ToText(3.5) == "3.5".
 template <typename T>
 std::string ToText(const T& value) {

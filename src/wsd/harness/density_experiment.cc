@@ -36,7 +36,7 @@ void Validate(const Chain& chain, const DensityRun& run) {
 
 std::vector<int> Ints(const ConfigNode& node) {
   std::vector<int> values;
-  for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i].AsInt32());
+  for (const ConfigNode& item : node.Items()) values.push_back(item.AsInt32());
   return values;
 }
 
@@ -54,8 +54,7 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
   if (!agm.IsNull()) {
     agm.RequireOnlyKeys({"orders", "depths", "beta", "fitters"});
     const double beta = agm.Get("beta", 0.5);
-    for (size_t f = 0; f < agm["fitters"].size(); ++f) {
-      const ConfigNode entry = agm["fitters"][f];
+    for (const ConfigNode& entry : agm["fitters"].Items()) {
       if (entry.IsMap()) entry.RequireOnlyKeys({"name", "depths"});
       const std::string fitter = entry.IsMap() ? entry["name"].AsString() : entry.AsString();
       const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
@@ -87,19 +86,18 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
     const bool em = std::string(method) == "em";
     node.RequireOnlyKeys({em ? "components" : "cells", "samples"});
     for (int size : Ints(node[em ? "components" : "cells"])) {
-      for (size_t s = 0; s < node["samples"].size(); ++s) {
+      for (const ConfigNode& samples : node["samples"].Items()) {
         DensityRun run = base(node, method);
-        run.spec.samples = node["samples"][s].AsInt();
+        run.spec.samples = samples.AsInt();
         if (em) {
           run.spec.components = size;
           Validate(chain, run);
         } else {
           if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
-          if (run.spec.samples < 1) node["samples"][s].Fail("must be >= 1");
+          if (run.spec.samples < 1) samples.Fail("must be >= 1");
           RequireSpatialWorkspace(chain, config.source(), node.path());
           CheckResources(SampleWorkspaceCost(chain, static_cast<double>(run.spec.samples)), config.source(),
-                         node["samples"][s].path(), ToText(run.spec.samples),
-                         "histogram samples of " + chain.name());
+                         samples.path(), ToText(run.spec.samples), "histogram samples of " + chain.name());
           run.cells = size;
         }
         runs.push_back(run);

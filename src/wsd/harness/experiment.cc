@@ -44,12 +44,12 @@ std::string ExperimentName(const ConfigNode& config, const std::string& path) {
   return name;
 }
 
-bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const std::string& extra_json) {
+bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const nlohmann::json& extra) {
   if (context.validate_only) throw ValidationDone();
   MakeDirectories(context.out_dir, "--out");
   nlohmann::json meta = MetaJson(config);
   meta["experiment"] = context.name;
-  meta["extra"] = nlohmann::json::parse(extra_json);
+  meta["extra"] = extra;
   meta["complete"] = true;
   WriteFileAtomically(context.out_dir + "/meta.json", meta.dump(2) + "\n");
   return true;

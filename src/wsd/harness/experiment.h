@@ -24,6 +24,8 @@
 #pragma once
 
 #include <memory>
+
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -68,11 +70,11 @@ struct ExperimentKind {
 };
 
 // For whole-experiment kinds, once the whole config is validated: creates context.out_dir and
-// writes meta.json (with `extra_json`). With context.validate_only it throws ValidationDone
+// writes meta.json (with `extra`, a JSON object). With context.validate_only it throws ValidationDone
 // instead, so validation stops before anything is written.
 struct ValidationDone {};
 [[nodiscard]] bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config,
-                                 const std::string& extra_json = "{}");
+                                 const nlohmann::json& extra = nlohmann::json::object());
 
 // The table `wsd run` dispatches on.
 const std::vector<ExperimentKind>& ExperimentKinds();

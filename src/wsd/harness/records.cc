@@ -1,6 +1,6 @@
 #include "wsd/harness/records.h"
 
-#include <cstdio>
+#include <charconv>
 #include <thread>
 
 #include "wsd/core/build_info.h"
@@ -35,8 +35,8 @@ std::string CsvField(const std::string& text) {
 
 std::string CsvNumber(double value) {
   char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
+  const auto result = std::to_chars(text, text + sizeof text, value);
+  return std::string(text, result.ptr);
 }
 
 std::string CsvLine(const std::vector<std::string>& fields) {
@@ -86,7 +86,7 @@ nlohmann::json MetaJson(const ConfigNode& config) {
   meta["worker_threads"] = WorkerCount();
   meta["date_utc"] = UtcIsoTime();
   meta["config_file"] = config.source();
-  meta["config"] = nlohmann::json::parse(config.ToJson());
+  meta["config"] = config.ToJson();
   return meta;
 }
 

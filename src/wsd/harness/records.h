@@ -31,7 +31,7 @@ class CsvWriter {
 
 // Quotes a CSV field when it holds a comma or quote; control characters become spaces.
 std::string CsvField(const std::string& text);
-// A number as CSV text, with enough digits to round-trip.
+// A number as CSV text: the shortest decimal that reads back to the same double (std::to_chars).
 std::string CsvNumber(double value);
 // One record: the fields joined by commas, ending in '\n'.
 std::string CsvLine(const std::vector<std::string>& fields);

@@ -215,7 +215,7 @@ int RunExperimentFile(const RunOptions& options) {
   if (in_shard > options.max_runs)
     throw InputError(options.file, "runs", std::to_string(in_shard),
                      "more runs than the limit of " + std::to_string(options.max_runs) + " (raise it with --max-runs)");
-  const std::string hash = HashText(nlohmann::json::parse(config.ToJson()).dump());
+  const std::string hash = HashText(config.ToJson().dump());
   const std::vector<std::string> header = list.Header();
 
   Recorded recorded;
