@@ -115,6 +115,7 @@ TEST(ObjectivesTest, ConfigRejectsGammaOutsideTheUnitIntervalAndUnknownCosts) {
   EXPECT_THROW(parse("{cost: j2, gamma: 0.3, form: edge}"), InputError);
   try {
     parse("{cost: j2, gamma: 2}");
+    ADD_FAILURE() << "gamma = 2 must be rejected";
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), "planners.yaml");
     EXPECT_EQ(error.value(), "2");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
@@ -90,10 +91,20 @@ AxisMap MapOf(const GridDensity& grid, int axis) {
   return {grid.origin[axis], single ? 0.0 : 1.0 / grid.cell_size[axis], single ? 0 : grid.counts[axis] - 2};
 }
 
-// Deposits points [begin, end), each rotated to every angular node, onto `mass` (the grid's layout).
+// Fixed-point accumulation: a deposit of mass m adds round(m · 2^62) to a cell's integer. Every
+// deposit is non-negative and all of them sum to about 1, so no cell exceeds 2^62 + (deposits)/2 <
+// 2^63 and the integer sums are exact — independent of the order of the additions, hence of the
+// chunking and of the thread count.
+constexpr double kFixedScale = 4611686018427387904.0;  // 2^62
+constexpr double kFixedUnit = 1.0 / kFixedScale;
+
+inline std::int64_t Fixed(double mass) { return static_cast<std::int64_t>(mass * kFixedScale + 0.5); }
+
+// Deposits points [begin, end), each rotated to every angular node, onto `mass` (the grid's layout)
+// in fixed point.
 void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, size_t end,
              const std::vector<double>& cosines, const std::vector<double>& sines, const std::vector<double>& weights,
-             double* mass) {
+             std::int64_t* mass) {
   const AxisMap map_x = MapOf(grid, 0), map_y = MapOf(grid, 1), map_z = MapOf(grid, 2);
   const long long stride_x = grid.counts[0] > 1 ? static_cast<long long>(grid.counts[1]) * grid.counts[2] : 0;
   const long long stride_y = grid.counts[1] > 1 ? grid.counts[2] : 0;
@@ -110,28 +121,31 @@ void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, s
       map_x.Locate(x, &ix, &tx);
       map_y.Locate(y, &iy, &ty);
       const double m = points.mass[s] * weights[j];
-      double* cell = mass + grid.Index(ix, iy, iz);
+      std::int64_t* cell = mass + grid.Index(ix, iy, iz);
       const double m00 = m * (1.0 - tx) * (1.0 - ty), m10 = m * tx * (1.0 - ty);
       const double m01 = m * (1.0 - tx) * ty, m11 = m * tx * ty;
       if (stride_z == 0) {
-        cell[0] += m00;
-        cell[stride_x] += m10;
-        cell[stride_y] += m01;
-        cell[stride_x + stride_y] += m11;
+        cell[0] += Fixed(m00);
+        cell[stride_x] += Fixed(m10);
+        cell[stride_y] += Fixed(m01);
+        cell[stride_x + stride_y] += Fixed(m11);
         continue;
       }
       const double below = 1.0 - tz;
-      cell[0] += m00 * below;
-      cell[stride_x] += m10 * below;
-      cell[stride_y] += m01 * below;
-      cell[stride_x + stride_y] += m11 * below;
-      cell[stride_z] += m00 * tz;
-      cell[stride_x + stride_z] += m10 * tz;
-      cell[stride_y + stride_z] += m01 * tz;
-      cell[stride_x + stride_y + stride_z] += m11 * tz;
+      cell[0] += Fixed(m00 * below);
+      cell[stride_x] += Fixed(m10 * below);
+      cell[stride_y] += Fixed(m01 * below);
+      cell[stride_x + stride_y] += Fixed(m11 * below);
+      cell[stride_z] += Fixed(m00 * tz);
+      cell[stride_x + stride_z] += Fixed(m10 * tz);
+      cell[stride_y + stride_z] += Fixed(m01 * tz);
+      cell[stride_x + stride_y + stride_z] += Fixed(m11 * tz);
     }
   }
 }
+
+// The most partial grids one joint step holds at once (one per worker thread, up to this many).
+constexpr int kMaxPartialGrids = 8;
 
 }  // namespace
 
@@ -219,18 +233,20 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
       }
     }
     grid = FitGrid(dim, lower, upper, cells);
-    // Chunks of points, each worker adding into its own copy of the grid; summed in worker order.
-    const int workers = WorkerCount();
-    std::vector<std::vector<double>> partial(workers);
-    const long long chunks = std::min<long long>(4LL * workers, static_cast<long long>(points.size()));
-    ParallelFor(chunks, [&](long long chunk, int worker) {
-      if (partial[worker].empty()) partial[worker].assign(grid.size(), 0.0);
-      const size_t begin = points.size() * chunk / chunks, end = points.size() * (chunk + 1) / chunks;
-      Deposit(grid, points, begin, end, cosines, sines, weights, partial[worker].data());
+    // One contiguous block of points per lane, each lane adding into its own fixed-point grid; the
+    // integer sums do not depend on how the blocks are cut or scheduled.
+    const int lanes = static_cast<int>(
+        std::min<long long>({WorkerCount(), kMaxPartialGrids, static_cast<long long>(points.size())}));
+    std::vector<std::vector<std::int64_t>> partial(lanes);
+    ParallelFor(lanes, [&](long long lane, int) {
+      partial[lane].assign(grid.size(), 0);
+      const size_t begin = points.size() * lane / lanes, end = points.size() * (lane + 1) / lanes;
+      Deposit(grid, points, begin, end, cosines, sines, weights, partial[lane].data());
     });
-    for (const std::vector<double>& part : partial) {
-      if (part.empty()) continue;
-      for (long long c = 0; c < grid.size(); ++c) grid.mass[c] += part[c];
+    for (long long c = 0; c < grid.size(); ++c) {
+      std::int64_t total = 0;
+      for (const std::vector<std::int64_t>& part : partial) total += part[c];
+      grid.mass[c] = static_cast<double>(total) * kFixedUnit;
     }
     if (i > 0) points = OccupiedCells(grid);
   }

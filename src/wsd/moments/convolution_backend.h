@@ -8,8 +8,8 @@
 // a convolution over the rotation group. On a grid: every occupied cell of p_i (its mass at its
 // centre) is mapped by the affine step and rotated to each of M angular nodes θ_j with weight
 // w_j, and each image deposits its mass on the 2^r surrounding cell centres of the grid of
-// p_{i−1} by multilinear (cloud-in-cell) weights — which conserves mass and the mean exactly. The
-// grid of p_{i−1} is fitted to the bounding box of those images, `cells` cells per axis (an axis
+// p_{i−1} by multilinear (cloud-in-cell) weights — which conserves mass and the mean exactly (up to
+// the fixed-point rounding below). The grid of p_{i−1} is fitted to the bounding box of those images, `cells` cells per axis (an axis
 // of zero extent gets one cell). Angular nodes, for moments of order <= D: when the range is a
 // whole number q >= 1 of turns (width/2π within 1e-9 of q), θ mod 2π is uniform on one turn and
 // the rule is M equally spaced nodes on [lower, lower + 2π) with weights 1/M, exact for e^{ikθ},
@@ -19,7 +19,11 @@
 // for e^{ikθ}, |k| <= D, is below 1e-15. The angular rule is then exact for every moment of
 // order <= D, and the raw moments are those of the final grid, Σ_c mass_c x_c^k. Error source:
 // grid resolution only (cloud-in-cell adds up to h²/4 of variance per axis per joint, h the cell
-// size). Work: O(Σ_i occupied cells · M); memory one grid per worker thread. The grid recursion
+// size). Deposits are accumulated in 62-bit fixed point (round(m · 2^62) per deposit, integer
+// sums), so the grid is bit-identical whatever the thread count or scheduling; the rounding adds
+// at most 2^-63 per deposit to a cell's mass (below 1e-9 in total even for 10^10 deposits, far
+// under the grid error) and the mass sums to 1 within that. Work: O(Σ_i occupied cells · M);
+// memory: the double grid plus one 64-bit grid per worker thread, at most 8. The grid recursion
 // ends at the first joint's frame; the base transform B is applied to the moments exactly
 // (affine_moments.h), and to the grid only when B is a translation. Revolute joints only: a chain
 // with a prismatic joint is `unsupported` here (the exact and quadrature back ends serve it).
