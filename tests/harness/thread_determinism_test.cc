@@ -1,0 +1,144 @@
+// Same inputs and seed, same bits, whatever the thread count: every moment back end of the
+// registry (MomentBackends(): each entry, with its first parameter choice) on a spatial and a
+// planar chain, and every density method (DensityMethodNames() and the histogram) on ur10e, run
+// with WSD_THREADS = 1, 2 and 3 (parallel.h reads it at every ParallelFor) and compared bit for bit.
+// Work sizes are picked so that every parallel loop has several chunks: Monte Carlo and EM samples
+// span several chunks of their samplers and of the E-step.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <string>
+#include <vector>
+
+#include "wsd/density/histogram.h"
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+#include "wsd/moments/monte_carlo_backend.h"
+
+namespace wsd {
+namespace {
+
+constexpr int kThreadCounts[] = {1, 2, 3};
+
+// Calls `run` with WSD_THREADS = threads, then restores the previous setting.
+template <typename Run>
+auto WithThreads(int threads, Run run) {
+  const char* previous = std::getenv("WSD_THREADS");
+  const std::string saved = previous != nullptr ? previous : "";
+  setenv("WSD_THREADS", std::to_string(threads).c_str(), 1);
+  auto result = run();
+  if (previous != nullptr) {
+    setenv("WSD_THREADS", saved.c_str(), 1);
+  } else {
+    unsetenv("WSD_THREADS");
+  }
+  return result;
+}
+
+// True when both hold the same doubles bit for bit (NaN payloads and signed zeros included).
+bool SameBits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0);
+}
+
+std::vector<double> Flatten(const MomentResult& result) {
+  std::vector<double> values(result.moments.values().data(),
+                             result.moments.values().data() + result.moments.values().size());
+  values.insert(values.end(), result.moments.standard_errors().data(),
+                result.moments.standard_errors().data() + result.moments.standard_errors().size());
+  values.push_back(static_cast<double>(result.evaluations));
+  return values;
+}
+
+std::vector<double> Flatten(const GaussianMixture& mixture) {
+  std::vector<double> values;
+  for (const GaussianComponent& c : mixture.components()) {
+    values.push_back(c.weight);
+    values.insert(values.end(), c.mean.data(), c.mean.data() + c.mean.size());
+    values.insert(values.end(), c.covariance.data(), c.covariance.data() + c.covariance.size());
+  }
+  return values;
+}
+
+// One runnable name per registry entry: the entry itself, or with its first parameter choice (or
+// 3 for an integer parameter without choices: "gauss-legendre:3").
+std::vector<std::string> EveryBackend() {
+  std::vector<std::string> names;
+  for (const EntrySpec& spec : MomentBackends().specs()) {
+    if (spec.parameter.name.empty()) {
+      names.push_back(spec.name);
+    } else if (!spec.parameter.choices.empty()) {
+      names.push_back(spec.name + ":" + spec.parameter.choices.front());
+    } else {
+      names.push_back(spec.name + ":3");
+    }
+  }
+  return names;
+}
+
+// Small work, but several parallel chunks: 150000 Monte Carlo samples (3 chunks of 2^16), 16 grid
+// cells per axis; other options at their defaults.
+OptionValues SmallWork(const std::string& name) {
+  OptionValues options;
+  for (const EntrySpec& spec : MomentBackends().specs()) {
+    if (spec.name != name.substr(0, name.find(':'))) continue;
+    for (const OptionSpec& option : spec.options) {
+      if (option.name == "samples") options.Set("samples", 150000LL);
+      if (option.name == "cells") options.Set("cells", 16LL);
+    }
+  }
+  return options;
+}
+
+TEST(ThreadDeterminismTest, EveryMomentBackendGivesTheSameBitsOnAnyThreadCount) {
+  const std::vector<std::string> names = EveryBackend();
+  ASSERT_EQ(names.size(), MomentBackends().specs().size());
+  for (const char* robot : {"ur10e", "planar-3"}) {
+    const Chain chain = ResolveRobot(robot);
+    for (const std::string& name : names) {
+      SCOPED_TRACE(std::string(robot) + " " + name);
+      const auto backend = MomentBackend::Create(name, SmallWork(name));
+      std::vector<double> reference;
+      for (int threads : kThreadCounts) {
+        const std::vector<double> result = WithThreads(threads, [&] { return Flatten(backend->Compute(chain, 4)); });
+        if (reference.empty()) reference = result;
+        EXPECT_TRUE(SameBits(result, reference)) << threads << " threads";
+      }
+    }
+  }
+}
+
+TEST(ThreadDeterminismTest, EveryDensityMethodGivesTheSameBitsOnAnyThreadCount) {
+  const Chain chain = ResolveRobot("ur10e");
+  for (const std::string& method : DensityMethodNames()) {
+    SCOPED_TRACE(method);
+    DensitySpec spec;
+    spec.method = method;
+    spec.depth = 1;         // agm-hom: 6 components
+    spec.components = 4;    // em
+    spec.samples = 140000;  // em: 3 sampler chunks, 18 E-step chunks
+    spec.seed = 3;
+    std::vector<double> reference;
+    for (int threads : kThreadCounts) {
+      const std::vector<double> result =
+          WithThreads(threads, [&] { return Flatten(BuildWorkspaceDensity(chain, spec).mixture); });
+      ASSERT_FALSE(result.empty());
+      if (reference.empty()) reference = result;
+      EXPECT_TRUE(SameBits(result, reference)) << threads << " threads";
+    }
+  }
+  SCOPED_TRACE("histogram");
+  std::vector<double> reference;
+  for (int threads : kThreadCounts) {
+    const std::vector<double> result = WithThreads(threads, [&] {
+      const Eigen::VectorXd density = GridDensity::FromSamples(SampleWorkspace(chain, 140000, 5), 8, 0.5).density();
+      return std::vector<double>(density.data(), density.data() + density.size());
+    });
+    if (reference.empty()) reference = result;
+    EXPECT_TRUE(SameBits(result, reference)) << threads << " threads";
+  }
+}
+
+}  // namespace
+}  // namespace wsd
