@@ -1,5 +1,5 @@
 // Same inputs and seed, same bits, whatever the thread count: every moment back end of the
-// registry (MomentBackends(): each entry, with its first parameter choice) on a spatial and a
+// registry (MomentBackends(): each entry, and each choice of its text options) on a spatial and a
 // planar chain, and every density method (DensityMethodNames() and the histogram) on ur10e, run
 // with WSD_THREADS = 1, 2 and 3 (parallel.h reads it at every ParallelFor) and compared bit for bit.
 // Work sizes are picked so that every parallel loop has several chunks: Monte Carlo and EM samples
@@ -61,44 +61,49 @@ std::vector<double> Flatten(const GaussianMixture& mixture) {
   return values;
 }
 
-// One runnable name per registry entry: the entry itself, or with its first parameter choice (or
-// 3 for an integer parameter without choices: "gauss-legendre:3").
-std::vector<std::string> EveryBackend() {
-  std::vector<std::string> names;
-  for (const EntrySpec& spec : MomentBackends().specs()) {
-    if (spec.parameter.name.empty()) {
-      names.push_back(spec.name);
-    } else if (!spec.parameter.choices.empty()) {
-      names.push_back(spec.name + ":" + spec.parameter.choices.front());
-    } else {
-      names.push_back(spec.name + ":3");
-    }
-  }
-  return names;
-}
-
-// Small work, but several parallel chunks: 150000 Monte Carlo samples (3 chunks of 2^16), 16 grid
-// cells per axis; other options at their defaults.
-OptionValues SmallWork(const std::string& name) {
+struct Case {
+  std::string name;
   OptionValues options;
+};
+
+// One case per registry entry — the entry itself, or with its first parameter choice (3 for an
+// integer parameter without choices: "gauss-legendre:3") — and one more per further choice of a
+// text option (monte-carlo's sampler: pseudo and sobol). Small work, but several parallel chunks:
+// 150000 Monte Carlo samples (3 chunks of 2^16), 16 grid cells per axis; other options at their
+// defaults.
+std::vector<Case> EveryBackend() {
+  std::vector<Case> cases;
   for (const EntrySpec& spec : MomentBackends().specs()) {
-    if (spec.name != name.substr(0, name.find(':'))) continue;
+    Case base{spec.name, {}};
+    if (!spec.parameter.name.empty()) {
+      base.name += ":" + (spec.parameter.choices.empty() ? std::string("3") : spec.parameter.choices.front());
+    }
     for (const OptionSpec& option : spec.options) {
-      if (option.name == "samples") options.Set("samples", 150000LL);
-      if (option.name == "cells") options.Set("cells", 16LL);
+      if (option.name == "samples") base.options.Set("samples", 150000LL);
+      if (option.name == "cells") base.options.Set("cells", 16LL);
+    }
+    cases.push_back(base);
+    for (const OptionSpec& option : spec.options) {
+      if (option.type != OptionType::kText) continue;
+      for (const std::string& choice : option.choices) {
+        if (choice == option.fallback) continue;
+        Case variant = base;
+        variant.options.Set(option.name, choice);
+        cases.push_back(variant);
+      }
     }
   }
-  return options;
+  return cases;
 }
 
 TEST(ThreadDeterminismTest, EveryMomentBackendGivesTheSameBitsOnAnyThreadCount) {
-  const std::vector<std::string> names = EveryBackend();
-  ASSERT_EQ(names.size(), MomentBackends().specs().size());
+  const std::vector<Case> cases = EveryBackend();
+  ASSERT_GE(cases.size(), MomentBackends().specs().size());
   for (const char* robot : {"ur10e", "planar-3"}) {
     const Chain chain = ResolveRobot(robot);
-    for (const std::string& name : names) {
-      SCOPED_TRACE(std::string(robot) + " " + name);
-      const auto backend = MomentBackend::Create(name, SmallWork(name));
+    for (const Case& item : cases) {
+      SCOPED_TRACE(std::string(robot) + " " + item.name + " " + item.options.Format("sampler"));
+      const auto backend = MomentBackend::Create(item.name, item.options);
       std::vector<double> reference;
       for (int threads : kThreadCounts) {
         const std::vector<double> result = WithThreads(threads, [&] { return Flatten(backend->Compute(chain, 4)); });

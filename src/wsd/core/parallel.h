@@ -9,8 +9,12 @@ namespace wsd {
 // Threads used by ParallelFor: WSD_THREADS if set, else std::thread::hardware_concurrency().
 int WorkerCount();
 
-// Calls body(chunk, worker) for chunk in [0, chunks), spread over WorkerCount() threads; worker in
-// [0, WorkerCount()) identifies the thread, for per-thread accumulators. Rethrows the first exception.
+// Calls body(chunk, worker) for chunk in [0, chunks), each exactly once, spread over
+// min(WorkerCount(), chunks) threads; worker in [0, WorkerCount()) identifies the thread (one id
+// per thread), for per-thread scratch space. Which chunks a worker runs depends on scheduling, so a
+// per-worker floating-point sum is not reproducible: keep partial results per chunk and combine
+// them in chunk order (or sum exactly, in integers). Rethrows the first exception; chunks not yet
+// started then do not run.
 void ParallelFor(long long chunks, const std::function<void(long long chunk, int worker)>& body);
 
 }  // namespace wsd

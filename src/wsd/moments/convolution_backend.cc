@@ -98,13 +98,14 @@ AxisMap MapOf(const GridDensity& grid, int axis) {
 constexpr double kFixedScale = 4611686018427387904.0;  // 2^62
 constexpr double kFixedUnit = 1.0 / kFixedScale;
 
-inline std::int64_t Fixed(double mass) { return static_cast<std::int64_t>(mass * kFixedScale + 0.5); }
+// A non-negative mass already in units of 2^-62, rounded to the nearest integer.
+inline std::int64_t Fixed(double units) { return static_cast<std::int64_t>(units + 0.5); }
 
 // Deposits points [begin, end), each rotated to every angular node, onto `mass` (the grid's layout)
-// in fixed point.
+// in fixed point; `fixed_weights` are the angular weights times 2^62.
 void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, size_t end,
-             const std::vector<double>& cosines, const std::vector<double>& sines, const std::vector<double>& weights,
-             std::int64_t* mass) {
+             const std::vector<double>& cosines, const std::vector<double>& sines,
+             const std::vector<double>& fixed_weights, std::int64_t* mass) {
   const AxisMap map_x = MapOf(grid, 0), map_y = MapOf(grid, 1), map_z = MapOf(grid, 2);
   const long long stride_x = grid.counts[0] > 1 ? static_cast<long long>(grid.counts[1]) * grid.counts[2] : 0;
   const long long stride_y = grid.counts[1] > 1 ? grid.counts[2] : 0;
@@ -113,14 +114,14 @@ void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, s
     int iz;
     double tz;
     map_z.Locate(points.z[s], &iz, &tz);
-    for (size_t j = 0; j < weights.size(); ++j) {
+    for (size_t j = 0; j < fixed_weights.size(); ++j) {
       const double x = cosines[j] * points.x[s] - sines[j] * points.y[s];
       const double y = sines[j] * points.x[s] + cosines[j] * points.y[s];
       int ix, iy;
       double tx, ty;
       map_x.Locate(x, &ix, &tx);
       map_y.Locate(y, &iy, &ty);
-      const double m = points.mass[s] * weights[j];
+      const double m = points.mass[s] * fixed_weights[j];
       std::int64_t* cell = mass + grid.Index(ix, iy, iz);
       const double m00 = m * (1.0 - tx) * (1.0 - ty), m10 = m * tx * (1.0 - ty);
       const double m01 = m * (1.0 - tx) * ty, m11 = m * tx * ty;
@@ -233,19 +234,23 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
       }
     }
     grid = FitGrid(dim, lower, upper, cells);
-    // One contiguous block of points per lane, each lane adding into its own fixed-point grid; the
-    // integer sums do not depend on how the blocks are cut or scheduled.
-    const int lanes = static_cast<int>(
-        std::min<long long>({WorkerCount(), kMaxPartialGrids, static_cast<long long>(points.size())}));
-    std::vector<std::vector<std::int64_t>> partial(lanes);
-    ParallelFor(lanes, [&](long long lane, int) {
-      partial[lane].assign(grid.size(), 0);
-      const size_t begin = points.size() * lane / lanes, end = points.size() * (lane + 1) / lanes;
-      Deposit(grid, points, begin, end, cosines, sines, weights, partial[lane].data());
+    // Chunks of points handed out to the workers, each adding into its own fixed-point grid (at most
+    // kMaxPartialGrids workers): the integer sums do not depend on which worker ran which chunk.
+    const int workers = WorkerCount();
+    const long long chunks = std::min<long long>(workers <= kMaxPartialGrids ? 4LL * workers : kMaxPartialGrids,
+                                                 static_cast<long long>(points.size()));
+    std::vector<double> fixed_weights(weights);
+    for (double& weight : fixed_weights) weight *= kFixedScale;
+    std::vector<std::vector<std::int64_t>> partial(std::min(workers, kMaxPartialGrids));
+    ParallelFor(chunks, [&](long long chunk, int worker) {
+      if (partial[worker].empty()) partial[worker].assign(grid.size(), 0);
+      const size_t begin = points.size() * chunk / chunks, end = points.size() * (chunk + 1) / chunks;
+      Deposit(grid, points, begin, end, cosines, sines, fixed_weights, partial[worker].data());
     });
     for (long long c = 0; c < grid.size(); ++c) {
       std::int64_t total = 0;
-      for (const std::vector<std::int64_t>& part : partial) total += part[c];
+      for (const std::vector<std::int64_t>& part : partial)
+        if (!part.empty()) total += part[c];
       grid.mass[c] = static_cast<double>(total) * kFixedUnit;
     }
     if (i > 0) points = OccupiedCells(grid);
