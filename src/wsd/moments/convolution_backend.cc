@@ -145,9 +145,6 @@ void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, s
   }
 }
 
-// The most partial grids one joint step holds at once (one per worker thread, up to this many).
-constexpr int kMaxPartialGrids = 8;
-
 }  // namespace
 
 double GridDensity::CellVolume() const {
@@ -234,14 +231,16 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
       }
     }
     grid = FitGrid(dim, lower, upper, cells);
-    // Chunks of points handed out to the workers, each adding into its own fixed-point grid (at most
-    // kMaxPartialGrids workers): the integer sums do not depend on which worker ran which chunk.
+    // Chunks of points handed out to the workers, each adding into its own fixed-point grid (at
+    // most kMaxConvolutionPartialGrids workers): the integer sums do not depend on which worker ran
+    // which chunk.
     const int workers = WorkerCount();
-    const long long chunks = std::min<long long>(workers <= kMaxPartialGrids ? 4LL * workers : kMaxPartialGrids,
-                                                 static_cast<long long>(points.size()));
+    const long long chunks =
+        std::min<long long>(workers <= kMaxConvolutionPartialGrids ? 4LL * workers : kMaxConvolutionPartialGrids,
+                            static_cast<long long>(points.size()));
     std::vector<double> fixed_weights(weights);
     for (double& weight : fixed_weights) weight *= kFixedScale;
-    std::vector<std::vector<std::int64_t>> partial(std::min(workers, kMaxPartialGrids));
+    std::vector<std::vector<std::int64_t>> partial(std::min(workers, kMaxConvolutionPartialGrids));
     ParallelFor(chunks, [&](long long chunk, int worker) {
       if (partial[worker].empty()) partial[worker].assign(grid.size(), 0);
       const size_t begin = points.size() * chunk / chunks, end = points.size() * (chunk + 1) / chunks;

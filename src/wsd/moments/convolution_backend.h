@@ -23,7 +23,8 @@
 // sums), so the grid is bit-identical whatever the thread count or scheduling; the rounding adds
 // at most 2^-63 per deposit to a cell's mass (below 1e-9 in total even for 10^10 deposits, far
 // under the grid error) and the mass sums to 1 within that. Work: O(Σ_i occupied cells · M);
-// memory: the double grid plus one 64-bit grid per worker thread, at most 8. The grid recursion
+// memory: the double grid plus one 64-bit grid per worker thread, at most 8, and the occupied
+// cells (4 doubles each). The grid recursion
 // ends at the first joint's frame; the base transform B is applied to the moments exactly
 // (affine_moments.h), and to the grid only when B is a translation. Revolute joints only: a chain
 // with a prismatic joint is `unsupported` here (the exact and quadrature back ends serve it).
@@ -59,6 +60,10 @@ struct GridDensity {
 // `nodes` Gauss–Legendre nodes (more when the order and width need them), as described above.
 void AngularRule(const Joint& joint, double offset, int nodes, int order, std::vector<double>* angles,
                  std::vector<double>* weights);
+
+// The most partial (fixed-point) grids ConvolveWorkspace holds at once: one per worker thread, up
+// to this many.
+inline constexpr int kMaxConvolutionPartialGrids = 8;
 
 // The grid density of B⁻¹ x (x the chain's end-effector point, B its base transform), with the
 // angular rules exact to moment order `order`: `cells` >= 2 cells per axis, `angular_nodes` >=

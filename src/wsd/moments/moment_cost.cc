@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/monomials.h"
+#include "wsd/moments/convolution_backend.h"
 
 namespace wsd {
 namespace {
@@ -39,8 +39,9 @@ ResourceEstimate EstimateMomentCost(const Selection& selection, const Chain& cha
     const double cells = std::pow(cells_per_axis, r);
     const double given_nodes = static_cast<double>(options.Int("angular_nodes"));
     const double nodes = given_nodes > 0 ? given_nodes : std::max(order + 1.0, 2.0 * cells_per_axis);
-    const double workers = std::max(1u, std::thread::hardware_concurrency());
-    return {16.0 * cells * workers, n * nodes * cells};
+    // The double grid, the partial fixed-point grids and the occupied cells' point list: a bound
+    // that does not depend on the machine or the thread count, so neither decides a refusal.
+    return {(8.0 * (1 + kMaxConvolutionPartialGrids) + 32.0) * cells, n * nodes * cells};
   }
   return {8.0 * basis * basis, n * basis * basis};
 }
