@@ -4,17 +4,18 @@
   right: held-out log-likelihood against fit time for every run, one marker per method.
 The y axis spans the single Gaussian's log-likelihood minus 0.5 nats up to the best run; runs
 below that (collapsed fits) are drawn on the lower edge as open down-triangles and counted.
-Usage: /usr/bin/python3 plotting/density_accuracy.py results/density_accuracy/<stamp>  -> <stamp>/density_accuracy.png"""
-import csv
+Usage: /usr/bin/python3 plotting/density_accuracy.py RESULTS_DIR [--out DIR]  -> DIR/density_accuracy.png
+(RESULTS_DIR: a `wsd run experiments/density_accuracy/experiment.yaml` folder, e.g. results/density_accuracy/reference)"""
 import math
-import sys
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-folder = sys.argv[1]
-rows = [r for r in csv.DictReader(open(f"{folder}/rows.csv")) if r["status"] == "ok"]
+from results_folder import arguments, read_rows, save
+
+args = arguments(__doc__)
+rows = [r for r in read_rows(args.results) if r["status"] == "ok"]
 for r in rows:
     r["ll"] = float(r["log_likelihood"])
     r["t"] = max(float(r["time_s"]), 1e-5)
@@ -100,4 +101,4 @@ for (left, right), robot in zip(axes, robots):
     right.legend(fontsize=7, ncol=3, loc="upper center", bbox_to_anchor=(0.5, -0.13))
     right.grid(alpha=0.3)
 fig.tight_layout()
-fig.savefig(f"{folder}/density_accuracy.png", dpi=130)
+save(fig, args.out, "density_accuracy.png", 130)

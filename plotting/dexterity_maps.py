@@ -2,11 +2,8 @@
 `wsd run experiments/dexterity_maps/experiment.yaml` folder), with the scene and the start from its
 summary.json and, optionally, the planned paths of a pass_ur10e (or dexterity_paths) results folder:
 every path_<planner>_<seed>.csv of its summary's planners, for one seed.
-Usage: /usr/bin/python3 plotting/dexterity_maps.py MAPS_DIR [PATHS_DIR [SEED]]  -> MAPS_DIR/dexterity_maps.png"""
-import csv
-import json
+Usage: /usr/bin/python3 plotting/dexterity_maps.py MAPS_DIR [PATHS_DIR [SEED]] [--out DIR]  -> DIR/dexterity_maps.png"""
 import os
-import sys
 
 import matplotlib
 matplotlib.use("Agg")
@@ -15,6 +12,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from pass_common import draw_obstacles
+from results_folder import arguments, read_json, read_rows, save
 
 LABELS = {
     "density": "AGM-HOM density p~",
@@ -38,22 +36,22 @@ def draw_scene(ax, summary):
 def read_paths(folder, seed):
     if folder is None:
         return [], None
-    summary = json.load(open(os.path.join(folder, "summary.json")))
+    summary = read_json(folder)
     paths = []
     for name in summary["planners"]:
-        path = os.path.join(folder, f"path_{name}_{seed}.csv")
-        if os.path.exists(path):
-            rows = list(csv.DictReader(open(path)))
+        file = f"path_{name}_{seed}.csv"
+        if os.path.exists(os.path.join(folder, file)):
+            rows = read_rows(folder, file)
             paths.append((name, [float(r["x"]) for r in rows], [float(r["y"]) for r in rows]))
     return paths, summary.get("goal")
 
 
 def main():
-    folder = sys.argv[1]
-    paths_folder = sys.argv[2] if len(sys.argv) > 2 else None
-    seed = sys.argv[3] if len(sys.argv) > 3 else "1"
-    rows = list(csv.DictReader(open(os.path.join(folder, "maps.csv"))))
-    summary = json.load(open(os.path.join(folder, "summary.json")))
+    args = arguments(__doc__, ("paths", None, "a pass_ur10e or dexterity_paths results folder whose paths to overlay"),
+                     ("seed", "1", "the seed of the overlaid paths (default 1)"))
+    folder, paths_folder, seed = args.results, args.paths, args.seed
+    rows = read_rows(folder, "maps.csv")
+    summary = read_json(folder)
     measures = [name for name in rows[0] if name not in ("x", "y")]
     x = np.array([float(r["x"]) for r in rows])
     y = np.array([float(r["y"]) for r in rows])
@@ -83,8 +81,7 @@ def main():
     fig.suptitle(f"UR10e dexterity on the plane z0 = {grid['plane_z']} m, {grid['step']} m grid, "
                  f"R over {summary['orientations']} orientations" + (f"; paths: seed {seed}" if paths else ""))
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "dexterity_maps.png"), dpi=120)
-    print(os.path.join(folder, "dexterity_maps.png"))
+    save(fig, args.out, "dexterity_maps.png", 120)
 
 
 main()

@@ -1,11 +1,7 @@
 """The dexterity study's figure (a `wsd run experiments/dexterity_paths/experiment.yaml` folder):
 the paths of every planner and seed on the task plane, and for each measure the per-seed path mean
 (dots) and median (bar) by planner, from rows.csv, path_*.csv and summary.json.
-Usage: /usr/bin/python3 plotting/dexterity_paths.py OUT_DIR   -> OUT_DIR/dexterity_paths.png"""
-import csv
-import json
-import os
-import sys
+Usage: /usr/bin/python3 plotting/dexterity_paths.py RESULTS_DIR [--out DIR]   -> DIR/dexterity_paths.png"""
 
 import matplotlib
 matplotlib.use("Agg")
@@ -14,6 +10,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from pass_common import draw_obstacles
+from results_folder import arguments, read_json, read_rows, save
 
 MEASURES = [("mean_density", "mean p~"), ("mean_reachability", "mean R"),
             ("mean_manipulability", "mean w (path branch)"), ("min_manipulability", "min w"),
@@ -22,9 +19,10 @@ COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:
 
 
 def main():
-    folder = sys.argv[1]
-    summary = json.load(open(os.path.join(folder, "summary.json")))
-    rows = list(csv.DictReader(open(os.path.join(folder, "rows.csv"))))
+    args = arguments(__doc__)
+    folder = args.results
+    summary = read_json(folder)
+    rows = read_rows(folder)
     planners = list(summary["planners"])
     fig, axes = plt.subplots(1, len(MEASURES) + 1, figsize=(3.0 * (len(MEASURES) + 1) + 2, 4.2),
                              gridspec_kw={"width_ratios": [2.2] + [1] * len(MEASURES)})
@@ -35,8 +33,7 @@ def main():
     ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=10)
     for k, planner in enumerate(planners):
         for seed in summary["seeds"]:
-            path = os.path.join(folder, f"path_{planner}_{seed}.csv")
-            points = list(csv.DictReader(open(path)))
+            points = read_rows(folder, f"path_{planner}_{seed}.csv")
             if points:
                 ax.plot([float(p["x"]) for p in points], [float(p["y"]) for p in points], "-", lw=0.8,
                         color=COLOURS[k % len(COLOURS)], alpha=0.6, label=planner if seed == summary["seeds"][0] else None)
@@ -58,8 +55,7 @@ def main():
     fig.suptitle(f"UR10e / PASS: paths scored by every dexterity measure (resampled every "
                  f"{summary['scoring']['spacing_m']} m, R over {summary['scoring']['orientations']} orientations)")
     fig.tight_layout()
-    fig.savefig(os.path.join(folder, "dexterity_paths.png"), dpi=120)
-    print(os.path.join(folder, "dexterity_paths.png"))
+    save(fig, args.out, "dexterity_paths.png", 120)
 
 
 main()

@@ -1,17 +1,19 @@
 #!/usr/bin/python3
 """Moment accuracy: error against time, one marker style per back end, one panel per order.
-Writes moment_accuracy.png (every robot) and moment_accuracy_<robot>.png (one robot each).
-Usage: /usr/bin/python3 plotting/moment_accuracy.py RESULTS_DIR   (reads rows.csv, writes PNGs there)"""
-import csv
+Writes moment_accuracy.png (every robot) and moment_accuracy_<slug>.png (one robot each; its label
+with ± as pm and other runs of non-alphanumerics as _, e.g. ur10e_pm180; --robot SLUG: only those).
+Usage: /usr/bin/python3 plotting/moment_accuracy.py RESULTS_DIR [--robot SLUG]... [--out DIR]   (reads rows.csv)"""
+import os
 import re
 import sys
 from collections import defaultdict
-from pathlib import Path
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+
+from results_folder import arguments, read_rows, save
 
 MARKERS = "osD^v<>pP*hX"
 
@@ -50,25 +52,25 @@ def figure(rows, orders, title, out):
     fig.legend(handles=handles, loc="lower center", ncol=min(7, len(handles)), fontsize=8)
     fig.suptitle(title)
     fig.tight_layout(rect=(0, 0.07, 1, 0.96))
-    fig.savefig(out, dpi=110)
+    save(fig, *out, 110)
     plt.close(fig)
-    print(f"wrote {out}")
 
 
-def main(results_dir):
-    results = Path(results_dir)
-    rows = [r for r in csv.DictReader(open(results / "rows.csv")) if r["status"] == "ok" and r["backend"] != "exact"]
+def main():
+    args = arguments(__doc__, options=lambda parser: parser.add_argument(
+        "--robot", action="append", metavar="SLUG", help="draw only this robot's own figure (repeatable; default: every robot)"))
+    rows = [r for r in read_rows(args.results) if r["status"] == "ok" and r["backend"] != "exact"]
     if not rows:
-        sys.exit(f"{results}/rows.csv has no successful rows")
+        sys.exit(f"{os.path.join(args.results, 'rows.csv')} has no successful rows")
     orders = sorted({int(r["order"]) for r in rows})
-    figure(rows, orders, "moment error against time, every robot", results / "moment_accuracy.png")
+    figure(rows, orders, "moment error against time, every robot", (args.out, "moment_accuracy.png"))
     for robot in sorted({r["robot"] for r in rows}):
         slug = re.sub(r"[^A-Za-z0-9]+", "_", robot.replace("±", "pm")).strip("_")
+        if args.robot and slug not in args.robot:
+            continue
         figure([r for r in rows if r["robot"] == robot], orders, f"moment error against time, {robot}",
-               results / f"moment_accuracy_{slug}.png")
+               (args.out, f"moment_accuracy_{slug}.png"))
 
 
 if __name__ == "__main__":
-    if len(sys.argv) != 2:
-        sys.exit(__doc__)
-    main(sys.argv[1])
+    main()

@@ -1,22 +1,21 @@
 """The paper's Fig. 6: virtual leader against simulated robot joints over time, and the best
 path's J1 and J2 against RRT* iterations, for each planner of one seed of a `wsd plan` run.
-Usage: /usr/bin/python3 plotting/pass_tracking.py OUT_DIR [SEED]   -> OUT_DIR/pass_tracking_<seed>.png"""
-import csv
-import json
-import sys
+Usage: /usr/bin/python3 plotting/pass_tracking.py RESULTS_DIR [SEED] [--out DIR]   -> DIR/pass_tracking_<seed>.png"""
 
 import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
-folder = sys.argv[1]
-seed = sys.argv[2] if len(sys.argv) > 2 else "1"
-summary = json.load(open(f"{folder}/summary.json"))
+from results_folder import arguments, read_json, read_rows, save
+
+args = arguments(__doc__, ("seed", "1", "the seed to draw (default 1)"))
+folder, seed = args.results, args.seed
+summary = read_json(folder)
 names = list(summary["planners"])
 fig, axes = plt.subplots(2, len(names), figsize=(6.5 * len(names), 8), squeeze=False)
 for column, name in enumerate(names):
     ax = axes[0][column]
-    rows = list(csv.DictReader(open(f"{folder}/trajectory_{name}_{seed}.csv")))
+    rows = read_rows(folder, f"trajectory_{name}_{seed}.csv")
     t = [float(r["t"]) for r in rows]
     joints = [k[len("leader_q"):] for k in rows[0] if k.startswith("leader_q")]
     for index, joint in enumerate(joints):
@@ -29,7 +28,7 @@ for column, name in enumerate(names):
     ax.set_title(f"{name}: virtual leader tracking")
     ax.legend(fontsize=7, ncol=3)
     ax = axes[1][column]
-    costs = [r for r in csv.DictReader(open(f"{folder}/costs_{name}_{seed}.csv")) if r["J1"] != "nan"]
+    costs = [r for r in read_rows(folder, f"costs_{name}_{seed}.csv") if r["J1"] != "nan"]
     iterations = [int(r["iteration"]) for r in costs]
     ax.plot(iterations, [float(r["J1"]) for r in costs], label="J1 of the best path")
     ax.plot(iterations, [float(r["J2"]) for r in costs], label="J2 of the best path (node sums)")
@@ -38,4 +37,4 @@ for column, name in enumerate(names):
     ax.set_title(f"{name}: cost against iterations")
     ax.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(f"{folder}/pass_tracking_{seed}.png", dpi=150)
+save(fig, args.out, f"pass_tracking_{seed}.png", 150)

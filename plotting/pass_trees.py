@@ -1,9 +1,6 @@
 """The paper's Fig. 5: RRT* trees and best paths of the J1 and J2 planners over the obstacles, on
 the density, for one seed of a `wsd plan` run.
-Usage: /usr/bin/python3 plotting/pass_trees.py OUT_DIR [SEED]   -> OUT_DIR/pass_trees_<seed>.png"""
-import csv
-import json
-import sys
+Usage: /usr/bin/python3 plotting/pass_trees.py RESULTS_DIR [SEED] [--out DIR]   -> DIR/pass_trees_<seed>.png"""
 
 import matplotlib
 matplotlib.use("Agg")
@@ -12,12 +9,13 @@ from matplotlib.collections import LineCollection
 import numpy as np
 
 from pass_common import draw_scene
+from results_folder import arguments, read_json, read_rows, save
 
-folder = sys.argv[1]
-seed = sys.argv[2] if len(sys.argv) > 2 else "1"
-summary = json.load(open(f"{folder}/summary.json"))
+args = arguments(__doc__, ("seed", "1", "the seed to draw (default 1)"))
+folder, seed = args.results, args.seed
+summary = read_json(folder)
 names = list(summary["planners"])
-rows = list(csv.DictReader(open(f"{folder}/density_plane.csv")))
+rows = read_rows(folder, "density_plane.csv")
 xs = np.unique([float(r["x"]) for r in rows])
 ys = np.unique([float(r["y"]) for r in rows])
 grid = np.array([float(r["density"]) for r in rows]).reshape(len(ys), len(xs))
@@ -25,9 +23,9 @@ fig, axes = plt.subplots(1, len(names), figsize=(6 * len(names), 5.5), squeeze=F
 for ax, name in zip(axes[0], names):
     ax.pcolormesh(xs, ys, grid, shading="auto", cmap="Greys", alpha=0.5, vmin=0, vmax=1.5)
     edges = [((float(e["x1"]), float(e["y1"])), (float(e["x2"]), float(e["y2"])))
-             for e in csv.DictReader(open(f"{folder}/tree_{name}_{seed}.csv"))]
+             for e in read_rows(folder, f"tree_{name}_{seed}.csv")]
     ax.add_collection(LineCollection(edges, colors="tab:blue", linewidths=0.3, alpha=0.5))
-    path = list(csv.DictReader(open(f"{folder}/path_{name}_{seed}.csv")))
+    path = read_rows(folder, f"path_{name}_{seed}.csv")
     ax.plot([float(p["x"]) for p in path], [float(p["y"]) for p in path], "-o", color="tab:orange", ms=2.5, lw=2,
             zorder=6)
     draw_scene(ax, summary)
@@ -36,4 +34,4 @@ for ax, name in zip(axes[0], names):
     ax.set_xlim(xs[0], xs[-1])
     ax.set_ylim(ys[0], ys[-1])
 fig.tight_layout()
-fig.savefig(f"{folder}/pass_trees_{seed}.png", dpi=150)
+save(fig, args.out, f"pass_trees_{seed}.png", 150)

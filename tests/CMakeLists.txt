@@ -20,6 +20,7 @@ if(TARGET wsd_cli_tests)
   target_compile_definitions(wsd_cli_tests PRIVATE WSD_BINARY="$<TARGET_FILE:wsd>")
 endif()
 add_subdirectory(gate)
+add_subdirectory(figures)
 # The fuzz targets' seed corpora and kept findings, replayed under their oracle (fuzz/).
 if(TARGET wsd_harness)
   add_executable(wsd_fuzz_regression_tests fuzz/fuzz_regression_test.cc)

@@ -1,5 +1,6 @@
 // The sweep engine through the real `wsd` binary: run lists and sweep axes, crash safety and
-// resume (SIGKILL at random instants and inside a row write), shards and merge, progress on stderr.
+// resume (SIGKILL at random instants and inside a row write, --retry-failed), shards and merge,
+// progress on stderr.
 // The reference for every interrupted or sharded run is the same sweep run in one go: rows must
 // agree in every column except timings (columns ending in "time_s").
 #include <gtest/gtest.h>
@@ -253,6 +254,61 @@ TEST_F(SweepCliTest, TornLastLineIsDroppedAndRerun) {
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("1 run now"), std::string::npos) << resumed.output;
   EXPECT_EQ(RowsWithoutTimings(out), RowsWithoutTimings(reference_));
+}
+
+// Runs that fail at run time, not at validation: the sweep point with artifacts.samples = 4000
+// writes a 4000-point samples_<run>.csv per run, beyond a 64 KiB file-size limit (ulimit -f), so
+// its three runs fail with the write error while the point with 10 samples succeeds.
+TEST_F(SweepCliTest, RetryFailedRerunsExactlyTheFailedRunsInRunOrder) {
+  const std::string config = Write("retry.yaml",
+                                   "kind: density\nname: retry\nrobots: [planar-2]\nreference_samples: 4000\n"
+                                   "grid_cells: 8\nseed: 1\nagm_hom: {orders: [2, 4], depths: [1], fitters: [ceres]}\n"
+                                   "gaussian: true\nartifacts: {mixtures: true, samples: 10}\n"
+                                   "sweep:\n  artifacts.samples: [10, 4000]\n");
+  const std::string whole = Out("whole");
+  ASSERT_EQ(Shell(Wsd() + " run " + config + " --out " + whole).exit_code, 0);
+  const std::string failed = Out("failed");
+  const Outcome limited = Shell("bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + Wsd() + " run " + config +
+                                " --out " + failed + "'");
+  ASSERT_EQ(limited.exit_code, 1) << limited.output;
+  const std::vector<std::string> rows = RowsWithoutTimings(failed);
+  std::ifstream in(failed + "/rows.csv");
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::vector<std::string> lines = Lines(text.str());
+  ASSERT_EQ(lines.size(), 7u);
+  for (int run = 0; run < 6; ++run) {
+    const std::vector<std::string> fields = Fields(lines[static_cast<size_t>(run) + 1]);
+    EXPECT_EQ(fields[0], std::to_string(run));
+    EXPECT_EQ(fields[fields.size() - 2], run < 3 ? "ok" : "failed") << lines[static_cast<size_t>(run) + 1];
+    if (run >= 3) {
+      EXPECT_NE(fields.back().find("samples_" + std::to_string(run) + ".csv"), std::string::npos) << fields.back();
+    }
+    EXPECT_EQ(fs::exists(failed + "/samples_" + std::to_string(run) + ".csv"), run < 3);
+  }
+  for (const fs::directory_entry& entry : fs::directory_iterator(failed))
+    EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
+
+  // Without --retry-failed a resume re-runs nothing: the failed rows stay as they were.
+  const std::string kept = Out("kept");
+  fs::copy(failed, kept, fs::copy_options::recursive);
+  const Outcome resumed = Shell(Wsd() + " run " + config + " --resume " + kept);
+  EXPECT_EQ(resumed.exit_code, 1) << resumed.output;
+  EXPECT_NE(resumed.output.find("0 run now, 3 failed"), std::string::npos) << resumed.output;
+  EXPECT_EQ(RowsWithoutTimings(kept), rows);
+
+  // With it, exactly the three failed runs run again, now without the limit: every row ends ok, in
+  // run order, equal to the sweep run in one go.
+  const Outcome retried = Shell(Wsd() + " run " + config + " --resume " + failed + " --retry-failed");
+  ASSERT_EQ(retried.exit_code, 0) << retried.output;
+  EXPECT_NE(retried.output.find("3 run now, 0 failed"), std::string::npos) << retried.output;
+  EXPECT_EQ(RowsWithoutTimings(failed), RowsWithoutTimings(whole));
+  for (int run = 3; run < 6; ++run) {
+    const std::string samples = "/samples_" + std::to_string(run) + ".csv";
+    EXPECT_EQ(Shell("cmp " + failed + samples + " " + whole + samples).exit_code, 0) << samples;
+  }
+  EXPECT_TRUE(Meta(failed)["complete"].get<bool>());
+  EXPECT_EQ(Meta(failed)["runs_failed"].get<long long>(), 0);
 }
 
 TEST_F(SweepCliTest, ResumeWithAChangedConfigIsRefusedOnOneLine) {

@@ -98,16 +98,16 @@ WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& sp
     options.seed = spec.seed;
     EmResult em = FitEm(samples, options);
     return WorkspaceDensity{em.mixture, spec.method, {}, em.log_likelihood, em.iterations, em.converged,
-                            em.converged ? "CONVERGENCE" : "NO_CONVERGENCE", watch.Seconds()};
+                            em.converged ? "CONVERGENCE" : "NO_CONVERGENCE", watch.Seconds(), {}};
   }
   if (spec.method == "batch") {
     GaussianMixture mixture = BatchMixture(chain, spec.batches);
-    return WorkspaceDensity{mixture, spec.method, {}, {}, 0, true, "exact", watch.Seconds()};
+    return WorkspaceDensity{mixture, spec.method, {}, {}, 0, true, "exact", watch.Seconds(), {}};
   }
   const int order = spec.method == "gaussian" ? 2 : spec.order;
   const MomentSet moments = ChainMoments(chain, order, UniformCharacteristics(chain, order));
   if (spec.method == "gaussian") {
-    return WorkspaceDensity{MomentGaussian(moments), spec.method, {}, {}, 0, true, "exact", watch.Seconds()};
+    return WorkspaceDensity{MomentGaussian(moments), spec.method, {}, {}, 0, true, "exact", watch.Seconds(), {}};
   }
   AgmHomOptions options;
   options.depth = spec.depth;
@@ -122,7 +122,7 @@ WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& sp
     converged = converged && summary.converged;
   }
   return WorkspaceDensity{fit.mixture, spec.method, fit.fits, {}, iterations, converged,
-                          fit.fits.back().termination, watch.Seconds()};
+                          fit.fits.back().termination, watch.Seconds(), fit.initial_split.components()};
 }
 
 GaussianMixture FitWorkspaceDensity(const Chain& chain, const DensitySpec& spec) {

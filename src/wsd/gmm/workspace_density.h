@@ -47,6 +47,7 @@ struct WorkspaceDensity {
   bool converged = true;
   std::string termination;             // last fit's termination (agm-hom, em), else "exact"
   double seconds = 0.0;                // moments + fit (em: sampling + EM)
+  std::vector<GaussianComponent> initial_split;  // agm-hom: the last level's split before its fit
 };
 
 // Rejects bad values (unknown method or fitter, order, depth, β, components, batches, samples)

@@ -2,10 +2,12 @@
 
 #include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/accuracy.h"
@@ -113,7 +115,7 @@ class DensityPlan : public RunPlan {
  public:
   DensityPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
     config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed",
-                            "grid_cells", "seed", "agm_hom", "gaussian", "batch", "em", "histogram"});
+                            "grid_cells", "seed", "agm_hom", "gaussian", "batch", "em", "histogram", "artifacts"});
     reference_samples_ = config["reference_samples"].AsInt();
     if (reference_samples_ < 1000 || reference_samples_ > kMaxHeldSamples)
       config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
@@ -122,6 +124,14 @@ class DensityPlan : public RunPlan {
     if (reference_seed_ == seed) config["reference_seed"].Fail("must differ from seed");
     grid_cells_ = config.Has("grid_cells") ? config["grid_cells"].AsInt32() : 32;
     if (grid_cells_ < 1 || grid_cells_ > 256) config["grid_cells"].Fail("must be 1 ... 256");
+    const ConfigNode artifacts = config["artifacts"];
+    if (!artifacts.IsNull()) {
+      artifacts.RequireOnlyKeys({"mixtures", "samples"});
+      write_mixtures_ = artifacts.Get("mixtures", false);
+      written_samples_ = artifacts.Get("samples", 0LL);
+      if (written_samples_ < 0 || written_samples_ > reference_samples_)
+        artifacts["samples"].Fail("must be from 0 to reference_samples (" + ToText(reference_samples_) + ")");
+    }
     const ConfigNode robots = config["robots"];
     if (!robots.IsSequence() || robots.size() == 0) robots.Fail("robots must be a non-empty list");
     for (size_t i = 0; i < robots.size(); ++i) {
@@ -154,7 +164,7 @@ class DensityPlan : public RunPlan {
             spec.method == "histogram" ? ToText(run.cells) : ""};
   }
 
-  RunResult Run(long long index, const ExperimentContext&) override {
+  RunResult Run(long long index, const ExperimentContext& context) override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
     const Chain& chain = chains_[robot];
     if (reference_robot_ != robot) {
@@ -185,6 +195,7 @@ class DensityPlan : public RunPlan {
       accuracy = GridMetrics(model, *reference_grid_);
       accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
     }
+    WriteArtifacts(context, chains_[robot], density ? &*density : nullptr);
     const bool has_fits = density && !density->fits.empty();
     RunResult result;
     result.values = {ToText(components), CsvNumber(seconds), density ? ToText(density->iterations) : "0",
@@ -197,10 +208,35 @@ class DensityPlan : public RunPlan {
   }
 
  private:
+  // The optional per-run files of `artifacts:` (see density_experiment.h), named by the run index.
+  void WriteArtifacts(const ExperimentContext& context, const Chain& chain, const WorkspaceDensity* density) const {
+    const std::string stem = context.out_dir + "/";
+    const std::string run = ToText(context.run);
+    if (write_mixtures_ && density) {
+      const std::string meta = nlohmann::json{{"run", context.run}, {"robot", chain.name()}}.dump();
+      WriteFileAtomically(stem + "mixture_" + run + ".json", density->mixture.ToJson(meta));
+      if (!density->initial_split.empty())
+        WriteFileAtomically(stem + "split_" + run + ".json", GaussianMixture(density->initial_split).ToJson(meta));
+    }
+    if (written_samples_ == 0) return;
+    static const char* const kAxes[] = {"x", "y", "z"};
+    std::string text;
+    for (Eigen::Index axis = 0; axis < reference_.cols(); ++axis) text += std::string(axis ? "," : "") + kAxes[axis];
+    text += "\n";
+    for (long long i = 0; i < written_samples_; ++i) {
+      for (Eigen::Index axis = 0; axis < reference_.cols(); ++axis)
+        text += (axis ? "," : "") + CsvNumber(reference_(static_cast<Eigen::Index>(i), axis));
+      text += "\n";
+    }
+    WriteFileAtomically(stem + "samples_" + run + ".csv", text);
+  }
+
   std::string experiment_;
   long long reference_samples_ = 0;
   std::uint64_t reference_seed_ = 0;
   int grid_cells_ = 32;
+  bool write_mixtures_ = false;
+  long long written_samples_ = 0;
   std::vector<Chain> chains_;
   std::vector<std::pair<size_t, DensityRun>> runs_;  // robot index, run
   size_t reference_robot_ = static_cast<size_t>(-1);

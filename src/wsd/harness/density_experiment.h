@@ -17,10 +17,15 @@
 //   batch: {batches: [2, 3]}
 //   em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
 //   histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}  # pseudocount 0.5, on the reference box
+//   artifacts: {mixtures: true, samples: 20000}  # optional per-run files for figures (none by default)
 //
 // rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
 // order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination, initial_residual, final_residual,
 // log_likelihood, hellinger, total_variation, kl, ise, status, error.
+// artifacts, named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json (Mixture JSON,
+// docs/formats.md) of every mixture method and, for agm-hom, split_<i>.json (the last level's
+// split before its fit); samples: N → samples_<i>.csv (x, y[, z]) with the first N points of the
+// robot's Monte Carlo reference set.
 #pragma once
 
 #include "wsd/harness/experiment.h"

@@ -15,7 +15,8 @@
 //   - ResultColumns() / Run(i, context): does run i and returns its result values (fewer than the
 //     columns leave the rest empty) and status. Throwing UnsupportedError records the run as
 //     `unsupported`, any other exception as `failed` with its message; the sweep goes on. Per-run
-//     artifacts go into context.out_dir, named after the run's parameters (use SafeFileName).
+//     artifacts go into context.out_dir, named after the run's parameters (use SafeFileName) or
+//     its index context.run (unique over the sweep and its shards).
 //
 // A new kind is one RunPlan subclass and one line in ExperimentKinds() (experiment.cc); the engine
 // provides everything else — rows.csv (run, run_key, sweep.<path> columns, the kind's columns,
@@ -38,6 +39,7 @@ struct ExperimentContext {
   std::string config_path;  // the YAML file
   std::string out_dir;      // the results folder (empty while only planning or listing)
   bool validate_only = false;  // whole-experiment kinds: validate, then stop in PrepareOutput
+  long long run = -1;          // in Run: the run's index in the whole run list (rows.csv `run`)
 };
 
 struct RunResult {

@@ -158,9 +158,11 @@ std::string RunList::RunRecord(long long index, const ExperimentContext& context
   for (size_t i = 0; i < point.sweep_values.size(); ++i) row[2 + i] = point.sweep_values[i];
   for (size_t i = 0; i < parameters.size() && i < point.parameter_slots.size(); ++i)
     row[point.parameter_slots[i]] = parameters[i];
+  ExperimentContext run_context = context;
+  run_context.run = index;
   RunResult result;
   try {
-    result = point.plan->Run(local, context);
+    result = point.plan->Run(local, run_context);
   } catch (const UnsupportedError& unsupported) {
     result = RunResult{{}, "unsupported", unsupported.what()};
   } catch (const std::exception& failure) {
