@@ -42,8 +42,8 @@ std::string ReadText(const std::string& path) {
 }
 
 TEST_F(DensityArtifactsTest, MixturesSplitAndSamplesMatchTheClosedForms) {
-  const std::string config =
-      Write("fig2.yaml", std::string(kConfig) + "artifacts: {mixtures: true, samples: " + std::to_string(kSamples) + "}\n");
+  const std::string config = Write(
+      "fig2.yaml", std::string(kConfig) + "artifacts: {mixtures: true, samples: " + std::to_string(kSamples) + "}\n");
   const Outcome outcome = RunWsd("run " + config + " --out " + Out());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
 
