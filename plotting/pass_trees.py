@@ -15,6 +15,7 @@ args = arguments(__doc__, ("seed", "1", "the seed to draw (default 1)"))
 folder, seed = args.results, args.seed
 summary = read_json(folder)
 names = list(summary["planners"])
+runs = read_rows(folder)
 rows = read_rows(folder, "density_plane.csv")
 xs = np.unique([float(r["x"]) for r in rows])
 ys = np.unique([float(r["y"]) for r in rows])
@@ -29,8 +30,9 @@ for ax, name in zip(axes[0], names):
     ax.plot([float(p["x"]) for p in path], [float(p["y"]) for p in path], "-o", color="tab:orange", ms=2.5, lw=2,
             zorder=6)
     draw_scene(ax, summary)
-    run = next(r for r in summary["planners"][name]["runs"] if str(r["seed"]) == seed)
-    ax.set_title(f"{name}: J1 = {run['J1']:.2f}, J2 = {run['J2']:.2f}, mean p~ = {run['mean_density']:.2f}")
+    run = next(r for r in runs if r["planner"] == name and r["seed"] == seed)
+    ax.set_title(f"{name}: J1 = {float(run['J1']):.2f}, J2 = {float(run['J2']):.2f}, "
+                 f"mean p~ = {float(run['mean_density']):.2f}")
     ax.set_xlim(xs[0], xs[-1])
     ax.set_ylim(ys[0], ys[-1])
 fig.tight_layout()

@@ -37,6 +37,7 @@ fi
 if [ -z "$only" ] || [ "$only" = pass_ur10e ]; then
   run_experiment pass_ur10e
   pass_out=$out
+  $python plotting/pass_summary.py "$out" >&2
   $python plotting/pass_density.py "$out" >&2
   $python plotting/pass_trees.py "$out" 1 >&2
   $python plotting/pass_tracking.py "$out" 1 >&2

@@ -1,16 +1,53 @@
-// `wsd plan` and `wsd run` on plan experiments: bad input is exit code 2 with one line naming the
-// file, key and value and no output folder; an unreached goal is a status in summary.json.
+// `wsd plan` and `wsd run` on plan experiments: bad input (including resource bounds and unsafe
+// planner names) is exit code 2 with one line naming the file, key and value and no output folder;
+// an unreached goal is a status; rows.csv holds one row per planner × seed, and shards merge into
+// the rows of the whole run.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
 #include "cli_harness.h"
 
 namespace {
+
+using Row = std::map<std::string, std::string>;
+
+// The records of a rows.csv as column → value maps (quoted fields as records.h writes them).
+std::vector<Row> ReadRows(const std::string& path) {
+  std::ifstream file(path);
+  std::vector<std::string> header;
+  std::vector<Row> rows;
+  for (std::string line; std::getline(file, line);) {
+    std::vector<std::string> fields(1);
+    bool quoted = false;
+    for (size_t i = 0; i < line.size(); ++i) {
+      if (line[i] == '"') {
+        if (quoted && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
+        else quoted = !quoted;
+      } else if (line[i] == ',' && !quoted) {
+        fields.emplace_back();
+      } else {
+        fields.back() += line[i];
+      }
+    }
+    if (header.empty()) {
+      header = fields;
+      continue;
+    }
+    EXPECT_EQ(fields.size(), header.size()) << line;
+    Row row;
+    for (size_t i = 0; i < header.size() && i < fields.size(); ++i) row[header[i]] = fields[i];
+    rows.push_back(row);
+  }
+  return rows;
+}
 
 using wsd::cli_test::CliFixture;
 using wsd::cli_test::Outcome;
@@ -68,19 +105,108 @@ TEST_F(PlanCommandTest, UnreachedGoalIsAStatusNotAnError) {
   const Outcome outcome = RunWsd("plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}",
                                                                  "[{name: j1, cost: j1}]", 5)) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  std::ifstream file(out + "/summary.json");
-  const nlohmann::json summary = nlohmann::json::parse(file);
-  const auto& run = summary["planners"]["j1"]["runs"][0];
-  EXPECT_FALSE(run["reached"].get<bool>());
-  EXPECT_EQ(run["iterations"].get<int>(), 5);
+  const std::vector<Row> rows = ReadRows(out + "/rows.csv");
+  ASSERT_EQ(rows.size(), 1u);
+  EXPECT_EQ(rows[0].at("status"), "unreached");
+  EXPECT_EQ(rows[0].at("reached"), "0");
+  EXPECT_EQ(rows[0].at("iterations"), "5");
   EXPECT_TRUE(std::filesystem::exists(out + "/meta.json"));
+}
+
+// Replaces the first `from` in `text` by `to`.
+std::string Edit(std::string text, const std::string& from, const std::string& to) {
+  const size_t at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return text.replace(at, from.size(), to);
+}
+
+TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
+  ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 1e9"),
+                 {"rrtstar.iterations", "1e9", "estimated", "limit", "limits.memory_gb"});
+  ExpectBadInput(Edit(Config(), "range: 0.1", "range: 1e-300"), {"rrtstar.range", "1e-300", "estimated", "limit"});
+  ExpectBadInput(Edit(Config(), "radius: 0.1}}", "radius: 0.1}, resolution: 1e-9}"),
+                 {"task.resolution", "1e-9", "estimated", "limit"});
+  ExpectBadInput(Edit(Config(), "simulate: false", "rate_hz: 1e9"),
+                 {"trajectory.rate_hz", "1e9", "estimated", "limit"});
+  ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, max_time_s: -1"), {"rrtstar.max_time_s", "-1"});
+}
+
+TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
+  // 2e6 iterations need ~4 GB by the estimate: refused by default, admitted with limits.memory_gb
+  // (and then stopped by the time budget long before the iteration count).
+  const std::string big = Edit(Config(), "iterations: 300", "iterations: 2000000, max_time_s: 0.2");
+  ExpectBadInput(big, {"rrtstar.iterations", "2000000"});
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("plan --config " + WriteConfig(big + "limits: {memory_gb: 8}\n") + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream rows(out + "/rows.csv");
+  std::string header, row;
+  std::getline(rows, header);
+  while (std::getline(rows, row)) EXPECT_NE(row.find(",max_time_s,"), std::string::npos) << row;
+}
+
+TEST_F(PlanCommandTest, PlannerNamesMustBeSafeFileNameParts) {
+  for (const std::string name : {"a/b", "../x", "..", "x y"}) {
+    ExpectBadInput(Edit(Config(), "name: j1,", "name: '" + name + "',"), {"planners[0].name", name});
+  }
+}
+
+TEST_F(PlanCommandTest, RowsHoldOnePlannerAndSeedEach) {
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("plan --config " + WriteConfig(Edit(Config(), "seeds: [1]", "seeds: [4, 9]")) +
+                                 " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream file(out + "/rows.csv");
+  std::string header;
+  std::getline(file, header);
+  EXPECT_EQ(header.rfind("run,run_key,planner,cost,gamma,form,seed,reached,stopped_by,J1,", 0), 0u) << header;
+  std::vector<std::string> keys;
+  for (const Row& row : ReadRows(out + "/rows.csv")) {
+    keys.push_back(row.at("planner") + "/" + row.at("seed"));
+    EXPECT_EQ(row.at("status") + " " + row.at("reached") + " " + row.at("stopped_by"), "ok 1 iterations");
+    EXPECT_EQ(row.at("iterations"), "300");
+    EXPECT_TRUE(std::filesystem::exists(out + "/path_" + row.at("planner") + "_" + row.at("seed") + ".csv"));
+  }
+  EXPECT_EQ(keys, (std::vector<std::string>{"j1/4", "j1/9", "j2/4", "j2/9"}));
+}
+
+// Shards of the run list merge into the rows of the whole run (apart from timings) and the same
+// summary.json, path and density files.
+TEST_F(PlanCommandTest, ShardsMergeIntoTheWholeRun) {
+  const std::string config = WriteConfig(Edit(Config(), "seeds: [1]", "seeds: [4, 9, 11]"));
+  const std::string whole = (dir_ / "whole").string(), merged = (dir_ / "merged").string();
+  const Outcome listing = RunWsd("run " + config + " --list --shard 1/2");
+  ASSERT_EQ(listing.exit_code, 0) << listing.output;
+  EXPECT_NE(listing.output.find("# 3 of 6 runs (shard 1/2)"), std::string::npos) << listing.output;
+  ASSERT_EQ(RunWsd("run " + config + " --out " + whole).exit_code, 0);
+  std::string shards;
+  for (int k = 0; k < 2; ++k) {
+    const std::string dir = (dir_ / ("shard" + std::to_string(k))).string();
+    const Outcome shard = RunWsd("run " + config + " --shard " + std::to_string(k) + "/2 --out " + dir);
+    ASSERT_EQ(shard.exit_code, 0) << shard.output;
+    shards += " " + dir;
+  }
+  const Outcome merge = RunWsd("merge " + merged + shards);
+  ASSERT_EQ(merge.exit_code, 0) << merge.output;
+  std::vector<Row> expected = ReadRows(whole + "/rows.csv"), actual = ReadRows(merged + "/rows.csv");
+  ASSERT_EQ(actual.size(), 6u);
+  for (std::vector<Row>* rows : {&expected, &actual}) {
+    for (Row& row : *rows) row.erase("planning_time_s"), row.erase("setup_time_s");
+  }
+  EXPECT_EQ(actual, expected);
+  for (const char* file : {"/summary.json", "/density_plane.csv", "/path_j2_11.csv", "/tree_j1_4.csv"}) {
+    std::ifstream a(whole + file), b(merged + file);
+    const std::string left((std::istreambuf_iterator<char>(a)), {}), right((std::istreambuf_iterator<char>(b)), {});
+    EXPECT_FALSE(left.empty()) << file;
+    EXPECT_EQ(left, right) << file;
+  }
 }
 
 TEST_F(PlanCommandTest, RunDispatchesPlanExperiments) {
   const std::string out = (dir_ / "out").string();
   const Outcome outcome = RunWsd("run " + WriteConfig(Config()) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  for (const char* file : {"/summary.json", "/meta.json", "/path_j1_1.csv", "/tree_j2_1.csv", "/costs_j2_1.csv",
+  for (const char* file : {"/rows.csv", "/summary.json", "/meta.json", "/path_j1_1.csv", "/tree_j2_1.csv", "/costs_j2_1.csv",
                            "/density_plane.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
   }

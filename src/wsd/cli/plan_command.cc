@@ -9,8 +9,9 @@ namespace wsd {
 int PlanCommand(const Args& args) {
   ArgParser parser("wsd plan --config FILE [--out DIR]",
                    "Plans with RRT* under the J1 and J2 costs of each planner in FILE (a `kind: plan`\n"
-                   "experiment), seed by seed, and writes summary.json, path/tree/costs/trajectory CSVs and\n"
-                   "meta.json to DIR, by default results/<experiment>/<UTC stamp>/. Example:\n"
+                   "experiment), seed by seed — one run per planner and seed, as `wsd run FILE` does — and writes\n"
+                   "rows.csv, meta.json, summary.json and the path/tree/costs/trajectory CSVs to DIR, by default\n"
+                   "results/<experiment>/<UTC stamp>/. Example:\n"
                    "  wsd plan --config experiments/pass_ur10e/experiment.yaml --out /tmp/pass");
   parser.Option("--config", "FILE", "plan experiment YAML").Option("--out", "DIR", "output folder", "", true);
   if (!parser.Parse(args)) return 0;

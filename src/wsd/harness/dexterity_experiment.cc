@@ -14,7 +14,7 @@
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity.h"
 #include "wsd/planning/path_metrics.h"
-#include "wsd/planning/plan_experiment.h"
+#include "wsd/harness/plan_experiment.h"
 
 namespace wsd {
 namespace {

@@ -1,35 +1,559 @@
 #include "wsd/harness/plan_experiment.h"
 
-#include <string>
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "wsd/core/config_node.h"
-#include "wsd/planning/plan_experiment.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/files.h"
+#include "wsd/core/timing.h"
+#include "wsd/harness/records.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/path_metrics.h"
+#include "wsd/planning/spline.h"
 
 namespace wsd {
 namespace {
 
+using Json = nlohmann::json;
+
+double Radians(double degrees) { return degrees * M_PI / 180.0; }
+
+Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
+  const std::vector<double> degrees = node.AsDoubles();
+  if (static_cast<int>(degrees.size()) != dof)
+    node.Fail("expected " + std::to_string(dof) + " joint angles in degrees");
+  Eigen::VectorXd joints(dof);
+  for (int i = 0; i < dof; ++i) joints[i] = Radians(degrees[i]);
+  return joints;
+}
+
+// Validates the density block; mixture files and the uniform density are read at once, fitted
+// methods keep their spec for PrepareDensity.
+void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
+  if (!node.IsMap())
+    node.Fail("density is a map {method: agm-hom | gaussian | batch | em | mixture-file | uniform, ...}");
+  const std::string method = node["method"].AsString();
+  experiment->density_method = method;
+  Json description = {{"method", method}};
+  const std::vector<std::string> fitted = DensityMethodNames();
+  if (std::find(fitted.begin(), fitted.end(), method) != fitted.end()) {
+    if (experiment->chain.task_dim() != 3)
+      node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
+    experiment->density_spec = std::make_unique<DensitySpec>(DensitySpecFromConfig(node, experiment->chain));
+    description["order"] = experiment->density_spec->order;
+    description["depth"] = experiment->density_spec->depth;
+    description["fitter"] = experiment->density_spec->fitter;
+  } else if (method == "mixture-file") {
+    node.RequireOnlyKeys({"method", "file"});
+    const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
+    if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
+    experiment->density = std::make_shared<MixtureDensity>(mixture);
+    description["file"] = node["file"].AsString();
+  } else if (method == "uniform") {
+    node.RequireOnlyKeys({"method"});
+    experiment->density = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
+  } else {
+    std::string valid;
+    for (const std::string& name : fitted) valid += name + ", ";
+    node["method"].Fail("unknown density method (valid: " + valid + "mixture-file, uniform)");
+  }
+  experiment->density_description = description.dump();
+}
+
+// p_max over the planning region (density_field.h): the task-plane annulus, one full turn, or the
+// joint box through forward kinematics.
+double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
+  const DensityField& density = *experiment.density;
+  if (experiment.task_plane) {
+    const TaskPlaneModel& plane = *experiment.plane;
+    Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
+    return MaximiseLogDensity(
+        [&](const Eigen::VectorXd& u) {
+          return density.LogDensity(plane.Point({u[0], u[1]}));
+        },
+        lo, hi, 360 * 120, 1, argmax);
+  }
+  const Chain& chain = experiment.chain;
+  Eigen::VectorXd lo(chain.dof()), hi(chain.dof());
+  for (int i = 0; i < chain.dof(); ++i)
+    std::tie(lo[i], hi[i]) = std::make_pair(chain.joint(i).lower, chain.joint(i).upper);
+  return MaximiseLogDensity([&](const Eigen::VectorXd& q) { return density.LogDensity(chain.Position(q)); }, lo, hi,
+                            20000, 1, argmax);
+}
+
+void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
+  const ConfigNode task = config["task"];
+  if (!task.IsMap()) task.Fail("task is a map {space: task-plane | joint, ...}");
+  const std::string space = task.Get("space", "task-plane");
+  const Chain& chain = experiment->chain;
+  experiment->goal = GoalFromConfig(task["goal"]);
+  const ConfigNode start_node = task["start_joints_deg"];
+  const Eigen::VectorXd start = ReadJoints(start_node, chain.dof());
+  if (space == "task-plane") {
+    task.RequireOnlyKeys(
+        {"space", "plane_z", "start_joints_deg", "goal", "joint_limits_deg", "resolution", "max_joint_step_deg"});
+    std::string why;
+    if (!UrIk::IsUrFamily(chain, &why)) config["robot"].Fail("task-plane planning needs a UR-family robot: " + why);
+    TaskPlaneOptions options;
+    options.plane_z = task["plane_z"].AsDouble();
+    options.start_joints = start;
+    const double limit = Radians(task.Get("joint_limits_deg", 360.0));
+    if (!(limit > 0.0 && limit <= 2.0 * M_PI)) task["joint_limits_deg"].Fail("must lie in (0, 360] degrees");
+    options.limits.assign(6, {-limit, limit});
+    options.resolution = task.Get("resolution", 0.01);
+    if (!(options.resolution > 0.0)) task["resolution"].Fail("must be positive (metres)");
+    options.max_joint_step = Radians(task.Get("max_joint_step_deg", 11.5));
+    if (!(options.max_joint_step > 0.0)) task["max_joint_step_deg"].Fail("must be positive (degrees)");
+    for (int i = 0; i < 6; ++i) {
+      if (std::abs(start[i]) > limit)
+        start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
+    }
+    const Eigen::Isometry3d start_pose = chain.Pose(start);
+    if (std::abs(start_pose.translation().z() - options.plane_z) > 1e-3) {
+      task["plane_z"].Fail("the start's flange is at z = " + ToText(start_pose.translation().z()) +
+                           " m, not on the plane");
+    }
+    if (experiment->scene.PointInCollision(start_pose.translation().head<2>())) {
+      start_node.Fail("the start's flange (x, y) lies inside an obstacle");
+    }
+    experiment->plane = std::make_unique<TaskPlaneModel>(chain, options, experiment->scene);
+    const TaskPlaneModel& plane = *experiment->plane;
+    // Some valid state inside the goal disc, on any sheet: a polar grid of the disc.
+    bool reachable = false;
+    const GoalDisc& goal = experiment->goal;
+    for (int ring = 0; ring <= 20 && !reachable; ++ring) {
+      for (int spoke = 0; spoke < 36 && !reachable; ++spoke) {
+        const double r = goal.radius * ring / 20.0, angle = 2.0 * M_PI * spoke / 36.0;
+        const Eigen::Vector2d point = goal.center + r * Eigen::Vector2d(std::cos(angle), std::sin(angle));
+        const double base = std::atan2(point.y(), point.x());
+        for (int sheet = -2; sheet <= 2 && !reachable; ++sheet) {
+          const PolarState state{base + 2.0 * M_PI * sheet, point.norm()};
+          reachable = state.psi >= plane.psi_min() && state.psi <= plane.psi_max() && plane.Valid(state);
+        }
+      }
+    }
+    if (!reachable) task["goal"].Fail("no point of the goal disc is reachable (IK, joint limits, obstacles)");
+  } else if (space == "joint") {
+    task.RequireOnlyKeys({"space", "start_joints_deg", "goal", "resolution_deg", "resample_spacing"});
+    for (int i = 0; i < chain.dof(); ++i) {
+      if (start[i] < chain.joint(i).lower || start[i] > chain.joint(i).upper) {
+        start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
+      }
+    }
+    if (experiment->scene.ChainInCollision(chain, start)) start_node.Fail("the start configuration is in collision");
+    experiment->task_plane = false;
+    experiment->joint_problem = std::make_unique<JointSpaceProblem>(
+        JointSpaceProblem{chain, experiment->scene, start, experiment->goal, Radians(task.Get("resolution_deg", 0.5))});
+  } else {
+    task["space"].Fail("unknown task space (valid: task-plane, joint)");
+  }
+}
+
+std::string Csv(double value) {
+  std::ostringstream out;
+  out.precision(10);
+  out << value;
+  return out.str();
+}
+
+std::string SampleRow(const MotionSample& sample) {
+  std::string row = Csv(sample.point.x()) + "," + Csv(sample.point.y()) + "," + Csv(sample.point.z());
+  for (int i = 0; i < sample.joints.size(); ++i) row += "," + Csv(sample.joints[i]);
+  return row;
+}
+
+std::string JointHeader(const std::string& prefix, int dof) {
+  std::string header;
+  for (int i = 1; i <= dof; ++i) header += "," + prefix + std::to_string(i);
+  return header;
+}
+
+void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir) {
+  const double extent = experiment.plane->rho_max() + 0.1, step = 0.02;
+  std::string text = "x,y,density\n";
+  for (double y = -extent; y <= extent + 1e-9; y += step) {
+    for (double x = -extent; x <= extent + 1e-9; x += step) {
+      const Eigen::Vector3d point(x, y, experiment.plane->options().plane_z);
+      text += Csv(x) + "," + Csv(y) + "," + Csv(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
+    }
+  }
+  WriteFileAtomically(out_dir + "/density_plane.csv", text);
+}
+
+// "1.2e+09" style for estimates in messages.
+std::string Estimate(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
+void RequireWithin(const ConfigNode& node, double estimate, double limit, const std::string& what,
+                   const std::string& hint = "") {
+  if (estimate > limit) {
+    node.Fail("estimated " + Estimate(estimate) + " " + what + " exceeds the limit " + Estimate(limit) + hint);
+  }
+}
+
+// The resource bounds of plan_experiment.h, from the inputs alone (before any fit or plan).
+void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
+  const ConfigNode rrtstar = config["rrtstar"], task = config["task"], trajectory = config["trajectory"];
+  const double memory = experiment.memory_gb * 1e9;
+  const std::string memory_hint = " (raise limits.memory_gb to allow it)";
+  RequireWithin(rrtstar["iterations"], experiment.rrtstar.iterations * kBytesPerIteration, memory,
+                "bytes of tree memory", memory_hint);
+  // The longest path the region allows, and the motion check step, in the range's unit.
+  double extent = 0.0, step = 0.0;
+  const char* resolution_key = "resolution";
+  if (experiment.task_plane) {
+    const TaskPlaneModel& plane = *experiment.plane;
+    extent = plane.rho_max() * (plane.psi_max() - plane.psi_min()) + (plane.rho_max() - plane.rho_min());
+    step = plane.options().resolution;
+  } else {
+    for (int i = 0; i < experiment.chain.dof(); ++i)
+      extent += experiment.chain.joint(i).upper - experiment.chain.joint(i).lower;
+    step = experiment.joint_problem->resolution;
+    resolution_key = "resolution_deg";
+  }
+  RequireWithin(task[resolution_key], experiment.rrtstar.range / step, kMaxSamplesPerMotion,
+                "motion check samples per motion (rrtstar.range / task." + std::string(resolution_key) + ")");
+  if (experiment.task_plane) {
+    RequireWithin(rrtstar["range"], extent / experiment.spacing, kMaxWaypoints,
+                  "resampled waypoints (the longest path, " + Estimate(extent) + " m, / rrtstar.range)");
+  } else {
+    // Joint space: the path's task-space length is at most the reach times the joint travel.
+    double reach = experiment.chain.tool().norm();
+    for (const Joint& joint : experiment.chain.joints()) {
+      reach += joint.link.translation.norm();
+      if (joint.type == JointType::kPrismatic) reach += std::max(std::abs(joint.lower), std::abs(joint.upper));
+    }
+    RequireWithin(task["resample_spacing"], reach * extent / experiment.spacing, kMaxWaypoints,
+                  "resampled waypoints (reach x joint travel / task.resample_spacing)");
+  }
+  if (experiment.simulate) {
+    const double steps = experiment.leader.rate_hz * experiment.leader.max_time_s;
+    RequireWithin(trajectory["rate_hz"], steps, kMaxSimulationSteps, "simulation steps (rate_hz x max_time_s)");
+    RequireWithin(trajectory["log_every"], steps / experiment.leader.log_every * kBytesPerLogRow, memory,
+                  "bytes of trajectory log", memory_hint);
+  }
+}
+
+std::string Value(double value) { return std::isfinite(value) ? CsvNumber(value) : ""; }
+
+const char* CostName(const ObjectiveSpec& spec) { return spec.kind == CostKind::kJ1 ? "j1" : "j2"; }
+const char* FormName(const ObjectiveSpec& spec) { return spec.form == J2Form::kNode ? "node" : "integral"; }
+
+// The static description of summary.json (no timings, so every shard writes the same file).
+Json SummaryJson(const PlanExperiment& experiment) {
+  Json summary;
+  summary["config"] = experiment.source;
+  summary["density"] = Json::parse(experiment.density_description);
+  summary["evaluation"] = {{"gamma", experiment.evaluation_j2.gamma},
+                           {"resample_spacing_m", experiment.spacing},
+                           {"j2_planner", experiment.evaluation_j2.name}};
+  if (experiment.task_plane) {
+    const TaskPlaneModel& plane = *experiment.plane;
+    summary["task_plane"] = {{"plane_z", plane.options().plane_z}, {"rho_min", plane.rho_min()},
+                             {"rho_max", plane.rho_max()},         {"psi_start", plane.start().psi},
+                             {"psi_min", plane.psi_min()},         {"psi_max", plane.psi_max()},
+                             {"rho_start", plane.start().rho}};
+  }
+  Json obstacles = Json::array();
+  for (const Obstacle& obstacle : experiment.scene.obstacles()) {
+    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
+    if (obstacle.type == Obstacle::Type::kDisc) {
+      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
+    } else {
+      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
+    }
+  }
+  summary["scene"] = {{"obstacles", obstacles}};
+  summary["goal"] = {{"center", {experiment.goal.center.x(), experiment.goal.center.y()}},
+                     {"radius", experiment.goal.radius}};
+  Json planners = Json::object();
+  for (const ObjectiveSpec& spec : experiment.planners) {
+    planners[spec.name] = {{"cost", CostName(spec)}, {"gamma", spec.gamma}, {"form", FormName(spec)}};
+  }
+  summary["planners"] = planners;
+  summary["seeds"] = experiment.seeds;
+  return summary;
+}
+
+void WritePathArtifacts(const PlanExperiment& experiment, const PlanResult& result, const std::string& stem,
+                        const std::string& out_dir) {
+  const Chain& chain = experiment.chain;
+  std::string path_csv = "x,y,z" + JointHeader("q", chain.dof()) + ",density,manipulability,inverse_condition\n";
+  for (const MotionSample& node : result.nodes) {
+    const WaypointDexterity dexterity = DexterityAt(chain, experiment.normalised.get(), node);
+    path_csv += SampleRow(node) + "," + Csv(dexterity.density) + "," + Csv(dexterity.manipulability) + "," +
+                Csv(dexterity.inverse_condition) + "\n";
+  }
+  WriteFileAtomically(out_dir + "/path_" + stem + ".csv", path_csv);
+  std::string tree_csv = "x1,y1,z1,x2,y2,z2\n";
+  for (const TreeEdge& edge : result.tree) {
+    tree_csv += Csv(edge.from.x()) + "," + Csv(edge.from.y()) + "," + Csv(edge.from.z()) + "," + Csv(edge.to.x()) +
+                "," + Csv(edge.to.y()) + "," + Csv(edge.to.z()) + "\n";
+  }
+  WriteFileAtomically(out_dir + "/tree_" + stem + ".csv", tree_csv);
+  std::string costs_csv = "iteration,J1,J2,cost\n";
+  for (const CostRecord& record : result.costs) {
+    costs_csv +=
+        std::to_string(record.iteration) + "," + Csv(record.j1) + "," + Csv(record.j2) + "," + Csv(record.cost) + "\n";
+  }
+  WriteFileAtomically(out_dir + "/costs_" + stem + ".csv", costs_csv);
+}
+
+// The virtual-leader simulation of a reached path: writes trajectory_<stem>.csv and returns the
+// finished, duration and maximum tracking error values (empty when there is no trajectory).
+std::vector<std::string> SimulatePath(const PlanExperiment& experiment, const PlanResult& result,
+                                      const std::string& stem, const std::string& out_dir) {
+  if (!experiment.simulate || !result.reached) return {"", "", ""};
+  std::vector<Eigen::VectorXd> waypoints;
+  for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.spacing)) waypoints.push_back(w.joints);
+  if (waypoints.size() < 2) return {"", "", ""};
+  const int dof = experiment.chain.dof();
+  const JointSpline spline(waypoints);
+  const TrajectoryLog log = SimulateVirtualLeader(spline, waypoints.front(), experiment.leader);
+  std::string text = "t,s" + JointHeader("leader_q", dof) + JointHeader("robot_q", dof) + "\n";
+  for (size_t k = 0; k < log.time.size(); ++k) {
+    text += Csv(log.time[k]) + "," + Csv(log.s[k]);
+    for (int i = 0; i < dof; ++i) text += "," + Csv(log.leader[k][i]);
+    for (int i = 0; i < dof; ++i) text += "," + Csv(log.robot[k][i]);
+    text += "\n";
+  }
+  WriteFileAtomically(out_dir + "/trajectory_" + stem + ".csv", text);
+  return {log.finished ? "1" : "0", Value(log.duration), Value(log.max_tracking_error)};
+}
+
 class PlanKindPlan : public RunPlan {
  public:
-  PlanKindPlan(const ConfigNode& config, const ExperimentContext& context)
-      : experiment_(PlanExperiment::FromConfig(config)), name_(context.name) {}
-  long long size() const override { return 1; }
-  std::vector<std::string> ParameterColumns() const override { return {"experiment"}; }
-  std::vector<std::string> ResultColumns() const override { return {}; }
-  std::vector<std::string> Describe(long long) const override { return {name_}; }
-  RunResult Run(long long, const ExperimentContext& context) override {
-    RunPlanExperiment(experiment_, context.out_dir);
-    return {};
+  explicit PlanKindPlan(const ConfigNode& config) : experiment_(PlanExperiment::Parse(config)) {}
+
+  long long size() const override {
+    return RunCountProduct(static_cast<long long>(experiment_.planners.size()),
+                           static_cast<long long>(experiment_.seeds.size()));
+  }
+  std::vector<std::string> ParameterColumns() const override { return PlanParameterColumns(); }
+  std::vector<std::string> ResultColumns() const override { return PlanResultColumns(); }
+  std::vector<std::string> Describe(long long index) const override {
+    const ObjectiveSpec& spec = Spec(index);
+    return {spec.name, CostName(spec), CsvNumber(spec.gamma), FormName(spec), std::to_string(Seed(index))};
+  }
+
+  RunResult Run(long long index, const ExperimentContext& context) override {
+    double setup_seconds = 0.0;
+    if (!prepared_) {
+      const Stopwatch watch;
+      experiment_.PrepareDensity();
+      if (experiment_.task_plane) WriteDensityPlane(experiment_, context.out_dir);
+      WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_).dump(2) + "\n");
+      prepared_ = true;
+      setup_seconds = watch.Seconds();
+    }
+    const ObjectiveSpec& spec = Spec(index);
+    const std::uint64_t seed = Seed(index);
+    const NormalisedDensity* density = experiment_.normalised.get();
+    const PlanResult result = experiment_.task_plane
+                                  ? PlanOnTaskPlane(*experiment_.plane, experiment_.goal, spec,
+                                                    experiment_.evaluation_j2, density, experiment_.rrtstar, seed)
+                                  : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2,
+                                                     density, experiment_.rrtstar, seed);
+    const PathMetrics metrics = EvaluatePath(experiment_.chain, result.dense, result.nodes, experiment_.evaluation_j2,
+                                             density, experiment_.spacing);
+    const std::string stem = spec.name + "_" + std::to_string(seed);
+    WritePathArtifacts(experiment_, result, stem, context.out_dir);
+    const std::vector<std::string> trajectory = SimulatePath(experiment_, result, stem, context.out_dir);
+    RunResult run;
+    run.status = result.reached ? "ok" : "unreached";
+    run.values = {result.reached ? "1" : "0",
+                  result.out_of_time ? "max_time_s" : "iterations",
+                  Value(metrics.j1),
+                  Value(metrics.j2),
+                  Value(metrics.j2_nodes),
+                  Value(metrics.j2_integral),
+                  Value(result.cost),
+                  std::to_string(metrics.waypoints),
+                  std::to_string(result.nodes.size()),
+                  Value(metrics.length),
+                  Value(metrics.min_radius),
+                  Value(metrics.mean_radius),
+                  Value(metrics.mean_density),
+                  Value(metrics.mean_manipulability),
+                  Value(metrics.min_manipulability),
+                  Value(metrics.mean_inverse_condition),
+                  CsvNumber(result.seconds),
+                  std::to_string(result.iterations),
+                  std::to_string(result.tree.size()),
+                  trajectory[0],
+                  trajectory[1],
+                  trajectory[2],
+                  result.status,
+                  CsvNumber(setup_seconds)};
+    return run;
   }
 
  private:
+  const ObjectiveSpec& Spec(long long index) const {
+    return experiment_.planners[static_cast<size_t>(index) / experiment_.seeds.size()];
+  }
+  std::uint64_t Seed(long long index) const {
+    return experiment_.seeds[static_cast<size_t>(index) % experiment_.seeds.size()];
+  }
+
   PlanExperiment experiment_;
-  std::string name_;
+  bool prepared_ = false;
 };
 
 }  // namespace
 
-std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context) {
-  return std::make_unique<PlanKindPlan>(config, context);
+std::vector<std::string> PlanParameterColumns() { return {"planner", "cost", "gamma", "form", "seed"}; }
+
+std::vector<std::string> PlanResultColumns() {
+  return {"reached",
+          "stopped_by",
+          "J1",
+          "J2",
+          "J2_nodes",
+          "J2_integral",
+          "objective",
+          "waypoints",
+          "nodes",
+          "length_m",
+          "min_radius",
+          "mean_radius",
+          "mean_density",
+          "mean_manipulability",
+          "min_manipulability",
+          "mean_inverse_condition",
+          "planning_time_s",
+          "iterations",
+          "tree_edges",
+          "trajectory_finished",
+          "trajectory_duration_s",
+          "max_tracking_error_rad",
+          "ompl_status",
+          "setup_time_s"};
+}
+
+PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "rrtstar",
+                          "seeds", "trajectory", "limits"});
+  PlanExperiment experiment;
+  experiment.source = config.source();
+  const ConfigNode robot = config["robot"];
+  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
+  experiment.scene = SceneFromConfig(config["scene"]);
+
+  const ConfigNode rrtstar = config["rrtstar"];
+  if (!rrtstar.IsNull()) rrtstar.RequireOnlyKeys({"iterations", "max_time_s", "range", "goal_bias", "record_every"});
+  experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
+  experiment.rrtstar.max_time_s = rrtstar.Get("max_time_s", experiment.rrtstar.max_time_s);
+  experiment.rrtstar.range = rrtstar.Get("range", 0.1);
+  experiment.rrtstar.goal_bias = rrtstar.Get("goal_bias", 0.05);
+  experiment.rrtstar.record_every = rrtstar.Get("record_every", 100LL);
+  if (experiment.rrtstar.iterations < 1) rrtstar["iterations"].Fail("must be at least 1");
+  if (!(experiment.rrtstar.max_time_s > 0.0)) rrtstar["max_time_s"].Fail("must be positive (seconds)");
+  if (!(experiment.rrtstar.range > 0.0)) rrtstar["range"].Fail("must be positive");
+  if (!(experiment.rrtstar.goal_bias >= 0.0 && experiment.rrtstar.goal_bias <= 1.0)) {
+    rrtstar["goal_bias"].Fail("must lie in [0, 1]");
+  }
+  if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
+
+  const ConfigNode task = config["task"];
+  experiment.spacing = experiment.rrtstar.range;
+  if (task.IsMap() && task.Get("space", "task-plane") == "joint") {
+    experiment.spacing = task.Get("resample_spacing", 0.05);
+    if (!(experiment.spacing > 0.0)) task["resample_spacing"].Fail("must be positive (metres)");
+  }
+
+  const ConfigNode planners = config["planners"];
+  if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
+  bool have_j2 = false;
+  for (size_t i = 0; i < planners.size(); ++i) {
+    const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.spacing);
+    SafeFileName(spec.name, experiment.source, planners[i]["name"].path());
+    for (const ObjectiveSpec& other : experiment.planners) {
+      if (other.name == spec.name) planners[i]["name"].Fail("planner names must be unique");
+    }
+    if (spec.kind == CostKind::kJ2 && !have_j2) {
+      experiment.evaluation_j2 = spec;
+      have_j2 = true;
+    }
+    experiment.planners.push_back(spec);
+  }
+  if (!have_j2) {
+    experiment.evaluation_j2.kind = CostKind::kJ2;
+    experiment.evaluation_j2.gamma = 0.3;
+    experiment.evaluation_j2.length_scale = experiment.spacing;
+  }
+
+  const ConfigNode seeds = config["seeds"];
+  if (seeds.IsNull()) {
+    experiment.seeds = {1};
+  } else {
+    if (!seeds.IsSequence() || seeds.size() == 0) seeds.Fail("expected a non-empty list of seeds");
+    for (size_t i = 0; i < seeds.size(); ++i) {
+      const long long seed = seeds[i].AsInt();
+      if (seed < 0) seeds[i].Fail("seeds must be non-negative");
+      experiment.seeds.push_back(static_cast<std::uint64_t>(seed));
+    }
+  }
+  const ConfigNode trajectory = config["trajectory"];
+  if (!trajectory.IsNull()) trajectory.RequireOnlyKeys({"simulate", "rate_hz", "lag_s", "max_time_s", "log_every"});
+  experiment.simulate = trajectory.Get("simulate", true);
+  experiment.leader.rate_hz = trajectory.Get("rate_hz", 500.0);
+  experiment.leader.lag_s = trajectory.Get("lag_s", 0.02);
+  experiment.leader.max_time_s = trajectory.Get("max_time_s", 300.0);
+  experiment.leader.log_every = static_cast<int>(trajectory.Get("log_every", 10LL));
+  if (!(experiment.leader.rate_hz > 0.0)) trajectory["rate_hz"].Fail("must be positive");
+  if (!(experiment.leader.lag_s > 0.0)) trajectory["lag_s"].Fail("must be positive");
+  if (!(experiment.leader.max_time_s > 0.0)) trajectory["max_time_s"].Fail("must be positive");
+  if (experiment.leader.log_every < 1) trajectory["log_every"].Fail("must be at least 1");
+  if (experiment.chain.dof() != 6)
+    experiment.leader.speed_limits = Eigen::VectorXd::Constant(experiment.chain.dof(), M_PI);
+
+  const ConfigNode limits = config["limits"];
+  if (!limits.IsNull()) limits.RequireOnlyKeys({"memory_gb"});
+  experiment.memory_gb = limits.Get("memory_gb", experiment.memory_gb);
+  if (!(experiment.memory_gb > 0.0)) limits["memory_gb"].Fail("must be positive (gigabytes)");
+
+  ReadTask(config, &experiment);
+  CheckBudget(config, experiment);
+  ReadDensity(config["density"], &experiment);
+  return experiment;
+}
+
+void PlanExperiment::PrepareDensity() {
+  if (normalised) return;
+  Json description = Json::parse(density_description);
+  if (density_spec) {
+    const WorkspaceDensity fit = BuildWorkspaceDensity(chain, *density_spec);
+    density = std::make_shared<MixtureDensity>(fit.mixture);
+    description["components"] = fit.mixture.size();
+    description["converged"] = fit.converged;
+    description["termination"] = fit.termination;
+  }
+  Eigen::VectorXd argmax;
+  const double log_max = FindLogMax(*this, &argmax);
+  normalised = std::make_unique<NormalisedDensity>(density, log_max);
+  description["log_max"] = log_max;
+  description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
+  description["max_search"] = task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"
+                                         : "20000 random joint samples + compass search";
+  density_description = description.dump();
+}
+
+PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
+  PlanExperiment experiment = Parse(config);
+  experiment.PrepareDensity();
+  return experiment;
+}
+
+std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext&) {
+  return std::make_unique<PlanKindPlan>(config);
 }
 
 }  // namespace wsd

@@ -1,14 +1,109 @@
-// Experiment kind `plan`: the planning experiment of wsd/planning/plan_experiment.h as one run —
-// validated in full by MakePlan, then every planner on every seed in that run, with its outputs
-// (summary.json and the per-planner, per-seed CSVs) in the results folder.
+// Experiment kind `plan` (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"):
+// every planner of the config on every seed, on the task plane (UR family) or in joint space (any
+// chain), with the path measures of planning/path_metrics.h, the joint spline and the
+// virtual-leader simulation of each path.
+//
+//   kind: plan
+//   robot: ur10e                                   # preset or robot file
+//   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres, beta: 0.5}
+//            # any method of gmm/workspace_density.h (agm-hom, gaussian, batch, em, with its options),
+//            # or {method: mixture-file, file: m.json} (a 3-D mixture JSON), or {method: uniform}
+//   task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [...], goal: {center: [x, y], radius: r},
+//          joint_limits_deg: 360, resolution: 0.01, max_joint_step_deg: 11.5}
+//         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5, resample_spacing: 0.05}
+//   scene: {obstacles: [...]}                      # planning/scene.h
+//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node}]
+//   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100}
+//   seeds: [1, 2, 3]
+//   trajectory: {simulate: true, rate_hz: 500, lag_s: 0.02, max_time_s: 300, log_every: 10}
+//   limits: {memory_gb: 2}                         # raises the resource bound below
+//
+// The whole config is validated before the first run (PlanExperiment::Parse, no fit): a start in
+// collision or out of limits, a start off the plane, a goal disc with no reachable point, γ outside
+// [0, 1], an unknown cost, form, obstacle type, density method or key, a planner name that is not
+// a safe file name (core/files.h SafeFileName) is an InputError naming the file, key and value.
+// Resource bounds, estimated up front from the inputs and refused with the key, the value, the
+// estimate and the limit: tree memory (iterations × kBytesPerIteration ≤ limits.memory_gb), motion
+// check samples per motion (range / resolution ≤ kMaxSamplesPerMotion), resampled waypoints (the
+// longest path the planning region allows / spacing ≤ kMaxWaypoints), simulation steps
+// (rate_hz × max_time_s ≤ kMaxSimulationSteps) and the trajectory log (steps / log_every rows ≤
+// limits.memory_gb). A goal not reached within the budget is the status `unreached`, not an error.
+//
+// Runs (docs/formats.md, "Runs and sweeps"): one per planner × seed, planner outermost, in config
+// order; rows.csv holds the parameters (PlanParameterColumns) and results (PlanResultColumns) of
+// each. The density is fitted and normalised once per process, by the first run that needs it
+// (its time is that run's setup_time_s). Files in the results folder, the same in every shard:
+// summary.json (density, evaluation, task plane, scene, goal, planners and seeds — the static
+// description the figures draw; the per-run numbers are in rows.csv) and density_plane.csv (x, y,
+// density p̃ on the task plane, task-plane runs only); per run path_<planner>_<seed>.csv (the
+// planner's nodes: x, y, z, q1…qn, density, manipulability, inverse_condition),
+// tree_<planner>_<seed>.csv (x1, y1, z1, x2, y2, z2), costs_<planner>_<seed>.csv (iteration, J1,
+// J2, cost), trajectory_<planner>_<seed>.csv (t, s, leader joints, robot joints).
 #pragma once
 
+#include <cstdint>
 #include <memory>
+#include <string>
+#include <vector>
 
+#include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/experiment.h"
+#include "wsd/kinematics/chain.h"
+#include "wsd/planning/density_field.h"
+#include "wsd/planning/objectives.h"
+#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/scene.h"
+#include "wsd/planning/task_plane.h"
+#include "wsd/planning/virtual_leader.h"
 
 namespace wsd {
 
+class ConfigNode;
+
+struct PlanExperiment {
+  std::string source;  // the config file
+  Chain chain = Chain::Planar("none", {Joint{}});
+  std::string density_method;
+  std::unique_ptr<DensitySpec> density_spec;      // fitted methods, until PrepareDensity
+  std::shared_ptr<const DensityField> density;    // mixture-file and uniform at once, fitted ones later
+  std::unique_ptr<NormalisedDensity> normalised;  // p̃, normalised over the planning region
+  std::string density_description;                // JSON object text for summary.json
+  bool task_plane = true;
+  std::unique_ptr<TaskPlaneModel> plane;             // task-plane runs
+  std::unique_ptr<JointSpaceProblem> joint_problem;  // joint-space runs
+  GoalDisc goal;
+  Scene scene;
+  std::vector<ObjectiveSpec> planners;
+  ObjectiveSpec evaluation_j2;  // the first j2 planner's spec (γ = 0.3 node form if there is none)
+  RrtStarOptions rrtstar;
+  // Task-space spacing [m] of the resampled path (J1, J2, waypoints, spline) and the default j2
+  // integral length scale: the range on the task plane, task.resample_spacing (0.05) in joint space.
+  double spacing = 0.1;
+  std::vector<std::uint64_t> seeds;
+  bool simulate = true;
+  LeaderOptions leader;
+  double memory_gb = 2.0;  // limits.memory_gb
+
+  // Parses and validates everything without fitting; throws InputError on bad input.
+  static PlanExperiment Parse(const ConfigNode& config);
+  // Fits the density (fitted methods) and finds p_max over the planning region; idempotent.
+  void PrepareDensity();
+  // Parse, then PrepareDensity.
+  static PlanExperiment FromConfig(const ConfigNode& config);
+};
+
+// Resource bounds of Parse (see above).
+constexpr double kBytesPerIteration = 2048.0;  // OMPL motion, planner data, tree edge and its CSV line
+constexpr double kMaxSamplesPerMotion = 1e5;
+constexpr double kMaxWaypoints = 1e6;
+constexpr double kMaxSimulationSteps = 1e7;
+constexpr double kBytesPerLogRow = 256.0;
+
+// The columns of rows.csv, after the engine's run and run_key.
+std::vector<std::string> PlanParameterColumns();
+std::vector<std::string> PlanResultColumns();
+
+// The `plan` kind of `wsd run` and `wsd plan`.
 std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context);
 
 }  // namespace wsd

@@ -1,6 +1,5 @@
 wsd_add_family(planning DEPS wsd_kinematics wsd_moments wsd_gmm)
-# OMPL 1.5 has no imported target; it and nlohmann_json stay behind the family's seam (no planning
+# OMPL 1.5 has no imported target; it stays behind the family's seam (no planning
 # header that another family includes names an OMPL type).
 target_include_directories(wsd_planning PRIVATE ${OMPL_INCLUDE_DIRS})
-target_link_libraries(wsd_planning PRIVATE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system
-                      nlohmann_json::nlohmann_json)
+target_link_libraries(wsd_planning PRIVATE ${OMPL_LIBRARIES} Boost::serialization Boost::filesystem Boost::system)

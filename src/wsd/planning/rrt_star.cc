@@ -290,7 +290,9 @@ PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
     target = std::min(options.iterations, target + options.record_every);
     pdef->clearSolutionPaths();
     const Stopwatch watch;
-    status = planner->solve(ob::PlannerTerminationCondition([&] { return planner->numIterations() >= target; }));
+    const double remaining = options.max_time_s - result.seconds;
+    status = planner->solve(ob::PlannerTerminationCondition(
+        [&] { return planner->numIterations() >= target || watch.Seconds() >= remaining; }));
     result.seconds += watch.Seconds();
     CostRecord record;
     record.iteration = planner->numIterations();
@@ -302,6 +304,10 @@ PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
       record.cost = planner->bestCost().value();
     }
     result.costs.push_back(record);
+    if (result.seconds >= options.max_time_s) {
+      result.out_of_time = planner->numIterations() < options.iterations;
+      break;
+    }
   }
   result.status = status.asString();
   result.iterations = planner->numIterations();

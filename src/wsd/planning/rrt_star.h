@@ -9,7 +9,8 @@
 // joints) is below the best cost (w = 1 for j1, γ for j2; J1 ≥ the joint-space chord). For j1 this
 // drops the parts of the unwrapped ψ range behind the start and beyond the goal.
 //
-// The tree grows for `iterations` RRT* iterations; every `record_every` iterations the current
+// The tree grows for `iterations` RRT* iterations or until `max_time_s` seconds of planning have
+// passed, whichever comes first (the clock is checked between iterations); every `record_every` iterations the current
 // best path's J1 and J2 (J2 under `record_j2` in its own form, summed over the path's motions) and
 // the planner's own best cost are recorded. The best cost never increases (RRT* only accepts
 // improvements).
@@ -29,6 +30,7 @@ namespace wsd {
 
 struct RrtStarOptions {
   long long iterations = 5000;
+  double max_time_s = 300.0;  // wall-clock budget of the planner
   double range = 0.1;       // δ: metres on the task plane, radians in joint space
   double goal_bias = 0.05;  // probability of sampling the goal region (task plane only)
   long long record_every = 100;
@@ -53,6 +55,7 @@ struct PlanResult {
   double cost = NAN;       // the planner's objective of the returned path
   double seconds = 0.0;    // time spent in RRT* (recording excluded)
   long long iterations = 0;
+  bool out_of_time = false;  // stopped by max_time_s before `iterations`
 };
 
 // `density` may be null when neither `objective` nor `record_j2` is a j2 (J2 is then NaN).

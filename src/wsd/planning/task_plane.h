@@ -47,7 +47,7 @@ struct PolarState {
 class TaskPlaneModel {
  public:
   // Requires a UR-family chain (UrIk::IsUrFamily) and a start on its own branch; the caller
-  // validates user input first (ValidateTaskPlane in plan_experiment.h).
+  // validates user input first (PlanExperiment::Parse in harness/plan_experiment.h).
   TaskPlaneModel(const Chain& chain, const TaskPlaneOptions& options, Scene scene);
 
   const Chain& chain() const { return chain_; }
