@@ -33,3 +33,8 @@ endif()
 if(TARGET wsd_kinematics_tests)
   target_link_libraries(wsd_kinematics_tests PRIVATE ${orocos_kdl_LIBRARIES} ${KDL_PARSER_LIBRARY} urdfdom::urdfdom_model)
 endif()
+# The planning tests also exercise OMPL's nearest-neighbour structures directly.
+if(TARGET wsd_planning_tests)
+  target_include_directories(wsd_planning_tests PRIVATE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(wsd_planning_tests PRIVATE ${OMPL_LIBRARIES})
+endif()

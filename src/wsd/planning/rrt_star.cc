@@ -7,7 +7,7 @@
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
@@ -131,8 +131,8 @@ class AreaSampler : public ob::StateSampler {
   Xoshiro256 rng_;
 };
 
-// (ψ, ρ) with the arc-length metric of TaskPlaneModel::Distance (not a true metric, hence exact
-// linear nearest-neighbour search) and area-uniform seeded sampling.
+// (ψ, ρ) with the metric of TaskPlaneModel::Distance (a true metric, so OMPL's default GNAT
+// nearest-neighbour structure answers exactly) and area-uniform seeded sampling.
 class PolarPlaneSpace : public ob::RealVectorStateSpace {
  public:
   PolarPlaneSpace(const TaskPlaneModel* model, std::uint64_t seed) : ob::RealVectorStateSpace(2), model_(model), seed_(seed) {
@@ -146,7 +146,6 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace {
   double distance(const ob::State* a, const ob::State* b) const override {
     return model_->Distance(ToPolar(a), ToPolar(b));
   }
-  bool isMetricSpace() const override { return false; }
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<AreaSampler>(this, model_, seed_ + 7919 * samplers_++);
   }
@@ -280,7 +279,7 @@ PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   // exceeds the best cost are redrawn (up to OMPL's 100 attempts).
   if (heuristic != nullptr) planner->setInformedSampling(true);
   planner->setProblemDefinition(pdef);
-  planner->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+  planner->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
 
   PlanResult result;
   const ObjectiveSpec j1_spec;

@@ -3,7 +3,8 @@
 // between J1 and J2 results comes from the cost alone. Planner settings: range (steering step δ,
 // θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s − θ_p‖ in the state metric), goal bias, rewiring within the
 // ball r = min(range, r_RRT* (log n / n)^(1/d)) (Karaman & Frazzoli), delayed collision checking,
-// exact (linear) nearest neighbours; sampling is seeded, so a seed reproduces a run. On the task
+// exact nearest neighbours (OMPL's GNAT on the metric of the state space: TaskPlaneModel::Distance
+// on the task plane, Euclidean in joint space); sampling is seeded, so a seed reproduces a run. On the task
 // plane sampling is informed (OMPL's rejection sampler): once a path exists, a sample is kept only
 // if the admissible bound w·(‖θ(x) − θ_start‖ + distance from θ(x) to a box holding the goal disc's
 // joints) is below the best cost (w = 1 for j1, γ for j2; J1 ≥ the joint-space chord). For j1 this

@@ -82,7 +82,10 @@ bool TaskPlaneModel::Valid(const PolarState& state) const {
 }
 
 double TaskPlaneModel::Distance(const PolarState& a, const PolarState& b) const {
-  return std::hypot(b.rho - a.rho, 0.5 * (a.rho + b.rho) * (b.psi - a.psi));
+  const double turn = std::abs(b.psi - a.psi);
+  if (turn >= M_PI) return a.rho + b.rho;
+  const double half_chord = std::sin(0.5 * turn);
+  return std::sqrt((b.rho - a.rho) * (b.rho - a.rho) + 4.0 * a.rho * b.rho * half_chord * half_chord);
 }
 
 bool TaskPlaneModel::SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const {

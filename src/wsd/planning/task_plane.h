@@ -17,7 +17,11 @@
 // checked at m = ⌈√(Δρ² + (max ρ · Δψ)²) / resolution⌉ equal steps in t (that length bounds the
 // arc length, so samples are at most `resolution` = 0.01 m apart in the plane): every sample
 // valid and no joint changing by more than max_joint_step between samples (no branch jump).
-// Distance(a, b) = √(Δρ² + (ρ̄ Δψ)²), ρ̄ = (ρ_a + ρ_b)/2, approximates the motion's arc length.
+// Distance(a, b) is the length metric of the plane's universal cover (the sheets of ψ glued at the
+// base axis): the chord √(Δρ² + 4 ρ_a ρ_b sin²(Δψ/2)) when |Δψ| < π, else ρ_a + ρ_b (the shortest
+// way round passes the axis). It is a true metric (symmetric, triangle inequality), so OMPL's
+// GNAT nearest-neighbour search applies, and for short motions it agrees with their arc length
+// √(Δρ² + (ρ̄ Δψ)²), ρ̄ = (ρ_a + ρ_b)/2, to second order.
 #pragma once
 
 #include <Eigen/Core>

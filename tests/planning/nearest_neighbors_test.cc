@@ -1,0 +1,98 @@
+// Nearest-neighbour search on both planning spaces: the task-plane distance is a true metric
+// (symmetry, triangle inequality on random triples, against the closed form it is built from), and
+// OMPL's GNAT with it returns the same k nearest and radius neighbours as brute force, on random
+// states of the task plane (ψ unwrapped over several sheets, ρ) and of a 6-joint box.
+#include <gtest/gtest.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
+
+#include <algorithm>
+#include <functional>
+#include <vector>
+
+#include "wsd/core/rng.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/task_plane.h"
+
+namespace wsd {
+namespace {
+
+using Distance = std::function<double(const Eigen::VectorXd* const&, const Eigen::VectorXd* const&)>;
+
+TaskPlaneModel PassPlane() {
+  TaskPlaneOptions options;
+  options.plane_z = ResolveRobot("ur10e").Position(Ur10eStartJoints()).z();
+  options.start_joints = Ur10eStartJoints();
+  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene());
+}
+
+std::vector<Eigen::VectorXd> RandomStates(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int count,
+                                          std::uint64_t seed) {
+  Xoshiro256 rng(seed);
+  std::vector<Eigen::VectorXd> states(count, Eigen::VectorXd(lo.size()));
+  for (Eigen::VectorXd& state : states) {
+    for (int i = 0; i < lo.size(); ++i) state[i] = lo[i] + (hi[i] - lo[i]) * rng.Uniform();
+  }
+  return states;
+}
+
+// GNAT's k nearest and radius answers against sorting every state by distance.
+void ExpectGnatMatchesBruteForce(const std::vector<Eigen::VectorXd>& states,
+                                 const std::vector<Eigen::VectorXd>& queries, const Distance& distance, double radius) {
+  ompl::NearestNeighborsGNAT<const Eigen::VectorXd*> gnat;
+  gnat.setDistanceFunction(distance);
+  for (const Eigen::VectorXd& state : states) gnat.add(&state);
+  for (const Eigen::VectorXd& query : queries) {
+    std::vector<std::pair<double, const Eigen::VectorXd*>> sorted;
+    for (const Eigen::VectorXd& state : states) sorted.emplace_back(distance(&query, &state), &state);
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<const Eigen::VectorXd*> found;
+    gnat.nearestK(&query, 10, found);
+    ASSERT_EQ(found.size(), 10u);
+    for (size_t k = 0; k < found.size(); ++k) EXPECT_DOUBLE_EQ(distance(&query, found[k]), sorted[k].first) << k;
+    gnat.nearestR(&query, radius, found);
+    const size_t inside = std::count_if(sorted.begin(), sorted.end(), [&](const auto& s) { return s.first <= radius; });
+    EXPECT_EQ(found.size(), inside);
+    for (const Eigen::VectorXd* state : found) EXPECT_LE(distance(&query, state), radius);
+  }
+}
+
+TEST(NearestNeighborsTest, TaskPlaneDistanceIsAMetric) {
+  const TaskPlaneModel plane = PassPlane();
+  Xoshiro256 rng(3);
+  auto random_state = [&] {
+    return PolarState{plane.psi_min() + (plane.psi_max() - plane.psi_min()) * rng.Uniform(),
+                      plane.rho_min() + (plane.rho_max() - plane.rho_min()) * rng.Uniform()};
+  };
+  for (int trial = 0; trial < 20000; ++trial) {
+    const PolarState a = random_state(), b = random_state(), c = random_state();
+    const double ab = plane.Distance(a, b);
+    EXPECT_DOUBLE_EQ(ab, plane.Distance(b, a));
+    EXPECT_LE(plane.Distance(a, c), ab + plane.Distance(b, c) + 1e-12);
+    // Within half a turn: the plane's chord between the two points; beyond: through the axis.
+    const double chord = (plane.Point(a) - plane.Point(b)).norm();
+    EXPECT_NEAR(ab, std::abs(a.psi - b.psi) < M_PI ? chord : a.rho + b.rho, 1e-12);
+  }
+  EXPECT_EQ(plane.Distance({0.3, 1.0}, {0.3, 1.0}), 0.0);
+  // The same point one sheet further is far away.
+  EXPECT_DOUBLE_EQ(plane.Distance({0.3, 1.0}, {0.3 + 2.0 * M_PI, 1.0}), 2.0);
+}
+
+TEST(NearestNeighborsTest, GnatAgreesWithBruteForceOnTheTaskPlane) {
+  const TaskPlaneModel plane = PassPlane();
+  const Eigen::Vector2d lo(plane.psi_min(), plane.rho_min()), hi(plane.psi_max(), plane.rho_max());
+  const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
+    return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
+  };
+  ExpectGnatMatchesBruteForce(RandomStates(lo, hi, 3000, 1), RandomStates(lo, hi, 50, 2), distance, 0.15);
+}
+
+TEST(NearestNeighborsTest, GnatAgreesWithBruteForceInJointSpace) {
+  const Eigen::VectorXd lo = Eigen::VectorXd::Constant(6, -M_PI), hi = Eigen::VectorXd::Constant(6, M_PI);
+  const Distance distance = [](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
+    return (*a - *b).norm();
+  };
+  ExpectGnatMatchesBruteForce(RandomStates(lo, hi, 3000, 4), RandomStates(lo, hi, 50, 5), distance, 2.5);
+}
+
+}  // namespace
+}  // namespace wsd
