@@ -12,6 +12,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -338,6 +339,13 @@ PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
       result.tree.push_back({from, state_sample(data.getVertex(child).getState()).point});
     }
   }
+  // The planner lists its vertices in the order of its nearest-neighbour structure, which depends
+  // on GNAT's random pivots: sorted, the same tree gives the same edge list in every process.
+  std::sort(result.tree.begin(), result.tree.end(), [](const TreeEdge& a, const TreeEdge& b) {
+    return std::lexicographical_compare(a.from.data(), a.from.data() + 3, b.from.data(), b.from.data() + 3) ||
+           (a.from == b.from &&
+            std::lexicographical_compare(a.to.data(), a.to.data() + 3, b.to.data(), b.to.data() + 3));
+  });
   return result;
 }
 

@@ -51,7 +51,7 @@ struct PlanResult {
   bool reached = false;
   std::vector<MotionSample> nodes;  // the best path's states, start to end
   std::vector<MotionSample> dense;  // the same path at the motion check resolution
-  std::vector<TreeEdge> tree;
+  std::vector<TreeEdge> tree;      // sorted by (from, to)
   std::vector<CostRecord> costs;
   double cost = NAN;       // the planner's objective of the returned path
   double seconds = 0.0;    // time spent in RRT* (recording excluded)
