@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "wsd/density/histogram.h"
+#include "wsd/density/grid_density.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"

@@ -21,7 +21,7 @@ namespace {
 
 TEST(ConvolutionGrid, IsAProbabilityMassCoveringThePlanarWorkspace) {
   const Chain chain = ResolveRobot("planar-3");  // links of 1/3 m, ±180°: the disc of radius 1 m
-  const GridDensity grid = ConvolveWorkspace(chain, 64, 128, 2);
+  const MassLattice grid = ConvolveWorkspace(chain, 64, 128, 2);
   EXPECT_EQ(grid.dim, 2);
   EXPECT_EQ(grid.counts[0], 64);
   EXPECT_EQ(grid.counts[2], 1);
@@ -55,7 +55,7 @@ TEST(ConvolutionGrid, Ur10eSecondMomentsAtSixtyFourCellsAreWithinOnePercent) {
 TEST(ConvolutionGrid, DensityMatchesTheMomentsItReports) {
   const Chain chain = ResolveRobot("planar-2");
   const auto backend = MomentBackend::Create("convolution", {{"cells", 32LL}});
-  const GridDensity grid = dynamic_cast<const ConvolutionBackend&>(*backend).Density(chain, 2);
+  const MassLattice grid = dynamic_cast<const ConvolutionBackend&>(*backend).Lattice(chain, 2);
   double second = 0.0;  // E[x²] summed by hand over the cells
   for (int ix = 0; ix < grid.counts[0]; ++ix)
     for (int iy = 0; iy < grid.counts[1]; ++iy) second += grid.mass[grid.Index(ix, iy, 0)] * std::pow(grid.Centre(0, ix), 2);

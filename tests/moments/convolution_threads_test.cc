@@ -21,7 +21,7 @@ std::vector<double> GridWithThreads(const Chain& chain, int threads) {
   const char* previous = std::getenv("WSD_THREADS");
   const std::string saved = previous != nullptr ? previous : "";
   setenv("WSD_THREADS", std::to_string(threads).c_str(), 1);
-  const GridDensity grid = ConvolveWorkspace(chain, 24, 40, 4);
+  const MassLattice grid = ConvolveWorkspace(chain, 24, 40, 4);
   if (previous != nullptr) {
     setenv("WSD_THREADS", saved.c_str(), 1);
   } else {

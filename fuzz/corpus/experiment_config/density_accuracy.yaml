@@ -1,4 +1,4 @@
-# Density accuracy (issue 4): AGM-HOM (orders × depths × fitters) against the single Gaussian, the
+# Density accuracy: AGM-HOM (orders × depths × fitters) against the single Gaussian, the
 # batch mixture, EM on Monte Carlo samples and histograms, all scored on one independent Monte
 # Carlo reference per robot (held-out log-likelihood, Hellinger, TV, KL, ISE on a 32³ / 32² grid).
 # Depth 3 (216 components, 2160 parameters on ur10e) runs with ceres only (LM with CGNR steps,

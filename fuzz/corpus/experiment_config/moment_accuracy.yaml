@@ -1,4 +1,4 @@
-# Moment accuracy: every moment back end against `exact`, error against time (issue 3).
+# Moment accuracy: every moment back end against `exact`, error against time.
 # Robots: planar chains of 2 … 10 links with ±90° and ±180° limits, and ur10e with full (±180°)
 # and narrow (±10°) limits; orders 2 … 8. rows.csv carries err_1 … err_8 (max relative error per
 # order against exact), evaluations (FK evaluations, quadrature nodes or grid cells) and time_s.

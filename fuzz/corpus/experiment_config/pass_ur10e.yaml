@@ -1,4 +1,4 @@
-# The UR10e / PASS path-planning experiment (DESIGN §1.6; the paper's Figs. 4–6), in the DH base
+# The UR10e / PASS path-planning experiment (docs/mathematics.md, "The UR10e / PASS experiment"; the paper's Figs. 4–6), in the DH base
 # frame: start θ0 = [0, 0, −15, −75, 90, 225]° (flange at (−1.2846, −0.1742, 0.4452) m, tool z up),
 # goal disc centred (1.28, 0.17) m with radius 0.1 m on the plane z0 = 0.4452 m, tool orientation
 # fixed to the start's. The truss geometry is not published: the obstacles below are ASSUMED

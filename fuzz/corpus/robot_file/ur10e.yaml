@@ -1,4 +1,4 @@
-# UR10e, manufacturer standard DH (DESIGN §1.6); the same arm as the `ur10e` preset.
+# UR10e, manufacturer standard DH (docs/mathematics.md, "The UR10e / PASS experiment"); the same arm as the `ur10e` preset.
 name: ur10e
 convention: dh
 joints:

@@ -16,7 +16,7 @@
 #include <Eigen/Core>
 #include <functional>
 
-#include "wsd/density/histogram.h"
+#include "wsd/density/grid_density.h"
 
 namespace wsd {
 

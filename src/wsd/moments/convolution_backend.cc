@@ -18,7 +18,7 @@ struct PointMasses {
   size_t size() const { return mass.size(); }
 };
 
-PointMasses OccupiedCells(const GridDensity& grid) {
+PointMasses OccupiedCells(const MassLattice& grid) {
   PointMasses points;
   for (int ix = 0; ix < grid.counts[0]; ++ix)
     for (int iy = 0; iy < grid.counts[1]; ++iy)
@@ -57,8 +57,8 @@ void AffineStep(const RigidLink& link, PointMasses* points) {
 
 // A grid whose cell centres span [lower, upper] on each task axis with `cells` cells (one cell on
 // an axis of zero extent).
-GridDensity FitGrid(int dim, const std::array<double, 3>& lower, const std::array<double, 3>& upper, int cells) {
-  GridDensity grid;
+MassLattice FitGrid(int dim, const std::array<double, 3>& lower, const std::array<double, 3>& upper, int cells) {
+  MassLattice grid;
   grid.dim = dim;
   double scale = 0.0;
   for (int axis = 0; axis < dim; ++axis) scale = std::max({scale, std::fabs(lower[axis]), std::fabs(upper[axis])});
@@ -86,7 +86,7 @@ struct AxisMap {
   }
 };
 
-AxisMap MapOf(const GridDensity& grid, int axis) {
+AxisMap MapOf(const MassLattice& grid, int axis) {
   const bool single = grid.counts[axis] == 1;
   return {grid.origin[axis], single ? 0.0 : 1.0 / grid.cell_size[axis], single ? 0 : grid.counts[axis] - 2};
 }
@@ -103,7 +103,7 @@ inline std::int64_t Fixed(double units) { return static_cast<std::int64_t>(units
 
 // Deposits points [begin, end), each rotated to every angular node, onto `mass` (the grid's layout)
 // in fixed point; `fixed_weights` are the angular weights times 2^62.
-void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, size_t end,
+void Deposit(const MassLattice& grid, const PointMasses& points, size_t begin, size_t end,
              const std::vector<double>& cosines, const std::vector<double>& sines,
              const std::vector<double>& fixed_weights, std::int64_t* mass) {
   const AxisMap map_x = MapOf(grid, 0), map_y = MapOf(grid, 1), map_z = MapOf(grid, 2);
@@ -147,7 +147,7 @@ void Deposit(const GridDensity& grid, const PointMasses& points, size_t begin, s
 
 }  // namespace
 
-double GridDensity::CellVolume() const {
+double MassLattice::CellVolume() const {
   double volume = 1.0;
   for (int axis = 0; axis < dim; ++axis) volume *= counts[axis] > 1 ? cell_size[axis] : 1.0;
   return volume;
@@ -192,7 +192,7 @@ void AngularRule(const Joint& joint, double offset, int nodes, int order, std::v
   }
 }
 
-GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order) {
+MassLattice ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order) {
   WSD_CHECK(cells >= 2 && order >= 0 && angular_nodes >= order + 1,
             "a grid needs two cells per axis and more angular nodes than the moment order");
   WSD_CHECK(!chain.HasPrismatic(), "the grid recursion serves revolute joints");
@@ -202,7 +202,7 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
   points.y = {chain.tool().y()};
   points.z = {dim == 3 ? chain.tool().z() : 0.0};
   points.mass = {1.0};
-  GridDensity grid;
+  MassLattice grid;
   std::vector<double> angles, weights, cosines, sines;
   for (int i = chain.dof() - 1; i >= 0; --i) {
     const Joint& joint = chain.joint(i);
@@ -257,7 +257,7 @@ GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, 
   return grid;
 }
 
-MomentSet GridMoments(const GridDensity& grid, int order) {
+MomentSet GridMoments(const MassLattice& grid, int order) {
   MomentSet moments(grid.dim, order);
   const MonomialBasis& basis = moments.basis();
   const int powers = order + 1;
@@ -310,19 +310,19 @@ int ConvolutionBackend::AngularNodes(const Chain& chain, int order) const {
   return angular_nodes_ != 0 ? angular_nodes_ : std::max(order + 1, 2 * cells_);
 }
 
-GridDensity ConvolutionBackend::Density(const Chain& chain, int order) const {
+MassLattice ConvolutionBackend::Lattice(const Chain& chain, int order) const {
   const int nodes = AngularNodes(chain, order);
   if (chain.base().HasRotation()) {
     throw UnsupportedError("", "name", name(),
                            "no grid density for a chain with a rotated base frame (" + chain.name() + "; its moments are available)");
   }
-  GridDensity grid = ConvolveWorkspace(chain, cells_, nodes, order);
+  MassLattice grid = ConvolveWorkspace(chain, cells_, nodes, order);
   for (int axis = 0; axis < grid.dim; ++axis) grid.origin[axis] += chain.base().translation[axis];
   return grid;
 }
 
 MomentResult ConvolutionBackend::Compute(const Chain& chain, int order) const {
-  const GridDensity grid = ConvolveWorkspace(chain, cells_, AngularNodes(chain, order), order);
+  const MassLattice grid = ConvolveWorkspace(chain, cells_, AngularNodes(chain, order), order);
   MomentSet moments = GridMoments(grid, order);
   if (!chain.base().IsIdentity()) {
     const Eigen::Isometry3d base = chain.base().Isometry();

@@ -37,11 +37,13 @@
 
 namespace wsd {
 
-// A probability mass on a regular grid in the chain's task space (base frame, metres). Cell
-// (ix, iy, iz) is centred at origin + (ix, iy, iz) ∘ cell_size and holds mass[(ix·ny + iy)·nz + iz];
-// the masses sum to 1 and the density in a cell is mass / CellVolume(). Planar grids have
-// dim = 2 and counts[2] = 1.
-struct GridDensity {
+// A discrete probability measure: point masses on the nodes of a regular lattice in the chain's
+// task space (base frame, metres) — the convolution's native result, whose moments Σ mass·x^k
+// are exact for the measure. Node (ix, iy, iz) sits at origin + (ix, iy, iz) ∘ cell_size and
+// holds mass[(ix·ny + iy)·nz + iz]; the masses sum to 1. Planar lattices have dim = 2 and
+// counts[2] = 1. As a density (mass / CellVolume() on the cell around each node) it is the
+// piecewise-constant GridDensity of density/grid_density.h, wsd's one grid density type.
+struct MassLattice {
   int dim = 3;
   std::array<double, 3> origin{{0.0, 0.0, 0.0}};
   std::array<double, 3> cell_size{{1.0, 1.0, 1.0}};
@@ -68,10 +70,10 @@ inline constexpr int kMaxConvolutionPartialGrids = 8;
 // The grid density of B⁻¹ x (x the chain's end-effector point, B its base transform), with the
 // angular rules exact to moment order `order`: `cells` >= 2 cells per axis, `angular_nodes` >=
 // order + 1 nodes per joint angle; revolute joints only.
-GridDensity ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order);
+MassLattice ConvolveWorkspace(const Chain& chain, int cells, int angular_nodes, int order);
 
 // Raw moments Σ_c mass_c x_c^k of a grid density, |k| <= order.
-MomentSet GridMoments(const GridDensity& grid, int order);
+MomentSet GridMoments(const MassLattice& grid, int order);
 
 class ConvolutionBackend : public MomentBackend {
  public:
@@ -82,9 +84,9 @@ class ConvolutionBackend : public MomentBackend {
   // axis, is an InputError about the option ("angular_nodes", "cells"; see RethrowLocated);
   // angular_nodes = 0 picks max(order + 1, 2·cells); a prismatic joint is an UnsupportedError.
   MomentResult Compute(const Chain& chain, int order) const override;
-  // The grid density of the end-effector point in the base frame (Compute's grid moved by the base
+  // The lattice of the end-effector point in the base frame (Compute's lattice moved by the base
   // translation); a base with a rotation is an UnsupportedError.
-  GridDensity Density(const Chain& chain, int order) const;
+  MassLattice Lattice(const Chain& chain, int order) const;
 
  private:
   int AngularNodes(const Chain& chain, int order) const;

@@ -1,4 +1,4 @@
-#include "wsd/density/histogram.h"
+#include "wsd/density/grid_density.h"
 
 #include <cmath>
 
