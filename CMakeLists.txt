@@ -9,7 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-option(WSD_NATIVE "Compile for this machine's CPU (-march=native)" ON)
+# Off by default: Debian's prebuilt OMPL and Ceres exchange Eigen fixed-size objects with wsd, and
+# their layout must agree with the library's (docs/architecture.md, "Build").
+option(WSD_NATIVE "Compile wsd for this machine's CPU (-march=native)" OFF)
+option(WSD_WERROR "Treat compiler warnings as errors" OFF)
 option(WSD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WSD_BUILD_BENCH "Build the Google Benchmark suites" ON)
 option(WSD_BUILD_FUZZ "Build the libFuzzer targets of fuzz/ (clang; instruments everything with ASan + UBSan)" OFF)
@@ -42,7 +45,21 @@ if(WSD_BUILD_BENCH)
   find_package(benchmark REQUIRED)
 endif()
 
-add_compile_options(-Wall -Wextra -Wno-unused-parameter -fopenmp-simd)
+# Compiler flags are set per target. wsd_target_flags(TARGET) gives a target the project's
+# warnings (errors with WSD_WERROR, as CI builds). Code-generation flags that must agree between
+# every translation unit exchanging Eigen objects (-march) travel as a PUBLIC option of wsd_core,
+# so everything linking wsd gets the same ones (src/wsd/core/CMakeLists.txt).
+function(wsd_target_flags target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(WSD_NATIVE)
+    # GCC 12 reports false positives inside its own AVX-512 intrinsics when it inlines Eigen's
+    # vectorised kernels (uninitialised '__Y', array bounds of a Vector3d load).
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
+  endif()
+  if(WSD_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
 if(WSD_BUILD_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "WSD_BUILD_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
@@ -51,19 +68,15 @@ if(WSD_BUILD_FUZZ)
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
 endif()
-if(WSD_NATIVE)
-  add_compile_options(-march=native)
-  # GCC 12 reports false positives inside its own AVX-512 intrinsics when it inlines Eigen's
-  # vectorised kernels (uninitialised '__Y', array bounds of a Vector3d load).
-  add_compile_options(-Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
-endif()
 
-# The git commit and build description recorded in every results folder's meta.json.
-execute_process(COMMAND git rev-parse HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE WSD_GIT_COMMIT OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT WSD_GIT_COMMIT)
-  set(WSD_GIT_COMMIT "unknown")
-endif()
+# The build description recorded in every results folder's meta.json: `git describe --always
+# --dirty`, read at every build (not at configure time) into a generated header.
+set(WSD_GENERATED_DIR ${PROJECT_BINARY_DIR}/generated)
+add_custom_target(wsd_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${WSD_GENERATED_DIR}/wsd_git_describe.h
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitDescribe.cmake
+  BYPRODUCTS ${WSD_GENERATED_DIR}/wsd_git_describe.h
+  COMMENT "" VERBATIM)
 
 # wsd_add_family(NAME [DEPS ...]): one static library per folder of src/wsd, built from every .cc in it.
 function(wsd_add_family name)
@@ -72,6 +85,7 @@ function(wsd_add_family name)
   add_library(wsd_${name} STATIC ${sources})
   target_include_directories(wsd_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src)
   target_link_libraries(wsd_${name} PUBLIC ${ARG_DEPS})
+  wsd_target_flags(wsd_${name})
 endfunction()
 
 add_subdirectory(src/wsd)

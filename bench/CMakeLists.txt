@@ -7,6 +7,7 @@ foreach(suite ${suites})
   # The family libraries a suite uses are listed in bench/<name>_bench.libs (one target per line).
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.libs libraries)
   target_link_libraries(wsd_${stem} PRIVATE ${libraries})
+  wsd_target_flags(wsd_${stem})
 endforeach()
 
 # The instruction-count workloads (bench/workloads.cc), counted under callgrind by scripts/bench.sh.
@@ -17,8 +18,10 @@ endif()
 add_executable(wsd_workloads workloads.cc)
 target_include_directories(wsd_workloads PRIVATE ${WSD_CALLGRIND_INCLUDE_DIR})
 target_link_libraries(wsd_workloads PRIVATE wsd_planning wsd_gmm wsd_moments)
+wsd_target_flags(wsd_workloads)
 # URDF robots and the FK peer: orocos-KDL's recursive solver beside wsd's batched FK (bench/peers/kdl_fk_bench.cc).
 add_executable(wsd_kdl_fk_bench ${CMAKE_CURRENT_SOURCE_DIR}/peers/kdl_fk_bench.cc)
 target_link_libraries(wsd_kdl_fk_bench PRIVATE benchmark::benchmark wsd_moments ${orocos_kdl_LIBRARIES}
                       ${KDL_PARSER_LIBRARY} urdfdom::urdfdom_model)
+wsd_target_flags(wsd_kdl_fk_bench)
 target_compile_definitions(wsd_kdl_fk_bench PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -5,6 +5,7 @@
 function(wsd_add_fuzz_target name reader library)
   add_executable(wsd_fuzz_${name} fuzz_target.cc)
   target_link_libraries(wsd_fuzz_${name} PRIVATE ${library})
+  wsd_target_flags(wsd_fuzz_${name})
   target_link_options(wsd_fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_compile_definitions(wsd_fuzz_${name} PRIVATE WSD_FUZZ_READER=${reader} WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   set_target_properties(wsd_fuzz_${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/fuzz)

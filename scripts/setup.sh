@@ -32,8 +32,11 @@ build_dir=${WSD_BUILD_DIR:-build}
 # ccache keys on paths relative to the source folder, so a fresh clone elsewhere reuses the cache.
 export CCACHE_BASEDIR="$PWD"
 export CCACHE_NOHASHDIR=1
+# CI (CI=true) treats compiler warnings as errors.
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
 if [ ! -f "$build_dir/build.ninja" ]; then
-  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSD_WERROR=$werror >/dev/null
 else
   cmake "$build_dir" >/dev/null
 fi

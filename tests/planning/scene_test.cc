@@ -55,7 +55,9 @@ TEST(SceneTest, SegmentTestsAgreeWithAnIndependentGeometricTest) {
       const bool expected = separation < 0.0;
       EXPECT_EQ(obstacle.IntersectsSegment(a, b), expected) << "trial " << trial << " separation " << separation;
       // Dense sampling can only miss grazing contacts, never invent one.
-      if (SampledIntersection(obstacle, a, b)) EXPECT_TRUE(expected) << trial;
+      if (SampledIntersection(obstacle, a, b)) {
+        EXPECT_TRUE(expected) << trial;
+      }
       (expected ? hits : misses) += 1;
     }
   }

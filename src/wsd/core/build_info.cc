@@ -3,9 +3,11 @@
 #include <ctime>
 #include <fstream>
 
+#include "wsd_git_describe.h"
+
 namespace wsd {
 
-std::string GitCommit() { return WSD_GIT_COMMIT; }
+std::string GitCommit() { return WSD_GIT_DESCRIBE; }
 std::string BuildType() { return WSD_BUILD_TYPE; }
 std::string CompilerName() { return WSD_CXX_COMPILER; }
 

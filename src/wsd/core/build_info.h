@@ -5,7 +5,7 @@
 
 namespace wsd {
 
-std::string GitCommit();      // the commit the build was configured from
+std::string GitCommit();      // `git describe --always --dirty` of the source tree when it was built
 std::string BuildType();      // CMAKE_BUILD_TYPE
 std::string CompilerName();   // e.g. "GNU 12.2.0"
 std::string CpuModel();       // /proc/cpuinfo "model name", or "unknown"
