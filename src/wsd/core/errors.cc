@@ -15,25 +15,46 @@ std::string Describe(const std::string& source, const std::string& key, const st
 }
 }  // namespace
 
+namespace {
+// The length of the well-formed UTF-8 sequence starting at text[i] (1 … 4), or 0 if there is none.
+size_t Utf8SequenceAt(const std::string& text, size_t i) {
+  const unsigned char lead = static_cast<unsigned char>(text[i]);
+  const size_t length = lead >= 0xF0 && lead <= 0xF4 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC2 && lead < 0xE0 ? 2 : 0;
+  if (length == 0 || i + length > text.size()) return 0;
+  for (size_t k = 1; k < length; ++k)
+    if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return 0;
+  return length;
+}
+}  // namespace
+
 std::string OneLine(const std::string& text, size_t max_bytes) {
-  size_t end = std::min(text.size(), max_bytes);
-  // Cut on a character boundary: never inside a UTF-8 sequence (continuation bytes are 10xxxxxx).
-  while (end < text.size() && end > 0 && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) --end;
   std::string line;
-  for (size_t i = 0; i < end; ++i) {
+  size_t i = 0;
+  while (i < text.size()) {
     const unsigned char c = static_cast<unsigned char>(text[i]);
-    if (c == '\n') line += "\\n";
-    else if (c == '\r') line += "\\r";
-    else if (c == '\t') line += "\\t";
-    else if (c < 0x20 || c == 0x7F) {
+    std::string piece;
+    size_t used = 1;
+    if (c == '\n') {
+      piece = "\\n";
+    } else if (c == '\r') {
+      piece = "\\r";
+    } else if (c == '\t') {
+      piece = "\\t";
+    } else if (c >= 0x20 && c < 0x7F) {
+      piece.assign(1, static_cast<char>(c));
+    } else if (c >= 0x80 && (used = Utf8SequenceAt(text, i)) > 0) {
+      piece = text.substr(i, used);
+    } else {
+      used = 1;
       char escaped[8];
       std::snprintf(escaped, sizeof escaped, "\\x%02X", c);
-      line += escaped;
-    } else {
-      line += static_cast<char>(c);
+      piece = escaped;
     }
+    if (line.size() + piece.size() > max_bytes) break;
+    line += piece;
+    i += used;
   }
-  if (end < text.size()) line += "… (" + std::to_string(text.size() - end) + " more bytes)";
+  if (i < text.size()) line += "… (" + std::to_string(text.size() - i) + " more bytes)";
   return line;
 }
 

@@ -37,8 +37,9 @@ class UnsupportedError : public InputError {
 
 // The longest source, key or value shown in a message, in bytes (the problem text: 4×).
 inline constexpr size_t kMaxMessageField = 200;
-// `text` on one line: control characters escaped (\n, \t, \r, \xNN), cut after max_bytes (on a
-// UTF-8 character boundary) with the count of bytes left out. Every InputError message is built
+// `text` on one line: control characters and bytes that are not well-formed UTF-8 escaped (\n, \t,
+// \r, \xNN), at most max_bytes of output (cut between characters, never inside an escape or a
+// UTF-8 sequence) followed by the count of input bytes left out. Every InputError message is built
 // from it, so an error is always one line of bounded length.
 std::string OneLine(const std::string& text, size_t max_bytes);
 
