@@ -9,7 +9,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config git
   libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev libboost-dev
   libboost-serialization-dev libboost-filesystem-dev libboost-system-dev
   libceres-dev libnlopt-cxx-dev libompl-dev libgtest-dev libbenchmark-dev
-  liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev
+  liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev pybind11-dev python3-pybind11 python3-dev python3-pytest
   python3-matplotlib python3-numpy python3-scipy valgrind parallel
   clang libclang-rt-14-dev)  # clang and its libFuzzer runtime: scripts/fuzz.sh; parallel: scripts/sweep-parallel.sh
 

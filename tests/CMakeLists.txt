@@ -46,3 +46,17 @@ if(TARGET wsd_planning_tests)
 endif()
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
+# The Python module's tests (pytest), against the `wsd` command and independent computations.
+if(TARGET wsd_python)
+  add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+                       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;WSD_BINARY=$<TARGET_FILE:wsd>;WSD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+endif()
+# A project outside the tree builds against the installed wsd (find_package(wsd), wsd::moments).
+set(consumer_python "")
+if(TARGET wsd_python)
+  set(consumer_python -DPYTHON=${Python3_EXECUTABLE} -DPYTHON_DIR=${WSD_PYTHON_INSTALL_DIR})
+endif()
+add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+         -DWORK=${CMAKE_BINARY_DIR}/consumer-test ${consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)

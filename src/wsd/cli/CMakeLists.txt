@@ -2,7 +2,7 @@
 file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM sources ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 add_library(wsd_cli STATIC ${sources})
-target_include_directories(wsd_cli PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_include_directories(wsd_cli PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src> $<INSTALL_INTERFACE:include>)
 target_link_libraries(wsd_cli PUBLIC wsd_harness)
 add_executable(wsd main.cc)
 target_link_libraries(wsd PRIVATE wsd_cli)

@@ -1,0 +1,268 @@
+// The `wsd` Python module (pybind11; docs/python.md): robots, moments, workspace samples,
+// densities and experiments from Python, numpy arrays in and out.
+//
+// Options go through the same parsers as the command line and configs: moment back-end keywords
+// through the moment back-end registry (as flag text), fit_density keywords as a `density` map
+// (DensitySpecFromConfig). Bad input raises ValueError carrying the InputError's one-line text —
+// the command line's message, with the Python function and keyword where the CLI names a flag
+// ("wsd.moments: samples = 0: ..."); file errors read exactly as on the command line. IoError
+// raises OSError. Every call that computes releases the GIL.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/files.h"
+#include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/gmm/workspace_density.h"
+#include "wsd/harness/run_engine.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/moment_backend.h"
+#include "wsd/moments/moment_cost.h"
+#include "wsd/moments/monte_carlo_backend.h"
+
+namespace py = pybind11;
+
+namespace wsd {
+namespace {
+
+// An input error about an argument of the Python function `function`.
+[[noreturn]] void Fail(const std::string& function, const std::string& key, const std::string& value,
+                       const std::string& problem) {
+  throw InputError(function, key, value, problem);
+}
+
+std::uint64_t Seed(long long seed, const std::string& function) {
+  if (seed < 0) Fail(function, "seed", ToText(seed), "must be non-negative");
+  return static_cast<std::uint64_t>(seed);
+}
+
+void RequireCount(long long n, const std::string& function) {
+  if (n < 1 || n > kMaxHeldSamples) Fail(function, "n", ToText(n), "must be from 1 to " + ToText(kMaxHeldSamples));
+}
+
+Chain Robot(const std::string& name) {
+  try {
+    return ResolveRobot(name, "name");
+  } catch (const InputError& error) {
+    if (error.source() != "command line") throw;  // a robot file's error names the file
+    Fail("wsd.robot", error.key(), error.value(), error.problem());
+  }
+}
+
+// A keyword value as a user would type it after its flag; the registry parses and checks it.
+std::string FlagText(const py::handle& value) {
+  if (py::isinstance<py::float_>(value)) {
+    const double number = value.cast<double>();
+    if (std::isfinite(number) && number == std::floor(number) && std::fabs(number) < 9e15) {
+      return ToText(static_cast<long long>(number));  // samples=1e6
+    }
+    return py::str(py::repr(value));  // the shortest text that reads back to the same double
+  }
+  return py::str(value);
+}
+
+// wsd.moments: the back end and its options are selected and checked as `wsd moments` flags are.
+py::dict Moments(const Chain& chain, long long order, const std::string& backend, const py::kwargs& kwargs) {
+  ValidateMomentOrder(order, "wsd.moments", "order");
+  std::map<std::string, std::string> given;
+  for (const auto& item : kwargs) given[py::str(item.first)] = FlagText(item.second);
+  const OptionOrigin origin{"wsd.moments", "backend", ""};
+  const Registry<MomentBackend>& backends = MomentBackends();
+  const Selection selection = backends.Select(backend, given, origin);
+  CheckMomentCost(selection, origin, chain, static_cast<int>(order));
+  const std::unique_ptr<MomentBackend> method = backends.Create(selection);
+  std::optional<MomentResult> result;
+  try {
+    py::gil_scoped_release release;
+    result.emplace(method->Compute(chain, static_cast<int>(order)));
+  } catch (const InputError& error) {
+    RethrowLocated(error, origin);
+  }
+  const MomentSet& m = result->moments;
+  if (!m.values().allFinite()) throw std::runtime_error("the moments of " + chain.name() + " are not finite");
+  py::array_t<int> exponents({m.size(), m.dim()});
+  auto e = exponents.mutable_unchecked<2>();
+  for (int i = 0; i < m.size(); ++i)
+    for (int axis = 0; axis < m.dim(); ++axis) e(i, axis) = m.basis().exponent(i)[axis];
+  py::dict out;
+  out["exponents"] = exponents;
+  out["values"] = Eigen::VectorXd(m.values());
+  out["stderr"] = Eigen::VectorXd(m.standard_errors());
+  out["evaluations"] = result->evaluations;
+  return out;
+}
+
+// wsd.fit_density: method and keywords form a config's `density` map, parsed by DensitySpecFromConfig.
+GaussianMixture FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
+  py::dict density;
+  density["method"] = method;
+  for (const auto& item : kwargs) density[item.first] = item.second;
+  const std::string text = py::str(py::module_::import("json").attr("dumps")(density));
+  const DensitySpec spec = DensitySpecFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);
+  py::gil_scoped_release release;
+  return BuildWorkspaceDensity(chain, spec).mixture;
+}
+
+using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted
+
+// log p at each row of X (N × r), by the batched kernel on a column-major copy made without the GIL
+// (from any strides: numpy's C order, the Fortran order of wsd's own arrays, views).
+py::array_t<double> LogPdf(const GaussianMixture& mixture, Points points) {
+  if (points.ndim() != 2 || points.shape(1) != mixture.dim()) {
+    std::string shape;
+    for (py::ssize_t axis = 0; axis < points.ndim(); ++axis) shape += (axis ? ", " : "") + ToText(points.shape(axis));
+    Fail("wsd.Mixture.logpdf", "X", "array of shape (" + shape + ")",
+         "points must be rows of " + ToText(mixture.dim()) + " coordinates");
+  }
+  constexpr py::ssize_t kBytes = sizeof(double);
+  const auto whole = [&](int axis) { return points.strides(axis) > 0 && points.strides(axis) % kBytes == 0; };
+  if (!whole(0) || !whole(1)) points = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(points);
+  const auto element_stride = [&](int axis) { return points.strides(axis) / kBytes; };
+  const py::ssize_t rows = points.shape(0);
+  const Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic> strides(element_stride(1), element_stride(0));
+  py::array_t<double> out(rows);
+  const double* in = points.data();
+  double* result = out.mutable_data();
+  {
+    py::gil_scoped_release release;
+    const Eigen::MatrixXd columns = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>(
+        in, rows, mixture.dim(), strides);
+    Eigen::Map<Eigen::VectorXd>(result, rows) = mixture.LogDensities(columns);
+  }
+  return out;
+}
+
+int Run(const std::string& config, const std::string& out, const std::string& resume, bool force, bool retry_failed) {
+  RunOptions options;
+  options.file = config;
+  options.out_dir = out;
+  options.resume_dir = resume;
+  options.force = force;
+  options.retry_failed = retry_failed;
+  py::gil_scoped_release release;
+  return RunExperimentFile(options);
+}
+
+}  // namespace
+}  // namespace wsd
+
+PYBIND11_MODULE(wsd, m) {
+  using namespace wsd;
+  m.doc() = "wsd: workspace density approximation of robot manipulators";
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const InputError& input) {
+      PyErr_SetString(PyExc_ValueError, input.what());
+    } catch (const IoError& io) {
+      PyErr_SetString(PyExc_OSError, io.what());
+    }
+  });
+
+  py::class_<Chain>(m, "Robot", "A serial chain: a preset, a robot YAML or a URDF (wsd.robot(...)).")
+      .def_property_readonly("name", &Chain::name)
+      .def_property_readonly("dof", &Chain::dof)
+      .def_property_readonly("task_dim", &Chain::task_dim)
+      .def_property_readonly(
+          "limits",
+          [](const Chain& chain) {
+            Eigen::MatrixXd limits(chain.dof(), 2);
+            for (int i = 0; i < chain.dof(); ++i) limits.row(i) << chain.joint(i).lower, chain.joint(i).upper;
+            return limits;
+          },
+          "dof × 2 joint limits (radians; metres for prismatic joints).")
+      .def(
+          "position",
+          [](const Chain& chain, const Eigen::VectorXd& q) {
+            if (q.size() != chain.dof()) {
+              Fail("wsd.Robot.position", "q", ToText(q.size()) + " values",
+                   "one value per joint (" + ToText(chain.dof()) + ")");
+            }
+            return Eigen::VectorXd(chain.Position(q).head(chain.task_dim()));
+          },
+          py::arg("q"), "End-effector point at joint values q (radians / metres).")
+      .def("__repr__", [](const Chain& chain) {
+        return "<wsd.Robot " + chain.name() + ": " + std::to_string(chain.dof()) + " joints>";
+      });
+
+  m.def("robot", &Robot, py::arg("name"), "A preset (ur10e, planar-N), a robot YAML file or a URDF file.");
+  m.def("presets", &PresetNames, "The preset names (planar-N for any N >= 1).");
+  m.def("backends", &MomentBackend::Names, "Moment back-end names.");
+  m.def("moments", &Moments, py::arg("robot"), py::arg("order"), py::arg("backend") = "exact",
+        "Raw workspace moments E[x^k], |k| <= order: a dict of numpy arrays `exponents` (M × r), `values`, "
+        "`stderr` (0 for deterministic back ends) and the work count `evaluations`. Keyword options are the "
+        "back end's flags without dashes (wsd moments --help): samples, seed, sampler (monte-carlo), cells, "
+        "angular_nodes (convolution), ...");
+  m.def(
+      "sample_workspace",
+      [](const Chain& chain, long long n, long long seed) {
+        RequireCount(n, "wsd.sample_workspace");
+        const std::uint64_t s = Seed(seed, "wsd.sample_workspace");
+        py::gil_scoped_release release;
+        return SampleWorkspace(chain, n, s);
+      },
+      py::arg("robot"), py::arg("n"), py::arg("seed") = 1,
+      "n end-effector points (n × r) at joints uniform on their limits, as the monte-carlo back end draws them.");
+
+  py::class_<GaussianMixture>(m, "Mixture", "A Gaussian mixture in the robot's task space (base frame, metres).")
+      .def_property_readonly("dim", &GaussianMixture::dim)
+      .def_property_readonly("weights",
+                             [](const GaussianMixture& mixture) {
+                               Eigen::VectorXd weights(mixture.size());
+                               for (int i = 0; i < mixture.size(); ++i) weights[i] = mixture.component(i).weight;
+                               return weights;
+                             })
+      .def_property_readonly("means",
+                             [](const GaussianMixture& mixture) {
+                               Eigen::MatrixXd means(mixture.size(), mixture.dim());
+                               for (int i = 0; i < mixture.size(); ++i)
+                                 means.row(i) = mixture.component(i).mean.transpose();
+                               return means;
+                             })
+      .def_property_readonly("covariances",
+                             [](const GaussianMixture& mixture) {
+                               const int k = mixture.size(), r = mixture.dim();
+                               py::array_t<double> out({k, r, r});
+                               auto c = out.mutable_unchecked<3>();
+                               for (int i = 0; i < k; ++i)
+                                 for (int a = 0; a < r; ++a)
+                                   for (int b = 0; b < r; ++b) c(i, a, b) = mixture.component(i).covariance(a, b);
+                               return out;
+                             })
+      .def("logpdf", &LogPdf, py::arg("X"), "Log density at each row of X (N × r), vectorised; releases the GIL.")
+      .def(
+          "sample",
+          [](const GaussianMixture& mixture, long long n, long long seed) {
+            RequireCount(n, "wsd.Mixture.sample");
+            const std::uint64_t s = Seed(seed, "wsd.Mixture.sample");
+            py::gil_scoped_release release;
+            return mixture.Sample(n, s);
+          },
+          py::arg("n"), py::arg("seed") = 1, "n independent draws (n × r), deterministic in seed.")
+      .def(
+          "to_json", [](const GaussianMixture& mixture) { return mixture.ToJson(); },
+          "Mixture JSON (docs/formats.md, \"Mixture JSON\"), as `wsd density` writes it.")
+      .def_static(
+          "from_json", [](const std::string& text) { return GaussianMixture::FromJson(text, "wsd.Mixture.from_json"); },
+          py::arg("text"), "A mixture from mixture JSON text, validated.")
+      .def("__len__", &GaussianMixture::size);
+
+  m.def("fit_density", &FitDensity, py::arg("robot"), py::arg("method") = "agm-hom",
+        "The workspace density as a Gaussian mixture (methods: agm-hom, gaussian, batch, em). Keyword options "
+        "are those of `wsd density` and of a config's density map: order, depth, fitter, beta (agm-hom), "
+        "batches (batch), components, samples, seed (em).");
+  m.def("read_mixture", &GaussianMixture::ReadJsonFile, py::arg("path"),
+        "A mixture JSON file (`wsd density --out`), validated; errors name the file.");
+  m.def("run", &Run, py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("force") = false,
+        py::arg("retry_failed") = false,
+        "Runs an experiment or sweep file as `wsd run` does, into `out` (default results/<name>/<stamp>); "
+        "returns the exit code (0 every run ok, 1 some failed).");
+}

@@ -1,0 +1,11 @@
+# A project outside wsd's tree that builds against an installed wsd: find_package(wsd) and wsd::moments.
+cmake_minimum_required(VERSION 3.18)
+project(wsd_consumer LANGUAGES CXX)
+set(CMAKE_CXX_STANDARD 17)
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+find_package(wsd 0.1 REQUIRED)
+add_executable(consumer consumer.cc)
+target_link_libraries(consumer PRIVATE wsd::moments)

@@ -1,0 +1,257 @@
+"""The wsd Python module against the `wsd` command and independent computations.
+
+Run by ctest with PYTHONPATH at the built module, WSD_BINARY the `wsd` command and WSD_SOURCE_DIR.
+"""
+import csv
+import io
+import json
+import os
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import wsd
+
+BINARY = os.environ["WSD_BINARY"]
+SOURCE = os.environ["WSD_SOURCE_DIR"]
+PANDA = os.path.join(SOURCE, "configs", "robots", "panda.yaml")
+UR10E_URDF = os.path.join(SOURCE, "configs", "robots", "ur10e.urdf")
+CLI_ERROR = "wsd: error: "
+
+
+def cli(*arguments):
+    return subprocess.run([BINARY, *arguments], capture_output=True, text=True)
+
+
+def cli_error(*arguments):
+    """The CLI's one-line message for bad input (exit code 2), without its prefix."""
+    result = cli(*arguments)
+    assert result.returncode == 2, result.stderr
+    line = result.stderr.strip()
+    assert line.startswith(CLI_ERROR) and "\n" not in line, line
+    return line[len(CLI_ERROR):]
+
+
+def cli_moments(*arguments):
+    result = cli("moments", *arguments)
+    assert result.returncode == 0, result.stderr
+    rows = list(csv.reader(io.StringIO(result.stdout)))
+    header, body = rows[0], rows[1:]
+    dim = len(header) - 2
+    exponents = np.array([[int(v) for v in row[:dim]] for row in body])
+    values = np.array([float(row[dim]) for row in body])
+    errors = np.array([float(row[dim + 1]) for row in body])
+    return exponents, values, errors
+
+
+@pytest.mark.parametrize("robot", ["ur10e", "planar-3", PANDA, UR10E_URDF])
+def test_exact_moments_equal_the_cli(robot):
+    exponents, values, errors = cli_moments("--robot", robot, "--order", "4", "--backend", "exact")
+    m = wsd.moments(wsd.robot(robot), 4)
+    assert np.array_equal(m["exponents"], exponents)
+    assert np.array_equal(m["values"], values)  # the CSV carries 17 significant digits: bit for bit
+    assert np.array_equal(m["stderr"], errors)
+
+
+@pytest.mark.parametrize("backend,options,flags", [
+    ("monte-carlo", {"samples": 20000, "seed": 9}, ["--samples", "20000", "--seed", "9"]),
+    ("monte-carlo", {"samples": 4096.0, "sampler": "sobol"}, ["--samples", "4096", "--sampler", "sobol"]),
+    ("convolution", {"cells": 16, "angular_nodes": 24}, ["--cells", "16", "--angular-nodes", "24"]),
+    ("cut:6", {}, []),
+])
+def test_moment_back_ends_with_options_equal_the_cli(backend, options, flags):
+    robot = "planar-3" if backend == "convolution" else PANDA
+    exponents, values, errors = cli_moments("--robot", robot, "--order", "3", "--backend", backend, *flags)
+    m = wsd.moments(wsd.robot(robot), 3, backend=backend, **options)
+    assert np.array_equal(m["exponents"], exponents)
+    assert np.array_equal(m["values"], values)
+    assert np.array_equal(m["stderr"], errors)
+
+
+def test_workspace_samples_have_the_exact_mean_within_five_sigma():
+    robot = wsd.robot(PANDA)
+    points = wsd.sample_workspace(robot, 200000, seed=4)
+    assert points.shape == (200000, 3)
+    mean = wsd.moments(robot, 1)["values"][1:4]
+    se = points.std(axis=0) / np.sqrt(len(points))
+    assert np.all(np.abs(points.mean(axis=0) - mean) < 5 * se)
+    assert np.array_equal(points, wsd.sample_workspace(robot, 200000, seed=4))
+    q = np.array([0.1, -0.3, 0.2, -1.5, 0.4, 1.2, -0.7])
+    assert robot.position(q).shape == (3,) and robot.limits.shape == (7, 2)
+
+
+def mixture_logpdf_numpy(mixture, x):
+    """The mixture's log density from its weights, means and covariances, in numpy (log-sum-exp)."""
+    terms = []
+    for w, mu, cov in zip(mixture.weights, mixture.means, mixture.covariances):
+        d = x - mu
+        _, logdet = np.linalg.slogdet(cov)
+        q = np.einsum("ni,ni->n", d, np.linalg.solve(cov, d.T).T)
+        terms.append(np.log(w) - 0.5 * (q + logdet + x.shape[1] * np.log(2 * np.pi)))
+    terms = np.array(terms)
+    top = terms.max(axis=0)
+    return top + np.log(np.exp(terms - top).sum(axis=0))
+
+
+def test_fit_density_equals_the_cli_and_logpdf_equals_numpy_and_the_cli(tmp_path):
+    out = tmp_path / "ur10e.json"
+    result = cli("density", "--robot", "ur10e", "--order", "4", "--depth", "1", "--out", str(out), "--metrics",
+                 "--reference-samples", "5000", "--seed", "1")
+    assert result.returncode == 0, result.stderr
+    metrics = dict(line.split() for line in result.stdout.splitlines())
+    components = json.loads(out.read_text())["components"]
+    robot = wsd.robot("ur10e")
+    mixture = wsd.fit_density(robot, method="agm-hom", order=4, depth=1)
+    assert len(mixture) == len(components) == 6 and mixture.dim == 3
+    assert np.allclose(mixture.weights, [c["weight"] for c in components], rtol=0, atol=1e-12)
+    assert np.allclose(mixture.means, [c["mean"] for c in components], rtol=0, atol=1e-12)
+    assert np.allclose(mixture.covariances, [c["covariance"] for c in components], rtol=0, atol=1e-12)
+    # The CLI's held-out log-likelihood: the mean log density on SampleWorkspace(seed + 1000003).
+    x = wsd.sample_workspace(robot, 5000, seed=1 + 1000003)
+    logpdf = mixture.logpdf(x)
+    assert abs(logpdf.mean() - float(metrics["log_likelihood"])) <= 5e-7
+    assert np.allclose(logpdf, mixture_logpdf_numpy(mixture, x), rtol=1e-10, atol=1e-10)
+    assert np.array_equal(wsd.read_mixture(str(out)).logpdf(x), wsd.Mixture.from_json(out.read_text()).logpdf(x))
+    assert np.allclose(wsd.read_mixture(str(out)).logpdf(x), logpdf, rtol=0, atol=1e-10)
+    # Any layout and dtype: C order, a strided view, float32 (to float32 rounding), a broadcast row.
+    assert np.array_equal(mixture.logpdf(np.ascontiguousarray(x)), logpdf)
+    assert np.allclose(mixture.logpdf(np.ascontiguousarray(x[::-1])[::-2]), logpdf[::2], rtol=0, atol=1e-12)
+    assert np.allclose(mixture.logpdf(x[::3]), logpdf[::3], rtol=0, atol=1e-12)
+    assert np.allclose(mixture.logpdf(x.astype(np.float32)), logpdf, rtol=0, atol=1e-4)
+    assert np.allclose(mixture.logpdf(np.broadcast_to(x[7], (5, 3))), logpdf[7], rtol=0, atol=1e-12)
+    draws = mixture.sample(100000, seed=3)
+    assert draws.shape == (100000, 3)
+    mean = (mixture.weights[:, None] * mixture.means).sum(axis=0)
+    assert np.all(np.abs(draws.mean(axis=0) - mean) < 5 * draws.std(axis=0) / np.sqrt(len(draws)))
+
+
+@pytest.mark.parametrize("method,options,flags", [
+    ("gaussian", {}, []),
+    ("batch", {"batches": 2}, ["--batches", "2"]),
+    ("em", {"components": 3, "samples": 3000, "seed": 5}, ["--components", "3", "--samples", "3000", "--seed", "5"]),
+])
+def test_other_density_methods_equal_the_cli(tmp_path, method, options, flags):
+    out = tmp_path / "mixture.json"
+    result = cli("density", "--robot", "planar-3", "--method", method, *flags, "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    expected = wsd.read_mixture(str(out))
+    mixture = wsd.fit_density(wsd.robot("planar-3"), method=method, **options)
+    assert len(mixture) == len(expected)
+    for field in ("weights", "means", "covariances"):
+        assert np.allclose(getattr(mixture, field), getattr(expected, field), rtol=0, atol=1e-12), field
+
+
+def test_bad_robot_file_raises_value_error_with_the_cli_message(tmp_path):
+    bad = tmp_path / "arm.yaml"
+    bad.write_text("name: arm\nconvention: dh\njoints:\n  - {d: 0.1, limits: [0, 5e-324]}\n")
+    message = cli_error("moments", "--robot", str(bad), "--order", "2")
+    assert str(bad) in message
+    with pytest.raises(ValueError) as error:
+        wsd.robot(str(bad))
+    assert str(error.value) == message
+    broken = tmp_path / "broken.urdf"
+    broken.write_text("<robot name='x'><link name='a'/><joint name='j' type='revolute'>")
+    with pytest.raises(ValueError) as error:
+        wsd.robot(str(broken))
+    assert str(error.value) == cli_error("moments", "--robot", str(broken), "--order", "2")
+
+
+@pytest.mark.parametrize("call,flags,key", [
+    (lambda r: wsd.moments(r, 13), ["--order", "13"], "order = 13"),
+    (lambda r: wsd.moments(r, 2, backend="monte-carlo", samples=0), ["--order", "2", "--backend", "monte-carlo",
+                                                                      "--samples", "0"], "samples = 0"),
+    (lambda r: wsd.moments(r, 2, backend="monte-carlo", sampler="halton"), ["--order", "2", "--backend",
+                                                                             "monte-carlo", "--sampler", "halton"],
+     "sampler = halton"),
+    (lambda r: wsd.moments(r, 2, backend="no-such"), ["--order", "2", "--backend", "no-such"], "backend = no-such"),
+])
+def test_bad_options_raise_value_error_with_the_cli_problem(call, flags, key):
+    """The message names the keyword where the CLI names the flag; the problem text is the same."""
+    message = cli_error("moments", "--robot", "ur10e", *flags)
+    with pytest.raises(ValueError) as error:
+        call(wsd.robot("ur10e"))
+    text = str(error.value)
+    assert text.startswith("wsd.moments: ") and key in text and "\n" not in text
+    assert text.split(" = ", 1)[1] == message.split(" = ", 1)[1]
+
+
+def test_other_bad_input_raises_value_error():
+    ur10e = wsd.robot("ur10e")
+    cases = [
+        (lambda: wsd.moments(ur10e, 2, backend="monte-carlo", sampels=10), "sampels"),
+        (lambda: wsd.fit_density(ur10e, order=13), "wsd.fit_density: order = 13"),
+        (lambda: wsd.fit_density(ur10e, method="magic"), "wsd.fit_density: method = magic"),
+        (lambda: wsd.fit_density(ur10e, depth=True), "wsd.fit_density: depth"),
+        (lambda: wsd.fit_density(ur10e, colour=3), "colour"),
+        (lambda: wsd.fit_density(ur10e, method="gaussian").logpdf(np.zeros((4, 2))), "rows of 3 coordinates"),
+        (lambda: wsd.fit_density(ur10e, method="gaussian").sample(0), "wsd.Mixture.sample: n = 0"),
+        (lambda: wsd.sample_workspace(ur10e, 10, seed=-1), "wsd.sample_workspace: seed = -1"),
+        (lambda: ur10e.position([0.0, 1.0]), "wsd.Robot.position: q = 2 values"),
+        (lambda: wsd.robot("no-such-robot"), "wsd.robot: name = no-such-robot"),
+        (lambda: wsd.read_mixture("/no/such/mixture.json"), "/no/such/mixture.json"),
+    ]
+    for call, fragment in cases:
+        with pytest.raises(ValueError) as error:
+            call()
+        assert fragment in str(error.value) and "\n" not in str(error.value)
+
+
+def test_logpdf_releases_the_gil():
+    """Two threads evaluate logpdf at once. Under a huge switch interval the main thread is never
+    made to hand the GIL over (the second thread blocks briefly after each call, handing it back), so
+    the second thread completes a call while the main thread's big call is in flight only if logpdf
+    releases the GIL. No timing: the count of overlapping calls is the evidence; held, it is 0."""
+    mixture = wsd.fit_density(wsd.robot("ur10e"), method="agm-hom", order=4, depth=1)
+    big = wsd.sample_workspace(wsd.robot("ur10e"), 1000000, seed=1)
+    assert big.flags.f_contiguous  # taken as is: numpy's own conversion loops may release the GIL
+    small = big[:2000]
+    calls = [0]
+    started, stop = threading.Event(), threading.Event()
+
+    def second():
+        started.set()
+        while not stop.is_set():
+            mixture.logpdf(small)
+            calls[0] += 1
+            stop.wait(0.0001)
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    thread = threading.Thread(target=second)
+    try:
+        thread.start()
+        started.wait()
+        before = calls[0]
+        mixture.logpdf(big)
+        during = calls[0] - before
+    finally:
+        stop.set()
+        thread.join()
+        sys.setswitchinterval(old)
+    assert during > 0
+
+
+def rows_without_timings(path):
+    with open(path) as handle:
+        rows = list(csv.DictReader(handle))
+    return [{k: v for k, v in row.items() if "time" not in k and "seconds" not in k} for row in rows]
+
+
+def test_run_writes_the_rows_of_the_cli(tmp_path):
+    config = tmp_path / "experiment.yaml"
+    config.write_text("kind: moments\nname: tiny\nrobots: [planar-2, ur10e]\norders: [2, 3]\n"
+                      "backends: [exact, gauss-legendre:4, {name: monte-carlo, samples: 5000}]\nseed: 3\n")
+    assert wsd.run(str(config), str(tmp_path / "python")) == 0
+    result = cli("run", str(config), "--out", str(tmp_path / "cli"))
+    assert result.returncode == 0, result.stderr
+    rows = rows_without_timings(tmp_path / "python" / "rows.csv")
+    assert len(rows) == 12 and all(row["status"] == "ok" for row in rows)
+    assert rows == rows_without_timings(tmp_path / "cli" / "rows.csv")
+    message = cli_error("run", str(tmp_path / "missing.yaml"), "--out", str(tmp_path / "cli2"))
+    with pytest.raises(ValueError) as error:
+        wsd.run(str(tmp_path / "missing.yaml"), str(tmp_path / "out2"))
+    assert str(error.value) == message
+    assert not (tmp_path / "out2").exists()
