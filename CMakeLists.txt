@@ -9,9 +9,9 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# Off by default: Debian's prebuilt OMPL and Ceres exchange Eigen fixed-size objects with wsd, and
-# their layout must agree with the library's (docs/architecture.md, "Build").
-option(WSD_NATIVE "Compile wsd for this machine's CPU (-march=native)" OFF)
+# On by default: the kernels are 14-30x faster with this CPU's vector units (docs/architecture.md,
+# "Build", for the figures and for what it means for Debian's prebuilt OMPL and Ceres).
+option(WSD_NATIVE "Compile wsd for this machine's CPU (-march=native)" ON)
 option(WSD_WERROR "Treat compiler warnings as errors" OFF)
 option(WSD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WSD_BUILD_BENCH "Build the Google Benchmark suites" ON)
