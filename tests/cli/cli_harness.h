@@ -22,15 +22,20 @@ struct Outcome {
   std::string output;  // stdout, and stderr too when merged
 };
 
-// Runs `wsd ARGUMENTS`; stdout and stderr together when `merge_stderr`, else stdout only.
-inline Outcome RunWsd(const std::string& arguments, bool merge_stderr = true) {
-  const std::string command = std::string(WSD_BINARY) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null");
+// Runs a shell command line; its exit code (128 + the signal when a signal ended it) and what it
+// wrote to stdout.
+inline Outcome RunShell(const std::string& command) {
   FILE* pipe = popen(command.c_str(), "r");
   std::string output;
   std::array<char, 4096> buffer;
   while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
   const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+}
+
+// Runs `wsd ARGUMENTS`; stdout and stderr together when `merge_stderr`, else stdout only.
+inline Outcome RunWsd(const std::string& arguments, bool merge_stderr = true) {
+  return RunShell(std::string(WSD_BINARY) + " " + arguments + (merge_stderr ? " 2>&1" : " 2>/dev/null"));
 }
 
 // Exit code 2, exactly one line, and every fragment in it.

@@ -29,13 +29,7 @@ constexpr const char* kBound = "ulimit -v 4000000; timeout -s KILL 60 ";
 
 // `wsd ARGUMENTS REDIRECT` (by default stderr joins the captured stdout).
 Outcome RunBounded(const std::string& arguments, const std::string& redirect = " 2>&1") {
-  const std::string command = std::string(kBound) + WSD_BINARY + " " + arguments + redirect;
-  FILE* pipe = popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WEXITSTATUS(status), output};
+  return wsd::cli_test::RunShell(std::string(kBound) + WSD_BINARY + " " + arguments + redirect);
 }
 
 class HardeningTest : public CliFixture {

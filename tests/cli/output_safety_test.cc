@@ -26,12 +26,7 @@ namespace fs = std::filesystem;
 
 // Runs a shell command line with stderr merged into stdout (unless the command redirects them).
 Outcome Shell(const std::string& command, const std::string& redirect = " 2>&1") {
-  FILE* pipe = popen((command + redirect).c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+  return wsd::cli_test::RunShell(command + redirect);
 }
 
 std::string Read(const std::string& path) {

@@ -31,12 +31,7 @@ namespace fs = std::filesystem;
 
 // Runs a shell command line; stdout, and stderr too when merged.
 Outcome Shell(const std::string& command, bool merge_stderr = true) {
-  FILE* pipe = popen((command + (merge_stderr ? " 2>&1" : "")).c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer;
-  while (size_t n = fread(buffer.data(), 1, buffer.size(), pipe)) output.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), output};
+  return wsd::cli_test::RunShell(command + (merge_stderr ? " 2>&1" : ""));
 }
 
 std::string Wsd() { return WSD_BINARY; }
