@@ -20,6 +20,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/density/density_method.h"
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/run_engine.h"

@@ -15,10 +15,6 @@ foreach(family core kinematics moments gmm density planning dexterity harness cl
     gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
   endif()
 endforeach()
-# The density tests compare grid densities and metrics with Gaussian mixtures.
-if(TARGET wsd_density_tests)
-  target_link_libraries(wsd_density_tests PRIVATE wsd_gmm)
-endif()
 # The command-line tests run the real `wsd` binary and check exit codes and messages.
 if(TARGET wsd_cli_tests)
   add_dependencies(wsd_cli_tests wsd)

@@ -56,10 +56,10 @@ TEST_F(DensityCliTest, BetaOutsideTheOpenUnitInterval) {
   }
 }
 
-TEST_F(DensityCliTest, DepthZero) { ExpectBadInput("--robot ur10e --depth 0", {"--depth", "= 0", ">= 1"}); }
+TEST_F(DensityCliTest, DepthZero) { ExpectBadInput("--robot ur10e --depth 0", {"--depth", "= 0", "from 1 to 4"}); }
 
 TEST_F(DensityCliTest, IntegerOutOfRangeIsNotWrappedAround) {
-  ExpectBadInput("--robot ur10e --depth 4294967297", {"--depth", "4294967297", "out of range"});
+  ExpectBadInput("--robot ur10e --depth 4294967297", {"--depth", "4294967297", "from 1 to 4"});
   ExpectBadInput("--robot ur10e --metrics --reference-samples 1e12", {"--reference-samples", "1000000000000"});
 }
 

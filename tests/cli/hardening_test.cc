@@ -133,7 +133,7 @@ TEST_F(HardeningTest, EmInsideAPlanConfigIsRefusedInValidation) {
 TEST_F(HardeningTest, HistogramSamplesOverTheMemoryLimit) {
   ExpectRunRefused(
       "kind: density\nrobots: [ur10e]\nreference_samples: 1000\nhistogram: {cells: [4], samples: [1e12]}\n",
-      {"histogram.samples[0]", "1000000000000", "memory"});
+      {"histogram.samples = 1000000000000", "memory"});
 }
 
 TEST_F(HardeningTest, MonteCarloSampleCountBeyondTheIntegerLimitIsNotClamped) {

@@ -1,6 +1,6 @@
 // Same inputs and seed, same bits, whatever the thread count: every moment back end of the
 // registry (MomentBackends(): each entry, and each choice of its text options) on a spatial and a
-// planar chain, and every density method (DensityMethodNames() and the histogram) on ur10e, run
+// planar chain, and every density method (DensityMethods()) on ur10e, run
 // with WSD_THREADS = 1, 2 and 3 (parallel.h reads it at every ParallelFor) and compared bit for bit.
 // Work sizes are picked so that every parallel loop has several chunks: Monte Carlo and EM samples
 // span several chunks of their samplers and of the E-step.
@@ -11,11 +11,9 @@
 #include <string>
 #include <vector>
 
-#include "wsd/density/grid_density.h"
-#include "wsd/gmm/workspace_density.h"
+#include "wsd/density/density_method.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
-#include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
 namespace {
@@ -116,32 +114,26 @@ TEST(ThreadDeterminismTest, EveryMomentBackendGivesTheSameBitsOnAnyThreadCount) 
 
 TEST(ThreadDeterminismTest, EveryDensityMethodGivesTheSameBitsOnAnyThreadCount) {
   const Chain chain = ResolveRobot("ur10e");
-  for (const std::string& method : DensityMethodNames()) {
-    SCOPED_TRACE(method);
-    DensitySpec spec;
-    spec.method = method;
-    spec.depth = 1;         // agm-hom: 6 components
-    spec.components = 4;    // em
-    spec.samples = 140000;  // em: 3 sampler chunks, 18 E-step chunks
-    spec.seed = 3;
+  for (const std::string& name : DensityMethods().Names()) {
+    SCOPED_TRACE(name);
+    OptionValues options;
+    if (name == "agm-hom") options = {{"depth", 1LL}};  // 6 components
+    // em: 3 sampler chunks, 18 E-step chunks; histogram: 3 sampler chunks.
+    if (name == "em") options = {{"components", 4LL}, {"samples", 140000LL}, {"seed", 3LL}};
+    if (name == "histogram") options = {{"cells", 8LL}, {"samples", 140000LL}, {"seed", 5LL}};
+    const auto method = DensityMethods().Create(DensityMethods().Select(name, options));
     std::vector<double> reference;
     for (int threads : kThreadCounts) {
-      const std::vector<double> result =
-          WithThreads(threads, [&] { return Flatten(BuildWorkspaceDensity(chain, spec).mixture); });
+      const std::vector<double> result = WithThreads(threads, [&] {
+        const DensityEstimate estimate = method->Estimate(chain, nullptr);
+        if (estimate.mixture) return Flatten(estimate.mixture->mixture);
+        const Eigen::VectorXd& density = estimate.grid->density();
+        return std::vector<double>(density.data(), density.data() + density.size());
+      });
       ASSERT_FALSE(result.empty());
       if (reference.empty()) reference = result;
       EXPECT_TRUE(SameBits(result, reference)) << threads << " threads";
     }
-  }
-  SCOPED_TRACE("histogram");
-  std::vector<double> reference;
-  for (int threads : kThreadCounts) {
-    const std::vector<double> result = WithThreads(threads, [&] {
-      const Eigen::VectorXd density = GridDensity::FromSamples(SampleWorkspace(chain, 140000, 5), 8, 0.5).density();
-      return std::vector<double>(density.data(), density.data() + density.size());
-    });
-    if (reference.empty()) reference = result;
-    EXPECT_TRUE(SameBits(result, reference)) << threads << " threads";
   }
 }
 

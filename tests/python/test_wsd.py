@@ -99,7 +99,7 @@ def mixture_logpdf_numpy(mixture, x):
 def test_fit_density_equals_the_cli_and_logpdf_equals_numpy_and_the_cli(tmp_path):
     out = tmp_path / "ur10e.json"
     result = cli("density", "--robot", "ur10e", "--order", "4", "--depth", "1", "--out", str(out), "--metrics",
-                 "--reference-samples", "5000", "--seed", "1")
+                 "--reference-samples", "5000")
     assert result.returncode == 0, result.stderr
     metrics = dict(line.split() for line in result.stdout.splitlines())
     components = json.loads(out.read_text())["components"]

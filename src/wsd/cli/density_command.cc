@@ -1,6 +1,6 @@
-// wsd density --robot ROBOT [--method agm-hom|gaussian|batch|em] [--order D] [--depth S]
-//             [--fitter NAME] [--beta B] [--components K] [--batches b] [--samples N] [--seed S]
-//             [--out FILE] [--metrics] [--reference-samples N] [--grid-cells C]
+// wsd density --robot ROBOT [--method NAME] [method options] [--out FILE] [--metrics]
+//             [--reference-samples N] [--grid-cells C]
+// The methods and their options are the mixture methods of the density family (DensityMethods()).
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <iostream>
@@ -10,68 +10,50 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/density/accuracy.h"
-#include "wsd/gmm/mixture_fitter.h"
+#include "wsd/density/density_method.h"
 #include "wsd/gmm/mixture_moments.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/monte_carlo_backend.h"
 #include "wsd/moments/moment_recursion.h"
 
 namespace wsd {
-namespace {
-
-long long NonNegative(const ArgParser& parser, const std::string& flag) {
-  const long long value = parser.Int(flag);
-  if (value < 0) throw InputError("command line", flag, ToText(value), "must be non-negative");
-  return value;
-}
-
-}  // namespace
 
 int DensityCommand(const Args& args) {
-  std::string fitters;
-  for (const std::string& name : MixtureFitter::Names()) fitters += (fitters.empty() ? "" : ", ") + name;
-  ArgParser parser("wsd density --robot ROBOT [--method M] [--order D] [--depth S] [options]",
+  const Registry<DensityMethod>& methods = DensityMethods();
+  ArgParser parser("wsd density --robot ROBOT [--method NAME] [options]",
                    "A Gaussian-mixture workspace density as mixture JSON (base frame, metres). Example:\n"
-                   "  wsd density --robot ur10e --order 4 --depth 2 --fitter ceres --out ur10e.json --metrics");
+                   "  wsd density --robot ur10e --order 4 --depth 2 --fitter ceres --out ur10e.json --metrics\n\n"
+                   "density methods and their options (every one but histogram gives a mixture):\n" +
+                       methods.Help());
   parser.Option("--robot", "ROBOT", "preset (ur10e, planar-N) or robot YAML file")
-      .Option("--method", "M", "agm-hom, gaussian, batch or em", "agm-hom")
-      .Option("--order", "D", "agm-hom: moment order, 2 ... " + std::to_string(kMaxMomentOrder), "4")
-      .Option("--depth", "S", "agm-hom: split/fit levels, (2r)^S components", "2")
-      .Option("--fitter", "NAME", "agm-hom: " + fitters, "ceres")
-      .Option("--beta", "B", "agm-hom: split factor in (0, 1)", "0.5")
-      .Option("--components", "K", "em: mixture components", "36")
-      .Option("--batches", "b", "batch: batches per joint (b^n components)", "2")
-      .Option("--samples", "N", "em: Monte Carlo training samples", "200000")
-      .Option("--seed", "S", "em: seed of the training samples and k-means++", "1")
-      .Option("--out", "FILE", "write the mixture JSON here instead of stdout", "", true)
+      .Option("--method", "NAME", "density method (see above)", "agm-hom");
+  AddRegistryOptions(methods, &parser);
+  parser.Option("--out", "FILE", "write the mixture JSON here instead of stdout", "", true)
       .Flag("--metrics", "print metrics as `name value` lines (stdout with --out, else stderr)")
-      .Option("--reference-samples", "N", "metrics: Monte Carlo reference size (seed = --seed + 1000003)", "1000000")
+      .Option("--reference-samples", "N", "metrics: Monte Carlo reference size (seed = the method's seed, else 1, + 1000003)",
+              "1000000")
       .Option("--grid-cells", "C", "metrics: grid cells per axis", "32");
   if (!parser.Parse(args)) return 0;
 
   const Chain chain = ResolveRobot(parser.String("--robot"));
-  DensitySpec spec;
-  spec.method = parser.String("--method");
-  spec.order = parser.Int32("--order");
-  spec.depth = parser.Int32("--depth");
-  spec.fitter = parser.String("--fitter");
-  spec.beta = parser.Double("--beta");
-  spec.components = parser.Int32("--components");
-  spec.batches = parser.Int32("--batches");
-  spec.samples = parser.Int("--samples");
-  spec.seed = static_cast<std::uint64_t>(NonNegative(parser, "--seed"));
+  const OptionOrigin origin = OptionOrigin::Flags("--method");
+  const Selection selection = methods.Select(parser.String("--method"), RegistryFlags(methods, parser), origin);
+  const std::unique_ptr<DensityMethod> method = methods.Create(selection);
   const long long reference_samples = parser.Int("--reference-samples");
   if (reference_samples < 1 || reference_samples > kMaxHeldSamples)
     throw InputError("command line", "--reference-samples", ToText(reference_samples), "must be from 1 to " + ToText(kMaxHeldSamples));
   const long long grid_cells = parser.Int("--grid-cells");
   if (grid_cells < 1 || grid_cells > 256) throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
-  try {
-    ValidateDensitySpec(chain, spec);
-  } catch (const InputError& error) {
-    RethrowLocated(error, OptionOrigin::Flags("--method"));
+  if (!method->MixtureSpec()) {
+    throw InputError("command line", "--method", selection.name,
+                     "gives no Gaussian mixture to write; use it in a density experiment (kind: density)");
   }
-
+  try {
+    method->Validate(chain);
+  } catch (const InputError& error) {
+    RethrowLocated(error, origin);
+  }
+  const DensitySpec spec = *method->MixtureSpec();
   const WorkspaceDensity density = BuildWorkspaceDensity(chain, spec);
   const std::string meta = nlohmann::ordered_json{{"robot", chain.name()},
                                                   {"method", spec.method},
@@ -82,7 +64,8 @@ int DensityCommand(const Args& args) {
   else std::fputs(json.c_str(), stdout);
 
   if (parser.FlagSet("--metrics")) {
-    const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, spec.seed + 1000003);
+    const std::uint64_t seed = selection.options.Has("seed") ? static_cast<std::uint64_t>(selection.options.Int("seed")) : 1;
+    const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, seed + 1000003);
     const DensityAccuracy accuracy = MeasureAccuracy(
         [&](const Eigen::MatrixXd& points) { return density.mixture.LogDensities(points); }, reference,
         static_cast<int>(grid_cells));

@@ -284,10 +284,19 @@ std::vector<Selection> RegistryBase::Expand(const ConfigNode& node, const std::v
   const OptionOrigin origin = OptionOrigin::Config(node);
   if (node.IsScalar()) return {Select(node.AsString(), std::map<std::string, std::string>{}, origin)};
   if (!node.IsMap()) node.Fail("expected a " + family_ + " name or a map with its `name` and options");
+  std::vector<std::string> keys = extra_keys;
+  keys.push_back("name");
+  return ExpandOptions(node["name"].AsString(), node, keys, origin);
+}
+
+std::vector<Selection> RegistryBase::ExpandOptions(const std::string& name, const ConfigNode& node,
+                                                   const std::vector<std::string>& extra_keys,
+                                                   const OptionOrigin& origin) const {
+  if (!node.IsMap()) node.Fail("expected a map of " + name + "'s options");
   Selection base;
-  const EntrySpec& entry = FindEntry(specs_, family_, Names(), node["name"].AsString(), origin, &base);
+  const EntrySpec& entry = FindEntry(specs_, family_, Names(), name, origin, &base);
   for (const std::string& key : node.Keys()) {
-    if (key == "name" || std::count(extra_keys.begin(), extra_keys.end(), key)) continue;
+    if (std::count(extra_keys.begin(), extra_keys.end(), key)) continue;
     if (FindOption(entry, key) == nullptr)
       node[key].Fail("unknown key '" + key + "' of " + entry.Placeholder() + " (" + OptionList(entry) + ")");
   }

@@ -128,6 +128,11 @@ class RegistryBase {
   // one Selection per combination of list-valued options. `extra_keys` are keys the caller handles
   // itself (e.g. "orders"); anything else that is not an option of the entry is an error.
   std::vector<Selection> Expand(const ConfigNode& entry, const std::vector<std::string>& extra_keys = {}) const;
+  // As Expand, for a config map holding only options (and `extra_keys`) of the back end `name`
+  // chosen by the caller, e.g. the block `em: {components: [12, 36], samples: 100000}`; `origin`
+  // names the keys in errors.
+  std::vector<Selection> ExpandOptions(const std::string& name, const ConfigNode& options,
+                                       const std::vector<std::string>& extra_keys, const OptionOrigin& origin) const;
 
   // The most cases one config entry may expand to.
   static constexpr long long kMaxCases = 100000;

@@ -1,1 +1,1 @@
-wsd_add_family(density DEPS wsd_core)
+wsd_add_family(density DEPS wsd_gmm)

@@ -1,2 +1,2 @@
-wsd_add_family(dexterity DEPS wsd_kinematics wsd_gmm wsd_planning)
+wsd_add_family(dexterity DEPS wsd_kinematics wsd_density wsd_planning)
 target_link_libraries(wsd_dexterity PRIVATE nlohmann_json::nlohmann_json)

@@ -13,6 +13,7 @@
 #include "wsd/core/parallel.h"
 #include "wsd/core/registry.h"
 #include "wsd/core/timing.h"
+#include "wsd/density/density_method.h"
 #include "wsd/dexterity/rank_correlation.h"
 #include "wsd/kinematics/robot_file.h"
 

@@ -3,7 +3,7 @@
 //
 //   kind: dexterity-maps
 //   robot: ur10e                                           # a UR-family preset or robot file
-//   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}   # any method of gmm/workspace_density.h
+//   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}   # any mixture method of density/density_method.h
 //   task: {plane_z: 0.4452, start_joints_deg: [...], joint_limits_deg: 360}
 //         # the task orientation and the planner's IK branch are the start's; the limits bound R and the branches
 //   grid: {step: 0.02, half_width: 1.46}                   # metres; step > 0

@@ -4,9 +4,7 @@
 
 #include <algorithm>
 
-#include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
-#include "wsd/core/registry.h"
 #include "wsd/core/timing.h"
 #include "wsd/gmm/agm_hom.h"
 #include "wsd/gmm/batch_mixture.h"
@@ -17,31 +15,6 @@
 #include "wsd/moments/moment_recursion.h"
 
 namespace wsd {
-
-DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain) {
-  DensitySpec spec;
-  if (!node.IsNull()) {
-    if (!node.IsMap()) node.Fail("density is a map {method: agm-hom | gaussian | batch | em, ...}");
-    node.RequireOnlyKeys({"method", "order", "depth", "fitter", "beta", "components", "batches", "samples", "seed"});
-    spec.method = node.Get("method", spec.method);
-    if (node.Has("order")) spec.order = node["order"].AsInt32();
-    if (node.Has("depth")) spec.depth = node["depth"].AsInt32();
-    spec.fitter = node.Get("fitter", spec.fitter);
-    spec.beta = node.Get("beta", spec.beta);
-    if (node.Has("components")) spec.components = node["components"].AsInt32();
-    if (node.Has("batches")) spec.batches = node["batches"].AsInt32();
-    spec.samples = node.Get("samples", spec.samples);
-    spec.seed = static_cast<std::uint64_t>(node.Get("seed", static_cast<long long>(spec.seed)));
-  }
-  try {
-    ValidateDensitySpec(chain, spec);
-  } catch (const InputError& error) {
-    RethrowLocated(error, OptionOrigin::Config(node));
-  }
-  return spec;
-}
-
-std::vector<std::string> DensityMethodNames() { return {"agm-hom", "gaussian", "batch", "em"}; }
 
 void RequireSpatialWorkspace(const Chain& chain, const std::string& source, const std::string& key) {
   // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in
@@ -59,7 +32,7 @@ void RequireSpatialWorkspace(const Chain& chain, const std::string& source, cons
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
   const std::string source;  // the caller names where the spec came from (RethrowLocated)
   const std::string prefix;
-  const std::vector<std::string> methods = DensityMethodNames();
+  const std::vector<std::string> methods = {"agm-hom", "gaussian", "batch", "em"};
   if (std::find(methods.begin(), methods.end(), spec.method) == methods.end()) {
     throw InputError(source, prefix + "method", spec.method, "unknown method; valid: agm-hom, gaussian, batch, em");
   }

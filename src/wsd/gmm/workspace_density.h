@@ -6,7 +6,8 @@
 //   batch     the batch mixture (batch_mixture.h): batches^n components
 //   em        EM (em.h) with `components` components on `samples` Monte Carlo points drawn
 //             with `seed` (SampleWorkspace)
-// The default spec is the paper's density: AGM-HOM, order 4, depth 2, ceres.
+// The default spec is the paper's density: AGM-HOM, order 4, depth 2, ceres. The density family
+// (density/density_method.h) names these methods, parses their options and adds the histogram.
 #pragma once
 
 #include <cstdint>
@@ -18,8 +19,6 @@
 #include "wsd/kinematics/chain.h"
 
 namespace wsd {
-
-class ConfigNode;
 
 // The most Monte Carlo samples held in memory at once (EM training sets, reference sets): 1e8
 // spatial points are 2.4 GB.
@@ -54,10 +53,6 @@ struct WorkspaceDensity {
 // with InputErrors with an empty source, keyed by the field's name ("order", "fitter", …; the
 // degenerate-workspace error "robot"): the caller names where the spec came from (RethrowLocated).
 void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec);
-// The `density` map of a config, validated for `chain` (missing: the defaults, AGM-HOM order 4,
-// depth 2); errors name the config file, key path and value. Shared by the plan and dexterity kinds.
-DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain);
-std::vector<std::string> DensityMethodNames();
 // A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in its
 // task space: an InputError(source, key, chain name) then.
 void RequireSpatialWorkspace(const Chain& chain, const std::string& source, const std::string& key);

@@ -11,6 +11,7 @@
 #include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/accuracy.h"
+#include "wsd/density/density_method.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
@@ -20,37 +21,29 @@
 namespace wsd {
 namespace {
 
-constexpr double kHistogramPseudocount = 0.5;
-
 struct DensityRun {
-  DensitySpec spec;  // method "histogram" is handled here, not by the gmm family
-  int cells = 0;
+  Selection selection;  // the method and its options, validated by the registry
   OptionOrigin origin;  // the config block, for errors
 };
 
-void Validate(const Chain& chain, const DensityRun& run) {
-  try {
-    ValidateDensitySpec(chain, run.spec);
-  } catch (const InputError& error) {
-    RethrowLocated(error, run.origin);
-  }
-}
-
-std::vector<int> Ints(const ConfigNode& node) {
-  std::vector<int> values;
-  for (const ConfigNode& item : node.Items()) values.push_back(item.AsInt32());
-  return values;
-}
-
-// Every run of one robot, validated before any work starts.
+// One run per method and combination of its options, validated for `chain` before any work starts.
+// The `agm_hom` block names its lists `orders` and `depths` and may give each fitter its own
+// depths; `em`, `histogram` and `batch` hold the method's options (lists expand); `gaussian: true`.
 std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, std::uint64_t seed) {
+  const Registry<DensityMethod>& methods = DensityMethods();
   std::vector<DensityRun> runs;
-  auto base = [&](const ConfigNode& node, const std::string& method) {
-    DensityRun run;
-    run.spec.method = method;
-    run.spec.seed = seed;
-    run.origin = {config.source(), node.path() + ".method", node.path() + "."};
-    return run;
+  const auto add = [&](Selection selection, const OptionOrigin& origin) {
+    if (selection.options.Has("seed"))
+      selection.options.Set("seed", static_cast<long long>(seed));
+    try {
+      methods.Create(selection)->Validate(chain);
+    } catch (const InputError& error) {
+      RethrowLocated(error, origin);
+    }
+    runs.push_back({std::move(selection), origin});
+  };
+  const auto origin_of = [&](const ConfigNode& node) {
+    return OptionOrigin{config.source(), node.path() + ".method", node.path() + "."};
   };
   const ConfigNode agm = config["agm_hom"];
   if (!agm.IsNull()) {
@@ -60,51 +53,28 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
       if (entry.IsMap()) entry.RequireOnlyKeys({"name", "depths"});
       const std::string fitter = entry.IsMap() ? entry["name"].AsString() : entry.AsString();
       const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
-      for (int order : Ints(agm["orders"])) {
-        for (int depth : Ints(depths)) {
-          DensityRun run = base(agm, "agm-hom");
-          run.spec.fitter = fitter;
-          run.spec.order = order;
-          run.spec.depth = depth;
-          run.spec.beta = beta;
-          Validate(chain, run);
-          runs.push_back(run);
+      for (const ConfigNode& order : agm["orders"].Items()) {
+        for (const ConfigNode& depth : depths.Items()) {
+          const OptionValues options = {{"order", static_cast<long long>(order.AsInt32())},
+                                        {"depth", static_cast<long long>(depth.AsInt32())},
+                                        {"fitter", fitter},
+                                        {"beta", beta}};
+          try {
+            add(methods.Select("agm-hom", options), origin_of(agm));
+          } catch (const InputError& error) {
+            RethrowLocated(error, origin_of(agm));
+          }
         }
       }
     }
   }
-  if (config.Get("gaussian", false)) runs.push_back(base(config["gaussian"], "gaussian"));
-  if (!config["batch"].IsNull()) {
-    for (int b : Ints(config["batch"]["batches"])) {
-      DensityRun run = base(config["batch"], "batch");
-      run.spec.batches = b;
-      Validate(chain, run);
-      runs.push_back(run);
-    }
-  }
-  for (const char* method : {"em", "histogram"}) {
+  if (config.Get("gaussian", false)) add(methods.Select("gaussian"), origin_of(config["gaussian"]));
+  for (const char* method : {"batch", "em", "histogram"}) {
     const ConfigNode node = config[method];
     if (node.IsNull()) continue;
-    const bool em = std::string(method) == "em";
-    node.RequireOnlyKeys({em ? "components" : "cells", "samples"});
-    for (int size : Ints(node[em ? "components" : "cells"])) {
-      for (const ConfigNode& samples : node["samples"].Items()) {
-        DensityRun run = base(node, method);
-        run.spec.samples = samples.AsInt();
-        if (em) {
-          run.spec.components = size;
-          Validate(chain, run);
-        } else {
-          if (size < 1 || size > 256) node["cells"].Fail("cells per axis must be 1 ... 256");
-          if (run.spec.samples < 1) samples.Fail("must be >= 1");
-          RequireSpatialWorkspace(chain, config.source(), node.path());
-          CheckResources(SampleWorkspaceCost(chain, static_cast<double>(run.spec.samples)), config.source(),
-                         samples.path(), ToText(run.spec.samples), "histogram samples of " + chain.name());
-          run.cells = size;
-        }
-        runs.push_back(run);
-      }
-    }
+    if (node.Has("seed")) node["seed"].Fail("the samples' seed is the experiment's `seed`");
+    for (Selection& selection : methods.ExpandOptions(method, node, {}, origin_of(node)))
+      add(std::move(selection), origin_of(node));
   }
   return runs;
 }
@@ -154,14 +124,12 @@ class DensityPlan : public RunPlan {
 
   std::vector<std::string> Describe(long long index) const override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
-    const DensitySpec& spec = run.spec;
-    const bool agm = spec.method == "agm-hom";
-    return {experiment_, chains_[robot].name(), spec.method, agm ? spec.fitter : "",
-            agm ? ToText(spec.order) : spec.method == "gaussian" || spec.method == "batch" ? "2" : "",
-            agm ? ToText(spec.depth) : "", agm ? ToText(spec.beta) : "",
-            spec.method == "batch" ? ToText(spec.batches) : "",
-            spec.method == "em" || spec.method == "histogram" ? ToText(spec.samples) : "",
-            spec.method == "histogram" ? ToText(run.cells) : ""};
+    const std::string& method = run.selection.entry->name;
+    const OptionValues& o = run.selection.options;
+    const bool second_order = method == "gaussian" || method == "batch";  // moments to order 2
+    return {experiment_,      chains_[robot].name(), method,           o.Format("fitter"),
+            second_order ? "2" : o.Format("order"), o.Format("depth"), o.Format("beta"), o.Format("batches"),
+            o.Format("samples"), o.Format("cells")};
   }
 
   RunResult Run(long long index, const ExperimentContext& context) override {
@@ -172,33 +140,15 @@ class DensityPlan : public RunPlan {
       reference_grid_.emplace(GridDensity::FromSamples(reference_, grid_cells_, 0.0));
       reference_robot_ = robot;
     }
-    const DensitySpec& spec = run.spec;
-    DensityAccuracy accuracy;
-    std::optional<WorkspaceDensity> density;  // the mixture methods; empty for the histogram
-    long long components = 0;
-    double seconds = 0.0;
-    if (spec.method == "histogram") {
-      const Stopwatch watch;
-      const GridDensity histogram =
-          GridDensity::FromSamplesOnGrid(SampleWorkspace(chain, spec.samples, spec.seed),
-                                         GridDensity::FromSamples(reference_, run.cells, 0.0), kHistogramPseudocount);
-      seconds = watch.Seconds();
-      components = histogram.cell_count();
-      const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return histogram.LogDensities(x); };
-      accuracy = GridMetrics(model, *reference_grid_);
-      accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
-    } else {
-      density = BuildWorkspaceDensity(chain, spec);
-      seconds = density->seconds;
-      components = density->mixture.size();
-      const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density->mixture.LogDensities(x); };
-      accuracy = GridMetrics(model, *reference_grid_);
-      accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
-    }
+    const DensityEstimate estimate = DensityMethods().Create(run.selection)->Estimate(chain, &reference_);
+    const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return estimate.LogDensities(x); };
+    DensityAccuracy accuracy = GridMetrics(model, *reference_grid_);
+    accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
+    const std::optional<WorkspaceDensity>& density = estimate.mixture;
     WriteArtifacts(context, chains_[robot], density ? &*density : nullptr);
     const bool has_fits = density && !density->fits.empty();
     RunResult result;
-    result.values = {ToText(components), CsvNumber(seconds), density ? ToText(density->iterations) : "0",
+    result.values = {ToText(estimate.components()), CsvNumber(estimate.seconds), density ? ToText(density->iterations) : "0",
                      !density || density->converged ? "1" : "0", density ? density->termination : "exact",
                      has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
                      has_fits ? CsvNumber(density->fits.back().final_residual) : "", CsvNumber(accuracy.log_likelihood),

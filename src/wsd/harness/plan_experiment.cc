@@ -9,6 +9,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/timing.h"
+#include "wsd/density/density_method.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/path_metrics.h"
@@ -38,7 +39,7 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
   const std::string method = node["method"].AsString();
   experiment->density_method = method;
   Json description = {{"method", method}};
-  const std::vector<std::string> fitted = DensityMethodNames();
+  const std::vector<std::string> fitted = DensityMethods().Names();  // histogram: refused, no mixture
   if (std::find(fitted.begin(), fitted.end(), method) != fitted.end()) {
     if (experiment->chain.task_dim() != 3)
       node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");

@@ -6,7 +6,7 @@
 //   kind: plan
 //   robot: ur10e                                   # preset or robot file
 //   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres, beta: 0.5}
-//            # any method of gmm/workspace_density.h (agm-hom, gaussian, batch, em, with its options),
+//            # any mixture method of density/density_method.h (agm-hom, gaussian, batch, em, with its options),
 //            # or {method: mixture-file, file: m.json} (a 3-D mixture JSON), or {method: uniform}
 //   task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [...], goal: {center: [x, y], radius: r},
 //          joint_limits_deg: 360, resolution: 0.01, max_joint_step_deg: 11.5}
