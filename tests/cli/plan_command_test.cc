@@ -131,6 +131,39 @@ TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, max_time_s: -1"), {"rrtstar.max_time_s", "-1"});
 }
 
+TEST_F(PlanCommandTest, UnknownPlannersAndParametersAreRefusedListingTheValidOnes) {
+  ExpectBadInput(Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: rrt-starr"),
+                 {"planners[0].planner", "rrt-starr", "unknown planner", "bit-star", "ait-star"});
+  ExpectBadInput(Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: {name: bit-star, params: {batch: 5}}"),
+                 {"planners[0].planner.params.batch", "samples_per_batch", "rewire_factor"});
+  ExpectBadInput(Edit(Config(), "seeds: [1]", "seeds: [1]\nplanner: {name: rrt-star, params: {range: fast}}"),
+                 {"planner.params.range", "fast", "refuses"});
+  ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, anytime_s: [1, 0.5]"),
+                 {"rrtstar.anytime_s[1]", "increasing"});
+}
+
+TEST_F(PlanCommandTest, PlannersByNameWriteAnytimeColumnsAndUnsupportedRows) {
+  const std::string out = (dir_ / "out").string();
+  const std::string config = Edit(
+      Edit(Config(), "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
+           "[{name: j1, cost: j1, planner: {name: bit-star, params: {stop_on_each_solution_improvement: 1}}},"
+           " {name: j2, cost: j2, gamma: 0.3, planner: lazy-prm-star}]"),
+      "iterations: 300", "iterations: 300, anytime_s: [0.001, 30]");
+  const Outcome outcome = RunWsd("run " + WriteConfig(config) + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const std::vector<Row> rows = ReadRows(out + "/rows.csv");
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].at("algorithm"), "bit-star stop_on_each_solution_improvement=1");
+  EXPECT_EQ(rows[0].at("status"), "ok");
+  // The curve ends at the cost of the returned path.
+  EXPECT_NEAR(std::stod(rows[0].at("cost_at_30s")), std::stod(rows[0].at("objective")),
+              1e-9 * std::stod(rows[0].at("objective")));
+  EXPECT_FALSE(rows[0].at("first_solution_time_s").empty());
+  EXPECT_EQ(rows[1].at("status"), "unsupported");  // a roadmap cannot serve the directed j2 node form
+  EXPECT_NE(rows[1].at("error").find("undirected"), std::string::npos) << rows[1].at("error");
+  EXPECT_EQ(rows[1].at("algorithm"), "lazy-prm-star");
+}
+
 TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   // 2e6 iterations need ~4 GB by the estimate: refused by default, admitted with limits.memory_gb
   // (and then stopped by the time budget long before the iteration count).
@@ -190,8 +223,18 @@ TEST_F(PlanCommandTest, ShardsMergeIntoTheWholeRun) {
   ASSERT_EQ(merge.exit_code, 0) << merge.output;
   std::vector<Row> expected = ReadRows(whole + "/rows.csv"), actual = ReadRows(merged + "/rows.csv");
   ASSERT_EQ(actual.size(), 6u);
+  // Timings aside: the anytime curve keeps its costs, not its times.
   for (std::vector<Row>* rows : {&expected, &actual}) {
-    for (Row& row : *rows) row.erase("planning_time_s"), row.erase("setup_time_s");
+    for (Row& row : *rows) {
+      for (const char* timing : {"planning_time_s", "setup_time_s", "first_solution_time_s", "memory_mb"})
+        row.erase(timing);
+      std::string costs;
+      for (size_t colon = row["anytime"].find(':'); colon != std::string::npos;
+           colon = row["anytime"].find(':', colon + 1))
+        costs += row["anytime"].substr(colon + 1, row["anytime"].find(';', colon) - colon - 1) + ";";
+      EXPECT_FALSE(costs.empty());
+      row["anytime"] = costs;
+    }
   }
   EXPECT_EQ(actual, expected);
   for (const char* file : {"/summary.json", "/density_plane.csv", "/path_j2_11.csv", "/tree_j1_4.csv"}) {

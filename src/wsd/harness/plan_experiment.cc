@@ -13,12 +13,16 @@
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/path_metrics.h"
+#include "wsd/planning/scene_generator.h"
 #include "wsd/planning/spline.h"
 
 namespace wsd {
 namespace {
 
 using Json = nlohmann::json;
+
+// The last columns of PlanResultColumns: algorithm, scene, first_solution_time_s, memory_mb, anytime.
+constexpr size_t kAnytimeColumns = 5;
 
 double Radians(double degrees) { return degrees * M_PI / 180.0; }
 
@@ -117,6 +121,16 @@ void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
       task["plane_z"].Fail("the start's flange is at z = " + ToText(start_pose.translation().z()) +
                            " m, not on the plane");
     }
+    if (experiment->generate) {
+      // The annulus of the plane without obstacles bounds where they are drawn.
+      const TaskPlaneModel open(chain, options, Scene());
+      const PlaneRegion region{open.rho_min(), open.rho_max(), start_pose.translation().head<2>(), experiment->goal};
+      try {
+        experiment->scene = GenerateScene(*experiment->generate, region);
+      } catch (const InputError& error) {
+        config["scene"]["generate"].Fail(error.problem());
+      }
+    }
     if (experiment->scene.PointInCollision(start_pose.translation().head<2>())) {
       start_node.Fail("the start's flange (x, y) lies inside an obstacle");
     }
@@ -139,6 +153,7 @@ void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
     if (!reachable) task["goal"].Fail("no point of the goal disc is reachable (IK, joint limits, obstacles)");
   } else if (space == "joint") {
     task.RequireOnlyKeys({"space", "start_joints_deg", "goal", "resolution_deg", "resample_spacing"});
+    if (experiment->generate) config["scene"]["generate"].Fail("generated scenes are for the task plane only");
     for (int i = 0; i < chain.dof(); ++i) {
       if (start[i] < chain.joint(i).lower || start[i] > chain.joint(i).upper) {
         start_node.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
@@ -276,7 +291,10 @@ Json SummaryJson(const PlanExperiment& experiment) {
                      {"radius", experiment.goal.radius}};
   Json planners = Json::object();
   for (const ObjectiveSpec& spec : experiment.planners) {
-    planners[spec.name] = {{"cost", CostName(spec)}, {"gamma", spec.gamma}, {"form", FormName(spec)}};
+    planners[spec.name] = {{"cost", CostName(spec)},
+                           {"gamma", spec.gamma},
+                           {"form", FormName(spec)},
+                           {"algorithm", PlannerText(experiment.algorithms[&spec - experiment.planners.data()])}};
   }
   summary["planners"] = planners;
   summary["seeds"] = experiment.seeds;
@@ -338,7 +356,11 @@ class PlanKindPlan : public RunPlan {
                            static_cast<long long>(experiment_.seeds.size()));
   }
   std::vector<std::string> ParameterColumns() const override { return PlanParameterColumns(); }
-  std::vector<std::string> ResultColumns() const override { return PlanResultColumns(); }
+  std::vector<std::string> ResultColumns() const override {
+    std::vector<std::string> columns = PlanResultColumns();
+    for (const double time : experiment_.anytime_s) columns.push_back("cost_at_" + CsvNumber(time) + "s");
+    return columns;
+  }
   std::vector<std::string> Describe(long long index) const override {
     const ObjectiveSpec& spec = Spec(index);
     return {spec.name, CostName(spec), CsvNumber(spec.gamma), FormName(spec), std::to_string(Seed(index))};
@@ -357,20 +379,32 @@ class PlanKindPlan : public RunPlan {
     const ObjectiveSpec& spec = Spec(index);
     const std::uint64_t seed = Seed(index);
     const NormalisedDensity* density = experiment_.normalised.get();
-    const PlanResult result = experiment_.task_plane
-                                  ? PlanOnTaskPlane(*experiment_.plane, experiment_.goal, spec,
-                                                    experiment_.evaluation_j2, density, experiment_.rrtstar, seed)
-                                  : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2,
-                                                     density, experiment_.rrtstar, seed);
+    RrtStarOptions options = experiment_.rrtstar;
+    options.planner = Algorithm(index);
+    const PlanResult result =
+        experiment_.task_plane
+            ? PlanOnTaskPlane(*experiment_.plane, experiment_.goal, spec, experiment_.evaluation_j2, density, options,
+                              seed)
+            : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2, density, options, seed);
+    RunResult run;
+    if (result.unsupported) {
+      run.status = "unsupported";
+      run.error = result.why;
+      run.values.assign(PlanResultColumns().size() - kAnytimeColumns, "");  // no metrics
+      AppendAnytime(options.planner, result, &run.values);
+      return run;
+    }
     const PathMetrics metrics = EvaluatePath(experiment_.chain, result.dense, result.nodes, experiment_.evaluation_j2,
                                              density, experiment_.spacing);
     const std::string stem = spec.name + "_" + std::to_string(seed);
-    WritePathArtifacts(experiment_, result, stem, context.out_dir);
-    const std::vector<std::string> trajectory = SimulatePath(experiment_, result, stem, context.out_dir);
-    RunResult run;
+    std::vector<std::string> trajectory = {"", "", ""};
+    if (experiment_.artifacts) {
+      WritePathArtifacts(experiment_, result, stem, context.out_dir);
+      trajectory = SimulatePath(experiment_, result, stem, context.out_dir);
+    }
     run.status = result.reached ? "ok" : "unreached";
     run.values = {result.reached ? "1" : "0",
-                  result.out_of_time ? "max_time_s" : "iterations",
+                  result.stopped_by,
                   Value(metrics.j1),
                   Value(metrics.j2),
                   Value(metrics.j2_nodes),
@@ -386,17 +420,36 @@ class PlanKindPlan : public RunPlan {
                   Value(metrics.min_manipulability),
                   Value(metrics.mean_inverse_condition),
                   CsvNumber(result.seconds),
-                  std::to_string(result.iterations),
+                  result.iterations >= 0 ? std::to_string(result.iterations) : "",
                   std::to_string(result.tree.size()),
                   trajectory[0],
                   trajectory[1],
                   trajectory[2],
                   result.status,
                   CsvNumber(setup_seconds)};
+    AppendAnytime(options.planner, result, &run.values);
     return run;
   }
 
  private:
+  // The columns after PlanResultColumns' first ones: algorithm, scene, first solution, memory, the
+  // anytime curve ("t:cost;…") and the best cost at each of experiment.anytime_s.
+  void AppendAnytime(const PlannerChoice& planner, const PlanResult& result, std::vector<std::string>* values) const {
+    std::string curve;
+    for (const AnytimePoint& point : result.anytime)
+      curve += (curve.empty() ? "" : ";") + CsvNumber(point.seconds) + ":" + CsvNumber(point.cost);
+    values->insert(values->end(), {PlannerText(planner), experiment_.scene_name, Value(result.first_solution_s),
+                                   Value(result.memory_mb), curve});
+    for (const double time : experiment_.anytime_s) {
+      double best = NAN;
+      for (const AnytimePoint& point : result.anytime)
+        if (point.seconds <= time) best = point.cost;
+      values->push_back(Value(best));
+    }
+  }
+  const PlannerChoice& Algorithm(long long index) const {
+    return experiment_.algorithms[static_cast<size_t>(index) / experiment_.seeds.size()];
+  }
   const ObjectiveSpec& Spec(long long index) const {
     return experiment_.planners[static_cast<size_t>(index) / experiment_.seeds.size()];
   }
@@ -436,20 +489,39 @@ std::vector<std::string> PlanResultColumns() {
           "trajectory_duration_s",
           "max_tracking_error_rad",
           "ompl_status",
-          "setup_time_s"};
+          "setup_time_s",
+          "algorithm",
+          "scene",
+          "first_solution_time_s",
+          "memory_mb",
+          "anytime"};
+}
+
+std::string PlannerText(const PlannerChoice& planner) {
+  std::string text = planner.name;
+  for (const auto& [key, value] : planner.params) text += " " + key + "=" + value;
+  return text;
 }
 
 PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
-  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "rrtstar",
-                          "seeds", "trajectory", "limits"});
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "planner",
+                          "rrtstar", "seeds", "trajectory", "artifacts", "limits"});
   PlanExperiment experiment;
   experiment.source = config.source();
   const ConfigNode robot = config["robot"];
   experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
-  experiment.scene = SceneFromConfig(config["scene"]);
+  const ConfigNode scene = config["scene"];
+  if (scene.IsMap() && scene.Has("generate")) {
+    scene.RequireOnlyKeys({"name", "generate"});
+    experiment.generate = std::make_unique<SceneGeneratorOptions>(SceneGeneratorFromConfig(scene["generate"]));
+  } else {
+    experiment.scene = SceneFromConfig(scene);
+  }
+  if (scene.IsMap()) experiment.scene_name = scene.Get("name", "");
 
   const ConfigNode rrtstar = config["rrtstar"];
-  if (!rrtstar.IsNull()) rrtstar.RequireOnlyKeys({"iterations", "max_time_s", "range", "goal_bias", "record_every"});
+  if (!rrtstar.IsNull())
+    rrtstar.RequireOnlyKeys({"iterations", "max_time_s", "range", "goal_bias", "record_every", "anytime_s"});
   experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
   experiment.rrtstar.max_time_s = rrtstar.Get("max_time_s", experiment.rrtstar.max_time_s);
   experiment.rrtstar.range = rrtstar.Get("range", 0.1);
@@ -462,6 +534,17 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     rrtstar["goal_bias"].Fail("must lie in [0, 1]");
   }
   if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
+  if (rrtstar.Has("anytime_s")) {
+    const ConfigNode times = rrtstar["anytime_s"];
+    experiment.anytime_s = times.AsDoubles();
+    for (size_t i = 0; i < experiment.anytime_s.size(); ++i) {
+      if (!(experiment.anytime_s[i] > 0.0) || (i > 0 && !(experiment.anytime_s[i] > experiment.anytime_s[i - 1])))
+        times[i].Fail("anytime times must be positive and increasing (seconds)");
+    }
+  }
+  experiment.artifacts = config.Get("artifacts", true);
+  const PlannerChoice default_planner =
+      config.Has("planner") ? PlannerFromConfig(config["planner"]) : PlannerChoice{};
 
   const ConfigNode task = config["task"];
   experiment.spacing = experiment.rrtstar.range;
@@ -475,6 +558,8 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   bool have_j2 = false;
   for (size_t i = 0; i < planners.size(); ++i) {
     const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.spacing);
+    experiment.algorithms.push_back(planners[i].Has("planner") ? PlannerFromConfig(planners[i]["planner"])
+                                                               : default_planner);
     SafeFileName(spec.name, experiment.source, planners[i]["name"].path());
     for (const ObjectiveSpec& other : experiment.planners) {
       if (other.name == spec.name) planners[i]["name"].Fail("planner names must be unique");

@@ -53,6 +53,7 @@
 #include "wsd/planning/objectives.h"
 #include "wsd/planning/rrt_star.h"
 #include "wsd/planning/scene.h"
+#include "wsd/planning/scene_generator.h"
 #include "wsd/planning/task_plane.h"
 #include "wsd/planning/virtual_leader.h"
 
@@ -74,8 +75,13 @@ struct PlanExperiment {
   GoalDisc goal;
   Scene scene;
   std::vector<ObjectiveSpec> planners;
+  std::vector<PlannerChoice> algorithms;  // each planner's OMPL planner (planning/planners.h)
   ObjectiveSpec evaluation_j2;  // the first j2 planner's spec (γ = 0.3 node form if there is none)
   RrtStarOptions rrtstar;
+  std::vector<double> anytime_s;  // rrtstar.anytime_s: the times of the cost_at_<t>s columns
+  bool artifacts = true;          // per-run files (path, tree, costs, trajectory)
+  std::string scene_name;         // scene.name
+  std::unique_ptr<SceneGeneratorOptions> generate;  // scene.generate: drawn once the plane is known
   // Task-space spacing [m] of the resampled path (J1, J2, waypoints, spline) and the default j2
   // integral length scale: the range on the task plane, task.resample_spacing (0.05) in joint space.
   double spacing = 0.1;
@@ -102,6 +108,9 @@ constexpr double kBytesPerLogRow = 256.0;
 // The columns of rows.csv, after the engine's run and run_key.
 std::vector<std::string> PlanParameterColumns();
 std::vector<std::string> PlanResultColumns();
+
+// "bit-star samples_per_batch=200": the planner and its given OMPL parameters (the `algorithm` column).
+std::string PlannerText(const PlannerChoice& planner);
 
 // The `plan` kind of `wsd run` and `wsd plan`.
 std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context);

@@ -33,7 +33,7 @@ double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density, c
 
 ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_scale) {
   if (!node.IsMap()) node.Fail("a planner is a map {name, cost, gamma, form}");
-  node.RequireOnlyKeys({"name", "cost", "gamma", "form", "length_scale"});
+  node.RequireOnlyKeys({"name", "cost", "gamma", "form", "length_scale", "planner"});  // planner: planners.h
   ObjectiveSpec spec;
   const std::string cost = node["cost"].AsString();
   spec.name = node.Get("name", cost);

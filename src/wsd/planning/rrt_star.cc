@@ -12,6 +12,12 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <unistd.h>
+
+#include <atomic>
+#include <fstream>
+#include <mutex>
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -20,6 +26,7 @@
 
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
+#include "wsd/planning/ompl_planners.h"
 
 namespace wsd {
 namespace {
@@ -64,9 +71,12 @@ class SampledObjective : public ob::OptimizationObjective {
     return ob::Cost(Weight() * (q2 - q1).norm());
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
+  // PRM* evaluates path costs in its solution thread while its roadmap thread adds edges: the
+  // sample buffer is per thread.
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    if (!sampler_(s1, s2, &samples_)) return infiniteCost();
-    return ob::Cost(MotionCost(spec_, density_, samples_));
+    thread_local std::vector<MotionSample> samples;
+    if (!sampler_(s1, s2, &samples)) return infiniteCost();
+    return ob::Cost(MotionCost(spec_, density_, samples));
   }
   // The node form charges the motion's end, so it differs by direction.
   bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
@@ -76,7 +86,6 @@ class SampledObjective : public ob::OptimizationObjective {
   const NormalisedDensity* density_;
   MotionSampler sampler_;
   const JointHeuristic* heuristic_;
-  mutable std::vector<MotionSample> samples_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
@@ -180,7 +189,9 @@ class TaskPlaneGoal : public ob::GoalSampleableRegion {
       if (model_->Valid(ToPolar(state))) return;
     }
   }
-  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned int>::max(); }
+  // Planners that collect goal states before they search (BIT*, ABIT*, AIT*, FMT*) or keep adding
+  // them (PRM*) take at most this many; RRT* only draws goal samples, which this does not limit.
+  unsigned int maxSampleCount() const override { return 100; }
 
  private:
   const TaskPlaneModel* model_;
@@ -241,13 +252,6 @@ class BoxSampler : public ob::StateSampler {
   Xoshiro256 rng_;
 };
 
-class SeededRrtStar : public og::RRTstar {
- public:
-  SeededRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed) : og::RRTstar(si) {
-    rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 2654435761ULL + 1));
-  }
-};
-
 double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<const ob::State*>& states,
                 const MotionSampler& sampler) {
   if (spec.kind == CostKind::kJ2 && density == nullptr) return NAN;
@@ -260,10 +264,38 @@ double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density, con
   return cost;
 }
 
-PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
+// The planner's iteration count, from its progress property "iterations INTEGER" (-1 if it has none).
+long long Iterations(const ob::Planner& planner) {
+  const auto& properties = planner.getPlannerProgressProperties();
+  const auto found = properties.find("iterations INTEGER");
+  return found == properties.end() ? -1 : std::stoll(found->second());
+}
+
+// The process's resident memory in MB (/proc/self/statm), NaN where it cannot be read.
+double ResidentMegabytes() {
+  std::ifstream statm("/proc/self/statm");
+  double pages_total = 0.0, pages_resident = 0.0;
+  if (!(statm >> pages_total >> pages_resident)) return NAN;
+  return pages_resident * static_cast<double>(sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+std::vector<const ob::State*> States(const og::PathGeometric& path) {
+  std::vector<const ob::State*> states;
+  for (size_t k = 0; k < path.getStateCount(); ++k) states.push_back(path.getState(k));
+  return states;
+}
+
+PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
                       const std::vector<double>& start, const MotionSampler& sampler, const StateSampler& state_sample,
                       const ObjectiveSpec& objective, const ObjectiveSpec& record_j2, const NormalisedDensity* density,
                       const RrtStarOptions& options, std::uint64_t seed, const JointHeuristic* heuristic) {
+  PlanResult result;
+  const bool symmetric = objective.kind == CostKind::kJ1 || objective.form == J2Form::kIntegral;
+  if (!PlannerServes(options.planner.name, symmetric, goal->hasType(ob::GOAL_SAMPLEABLE_REGION), &result.why)) {
+    result.unsupported = true;
+    result.status = "unsupported";
+    return result;
+  }
   ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
   auto pdef = std::make_shared<ob::ProblemDefinition>(si);
   ob::ScopedState<> start_state(si->getStateSpace());
@@ -271,50 +303,107 @@ PlanResult RunRrtStar(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
   pdef->setOptimizationObjective(std::make_shared<SampledObjective>(si, objective, density, sampler, heuristic));
-  auto planner = std::make_shared<SeededRrtStar>(si, seed);
-  planner->setRange(options.range);
-  planner->setGoalBias(options.goal_bias);
-  planner->setKNearest(false);  // r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d))
-  planner->setDelayCC(true);
-  // Informed (rejection) sampling: once a path exists, samples whose heuristic start-to-goal cost
-  // exceeds the best cost are redrawn (up to OMPL's 100 attempts).
-  if (heuristic != nullptr) planner->setInformedSampling(true);
+  // wsd's settings where the class declares them (the config's params override them): the range
+  // and goal bias of the `rrtstar` block; r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d)),
+  // and delayed collision checking for the RRT* family; for rrt-star with a heuristic informed
+  // (rejection) sampling: once a path exists, samples whose heuristic start-to-goal cost exceeds
+  // the best cost are redrawn.
+  std::vector<std::pair<std::string, std::string>> defaults = {{"range", FormatOptionValue(options.range)},
+                                                               {"goal_bias", FormatOptionValue(options.goal_bias)}};
+  // The RRT* family (rrt-star, informed-rrt-star, rrt-sharp) rewires in the r-disc capped at the
+  // range: its k-nearest default evaluates ~k log n motion costs per iteration (RRT#: 20× slower).
+  if (options.planner.name == "rrt-star" || options.planner.name == "informed-rrt-star" ||
+      options.planner.name == "rrt-sharp") {
+    defaults.insert(defaults.end(), {{"use_k_nearest", "0"}, {"delay_collision_checking", "1"}});
+  }
+  if (options.planner.name == "rrt-star") defaults.push_back({"informed_sampling", heuristic != nullptr ? "1" : "0"});
+  const std::unique_ptr<OmplPlannerFactory> factory =
+      Planners().Create(Planners().Select(options.planner.name));
+  const ob::PlannerPtr planner = factory->Create(si, seed, defaults, options.planner.params);
   planner->setProblemDefinition(pdef);
-  planner->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
+  if (auto* rrt_star = dynamic_cast<og::RRTstar*>(planner.get())) rrt_star->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
+  planner->setup();
+  // A budget in iterations needs the planner's count, read between its steps; PRM* grows its
+  // roadmap in a second thread, so it has only the time budget.
+  const bool counts = Iterations(*planner) >= 0 && !factory->threaded();
+  // Records between solve() calls need a planner that resumes.
+  const bool chunked = counts && factory->resumes();
 
-  PlanResult result;
+  // The anytime curve: every improvement the planner reports (OMPL's intermediate-solution callback
+  // gives its own cost of the new best path) and, after every solve() call, wsd's cost of the
+  // solution path when it differs from the last point. Recording time is not planning time.
+  const double resident_before = ResidentMegabytes();
+  const Stopwatch watch;
+  double recording = 0.0;
+  std::mutex anytime_mutex;
+  auto elapsed = [&] { return watch.Seconds() - recording; };
+  if (factory->reports()) {
+    pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&,
+                                              const ob::Cost& cost) {
+      const std::lock_guard<std::mutex> lock(anytime_mutex);
+      result.anytime.push_back({elapsed(), cost.value()});
+    });
+  }
+  auto note_solution = [&](double cost) {
+    if (result.anytime.empty() || std::abs(cost - result.anytime.back().cost) > 1e-9 * std::max(1.0, std::abs(cost)))
+      result.anytime.push_back({elapsed(), cost});
+  };
+
   const ObjectiveSpec j1_spec;
   ob::PlannerStatus status;
-  std::vector<const ob::State*> best;
-  for (long long target = 0; target < options.iterations;) {
-    target = std::min(options.iterations, target + options.record_every);
+  og::PathGeometric best_path(si);
+  double best_cost = INFINITY;
+  std::atomic<bool> by_time{false}, by_iterations{false}, by_slice{false};
+  // Each solve() call ends at the next record (record_every iterations, planners with a count), at
+  // the end of a time slice of anytime_step_s (planners that resume but report no improvements:
+  // their curve is sampled there), at max_time_s, or when the planner stops by itself.
+  const bool sliced = factory->resumes() && !factory->reports();
+  long long target = 0;
+  do {
+    target = chunked ? std::min(options.iterations, target + options.record_every) : options.iterations;
+    const double slice_end = sliced ? elapsed() + options.anytime_step_s : INFINITY;
+    by_iterations = by_slice = false;
     pdef->clearSolutionPaths();
-    const Stopwatch watch;
-    const double remaining = options.max_time_s - result.seconds;
-    status = planner->solve(ob::PlannerTerminationCondition(
-        [&] { return planner->numIterations() >= target || watch.Seconds() >= remaining; }));
-    result.seconds += watch.Seconds();
+    status = planner->solve(ob::PlannerTerminationCondition([&] {
+      const double now = elapsed();
+      if (now >= options.max_time_s) by_time = true;
+      if (now >= slice_end) by_slice = true;
+      if (counts && Iterations(*planner) >= target) by_iterations = true;
+      return by_time.load() || by_iterations.load() || by_slice.load();
+    }));
+    const Stopwatch record_watch;
     CostRecord record;
-    record.iteration = planner->numIterations();
-    best.clear();
+    record.iteration = counts ? Iterations(*planner) : -1;
+    record.seconds = elapsed();
+    // The best exact path so far, kept here: a planner that stopped by itself may not hand its
+    // solution to the next solve() call's problem again.
     if (pdef->hasExactSolution()) {
-      for (const ob::State* state : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) best.push_back(state);
-      record.j1 = PathCost(j1_spec, density, best, sampler);
-      record.j2 = PathCost(record_j2, density, best, sampler);
-      record.cost = planner->bestCost().value();
+      const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+      const double cost = PathCost(objective, density, States(path), sampler);
+      if (best_path.getStateCount() == 0 || cost < best_cost) {
+        best_path = path;
+        best_cost = cost;
+        note_solution(cost);
+      }
+    }
+    if (best_path.getStateCount() > 0) {
+      record.j1 = PathCost(j1_spec, density, States(best_path), sampler);
+      record.j2 = PathCost(record_j2, density, States(best_path), sampler);
+      record.cost = best_cost;
     }
     result.costs.push_back(record);
-    if (result.seconds >= options.max_time_s) {
-      result.out_of_time = planner->numIterations() < options.iterations;
-      break;
-    }
-  }
+    recording += record_watch.Seconds();
+  } while (!by_time && (by_slice || (by_iterations && target < options.iterations)));
+  result.seconds = elapsed();
+  result.memory_mb = ResidentMegabytes() - resident_before;
   result.status = status.asString();
-  result.iterations = planner->numIterations();
-  result.reached = pdef->hasExactSolution();
-  if (!result.reached && pdef->hasSolution()) {
-    for (const ob::State* state : pdef->getSolutionPath()->as<og::PathGeometric>()->getStates()) best.push_back(state);
-  }
+  result.iterations = counts ? Iterations(*planner) : -1;
+  result.stopped_by = by_time ? "max_time_s" : by_iterations ? "iterations" : "planner";
+  result.out_of_time = by_time.load();
+  result.reached = best_path.getStateCount() > 0;
+  if (!result.anytime.empty()) result.first_solution_s = result.anytime.front().seconds;
+  if (!result.reached && pdef->hasSolution()) best_path = *pdef->getSolutionPath()->as<og::PathGeometric>();
+  const std::vector<const ob::State*> best = States(best_path);
   if (!best.empty()) {
     result.cost = PathCost(objective, density, best, sampler);
     std::vector<MotionSample> samples;
@@ -399,7 +488,7 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // Grid points miss the disc's extreme joints by at most a step: widen the box by 0.02 rad.
   heuristic.goal_low.array() -= 0.02;
   heuristic.goal_high.array() += 0.02;
-  return RunRrtStar(si, goal_region, {model.start().psi, model.start().rho}, sampler, state_sample, objective,
+  return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, sampler, state_sample, objective,
                     record_j2, density, options, seed, have_goal ? &heuristic : nullptr);
 }
 
@@ -442,7 +531,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   });
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
-  return RunRrtStar(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), sampler,
+  return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), sampler,
                     state_sample, objective, record_j2, density, options, seed, nullptr);
 }
 

@@ -1,20 +1,30 @@
-// RRT* (OMPL's ompl::geometric::RRTstar, one planner for every cost — docs/mathematics.md, "Planning") on the task plane
-// and in joint space. The objective only supplies motion costs (objectives.h), so a difference
-// between J1 and J2 results comes from the cost alone. Planner settings: range (steering step δ,
-// θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s − θ_p‖ in the state metric), goal bias, rewiring within the
-// ball r = min(range, r_RRT* (log n / n)^(1/d)) (Karaman & Frazzoli), delayed collision checking,
-// exact nearest neighbours (OMPL's GNAT on the metric of the state space: TaskPlaneModel::Distance
-// on the task plane, Euclidean in joint space); sampling is seeded, so a seed reproduces a run. On the task
-// plane sampling is informed (OMPL's rejection sampler): once a path exists, a sample is kept only
-// if the admissible bound w·(‖θ(x) − θ_start‖ + distance from θ(x) to a box holding the goal disc's
-// joints) is below the best cost (w = 1 for j1, γ for j2; J1 ≥ the joint-space chord). For j1 this
-// drops the parts of the unwrapped ψ range behind the start and beyond the goal.
+// The optimising planners of planners.h (OMPL; one planner object for every cost — docs/planning.md,
+// "Planners") on the task plane and in joint space. The objective only supplies motion costs
+// (objectives.h), so a difference between J1 and J2 results comes from the cost alone; every
+// planner gets the same objective, state space, samplers and motion checks. Common settings, set
+// where the planner class declares them: range (steering step δ, θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s −
+// θ_p‖ in the state metric) and goal bias. rrt-star rewires within the ball r = min(range, r_RRT*
+// (log n / n)^(1/d)) (Karaman & Frazzoli) with delayed collision checking; nearest neighbours are
+// exact (OMPL's GNAT on the metric of the state space: TaskPlaneModel::Distance on the task plane,
+// Euclidean in joint space); sampling is seeded, so a seed reproduces an iteration-bounded run. On
+// the task plane the objective carries the admissible cost-to-go heuristic w·(distance from θ(x) to
+// a box holding the goal disc's joints) and the motion-cost heuristic w·‖θ_b − θ_a‖ (w = 1 for j1,
+// γ for j2; J1 ≥ the joint-space chord and the j2 density term is ≥ 0); rrt-star uses them for
+// informed (rejection) sampling, informed-rrt-star for its informed sampler, bit-star, abit-star and
+// ait-star to order and prune their search, prm-star and lazy-prm-star as the A* heuristic. In joint
+// space the heuristics are 0 (admissible, uninformative).
 //
-// The tree grows for `iterations` RRT* iterations or until `max_time_s` seconds of planning have
-// passed, whichever comes first (the clock is checked between iterations); every `record_every` iterations the current
-// best path's J1 and J2 (J2 under `record_j2` in its own form, summed over the path's motions) and
-// the planner's own best cost are recorded. The best cost never increases (RRT* only accepts
-// improvements).
+// A planner runs until `iterations` (planners with an iteration count, read from their progress
+// property "iterations INTEGER"; not prm-star, whose roadmap grows in a second thread) or until
+// `max_time_s` seconds of planning have passed, whichever comes first (both checked between the
+// planner's steps), or until it stops by itself (fmt-star: one batch). Every `record_every`
+// iterations (planners with a count; else once, at the end) the solve() call returns and the
+// current best path's J1, J2 (under `record_j2` in its own form) and objective cost are recorded
+// (`costs`). The anytime curve (`anytime`): every improvement the planner reports through OMPL's
+// intermediate-solution callback (its own cost of the new best path) and wsd's cost of the
+// solution path after each solve() call when it differs; recording time is not planning time. The
+// optimising planners only report improvements, so the curve never increases (tests/planning
+// checks it for every planner against the final path's cost).
 #pragma once
 
 #include <Eigen/Core>
@@ -24,22 +34,33 @@
 
 #include "wsd/kinematics/chain.h"
 #include "wsd/planning/objectives.h"
+#include "wsd/planning/planners.h"
 #include "wsd/planning/scene.h"
 #include "wsd/planning/task_plane.h"
 
 namespace wsd {
 
+// The `rrtstar` block of a plan config: the planner and the budget and steering of every planner.
 struct RrtStarOptions {
+  PlannerChoice planner;
   long long iterations = 5000;
   double max_time_s = 300.0;  // wall-clock budget of the planner
   double range = 0.1;       // δ: metres on the task plane, radians in joint space
   double goal_bias = 0.05;  // probability of sampling the goal region (task plane only)
   long long record_every = 100;
+  double anytime_step_s = 0.05;  // curve sampling of planners that report no improvements (planners.h)
 };
 
 struct CostRecord {
-  long long iteration = 0;
+  long long iteration = 0;  // -1 for planners without an iteration count
+  double seconds = 0.0;     // planning time so far
   double j1 = NAN, j2 = NAN, cost = NAN;  // NaN until a path reaches the goal
+};
+
+// One point of the anytime curve: the best cost after `seconds` of planning.
+struct AnytimePoint {
+  double seconds = 0.0;
+  double cost = NAN;
 };
 
 struct TreeEdge {
@@ -47,16 +68,22 @@ struct TreeEdge {
 };
 
 struct PlanResult {
-  std::string status;  // OMPL's planner status ("Exact solution", "Approximate solution", …)
+  std::string status;  // OMPL's planner status ("Exact solution", …), or "unsupported"
+  bool unsupported = false;  // the planner cannot serve this space or objective (planners.h) …
+  std::string why;           // … and why
   bool reached = false;
   std::vector<MotionSample> nodes;  // the best path's states, start to end
   std::vector<MotionSample> dense;  // the same path at the motion check resolution
   std::vector<TreeEdge> tree;      // sorted by (from, to)
   std::vector<CostRecord> costs;
+  std::vector<AnytimePoint> anytime;
+  double first_solution_s = NAN;  // planning time to the first path that reaches the goal
   double cost = NAN;       // the planner's objective of the returned path
   double seconds = 0.0;    // time spent in RRT* (recording excluded)
-  long long iterations = 0;
+  long long iterations = 0;  // -1 for planners without an iteration count
   bool out_of_time = false;  // stopped by max_time_s before `iterations`
+  std::string stopped_by;    // iterations | max_time_s | planner (it stopped by itself)
+  double memory_mb = NAN;    // growth of the process's resident memory during the run (Linux)
 };
 
 // `density` may be null when neither `objective` nor `record_j2` is a j2 (J2 is then NaN).

@@ -89,7 +89,7 @@ bool Scene::ChainInCollision(const Chain& chain, const Eigen::VectorXd& joints) 
 
 Scene SceneFromConfig(const ConfigNode& node) {
   if (node.IsNull()) return Scene();
-  node.RequireOnlyKeys({"obstacles"});
+  node.RequireOnlyKeys({"name", "obstacles"});  // name: the scene's name in results
   std::vector<Obstacle> obstacles;
   const ConfigNode list = node["obstacles"];
   if (list.IsNull()) return Scene();

@@ -1,0 +1,41 @@
+// The OMPL side of planners.h, for this family's .cc files only (it names OMPL types).
+#pragma once
+
+#include <ompl/base/Planner.h>
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "wsd/planning/planners.h"
+
+namespace wsd {
+
+// Makes planners of one OMPL class.
+class OmplPlannerFactory {
+ public:
+  using Make = ompl::base::PlannerPtr (*)(const ompl::base::SpaceInformationPtr&, std::uint64_t);
+  OmplPlannerFactory(Make make, bool threaded, bool resumes, bool reports)
+      : make_(make), threaded_(threaded), resumes_(resumes), reports_(reports) {}
+
+  // A new planner on `si`, its own generator (where the class has one) seeded from `seed`; then
+  // each of `defaults` the class declares (wsd's settings, e.g. range), then every `params` value.
+  ompl::base::PlannerPtr Create(const ompl::base::SpaceInformationPtr& si, std::uint64_t seed,
+                                const std::vector<std::pair<std::string, std::string>>& defaults,
+                                const std::vector<std::pair<std::string, std::string>>& params) const;
+  // The class calls the termination condition from a second thread (PRM*'s roadmap thread).
+  bool threaded() const { return threaded_; }
+  // solve() resumes where the last call stopped (else the planner runs in one call).
+  bool resumes() const { return resumes_; }
+  // The class reports each new best path with its cost through OMPL's intermediate-solution callback.
+  bool reports() const { return reports_; }
+
+ private:
+  Make make_;
+  bool threaded_;
+  bool resumes_;
+  bool reports_;
+};
+
+}  // namespace wsd

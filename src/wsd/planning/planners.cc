@@ -1,0 +1,208 @@
+#include "wsd/planning/planners.h"
+
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/planners/fmt/FMT.h>
+#include <ompl/geometric/planners/informedtrees/ABITstar.h>
+#include <ompl/geometric/planners/informedtrees/AITstar.h>
+#include <ompl/geometric/planners/informedtrees/BITstar.h>
+#include <ompl/geometric/planners/prm/LazyPRMstar.h>
+#include <ompl/geometric/planners/prm/PRMstar.h>
+#include <ompl/geometric/planners/rrt/InformedRRTstar.h>
+#include <ompl/geometric/planners/rrt/LBTRRT.h>
+#include <ompl/geometric/planners/rrt/RRTsharp.h>
+#include <ompl/geometric/planners/rrt/RRTstar.h>
+#include <ompl/util/Console.h>
+
+#include <map>
+#include <memory>
+
+#include "wsd/core/config_node.h"
+#include "wsd/planning/ompl_planners.h"
+
+namespace wsd {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+// A planner class with its own generator `rng_`, seeded from the run's seed.
+template <class Planner>
+class Seeded : public Planner {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) : Planner(si) {
+    this->rng_.setLocalSeed(static_cast<std::uint_fast32_t>(seed * 2654435761ULL + 1));
+  }
+};
+
+template <class Planner>
+ob::PlannerPtr MakeSeeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
+  return std::make_shared<Seeded<Planner>>(si, seed);
+}
+
+// Classes without a generator of their own draw every sample from wsd's seeded samplers.
+template <class Planner>
+ob::PlannerPtr MakePlain(const ob::SpaceInformationPtr& si, std::uint64_t) {
+  return std::make_shared<Planner>(si);
+}
+
+struct PlannerKind {
+  const char* name;
+  const char* help;
+  OmplPlannerFactory::Make make;
+  bool symmetric_costs_only;
+  bool sampleable_goal_only;
+  bool threaded;  // OmplPlannerFactory::threaded, resumes and reports
+  bool resumes;
+  bool reports;
+};
+
+// RRT#'s intermediate costs are its lazily propagated estimates, sometimes below the cost of the
+// path it returns, so its curve is sampled between solve() calls instead; LBT-RRT refuses a second
+// solve() call (its start is consumed), FMT* is one batch.
+const std::vector<PlannerKind>& Kinds() {
+  static const std::vector<PlannerKind> kinds = {
+      {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeSeeded<og::RRTstar>, false, false, false, true, true},
+      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeSeeded<og::InformedRRTstar>, false, false,
+       false, true, true},
+      {"rrt-sharp", "RRT# (Arslan & Tsiotras 2013)", MakeSeeded<og::RRTsharp>, false, false, false, true, false},
+      {"lbt-rrt", "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "
+                  "Halperin 2014)",
+       MakeSeeded<og::LBTRRT>, false, false, false, false, false},
+      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakePlain<og::FMT>, true, true,
+       false, false, false},
+      {"prm-star", "PRM* (Karaman & Frazzoli 2011)", MakeSeeded<og::PRMstar>, true, true, true, true, false},
+      {"lazy-prm-star", "Lazy PRM* (Bohlin & Kavraki 2000, with the PRM* radius)", MakePlain<og::LazyPRMstar>, true,
+       true, false, true, false},
+      {"bit-star", "BIT* (Gammell et al. 2015)", MakePlain<og::BITstar>, false, true, false, true, true},
+      {"abit-star", "ABIT* (Strub & Gammell 2020)", MakePlain<og::ABITstar>, false, true, false, true, true},
+      {"ait-star", "AIT* (Strub & Gammell 2020)", MakePlain<og::AITstar>, false, true, false, true, true},
+  };
+  return kinds;
+}
+
+const PlannerKind& KindOf(const std::string& name) {
+  for (const PlannerKind& kind : Kinds())
+    if (name == kind.name) return kind;
+  WSD_CHECK(false, "not a planner: " + name);
+  return Kinds().front();
+}
+
+// A planner of `kind` on a unit square, for its ParamSet (OMPL's defaults and value checks).
+ob::PlannerPtr Probe(const PlannerKind& kind) {
+  auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+  space->setBounds(0.0, 1.0);
+  return kind.make(std::make_shared<ob::SpaceInformation>(space), 0);
+}
+
+}  // namespace
+
+ob::PlannerPtr OmplPlannerFactory::Create(const ob::SpaceInformationPtr& si, std::uint64_t seed,
+                                          const std::vector<std::pair<std::string, std::string>>& defaults,
+                                          const std::vector<std::pair<std::string, std::string>>& params) const {
+  const ob::PlannerPtr planner = make_(si, seed);
+  ob::ParamSet& set = planner->params();
+  for (const auto& [key, value] : defaults)
+    if (set.hasParam(key)) set.setParam(key, value);
+  for (const auto& [key, value] : params) WSD_CHECK(set.setParam(key, value), "unchecked parameter " + key);
+  return planner;
+}
+
+const Registry<OmplPlannerFactory>& Planners() {
+  static const Registry<OmplPlannerFactory> registry = [] {
+    ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
+    std::vector<Registry<OmplPlannerFactory>::Entry> entries;
+    for (const PlannerKind& kind : Kinds()) {
+      EntrySpec spec;
+      spec.name = kind.name;
+      spec.help = kind.help;
+      const ob::PlannerPtr probe = Probe(kind);
+      for (const auto& [name, parameter] : probe->params().getParams()) {
+        OptionSpec option;
+        option.name = name;
+        option.type = OptionType::kText;
+        // A parameter whose default OMPL only fixes at setup (e.g. range) reads "0" before it.
+        option.fallback = parameter->getValue().empty() ? "0" : parameter->getValue();
+        option.help = "OMPL parameter" + (parameter->getRangeSuggestion().empty()
+                                              ? std::string()
+                                              : ", OMPL suggests " + parameter->getRangeSuggestion());
+        spec.options.push_back(option);
+      }
+      const PlannerKind* chosen = &kind;
+      entries.push_back({spec, [chosen](const Selection&) {
+                           return std::make_unique<OmplPlannerFactory>(chosen->make, chosen->threaded, chosen->resumes,
+                                                                       chosen->reports);
+                         }});
+    }
+    return Registry<OmplPlannerFactory>("planner", std::move(entries));
+  }();
+  return registry;
+}
+
+PlannerChoice CheckedPlanner(const std::string& name, const std::vector<std::pair<std::string, std::string>>& params,
+                             const OptionOrigin& origin) {
+  std::map<std::string, std::string> given;
+  for (const auto& [key, value] : params) {
+    if (!given.emplace(key, value).second)
+      throw InputError(origin.source, origin.Key(key), value, "the parameter is given twice");
+  }
+  const Selection selection = Planners().Select(name, given, origin);
+  // The ParamSet's own check of each value (numbers, booleans, ranges), with OMPL's messages
+  // silenced: a refusal is one InputError.
+  const ompl::msg::LogLevel level = ompl::msg::getLogLevel();
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const ob::PlannerPtr probe = Probe(KindOf(selection.entry->name));
+  for (const auto& [key, value] : params) {
+    bool accepted = false;
+    try {
+      accepted = probe->params().setParam(key, value);
+    } catch (const std::exception&) {  // OMPL's conversions throw on text that is not a number
+    }
+    if (!accepted) {
+      ompl::msg::setLogLevel(level);
+      throw InputError(origin.source, origin.Key(key), value,
+                       "the OMPL parameter of " + selection.entry->name + " refuses this value");
+    }
+  }
+  ompl::msg::setLogLevel(level);
+  PlannerChoice choice;
+  choice.name = selection.entry->name;
+  choice.params = params;
+  return choice;
+}
+
+PlannerChoice PlannerFromConfig(const ConfigNode& node) {
+  if (node.IsScalar()) {
+    OptionOrigin origin = OptionOrigin::Config(node);
+    origin.name_key = node.path();
+    return CheckedPlanner(node.AsString(), {}, origin);
+  }
+  if (!node.IsMap()) node.Fail("a planner is a name or a map {name: NAME, params: {parameter: value, ...}}");
+  node.RequireOnlyKeys({"name", "params"});
+  OptionOrigin origin = OptionOrigin::Config(node);
+  origin.name_key = node["name"].path();
+  origin.option_prefix = node.path() + ".params.";
+  std::vector<std::pair<std::string, std::string>> params;
+  const ConfigNode given = node["params"];
+  if (!given.IsNull()) {
+    if (!given.IsMap()) given.Fail("params is a map of the planner's OMPL parameters");
+    for (const std::string& key : given.Keys()) params.emplace_back(key, given[key].AsString());
+  }
+  return CheckedPlanner(node["name"].AsString(), params, origin);
+}
+
+bool PlannerServes(const std::string& planner, bool symmetric_costs, bool sampleable_goal, std::string* why) {
+  const PlannerKind& kind = KindOf(planner);
+  if (kind.symmetric_costs_only && !symmetric_costs) {
+    *why = planner + " keeps an undirected roadmap and needs direction-independent motion costs (the j2 node form "
+           "charges the motion's end)";
+    return false;
+  }
+  if (kind.sampleable_goal_only && !sampleable_goal) {
+    *why = planner + " needs a goal region it can sample (the joint-space goal, an end-effector disc, is not)";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace wsd
