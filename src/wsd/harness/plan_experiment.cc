@@ -521,7 +521,8 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
 
   const ConfigNode rrtstar = config["rrtstar"];
   if (!rrtstar.IsNull())
-    rrtstar.RequireOnlyKeys({"iterations", "max_time_s", "range", "goal_bias", "record_every", "anytime_s"});
+    rrtstar.RequireOnlyKeys(
+        {"iterations", "max_time_s", "range", "goal_bias", "record_every", "anytime_s", "anytime_step_s"});
   experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
   experiment.rrtstar.max_time_s = rrtstar.Get("max_time_s", experiment.rrtstar.max_time_s);
   experiment.rrtstar.range = rrtstar.Get("range", 0.1);
@@ -534,6 +535,8 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     rrtstar["goal_bias"].Fail("must lie in [0, 1]");
   }
   if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
+  experiment.rrtstar.anytime_step_s = rrtstar.Get("anytime_step_s", experiment.rrtstar.anytime_step_s);
+  if (!(experiment.rrtstar.anytime_step_s >= 1e-3)) rrtstar["anytime_step_s"].Fail("must be at least 0.001 (seconds)");
   if (rrtstar.Has("anytime_s")) {
     const ConfigNode times = rrtstar["anytime_s"];
     experiment.anytime_s = times.AsDoubles();

@@ -11,9 +11,14 @@
 //   task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [...], goal: {center: [x, y], radius: r},
 //          joint_limits_deg: 360, resolution: 0.01, max_joint_step_deg: 11.5}
 //         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5, resample_spacing: 0.05}
-//   scene: {obstacles: [...]}                      # planning/scene.h
-//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node}]
-//   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100}
+//   scene: {name: pass, obstacles: [...]}          # planning/scene.h, or {name, generate: {...}}:
+//                                                  # planning/scene_generator.h (task plane only)
+//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node, planner: bit-star}]
+//   planner: rrt-star                              # or {name: bit-star, params: {...}}: planning/planners.h,
+//                                                  # for every entry without its own `planner`
+//   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100,
+//             anytime_s: [0.1, 1, 5], anytime_step_s: 0.05}   # every planner's budget (docs/planning.md)
+//   artifacts: true                                # false: no per-run files (benchmarks)
 //   seeds: [1, 2, 3]
 //   trajectory: {simulate: true, rate_hz: 500, lag_s: 0.02, max_time_s: 300, log_every: 10}
 //   limits: {memory_gb: 2}                         # raises the resource bound below
@@ -27,7 +32,11 @@
 // check samples per motion (range / resolution ≤ kMaxSamplesPerMotion), resampled waypoints (the
 // longest path the planning region allows / spacing ≤ kMaxWaypoints), simulation steps
 // (rate_hz × max_time_s ≤ kMaxSimulationSteps) and the trajectory log (steps / log_every rows ≤
-// limits.memory_gb). A goal not reached within the budget is the status `unreached`, not an error.
+// limits.memory_gb). A goal not reached within the budget is the status `unreached`, not an error;
+// a planner that cannot serve the space or the cost is the status `unsupported` (its reason in
+// `error`). Result columns after the path measures: algorithm (planner and given params), scene
+// (scene.name), first_solution_time_s, memory_mb, anytime ("t:cost;…", docs/planning.md) and one
+// cost_at_<t>s per rrtstar.anytime_s (the best cost after t seconds of planning, empty before).
 //
 // Runs (docs/formats.md, "Runs and sweeps"): one per planner × seed, planner outermost, in config
 // order; rows.csv holds the parameters (PlanParameterColumns) and results (PlanResultColumns) of
