@@ -40,6 +40,11 @@ if(TARGET wsd_planning_tests)
   target_include_directories(wsd_planning_tests PRIVATE ${OMPL_INCLUDE_DIRS})
   target_link_libraries(wsd_planning_tests PRIVATE ${OMPL_LIBRARIES})
 endif()
+# The planner benchmark's OMPL log: converted by Debian's ompl_benchmark_statistics, queried in SQLite.
+add_test(NAME planner_arena.ompl_log
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/planner_arena/test_ompl_log.py $<TARGET_FILE:wsd>
+                 ${WSD_TEST_TMPDIR}/planner_arena ${PROJECT_SOURCE_DIR})
+set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT 300)
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
 # The Python module's tests (pytest), against the `wsd` command and independent computations.

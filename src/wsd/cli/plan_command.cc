@@ -8,7 +8,8 @@ namespace wsd {
 
 int PlanCommand(const Args& args) {
   ArgParser parser("wsd plan --config FILE [--out DIR]",
-                   "Plans with RRT* under the J1 and J2 costs of each planner in FILE (a `kind: plan`\n"
+                   "Plans with the OMPL planner (rrt-star by default; docs/planning.md) and the J1 or J2 cost of\n"
+                   "each planner entry in FILE (a `kind: plan`\n"
                    "experiment), seed by seed — one run per planner and seed, as `wsd run FILE` does — and writes\n"
                    "rows.csv, meta.json, summary.json and the path/tree/costs/trajectory CSVs to DIR, by default\n"
                    "results/<experiment>/<UTC stamp>/. Example:\n"
