@@ -401,6 +401,8 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   result.stopped_by = by_time ? "max_time_s" : by_iterations ? "iterations" : "planner";
   result.out_of_time = by_time.load();
   result.reached = best_path.getStateCount() > 0;
+  // The last solve() call may have ended without improving on the path kept from an earlier one.
+  if (result.reached) result.status = ob::PlannerStatus(ob::PlannerStatus::EXACT_SOLUTION).asString();
   if (!result.anytime.empty()) result.first_solution_s = result.anytime.front().seconds;
   if (!result.reached && pdef->hasSolution()) best_path = *pdef->getSolutionPath()->as<og::PathGeometric>();
   const std::vector<const ob::State*> best = States(best_path);
