@@ -5,6 +5,8 @@
 // J1 cost summed afresh. A planner that cannot serve the space or the cost says so. Budgets are
 // small: iterations, or the planner's own stop (first solution, one batch), with a time cap only as
 // a guard.
+#include "wsd/planning/planners.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,7 +14,6 @@
 #include <vector>
 
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/planning/planners.h"
 #include "wsd/planning/rrt_star.h"
 
 namespace wsd {
@@ -82,8 +83,8 @@ TEST_P(PlannerTest, TaskPlanePathsReachTheGoalAndPassAnIndependentCheck) {
   for (const bool cluttered : {false, true}) {
     const std::vector<Obstacle> obstacles = cluttered ? PassObstacles() : std::vector<Obstacle>{};
     const TaskPlaneModel plane(chain, plane_options, Scene(obstacles));
-    const PlanResult result = PlanOnTaskPlane(plane, goal, ObjectiveSpec(), ObjectiveSpec(), nullptr,
-                                              Budget(GetParam(), false), 5);
+    const PlanResult result =
+        PlanOnTaskPlane(plane, goal, ObjectiveSpec(), ObjectiveSpec(), nullptr, Budget(GetParam(), false), 5);
     SCOPED_TRACE(cluttered ? "cluttered" : "free");
     ASSERT_FALSE(result.unsupported) << result.why;
     ASSERT_TRUE(result.reached) << result.status;
@@ -123,7 +124,8 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
     EXPECT_NE(why.find("sample"), std::string::npos) << why;
     return;
   }
-  ASSERT_TRUE(result.reached) << result.status << ", stopped by " << result.stopped_by << " after " << result.iterations;
+  ASSERT_TRUE(result.reached) << result.status << ", stopped by " << result.stopped_by << " after "
+                              << result.iterations;
   ExpectAnytimeCurveConsistent(result);
   EXPECT_TRUE(goal.Contains(chain.Position(result.dense.back().joints).head<2>()))
       << (chain.Position(result.dense.back().joints).head<2>() - goal.center).norm() << " from the centre; "
@@ -151,13 +153,12 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryPlanner, PlannerTest, ::testing::ValuesIn(Planners().Names()),
-                         [](const auto& info) {
-                           std::string name = info.param;
-                           for (char& c : name)
-                             if (c == '-') c = '_';
-                           return name;
-                         });
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, PlannerTest, ::testing::ValuesIn(Planners().Names()), [](const auto& info) {
+  std::string name = info.param;
+  for (char& c : name)
+    if (c == '-') c = '_';
+  return name;
+});
 
 TEST(PlannerServesTest, RoadmapsRefuseTheDirectedNodeForm) {
   std::string why;
@@ -195,7 +196,8 @@ TEST(PlannerFromConfigTest, UnknownPlannerOrParameterNamesTheValidOnes) {
     EXPECT_NE(std::string(error.what()).find("bit-star"), std::string::npos) << error.what();
   }
   try {
-    CheckedPlanner("bit-star", {{"samples_per_batchh", "10"}}, OptionOrigin{"plan.yaml", "planner.name", "planner.params."});
+    CheckedPlanner("bit-star", {{"samples_per_batchh", "10"}},
+                   OptionOrigin{"plan.yaml", "planner.name", "planner.params."});
     FAIL();
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("samples_per_batch,"), std::string::npos) << error.what();

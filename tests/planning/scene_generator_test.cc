@@ -122,8 +122,8 @@ TEST(SceneGeneratorTest, APlannerFindsAPathThroughAGeneratedScene) {
   const TaskPlaneModel plane(setup.chain, setup.options, GenerateScene(options, setup.region));
   RrtStarOptions budget;
   budget.iterations = 3000;
-  const PlanResult result = PlanOnTaskPlane(plane, setup.region.goal, ObjectiveSpec(), ObjectiveSpec(), nullptr,
-                                            budget, 1);
+  const PlanResult result =
+      PlanOnTaskPlane(plane, setup.region.goal, ObjectiveSpec(), ObjectiveSpec(), nullptr, budget, 1);
   EXPECT_TRUE(result.reached) << result.status;
 }
 

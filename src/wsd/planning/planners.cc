@@ -63,14 +63,15 @@ struct PlannerKind {
 const std::vector<PlannerKind>& Kinds() {
   static const std::vector<PlannerKind> kinds = {
       {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeSeeded<og::RRTstar>, false, false, false, true, true},
-      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeSeeded<og::InformedRRTstar>, false, false,
-       false, true, true},
+      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeSeeded<og::InformedRRTstar>, false, false, false,
+       true, true},
       {"rrt-sharp", "RRT# (Arslan & Tsiotras 2013)", MakeSeeded<og::RRTsharp>, false, false, false, true, false},
-      {"lbt-rrt", "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "
-                  "Halperin 2014)",
+      {"lbt-rrt",
+       "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "
+       "Halperin 2014)",
        MakeSeeded<og::LBTRRT>, false, false, false, false, false},
-      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakePlain<og::FMT>, true, true,
-       false, false, false},
+      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakePlain<og::FMT>, true, true, false,
+       false, false},
       {"prm-star", "PRM* (Karaman & Frazzoli 2011)", MakeSeeded<og::PRMstar>, true, true, true, true, false},
       {"lazy-prm-star", "Lazy PRM* (Bohlin & Kavraki 2000, with the PRM* radius)", MakePlain<og::LazyPRMstar>, true,
        true, false, true, false},
@@ -194,7 +195,8 @@ PlannerChoice PlannerFromConfig(const ConfigNode& node) {
 bool PlannerServes(const std::string& planner, bool symmetric_costs, bool sampleable_goal, std::string* why) {
   const PlannerKind& kind = KindOf(planner);
   if (kind.symmetric_costs_only && !symmetric_costs) {
-    *why = planner + " keeps an undirected roadmap and needs direction-independent motion costs (the j2 node form "
+    *why = planner +
+           " keeps an undirected roadmap and needs direction-independent motion costs (the j2 node form "
            "charges the motion's end)";
     return false;
   }

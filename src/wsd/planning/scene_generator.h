@@ -26,8 +26,8 @@ struct SceneGeneratorOptions {
   std::uint64_t seed = 1;
   int boxes = 3;
   int discs = 3;
-  double min_size = 0.1;   // m: box side, disc diameter
-  double max_size = 0.35;  // m
+  double min_size = 0.1;    // m: box side, disc diameter
+  double max_size = 0.35;   // m
   double clearance = 0.05;  // m: free margin around the start point and the goal disc
   double cell = 0.02;       // m: flood-fill grid
   int max_attempts = 1000;  // whole scenes drawn before giving up
