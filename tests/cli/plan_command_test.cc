@@ -164,6 +164,26 @@ TEST_F(PlanCommandTest, PlannersByNameWriteAnytimeColumnsAndUnsupportedRows) {
   EXPECT_EQ(rows[1].at("algorithm"), "lazy-prm-star");
 }
 
+TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
+  const std::string config = WriteConfig(Config());
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("plan --config " + config + " --planner bit-star --params "
+                                 "stop_on_each_solution_improvement=1,samples_per_batch=50 --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  for (const Row& row : ReadRows(out + "/rows.csv")) {
+    EXPECT_EQ(row.at("algorithm"), "bit-star samples_per_batch=50 stop_on_each_solution_improvement=1");
+    EXPECT_EQ(row.at("status"), "ok");
+  }
+  for (const auto& [flags, fragments] : std::vector<std::pair<std::string, std::vector<std::string>>>{
+           {"--planner bit-starr", {"--planner", "bit-starr", "ait-star"}},
+           {"--planner bit-star --params samples=5", {"--params samples", "samples_per_batch"}},
+           {"--planner bit-star --params samples_per_batch", {"--params", "KEY=VALUE"}},
+           {"--params range=1", {"--params", "needs --planner"}}}) {
+    CliFixture::ExpectBadInput("plan --config " + config + " " + flags + " --out " + out + "2", fragments);
+    EXPECT_FALSE(std::filesystem::exists(out + "2")) << flags;
+  }
+}
+
 TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   // 2e6 iterations need ~4 GB by the estimate: refused by default, admitted with limits.memory_gb
   // (and then stopped by the time budget long before the iteration count).

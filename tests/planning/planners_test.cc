@@ -48,7 +48,7 @@ RrtStarOptions Budget(const std::string& planner, bool joint_space) {
   } else if (planner == "fmt-star") {
     options.planner.params = {{"num_samples", "50"}};
   } else if (planner == "prm-star") {
-    options.max_time_s = 0.5;  // time is its only budget (the roadmap grows in a second thread)
+    options.max_time_s = 1.0;  // time is its only budget (the roadmap grows in a second thread)
   } else if (planner == "ait-star" || planner == "lazy-prm-star") {
     options.iterations = 300;
   }

@@ -189,7 +189,8 @@ long long ValidateExperimentFile(const std::string& path) {
 }
 
 int RunExperimentFile(const RunOptions& options) {
-  const ConfigNode config = ConfigNode::LoadFile(options.file);
+  const ConfigNode config =
+      options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file);
   const ExperimentKind& kind = FindExperimentKind(config);
   const std::string name = ExperimentName(config, options.file);
   if (!kind.make_plan) return RunWholeExperiment(config, kind, name, options);

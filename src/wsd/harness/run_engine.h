@@ -17,7 +17,10 @@
 // retry_failed, their old rows removed); rows stay in run order.
 #pragma once
 
+#include <functional>
 #include <string>
+
+#include "wsd/core/config_node.h"
 
 namespace wsd {
 
@@ -33,6 +36,9 @@ struct RunOptions {
   int shard_index = 0;     // --shard K/N
   int shard_count = 1;
   long long max_runs = kDefaultMaxRuns;
+  // Applied to the config right after it is read (command-line overrides such as `wsd plan
+  // --planner`); meta.json records the edited config.
+  std::function<ConfigNode(const ConfigNode&)> edit;
 };
 
 // Parses "K/N" (0 <= K < N) into options; an InputError naming --shard otherwise.
