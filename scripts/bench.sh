@@ -1,19 +1,22 @@
 #!/usr/bin/env bash
 # Records one benchmark run for the regression gate (README, "Regression gate").
 #
-#   scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--mode time|instructions]
+#   scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S] [--mode time|instructions]
 #
-# time          every build/bench/wsd_*_bench (the Release build of scripts/setup.sh), N repetitions
-#               (default 10) in random interleaving, CPU time, WSD_THREADS=1 unless set; the
-#               calibration suite (wsd_calibration_bench) always runs in the same run, unfiltered.
-#               DIR gets one Google Benchmark JSON per suite.
+# time          every build/bench/wsd_*_bench (the Release build of scripts/setup.sh) in S
+#               independent sessions (default 5): a session runs every suite once, in its own
+#               process and in a shuffled suite order, with N repetitions (default 4) in random
+#               interleaving, CPU time, WSD_THREADS=1 unless set. Every suite process also runs the
+#               calibration kernels (bench/calibration.cc, never filtered out), interleaved with its
+#               cases. DIR gets one Google Benchmark JSON per suite and session,
+#               SUITE.session-K.json. The gate's noise model needs the sessions.
 # instructions  every case of wsd_workloads under valgrind --tool=callgrind (single-threaded,
 #               deterministic), from a portable build (WSD_NATIVE=OFF: valgrind cannot decode
 #               AVX-512) in ${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; N defaults to 1.
 #               DIR gets workloads.json (instruction counts in Google Benchmark JSON form).
 # Both write DIR/meta.json: mode, commit and dirty flag, compiler, flags, toolchain id, CPU model,
-# cores, date. DIR is written whole or not at all; an existing DIR must be an earlier bench run
-# (it is replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
+# cores, date, load average. DIR is written whole or not at all; an existing DIR must be an
+# earlier bench run (it is replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -22,32 +25,34 @@ fail() {
   exit 2
 }
 
-out="" filter="" repetitions="" mode=time
+out="" filter="" repetitions="" sessions=5 mode=time
 while [ $# -gt 0 ]; do
   case "$1" in
-    --out | --filter | --repetitions | --mode)
+    --out | --filter | --repetitions | --sessions | --mode)
       [ $# -ge 2 ] || fail "$1: missing value"
       case "$1" in
         --out) out=$2 ;;
         --filter) filter=$2 ;;
         --repetitions) repetitions=$2 ;;
+        --sessions) sessions=$2 ;;
         --mode) mode=$2 ;;
       esac
       shift 2
       ;;
     -h | --help)
-      sed -n '2,17p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
-    *) fail "unknown argument '$1' (usage: scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--mode time|instructions])" ;;
+    *) fail "unknown argument '$1' (usage: scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S] [--mode time|instructions])" ;;
   esac
 done
 [ -n "$out" ] || fail "--out DIR is required"
 case "$mode" in time | instructions) ;; *) fail "--mode: '$mode' is not time or instructions" ;; esac
 if [ -z "$repetitions" ]; then
-  if [ "$mode" = time ]; then repetitions=10; else repetitions=1; fi
+  if [ "$mode" = time ]; then repetitions=4; else repetitions=1; fi
 fi
 [[ "$repetitions" =~ ^[1-9][0-9]{0,3}$ ]] || fail "--repetitions: '$repetitions' is not an integer in 1 … 9999"
+[[ "$sessions" =~ ^[1-9][0-9]?$ ]] || fail "--sessions: '$sessions' is not an integer in 1 … 99"
 if [ -n "$filter" ]; then
   { echo | grep -E -- "$filter" >/dev/null; [ $? -le 1 ]; } 2>/dev/null || fail "--filter: '$filter' is not a valid regular expression"
 fi
@@ -83,19 +88,23 @@ trap 'rm -rf "$staging"' EXIT
 if [ "$mode" = time ]; then
   suites=()
   for binary in "$build"/bench/wsd_*_bench; do
-    [ -x "$binary" ] && suites+=("$binary")
+    [ -x "$binary" ] || continue
+    listed=$("$binary" --benchmark_list_tests ${filter:+--benchmark_filter="($filter)|^BM_Calibration"} 2>/dev/null) || continue
+    grep -q '^BM_CalibrationThroughput$' <<<"$listed" || continue  # not a suite of this tree (a stale binary)
+    [ -z "$filter" ] || grep -qv '^BM_Calibration' <<<"$listed" || continue
+    suites+=("$binary")
   done
-  [ ${#suites[@]} -gt 0 ] || fail "no benchmark suites in $build/bench (build with WSD_BUILD_BENCH=ON)"
-  for binary in "${suites[@]}"; do
-    suite=$(basename "$binary")
-    args=(--benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true
-      --benchmark_min_time=0.02 --benchmark_out="$staging/$suite.json" --benchmark_out_format=json)
-    if [ -n "$filter" ] && [ "$suite" != wsd_calibration_bench ]; then
-      "$binary" --benchmark_list_tests --benchmark_filter="$filter" 2>/dev/null | grep -q . || continue
-      args+=(--benchmark_filter="$filter")
-    fi
-    echo "bench.sh: $suite ($repetitions repetitions)" >&2
-    "$binary" "${args[@]}" >&2
+  [ ${#suites[@]} -gt 0 ] || fail "no benchmark suites in $build/bench${filter:+ with cases matching '$filter'} (build with WSD_BUILD_BENCH=ON)"
+  selection=${filter:+--benchmark_filter=($filter)|^BM_Calibration}
+  for ((session = 1; session <= sessions; ++session)); do
+    mapfile -t order < <(printf '%s\n' "${suites[@]}" | shuf)
+    for binary in "${order[@]}"; do
+      suite=$(basename "$binary")
+      echo "bench.sh: session $session/$sessions: $suite ($repetitions repetitions)" >&2
+      "$binary" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
+        --benchmark_min_time=0.02 ${selection:+"$selection"} \
+        --benchmark_out="$staging/$suite.session-$session.json" --benchmark_out_format=json >&2
+    done
   done
 else
   mapfile -t cases < <("$build/bench/wsd_workloads" --list)
@@ -118,7 +127,7 @@ else
 fi
 
 /usr/bin/python3 tools/gate/record_meta.py --mode "$mode" --build "$build" --commit "$commit" --dirty "$dirty" \
-  --repetitions "$repetitions" --filter "$filter" --staging "$staging"
+  --repetitions "$repetitions" --sessions "$sessions" --filter "$filter" --staging "$staging"
 rm -rf "$out"
 mv "$staging" "$out"
 trap - EXIT

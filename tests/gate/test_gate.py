@@ -3,8 +3,11 @@
 Synthetic time-mode runs draw each repetition's time from a known distribution, so whether a
 slowdown must be detected follows from the construction (a 10 % shift against 1 % noise is
 many standard deviations; against 30 % noise with 3 repetitions the exact U test cannot reach
-p < 0.05, since its smallest two-sided p is 2 / C(6, 3) = 0.1). The U test itself is checked
-against its exact distribution computed by enumeration here.
+p < 0.05, since its smallest two-sided p is 2 / C(6, 3) = 0.1). Runs of several sessions test
+the between-session noise model: per-session machine states (calibrated away), per-session drift
+of the cases alone (its noise floor recomputed here from the drift's sample variance), bursts in
+single repetitions. The U test itself is checked against its exact distribution computed by
+enumeration here.
 """
 
 import contextlib
@@ -12,8 +15,10 @@ import csv
 import io
 import itertools
 import json
+import math
 import os
 import random
+import statistics
 import subprocess
 import sys
 import tempfile
@@ -26,7 +31,7 @@ import gate  # noqa: E402
 
 CASES = {"wsd_moments_bench": {"BM_Exact/ur10e/8": 40e-6, "BM_MonteCarlo/ur10e/4": 0.1},
          "wsd_gmm_bench": {"BM_AgmHomFit/4/2": 0.017}}
-CALIBRATION = {"BM_CalibrationCompute": 0.02, "BM_CalibrationMemory": 0.004}
+CALIBRATION = {"BM_CalibrationThroughput": 0.001, "BM_CalibrationMemory": 0.004}
 
 
 def write_json(path, data):
@@ -34,23 +39,35 @@ def write_json(path, data):
         json.dump(data, stream)
 
 
-def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0, mode="time", meta=None):
-    """A time-mode run: every case and calibration time times `speed`, cases in `slowdown` times
-    their factor, each repetition with relative Gaussian noise."""
+def rows_of(name, seconds, rng, repetitions, noise, burst=1.0):
+    rows = [{"name": name, "run_name": name, "run_type": "iteration", "repetition_index": i,
+             "cpu_time": seconds * (burst if i == 0 else 1.0) * (1 + noise * rng.gauss(0, 1)) * 1e3,
+             "real_time": 0.0, "time_unit": "ms", "iterations": 10} for i in range(repetitions)]
+    return rows + [{"name": name + "_median", "run_name": name, "run_type": "aggregate", "aggregate_name": "median",
+                    "cpu_time": 0.0, "time_unit": "ms"}]
+
+
+def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0, mode="time", meta=None,
+              sessions=1, machine=None, drift=None, burst=1.0):
+    """A time-mode run as scripts/bench.sh writes it: every suite file holds its cases and the
+    calibration kernels. Session k (0-based) runs at machine[k] times `speed` (cases and calibration
+    alike), the cases in `slowdown` at their factor and every case additionally at drift[k] (a
+    slowdown of the cases only, that calibration cannot see); the first repetition of every case
+    is `burst` times slower (interference); each repetition carries relative Gaussian noise. One
+    session writes SUITE.json, several SUITE.session-K.json."""
     rng = random.Random(seed)
     os.makedirs(folder)
-    suites = dict(CASES, wsd_calibration_bench=CALIBRATION)
-    for suite, cases in suites.items():
-        rows = []
-        for name, seconds in cases.items():
-            factor = speed * (slowdown or {}).get(name, 1.0)
-            for i in range(repetitions):
-                rows.append({"name": name, "run_name": name, "run_type": "iteration", "repetition_index": i,
-                             "cpu_time": seconds * factor * (1 + noise * rng.gauss(0, 1)) * 1e3,
-                             "real_time": 0.0, "time_unit": "ms", "iterations": 10})
-            rows.append({"name": name + "_median", "run_name": name, "run_type": "aggregate",
-                         "aggregate_name": "median", "cpu_time": 0.0, "time_unit": "ms"})
-        write_json(os.path.join(folder, suite + ".json"), {"context": {}, "benchmarks": rows})
+    for k in range(sessions):
+        state = speed * (machine[k] if machine else 1.0)
+        for suite, cases in CASES.items():
+            rows = []
+            for name, seconds in cases.items():
+                factor = state * (slowdown or {}).get(name, 1.0) * (drift[k] if drift else 1.0)
+                rows += rows_of(name, seconds * factor, rng, repetitions, noise, burst)
+            for name, seconds in CALIBRATION.items():
+                rows += rows_of(name, seconds * state, rng, repetitions, noise)
+            name = suite + (".session-%d.json" % (k + 1) if sessions > 1 else ".json")
+            write_json(os.path.join(folder, name), {"context": {}, "benchmarks": rows})
     write_json(os.path.join(folder, "meta.json"), dict({"mode": mode, "commit": "x"}, **(meta or {})))
     return folder
 
@@ -140,7 +157,8 @@ class TimeMode(Folders):
         cur = bench_run(self.path("b"), 2, speed=1.5)
         code, report, out = self.report(base, cur)
         self.assertEqual(code, 0, out)
-        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"], 1 / 1.5, delta=0.02)
+        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1 / 1.5,
+                               delta=0.02)
         self.assertEqual(set(self.verdicts(report).values()), {"ok"})
 
     def test_improvements_are_reported_and_pass(self):
@@ -150,6 +168,99 @@ class TimeMode(Folders):
         self.assertEqual(code, 0, out)
         self.assertEqual(self.verdicts(report)["BM_AgmHomFit/4/2"], "improvement")
         self.assertIn("1 improved", out)
+
+
+class Sessions(Folders):
+    """The between-session noise model on runs of several sessions, with known answers."""
+
+    MC = "BM_MonteCarlo/ur10e/4"
+
+    def case(self, report, name=MC):
+        return [c for c in report["cases"] if c["case"].endswith("/" + name)][0]
+
+    def test_identical_runs_pass(self):
+        run = bench_run(self.path("a"), 1, repetitions=4, sessions=5)
+        code, report, out = self.report(run, run)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+        self.assertEqual(self.case(report)["test_unit"], "sessions")
+
+    def test_ten_percent_slowdown_separating_every_session_fails_with_the_exact_p(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, noise=0.005, sessions=5)
+        cur = bench_run(self.path("b"), 2, repetitions=4, noise=0.005, sessions=5, slowdown={self.MC: 1.10})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
+        case = self.case(report)
+        self.assertEqual(case["verdict"], "REGRESSION")
+        self.assertAlmostEqual(case["p_value"], 2.0 / math.comb(10, 5), places=12)  # all 5 above all 5
+        self.assertAlmostEqual(case["change"], 0.10, delta=0.02)
+        self.assertEqual(case["sessions"], [5, 5])
+        self.assertEqual(self.verdicts(report)["BM_Exact/ur10e/8"], "ok")
+
+    def test_a_slower_machine_state_in_some_sessions_is_calibrated_away(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, sessions=5)
+        cur = bench_run(self.path("b"), 2, repetitions=4, sessions=5, machine=[1.0, 1.5, 1.0, 1.4, 1.0])
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        for case in report["cases"]:
+            self.assertLess(abs(case["change"]), 0.05, case)
+
+    def test_interference_bursts_in_one_repetition_are_ignored(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, sessions=5)
+        cur = bench_run(self.path("b"), 2, repetitions=4, sessions=5, burst=3.0)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+
+    def test_noise_floor_of_session_drift(self):
+        drift = [1.00, 1.10, 0.90, 1.05, 0.95]
+        logs = [math.log(d) for d in drift]
+        # Both runs have the drift's spread, so the pooled variance is its sample variance.
+        floor = math.exp(gate.NOISE_K * math.sqrt(math.pi / 2) * statistics.stdev(logs) * math.sqrt(2 / 5)) - 1
+        self.assertGreater(floor, 0.15)
+        base = bench_run(self.path("a"), 1, repetitions=2, noise=0.0, sessions=5, drift=drift)
+        for name, factor, verdict in (("small", 1.12, "inconclusive"), ("large", 1.5, "REGRESSION")):
+            cur = bench_run(self.path(name), 2, repetitions=2, noise=0.0, sessions=5, drift=drift,
+                            slowdown={self.MC: factor})
+            code, report, out = self.report(base, cur, "--filter", "MonteCarlo")
+            case = self.case(report)
+            self.assertAlmostEqual(case["noise_floor"], floor, places=9)
+            self.assertAlmostEqual(case["change"], factor - 1, places=9)
+            self.assertEqual(case["verdict"], verdict, out)
+            self.assertEqual(code, 1 if verdict == "REGRESSION" else 0)
+
+    def test_three_sessions_cannot_decide(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, noise=0.001, sessions=3)
+        cur = bench_run(self.path("b"), 2, repetitions=4, noise=0.001, sessions=3, slowdown={self.MC: 2.0})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        case = self.case(report)
+        self.assertAlmostEqual(case["p_value"], 0.1, places=12)  # 2 / C(6, 3): the smallest there is
+        self.assertEqual(case["verdict"], "inconclusive")
+
+    def test_pooled_log_sd_and_smallest_p(self):
+        rng = random.Random(7)
+        x = [math.exp(rng.gauss(0, 0.1)) for _ in range(6)]
+        y = [math.exp(rng.gauss(0.3, 0.1)) for _ in range(6)]
+        expected = math.sqrt((statistics.variance([math.log(v) for v in x]) +
+                              statistics.variance([math.log(v) for v in y])) / 2)
+        self.assertAlmostEqual(gate.pooled_log_sd(x, y), expected, places=12)
+        self.assertEqual(gate.pooled_log_sd([1.0], [2.0]), 0.0)
+        for n, m in ((3, 3), (4, 4), (5, 5), (2, 7)):
+            separated = MannWhitney.exact_p(None, list(range(n)), list(range(n, n + m)))
+            self.assertAlmostEqual(gate.smallest_p(n, m), separated, places=12)
+
+    def test_runs_without_calibration_kernels_are_refused(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, sessions=2)
+        cur = bench_run(self.path("b"), 2, repetitions=4, sessions=2)
+        path = os.path.join(cur, "wsd_gmm_bench.session-2.json")
+        with open(path, encoding="utf-8") as stream:
+            data = json.load(stream)
+        data["benchmarks"] = [r for r in data["benchmarks"] if not r["name"].startswith("BM_Calibration")]
+        write_json(path, data)
+        code, out, err = run_gate(base, cur)
+        self.assertEqual(code, 2, out + err)
+        self.assertIn("wsd_gmm_bench.session-2.json: no BM_CalibrationThroughput rows", err)
 
 
 class BadInput(Folders):
@@ -314,6 +425,7 @@ class BenchUsage(Folders):
         open(os.path.join(taken, "notes.txt"), "w").close()
         for args, mentions in (([], "--out DIR is required"), (["--out", self.path("o"), "--mode", "wall"], "--mode"),
                                (["--out", self.path("o"), "--repetitions", "0"], "--repetitions"),
+                               (["--out", self.path("o"), "--sessions", "x"], "--sessions"),
                                (["--out", self.path("o"), "--filter", "("], "--filter"),
                                (["--out", taken], "not a bench run"), (["--bogus"], "unknown argument")):
             result = subprocess.run(["bash", bench] + args, capture_output=True, text=True)

@@ -6,13 +6,20 @@ folders (rows.csv) and says whether anything regressed (README, "Regression gate
 Exit 0: nothing regressed (inconclusive cases are reported but do not fail), 1: a regression,
 2: bad input (one line on stderr, no report written).
 
-Time mode: a case's calibrated time is its CPU time per iteration divided by the calibration
-time of its run (the geometric mean of the medians of wsd_calibration_bench's cases). It
-regresses when its calibrated median is slower than the baseline's by more than the threshold
-(default 5 %) and a two-sided Mann-Whitney U test over the repetitions gives p < alpha (0.05).
-A change beyond the threshold that is not significant is "inconclusive" with fewer than 9
-repetitions on either side (the exact test cannot reach small p-values with few samples, as
-Google Benchmark's compare.py warns) and "ok" otherwise.
+Time mode: a run holds S sessions (each suite once per session, in its own process, see
+scripts/bench.sh), and every suite process also ran the calibration kernels (bench/calibration.cc)
+interleaved with its cases. A session's value of a case is its fastest repetition divided by the
+fastest repetition of the compute-bound kernel BM_CalibrationThroughput in the same process: a
+uniformly slower machine, or a slower state of it during one process, is no regression, and the
+fastest repetition ignores the bursts of interference a shared machine adds (they only ever slow
+a repetition down). The change is the ratio of the medians over sessions. Its noise is what
+varies between sessions: the two-sided Mann-Whitney U test takes the sessions as its samples
+(the repetitions when either run has a single session), and the noise floor is NOISE_K standard
+errors of the difference of the two medians, estimated from the pooled standard deviation s of
+the log session values: floor = exp(NOISE_K sqrt(pi / 2) s sqrt(1/n_b + 1/n_c)) - 1. A case
+regresses (or improves) when its change exceeds max(threshold, floor) and p < alpha; a change
+beyond the threshold that is not decided so is "inconclusive" (the floor above the change, too
+few samples for the exact test to reach alpha, or no significance).
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
 any increase above the threshold (default 2 %) regresses.
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
@@ -28,8 +35,10 @@ import sys
 import accuracy
 from common import BadInput, load_json, write_report
 
-CALIBRATION_SUITE = "wsd_calibration_bench"
-OPTIMAL_REPETITIONS = 9
+CALIBRATION_PREFIX = "BM_Calibration"
+CALIBRATION_KERNEL = "BM_CalibrationThroughput"
+NOISE_K = 3.0
+SUITE_FILE = re.compile(r"^(wsd_[A-Za-z0-9_]+?)(?:\.session-([1-9][0-9]*))?\.json$")
 UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 ORDER = {"REGRESSION": 0, "inconclusive": 1, "improvement": 2, "ok": 3}
 
@@ -41,7 +50,11 @@ def median(values):
 
 
 def load_run(folder):
-    """(meta, {case: [values]}) of a bench run; values are seconds (time) or counts."""
+    """(meta, cases, calibrations) of a bench run.
+
+    Instruction mode: cases = {case: [counts]}, calibrations = None. Time mode: cases =
+    {case: {session: [seconds]}} and calibrations = {(suite, session): {kernel: fastest seconds}}.
+    """
     if not os.path.isdir(folder):
         raise BadInput("%s: no such folder" % folder)
     meta_path = os.path.join(folder, "meta.json")
@@ -51,40 +64,52 @@ def load_run(folder):
     mode = meta.get("mode") if isinstance(meta, dict) else None
     if mode not in ("time", "instructions"):
         raise BadInput("%s: key 'mode' is %r, expected 'time' or 'instructions'" % (meta_path, mode))
-    names = sorted(f for f in os.listdir(folder) if f.endswith(".json") and f != "meta.json"
-                   and (f.startswith("wsd_") or f == "workloads.json"))
+    names = sorted(f for f in os.listdir(folder) if SUITE_FILE.match(f) or f == "workloads.json")
     if not names:
         raise BadInput("%s: no benchmark JSON files (wsd_*.json or workloads.json)" % folder)
-    cases = {}
+    cases, calibrations = {}, {}
     for name in names:
         path = os.path.join(folder, name)
-        data = load_json(path)
-        rows = data.get("benchmarks") if isinstance(data, dict) else None
-        if not isinstance(rows, list):
-            raise BadInput("%s: key 'benchmarks' missing or not a list" % path)
-        suite = name[:-len(".json")]
-        for row in rows:
-            if not isinstance(row, dict) or row.get("run_type", "iteration") != "iteration":
-                continue
-            try:
-                case = "%s/%s" % (suite, row.get("run_name", row["name"]))
-                if mode == "instructions":
-                    value = float(row["instructions"])
-                else:
-                    if row.get("error_occurred"):
-                        raise BadInput("%s: case '%s' reported an error: %s" % (path, case, row.get("error_message", "")))
-                    value = float(row["cpu_time"]) * UNITS[row["time_unit"]]
-            except (KeyError, TypeError, ValueError):
-                raise BadInput("%s: a row lacks name, cpu_time/time_unit or instructions: %s" % (path, json.dumps(row)[:120]))
-            cases.setdefault(case, []).append(value)
-    return meta, cases
+        match = SUITE_FILE.match(name)
+        suite, session = (match.group(1), int(match.group(2) or 1)) if match else ("workloads", 1)
+        kernels = {}
+        for case, value in read_rows(path, suite, mode):
+            if mode == "instructions":
+                cases.setdefault(case, []).append(value)
+            elif case.startswith(suite + "/" + CALIBRATION_PREFIX):
+                kernels.setdefault(case.split("/", 1)[1], []).append(value)
+            else:
+                cases.setdefault(case, {}).setdefault(session, []).append(value)
+        if mode == "time":
+            if CALIBRATION_KERNEL not in kernels:
+                raise BadInput("%s: no %s rows (every suite process of a time-mode run calibrates itself; "
+                               "record the run with this tree's scripts/bench.sh)" % (path, CALIBRATION_KERNEL))
+            calibrations[(suite, session)] = {kernel: min(v) for kernel, v in kernels.items()}
+    return meta, cases, (calibrations if mode == "time" else None)
 
 
-def calibration(cases, folder):
-    calibration_cases = [values for case, values in cases.items() if case.startswith(CALIBRATION_SUITE + "/")]
-    if not calibration_cases:
-        raise BadInput("%s: no %s.json (time mode needs its calibration run)" % (folder, CALIBRATION_SUITE))
-    return math.exp(sum(math.log(median(v)) for v in calibration_cases) / len(calibration_cases))
+def read_rows(path, suite, mode):
+    """(case, value) of every iteration row of one Google Benchmark JSON: seconds or counts."""
+    data = load_json(path)
+    rows = data.get("benchmarks") if isinstance(data, dict) else None
+    if not isinstance(rows, list):
+        raise BadInput("%s: key 'benchmarks' missing or not a list" % path)
+    for row in rows:
+        if not isinstance(row, dict) or row.get("run_type", "iteration") != "iteration":
+            continue
+        try:
+            case = "%s/%s" % (suite, row.get("run_name", row["name"]))
+            if mode == "instructions":
+                value = float(row["instructions"])
+            else:
+                if row.get("error_occurred"):
+                    raise BadInput("%s: case '%s' reported an error: %s" % (path, case, row.get("error_message", "")))
+                value = float(row["cpu_time"]) * UNITS[row["time_unit"]]
+        except (KeyError, TypeError, ValueError):
+            raise BadInput("%s: a row lacks name, cpu_time/time_unit or instructions: %s" % (path, json.dumps(row)[:120]))
+        if not value > 0 or math.isinf(value):
+            raise BadInput("%s: case '%s' has a non-positive or non-finite value %r" % (path, case, value))
+        yield case, value
 
 
 def check_toolchains(base_meta, cur_meta, baseline, current):
@@ -97,14 +122,16 @@ def check_toolchains(base_meta, cur_meta, baseline, current):
 
 def match_cases(base, cur, baseline, current, pattern):
     if pattern:
-        base = {k: v for k, v in base.items() if pattern.search(k) or k.startswith(CALIBRATION_SUITE + "/")}
-        cur = {k: v for k, v in cur.items() if pattern.search(k) or k.startswith(CALIBRATION_SUITE + "/")}
+        base = {k: v for k, v in base.items() if pattern.search(k)}
+        cur = {k: v for k, v in cur.items() if pattern.search(k)}
     for one, other, name in ((base, cur, current), (cur, base, baseline)):
         missing = sorted(set(one) - set(other))
         if missing:
             more = " and %d more" % (len(missing) - 1) if len(missing) > 1 else ""
             raise BadInput("case '%s'%s is missing from %s (runs of different case sets; gate a subset with --filter)"
                            % (missing[0], more, name))
+    if not base:
+        raise BadInput("--filter: %r matches no case of %s" % (pattern.pattern, baseline))
     return base, cur
 
 
@@ -155,29 +182,82 @@ def mann_whitney(x, y):
     return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
 
 
-def time_verdict(change, p, n, threshold, alpha):
+def smallest_p(n, m):
+    """The smallest two-sided p-value the exact U test can give for samples of n and m."""
+    return min(1.0, 2.0 / math.comb(n + m, n))
+
+
+def pooled_log_sd(x, y):
+    """The pooled standard deviation of log x and log y around their own means (0 without
+    degrees of freedom)."""
+    squares, freedom = 0.0, 0
+    for values in (x, y):
+        logs = [math.log(v) for v in values]
+        mean = sum(logs) / len(logs)
+        squares += sum((v - mean) ** 2 for v in logs)
+        freedom += len(logs) - 1
+    return math.sqrt(squares / freedom) if freedom > 0 else 0.0
+
+
+def time_verdict(change, p, limit, decidable, threshold, alpha):
     if abs(change) <= threshold:
         return "ok"
-    if p is not None and p < alpha:
+    if decidable and p is not None and p < alpha and abs(change) > limit:
         return "REGRESSION" if change > 0 else "improvement"
-    return "inconclusive" if n < OPTIMAL_REPETITIONS else "ok"
+    return "inconclusive"
 
 
-def compare_time(base, cur, baseline, current, threshold, alpha):
-    base_cal, cur_cal = calibration(base, baseline), calibration(cur, current)
+def compare_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
+    """One case of a time-mode gate from {session: [seconds]} of each run and {session:
+    calibration seconds} of the case's suite in each run."""
+    b = [min(v) / base_cal[s] for s, v in sorted(base_sessions.items())]
+    c = [min(v) / cur_cal[s] for s, v in sorted(cur_sessions.items())]
+    change = median(c) / median(b) - 1.0
+    if min(len(b), len(c)) >= 2:
+        unit, x, y = "sessions", b, c
+        error = math.sqrt(math.pi / 2.0) * pooled_log_sd(b, c) * math.sqrt(1.0 / len(b) + 1.0 / len(c))
+        floor = math.exp(NOISE_K * error) - 1.0
+    else:
+        unit, floor = "repetitions", 0.0
+        x = [t / base_cal[s] for s, v in sorted(base_sessions.items()) for t in v]
+        y = [t / cur_cal[s] for s, v in sorted(cur_sessions.items()) for t in v]
+    p = mann_whitney(x, y)
+    decidable = min(len(x), len(y)) >= 2 and smallest_p(len(x), len(y)) < alpha
+    return {"change": change, "p_value": p, "noise_floor": floor, "test_unit": unit,
+            "sessions": [len(b), len(c)],
+            "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
+            "verdict": time_verdict(change, p, max(threshold, floor), decidable, threshold, alpha)}
+
+
+def suite_calibration(calibrations, suite, folder):
+    found = {session: kernels[CALIBRATION_KERNEL] for (name, session), kernels in calibrations.items() if name == suite}
+    if not found:
+        raise BadInput("%s: no calibration of suite %s" % (folder, suite))
+    return found
+
+
+def machine_speed(base_calibrations, cur_calibrations):
+    """Per calibration kernel: the baseline's median time over the current's (above 1: faster now)."""
+    ratios = {}
+    for kernel in sorted({k for kernels in base_calibrations.values() for k in kernels}):
+        b = [kernels[kernel] for kernels in base_calibrations.values() if kernel in kernels]
+        c = [kernels[kernel] for kernels in cur_calibrations.values() if kernel in kernels]
+        if b and c:
+            ratios[kernel] = median(b) / median(c)
+    return ratios
+
+
+def compare_time(base, cur, base_calibrations, cur_calibrations, baseline, current, threshold, alpha):
     rows = []
     for case in sorted(base):
-        if case.startswith(CALIBRATION_SUITE + "/"):
-            continue
-        b = [v / base_cal for v in base[case]]
-        c = [v / cur_cal for v in cur[case]]
-        change = median(c) / median(b) - 1.0
-        p = mann_whitney(b, c)
-        rows.append({"case": case, "baseline": median(base[case]), "current": median(cur[case]),
-                     "unit": "s", "change": change, "p_value": p, "repetitions": [len(b), len(c)],
-                     "verdict": time_verdict(change, p, min(len(b), len(c)), threshold, alpha)})
-    return rows, {"baseline_calibration_s": base_cal, "current_calibration_s": cur_cal,
-                  "machine_speed_ratio": base_cal / cur_cal}
+        suite = case.split("/", 1)[0]
+        row = {"case": case, "unit": "s", "baseline": median([min(v) for v in base[case].values()]),
+               "current": median([min(v) for v in cur[case].values()])}
+        row.update(compare_case(base[case], cur[case], suite_calibration(base_calibrations, suite, baseline),
+                                suite_calibration(cur_calibrations, suite, current), threshold, alpha))
+        rows.append(row)
+    return rows, {"kernel": CALIBRATION_KERNEL,
+                  "machine_speed_ratio": machine_speed(base_calibrations, cur_calibrations)}
 
 
 def compare_instructions(base, cur, threshold):
@@ -208,19 +288,20 @@ def format_value(value, unit):
 def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
-    header = ("case", "baseline", "current", "change", "p-value", "verdict")
+    header = ("case", "baseline", "current", "change", "noise", "p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
+        noise = "%.1f%%" % (100.0 * r["noise_floor"]) if r.get("noise_floor") else "-"
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
-                      change, p, r["verdict"]))
+                      change, noise, p, r["verdict"]))
     if len(lines) == 1:
         print("every compared value is within its tolerance", file=stream)
     else:
         widths = [max(len(line[i]) for line in lines) for i in range(len(header))]
         for i, line in enumerate(lines):
-            cells = [line[0].ljust(widths[0])] + [c.rjust(w) for c, w in zip(line[1:5], widths[1:5])] + [line[5]]
+            cells = [line[0].ljust(widths[0])] + [c.rjust(w) for c, w in zip(line[1:-1], widths[1:-1])] + [line[-1]]
             print("  ".join(cells), file=stream)
             if i == 0:
                 print("  ".join("-" * w for w in widths), file=stream)
@@ -272,8 +353,8 @@ def run(argv):
         report["threshold"] = None if args.threshold is None else args.threshold / 100.0
         report["cases"] = accuracy.compare(args.baseline, args.current, args.threshold, pattern)
     else:
-        base_meta, base = load_run(args.baseline)
-        cur_meta, cur = load_run(args.current)
+        base_meta, base, base_calibrations = load_run(args.baseline)
+        cur_meta, cur, cur_calibrations = load_run(args.current)
         if base_meta["mode"] != cur_meta["mode"]:
             raise BadInput("mode differs: %s is %s mode, %s is %s mode" % (
                 args.baseline, base_meta["mode"], args.current, cur_meta["mode"]))
@@ -288,13 +369,18 @@ def run(argv):
         else:
             report["threshold"] = (5.0 if args.threshold is None else args.threshold) / 100.0
             report["alpha"] = args.alpha
-            report["cases"], report["calibration"] = compare_time(base, cur, args.baseline, args.current,
-                                                                  report["threshold"], args.alpha)
+            report["noise_k"] = NOISE_K
+            report["cases"], report["calibration"] = compare_time(
+                base, cur, base_calibrations, cur_calibrations, args.baseline, args.current,
+                report["threshold"], args.alpha)
     report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
     print("gate: %s -> %s" % (args.baseline, args.current))
     if "calibration" in report:
-        print("calibration: current machine runs the fixed kernels at %.3fx the baseline's speed; "
-              "times are CPU-time medians, change is calibrated" % report["calibration"]["machine_speed_ratio"])
+        speeds = report["calibration"]["machine_speed_ratio"]
+        print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
+              "CPU-time medians, change is calibrated by %s" % (
+                  ", ".join("%.3fx (%s)" % (ratio, kernel[len(CALIBRATION_PREFIX):]) for kernel, ratio in speeds.items()),
+                  report["calibration"]["kernel"]))
     print_table(report, sys.stdout)
     code = 1 if report["summary"]["REGRESSION"] else 0
     report["exit"] = code

@@ -1,6 +1,7 @@
 """Writes meta.json of a bench run (scripts/bench.sh), and in instruction mode workloads.json.
 
-meta.json: mode, commit, dirty, date, cpu, cores, threads, repetitions, filter, build_type,
+meta.json: mode, commit, dirty, date, load_average (1, 5, 15 minutes, at the end of the run), cpu,
+cores, threads, repetitions, sessions, filter, build_type,
 compiler, flags (the code-generation flags of the library's compile commands), libraries (Debian
 versions of the libraries the measured code links), toolchain (an id of compiler + flags +
 libraries: instruction counts are only comparable within one toolchain) and, in instruction mode,
@@ -90,7 +91,7 @@ def write_workloads(staging, meta):
 
 def main():
     parser = argparse.ArgumentParser()
-    for name in ["mode", "build", "commit", "dirty", "repetitions", "filter", "staging"]:
+    for name in ["mode", "build", "commit", "dirty", "repetitions", "sessions", "filter", "staging"]:
         parser.add_argument("--" + name, required=True)
     args = parser.parse_args()
     cache = cmake_cache(args.build)
@@ -99,10 +100,12 @@ def main():
         "commit": args.commit,
         "dirty": args.dirty == "true",
         "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "load_average": [round(load, 2) for load in os.getloadavg()],
         "cpu": cpu_model(),
         "cores": os.cpu_count(),
         "threads": os.environ.get("WSD_THREADS", ""),
         "repetitions": int(args.repetitions),
+        "sessions": int(args.sessions) if args.mode == "time" else 1,
         "filter": args.filter,
         "build_type": cache.get("CMAKE_BUILD_TYPE", ""),
         "compiler": compiler(args.build, cache),
