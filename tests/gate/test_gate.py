@@ -48,13 +48,14 @@ def rows_of(name, seconds, rng, repetitions, noise, burst=1.0):
 
 
 def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0, mode="time", meta=None,
-              sessions=1, machine=None, drift=None, burst=1.0):
+              sessions=1, machine=None, drift=None, burst=1.0, kernels=1.0):
     """A time-mode run as scripts/bench.sh writes it: every suite file holds its cases and the
     calibration kernels. Session k (0-based) runs at machine[k] times `speed` (cases and calibration
     alike), the cases in `slowdown` at their factor and every case additionally at drift[k] (a
-    slowdown of the cases only, that calibration cannot see); the first repetition of every case
-    is `burst` times slower (interference); each repetition carries relative Gaussian noise. One
-    session writes SUITE.json, several SUITE.session-K.json."""
+    slowdown of the cases only, that calibration cannot see) and the calibration kernels at
+    `kernels` (a state of the kernels alone); the first repetition of every case is `burst` times
+    slower (interference); each repetition carries relative Gaussian noise. One session writes
+    SUITE.json, several SUITE.session-K.json."""
     rng = random.Random(seed)
     os.makedirs(folder)
     for k in range(sessions):
@@ -65,7 +66,7 @@ def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0
                 factor = state * (slowdown or {}).get(name, 1.0) * (drift[k] if drift else 1.0)
                 rows += rows_of(name, seconds * factor, rng, repetitions, noise, burst)
             for name, seconds in CALIBRATION.items():
-                rows += rows_of(name, seconds * state, rng, repetitions, noise)
+                rows += rows_of(name, seconds * state * kernels, rng, repetitions, noise)
             name = suite + (".session-%d.json" % (k + 1) if sessions > 1 else ".json")
             write_json(os.path.join(folder, name), {"context": {}, "benchmarks": rows})
     write_json(os.path.join(folder, "meta.json"), dict({"mode": mode, "commit": "x"}, **(meta or {})))
@@ -204,6 +205,16 @@ class Sessions(Folders):
         self.assertEqual(code, 0, out)
         for case in report["cases"]:
             self.assertLess(abs(case["change"]), 0.05, case)
+
+    def test_a_calibration_kernel_slower_on_its_own_is_no_regression(self):
+        base = bench_run(self.path("a"), 1, repetitions=4, sessions=5, kernels=1.3)
+        cur = bench_run(self.path("b"), 2, repetitions=4, sessions=5)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        for case in report["cases"]:
+            self.assertAlmostEqual(case["change"], 0.3, delta=0.03)  # calibrated: 1.3x slower
+            self.assertLess(abs(case["raw_change"]), 0.03)  # the case's own time did not move
+            self.assertEqual(case["verdict"], "inconclusive")
 
     def test_interference_bursts_in_one_repetition_are_ignored(self):
         base = bench_run(self.path("a"), 1, repetitions=4, sessions=5)

@@ -17,9 +17,12 @@ varies between sessions: the two-sided Mann-Whitney U test takes the sessions as
 (the repetitions when either run has a single session), and the noise floor is NOISE_K standard
 errors of the difference of the two medians, estimated from the pooled standard deviation s of
 the log session values: floor = exp(NOISE_K sqrt(pi / 2) s sqrt(1/n_b + 1/n_c)) - 1. A case
-regresses (or improves) when its change exceeds max(threshold, floor) and p < alpha; a change
-beyond the threshold that is not decided so is "inconclusive" (the floor above the change, too
-few samples for the exact test to reach alpha, or no significance).
+regresses (or improves) when its change exceeds max(threshold, floor), p < alpha and its
+uncalibrated change (of the fastest CPU times) goes the same way beyond the threshold: on a
+shared machine the calibration kernel has slow states of its own, and a regression that is only
+a faster calibration is none. A change beyond the threshold that is not decided so is
+"inconclusive" (the floor above the change, too few samples for the exact test to reach alpha,
+no significance, or calibrated and raw times disagree).
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
 any increase above the threshold (default 2 %) regresses.
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
@@ -199,10 +202,11 @@ def pooled_log_sd(x, y):
     return math.sqrt(squares / freedom) if freedom > 0 else 0.0
 
 
-def time_verdict(change, p, limit, decidable, threshold, alpha):
+def time_verdict(change, raw_change, p, limit, decidable, threshold, alpha):
     if abs(change) <= threshold:
         return "ok"
-    if decidable and p is not None and p < alpha and abs(change) > limit:
+    confirmed = raw_change * change > 0 and abs(raw_change) > threshold
+    if decidable and p is not None and p < alpha and abs(change) > limit and confirmed:
         return "REGRESSION" if change > 0 else "improvement"
     return "inconclusive"
 
@@ -213,6 +217,7 @@ def compare_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alph
     b = [min(v) / base_cal[s] for s, v in sorted(base_sessions.items())]
     c = [min(v) / cur_cal[s] for s, v in sorted(cur_sessions.items())]
     change = median(c) / median(b) - 1.0
+    raw_change = median([min(v) for v in cur_sessions.values()]) / median([min(v) for v in base_sessions.values()]) - 1.0
     if min(len(b), len(c)) >= 2:
         unit, x, y = "sessions", b, c
         error = math.sqrt(math.pi / 2.0) * pooled_log_sd(b, c) * math.sqrt(1.0 / len(b) + 1.0 / len(c))
@@ -223,10 +228,10 @@ def compare_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alph
         y = [t / cur_cal[s] for s, v in sorted(cur_sessions.items()) for t in v]
     p = mann_whitney(x, y)
     decidable = min(len(x), len(y)) >= 2 and smallest_p(len(x), len(y)) < alpha
-    return {"change": change, "p_value": p, "noise_floor": floor, "test_unit": unit,
+    return {"change": change, "raw_change": raw_change, "p_value": p, "noise_floor": floor, "test_unit": unit,
             "sessions": [len(b), len(c)],
             "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
-            "verdict": time_verdict(change, p, max(threshold, floor), decidable, threshold, alpha)}
+            "verdict": time_verdict(change, raw_change, p, max(threshold, floor), decidable, threshold, alpha)}
 
 
 def suite_calibration(calibrations, suite, folder):
@@ -288,14 +293,15 @@ def format_value(value, unit):
 def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
-    header = ("case", "baseline", "current", "change", "noise", "p-value", "verdict")
+    header = ("case", "baseline", "current", "change", "raw", "noise", "p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
         noise = "%.1f%%" % (100.0 * r["noise_floor"]) if r.get("noise_floor") else "-"
+        raw = "%+.1f%%" % (100.0 * r["raw_change"]) if "raw_change" in r else "-"
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
-                      change, noise, p, r["verdict"]))
+                      change, raw, noise, p, r["verdict"]))
     if len(lines) == 1:
         print("every compared value is within its tolerance", file=stream)
     else:
@@ -378,7 +384,7 @@ def run(argv):
     if "calibration" in report:
         speeds = report["calibration"]["machine_speed_ratio"]
         print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
-              "CPU-time medians, change is calibrated by %s" % (
+              "the median over sessions of the fastest CPU time, change is calibrated by %s" % (
                   ", ".join("%.3fx (%s)" % (ratio, kernel[len(CALIBRATION_PREFIX):]) for kernel, ratio in speeds.items()),
                   report["calibration"]["kernel"]))
     print_table(report, sys.stdout)
