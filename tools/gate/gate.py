@@ -293,15 +293,15 @@ def format_value(value, unit):
 def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
-    header = ("case", "baseline", "current", "change", "raw", "noise", "p-value", "verdict")
+    timed = report["kind"] == "time"
+    header = ("case", "baseline", "current", "change") + (("raw", "noise") if timed else ()) + ("p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
-        noise = "%.1f%%" % (100.0 * r["noise_floor"]) if r.get("noise_floor") else "-"
-        raw = "%+.1f%%" % (100.0 * r["raw_change"]) if "raw_change" in r else "-"
+        noise = ("%+.1f%%" % (100.0 * r["raw_change"]), "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
-                      change, raw, noise, p, r["verdict"]))
+                      change) + noise + (p, r["verdict"]))
     if len(lines) == 1:
         print("every compared value is within its tolerance", file=stream)
     else:
