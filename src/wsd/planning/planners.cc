@@ -58,7 +58,8 @@ struct PlannerKind {
 };
 
 // RRT#'s intermediate costs are its lazily propagated estimates, sometimes below the cost of the
-// path it returns, so its curve is sampled between solve() calls instead; LBT-RRT refuses a second
+// path it returns, and AIT* reports only when solve() returns, so their curves are sampled between
+// solve() calls instead; LBT-RRT refuses a second
 // solve() call (its start is consumed), FMT* is one batch.
 const std::vector<PlannerKind>& Kinds() {
   static const std::vector<PlannerKind> kinds = {
@@ -77,7 +78,7 @@ const std::vector<PlannerKind>& Kinds() {
        true, false, true, false},
       {"bit-star", "BIT* (Gammell et al. 2015)", MakePlain<og::BITstar>, false, true, false, true, true},
       {"abit-star", "ABIT* (Strub & Gammell 2020)", MakePlain<og::ABITstar>, false, true, false, true, true},
-      {"ait-star", "AIT* (Strub & Gammell 2020)", MakePlain<og::AITstar>, false, true, false, true, true},
+      {"ait-star", "AIT* (Strub & Gammell 2020)", MakePlain<og::AITstar>, false, true, false, true, false},
   };
   return kinds;
 }

@@ -6,6 +6,7 @@
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/geometric/PathGeometric.h>
@@ -49,6 +50,8 @@ struct JointHeuristic {
   Eigen::VectorXd goal_low, goal_high;  // a box holding every goal state's joints
 };
 
+constexpr unsigned int kInformedDraws = 1000;
+
 class SampledObjective : public ob::OptimizationObjective {
  public:
   SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, const NormalisedDensity* density,
@@ -69,6 +72,14 @@ class SampledObjective : public ob::OptimizationObjective {
     Eigen::VectorXd q1, q2;
     if (heuristic_ == nullptr || !heuristic_->joints(s1, &q1) || !heuristic_->joints(s2, &q2)) return identityCost();
     return ob::Cost(Weight() * (q2 - q1).norm());
+  }
+  // OMPL's rejection sampler of the informed set, with at most kInformedDraws draws per sample: BIT*,
+  // ABIT* and AIT* ask for an unbounded number, and once their informed set is a sliver of the plane
+  // a batch then ignores the time budget for minutes. A failed draw skips the rest of their batch;
+  // RRT* and Informed RRT* ask for their number_sampling_attempts (100), which this leaves alone.
+  ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
+                                                   unsigned int max_calls) const override {
+    return std::make_shared<ob::RejectionInfSampler>(problem, std::min(max_calls, kInformedDraws));
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   // PRM* evaluates path costs in its solution thread while its roadmap thread adds edges: the

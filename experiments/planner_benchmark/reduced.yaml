@@ -1,0 +1,37 @@
+# The reduced planner benchmark that made results/planner_benchmark/reference (docs/planning.md,
+# "The planner benchmark"): experiment.yaml with one seed per planner and 10 s reference runs
+# (~10 min on two shards), for a machine shared with other work.
+kind: plan
+name: planner_benchmark_reduced
+robot: ur10e
+density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}
+task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],
+       goal: {center: [1.28, 0.17], radius: 0.1}}
+scene: {name: pass}
+planners:
+  - {name: j1, cost: j1}
+  - {name: j2-node, cost: j2, gamma: 0.3, form: node}
+  - {name: j2-integral, cost: j2, gamma: 0.3, form: integral}
+planner: rrt-star
+rrtstar: {iterations: 400000, max_time_s: 5, range: 0.1, goal_bias: 0.05, record_every: 400000,
+          anytime_s: [0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20]}
+seeds: [1]
+artifacts: false
+trajectory: {simulate: false}
+sweep:
+  scene:
+    - name: pass
+      obstacles:  # experiments/pass_ur10e (assumed truss geometry)
+        - {type: disc, center: [0.0, 0.0], radius: 0.30}
+        - {type: box, center: [0.0, -0.95], size: [0.6, 0.5]}
+        - {type: box, center: [0.0, 1.05], size: [0.5, 0.4]}
+        - {type: box, center: [-0.75, 0.75], size: [0.35, 0.35]}
+    - {name: random-1, generate: {seed: 1, boxes: 3, discs: 3}}
+    - {name: random-2, generate: {seed: 2, boxes: 3, discs: 3}}
+    - {name: random-3, generate: {seed: 3, boxes: 3, discs: 3}}
+    - {name: random-4, generate: {seed: 4, boxes: 4, discs: 4}}
+    - {name: random-5, generate: {seed: 5, boxes: 4, discs: 4}}
+  zip:
+    planner: [rrt-star, informed-rrt-star, rrt-sharp, lbt-rrt, {name: fmt-star, params: {num_samples: 100}},
+              prm-star, lazy-prm-star, bit-star, abit-star, ait-star, rrt-star, bit-star]
+    rrtstar.max_time_s: [5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 10, 10]
