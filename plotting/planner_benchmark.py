@@ -28,6 +28,9 @@ import matplotlib  # noqa: E402  (after the folder checks, so a bad folder fails
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+for r in rows:  # a run that failed before wsd recorded its planner: the swept planner name
+    r["algorithm"] = r["algorithm"] or r.get("sweep.planner", "")
+    r["scene"] = r["scene"] or (r.get("sweep.scene", "").split("name: ")[-1].split(",")[0].strip("{} "))
 budgets = sorted({float(r["sweep.rrtstar.max_time_s"]) for r in rows})
 budget = budgets[0]  # the benchmark budget; longer ones are the reference runs
 costs = list(dict.fromkeys(r["planner"] for r in rows))
@@ -100,7 +103,7 @@ for column, cost in enumerate(costs):
         ax.set_ylabel(label)
         ax.set_title(cost)
         ax.grid(True, which="both", alpha=0.3)
-    ax_c.set_ylim(0.98, 2.0)
+    ax_c.set_ylim(0.98, 3.0)
     ax_s.set_ylim(-0.02, 1.02)
 axes_cost[0][-1].legend(fontsize=7)
 axes_success[0][-1].legend(fontsize=7)

@@ -371,8 +371,11 @@ class PlanKindPlan : public RunPlan {
     if (!prepared_) {
       const Stopwatch watch;
       experiment_.PrepareDensity();
-      if (experiment_.task_plane) WriteDensityPlane(experiment_, context.out_dir);
-      WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_).dump(2) + "\n");
+      // Without artifacts (benchmarks, whose sweep points differ in their scene) rows.csv is all.
+      if (experiment_.artifacts) {
+        if (experiment_.task_plane) WriteDensityPlane(experiment_, context.out_dir);
+        WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_).dump(2) + "\n");
+      }
       prepared_ = true;
       setup_seconds = watch.Seconds();
     }
@@ -381,12 +384,22 @@ class PlanKindPlan : public RunPlan {
     const NormalisedDensity* density = experiment_.normalised.get();
     RrtStarOptions options = experiment_.rrtstar;
     options.planner = Algorithm(index);
-    const PlanResult result =
-        experiment_.task_plane
-            ? PlanOnTaskPlane(*experiment_.plane, experiment_.goal, spec, experiment_.evaluation_j2, density, options,
-                              seed)
-            : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2, density, options, seed);
     RunResult run;
+    PlanResult result;
+    try {
+      result = experiment_.task_plane ? PlanOnTaskPlane(*experiment_.plane, experiment_.goal, spec,
+                                                        experiment_.evaluation_j2, density, options, seed)
+                                      : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2,
+                                                         density, options, seed);
+    } catch (const InputError&) {
+      throw;
+    } catch (const std::exception& error) {  // a planner's own exception (OMPL's LazyPRM* throws some)
+      run.status = "failed";
+      run.error = error.what();
+      run.values.assign(PlanResultColumns().size() - kAnytimeColumns, "");
+      AppendAnytime(options.planner, result, &run.values);
+      return run;
+    }
     if (result.unsupported) {
       run.status = "unsupported";
       run.error = result.why;

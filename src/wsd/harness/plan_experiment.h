@@ -18,7 +18,7 @@
 //                                                  # for every entry without its own `planner`
 //   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100,
 //             anytime_s: [0.1, 1, 5], anytime_step_s: 0.05}   # every planner's budget (docs/planning.md)
-//   artifacts: true                                # false: no per-run files (benchmarks)
+//   artifacts: true                                # false: rows.csv and meta.json only (benchmarks)
 //   seeds: [1, 2, 3]
 //   trajectory: {simulate: true, rate_hz: 500, lag_s: 0.02, max_time_s: 300, log_every: 10}
 //   limits: {memory_gb: 2}                         # raises the resource bound below
@@ -88,7 +88,7 @@ struct PlanExperiment {
   ObjectiveSpec evaluation_j2;  // the first j2 planner's spec (γ = 0.3 node form if there is none)
   RrtStarOptions rrtstar;
   std::vector<double> anytime_s;  // rrtstar.anytime_s: the times of the cost_at_<t>s columns
-  bool artifacts = true;          // per-run files (path, tree, costs, trajectory)
+  bool artifacts = true;          // summary.json, density_plane.csv and the per-run files
   std::string scene_name;         // scene.name
   std::unique_ptr<SceneGeneratorOptions> generate;  // scene.generate: drawn once the plane is known
   // Task-space spacing [m] of the resampled path (J1, J2, waypoints, spline) and the default j2

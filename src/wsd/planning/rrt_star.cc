@@ -82,12 +82,9 @@ class SampledObjective : public ob::OptimizationObjective {
     return std::make_shared<ob::RejectionInfSampler>(problem, std::min(max_calls, kInformedDraws));
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
-  // PRM* evaluates path costs in its solution thread while its roadmap thread adds edges: the
-  // sample buffer is per thread.
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    thread_local std::vector<MotionSample> samples;
-    if (!sampler_(s1, s2, &samples)) return infiniteCost();
-    return ob::Cost(MotionCost(spec_, density_, samples));
+    if (!sampler_(s1, s2, &samples_)) return infiniteCost();
+    return ob::Cost(MotionCost(spec_, density_, samples_));
   }
   // The node form charges the motion's end, so it differs by direction.
   bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
@@ -97,6 +94,7 @@ class SampledObjective : public ob::OptimizationObjective {
   const NormalisedDensity* density_;
   MotionSampler sampler_;
   const JointHeuristic* heuristic_;
+  mutable std::vector<MotionSample> samples_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
@@ -120,6 +118,56 @@ class SampledMotionValidator : public ob::MotionValidator {
  private:
   MotionSampler sampler_;
   mutable std::vector<MotionSample> samples_;
+};
+
+// For planners that call the objective and the motion checks from two threads (PRM*'s roadmap and
+// solution threads): every call into wsd's objective and motion validator under one mutex, so
+// their caches and buffers need no locks of their own.
+class SerialObjective : public ob::OptimizationObjective {
+ public:
+  SerialObjective(const ob::SpaceInformationPtr& si, ob::OptimizationObjectivePtr inner, std::mutex* mutex)
+      : ob::OptimizationObjective(si), inner_(std::move(inner)), mutex_(mutex) {
+    description_ = inner_->getDescription();
+    setCostToGoHeuristic([this](const ob::State* state, const ob::Goal* goal) {
+      const std::lock_guard<std::mutex> lock(*mutex_);
+      return inner_->costToGo(state, goal);
+    });
+  }
+  ob::Cost stateCost(const ob::State* state) const override {
+    const std::lock_guard<std::mutex> lock(*mutex_);
+    return inner_->stateCost(state);
+  }
+  ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
+    const std::lock_guard<std::mutex> lock(*mutex_);
+    return inner_->motionCost(s1, s2);
+  }
+  ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
+    const std::lock_guard<std::mutex> lock(*mutex_);
+    return inner_->motionCostHeuristic(s1, s2);
+  }
+  bool isSymmetric() const override { return inner_->isSymmetric(); }
+
+ private:
+  ob::OptimizationObjectivePtr inner_;
+  std::mutex* mutex_;
+};
+
+class SerialMotionValidator : public ob::MotionValidator {
+ public:
+  SerialMotionValidator(const ob::SpaceInformationPtr& si, ob::MotionValidatorPtr inner, std::mutex* mutex)
+      : ob::MotionValidator(si), inner_(std::move(inner)), mutex_(mutex) {}
+  bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
+    const std::lock_guard<std::mutex> lock(*mutex_);
+    return inner_->checkMotion(s1, s2);
+  }
+  bool checkMotion(const ob::State* s1, const ob::State* s2, std::pair<ob::State*, double>& last_valid) const override {
+    const std::lock_guard<std::mutex> lock(*mutex_);
+    return inner_->checkMotion(s1, s2, last_valid);
+  }
+
+ private:
+  ob::MotionValidatorPtr inner_;
+  std::mutex* mutex_;
 };
 
 // Uniform by area on the task-plane annulus: ψ uniform, ρ² uniform.
@@ -313,7 +361,8 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
-  pdef->setOptimizationObjective(std::make_shared<SampledObjective>(si, objective, density, sampler, heuristic));
+  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, density, sampler, heuristic);
+  std::mutex serial;
   // wsd's settings where the class declares them (the config's params override them): the range
   // and goal bias of the `rrtstar` block; r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d)),
   // and delayed collision checking for the RRT* family; for rrt-star with a heuristic informed
@@ -330,6 +379,11 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   if (options.planner.name == "rrt-star") defaults.push_back({"informed_sampling", heuristic != nullptr ? "1" : "0"});
   const std::unique_ptr<OmplPlannerFactory> factory =
       Planners().Create(Planners().Select(options.planner.name));
+  if (factory->threaded()) {
+    cost = std::make_shared<SerialObjective>(si, cost, &serial);
+    si->setMotionValidator(std::make_shared<SerialMotionValidator>(si, si->getMotionValidator(), &serial));
+  }
+  pdef->setOptimizationObjective(cost);
   const ob::PlannerPtr planner = factory->Create(si, seed, defaults, options.planner.params);
   planner->setProblemDefinition(pdef);
   if (auto* rrt_star = dynamic_cast<og::RRTstar*>(planner.get())) rrt_star->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
