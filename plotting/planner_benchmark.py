@@ -94,16 +94,18 @@ for column, cost in enumerate(costs):
             low.append(quantile(values, 0.25) if math.isfinite(m) else math.nan)
             q3 = quantile(values, 0.75)
             high.append(q3 if math.isfinite(q3) else math.nan)
-        line = ax_c.plot(times, median, label=algorithm)[0]
-        ax_c.fill_between(times, low, high, color=line.get_color(), alpha=0.15)
-        ax_s.plot(times, success, label=algorithm)
+        color = "C%d" % (algorithms.index(algorithm) % 10)  # one colour per planner in every panel
+        ax_c.plot(times, median, label=algorithm, color=color)
+        ax_c.fill_between(times, low, high, color=color, alpha=0.15)
+        ax_s.plot(times, success, label=algorithm, color=color)
     for ax, label in ((ax_c, "cost / reference (median, IQR)"), (ax_s, "runs with a solution")):
         ax.set_xscale("log")
         ax.set_xlabel("planning time [s]")
         ax.set_ylabel(label)
         ax.set_title(cost)
         ax.grid(True, which="both", alpha=0.3)
-    ax_c.set_ylim(0.98, 3.0)
+    ax_c.set_yscale("log")
+    ax_c.set_ylim(0.98, 10.0)
     ax_s.set_ylim(-0.02, 1.02)
 axes_cost[0][-1].legend(fontsize=7)
 axes_success[0][-1].legend(fontsize=7)
