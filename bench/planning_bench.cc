@@ -1,5 +1,6 @@
 // Planning costs: per-state task-plane IK, one 0.1 m motion check, one density point,
-// and the whole PASS RRT* (5000 iterations) under J1 and J2 — the J2 overhead over J1.
+// and the whole PASS RRT* (5000, 10000 and 40000 iterations) under J1 and J2 — the J2 overhead
+// over J1 and the growth of the time per iteration with the tree.
 #include <benchmark/benchmark.h>
 
 #include <memory>
@@ -59,7 +60,9 @@ void BM_DensityPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_DensityPoint);
 
-// Arg 0: J1, arg 1: J2 (γ = 0.3, node form). One full 5000-iteration plan (seed 1) per repetition.
+// Arg 0: J1, arg 1: J2 (γ = 0.3, node form); arg 2: RRT* iterations. One full plan (seed 1) per
+// repetition; counters: the planner's best cost and whether the goal was reached. The ratio of the
+// 40000- and 10000-iteration times shows how the cost per iteration grows with the tree.
 void BM_PassRrtStar(benchmark::State& state) {
   ObjectiveSpec objective;
   if (state.range(0) == 1) {
@@ -69,14 +72,21 @@ void BM_PassRrtStar(benchmark::State& state) {
   ObjectiveSpec record = objective;
   record.kind = CostKind::kJ2;
   record.gamma = 0.3;
+  RrtStarOptions options;
+  options.iterations = state.range(1);
+  options.record_every = options.iterations;
+  options.max_time_s = 1e9;
   const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
-  std::uint64_t seed = 1;
   for (auto _ : state) {
-    const PlanResult result = PlanOnTaskPlane(PassPlane(), goal, objective, record, &PassDensity(), RrtStarOptions(), seed++);
+    const PlanResult result = PlanOnTaskPlane(PassPlane(), goal, objective, record, &PassDensity(), options, 1);
     state.counters["reached"] = result.reached;
+    state.counters["cost"] = result.cost;
   }
 }
-BENCHMARK(BM_PassRrtStar)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PassRrtStar)
+    ->ArgsProduct({{0, 1}, {5000, 10000, 40000}})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 }  // namespace
 }  // namespace wsd

@@ -58,6 +58,21 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) 
   EXPECT_GE(result.cost, (result.dense.back().joints - result.dense.front().joints).norm() - 1e-12);
 }
 
+// Recording reads the tree between batches of iterations; the planner must not depend on when.
+TEST(RrtStarTest, RecordingDoesNotChangeThePlan) {
+  const TaskPlaneModel plane = Plane({});
+  RrtStarOptions options;
+  options.iterations = 800;
+  options.record_every = 800;
+  const PlanResult once = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
+  options.record_every = 7;
+  const PlanResult often = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
+  ASSERT_TRUE(once.reached);
+  EXPECT_EQ(once.cost, often.cost);
+  EXPECT_EQ(once.tree.size(), often.tree.size());
+  EXPECT_EQ(often.costs.size(), 115u);
+}
+
 TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
   const TaskPlaneModel plane = Plane({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5),
                                       Obstacle::Box(0, 1.05, 0.5, 0.4), Obstacle::Box(-0.75, 0.75, 0.35, 0.35)});
@@ -71,6 +86,9 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
   const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j2, j2, &density, options, 2);
   ExpectValidReachingPath(plane, PassGoal(), result);
   ExpectNonIncreasingCost(result);
+  // The planner's cost of its path (motion costs kept from sampling, rewired motions charged in the
+  // reverse direction) against the path's motions sampled afresh, each the way the path runs.
+  EXPECT_NEAR(result.costs.back().cost, result.cost, 1e-9 * result.cost);
 }
 
 TEST(RrtStarTest, GoalIsReachableGoingAroundTheBaseBothWays) {

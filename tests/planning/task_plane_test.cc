@@ -1,7 +1,11 @@
-// The task-plane model: IK round trips on the plane, the sheet structure of the unwrapped azimuth.
+// The task-plane model: IK round trips on the plane, the sheet structure of the unwrapped azimuth,
+// motion sampling with known end joints against IK at every sample, and the state box's area
+// against the area element of the metric found from Distance by finite differences.
 #include "wsd/planning/task_plane.h"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
 
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/robot_file.h"
@@ -111,6 +115,50 @@ TEST(TaskPlaneTest, ExactUrChainNeedsNoRefinementAPerturbedOneIsRefinedByDls) {
     EXPECT_LT((calibrated.Position(q) - plane.Point(state)).norm(), 1e-9);
     EXPECT_LT((calibrated.Pose(q).linear() - orientation).cwiseAbs().maxCoeff(), 1e-9);
   }
+}
+
+TEST(TaskPlaneTest, MotionWithKnownEndJointsSolvesEverySampleByIk) {
+  const TaskPlaneModel plane = PassPlane();
+  Xoshiro256 rng(11);
+  int sampled = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    const PolarState a{plane.start().psi + 3.0 * rng.Uniform(), 0.5 + 0.7 * rng.Uniform()};
+    const PolarState b{a.psi + 0.1 * (rng.Uniform() - 0.5), a.rho + 0.1 * (rng.Uniform() - 0.5)};
+    Vector6d joints_a, joints_b;
+    if (!plane.Valid(a, &joints_a) || !plane.Valid(b, &joints_b)) continue;
+    std::vector<MotionSample> samples;
+    if (!plane.SampleMotion(a, joints_a, b, joints_b, &samples)) continue;
+    ++sampled;
+    const int steps = static_cast<int>(samples.size()) - 1;
+    for (int k = 0; k <= steps; ++k) {
+      const double t = static_cast<double>(k) / steps;
+      const PolarState state{a.psi + t * (b.psi - a.psi), a.rho + t * (b.rho - a.rho)};
+      Vector6d expected;
+      ASSERT_TRUE(plane.Joints(state, &expected));
+      EXPECT_LT((samples[k].joints - expected).cwiseAbs().maxCoeff(), 1e-9) << k;
+      EXPECT_LT((samples[k].point - plane.Point(state)).norm(), 1e-12) << k;
+    }
+  }
+  EXPECT_GT(sampled, 20);
+}
+
+TEST(TaskPlaneTest, AreaIsTheIntegralOfTheMetricAreaElement) {
+  const TaskPlaneModel plane = PassPlane();
+  // g from squared distances of small steps along ψ, along ρ and along both (polarisation).
+  const int cells = 200;
+  const double h = 1e-5;
+  const double dpsi = (plane.psi_max() - plane.psi_min()) / cells, drho = (plane.rho_max() - plane.rho_min()) / cells;
+  double area = 0.0;
+  for (int i = 0; i < cells; ++i) {
+    for (int j = 0; j < cells; ++j) {
+      const PolarState x{plane.psi_min() + (i + 0.5) * dpsi, plane.rho_min() + (j + 0.5) * drho};
+      const double g_pp = std::pow(plane.Distance(x, {x.psi + h, x.rho}) / h, 2);
+      const double g_rr = std::pow(plane.Distance(x, {x.psi, x.rho + h}) / h, 2);
+      const double g_pr = 0.5 * (std::pow(plane.Distance(x, {x.psi + h, x.rho + h}) / h, 2) - g_pp - g_rr);
+      area += std::sqrt(g_pp * g_rr - g_pr * g_pr) * dpsi * drho;
+    }
+  }
+  EXPECT_NEAR(plane.Area(), area, 1e-4 * area);
 }
 
 }  // namespace

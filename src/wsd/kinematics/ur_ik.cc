@@ -11,6 +11,15 @@ constexpr double kStructureTolerance = 1e-4;
 
 bool Near(double value, double target) { return std::abs(value - target) < kStructureTolerance; }
 
+// The DH link Rz(θ) Tz(d) Tx(a) Rx(α) with cos α and sin α given exactly (α ∈ {0, ±90°}).
+Eigen::Isometry3d DhLink(double theta, double d, double a, double cos_alpha, double sin_alpha) {
+  const double c = std::cos(theta), s = std::sin(theta);
+  Eigen::Isometry3d link;
+  link.linear() << c, -s * cos_alpha, s * sin_alpha, s, c * cos_alpha, -c * sin_alpha, 0.0, sin_alpha, cos_alpha;
+  link.translation() << a * c, a * s, d;
+  return link;
+}
+
 }  // namespace
 
 double NearestRepresentative(double angle, double reference) {
@@ -76,18 +85,11 @@ bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& refe
   } else {
     u[5] = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
   }
-  auto link = [](double theta, double d, double a, double alpha) {
-    Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-    t.rotate(Eigen::AngleAxisd(theta, Eigen::Vector3d::UnitZ()));
-    t.translate(Eigen::Vector3d(a, 0.0, d));
-    t.rotate(Eigen::AngleAxisd(alpha, Eigen::Vector3d::UnitX()));
-    return t;
-  };
   Eigen::Isometry3d flange = pose;
   flange.translate(Eigen::Vector3d(0.0, 0.0, -chain_.tool().z()));
-  const Eigen::Isometry3d t14 = link(u[0], d1_, 0.0, M_PI / 2).inverse() * flange *
-                                link(u[5], chain_.joint(5).link.translation.z(), 0.0, 0.0).inverse() *
-                                link(u[4], d5_, 0.0, -M_PI / 2).inverse();
+  const Eigen::Isometry3d t14 = DhLink(u[0], d1_, 0.0, 0.0, 1.0).inverse() * flange *
+                                DhLink(u[5], chain_.joint(5).link.translation.z(), 0.0, 1.0, 0.0).inverse() *
+                                DhLink(u[4], d5_, 0.0, 0.0, -1.0).inverse();
   const double x = t14.translation().x(), y = t14.translation().y();
   const double cos3 = (x * x + y * y - a2_ * a2_ - a3_ * a3_) / (2.0 * a2_ * a3_);
   if (std::abs(cos3) > 1.0 + 1e-12) return false;

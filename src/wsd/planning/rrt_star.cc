@@ -20,10 +20,12 @@
 #include <mutex>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <unordered_map>
 
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
@@ -41,6 +43,95 @@ using StateSampler = std::function<MotionSample(const ob::State*)>;
 const double* Values(const ob::State* state) { return state->as<ob::RealVectorStateSpace::StateType>()->values; }
 PolarState ToPolar(const ob::State* state) { return {Values(state)[0], Values(state)[1]}; }
 
+struct PairHash {
+  size_t operator()(const std::pair<double, double>& key) const {
+    return std::hash<double>()(key.first) * 1000003 ^ std::hash<double>()(key.second);
+  }
+};
+
+// Each motion's validity and cost, keyed by the exact coordinates of both ends: RRT* asks for a
+// motion's cost and then for its validity, and when rewiring for the motion back, so each motion
+// is sampled once (IK along it solved once). The cost back is the cost of the reversed samples
+// (the node form charges the other end). Cleared when it holds kCapacity motions (more than one
+// iteration's neighbourhood), so it stays small and its contents depend on the run only. States
+// of more than kMaxDimension coordinates are not cached.
+class MotionCache {
+ public:
+  MotionCache(MotionSampler sampler, int dimension, ObjectiveSpec spec, const NormalisedDensity* density)
+      : sampler_(std::move(sampler)), dimension_(dimension), spec_(std::move(spec)), density_(density) {
+    entries_.reserve(kCapacity);
+  }
+  // Both lock the cache: PRM* asks from two threads.
+  bool Valid(const ob::State* a, const ob::State* b) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return Find(a, b).valid;
+  }
+  // +∞ for an invalid motion.
+  double Cost(const ob::State* a, const ob::State* b) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    const Entry& entry = Find(a, b);
+    return entry.valid ? (reversed_ ? entry.backward : entry.forward) : INFINITY;
+  }
+
+ private:
+  static constexpr size_t kCapacity = 4096;
+  static constexpr int kMaxDimension = 8;
+  using Key = std::array<double, 2 * kMaxDimension>;
+  struct Entry {
+    bool valid = false;
+    double forward = INFINITY, backward = INFINITY;
+  };
+  struct KeyHash {
+    size_t operator()(const Key& key) const {
+      size_t hash = 0;
+      for (double value : key) hash = hash * 1000003 ^ std::hash<double>()(value);
+      return hash;
+    }
+  };
+  Key MakeKey(const ob::State* a, const ob::State* b) const {
+    Key key{};
+    std::copy(Values(a), Values(a) + dimension_, key.begin());
+    std::copy(Values(b), Values(b) + dimension_, key.begin() + kMaxDimension);
+    return key;
+  }
+  Entry Sample(const ob::State* a, const ob::State* b) {
+    Entry entry;
+    entry.valid = sampler_(a, b, &samples_);
+    if (!entry.valid) return entry;
+    entry.forward = MotionCost(spec_, density_, samples_);
+    if (spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral) {
+      entry.backward = entry.forward;
+    } else {
+      back_.assign(samples_.rbegin(), samples_.rend());
+      entry.backward = MotionCost(spec_, density_, back_);
+    }
+    return entry;
+  }
+  const Entry& Find(const ob::State* a, const ob::State* b) {
+    reversed_ = false;
+    if (dimension_ > kMaxDimension) return scratch_ = Sample(a, b);
+    auto hit = entries_.find(MakeKey(a, b));
+    if (hit != entries_.end()) return hit->second;
+    hit = entries_.find(MakeKey(b, a));
+    if (hit != entries_.end()) {
+      reversed_ = true;
+      return hit->second;
+    }
+    if (entries_.size() >= kCapacity) entries_.clear();
+    return entries_.emplace(MakeKey(a, b), Sample(a, b)).first->second;
+  }
+
+  MotionSampler sampler_;
+  int dimension_;
+  ObjectiveSpec spec_;
+  const NormalisedDensity* density_;
+  std::vector<MotionSample> samples_, back_;
+  std::unordered_map<Key, Entry, KeyHash> entries_;
+  Entry scratch_;
+  bool reversed_ = false;
+  std::mutex mutex_;
+};
+
 // The costs of objectives.h as an OMPL objective: motion costs only (state costs are the identity).
 // Admissible heuristics (for informed sampling): a path's J1 is at least the joint-space chord
 // ‖θ_b − θ_a‖ (the sampled polyline is no shorter), every cost is at least its J1 times the weight
@@ -54,10 +145,9 @@ constexpr unsigned int kInformedDraws = 1000;
 
 class SampledObjective : public ob::OptimizationObjective {
  public:
-  SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, const NormalisedDensity* density,
-                   MotionSampler sampler, const JointHeuristic* heuristic)
-      : ob::OptimizationObjective(si), spec_(std::move(spec)), density_(density), sampler_(std::move(sampler)),
-        heuristic_(heuristic) {
+  SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, MotionCache* motions,
+                   const JointHeuristic* heuristic)
+      : ob::OptimizationObjective(si), spec_(std::move(spec)), motions_(motions), heuristic_(heuristic) {
     description_ = spec_.name;
     if (heuristic_ != nullptr) {
       setCostToGoHeuristic([this](const ob::State* state, const ob::Goal*) {
@@ -83,16 +173,14 @@ class SampledObjective : public ob::OptimizationObjective {
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
-    if (!sampler_(s1, s2, &samples_)) return infiniteCost();
-    return ob::Cost(MotionCost(spec_, density_, samples_));
+    return ob::Cost(motions_->Cost(s1, s2));
   }
   // The node form charges the motion's end, so it differs by direction.
   bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
 
  private:
   ObjectiveSpec spec_;
-  const NormalisedDensity* density_;
-  MotionSampler sampler_;
+  MotionCache* motions_;
   const JointHeuristic* heuristic_;
   mutable std::vector<MotionSample> samples_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
@@ -100,10 +188,10 @@ class SampledObjective : public ob::OptimizationObjective {
 
 class SampledMotionValidator : public ob::MotionValidator {
  public:
-  SampledMotionValidator(const ob::SpaceInformationPtr& si, MotionSampler sampler)
-      : ob::MotionValidator(si), sampler_(std::move(sampler)) {}
+  SampledMotionValidator(const ob::SpaceInformationPtr& si, MotionCache* motions)
+      : ob::MotionValidator(si), motions_(motions) {}
   bool checkMotion(const ob::State* s1, const ob::State* s2) const override {
-    const bool valid = sampler_(s1, s2, &samples_);
+    const bool valid = motions_->Valid(s1, s2);
     valid ? ++valid_ : ++invalid_;
     return valid;
   }
@@ -116,8 +204,7 @@ class SampledMotionValidator : public ob::MotionValidator {
   }
 
  private:
-  MotionSampler sampler_;
-  mutable std::vector<MotionSample> samples_;
+  MotionCache* motions_;
 };
 
 // For planners that call the objective and the motion checks from two threads (PRM*'s roadmap and
@@ -218,6 +305,8 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace {
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<AreaSampler>(this, model_, seed_ + 7919 * samplers_++);
   }
+  // In the units of the metric (m²), as RRT*'s rewiring radius needs; the box ψ × ρ would be rad·m.
+  double getMeasure() const override { return model_->Area(); }
 
  private:
   const TaskPlaneModel* model_;
@@ -345,7 +434,8 @@ std::vector<const ob::State*> States(const og::PathGeometric& path) {
 }
 
 PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
-                      const std::vector<double>& start, const MotionSampler& sampler, const StateSampler& state_sample,
+                      const std::vector<double>& start, MotionCache* motions, const MotionSampler& sampler,
+                      const StateSampler& state_sample,
                       const ObjectiveSpec& objective, const ObjectiveSpec& record_j2, const NormalisedDensity* density,
                       const RrtStarOptions& options, std::uint64_t seed, const JointHeuristic* heuristic) {
   PlanResult result;
@@ -361,7 +451,7 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
-  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, density, sampler, heuristic);
+  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, motions, heuristic);
   std::mutex serial;
   // wsd's settings where the class declares them (the config's params override them): the range
   // and goal bias of the `rrtstar` block; r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d)),
@@ -512,24 +602,64 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
                            const RrtStarOptions& options, std::uint64_t seed) {
   auto space = std::make_shared<PolarPlaneSpace>(&model, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  const MotionSampler sampler = [&model](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
-    return model.SampleMotion(ToPolar(a), ToPolar(b), samples);
+  // Motion ends are tree states, each the end of many candidate motions: their joints are kept.
+  struct EndJoints {
+    bool valid = false;
+    Vector6d joints;
   };
+  struct Ends {
+    std::mutex mutex;
+    std::unordered_map<std::pair<double, double>, EndJoints, PairHash> joints;
+  };
+  auto ends = std::make_shared<Ends>();
+  // Entries are never changed once made, and references to them stay valid as the map grows.
+  auto end_joints = [&model, ends](const PolarState& state) -> const EndJoints& {
+    const std::lock_guard<std::mutex> lock(ends->mutex);
+    auto [entry, inserted] = ends->joints.try_emplace({state.psi, state.rho});
+    if (inserted) entry->second.valid = model.Valid(state, &entry->second.joints);
+    return entry->second;
+  };
+  const MotionSampler sampler = [&model, end_joints](const ob::State* a, const ob::State* b,
+                                                     std::vector<MotionSample>* samples) {
+    const EndJoints& from = end_joints(ToPolar(a));
+    const EndJoints& to = end_joints(ToPolar(b));
+    return from.valid && to.valid && model.SampleMotion(ToPolar(a), from.joints, ToPolar(b), to.joints, samples);
+  };
+  MotionCache motions(sampler, 2, objective, density);
   const StateSampler state_sample = [&model](const ob::State* state) {
     Vector6d joints = Vector6d::Constant(NAN);
     model.Joints(ToPolar(state), &joints);
     return MotionSample{joints, model.Point(ToPolar(state))};
   };
   si->setStateValidityChecker([&model](const ob::State* state) { return model.Valid(ToPolar(state)); });
-  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, sampler));
+  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, &motions));
   si->setup();
   auto goal_region = std::make_shared<TaskPlaneGoal>(si, &model, goal, seed);
   JointHeuristic heuristic;
-  heuristic.joints = [&model](const ob::State* state, Eigen::VectorXd* q) {
+  // Informed sampling bounds each candidate by its cost from the start and to the goal, one
+  // after the other: the start's joints and the last state's are kept.
+  Vector6d start_joints = model.options().start_joints;
+  model.Joints(model.start(), &start_joints);
+  struct LastJoints {
+    std::mutex mutex;
+    PolarState state{NAN, NAN};
+    bool solved = false;
     Vector6d joints;
-    if (!model.Joints(ToPolar(state), &joints)) return false;
-    *q = joints;
-    return true;
+  };
+  auto last = std::make_shared<LastJoints>();
+  heuristic.joints = [&model, start_joints, last](const ob::State* state, Eigen::VectorXd* q) {
+    const PolarState polar = ToPolar(state);
+    if (polar.psi == model.start().psi && polar.rho == model.start().rho) {
+      *q = start_joints;
+      return true;
+    }
+    const std::lock_guard<std::mutex> lock(last->mutex);
+    if (polar.psi != last->state.psi || polar.rho != last->state.rho) {
+      last->state = polar;
+      last->solved = model.Joints(polar, &last->joints);
+    }
+    if (last->solved) *q = last->joints;
+    return last->solved;
   };
   heuristic.goal_low = Eigen::VectorXd::Constant(6, INFINITY);
   heuristic.goal_high = Eigen::VectorXd::Constant(6, -INFINITY);
@@ -555,7 +685,7 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // Grid points miss the disc's extreme joints by at most a step: widen the box by 0.02 rad.
   heuristic.goal_low.array() -= 0.02;
   heuristic.goal_high.array() += 0.02;
-  return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, sampler, state_sample, objective,
+  return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,
                     record_j2, density, options, seed, have_goal ? &heuristic : nullptr);
 }
 
@@ -573,7 +703,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   auto to_joints = [dof](const ob::State* state) { return Eigen::Map<const Eigen::VectorXd>(Values(state), dof).eval(); };
-  const MotionSampler sampler = [&, to_joints](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
+  const MotionSampler direct = [&, to_joints](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
     const Eigen::VectorXd qa = to_joints(a), qb = to_joints(b);
     const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / problem.resolution)));
     samples->clear();
@@ -584,6 +714,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
     }
     return true;
   };
+  MotionCache motions(direct, dof, objective, density);
   const StateSampler state_sample = [&, to_joints](const ob::State* state) {
     const Eigen::VectorXd q = to_joints(state);
     return MotionSample{q, chain.Position(q)};
@@ -591,14 +722,14 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   si->setStateValidityChecker([&, to_joints](const ob::State* state) {
     return !problem.scene.ChainInCollision(chain, to_joints(state));
   });
-  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, sampler));
+  si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, &motions));
   auto samplers = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, samplers](const ob::StateSpace* s) -> ob::StateSamplerPtr {
     return std::make_shared<BoxSampler>(s, seed + 7919 * (*samplers)++);
   });
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
-  return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), sampler,
+  return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), &motions, direct,
                     state_sample, objective, record_j2, density, options, seed, nullptr);
 }
 

@@ -53,6 +53,10 @@ double TaskPlaneModel::Residual(const PolarState& state, const Vector6d& joints)
                   (pose.linear() - start_pose_.linear()).cwiseAbs().maxCoeff());
 }
 
+double TaskPlaneModel::Area() const {
+  return 0.5 * (psi_max_ - psi_min_) * (rho_max_ * rho_max_ - rho_min_ * rho_min_);
+}
+
 Eigen::Vector3d TaskPlaneModel::Point(const PolarState& state) const {
   return Eigen::Vector3d(state.rho * std::cos(state.psi), state.rho * std::sin(state.psi), options_.plane_z);
 }
@@ -76,9 +80,9 @@ bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
   return true;
 }
 
-bool TaskPlaneModel::Valid(const PolarState& state) const {
-  Vector6d joints;
-  return Joints(state, &joints) && !scene_.PointInCollision(Point(state).head<2>());
+bool TaskPlaneModel::Valid(const PolarState& state, Vector6d* joints) const {
+  Vector6d solved;
+  return Joints(state, joints != nullptr ? joints : &solved) && !scene_.PointInCollision(Point(state).head<2>());
 }
 
 double TaskPlaneModel::Distance(const PolarState& a, const PolarState& b) const {
@@ -89,22 +93,33 @@ double TaskPlaneModel::Distance(const PolarState& a, const PolarState& b) const 
 }
 
 bool TaskPlaneModel::SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const {
+  samples->clear();
+  Vector6d joints_a, joints_b;
+  return Valid(a, &joints_a) && Valid(b, &joints_b) && SampleMotion(a, joints_a, b, joints_b, samples);
+}
+
+bool TaskPlaneModel::SampleMotion(const PolarState& a, const Vector6d& joints_a, const PolarState& b,
+                                  const Vector6d& joints_b, std::vector<MotionSample>* samples) const {
   // |dx/dt| ≤ √(Δρ² + (max ρ · Δψ)²) along the motion, so these steps are at most `resolution` apart.
   const double length_bound = std::hypot(b.rho - a.rho, std::max(a.rho, b.rho) * (b.psi - a.psi));
   const int steps = std::max(1, static_cast<int>(std::ceil(length_bound / options_.resolution)));
-  samples->clear();
-  samples->reserve(steps + 1);
+  samples->resize(steps + 1);
+  (*samples)[0] = {joints_a, Point(a)};
   Vector6d joints;
-  for (int k = 0; k <= steps; ++k) {
+  for (int k = 1; k <= steps; ++k) {
     const double t = static_cast<double>(k) / steps;
     const PolarState state{a.psi + t * (b.psi - a.psi), a.rho + t * (b.rho - a.rho)};
-    if (!Joints(state, &joints)) return false;
-    const Eigen::Vector3d point = Point(state);
-    if (scene_.PointInCollision(point.head<2>())) return false;
-    if (!samples->empty() && (joints - samples->back().joints).cwiseAbs().maxCoeff() > options_.max_joint_step) {
-      return false;
+    Eigen::Vector3d point;
+    if (k == steps) {
+      joints = joints_b;
+      point = Point(b);
+    } else {
+      if (!Joints(state, &joints)) return false;
+      point = Point(state);
+      if (scene_.PointInCollision(point.head<2>())) return false;
     }
-    samples->push_back({joints, point});
+    if ((joints - (*samples)[k - 1].joints).cwiseAbs().maxCoeff() > options_.max_joint_step) return false;
+    (*samples)[k] = {joints, point};
   }
   return true;
 }

@@ -65,16 +65,24 @@ class TaskPlaneModel {
   double rho_max() const { return rho_max_; }
   double psi_min() const { return psi_min_; }
   double psi_max() const { return psi_max_; }
+  // The area of the state box [ψ_min, ψ_max] × [ρ_min, ρ_max] in the metric of Distance, whose
+  // area element is ρ dρ dψ: (ψ_max − ψ_min)(ρ_max² − ρ_min²)/2 (sheets counted separately).
+  double Area() const;
 
   Eigen::Vector3d Point(const PolarState& state) const;
   // IK on the start branch with the representatives above; false if unreachable or out of limits.
   bool Joints(const PolarState& state, Vector6d* joints) const;
-  bool Valid(const PolarState& state) const;
+  // Joints succeed and the point is outside every obstacle; `joints` (if given) receives them.
+  bool Valid(const PolarState& state, Vector6d* joints = nullptr) const;
   bool refines() const { return refine_; }
   double Distance(const PolarState& a, const PolarState& b) const;
   // The samples a … b (both included) at the check resolution; false at the first check that fails
   // (samples then holds what was computed so far).
   bool SampleMotion(const PolarState& a, const PolarState& b, std::vector<MotionSample>* samples) const;
+  // The same with the joints of both ends known (Joints(a), Joints(b) of two valid states): the
+  // planner's motions join tree states, whose joints it keeps, so only the interior is solved.
+  bool SampleMotion(const PolarState& a, const Vector6d& joints_a, const PolarState& b, const Vector6d& joints_b,
+                    std::vector<MotionSample>* samples) const;
 
  private:
   // max(‖position error‖, max |rotation error|) of `joints` against the state's target pose.
