@@ -182,7 +182,6 @@ class SampledObjective : public ob::OptimizationObjective {
   ObjectiveSpec spec_;
   MotionCache* motions_;
   const JointHeuristic* heuristic_;
-  mutable std::vector<MotionSample> samples_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
