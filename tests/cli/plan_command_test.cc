@@ -184,6 +184,25 @@ TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
   }
 }
 
+TEST_F(PlanCommandTest, GeneratedScenesAreDrawnOnThePlaneAndBadOnesRefused) {
+  const std::string generated = "scene: {name: random-7, generate: {seed: 7, boxes: 2, discs: 3}}";
+  const std::string config = Edit(Config(), "scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}",
+                                  generated);
+  const std::string out = (dir_ / "generated").string();
+  const Outcome outcome = RunWsd("run " + WriteConfig(config) + " --out " + out);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  std::ifstream file(out + "/summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(file);
+  ASSERT_EQ(summary["scene"]["obstacles"].size(), 5u);
+  EXPECT_EQ(summary["scene"]["obstacles"][0]["type"], "box");
+  EXPECT_EQ(summary["scene"]["obstacles"][4]["type"], "disc");
+  for (const Row& row : ReadRows(out + "/rows.csv")) EXPECT_EQ(row.at("scene"), "random-7");
+  ExpectBadInput(Edit(config, "seed: 7", "seed: -7"), {"scene.generate.seed", "-7", "non-negative"});
+  ExpectBadInput(Edit(config, "boxes: 2", "boxes: 2, cubes: 1"), {"scene.generate.cubes"});
+  ExpectBadInput(Edit(config, "discs: 3}", "discs: 400, min_size: 0.6, max_size: 0.6, max_attempts: 2}"),
+                 {"scene.generate", "free and connected"});
+}
+
 TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   // 2e6 iterations need ~4 GB by the estimate: refused by default, admitted with limits.memory_gb
   // (and then stopped by the time budget long before the iteration count).
