@@ -6,11 +6,7 @@
 // kept findings (tests/fuzz/fuzz_regression_test.cc). Header-only.
 #pragma once
 
-#include <unistd.h>
-
 #include <exception>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include "wsd/core/config_node.h"
@@ -18,6 +14,7 @@
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/harness/run_engine.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/kinematics/urdf_robot.h"
 #include "wsd/planning/scene.h"
 
 namespace wsd::fuzz {
@@ -70,20 +67,18 @@ inline std::string CheckMixtureJson(const std::string& text) {
 }
 
 // An experiment config of any kind, through its runner's whole validation but not run
-// (ValidateExperimentFile: no folder is made). The text is written to
-// <temp>/wsd_fuzz_<pid>/experiments/fuzz/experiment.yaml beside a copy of `configs_dir`, so robot
-// files named relative to the config resolve as they do in the repository.
-inline std::string CheckExperimentConfig(const std::string& text, const std::string& configs_dir) {
-  static const std::filesystem::path path = [&] {
-    const std::filesystem::path root =
-        std::filesystem::temp_directory_path() / ("wsd_fuzz_" + std::to_string(getpid()));
-    std::filesystem::create_directories(root / "experiments" / "fuzz");
-    std::filesystem::remove_all(root / "configs");
-    std::filesystem::copy(configs_dir, root / "configs", std::filesystem::copy_options::recursive);
-    return root / "experiments" / "fuzz" / "experiment.yaml";
-  }();
-  std::ofstream(path, std::ios::binary | std::ios::trunc) << text;
-  return Check([&] { ValidateExperimentFile(path.string()); });
+// (ValidateExperiment: no folder is made, nothing is written), as if it were a file beside
+// experiments/dexterity_paths/plan.yaml of the source tree `experiments_dir`: robot files named
+// relative to the config (../../configs/robots/...) and a dexterity-paths experiment's plan.yaml
+// resolve as they do in the repository.
+inline std::string CheckExperimentConfig(const std::string& text, const std::string& experiments_dir) {
+  const std::string path = experiments_dir + "/dexterity_paths/fuzz-input.yaml";
+  return Check([&] { ValidateExperiment(ConfigNode::Parse(text, path), path); });
+}
+
+// A URDF file (kinematics/urdf_robot.h) with its default base and tip.
+inline std::string CheckUrdf(const std::string& text) {
+  return Check([&] { UrdfFromText(text, "robot.urdf"); });
 }
 
 }  // namespace wsd::fuzz

@@ -15,13 +15,15 @@ std::string CheckInput(const std::string& text) {
 #if WSD_FUZZ_READER == 1
   return wsd::fuzz::CheckRobotFile(text);
 #elif WSD_FUZZ_READER == 2
-  return wsd::fuzz::CheckExperimentConfig(text, WSD_SOURCE_DIR "/configs");
+  return wsd::fuzz::CheckExperimentConfig(text, WSD_SOURCE_DIR "/experiments");
 #elif WSD_FUZZ_READER == 3
   return wsd::fuzz::CheckScene(text);
 #elif WSD_FUZZ_READER == 4
   return wsd::fuzz::CheckMixtureJson(text);
+#elif WSD_FUZZ_READER == 5
+  return wsd::fuzz::CheckUrdf(text);
 #else
-#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene) or 4 (mixture JSON)"
+#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON) or 5 (URDF)"
 #endif
 }
 

@@ -1,24 +1,17 @@
 #!/usr/bin/env bash
-# Short libFuzzer runs of every reader of fuzz/ (docs/limits.md, "Fuzzing"): a clang build with
-# ASan + UBSan in ${WSD_FUZZ_BUILD_DIR:-build-fuzz} (no tests, no benchmarks), then each target
+# Short libFuzzer runs of every reader of fuzz/ (docs/limits.md, "Fuzzing"): the clang ASan + UBSan
+# build of scripts/asan-configure.sh (shared with scripts/sanitize.sh), then each target
 # from its seed corpus fuzz/corpus/<target>/ (read only; new inputs go to <build>/corpus/<target>/)
 # for ${WSD_FUZZ_SECONDS:-40} seconds, or for exactly ${WSD_FUZZ_RUNS} inputs when that is set.
 # A crash, sanitizer report, hang or oracle failure fails the script (exit 1) and leaves the input
 # in <build>/findings/<target>/: fix the reader and commit the input to fuzz/regressions/<target>/
-# (ctest replays it). Usage: scripts/fuzz.sh [TARGET...]  (robot_file experiment_config scene mixture_json)
+# (ctest replays it). Usage: scripts/fuzz.sh [TARGET...]  (robot_file urdf experiment_config scene mixture_json)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
-build_dir=${WSD_FUZZ_BUILD_DIR:-build-fuzz}
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(robot_file experiment_config scene mixture_json)
-export CCACHE_BASEDIR="$PWD"
-export CCACHE_NOHASHDIR=1
-if [ ! -f "$build_dir/build.ninja" ]; then
-  CXX=clang++ cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DWSD_BUILD_FUZZ=ON \
-    -DWSD_BUILD_TESTS=OFF -DWSD_BUILD_BENCH=OFF >/dev/null
-else
-  cmake "$build_dir" >/dev/null
-fi
+[ ${#targets[@]} -gt 0 ] || targets=(robot_file urdf experiment_config scene mixture_json)
+source scripts/asan-configure.sh
+build_dir=$asan_build_dir
 cmake --build "$build_dir" --target "${targets[@]/#/wsd_fuzz_}" -- -j"$(nproc)"
 
 if [ -n "${WSD_FUZZ_RUNS:-}" ]; then budget=(-runs="$WSD_FUZZ_RUNS"); else budget=(-max_total_time="${WSD_FUZZ_SECONDS:-40}"); fi

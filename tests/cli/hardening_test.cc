@@ -155,4 +155,32 @@ TEST_F(HardeningTest, IntegersWithJunkAreRejected) {
   ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --samples \" 5\"", {"--samples"});
 }
 
+TEST_F(HardeningTest, PlanarPresetsOutOfRangeStateTheRange) {
+  ExpectBadInput("moments --robot planar-99999999999 --order 2", {"--robot", "planar-99999999999", "1 ... 64"});
+  ExpectBadInput("moments --robot planar-65 --order 2", {"--robot", "planar-65", "1 ... 64"});
+}
+
+TEST_F(HardeningTest, EndlessFilesAndFoldersAreRefusedBeforeParsing) {
+  // Read up to the size bound only (robot_cli_test: a 1.3 MB robot file).
+  ExpectBadInput("moments --robot /dev/zero --order 2", {"/dev/zero", "256 KiB"});
+  std::filesystem::create_directories(dir_ / "folder.yaml");
+  ExpectBadInput("moments --robot " + (dir_ / "folder.yaml").string() + " --order 2", {"folder.yaml", "is a folder"});
+}
+
+TEST_F(HardeningTest, NegativeDensitySeedsAreNotWrapped) {
+  ExpectRunRefused("kind: density\nrobots: [planar-2]\nreference_samples: 1000\nseed: -1\ngaussian: true\n",
+                   {"seed", "-1", "non-negative"});
+  ExpectRunRefused(PlanConfig("{method: gaussian, seed: -1}", "{iterations: 100}", "trajectory: {simulate: false}\n"),
+                   {"density.seed", "-1", "non-negative"});
+}
+
+TEST_F(HardeningTest, ScalarOrdersRepeatedSeedsAndAnOverflowingLogEveryAreErrors) {
+  ExpectRunRefused("kind: moments\nrobots: [planar-2]\norders: 4\nbackends: [exact]\n", {"orders", "4", "[4]"});
+  std::string twice = PlanConfig("{method: gaussian}", "{iterations: 100}", "trajectory: {simulate: false}\n");
+  twice.replace(twice.find("seeds: [1]"), 10, "seeds: [1, 2, 1]");
+  ExpectRunRefused(twice, {"seeds[2]", "1", "already"});
+  ExpectRunRefused(PlanConfig("{method: gaussian}", "{iterations: 100}", "trajectory: {log_every: 4294967297}\n"),
+                   {"trajectory.log_every", "4294967297", "out of range"});
+}
+
 }  // namespace

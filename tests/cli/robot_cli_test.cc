@@ -55,10 +55,10 @@ TEST_F(RobotCliTest, GuardsRejectDegenerateAndAbsurdRobots) {
   for (int i = 0; i < 1000; ++i) text += "  - {d: 0.1}\n";
   const std::string many = Write("many.yaml", text);
   ExpectBadInput("moments --robot " + many + " --order 2", {many, "joints = 1000 joints", "at most 64"});
-  // A file of 10^5 joints is refused earlier, by the bound on a document's size.
+  // A file of 10^5 joints (1.3 MB) is refused earlier, from its size, before yaml-cpp spends seconds on it.
   for (int i = 1000; i < 100000; ++i) text += "  - {d: 0.1}\n";
   const std::string huge_file = Write("many_more.yaml", text);
-  ExpectBadInput("moments --robot " + huge_file + " --order 2", {huge_file, "more than 100000 nodes"});
+  ExpectBadInput("moments --robot " + huge_file + " --order 2", {huge_file, "at most 256 KiB"});
 }
 
 }  // namespace

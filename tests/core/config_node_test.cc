@@ -96,6 +96,20 @@ TEST(ConfigNode, AnAliasBombIsRefusedQuickly) {
   EXPECT_EQ(fine.ToJson()["b"], nlohmann::json({1, 2}));
 }
 
+TEST(ConfigNode, DeepNestingIsNamedAsSuch) {
+  const std::string deep = std::string(5000, '[') + std::string(5000, ']');
+  EXPECT_NE(ProblemOf([&] { ConfigNode::Parse(deep, "deep.yaml"); }).find("nested too deeply"), std::string::npos);
+  const std::string shallow = std::string(50, '[') + std::string(50, ']');
+  EXPECT_TRUE(ConfigNode::Parse(shallow, "shallow.yaml").IsSequence());
+}
+
+TEST(ConfigNode, ATopLevelCommaIsASyntaxErrorNotAnEndlessStreamOfDocuments) {
+  // yaml-cpp's LoadAll never returns on these (fuzz/regressions/robot_file/).
+  EXPECT_NE(ProblemOf([] { ConfigNode::Parse(",", "comma.yaml"); }).find("','"), std::string::npos);
+  EXPECT_NE(ProblemOf([] { ConfigNode::Parse(", \n", "comma.yaml"); }).find("','"), std::string::npos);
+  EXPECT_TRUE(ConfigNode::Parse("", "empty.yaml").IsNull());
+}
+
 TEST(ConfigNode, DuplicateKeysAndSecondDocumentsAreErrors) {
   EXPECT_NE(ProblemOf([] { ConfigNode::Parse("seed: 1\nseed: 2\n", "d.yaml"); }).find("duplicate key 'seed'"),
             std::string::npos);

@@ -49,9 +49,10 @@ void ReplayAll(const std::string& target, const std::function<std::string(const 
 TEST(FuzzRegression, RobotFile) { ReplayAll("robot_file", CheckRobotFile); }
 TEST(FuzzRegression, Scene) { ReplayAll("scene", CheckScene); }
 TEST(FuzzRegression, MixtureJson) { ReplayAll("mixture_json", CheckMixtureJson); }
+TEST(FuzzRegression, Urdf) { ReplayAll("urdf", CheckUrdf); }
 TEST(FuzzRegression, ExperimentConfig) {
-  const std::string configs = (std::filesystem::path(WSD_SOURCE_DIR) / "configs").string();
-  ReplayAll("experiment_config", [&](const std::string& text) { return CheckExperimentConfig(text, configs); });
+  const std::string experiments = (std::filesystem::path(WSD_SOURCE_DIR) / "experiments").string();
+  ReplayAll("experiment_config", [&](const std::string& text) { return CheckExperimentConfig(text, experiments); });
 }
 
 // The oracle itself: a multi-line, a control character and an overlong message all fail it.

@@ -1,11 +1,14 @@
 #include "wsd/core/config_node.h"
 
+#include <yaml-cpp/depthguard.h>
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -20,6 +23,11 @@ struct ConfigNode::Impl {
 };
 
 namespace {
+// The largest config file LoadFile reads (docs/limits.md): the largest config of the repository
+// is under 3 KiB, a 64-joint robot about 4 KiB, a sweep listing 1000 values per axis about 20 KiB;
+// yaml-cpp needs about 0.5 s for 256 KiB of flow maps, and seconds for a megabyte.
+constexpr size_t kMaxConfigBytes = 256 * 1024;
+
 std::string Join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 bool IsPlainInteger(const std::string& text) {
@@ -88,25 +96,71 @@ ConfigNode::ConfigNode(std::shared_ptr<const Impl> impl, std::string source, std
     : impl_(std::move(impl)), source_(std::move(source)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
-  std::ifstream in(path);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(path, "", "", "is a folder, not a file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "", "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return Parse(text.str(), path);
+  // Read at most one byte past the limit, so /dev/zero or a huge file cannot fill the memory.
+  std::string text(kMaxConfigBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxConfigBytes) {
+    throw InputError(path, "", "", "a config file may hold at most " + std::to_string(kMaxConfigBytes / 1024) +
+                                       " KiB (yaml-cpp would take seconds to parse more)");
+  }
+  return Parse(text, path);
 }
 
-ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text);
-  } catch (const YAML::Exception& error) {
-    throw InputError(source, "line " + std::to_string(error.mark.line + 1), "", "YAML syntax error: " + error.msg);
-  }
-  if (documents.size() > 1) {
+namespace {
+
+// Sees a stream's documents go by without building them; remembers where the last one started.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  void OnDocumentStart(const YAML::Mark& mark) override { last = mark; }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+  YAML::Mark last = YAML::Mark::null_mark();
+};
+
+// The one document of `text` (an undefined node when there is none). Not YAML::LoadAll: on a ','
+// at the top level yaml-cpp 0.7 hands out the same empty document for ever without consuming the
+// token, and LoadAll collects them until the memory is gone; the parser is asked for two at most.
+YAML::Node OnlyDocument(const std::string& text, const std::string& source) {
+  std::istringstream stream(text);
+  YAML::Parser parser(stream);
+  DocumentStarts starts;
+  if (!parser.HandleNextDocument(starts)) return YAML::Node();
+  const YAML::Mark first = starts.last;
+  if (parser.HandleNextDocument(starts)) {
+    if (starts.last.pos == first.pos) {
+      throw InputError(source, "line " + std::to_string(first.line + 1), "",
+                       "YAML syntax error: a ',' outside any [list] or {map}");
+    }
     throw InputError(source, "document 2", "",
                      "a second YAML document (after '---') is not allowed: one document per file");
   }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents[0];
+  return YAML::Load(text);
+}
+
+}  // namespace
+
+ConfigNode ConfigNode::Parse(const std::string& text, const std::string& source) {
+  const YAML::Node root = [&] {
+    try {
+      return OnlyDocument(text, source);
+    } catch (const YAML::DeepRecursion& error) {  // yaml-cpp's own message is "bad file"
+      throw InputError(source, "line " + std::to_string(error.mark.line + 1), "",
+                       "YAML nested too deeply (yaml-cpp stops at depth " + std::to_string(error.depth()) + ")");
+    } catch (const YAML::Exception& error) {
+      throw InputError(source, "line " + std::to_string(error.mark.line + 1), "", "YAML syntax error: " + error.msg);
+    }
+  }();
   // The one conversion to values: it also rejects alias bombs and duplicate keys up front.
   auto impl = std::make_shared<Impl>(Impl{root, JsonConverter(source).Convert(root, "")});
   return ConfigNode(std::move(impl), source, "");

@@ -89,6 +89,8 @@ class DensityPlan : public RunPlan {
     reference_samples_ = config["reference_samples"].AsInt();
     if (reference_samples_ < 1000 || reference_samples_ > kMaxHeldSamples)
       config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
+    for (const char* key : {"seed", "reference_seed"})
+      if (config.Get(key, 0LL) < 0) config[key].Fail("must be non-negative");
     const std::uint64_t seed = static_cast<std::uint64_t>(config.Get("seed", 1LL));
     reference_seed_ = static_cast<std::uint64_t>(config.Get("reference_seed", 987654321LL));
     if (reference_seed_ == seed) config["reference_seed"].Fail("must differ from seed");

@@ -96,8 +96,9 @@ class MomentsPlan : public RunPlan {
     const ConfigNode robots_node = config["robots"];
     if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
     for (size_t i = 0; i < robots_node.size(); ++i) robots_.push_back(ParseRobot(robots_node[i]));
+    if (!config["orders"].IsSequence() || config["orders"].size() == 0)
+      config["orders"].Fail("orders must be a non-empty list (write [4] for one order)");
     const std::vector<int> orders = ParseOrders(config["orders"]);
-    if (orders.empty()) config["orders"].Fail("orders must be a non-empty list");
     repetitions_ = config.Get("repetitions", 1);
     if (repetitions_ < 1) config["repetitions"].Fail("must be at least 1");
     const long long seed = config.Get("seed", 1);

@@ -600,6 +600,10 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     for (size_t i = 0; i < seeds.size(); ++i) {
       const long long seed = seeds[i].AsInt();
       if (seed < 0) seeds[i].Fail("seeds must be non-negative");
+      // A seed given twice would run twice and write the same files twice.
+      if (std::find(experiment.seeds.begin(), experiment.seeds.end(), static_cast<std::uint64_t>(seed)) !=
+          experiment.seeds.end())
+        seeds[i].Fail("this seed is already in the list (each seed once)");
       experiment.seeds.push_back(static_cast<std::uint64_t>(seed));
     }
   }
@@ -609,7 +613,7 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   experiment.leader.rate_hz = trajectory.Get("rate_hz", 500.0);
   experiment.leader.lag_s = trajectory.Get("lag_s", 0.02);
   experiment.leader.max_time_s = trajectory.Get("max_time_s", 300.0);
-  experiment.leader.log_every = static_cast<int>(trajectory.Get("log_every", 10LL));
+  if (trajectory.Has("log_every")) experiment.leader.log_every = trajectory["log_every"].AsInt32();
   if (!(experiment.leader.rate_hz > 0.0)) trajectory["rate_hz"].Fail("must be positive");
   if (!(experiment.leader.lag_s > 0.0)) trajectory["lag_s"].Fail("must be positive");
   if (!(experiment.leader.max_time_s > 0.0)) trajectory["max_time_s"].Fail("must be positive");

@@ -170,8 +170,9 @@ std::string HashText(const std::string& text) {
   return hex;
 }
 
-long long ValidateExperimentFile(const std::string& path) {
-  const ConfigNode config = ConfigNode::LoadFile(path);
+long long ValidateExperimentFile(const std::string& path) { return ValidateExperiment(ConfigNode::LoadFile(path), path); }
+
+long long ValidateExperiment(const ConfigNode& config, const std::string& path) {
   const ExperimentKind& kind = FindExperimentKind(config);
   if (!kind.make_plan) {
     try {

@@ -24,6 +24,8 @@
 
 namespace wsd {
 
+class ConfigNode;
+
 struct RunOptions {
   static constexpr long long kDefaultMaxRuns = 100000;
 
@@ -50,6 +52,8 @@ int RunExperimentFile(const RunOptions& options);
 // Plans and validates the whole run list of `path` (every sweep point) and writes nothing; an
 // InputError on bad input. Returns the number of runs.
 long long ValidateExperimentFile(const std::string& path);
+// The same for a config already parsed, as if read from `path` (robot files resolve beside it).
+long long ValidateExperiment(const ConfigNode& config, const std::string& path);
 
 // FNV-1a 64-bit hash of `text`, as 16 hex digits.
 std::string HashText(const std::string& text);

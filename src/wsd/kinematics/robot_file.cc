@@ -132,7 +132,9 @@ bool MakePreset(const std::string& name, Chain* chain) {
   }
   if (name.rfind("planar-", 0) == 0) {
     const std::string count_text = name.substr(7);
-    if (count_text.empty() || count_text.find_first_not_of("0123456789") != std::string::npos) return false;
+    // At most two digits: planar-99999999999 is no preset (and no int).
+    if (count_text.empty() || count_text.size() > 2 || count_text.find_first_not_of("0123456789") != std::string::npos)
+      return false;
     const int links = std::stoi(count_text);
     if (links < 1 || links > 64) return false;
     *chain = Chain::Planar(name, std::vector<Joint>(links, PlanarJoint(1.0 / links)));
@@ -148,7 +150,7 @@ Chain ResolveRobot(const std::string& name_or_path, const std::string& flag) {
   if (MakePreset(name_or_path, &chain)) return chain;
   if (std::ifstream(name_or_path).good()) return LoadRobotFile(name_or_path);
   throw InputError("command line", flag, name_or_path,
-                   "neither a preset (ur10e, planar-N) nor a readable robot file");
+                   "neither a preset (ur10e, planar-N for N = 1 ... 64) nor a readable robot file");
 }
 
 Chain ResolveConfigRobot(const ConfigNode& node) {
@@ -158,7 +160,7 @@ Chain ResolveConfigRobot(const ConfigNode& node) {
   const std::filesystem::path relative = std::filesystem::path(node.source()).parent_path() / name;
   if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
   if (std::filesystem::exists(name)) return LoadRobotFile(name);
-  node.Fail("neither a preset (ur10e, planar-N) nor a robot file");
+  node.Fail("neither a preset (ur10e, planar-N for N = 1 ... 64) nor a robot file");
 }
 
 Eigen::VectorXd Ur10eStartJoints() {

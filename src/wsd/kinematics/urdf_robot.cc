@@ -34,18 +34,14 @@ std::string OneLine(std::string text) {
   return text;
 }
 
-urdf::ModelInterfaceSharedPtr Parse(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "", "", "cannot read the URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
+urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& path) {
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CaptureErrors capture;
   console_bridge::useOutputHandler(&capture);
   urdf::ModelInterfaceSharedPtr model;
   try {
-    model = urdf::parseURDF(text.str());
+    model = urdf::parseURDF(text);
   } catch (const std::exception& error) {
     capture.first_error = error.what();
   }
@@ -158,7 +154,15 @@ std::string OnlyLeaf(const std::string& path, const urdf::ModelInterface& model)
 }  // namespace
 
 Chain LoadUrdfFile(const std::string& path, const UrdfOptions& options) {
-  const urdf::ModelInterfaceSharedPtr model = Parse(path);
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "", "cannot read the URDF file");
+  std::stringstream text;
+  text << in.rdbuf();
+  return UrdfFromText(text.str(), path, options);
+}
+
+Chain UrdfFromText(const std::string& text, const std::string& path, const UrdfOptions& options) {
+  const urdf::ModelInterfaceSharedPtr model = Parse(text, path);
   const std::string base_name = options.base.empty() ? model->getRoot()->name : options.base;
   const std::string tip_name = options.tip.empty() ? OnlyLeaf(path, *model) : options.tip;
   if (!model->getLink(base_name)) throw InputError(path, "base", base_name, "no such link in the URDF");

@@ -33,6 +33,8 @@ struct UrdfOptions {
 
 // Reads `path` (a URDF file).
 Chain LoadUrdfFile(const std::string& path, const UrdfOptions& options = UrdfOptions());
+// The URDF `text`, as if read from `path` (named in errors).
+Chain UrdfFromText(const std::string& text, const std::string& path, const UrdfOptions& options = UrdfOptions());
 
 // A robot YAML naming a URDF (the path relative to the YAML's folder, then the working directory):
 //   name: panda              # optional
