@@ -15,7 +15,14 @@ build_dir=$asan_build_dir
 cmake --build "$build_dir" --target "${targets[@]/#/wsd_fuzz_}" -- -j"$(nproc)"
 
 if [ -n "${WSD_FUZZ_RUNS:-}" ]; then budget=(-runs="$WSD_FUZZ_RUNS"); else budget=(-max_total_time="${WSD_FUZZ_SECONDS:-40}"); fi
-export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}
+# malloc_context_size=0: no allocation stack is recorded per malloc (a profile of the robot-file
+# target spent 29 % in ASan's stack depot, which grew to 1 GB over 3000 inputs: yaml-cpp's
+# recursion gives every allocation a new stack); a report still shows the faulting access's stack,
+# and a finding is replayed with the default options to see where its memory came from.
+# quarantine_size_mb=16: freed memory is held back 16 MB deep instead of 256 MB, far more than one
+# input of at most 4 KB allocates, so a use after free within an input is still caught, without
+# touching fresh pages for every allocation. Together: 33-100 -> about 1000 inputs/s.
+export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1:malloc_context_size=0:quarantine_size_mb=16}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
 status=0
 for target in "${targets[@]}"; do

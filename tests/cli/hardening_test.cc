@@ -170,8 +170,9 @@ TEST_F(HardeningTest, EndlessFilesAndFoldersAreRefusedBeforeParsing) {
 TEST_F(HardeningTest, NegativeDensitySeedsAreNotWrapped) {
   ExpectRunRefused("kind: density\nrobots: [planar-2]\nreference_samples: 1000\nseed: -1\ngaussian: true\n",
                    {"seed", "-1", "non-negative"});
-  ExpectRunRefused(PlanConfig("{method: gaussian, seed: -1}", "{iterations: 100}", "trajectory: {simulate: false}\n"),
-                   {"density.seed", "-1", "non-negative"});
+  ExpectRunRefused(PlanConfig("{method: em, components: 2, samples: 1000, seed: -1}", "{iterations: 100}",
+                              "trajectory: {simulate: false}\n"),
+                   {"density.seed", "-1"});
 }
 
 TEST_F(HardeningTest, ScalarOrdersRepeatedSeedsAndAnOverflowingLogEveryAreErrors) {

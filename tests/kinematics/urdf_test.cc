@@ -168,6 +168,9 @@ TEST(UrdfTest, BadFilesAreOneLineErrors) {
   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><limit lower="1" upper="1" effort="1" velocity="1"/></joint>)"),
                 {"joint[j1].limit", "lower 1 upper 1"});
   ExpectBadUrdf("malformed.urdf", "<robot name=\"arm\"><link name=\"a\"></robot", {"not a valid URDF"});
+  // A truncated UTF-8 sequence at the end made TinyXML read past the text (fuzz/regressions/urdf/).
+  ExpectBadUrdf("truncated_utf8.urdf", "<robot name=\"arm\"><link name=\"a\xcd", {"byte 31", "UTF-8"});
+  ExpectBadUrdf("nul.urdf", std::string("<robot name=\"arm\">\0</robot>", 27), {"byte 18", "NUL"});
   ExpectBadUrdf("floating.urdf", Urdf(std::string(kTwoLinks) + R"(
   <joint name="free" type="floating"><parent link="a"/><child link="b"/></joint>)"),
                 {"joint[free].type", "floating"});

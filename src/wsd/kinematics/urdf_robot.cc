@@ -34,7 +34,27 @@ std::string OneLine(std::string text) {
   return text;
 }
 
+// The offset of the first byte of `text` that is NUL or does not start a complete UTF-8 sequence,
+// or npos. TinyXML 2.6 (under urdfdom) steps over a character by the length its first byte
+// announces without looking for the end of the text, so a truncated sequence at the end makes it
+// read past the buffer (a fuzz finding, fuzz/regressions/urdf/).
+size_t FirstBadByte(const std::string& text) {
+  for (size_t i = 0; i < text.size();) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    const size_t length = c == 0 ? 0 : c < 0x80 ? 1 : c < 0xC2 ? 0 : c < 0xE0 ? 2 : c < 0xF0 ? 3 : c < 0xF5 ? 4 : 0;
+    if (length == 0 || i + length > text.size()) return i;
+    for (size_t k = 1; k < length; ++k)
+      if ((static_cast<unsigned char>(text[i + k]) & 0xC0) != 0x80) return i;
+    i += length;
+  }
+  return std::string::npos;
+}
+
 urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& path) {
+  const size_t bad = FirstBadByte(text);
+  if (bad != std::string::npos) {
+    throw InputError(path, "byte " + std::to_string(bad), "", "not a valid URDF: a URDF is UTF-8 text without NUL bytes");
+  }
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CaptureErrors capture;
