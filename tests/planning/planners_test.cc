@@ -149,7 +149,9 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
       joint = next;
     }
     EXPECT_LT((joint - chain.Position(q).head<2>()).norm(), 1e-12);
-    if (k > 0) EXPECT_LE((q - result.dense[k - 1].joints).cwiseAbs().maxCoeff(), 0.01 + 1e-12);
+    if (k > 0) {
+      EXPECT_LE((q - result.dense[k - 1].joints).cwiseAbs().maxCoeff(), 0.01 + 1e-12);
+    }
   }
 }
 
