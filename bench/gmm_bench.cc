@@ -25,7 +25,14 @@ void BM_AgmHomFit(benchmark::State& state) {
   spec.depth = static_cast<int>(state.range(1));
   for (auto _ : state) benchmark::DoNotOptimize(BuildWorkspaceDensity(chain, spec).seconds);
 }
-BENCHMARK(BM_AgmHomFit)->Args({4, 1})->Args({4, 2})->Args({4, 3})->Args({6, 2})->Args({6, 3})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_AgmHomFit)
+    ->Args({4, 1})
+    ->Args({4, 2})
+    ->Args({4, 3})
+    ->Args({6, 2})
+    ->Args({6, 3})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 void BM_Em36(benchmark::State& state) {
   const Eigen::MatrixXd samples = SampleWorkspace(ResolveRobot("ur10e"), 200000, 1);

@@ -29,9 +29,14 @@ void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std:
   state.SetItemsProcessed(state.iterations() * samples);
 }
 BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_pseudo, std::string("ur10e"), std::string("pseudo"))
-    ->Args({4, 4000000})->Args({8, 1000000})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({4, 4000000})
+    ->Args({8, 1000000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_sobol, std::string("ur10e"), std::string("sobol"))
-    ->Args({4, 4000000})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({4, 4000000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace wsd

@@ -83,10 +83,7 @@ void BM_PassRrtStar(benchmark::State& state) {
     state.counters["cost"] = result.cost;
   }
 }
-BENCHMARK(BM_PassRrtStar)
-    ->ArgsProduct({{0, 1}, {5000, 10000, 40000}})
-    ->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+BENCHMARK(BM_PassRrtStar)->ArgsProduct({{0, 1}, {5000, 10000, 40000}})->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 }  // namespace wsd

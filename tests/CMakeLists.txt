@@ -47,6 +47,8 @@ add_test(NAME planner_arena.ompl_log
 set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT 300)
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
+# Every C++ file matches the committed .clang-format (scripts/format.sh rewrites them).
+add_test(NAME structure.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 # The Python module's tests (pytest), against the `wsd` command and independent computations.
 if(TARGET wsd_python)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

@@ -101,7 +101,8 @@ void BM_ExactMoments(benchmark::State& state, const std::string& name) {
   const wsd::Chain chain = wsd::LoadUrdfFile(robot.file, options);
   const int order = static_cast<int>(state.range(0));
   for (auto _ : state) {
-    benchmark::DoNotOptimize(wsd::ChainMoments(chain, order, wsd::UniformCharacteristics(chain, order)).values().data());
+    benchmark::DoNotOptimize(
+        wsd::ChainMoments(chain, order, wsd::UniformCharacteristics(chain, order)).values().data());
   }
 }
 

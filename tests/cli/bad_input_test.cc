@@ -136,7 +136,8 @@ backends: [cut-joint:4, exact]
 
 TEST_F(CliTest, RunFindsRobotFilesBesideTheConfig) {
   Write("arm.yaml", kGoodRobot);  // the test runs in another folder: only the config's folder has it
-  const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [arm.yaml]\norders: [1]\nbackends: [exact]\n");
+  const std::string config =
+      Write("experiment.yaml", "kind: moments\nrobots: [arm.yaml]\norders: [1]\nbackends: [exact]\n");
   const std::string out = (dir_ / "out").string();
   const Outcome outcome = RunWsd("run " + config + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
@@ -150,7 +151,8 @@ TEST_F(CliTest, RunFindsRobotFilesBesideTheConfig) {
 }
 
 TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
-  const std::string config = Write("experiment.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\nbackends: [exact, cut-magic]\n");
+  const std::string config =
+      Write("experiment.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\nbackends: [exact, cut-magic]\n");
   const std::string out = (dir_ / "out").string();
   ExpectBadInput("run " + config + " --out " + out, {config, "backends[1]", "cut-magic", "exact"});
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -158,24 +160,28 @@ TEST_F(CliTest, RunWithBadConfigLeavesNoFolder) {
 }
 
 TEST_F(CliTest, NumbersAreReadByOneStrictParser) {
-  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples 0x10", {"--samples", "0x10", "hexadecimal"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples 0x10",
+                 {"--samples", "0x10", "hexadecimal"});
   ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples ' 5'", {"--samples"});
   ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --samples '5 '", {"--samples"});
   ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed 99999999999999999999",
                  {"--seed", "out of range"});
   ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed -1", {"--seed", "-1", "from 0"});
-  ExpectBadInput("moments --robot planar-2 --order 2 --backend exact --samples 10", {"--samples", "not an option of exact"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend exact --samples 10",
+                 {"--samples", "not an option of exact"});
 }
 
 TEST_F(CliTest, RepeatedFlagsAreErrors) {
   ExpectBadInput("moments --robot planar-2 --order 2 --order 3", {"--order", "given twice"});
-  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed 1 --seed=2", {"--seed", "given twice"});
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend monte-carlo --seed 1 --seed=2",
+                 {"--seed", "given twice"});
 }
 
 TEST_F(CliTest, ValidYamlScalarsRunAndLandInMetaAsValues) {
-  const std::string config = Write("experiment.yaml",
-                                   "kind: moments\nname: scalars\ndescription: \"tab\\there, ü, \\\"quoted\\\"\"\n"
-                                   "robots: [planar-2]\norders: [02, +3]\nbackends: [exact]\nseed: +1\nrepetitions: 1.\n");
+  const std::string config =
+      Write("experiment.yaml",
+            "kind: moments\nname: scalars\ndescription: \"tab\\there, ü, \\\"quoted\\\"\"\n"
+            "robots: [planar-2]\norders: [02, +3]\nbackends: [exact]\nseed: +1\nrepetitions: 1.\n");
   const std::string out = (dir_ / "out").string();
   const Outcome outcome = RunWsd("run " + config + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
@@ -200,8 +206,11 @@ TEST_F(CliTest, BadYamlStructureIsRefusedBeforeAnyFolder) {
                  {"dup.yaml", "robots", "duplicate key"});
   ExpectBadInput("run " + Write("two.yaml", "kind: moments\n---\nkind: plan\n") + " --out " + out,
                  {"two.yaml", "second YAML document"});
-  ExpectBadInput("run " + Write("empty.yaml", "kind: moments\nrobots: [ur10e]\norders: [2]\n"
-                                              "backends: [{name: monte-carlo, samples: []}]\n") + " --out " + out,
+  ExpectBadInput("run " +
+                     Write("empty.yaml",
+                           "kind: moments\nrobots: [ur10e]\norders: [2]\n"
+                           "backends: [{name: monte-carlo, samples: []}]\n") +
+                     " --out " + out,
                  {"empty.yaml", "backends[0].samples", "empty list"});
   ExpectBadInput("run " + Write("key.yaml", "kind: moments\n\"bad\\nkey\": 1\n") + " --out " + out,
                  {"key.yaml", "bad\\nkey"});

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
 #include <algorithm>
 #include <array>
@@ -11,7 +12,6 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <sys/wait.h>
 #include <utility>
 #include <vector>
 
@@ -43,7 +43,8 @@ inline void ExpectOneLineError(const Outcome& outcome, const std::vector<std::st
   EXPECT_EQ(outcome.exit_code, 2) << outcome.output;
   EXPECT_EQ(std::count(outcome.output.begin(), outcome.output.end(), '\n'), 1) << outcome.output;
   for (const std::string& fragment : fragments) {
-    EXPECT_NE(outcome.output.find(fragment), std::string::npos) << "missing '" << fragment << "' in: " << outcome.output;
+    EXPECT_NE(outcome.output.find(fragment), std::string::npos)
+        << "missing '" << fragment << "' in: " << outcome.output;
   }
 }
 

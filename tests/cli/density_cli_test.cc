@@ -42,12 +42,13 @@ class DensityCliTest : public CliFixture {
 };
 
 TEST_F(DensityCliTest, UnknownFitterListsTheValidOnes) {
-  ExpectBadInput("--robot ur10e --fitter levmar",
-                 {"--fitter", "levmar", "unknown fitter", "ceres", "ceres:dogleg", "nlopt:LD_SLSQP", "nlopt:LN_BOBYQA"});
+  ExpectBadInput("--robot ur10e --fitter levmar", {"--fitter", "levmar", "unknown fitter", "ceres", "ceres:dogleg",
+                                                   "nlopt:LD_SLSQP", "nlopt:LN_BOBYQA"});
 }
 
 TEST_F(DensityCliTest, UnknownNloptAlgorithmListsTheValidOnes) {
-  ExpectBadInput("--robot ur10e --fitter nlopt:LD_NOPE", {"--fitter", "nlopt:LD_NOPE", "NLopt", "LD_SLSQP", "LN_BOBYQA"});
+  ExpectBadInput("--robot ur10e --fitter nlopt:LD_NOPE",
+                 {"--fitter", "nlopt:LD_NOPE", "NLopt", "LD_SLSQP", "LN_BOBYQA"});
 }
 
 TEST_F(DensityCliTest, BetaOutsideTheOpenUnitInterval) {
@@ -65,15 +66,17 @@ TEST_F(DensityCliTest, IntegerOutOfRangeIsNotWrappedAround) {
 
 TEST_F(DensityCliTest, FlatWorkspaceHasNoDensity) {
   // Every α = 0: the end effector stays on one plane, so the 3-D workspace is degenerate.
-  const std::string robot = Write("flat.yaml", "name: flat\nconvention: dh\njoints:\n"
-                                               "  - {d: 0.1, a: 0.5}\n  - {a: 0.4}\n");
+  const std::string robot = Write("flat.yaml",
+                                  "name: flat\nconvention: dh\njoints:\n"
+                                  "  - {d: 0.1, a: 0.5}\n  - {a: 0.4}\n");
   for (const char* method : {"agm-hom", "gaussian", "em"})
     ExpectBadInput("--robot " + robot + " --method " + method, {"--robot", "flat", "degenerate"});
 }
 
 TEST_F(DensityCliTest, RobotNameWithQuotesIsValidJson) {
-  const std::string robot = Write("arm.yaml", "name: 'my \"arm\"'\nconvention: dh\njoints:\n"
-                                              "  - {d: 0.1, a: 0.5, alpha: 90}\n  - {a: 0.4}\n");
+  const std::string robot = Write("arm.yaml",
+                                  "name: 'my \"arm\"'\nconvention: dh\njoints:\n"
+                                  "  - {d: 0.1, a: 0.5, alpha: 90}\n  - {a: 0.4}\n");
   const Outcome outcome = RunWsd("density --robot " + robot + " --method gaussian --out " + Out());
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   std::ifstream in(Out());

@@ -74,8 +74,9 @@ TEST_F(HardeningTest, MonteCarloSampleCountOverTheWorkAndMemoryLimits) {
   // 1e11 samples of ur10e to order 4: about 4e13 operations, and 0.85 GB of chunk sums.
   ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e11",
                  {"--samples", "100000000000", "operations", "limit", "--max-work"});
-  ExpectBadInput("moments --robot ur10e --order 4 --backend monte-carlo --samples 1e11 --max-work 1e15 --max-memory 100M",
-                 {"--samples", "100000000000", "memory", "854 MB", "--max-memory"});
+  ExpectBadInput(
+      "moments --robot ur10e --order 4 --backend monte-carlo --samples 1e11 --max-work 1e15 --max-memory 100M",
+      {"--samples", "100000000000", "memory", "854 MB", "--max-memory"});
 }
 
 TEST_F(HardeningTest, LimitFlagsAreCheckedAndRaiseTheLimits) {

@@ -46,11 +46,12 @@ class OutputSafetyTest : public CliFixture {
 
 TEST_F(OutputSafetyTest, FullDiskDuringASweepIsExit1NamingTheFileAndTheFolderIsIncomplete) {
   // 600 rows of ~300 bytes do not fit in a 64 KiB file-size limit: a write fails with EFBIG.
-  const std::string config = Write("big.yaml", "kind: moments\nname: full\nrobots: [planar-2]\norders: [2]\n"
-                                               "backends: [exact]\nrepetitions: 600\n");
+  const std::string config = Write("big.yaml",
+                                   "kind: moments\nname: full\nrobots: [planar-2]\norders: [2]\n"
+                                   "backends: [exact]\nrepetitions: 600\n");
   const std::string out = Out("full");
-  const Outcome outcome =
-      Shell("bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + std::string(WSD_BINARY) + " run " + config + " --out " + out + "'");
+  const Outcome outcome = Shell("bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + std::string(WSD_BINARY) + " run " +
+                                config + " --out " + out + "'");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_NE(outcome.output.find(out + "/rows.csv"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("incomplete"), std::string::npos) << outcome.output;
@@ -67,7 +68,8 @@ TEST_F(OutputSafetyTest, StdoutWriteErrorsAreDetected) {
       Shell(std::string(WSD_BINARY) + " moments --robot planar-2 --order 2 --backend exact", " 2>&1 >/dev/full");
   EXPECT_EQ(moments.exit_code, 1) << moments.output;
   EXPECT_NE(moments.output.find("stdout"), std::string::npos) << moments.output;
-  const Outcome list = Shell(std::string(WSD_BINARY) + " run " + Write("s.yaml", kSweep) + " --list", " 2>&1 >/dev/full");
+  const Outcome list =
+      Shell(std::string(WSD_BINARY) + " run " + Write("s.yaml", kSweep) + " --list", " 2>&1 >/dev/full");
   EXPECT_EQ(list.exit_code, 1) << list.output;
   EXPECT_NE(list.output.find("No space left"), std::string::npos) << list.output;
 }
@@ -128,8 +130,9 @@ TEST_F(OutputSafetyTest, SpecialFilesAreRefusedAndSymlinksWrittenThrough) {
 }
 
 TEST_F(OutputSafetyTest, AFailingConfigLeavesNoFolder) {
-  const std::string config = Write("bad.yaml", "kind: moments\nname: bad\nrobots: [planar-2]\norders: [2]\n"
-                                               "backends: [exact, cut-magic]\n");
+  const std::string config = Write("bad.yaml",
+                                   "kind: moments\nname: bad\nrobots: [planar-2]\norders: [2]\n"
+                                   "backends: [exact, cut-magic]\n");
   const Outcome outcome = Shell("cd " + dir_.string() + " && " + WSD_BINARY + " run " + config);
   EXPECT_EQ(outcome.exit_code, 2);
   EXPECT_FALSE(fs::exists(dir_ / "results"));

@@ -29,8 +29,10 @@ std::vector<Row> ReadRows(const std::string& path) {
     bool quoted = false;
     for (size_t i = 0; i < line.size(); ++i) {
       if (line[i] == '"') {
-        if (quoted && i + 1 < line.size() && line[i + 1] == '"') fields.back() += line[++i];
-        else quoted = !quoted;
+        if (quoted && i + 1 < line.size() && line[i + 1] == '"')
+          fields.back() += line[++i];
+        else
+          quoted = !quoted;
       } else if (line[i] == ',' && !quoted) {
         fields.emplace_back();
       } else {
@@ -59,9 +61,15 @@ std::string Config(const std::string& obstacles = "[{type: disc, center: [0.0, 0
                    const std::string& planners = "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
                    int iterations = 300) {
   return "kind: plan\nrobot: ur10e\ndensity: {method: uniform}\n"
-         "task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], goal: " + goal + "}\n"
-         "scene: {obstacles: " + obstacles + "}\nplanners: " + planners + "\n"
-         "rrtstar: {iterations: " + std::to_string(iterations) + ", range: 0.1, goal_bias: 0.05}\nseeds: [1]\n"
+         "task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], goal: " +
+         goal +
+         "}\n"
+         "scene: {obstacles: " +
+         obstacles + "}\nplanners: " + planners +
+         "\n"
+         "rrtstar: {iterations: " +
+         std::to_string(iterations) +
+         ", range: 0.1, goal_bias: 0.05}\nseeds: [1]\n"
          "trajectory: {simulate: false}\n";
 }
 
@@ -93,7 +101,8 @@ TEST_F(PlanCommandTest, GammaOutsideTheUnitInterval) {
 }
 
 TEST_F(PlanCommandTest, UnknownCost) {
-  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: x, cost: j3}]"), {"cost", "j3", "j1, j2"});
+  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: x, cost: j3}]"),
+                 {"cost", "j3", "j1, j2"});
 }
 
 TEST_F(PlanCommandTest, UnknownObstacleType) {
@@ -102,8 +111,9 @@ TEST_F(PlanCommandTest, UnknownObstacleType) {
 
 TEST_F(PlanCommandTest, UnreachedGoalIsAStatusNotAnError) {
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}",
-                                                                 "[{name: j1, cost: j1}]", 5)) + " --out " + out);
+  const Outcome outcome = RunWsd(
+      "plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1, cost: j1}]", 5)) +
+      " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const std::vector<Row> rows = ReadRows(out + "/rows.csv");
   ASSERT_EQ(rows.size(), 1u);
@@ -134,8 +144,9 @@ TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
 TEST_F(PlanCommandTest, UnknownPlannersAndParametersAreRefusedListingTheValidOnes) {
   ExpectBadInput(Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: rrt-starr"),
                  {"planners[0].planner", "rrt-starr", "unknown planner", "bit-star", "ait-star"});
-  ExpectBadInput(Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: {name: bit-star, params: {batch: 5}}"),
-                 {"planners[0].planner.params.batch", "samples_per_batch", "rewire_factor"});
+  ExpectBadInput(
+      Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: {name: bit-star, params: {batch: 5}}"),
+      {"planners[0].planner.params.batch", "samples_per_batch", "rewire_factor"});
   ExpectBadInput(Edit(Config(), "seeds: [1]", "seeds: [1]\nplanner: {name: rrt-star, params: {range: fast}}"),
                  {"planner.params.range", "fast", "refuses"});
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, anytime_s: [1, 0.5]"),
@@ -144,11 +155,11 @@ TEST_F(PlanCommandTest, UnknownPlannersAndParametersAreRefusedListingTheValidOne
 
 TEST_F(PlanCommandTest, PlannersByNameWriteAnytimeColumnsAndUnsupportedRows) {
   const std::string out = (dir_ / "out").string();
-  const std::string config = Edit(
-      Edit(Config(), "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
-           "[{name: j1, cost: j1, planner: {name: bit-star, params: {stop_on_each_solution_improvement: 1}}},"
-           " {name: j2, cost: j2, gamma: 0.3, planner: lazy-prm-star}]"),
-      "iterations: 300", "iterations: 300, anytime_s: [0.001, 30]");
+  const std::string config =
+      Edit(Edit(Config(), "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
+                "[{name: j1, cost: j1, planner: {name: bit-star, params: {stop_on_each_solution_improvement: 1}}},"
+                " {name: j2, cost: j2, gamma: 0.3, planner: lazy-prm-star}]"),
+           "iterations: 300", "iterations: 300, anytime_s: [0.001, 30]");
   const Outcome outcome = RunWsd("run " + WriteConfig(config) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const std::vector<Row> rows = ReadRows(out + "/rows.csv");
@@ -167,8 +178,10 @@ TEST_F(PlanCommandTest, PlannersByNameWriteAnytimeColumnsAndUnsupportedRows) {
 TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
   const std::string config = WriteConfig(Config());
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("plan --config " + config + " --planner bit-star --params "
-                                 "stop_on_each_solution_improvement=1,samples_per_batch=50 --out " + out);
+  const Outcome outcome = RunWsd("plan --config " + config +
+                                 " --planner bit-star --params "
+                                 "stop_on_each_solution_improvement=1,samples_per_batch=50 --out " +
+                                 out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   for (const Row& row : ReadRows(out + "/rows.csv")) {
     EXPECT_EQ(row.at("algorithm"), "bit-star samples_per_batch=50 stop_on_each_solution_improvement=1");
@@ -186,8 +199,8 @@ TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
 
 TEST_F(PlanCommandTest, GeneratedScenesAreDrawnOnThePlaneAndBadOnesRefused) {
   const std::string generated = "scene: {name: random-7, generate: {seed: 7, boxes: 2, discs: 3}}";
-  const std::string config = Edit(Config(), "scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}",
-                                  generated);
+  const std::string config =
+      Edit(Config(), "scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}", generated);
   const std::string out = (dir_ / "generated").string();
   const Outcome outcome = RunWsd("run " + WriteConfig(config) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
@@ -225,8 +238,8 @@ TEST_F(PlanCommandTest, PlannerNamesMustBeSafeFileNameParts) {
 
 TEST_F(PlanCommandTest, RowsHoldOnePlannerAndSeedEach) {
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("plan --config " + WriteConfig(Edit(Config(), "seeds: [1]", "seeds: [4, 9]")) +
-                                 " --out " + out);
+  const Outcome outcome =
+      RunWsd("plan --config " + WriteConfig(Edit(Config(), "seeds: [1]", "seeds: [4, 9]")) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   std::ifstream file(out + "/rows.csv");
   std::string header;
@@ -288,8 +301,8 @@ TEST_F(PlanCommandTest, RunDispatchesPlanExperiments) {
   const std::string out = (dir_ / "out").string();
   const Outcome outcome = RunWsd("run " + WriteConfig(Config()) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  for (const char* file : {"/rows.csv", "/summary.json", "/meta.json", "/path_j1_1.csv", "/tree_j2_1.csv", "/costs_j2_1.csv",
-                           "/density_plane.csv"}) {
+  for (const char* file : {"/rows.csv", "/summary.json", "/meta.json", "/path_j1_1.csv", "/tree_j2_1.csv",
+                           "/costs_j2_1.csv", "/density_plane.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
   }
 }

@@ -19,8 +19,8 @@ class RobotCliTest : public CliFixture {
 const std::string kRobots = std::string(WSD_SOURCE_DIR) + "/configs/robots/";
 
 std::string Urdf(const std::string& joints) {
-  return "<?xml version=\"1.0\"?>\n<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>" + joints +
-         "</robot>\n";
+  return "<?xml version=\"1.0\"?>\n<robot name=\"arm\"><link name=\"a\"/><link name=\"b\"/><link name=\"c\"/>" +
+         joints + "</robot>\n";
 }
 
 TEST_F(RobotCliTest, UrdfRobotsGiveMoments) {
@@ -33,16 +33,19 @@ TEST_F(RobotCliTest, UrdfRobotsGiveMoments) {
 
 TEST_F(RobotCliTest, BadUrdfsAreOneLineErrors) {
   const std::string limit = "<limit lower=\"-1\" upper=\"1\" effort=\"1\" velocity=\"1\"/>";
-  const std::string mimic = Write("mimic.urdf", Urdf("<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>" +
-                                                     limit + "</joint><joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/>"
-                                                     "<child link=\"c\"/>" + limit + "<mimic joint=\"j1\"/></joint>"));
+  const std::string mimic =
+      Write("mimic.urdf", Urdf("<joint name=\"j1\" type=\"revolute\"><parent link=\"a\"/><child link=\"b\"/>" + limit +
+                               "</joint><joint name=\"j2\" type=\"revolute\"><parent link=\"b\"/>"
+                               "<child link=\"c\"/>" +
+                               limit + "<mimic joint=\"j1\"/></joint>"));
   ExpectBadInput("moments --robot " + mimic + " --order 2", {mimic, "joint[j2].mimic", "joint j1"});
-  const std::string unlimited =
-      Write("unlimited.urdf", Urdf("<joint name=\"j1\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
+  const std::string unlimited = Write(
+      "unlimited.urdf", Urdf("<joint name=\"j1\" type=\"prismatic\"><parent link=\"a\"/><child link=\"b\"/></joint>"));
   ExpectBadInput("moments --robot " + unlimited + " --order 2", {unlimited, "j1", "limits"});
   const std::string malformed = Write("malformed.urdf", "<robot name=\"arm\"><link name=\"a\"></robot>");
   ExpectBadInput("moments --robot " + malformed + " --order 2", {malformed, "not a valid URDF"});
-  const std::string above = Write("above.yaml", "urdf: " + kRobots + "panda.urdf\nbase: panda_link5\ntip: panda_link2\n");
+  const std::string above =
+      Write("above.yaml", "urdf: " + kRobots + "panda.urdf\nbase: panda_link5\ntip: panda_link2\n");
   ExpectBadInput("moments --robot " + above + " --order 2", {kRobots + "panda.urdf", "tip = panda_link2", "not below"});
 }
 

@@ -149,9 +149,8 @@ TEST_F(SweepCliTest, ZipGroupVariesItsAxesTogether) {
   ASSERT_EQ(listed.exit_code, 0) << listed.output;
   const std::vector<std::string> lines = Lines(listed.output);
   ASSERT_EQ(lines.size(), 10u);  // 3 zipped points × (1 + 2 repetitions)
-  const std::vector<std::pair<std::string, std::string>> expected = {{"2", "2"}, {"2", "2"}, {"2", "2"},
-                                                                     {"5", "4"}, {"5", "4"}, {"5", "4"},
-                                                                     {"9", "6"}, {"9", "6"}, {"9", "6"}};
+  const std::vector<std::pair<std::string, std::string>> expected = {
+      {"2", "2"}, {"2", "2"}, {"2", "2"}, {"5", "4"}, {"5", "4"}, {"5", "4"}, {"9", "6"}, {"9", "6"}, {"9", "6"}};
   for (size_t i = 0; i < 9; ++i) {
     const nlohmann::json key = nlohmann::json::parse(lines[i].substr(lines[i].find('\t') + 1));
     EXPECT_EQ(key["run"]["joints"], expected[i].first);
@@ -182,9 +181,10 @@ TEST_F(SweepCliTest, RunCountLimitRefusedBeforeRunningUnlessRaised) {
   EXPECT_FALSE(fs::exists(Out("limited")));
   EXPECT_EQ(Shell(Wsd() + " run " + config_ + " --max-runs 24 --out " + Out("limited")).exit_code, 0);
   // A run count beyond 64-bit range is refused (by the work guard, docs/limits.md), not overflowed.
-  const std::string huge = Write("huge.yaml", "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n"
-                                              "repetitions: 9000000000000000000\n"
-                                              "sweep: {orders: [[2], [3], [4]]}\n");
+  const std::string huge = Write("huge.yaml",
+                                 "kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n"
+                                 "repetitions: 9000000000000000000\n"
+                                 "sweep: {orders: [[2], [3], [4]]}\n");
   ExpectBadInput("run " + huge + " --out " + Out("huge"), {"repetitions", "9000000000000000000"});
   EXPECT_FALSE(fs::exists(Out("huge")));
 }
@@ -219,7 +219,8 @@ TEST_F(SweepCliTest, KilledAtRandomInstantsThenResumedGivesTheUninterruptedRows)
       const pid_t child = fork();
       if (child == 0) {
         const std::string out_arg = out;
-        execl(WSD_BINARY, WSD_BINARY, "run", config.c_str(), mode.c_str(), out_arg.c_str(), static_cast<char*>(nullptr));
+        execl(WSD_BINARY, WSD_BINARY, "run", config.c_str(), mode.c_str(), out_arg.c_str(),
+              static_cast<char*>(nullptr));
         _exit(127);
       }
       usleep(std::uniform_int_distribution<int>(0, 40000)(random));
@@ -263,8 +264,8 @@ TEST_F(SweepCliTest, RetryFailedRerunsExactlyTheFailedRunsInRunOrder) {
   const std::string whole = Out("whole");
   ASSERT_EQ(Shell(Wsd() + " run " + config + " --out " + whole).exit_code, 0);
   const std::string failed = Out("failed");
-  const Outcome limited = Shell("bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + Wsd() + " run " + config +
-                                " --out " + failed + "'");
+  const Outcome limited =
+      Shell("bash -c 'ulimit -f 64; trap \"\" XFSZ; exec " + Wsd() + " run " + config + " --out " + failed + "'");
   ASSERT_EQ(limited.exit_code, 1) << limited.output;
   const std::vector<std::string> rows = RowsWithoutTimings(failed);
   std::ifstream in(failed + "/rows.csv");
@@ -307,7 +308,8 @@ TEST_F(SweepCliTest, RetryFailedRerunsExactlyTheFailedRunsInRunOrder) {
 }
 
 TEST_F(SweepCliTest, ResumeWithAChangedConfigIsRefusedOnOneLine) {
-  const std::string changed = Write("changed.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
+  const std::string changed =
+      Write("changed.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
   const Outcome outcome = Shell(Wsd() + " run " + changed + " --resume " + reference_);
   ExpectOneLineError(outcome, {"meta.json", "config_hash", "different config"});
   EXPECT_EQ(RowsWithoutTimings(reference_).size(), 25u);
@@ -345,15 +347,16 @@ TEST_F(SweepCliTest, ThreeShardsMergedEqualTheUnshardedRows) {
 
 TEST_F(SweepCliTest, GnuParallelShardsMergedEqualTheUnshardedRows) {
   const std::string merged = Out("parallel");
-  const Outcome outcome = Shell("WSD=" + Wsd() + " bash " + WSD_SOURCE_DIR + "/scripts/sweep-parallel.sh " + config_ +
-                                " 2 " + merged);
+  const Outcome outcome =
+      Shell("WSD=" + Wsd() + " bash " + WSD_SOURCE_DIR + "/scripts/sweep-parallel.sh " + config_ + " 2 " + merged);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_NE(outcome.output.find("WSD_THREADS="), std::string::npos) << outcome.output;  // cores / shards each
   EXPECT_EQ(RowsWithoutTimings(merged), RowsWithoutTimings(reference_));
 }
 
 TEST_F(SweepCliTest, ShardsOfDifferentConfigsAreRefused) {
-  const std::string other = Write("other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
+  const std::string other =
+      Write("other.yaml", std::string(kSweep).replace(std::string(kSweep).find("seed: 5"), 7, "seed: 6"));
   ASSERT_EQ(Shell(Wsd() + " run " + config_ + " --shard 0/2 --out " + Out("a")).exit_code, 0);
   ASSERT_EQ(Shell(Wsd() + " run " + other + " --shard 1/2 --out " + Out("b")).exit_code, 0);
   const Outcome outcome = Shell(Wsd() + " merge " + Out("ab") + " " + Out("a") + " " + Out("b"));

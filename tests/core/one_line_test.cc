@@ -1,10 +1,10 @@
 // OneLine, the formatter of every error message: one line, bounded length, nothing a terminal
 // would interpret — checked against the properties themselves, byte by byte.
-#include "wsd/core/errors.h"
-
 #include <gtest/gtest.h>
 
 #include <string>
+
+#include "wsd/core/errors.h"
 
 namespace wsd {
 namespace {
@@ -29,8 +29,8 @@ bool PrintableUtf8(const std::string& text) {
 
 TEST(OneLine, EscapesControlCharactersAndBytesThatAreNotUtf8) {
   EXPECT_EQ(OneLine("a\nb\tc\rd\x01", 100), "a\\nb\\tc\\rd\\x01");
-  EXPECT_EQ(OneLine("caf\xC3\xA9", 100), "caf\xC3\xA9");     // é stays
-  EXPECT_EQ(OneLine("x\x9E\xD7y", 100), "x\\x9E\\xD7y");     // a stray continuation, a lead byte without one
+  EXPECT_EQ(OneLine("caf\xC3\xA9", 100), "caf\xC3\xA9");  // é stays
+  EXPECT_EQ(OneLine("x\x9E\xD7y", 100), "x\\x9E\\xD7y");  // a stray continuation, a lead byte without one
   EXPECT_EQ(OneLine("\x7F", 100), "\\x7F");
 }
 

@@ -20,7 +20,8 @@ TEST(GridDensity, HistogramIntegratesToOneAndMatchesTheSamplingDensity) {
   EXPECT_NEAR(grid.density().sum() * grid.cell_volume(), 1.0, 1e-12);
   // At the centre cell the histogram estimates the density to ~2 % (√(count) ≈ 60 per cell there).
   const Eigen::MatrixXd origin = Eigen::MatrixXd::Zero(1, 2);
-  EXPECT_NEAR(std::exp(grid.LogDensities(origin)[0]), m.Density(Eigen::Vector2d::Zero()), 0.03 * m.Density(Eigen::Vector2d::Zero()));
+  EXPECT_NEAR(std::exp(grid.LogDensities(origin)[0]), m.Density(Eigen::Vector2d::Zero()),
+              0.03 * m.Density(Eigen::Vector2d::Zero()));
 }
 
 TEST(Accuracy, HeldOutLogLikelihoodMatchesTheNegativeEntropy) {
@@ -37,7 +38,8 @@ TEST(Accuracy, GridMetricsAgreeWithClosedFormsForShiftedGaussians) {
   const Eigen::MatrixXd reference = reference_law.Sample(1000000, 17);
   const DensityAccuracy same =
       MeasureAccuracy([&](const Eigen::MatrixXd& x) { return reference_law.LogDensities(x); }, reference, 30);
-  const DensityAccuracy shifted = MeasureAccuracy([&](const Eigen::MatrixXd& x) { return model.LogDensities(x); }, reference, 30);
+  const DensityAccuracy shifted =
+      MeasureAccuracy([&](const Eigen::MatrixXd& x) { return model.LogDensities(x); }, reference, 30);
   // Closed forms for N(0, I) vs N(δ e_x, I), δ = 0.5: KL = δ²/2, H² = 1 − exp(−δ²/8), TV = 2Φ(δ/2) − 1.
   EXPECT_NEAR(shifted.kl, 0.125, 0.01);
   EXPECT_NEAR(shifted.hellinger, std::sqrt(1.0 - std::exp(-0.25 / 8.0)), 0.01);

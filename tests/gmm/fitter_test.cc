@@ -117,7 +117,8 @@ TEST(MomentResidual, JacobianMatchesFiniteDifferencesInEveryDimension) {
     Eigen::Matrix3d a;
     a << 0.5, 0.1, 0.0, 0.1, 0.3, 0.05, 0.0, 0.05, 0.2;
     const Eigen::Vector3d m0(-0.5, 0.5, 0.2), m1(0.6, -0.2, -0.3);
-    const GaussianMixture start({{0.4, m0.head(r), a.topLeftCorner(r, r)}, {0.6, m1.head(r), 0.5 * a.topLeftCorner(r, r)}});
+    const GaussianMixture start(
+        {{0.4, m0.head(r), a.topLeftCorner(r, r)}, {0.6, m1.head(r), 0.5 * a.topLeftCorner(r, r)}});
     std::vector<GaussianComponent> children = SplitMixture(start, 0.5).components();
     for (size_t c = 0; c < children.size(); ++c) children[c].weight *= 1.0 + 0.1 * static_cast<double>(c);
     double total = 0.0;

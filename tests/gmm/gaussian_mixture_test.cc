@@ -65,8 +65,10 @@ TEST(GaussianMixture, SliceAndMarginalMatchDirectIntegration) {
   const GaussianMixture m = ThreeDimensional();
   const double z0 = 0.1;
   const GaussianMixture::Slice slice = m.SliceAt(2, z0);
-  for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.7, 0.9), Eigen::Vector2d(1.1, -0.4)}) {
-    EXPECT_NEAR(slice.scale * slice.conditional.Density(xy), DirectDensity(m, Eigen::Vector3d(xy[0], xy[1], z0)), 1e-12);
+  for (const Eigen::Vector2d& xy :
+       {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(-0.7, 0.9), Eigen::Vector2d(1.1, -0.4)}) {
+    EXPECT_NEAR(slice.scale * slice.conditional.Density(xy), DirectDensity(m, Eigen::Vector3d(xy[0], xy[1], z0)),
+                1e-12);
   }
   // The marginal over (x, z) against ∫ p dy by the midpoint rule.
   const GaussianMixture marginal = m.Marginal({0, 2});
@@ -145,7 +147,8 @@ TEST(MixtureJson, RoundTripsAndRejectsBadMixtures) {
   const GaussianMixture back = GaussianMixture::FromJson(m.ToJson(), "test.json");
   ASSERT_EQ(back.size(), m.size());
   EXPECT_EQ(back.component(1).covariance, m.component(1).covariance);
-  const std::string good = R"({"dim": 2, "components": [{"weight": 1.0, "mean": [0, 0], "covariance": [[1, 0], [0, 1]]}]})";
+  const std::string good =
+      R"({"dim": 2, "components": [{"weight": 1.0, "mean": [0, 0], "covariance": [[1, 0], [0, 1]]}]})";
   EXPECT_NO_THROW(GaussianMixture::FromJson(good, "m.json"));
   auto expect_key = [](const std::string& text, const std::string& key) {
     try {

@@ -65,7 +65,8 @@ TEST(UrIkTest, OutOfReachHasNoSolution) {
   Eigen::Isometry3d far = Eigen::Isometry3d::Identity();
   far.translation() = Eigen::Vector3d(3.0, 0.0, 0.5);
   Vector6d solution;
-  for (int branch = 0; branch < UrIk::kBranches; ++branch) EXPECT_FALSE(ik.Solve(far, branch, Vector6d::Zero(), &solution));
+  for (int branch = 0; branch < UrIk::kBranches; ++branch)
+    EXPECT_FALSE(ik.Solve(far, branch, Vector6d::Zero(), &solution));
 }
 
 TEST(DlsIkTest, ConvergesToTheAnalyticSolutionFromANearbyGuess) {

@@ -1,8 +1,6 @@
 // URDF robots against independent computations: the UR10e URDF against the DH preset (after the
 // fixed base-frame change Rz(π)), a hand-computed two-joint arm with joint axes off z, Rodrigues'
 // formula, and every bad-input case (one InputError naming file, element, value).
-#include "wsd/kinematics/urdf_robot.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,6 +11,7 @@
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/kinematics/urdf_robot.h"
 
 namespace wsd {
 namespace {
@@ -25,7 +24,9 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string Urdf(const std::string& body) { return "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n" + body + "</robot>\n"; }
+std::string Urdf(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n" + body + "</robot>\n";
+}
 
 Eigen::VectorXd RandomJoints(const Chain& chain, Xoshiro256* random) {
   Eigen::VectorXd q(chain.dof());
@@ -110,7 +111,8 @@ TEST(UrdfTest, TwoJointArmWithAxesOffZMatchesTheHandComputation) {
   q << 0.7, -0.4;
   const auto jacobian = chain.Jacobian(q);
   const Eigen::Vector3d p = chain.Position(q);
-  EXPECT_LT((jacobian.block<3, 1>(0, 0) - Eigen::Vector3d::UnitX().cross(p - Eigen::Vector3d(0, 0, 0.5))).norm(), 1e-15);
+  EXPECT_LT((jacobian.block<3, 1>(0, 0) - Eigen::Vector3d::UnitX().cross(p - Eigen::Vector3d(0, 0, 0.5))).norm(),
+            1e-15);
   const Eigen::Vector3d elbow_axis(0.0, std::cos(0.7), std::sin(0.7));
   const Eigen::Vector3d elbow_origin(0.0, 0.4 * std::cos(0.7), 0.5 + 0.4 * std::sin(0.7));
   EXPECT_LT((jacobian.block<3, 1>(3, 1) - elbow_axis).norm(), 1e-15);

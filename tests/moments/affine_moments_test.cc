@@ -29,7 +29,8 @@ std::vector<Eigen::Vector3d> SkewedPoints(int count, int dim) {
   std::vector<Eigen::Vector3d> points;
   for (int s = 0; s < count; ++s) {
     const double u = random.Normal();
-    Eigen::Vector3d p(0.3 + u * u * 0.5, -0.2 + 0.7 * random.Uniform() + 0.2 * u, dim == 3 ? random.Normal() + 0.1 * u * u : 0.0);
+    Eigen::Vector3d p(0.3 + u * u * 0.5, -0.2 + 0.7 * random.Uniform() + 0.2 * u,
+                      dim == 3 ? random.Normal() + 0.1 * u * u : 0.0);
     points.push_back(p);
   }
   return points;

@@ -3,8 +3,8 @@
 // so a new back end cannot join the factory untested.
 //
 // Problem: order 4 on `ur10e` and on `planar-3`, both with joint limits ±45° (full ±180° joints,
-// where low-order CUT does not converge, are pinned in cut_range_test.cc); error = max over orders 1 … 4 of MaxRelativeErrorPerOrder against `exact`.
-// Bounds:
+// where low-order CUT does not converge, are pinned in cut_range_test.cc); error = max over orders 1 … 4 of
+// MaxRelativeErrorPerOrder against `exact`. Bounds:
 //  - exact: 1e-13 (rounding);
 //  - monte-carlo: every moment within 5 standard errors (a z-score bound; 5σ over ~35 moments
 //    fails with probability < 1e-4 for a Gaussian estimate) at N = 10⁴ and 10⁵;

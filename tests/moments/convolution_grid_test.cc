@@ -1,12 +1,10 @@
 // The grid density of the convolution back end against independent facts: it is a probability
 // mass, its support is the workspace (a planar chain of total length L reaches the circle of
-// radius L, up to the cloud-in-cell spread), its mean is exact, and on `ur10e` at 64³ its second moments are within 1 % of `exact`.
-// With unequal links and the minimal angular node count (order + 1), and with joint ranges of more
-// than one turn (±360°, ±270°), every moment of order <= 4 matches `exact` to a bound derived from
-// the grid resolution alone (the angular rules are exact to the order); the angular rules
-// themselves match the characteristic values of a uniform angle.
-#include "wsd/moments/convolution_backend.h"
-
+// radius L, up to the cloud-in-cell spread), its mean is exact, and on `ur10e` at 64³ its second moments are within 1 %
+// of `exact`. With unequal links and the minimal angular node count (order + 1), and with joint ranges of more than one
+// turn (±360°, ±270°), every moment of order <= 4 matches `exact` to a bound derived from the grid resolution alone
+// (the angular rules are exact to the order); the angular rules themselves match the characteristic values of a uniform
+// angle.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +13,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/monomials.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/convolution_backend.h"
 
 namespace wsd {
 namespace {
@@ -58,7 +57,8 @@ TEST(ConvolutionGrid, DensityMatchesTheMomentsItReports) {
   const MassLattice grid = dynamic_cast<const ConvolutionBackend&>(*backend).Lattice(chain, 2);
   double second = 0.0;  // E[x²] summed by hand over the cells
   for (int ix = 0; ix < grid.counts[0]; ++ix)
-    for (int iy = 0; iy < grid.counts[1]; ++iy) second += grid.mass[grid.Index(ix, iy, 0)] * std::pow(grid.Centre(0, ix), 2);
+    for (int iy = 0; iy < grid.counts[1]; ++iy)
+      second += grid.mass[grid.Index(ix, iy, 0)] * std::pow(grid.Centre(0, ix), 2);
   EXPECT_NEAR(backend->Compute(chain, 2).moments(2, 0), second, 1e-14);
 }
 
@@ -153,9 +153,13 @@ TEST(ConvolutionGrid, RangesBeyondOneTurnMatchExact) {
 // The rules against E[e^{ikθ}] = e^{ikc} sin(kw/2) / (kw/2) for θ ~ U[c − w/2, c + w/2], |k| <= order.
 TEST(ConvolutionGrid, AngularRulesMatchTheUniformCharacteristicToTheOrder) {
   const int order = 4, nodes = order + 1;
-  for (const auto& [lower, upper] : std::vector<std::pair<double, double>>{
-           {-M_PI, M_PI}, {-2.0 * M_PI, 2.0 * M_PI}, {-1.5 * M_PI, 1.5 * M_PI}, {-0.5 * M_PI, 0.5 * M_PI},
-           {0.3, 0.3 + 4.0 * M_PI}, {-2.0 * M_PI, 1.9 * M_PI}, {-1.0, 2.0 * M_PI - 1.0 + 1e-6}}) {
+  for (const auto& [lower, upper] : std::vector<std::pair<double, double>>{{-M_PI, M_PI},
+                                                                           {-2.0 * M_PI, 2.0 * M_PI},
+                                                                           {-1.5 * M_PI, 1.5 * M_PI},
+                                                                           {-0.5 * M_PI, 0.5 * M_PI},
+                                                                           {0.3, 0.3 + 4.0 * M_PI},
+                                                                           {-2.0 * M_PI, 1.9 * M_PI},
+                                                                           {-1.0, 2.0 * M_PI - 1.0 + 1e-6}}) {
     Joint joint;
     joint.lower = lower;
     joint.upper = upper;

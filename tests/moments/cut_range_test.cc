@@ -57,8 +57,8 @@ double OrderFourBound(const QuadratureRule& rule, int exact_degree, const Chain&
     const Exponent& k = reference.basis().exponent(index);
     const double natural = std::pow(sigma[0], k[0]) * std::pow(sigma[1], k[1]) * std::pow(sigma[2], k[2]);
     const double degree = k[0] + k[1] + k[2];
-    bound = std::max(bound, chain.dof() * delta * std::pow(reach, degree) /
-                                std::max(std::fabs(reference.values()[index]), natural));
+    bound = std::max(
+        bound, chain.dof() * delta * std::pow(reach, degree) / std::max(std::fabs(reference.values()[index]), natural));
   }
   return bound;
 }

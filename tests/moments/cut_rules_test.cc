@@ -1,7 +1,7 @@
 // CUT rules: each rule of the table integrates every monomial up to its degree exactly, has the
-// point count of its families, positive weights and points in the box; the check values of docs/mathematics.md, "CUT rules"
-// (closed-form CUT4 for n = 2 … 5, the CUT6 set for n = 3) are reproduced; 1-D rules are
-// Gauss–Legendre's; and the (order, n) without a positive-weight rule are pinned.
+// point count of its families, positive weights and points in the box; the check values of docs/mathematics.md, "CUT
+// rules" (closed-form CUT4 for n = 2 … 5, the CUT6 set for n = 3) are reproduced; 1-D rules are Gauss–Legendre's; and
+// the (order, n) without a positive-weight rule are pinned.
 #include "wsd/moments/cut_rules.h"
 
 #include <gtest/gtest.h>

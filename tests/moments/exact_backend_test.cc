@@ -65,8 +65,10 @@ TEST(ExactBackendTest, TwoLinkOrdersOneAndTwoMatchHandDerivation) {
   const MomentSet m = ExactBackend().Compute(Planar({l1, l2}, {{-30, 80}, {10, 140}}), 2).moments;
   // Per joint: E[s], E[c], E[s²], E[c²], E[sc].
   const double s1 = MeanSin(1, a1, b1), c1 = MeanCos(1, a1, b1), s2 = MeanSin(1, a2, b2), c2 = MeanCos(1, a2, b2);
-  const double ss1 = 0.5 - 0.5 * MeanCos(2, a1, b1), cc1 = 0.5 + 0.5 * MeanCos(2, a1, b1), sc1 = 0.5 * MeanSin(2, a1, b1);
-  const double ss2 = 0.5 - 0.5 * MeanCos(2, a2, b2), cc2 = 0.5 + 0.5 * MeanCos(2, a2, b2), sc2 = 0.5 * MeanSin(2, a2, b2);
+  const double ss1 = 0.5 - 0.5 * MeanCos(2, a1, b1), cc1 = 0.5 + 0.5 * MeanCos(2, a1, b1),
+               sc1 = 0.5 * MeanSin(2, a1, b1);
+  const double ss2 = 0.5 - 0.5 * MeanCos(2, a2, b2), cc2 = 0.5 + 0.5 * MeanCos(2, a2, b2),
+               sc2 = 0.5 * MeanSin(2, a2, b2);
   // x = −ℓ1 s1 − ℓ2 S, y = ℓ1 c1 + ℓ2 C with S = sin(θ1 + θ2) = s1c2 + c1s2, C = c1c2 − s1s2.
   const double mean_S = s1 * c2 + c1 * s2, mean_C = c1 * c2 - s1 * s2;
   const double s1_S = ss1 * c2 + sc1 * s2, c1_C = cc1 * c2 - sc1 * s2;
@@ -89,8 +91,8 @@ void ExpectMatchesMonteCarlo(const Chain& chain, int order, long long samples, d
     ASSERT_GT(se, 0.0);
     const double z = (sampled.values()[i] - exact.values()[i]) / se;
     const Exponent& k = exact.basis().exponent(i);
-    EXPECT_LT(std::fabs(z), bound) << chain.name() << " k = " << k[0] << k[1] << k[2] << " exact "
-                                   << exact.values()[i] << " sampled " << sampled.values()[i];
+    EXPECT_LT(std::fabs(z), bound) << chain.name() << " k = " << k[0] << k[1] << k[2] << " exact " << exact.values()[i]
+                                   << " sampled " << sampled.values()[i];
   }
 }
 
@@ -112,7 +114,8 @@ joints:
   - {d: 0.11985, alpha: -90, offset: 15, limits: [60, 100]}
   - {d: 0.11655, limits: [0, 5]}
 tool: [0.02, -0.01, 0.05]
-)", "inline"));
+)",
+                                                        "inline"));
   ExpectMatchesMonteCarlo(chain, 4, 2000000, 5.0);
 }
 

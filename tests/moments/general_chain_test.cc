@@ -23,7 +23,9 @@ std::string WriteTemp(const std::string& name, const std::string& text) {
   return path;
 }
 
-std::string Urdf(const std::string& body) { return "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n" + body + "</robot>\n"; }
+std::string Urdf(const std::string& body) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"arm\">\n" + body + "</robot>\n";
+}
 
 // Revolute about z (θ ~ U[−π, π]) carrying a slider along x: p = Rz(θ)[0.2 + s, 0, 0.1], s ~ U[0, 0.5].
 Chain Slider() {

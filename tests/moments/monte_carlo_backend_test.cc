@@ -56,7 +56,8 @@ TEST(MonteCarloBackendTest, SobolIsUnbiasedAndMoreAccurateThanPseudo) {
     mean += error / shifts;
     square += error * error / shifts;
   }
-  const double pseudo_se = MonteCarloBackend(1 << 14, 1, Sampler::kPseudo).Compute(chain, 2).moments.standard_errors()[index];
+  const double pseudo_se =
+      MonteCarloBackend(1 << 14, 1, Sampler::kPseudo).Compute(chain, 2).moments.standard_errors()[index];
   EXPECT_LT(std::sqrt(square), 0.3 * pseudo_se);
   EXPECT_LT(std::fabs(mean), 3.0 * std::sqrt(square / shifts) + 1e-12);
 }

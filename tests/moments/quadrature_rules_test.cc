@@ -41,7 +41,8 @@ TEST(UniformBoxMoment, IsTheProductOfOneDimensionalMoments) {
   EXPECT_EQ(UniformBoxMoment({2, 1}), 0.0);
 }
 
-// With enough nodes the per-joint rule reproduces φ(k) = e^{ik(c + o)} sin(kh)/(kh) of docs/mathematics.md, "Exact moment recursion".
+// With enough nodes the per-joint rule reproduces φ(k) = e^{ik(c + o)} sin(kh)/(kh) of docs/mathematics.md, "Exact
+// moment recursion".
 TEST(RuleCharacteristics, ConvergeToTheUniformClosedForm) {
   Chain chain = ResolveRobot("ur10e");
   chain = chain.WithLimits({{-M_PI, M_PI}, {-1.0, 2.0}, {-0.1, 0.1}, {0.0, M_PI}, {-2.0, 0.5}, {-M_PI, M_PI}});
@@ -49,7 +50,8 @@ TEST(RuleCharacteristics, ConvergeToTheUniformClosedForm) {
   const CharacteristicTable rule = RuleCharacteristics(chain, GaussLegendreRule(30), order);
   const CharacteristicTable exact = UniformCharacteristics(chain, order);
   for (int i = 0; i < chain.dof(); ++i)
-    for (int k = 0; k <= order; ++k) EXPECT_LT(std::abs(rule[i][k] - exact[i][k]), 1e-14) << "joint " << i << " k " << k;
+    for (int k = 0; k <= order; ++k)
+      EXPECT_LT(std::abs(rule[i][k] - exact[i][k]), 1e-14) << "joint " << i << " k " << k;
 }
 
 }  // namespace

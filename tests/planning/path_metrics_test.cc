@@ -45,8 +45,8 @@ TEST(PathMetricsTest, CostsAndDexterityMatchClosedForms) {
   j2.length_scale = 0.1;
   const PathMetrics metrics = EvaluatePath(chain, dense, {dense.front(), dense.back()}, j2, &density, 0.1);
   EXPECT_NEAR(metrics.j1, M_PI / 2, 1e-9);
-  EXPECT_NEAR(metrics.j2, 0.25 * M_PI / 2 + 0.75 * 16, 1e-9);           // 16 resampled motions
-  EXPECT_NEAR(metrics.j2_nodes, 0.25 * M_PI / 2 + 0.75 * 1, 1e-9);      // one planner motion
+  EXPECT_NEAR(metrics.j2, 0.25 * M_PI / 2 + 0.75 * 16, 1e-9);       // 16 resampled motions
+  EXPECT_NEAR(metrics.j2_nodes, 0.25 * M_PI / 2 + 0.75 * 1, 1e-9);  // one planner motion
   EXPECT_NEAR(metrics.j2_integral, 0.25 * M_PI / 2 + 0.75 * (M_PI / 2) / 0.1, 1e-5);
   EXPECT_NEAR(metrics.mean_radius, 1.0, 1e-7);  // waypoints lie on chords of the dense samples: h²/8
   EXPECT_NEAR(metrics.mean_density, std::exp(-1.0), 1e-12);

@@ -48,7 +48,8 @@ TEST(SceneTest, SegmentTestsAgreeWithAnIndependentGeometricTest) {
   Xoshiro256 rng(11);
   int hits = 0, misses = 0;
   for (int trial = 0; trial < 400; ++trial) {
-    const Eigen::Vector2d a(2 * rng.Uniform() - 1, 2 * rng.Uniform() - 1), b(2 * rng.Uniform() - 1, 2 * rng.Uniform() - 1);
+    const Eigen::Vector2d a(2 * rng.Uniform() - 1, 2 * rng.Uniform() - 1),
+        b(2 * rng.Uniform() - 1, 2 * rng.Uniform() - 1);
     for (const Obstacle& obstacle : {box, disc}) {
       const double separation = Separation(obstacle, a, b);
       if (std::fabs(separation) < 1e-9) continue;  // grazing: either answer is within rounding
@@ -81,7 +82,7 @@ TEST(SceneTest, PlanarLinksCollideAlongTheirLength) {
   const Chain chain = ResolveRobot("planar-2");  // links of 0.5 m along +y at θ = 0
   const Scene scene = SceneFromConfig(
       ConfigNode::Parse("{obstacles: [{type: box, center: [0.0, 0.25], size: [0.1, 0.1]}]}", "scene.yaml"));
-  EXPECT_TRUE(scene.ChainInCollision(chain, Eigen::Vector2d(0.0, 0.0)));       // the first link crosses it
+  EXPECT_TRUE(scene.ChainInCollision(chain, Eigen::Vector2d(0.0, 0.0)));  // the first link crosses it
   EXPECT_FALSE(scene.PointInCollision(chain.Position(Eigen::Vector2d(0.0, 0.0)).head<2>()));  // the tip does not
   EXPECT_FALSE(scene.ChainInCollision(chain, Eigen::Vector2d(M_PI / 2, 0.0)));
 }

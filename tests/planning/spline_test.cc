@@ -44,7 +44,8 @@ TEST(JointSplineTest, DerivativesMatchFiniteDifferencesAndAreContinuousAcrossKno
   const double e = 1e-7;
   for (int knot = 1; knot <= 5; ++knot) {  // C³: one-sided limits agree at every interior knot
     for (int order = 0; order <= 3; ++order) {
-      EXPECT_LT((spline.Evaluate(knot - e, order) - spline.Evaluate(knot + e, order)).norm(), 1e-4) << knot << " " << order;
+      EXPECT_LT((spline.Evaluate(knot - e, order) - spline.Evaluate(knot + e, order)).norm(), 1e-4)
+          << knot << " " << order;
     }
     // One-sided finite differences of the third derivative from each side agree too (jerk continuous).
     // (Their difference is O(h · θ'''') from the two sides' snap, hence the small step.)

@@ -73,9 +73,12 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
         values_[name] = "1";
         continue;
       }
-      if (equals != std::string::npos) values_[name] = arg.substr(equals + 1);
-      else if (i + 1 < args.size()) values_[name] = args[++i];
-      else Bad(name, "", "needs a value: " + name + " " + spec->value_name);
+      if (equals != std::string::npos)
+        values_[name] = arg.substr(equals + 1);
+      else if (i + 1 < args.size())
+        values_[name] = args[++i];
+      else
+        Bad(name, "", "needs a value: " + name + " " + spec->value_name);
       continue;
     }
     if (next_positional >= positionals.size()) Bad("argument", arg, "unexpected argument (see --help)");
@@ -83,8 +86,9 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
   }
   for (const Spec& spec : specs_) {
     if (!spec.optional && !values_.count(spec.name)) {
-      Bad(spec.name, "", spec.positional ? "missing argument " + spec.name + " (see --help)"
-                                         : "required option is missing (see --help)");
+      Bad(spec.name, "",
+          spec.positional ? "missing argument " + spec.name + " (see --help)"
+                          : "required option is missing (see --help)");
     }
   }
   return true;
@@ -134,8 +138,10 @@ std::string ArgParser::Help() const {
       header = true;
     }
     std::string left = "  " + spec.name + (spec.value_name.empty() ? "" : " " + spec.value_name);
-    if (left.size() < 26) left.resize(26, ' ');
-    else left += "\n" + std::string(26, ' ');
+    if (left.size() < 26)
+      left.resize(26, ' ');
+    else
+      left += "\n" + std::string(26, ' ');
     text += left + spec.help;
     if (!spec.fallback.empty()) text += " (default: " + spec.fallback + ")";
     text += "\n";

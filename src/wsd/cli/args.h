@@ -28,8 +28,8 @@ class ArgParser {
   bool Has(const std::string& name) const;  // given on the command line, or has a fallback
   bool FlagSet(const std::string& name) const;
   std::string String(const std::string& name) const;
-  long long Int(const std::string& name) const;        // integer (ParseInteger: "1e6" when integral)
-  int Int32(const std::string& name) const;            // an integer that fits in int, else an error
+  long long Int(const std::string& name) const;  // integer (ParseInteger: "1e6" when integral)
+  int Int32(const std::string& name) const;      // an integer that fits in int, else an error
   double Double(const std::string& name) const;
   std::string Help() const;
 

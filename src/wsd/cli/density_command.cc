@@ -2,8 +2,8 @@
 //             [--reference-samples N] [--grid-cells C]
 // The methods and their options are the mixture methods of the density family (DensityMethods()).
 #include <cstdio>
-#include <nlohmann/json.hpp>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "wsd/cli/args.h"
 #include "wsd/cli/commands.h"
@@ -13,8 +13,8 @@
 #include "wsd/density/density_method.h"
 #include "wsd/gmm/mixture_moments.h"
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/moments/monte_carlo_backend.h"
 #include "wsd/moments/moment_recursion.h"
+#include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
 
@@ -30,8 +30,8 @@ int DensityCommand(const Args& args) {
   AddRegistryOptions(methods, &parser);
   parser.Option("--out", "FILE", "write the mixture JSON here instead of stdout", "", true)
       .Flag("--metrics", "print metrics as `name value` lines (stdout with --out, else stderr)")
-      .Option("--reference-samples", "N", "metrics: Monte Carlo reference size (seed = the method's seed, else 1, + 1000003)",
-              "1000000")
+      .Option("--reference-samples", "N",
+              "metrics: Monte Carlo reference size (seed = the method's seed, else 1, + 1000003)", "1000000")
       .Option("--grid-cells", "C", "metrics: grid cells per axis", "32");
   if (!parser.Parse(args)) return 0;
 
@@ -41,9 +41,11 @@ int DensityCommand(const Args& args) {
   const std::unique_ptr<DensityMethod> method = methods.Create(selection);
   const long long reference_samples = parser.Int("--reference-samples");
   if (reference_samples < 1 || reference_samples > kMaxHeldSamples)
-    throw InputError("command line", "--reference-samples", ToText(reference_samples), "must be from 1 to " + ToText(kMaxHeldSamples));
+    throw InputError("command line", "--reference-samples", ToText(reference_samples),
+                     "must be from 1 to " + ToText(kMaxHeldSamples));
   const long long grid_cells = parser.Int("--grid-cells");
-  if (grid_cells < 1 || grid_cells > 256) throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
+  if (grid_cells < 1 || grid_cells > 256)
+    throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
   if (!method->MixtureSpec()) {
     throw InputError("command line", "--method", selection.name,
                      "gives no Gaussian mixture to write; use it in a density experiment (kind: density)");
@@ -55,20 +57,25 @@ int DensityCommand(const Args& args) {
   }
   const DensitySpec spec = *method->MixtureSpec();
   const WorkspaceDensity density = BuildWorkspaceDensity(chain, spec);
-  const std::string meta = nlohmann::ordered_json{{"robot", chain.name()},
-                                                  {"method", spec.method},
-                                                  {"seconds", density.seconds},
-                                                  {"termination", density.termination}}.dump();
+  const std::string meta = nlohmann::ordered_json{
+      {"robot", chain.name()},
+      {"method", spec.method},
+      {"seconds", density.seconds},
+      {"termination",
+       density.termination}}.dump();
   const std::string json = density.mixture.ToJson(meta);
-  if (parser.FlagSet("--out")) WriteFileAtomically(parser.String("--out"), json, "--out");
-  else std::fputs(json.c_str(), stdout);
+  if (parser.FlagSet("--out"))
+    WriteFileAtomically(parser.String("--out"), json, "--out");
+  else
+    std::fputs(json.c_str(), stdout);
 
   if (parser.FlagSet("--metrics")) {
-    const std::uint64_t seed = selection.options.Has("seed") ? static_cast<std::uint64_t>(selection.options.Int("seed")) : 1;
+    const std::uint64_t seed =
+        selection.options.Has("seed") ? static_cast<std::uint64_t>(selection.options.Int("seed")) : 1;
     const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, seed + 1000003);
-    const DensityAccuracy accuracy = MeasureAccuracy(
-        [&](const Eigen::MatrixXd& points) { return density.mixture.LogDensities(points); }, reference,
-        static_cast<int>(grid_cells));
+    const DensityAccuracy accuracy =
+        MeasureAccuracy([&](const Eigen::MatrixXd& points) { return density.mixture.LogDensities(points); }, reference,
+                        static_cast<int>(grid_cells));
     const int order = std::max(2, spec.order);
     const MomentSet exact = ChainMoments(chain, order, UniformCharacteristics(chain, order));
     const std::vector<double> moment_errors = MaxRelativeErrorPerOrder(MixtureMoments(density.mixture, order), exact);
@@ -77,7 +84,8 @@ int DensityCommand(const Args& args) {
                  density.seconds, density.iterations, density.converged ? 1 : 0);
     std::fprintf(stream, "log_likelihood %.6f\nhellinger %.6f\ntotal_variation %.6f\nkl %.6f\nise %.6g\n",
                  accuracy.log_likelihood, accuracy.hellinger, accuracy.total_variation, accuracy.kl, accuracy.ise);
-    for (size_t d = 0; d < moment_errors.size(); ++d) std::fprintf(stream, "moment_error_%zu %.3g\n", d + 1, moment_errors[d]);
+    for (size_t d = 0; d < moment_errors.size(); ++d)
+      std::fprintf(stream, "moment_error_%zu %.3g\n", d + 1, moment_errors[d]);
   }
   return 0;
 }

@@ -12,12 +12,17 @@
 namespace {
 
 void PrintUsage(std::FILE* out) {
-  std::fputs("usage: wsd <command> [options]   (wsd <command> --help for its options)\n\n"
-             "Workspace density approximation and dexterity-aware planning for serial manipulators.\n\n"
-             "commands:\n", out);
-  for (const wsd::CommandEntry& command : wsd::Commands()) std::fprintf(out, "  %-9s %s\n", command.name, command.summary);
-  std::fputs("\nevery command takes --max-memory SIZE (default 4G) and --max-work OPS (default 1e13): the limits\n"
-             "a run's estimated memory and a command's estimated work must stay within (docs/limits.md)\n", out);
+  std::fputs(
+      "usage: wsd <command> [options]   (wsd <command> --help for its options)\n\n"
+      "Workspace density approximation and dexterity-aware planning for serial manipulators.\n\n"
+      "commands:\n",
+      out);
+  for (const wsd::CommandEntry& command : wsd::Commands())
+    std::fprintf(out, "  %-9s %s\n", command.name, command.summary);
+  std::fputs(
+      "\nevery command takes --max-memory SIZE (default 4G) and --max-work OPS (default 1e13): the limits\n"
+      "a run's estimated memory and a command's estimated work must stay within (docs/limits.md)\n",
+      out);
   std::fputs("\nexit codes: 0 success, 1 a run failed, 2 bad usage or bad input\n", out);
 }
 

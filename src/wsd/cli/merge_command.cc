@@ -16,8 +16,10 @@ int MergeCommand(const Args& args) {
   std::vector<std::string> shards;
   Args own;
   for (const std::string& arg : args) {
-    if (own.empty() || arg.rfind("--", 0) == 0) own.push_back(arg);
-    else shards.push_back(arg);
+    if (own.empty() || arg.rfind("--", 0) == 0)
+      own.push_back(arg);
+    else
+      shards.push_back(arg);
   }
   if (!parser.Parse(own)) return 0;
   return MergeResults(parser.String("OUT"), shards, parser.FlagSet("--force"));

@@ -32,7 +32,8 @@ int PlanCommand(const Args& args) {
   options.file = parser.String("--config");
   const ConfigNode config = ConfigNode::LoadFile(options.file);
   if (!config.IsMap()) config.Fail("a plan file must be a map with `kind: plan`");
-  if (config["kind"].AsString() != "plan") config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
+  if (config["kind"].AsString() != "plan")
+    config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
   if (parser.FlagSet("--out")) options.out_dir = parser.String("--out");
   if (parser.FlagSet("--params") && !parser.FlagSet("--planner"))
     throw InputError("command line", "--params", parser.String("--params"), "needs --planner NAME");

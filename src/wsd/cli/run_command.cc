@@ -36,7 +36,8 @@ int RunCommand(const Args& args) {
   options.retry_failed = parser.FlagSet("--retry-failed");
   options.force = parser.FlagSet("--force");
   options.max_runs = parser.Int("--max-runs");
-  if (options.max_runs < 1) throw InputError("command line", "--max-runs", parser.String("--max-runs"), "must be at least 1");
+  if (options.max_runs < 1)
+    throw InputError("command line", "--max-runs", parser.String("--max-runs"), "must be at least 1");
   return RunExperimentFile(options);
 }
 

@@ -4,12 +4,11 @@
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "wsd/core/errors.h"
@@ -77,7 +76,8 @@ class JsonConverter {
     }
     nlohmann::json map = nlohmann::json::object();
     for (const auto& entry : node) {
-      if (!entry.first.IsScalar()) throw InputError(source_, path.empty() ? "(top level)" : path, "", "a map key must be text");
+      if (!entry.first.IsScalar())
+        throw InputError(source_, path.empty() ? "(top level)" : path, "", "a map key must be text");
       const std::string& key = entry.first.Scalar();
       const std::string child = Join(path, key);
       if (map.contains(key)) throw InputError(source_, child, "", "duplicate key '" + key + "' (each key once)");
@@ -105,8 +105,9 @@ ConfigNode ConfigNode::LoadFile(const std::string& path) {
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<size_t>(in.gcount()));
   if (text.size() > kMaxConfigBytes) {
-    throw InputError(path, "", "", "a config file may hold at most " + std::to_string(kMaxConfigBytes / 1024) +
-                                       " KiB (yaml-cpp would take seconds to parse more)");
+    throw InputError(path, "", "",
+                     "a config file may hold at most " + std::to_string(kMaxConfigBytes / 1024) +
+                         " KiB (yaml-cpp would take seconds to parse more)");
   }
   return Parse(text, path);
 }
@@ -171,9 +172,7 @@ bool ConfigNode::IsMap() const { return impl_->node.IsDefined() && impl_->node.I
 bool ConfigNode::IsSequence() const { return impl_->node.IsDefined() && impl_->node.IsSequence(); }
 bool ConfigNode::IsScalar() const { return impl_->node.IsDefined() && impl_->node.IsScalar(); }
 bool ConfigNode::IsNull() const { return !impl_->node.IsDefined() || impl_->node.IsNull(); }
-bool ConfigNode::Has(const std::string& key) const {
-  return IsMap() && impl_->node[key].IsDefined();
-}
+bool ConfigNode::Has(const std::string& key) const { return IsMap() && impl_->node[key].IsDefined(); }
 
 ConfigNode ConfigNode::operator[](const std::string& key) const {
   if (!IsMap() && !IsNull()) Fail("expected a map with key '" + key + "'");
@@ -305,10 +304,12 @@ ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& v
   auto unknown = [&](const std::string& why) -> void { throw InputError(source_, error_key, "", why); };
   auto descend = [&]() {
     if (last_index >= 0) {
-      if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size()) unknown("unknown key path (no such list element)");
+      if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size())
+        unknown("unknown key path (no such list element)");
       parent.reset(parent[static_cast<size_t>(last_index)]);
     } else if (!last_key.empty()) {
-      if (!parent.IsMap() || !parent[last_key].IsDefined()) unknown("unknown key path (no key '" + last_key + "' in the config)");
+      if (!parent.IsMap() || !parent[last_key].IsDefined())
+        unknown("unknown key path (no key '" + last_key + "' in the config)");
       parent.reset(parent[last_key]);
     }
     last_key.clear();
@@ -337,10 +338,12 @@ ConfigNode ConfigNode::Replaced(const std::string& key_path, const ConfigNode& v
   if (last_index < 0 && last_key.empty()) unknown("malformed key path");
   const YAML::Node copy = YAML::Clone(value.impl_->node);
   if (last_index >= 0) {
-    if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size()) unknown("unknown key path (no such list element)");
+    if (!parent.IsSequence() || static_cast<size_t>(last_index) >= parent.size())
+      unknown("unknown key path (no such list element)");
     parent[static_cast<size_t>(last_index)] = copy;
   } else {
-    if (!parent.IsMap() || !parent[last_key].IsDefined()) unknown("unknown key path (no key '" + last_key + "' in the config)");
+    if (!parent.IsMap() || !parent[last_key].IsDefined())
+      unknown("unknown key path (no key '" + last_key + "' in the config)");
     parent[last_key] = copy;
   }
   return ConfigNode(std::make_shared<Impl>(Impl{root, JsonConverter(source_).Convert(root, path_)}), source_, path_);

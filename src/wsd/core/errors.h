@@ -56,7 +56,7 @@ std::string ToText(const T& value) {
 }  // namespace wsd
 
 // An internal invariant: failing it is a bug in wsd, not in the user's input.
-#define WSD_CHECK(condition, what)                                       \
-  do {                                                                   \
+#define WSD_CHECK(condition, what)                                                \
+  do {                                                                            \
     if (!(condition)) ::wsd::CheckFailed(#condition, __FILE__, __LINE__, (what)); \
   } while (0)

@@ -20,13 +20,13 @@ inline SinCos FastSinCos(double x) {
   constexpr double kPiOver2High = 1.5707963267948966;       // π/2 rounded to double
   constexpr double kPiOver2Low = 6.123233995736766036e-17;  // π/2 − kPiOver2High
   constexpr double kRound = 6755399441055744.0;             // 1.5 · 2^52: adding it rounds to an integer
-  const double shifted = x * kTwoOverPi + kRound;  // its low mantissa bits hold q mod 2^51
+  const double shifted = x * kTwoOverPi + kRound;           // its low mantissa bits hold q mod 2^51
   const double q = shifted - kRound;
   double r = std::fma(-q, kPiOver2High, x);
   r = std::fma(-q, kPiOver2Low, r);
   const double r2 = r * r;
   // sin r = r Σ (−1)^n r^{2n} / (2n+1)!,  cos r = Σ (−1)^n r^{2n} / (2n)!
-  double s = 1.0 / 355687428096000.0;                       // 1/17!
+  double s = 1.0 / 355687428096000.0;  // 1/17!
   s = std::fma(s, r2, -1.0 / 1307674368000.0);
   s = std::fma(s, r2, 1.0 / 6227020800.0);
   s = std::fma(s, r2, -1.0 / 39916800.0);
@@ -35,7 +35,7 @@ inline SinCos FastSinCos(double x) {
   s = std::fma(s, r2, 1.0 / 120.0);
   s = std::fma(s, r2, -1.0 / 6.0);
   s = std::fma(s * r2, r, r);
-  double c = -1.0 / 6402373705728000.0;                     // −1/18!
+  double c = -1.0 / 6402373705728000.0;  // −1/18!
   c = std::fma(c, r2, 1.0 / 20922789888000.0);
   c = std::fma(c, r2, -1.0 / 87178291200.0);
   c = std::fma(c, r2, 1.0 / 479001600.0);

@@ -53,11 +53,13 @@ std::string ResolveOutputFile(const std::string& path, const std::string& key) {
   if (::lstat(path.c_str(), &link_info) != 0) return path;  // a new file
   struct stat info;
   if (::stat(path.c_str(), &info) != 0) {
-    if (S_ISLNK(link_info.st_mode)) throw InputError(path, key, "", "is a dangling symlink; refusing to write through it");
+    if (S_ISLNK(link_info.st_mode))
+      throw InputError(path, key, "", "is a dangling symlink; refusing to write through it");
     return path;
   }
   if (S_ISDIR(info.st_mode)) throw InputError(path, key, "", "is a folder, not a file");
-  if (!S_ISREG(info.st_mode)) throw InputError(path, key, "", "is a special file (FIFO, device or socket); refusing to replace it");
+  if (!S_ISREG(info.st_mode))
+    throw InputError(path, key, "", "is a special file (FIFO, device or socket); refusing to replace it");
   if (!S_ISLNK(link_info.st_mode)) return path;
   std::error_code error;
   const fs::path target = fs::canonical(path, error);
@@ -141,9 +143,11 @@ std::string SafeFileName(const std::string& name, const std::string& source, con
   for (char c : name) {
     const bool allowed = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' ||
                          c == '_' || c == '.' || c == '+';
-    if (!allowed) throw InputError(source, key, shown, "a name used in file names may hold only letters, digits and - _ . +");
+    if (!allowed)
+      throw InputError(source, key, shown, "a name used in file names may hold only letters, digits and - _ . +");
   }
-  if (name.find_first_not_of('.') == std::string::npos) throw InputError(source, key, shown, "is not usable as a file name");
+  if (name.find_first_not_of('.') == std::string::npos)
+    throw InputError(source, key, shown, "is not usable as a file name");
   return name;
 }
 

@@ -23,9 +23,7 @@ MonomialBasis::MonomialBasis(int dim, int order) : dim_(dim), order_(order) {
   degree_begin_.push_back(size());
 }
 
-int MonomialBasis::Count(int dim, int order) {
-  return static_cast<int>(Binomial(order + dim, dim) + 0.5);
-}
+int MonomialBasis::Count(int dim, int order) { return static_cast<int>(Binomial(order + dim, dim) + 0.5); }
 
 double Binomial(int n, int k) {
   if (k < 0 || k > n) return 0.0;

@@ -1,5 +1,5 @@
-// Density accuracy metrics (docs/mathematics.md, "Density accuracy metrics"), against an independent Monte Carlo reference set
-// (drawn with a seed different from anything used in fitting).
+// Density accuracy metrics (docs/mathematics.md, "Density accuracy metrics"), against an independent Monte Carlo
+// reference set (drawn with a seed different from anything used in fitting).
 //
 //  - held-out mean log-likelihood  L = (1/N) Σ_n log p(x_n), nats per sample (primary: no grid);
 //  - on a grid of J cells over the reference box (cell volume V), with the reference cell masses
@@ -29,7 +29,7 @@ struct DensityAccuracy {
   double log_likelihood = 0.0;  // held-out mean, nats per sample (−∞ if a point has p = 0)
   double hellinger = 0.0;
   double total_variation = 0.0;
-  double kl = 0.0;              // KL(reference ‖ model) with kKlFloor
+  double kl = 0.0;  // KL(reference ‖ model) with kKlFloor
   double ise = 0.0;
 };
 

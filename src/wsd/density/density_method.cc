@@ -15,7 +15,7 @@ namespace wsd {
 namespace {
 
 constexpr double kHistogramPseudocount = 0.5;
-constexpr double kMaxInteger = 9.2e18;  // below 2^63
+constexpr double kMaxInteger = 9.2e18;                                  // below 2^63
 constexpr double kUnbounded = std::numeric_limits<double>::infinity();  // checked by the method
 
 // agm-hom, gaussian, batch, em: the gmm family's DensitySpec, built and validated by gmm.
@@ -81,9 +81,7 @@ OptionSpec SamplesOption(double highest, const std::string& help) {
   return {"samples", OptionType::kInteger, "200000", 1, highest, {}, help};
 }
 
-OptionSpec SeedOption(const std::string& help) {
-  return {"seed", OptionType::kInteger, "1", 0, kMaxInteger, {}, help};
-}
+OptionSpec SeedOption(const std::string& help) { return {"seed", OptionType::kInteger, "1", 0, kMaxInteger, {}, help}; }
 
 Registry<DensityMethod> Build() {
   using Entry = Registry<DensityMethod>::Entry;
@@ -92,22 +90,20 @@ Registry<DensityMethod> Build() {
   std::string fitters;
   for (const std::string& name : MixtureFitter::Names()) fitters += (fitters.empty() ? "" : ", ") + name;
   std::vector<Entry> entries;
-  entries.push_back(
-      {{"agm-hom",
-        none,
-        "exact moments, then AGM-HOM: (2r)^depth Gaussians fitted to them",
-        {{"order", OptionType::kInteger, "4", 2, kMaxMomentOrder, {}, "moment order D"},
-         {"depth", OptionType::kInteger, "2", 1, 4, {}, "split and fit levels s"},
-         {"fitter", OptionType::kText, "ceres", 0, 0, {}, "mixture fitter: " + fitters},
-         {"beta", OptionType::kNumber, "0.5", -kUnbounded, kUnbounded, {}, "split factor in (0, 1)"}}},
-       mixture});
+  entries.push_back({{"agm-hom",
+                      none,
+                      "exact moments, then AGM-HOM: (2r)^depth Gaussians fitted to them",
+                      {{"order", OptionType::kInteger, "4", 2, kMaxMomentOrder, {}, "moment order D"},
+                       {"depth", OptionType::kInteger, "2", 1, 4, {}, "split and fit levels s"},
+                       {"fitter", OptionType::kText, "ceres", 0, 0, {}, "mixture fitter: " + fitters},
+                       {"beta", OptionType::kNumber, "0.5", -kUnbounded, kUnbounded, {}, "split factor in (0, 1)"}}},
+                     mixture});
   entries.push_back({{"gaussian", none, "one Gaussian with the exact mean and covariance", {}}, mixture});
-  entries.push_back(
-      {{"batch",
-        none,
-        "the batch mixture: one Gaussian per joint-batch cell",
-        {{"batches", OptionType::kInteger, "2", 1, 1000, {}, "batches per joint b (b^n components)"}}},
-       mixture});
+  entries.push_back({{"batch",
+                      none,
+                      "the batch mixture: one Gaussian per joint-batch cell",
+                      {{"batches", OptionType::kInteger, "2", 1, 1000, {}, "batches per joint b (b^n components)"}}},
+                     mixture});
   entries.push_back({{"em",
                       none,
                       "EM on Monte Carlo samples of the workspace",

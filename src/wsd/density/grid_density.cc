@@ -9,7 +9,8 @@ namespace wsd {
 GridDensity::GridDensity(Eigen::VectorXd lower, Eigen::VectorXd upper, std::vector<int> cells, Eigen::VectorXd density)
     : lower_(std::move(lower)), upper_(std::move(upper)), cells_(std::move(cells)), density_(std::move(density)) {
   WSD_CHECK(lower_.size() >= 1 && lower_.size() <= 3 && upper_.size() == lower_.size() &&
-                static_cast<int>(cells_.size()) == lower_.size(), "grid shape");
+                static_cast<int>(cells_.size()) == lower_.size(),
+            "grid shape");
   long long count = 1;
   cell_volume_ = 1.0;
   for (int axis = 0; axis < dim(); ++axis) {
@@ -40,7 +41,8 @@ GridDensity GridDensity::FromSamples(const Eigen::MatrixXd& samples, int cells, 
   return FromSamplesOnGrid(samples, empty, pseudocount);
 }
 
-GridDensity GridDensity::FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like, double pseudocount) {
+GridDensity GridDensity::FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like,
+                                           double pseudocount) {
   WSD_CHECK(samples.cols() == like.dim() && pseudocount >= 0.0, "samples match the grid");
   Eigen::VectorXd counts = Eigen::VectorXd::Constant(like.cell_count(), pseudocount);
   for (long long s = 0; s < samples.rows(); ++s) {

@@ -1,5 +1,5 @@
-// A piecewise-constant density on a regular grid over an axis-aligned box (docs/mathematics.md, "Gaussian mixtures from moments"'s
-// `histogram` baseline and the reference of the grid metrics, §1.4).
+// A piecewise-constant density on a regular grid over an axis-aligned box (docs/mathematics.md, "Gaussian mixtures from
+// moments"'s `histogram` baseline and the reference of the grid metrics, §1.4).
 //
 // From N samples with c_j of them in cell j (volume V) and a pseudocount α per cell:
 //     p_j = (c_j + α) / ((N + α·J) V),   J the number of cells,

@@ -1,4 +1,5 @@
-// AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"): a Gaussian mixture whose raw moments up to order D match given ones.
+// AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"): a Gaussian mixture whose raw moments up to order D
+// match given ones.
 //
 //  1. Standardise: μ, Σ = L Lᵀ from the target's orders 1–2; target moments of z = L⁻¹(x − μ) by
 //     the exact affine map (affine_moments.h), so E[z] = 0, E[z zᵀ] = I and every order is O(1).
@@ -26,10 +27,10 @@ struct AgmHomOptions {
 };
 
 struct AgmHomResult {
-  GaussianMixture mixture;            // fitted, target coordinates
-  GaussianMixture initial_split;      // the last level's split before its fit, target coordinates
-  std::vector<FitSummary> fits;       // one per level
-  double seconds = 0.0;               // standardisation, splits and fits
+  GaussianMixture mixture;        // fitted, target coordinates
+  GaussianMixture initial_split;  // the last level's split before its fit, target coordinates
+  std::vector<FitSummary> fits;   // one per level
+  double seconds = 0.0;           // standardisation, splits and fits
 };
 
 // The target must have order >= 2 and a positive definite covariance. Bad options (depth < 1,

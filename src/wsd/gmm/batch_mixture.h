@@ -1,5 +1,5 @@
-// `batch`: the prior batch mixture (a baseline of docs/mathematics.md, "Gaussian mixtures from moments"). Each joint range [lo_i, hi_i] is cut
-// into b equal batches; for every combination (j_1, …, j_n) of batches, one Gaussian with the
+// `batch`: the prior batch mixture (a baseline of docs/mathematics.md, "Gaussian mixtures from moments"). Each joint
+// range [lo_i, hi_i] is cut into b equal batches; for every combination (j_1, …, j_n) of batches, one Gaussian with the
 // exact mean and covariance (recursion §1.1, D = 2) of the end-effector point when joint i is
 // uniform on its batch j_i, and weight b^{−n}. Since the joints are independent and uniform, the
 // mixture of the b^n conditional laws is the workspace law itself; only the Gaussian shape of

@@ -62,7 +62,8 @@ GaussianMixture MixtureFromSums(const Eigen::MatrixXd& sums, int r, double total
     GaussianComponent c{mass / total, sums.row(i).segment(1, r).transpose() / mass, Eigen::MatrixXd(r, r)};
     int next = 1 + r;
     for (int a = 0; a < r; ++a) {
-      for (int b = a; b < r; ++b, ++next) c.covariance(a, b) = c.covariance(b, a) = sums(i, next) / mass - c.mean[a] * c.mean[b];
+      for (int b = a; b < r; ++b, ++next)
+        c.covariance(a, b) = c.covariance(b, a) = sums(i, next) / mass - c.mean[a] * c.mean[b];
     }
     c.covariance.diagonal().array() += floor;
     components.push_back(std::move(c));

@@ -1,5 +1,5 @@
-// `em`: a Gaussian mixture fitted to samples by expectation–maximisation (a baseline of docs/mathematics.md, "Gaussian mixtures from moments"),
-// full covariances, in Eigen.
+// `em`: a Gaussian mixture fitted to samples by expectation–maximisation (a baseline of docs/mathematics.md, "Gaussian
+// mixtures from moments"), full covariances, in Eigen.
 //
 //  - Initialisation: k-means++ seeding (Arthur & Vassilvitskii: each next centre drawn with
 //    probability ∝ squared distance to the nearest chosen one), then Lloyd iterations until the

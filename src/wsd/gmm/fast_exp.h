@@ -13,8 +13,8 @@ namespace wsd {
 
 inline double FastExp(double x) {
   constexpr double kLog2e = 1.4426950408889634074;
-  constexpr double kLn2High = 0.693147180559945286227;  // ln 2 rounded to double
-  constexpr double kLn2Low = 2.319046813846299558e-17;   // ln 2 − kLn2High
+  constexpr double kLn2High = 0.693147180559945286227;      // ln 2 rounded to double
+  constexpr double kLn2Low = 2.319046813846299558e-17;      // ln 2 − kLn2High
   constexpr double kShifter = 6755399441055744.0 + 1023.0;  // 1.5·2^52 + bias: rounds, and adds the bias
   x = x < -700.0 ? -700.0 : x;
   const double shifted = std::fma(x, kLog2e, kShifter);

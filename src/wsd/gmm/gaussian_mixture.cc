@@ -15,12 +15,10 @@
 namespace wsd {
 namespace {
 
-constexpr long long kBlock = 256;          // points per vectorised block
+constexpr long long kBlock = 256;           // points per vectorised block
 constexpr long long kParallelChunk = 8192;  // points per parallel chunk
 
-std::string ComponentKey(size_t i, const char* field) {
-  return "components[" + std::to_string(i) + "]." + field;
-}
+std::string ComponentKey(size_t i, const char* field) { return "components[" + std::to_string(i) + "]." + field; }
 
 std::string MatrixText(const Eigen::MatrixXd& m) {
   std::ostringstream out;
@@ -216,7 +214,8 @@ Eigen::MatrixXd GaussianMixture::Sample(long long count, std::uint64_t seed) con
     Eigen::VectorXd normal(dim_);
     for (long long s = first; s < last; ++s) {
       const double u = rng.Uniform() * total;
-      const int i = std::min<int>(size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
+      const int i =
+          std::min<int>(size() - 1, std::upper_bound(cumulative.begin(), cumulative.end(), u) - cumulative.begin());
       for (int axis = 0; axis < dim_; ++axis) normal[axis] = rng.Normal();
       samples.row(s) = (components_[i].mean + factors[i] * normal).transpose();
     }
@@ -330,7 +329,8 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
   for (size_t i = 0; i < list.size(); ++i) {
     const nlohmann::json& entry = list[i];
     const std::string prefix = "components[" + std::to_string(i) + "].";
-    if (!entry.is_object()) throw InputError(source, "components[" + std::to_string(i) + "]", entry.dump(), "expected an object");
+    if (!entry.is_object())
+      throw InputError(source, "components[" + std::to_string(i) + "]", entry.dump(), "expected an object");
     for (const char* key : {"weight", "mean", "covariance"}) {
       if (!entry.contains(key)) throw InputError(source, prefix + key, "(missing)", "required");
     }
@@ -342,7 +342,8 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
     for (int a = 0; a < dim; ++a) c.mean[a] = number(mean[a], prefix + "mean");
     const nlohmann::json& covariance = entry["covariance"];
     bool square = covariance.is_array() && static_cast<int>(covariance.size()) == dim;
-    for (int a = 0; square && a < dim; ++a) square = covariance[a].is_array() && static_cast<int>(covariance[a].size()) == dim;
+    for (int a = 0; square && a < dim; ++a)
+      square = covariance[a].is_array() && static_cast<int>(covariance[a].size()) == dim;
     if (!square) {
       throw InputError(source, prefix + "covariance", covariance.dump(),
                        "expected a " + ToText(dim) + " x " + ToText(dim) + " matrix (dim)");

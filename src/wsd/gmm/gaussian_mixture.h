@@ -1,5 +1,5 @@
-// A Gaussian mixture  p(x) = Σ_i w_i N(x | μ_i, Σ_i)  in r = 1, 2 or 3 dimensions (docs/mathematics.md, "Gaussian mixtures from moments"),
-// the density type every method of the gmm family returns.
+// A Gaussian mixture  p(x) = Σ_i w_i N(x | μ_i, Σ_i)  in r = 1, 2 or 3 dimensions (docs/mathematics.md, "Gaussian
+// mixtures from moments"), the density type every method of the gmm family returns.
 //
 // Validated on construction: at least one component, every weight w_i >= 0 with Σ w_i = 1
 // (to 1e-9), every mean of length r and every covariance r × r, symmetric (to 1e-9 relative) and
@@ -63,9 +63,9 @@ class GaussianMixture {
   struct Slice;
   Slice SliceAt(int axis, double value) const;
 
-  // Mixture JSON (docs/formats.md, "Mixture JSON"): {"dim": r, "components": [{"weight", "mean", "covariance"}], "meta": …};
-  // `meta_json` is a JSON object text. FromJson validates as the constructor does and names
-  // `source` (a file path) in every error, also for malformed JSON and wrong dimensions.
+  // Mixture JSON (docs/formats.md, "Mixture JSON"): {"dim": r, "components": [{"weight", "mean", "covariance"}],
+  // "meta": …}; `meta_json` is a JSON object text. FromJson validates as the constructor does and names `source` (a
+  // file path) in every error, also for malformed JSON and wrong dimensions.
   std::string ToJson(const std::string& meta_json = "{}") const;
   static GaussianMixture FromJson(const std::string& text, const std::string& source);
   static GaussianMixture ReadJsonFile(const std::string& path);

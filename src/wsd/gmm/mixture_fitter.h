@@ -1,5 +1,5 @@
-// The mixture-fitter family (docs/mathematics.md, "Gaussian mixtures from moments"): every way of fitting a Gaussian mixture's parameters to
-// target raw moments sits behind this interface, and all of them minimise the same objective
+// The mixture-fitter family (docs/mathematics.md, "Gaussian mixtures from moments"): every way of fitting a Gaussian
+// mixture's parameters to target raw moments sits behind this interface, and all of them minimise the same objective
 //     F(θ) = Σ_{d=1..D} ω_d Σ_{|k|=d} (M_k(θ) − m_k)²
 // over the softmax / log-Cholesky parameters θ of moment_residual.h (weights on the simplex and
 // covariances positive definite by construction), starting from a given mixture and keeping its
@@ -45,11 +45,11 @@ struct FitOptions {
 struct FitSummary {
   std::string fitter;
   int components = 0;
-  int iterations = 0;              // solver iterations (nlopt: objective evaluations)
-  double initial_residual = 0.0;   // F at the start
-  double final_residual = 0.0;     // F at the end
-  std::string termination;         // the solver's own word: CONVERGENCE, NO_CONVERGENCE, FTOL_REACHED, …
-  bool converged = false;          // the solver stopped on a tolerance, not on a limit or a failure
+  int iterations = 0;             // solver iterations (nlopt: objective evaluations)
+  double initial_residual = 0.0;  // F at the start
+  double final_residual = 0.0;    // F at the end
+  std::string termination;        // the solver's own word: CONVERGENCE, NO_CONVERGENCE, FTOL_REACHED, …
+  bool converged = false;         // the solver stopped on a tolerance, not on a limit or a failure
   double seconds = 0.0;
 };
 

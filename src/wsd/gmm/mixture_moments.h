@@ -1,4 +1,5 @@
-// Raw moments of Gaussians and Gaussian mixtures in closed form, to any order (docs/mathematics.md, "Gaussian mixtures from moments").
+// Raw moments of Gaussians and Gaussian mixtures in closed form, to any order (docs/mathematics.md, "Gaussian mixtures
+// from moments").
 //
 // For x ~ N(μ, Σ) the raw moments E[x^k] obey, for every axis i,
 //     E[x^{k+e_i}] = μ_i E[x^k] + Σ_j Σ_ij k_j E[x^{k−e_j}],
@@ -32,7 +33,8 @@ class GaussianMomentPlan {
     out[0] = T(1.0);
     for (const Step& step : steps_) {
       T value = mean[step.axis] * out[step.parent];
-      for (const Term& term : step.terms) value += T(term.coefficient) * covariance[step.axis * r + term.axis] * out[term.source];
+      for (const Term& term : step.terms)
+        value += T(term.coefficient) * covariance[step.axis * r + term.axis] * out[term.source];
       out[step.index] = value;
     }
   }

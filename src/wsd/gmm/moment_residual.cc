@@ -1,7 +1,8 @@
 #include "wsd/gmm/moment_residual.h"
 
-#include <Eigen/Cholesky>
 #include <ceres/jet.h>
+
+#include <Eigen/Cholesky>
 
 #include "wsd/core/errors.h"
 

@@ -1,5 +1,5 @@
-// The moment-fit residual of AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"), one definition templated on the scalar: the
-// Ceres fitter and the NLopt fitter both take the value and the Jacobian from Linearize, which
+// The moment-fit residual of AGM-HOM (docs/mathematics.md, "Gaussian mixtures from moments"), one definition templated
+// on the scalar: the Ceres fitter and the NLopt fitter both take the value and the Jacobian from Linearize, which
 // differentiates the same template (per component with autodiff Jets, through the softmax by hand).
 //
 // Parameters of a K-component mixture in r dimensions, P = 1 + r + r(r+1)/2 per component, block c:

@@ -19,12 +19,17 @@ struct Algorithm {
 };
 
 constexpr Algorithm kAlgorithms[] = {
-    {"LD_SLSQP", NLOPT_LD_SLSQP},   {"LD_LBFGS", NLOPT_LD_LBFGS},
-    {"LD_MMA", NLOPT_LD_MMA},       {"LD_CCSAQ", NLOPT_LD_CCSAQ},
+    {"LD_SLSQP", NLOPT_LD_SLSQP},
+    {"LD_LBFGS", NLOPT_LD_LBFGS},
+    {"LD_MMA", NLOPT_LD_MMA},
+    {"LD_CCSAQ", NLOPT_LD_CCSAQ},
     {"LD_TNEWTON_PRECOND_RESTART", NLOPT_LD_TNEWTON_PRECOND_RESTART},
-    {"LD_VAR2", NLOPT_LD_VAR2},     {"LN_BOBYQA", NLOPT_LN_BOBYQA},
-    {"LN_NEWUOA", NLOPT_LN_NEWUOA}, {"LN_COBYLA", NLOPT_LN_COBYLA},
-    {"LN_SBPLX", NLOPT_LN_SBPLX},   {"LN_NELDERMEAD", NLOPT_LN_NELDERMEAD},
+    {"LD_VAR2", NLOPT_LD_VAR2},
+    {"LN_BOBYQA", NLOPT_LN_BOBYQA},
+    {"LN_NEWUOA", NLOPT_LN_NEWUOA},
+    {"LN_COBYLA", NLOPT_LN_COBYLA},
+    {"LN_SBPLX", NLOPT_LN_SBPLX},
+    {"LN_NELDERMEAD", NLOPT_LN_NELDERMEAD},
     {"LN_PRAXIS", NLOPT_LN_PRAXIS},
 };
 
@@ -64,8 +69,9 @@ GaussianMixture NloptFitter::Fit(const MomentSet& target, const GaussianMixture&
   const unsigned n = static_cast<unsigned>(residual.parameter_count());
   nlopt_opt opt = nlopt_create(id, n);
   WSD_CHECK(opt != nullptr, "nlopt_create");
-  Objective objective{&residual, Eigen::VectorXd(residual.residual_count()),
-                      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>(residual.residual_count(), n)};
+  Objective objective{
+      &residual, Eigen::VectorXd(residual.residual_count()),
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>(residual.residual_count(), n)};
   nlopt_set_min_objective(opt, Evaluate, &objective);
   nlopt_set_ftol_rel(opt, options_.function_tolerance);
   nlopt_set_xtol_rel(opt, 1e-12);

@@ -18,7 +18,8 @@ std::vector<std::string> NloptAlgorithmNames();
 class NloptFitter : public MixtureFitter {
  public:
   // `algorithm` must be one of NloptAlgorithmNames() (checked by MixtureFitter::Create).
-  NloptFitter(FitOptions options, std::string algorithm) : options_(std::move(options)), algorithm_(std::move(algorithm)) {}
+  NloptFitter(FitOptions options, std::string algorithm)
+      : options_(std::move(options)), algorithm_(std::move(algorithm)) {}
   std::string name() const override { return "nlopt:" + algorithm_; }
   GaussianMixture Fit(const MomentSet& target, const GaussianMixture& initial, FitSummary* summary) const override;
 

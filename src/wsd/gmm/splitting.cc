@@ -8,7 +8,8 @@
 namespace wsd {
 
 void ValidateSplitBeta(double beta, const std::string& source, const std::string& key) {
-  if (!(beta > 0.0 && beta < 1.0)) throw InputError(source, key, ToText(beta), "the split factor beta must lie in (0, 1)");
+  if (!(beta > 0.0 && beta < 1.0))
+    throw InputError(source, key, ToText(beta), "the split factor beta must lie in (0, 1)");
 }
 
 GaussianMixture SplitMixture(const GaussianMixture& mixture, double beta) {

@@ -1,4 +1,5 @@
-// Splitting a Gaussian into 2r children that keep its mean and covariance exactly (docs/mathematics.md, "Gaussian mixtures from moments").
+// Splitting a Gaussian into 2r children that keep its mean and covariance exactly (docs/mathematics.md, "Gaussian
+// mixtures from moments").
 //
 // For a component (w, μ, Σ) with Cholesky factor S (S Sᵀ = Σ) the sigma points are
 // χ_j^± = μ ± √r S e_j, j = 1 … r. Each child has mean μ + β(χ − μ) = μ ± β√r S e_j, covariance

@@ -1,7 +1,6 @@
 #include "wsd/gmm/workspace_density.h"
 
 #include <Eigen/Eigenvalues>
-
 #include <algorithm>
 
 #include "wsd/core/errors.h"
@@ -11,8 +10,8 @@
 #include "wsd/gmm/em.h"
 #include "wsd/gmm/splitting.h"
 #include "wsd/moments/moment_backend.h"
-#include "wsd/moments/monte_carlo_backend.h"
 #include "wsd/moments/moment_recursion.h"
+#include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
 
@@ -40,7 +39,8 @@ void ValidateDensitySpec(const Chain& chain, const DensitySpec& spec) {
     ValidateMomentOrder(spec.order, source, prefix + "order");
     if (spec.order < 2) throw InputError(source, prefix + "order", ToText(spec.order), "AGM-HOM needs order >= 2");
     if (spec.depth < 1) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be >= 1");
-    if (spec.depth > 4) throw InputError(source, prefix + "depth", ToText(spec.depth), "must be <= 4 ((2r)^4 components)");
+    if (spec.depth > 4)
+      throw InputError(source, prefix + "depth", ToText(spec.depth), "must be <= 4 ((2r)^4 components)");
     ValidateSplitBeta(spec.beta, source, prefix + "beta");
     CreateFitter(spec.fitter, spec.fit);
   }
@@ -70,8 +70,15 @@ WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& sp
     options.components = spec.components;
     options.seed = spec.seed;
     EmResult em = FitEm(samples, options);
-    return WorkspaceDensity{em.mixture, spec.method, {}, em.log_likelihood, em.iterations, em.converged,
-                            em.converged ? "CONVERGENCE" : "NO_CONVERGENCE", watch.Seconds(), {}};
+    return WorkspaceDensity{em.mixture,
+                            spec.method,
+                            {},
+                            em.log_likelihood,
+                            em.iterations,
+                            em.converged,
+                            em.converged ? "CONVERGENCE" : "NO_CONVERGENCE",
+                            watch.Seconds(),
+                            {}};
   }
   if (spec.method == "batch") {
     GaussianMixture mixture = BatchMixture(chain, spec.batches);
@@ -94,8 +101,15 @@ WorkspaceDensity BuildWorkspaceDensity(const Chain& chain, const DensitySpec& sp
     iterations += summary.iterations;
     converged = converged && summary.converged;
   }
-  return WorkspaceDensity{fit.mixture, spec.method, fit.fits, {}, iterations, converged,
-                          fit.fits.back().termination, watch.Seconds(), fit.initial_split.components()};
+  return WorkspaceDensity{fit.mixture,
+                          spec.method,
+                          fit.fits,
+                          {},
+                          iterations,
+                          converged,
+                          fit.fits.back().termination,
+                          watch.Seconds(),
+                          fit.initial_split.components()};
 }
 
 GaussianMixture FitWorkspaceDensity(const Chain& chain, const DensitySpec& spec) {

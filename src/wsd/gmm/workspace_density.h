@@ -44,8 +44,8 @@ struct WorkspaceDensity {
   std::vector<double> log_likelihood;  // em: training log-likelihood per iteration
   int iterations = 0;                  // total solver / EM iterations
   bool converged = true;
-  std::string termination;             // last fit's termination (agm-hom, em), else "exact"
-  double seconds = 0.0;                // moments + fit (em: sampling + EM)
+  std::string termination;                       // last fit's termination (agm-hom, em), else "exact"
+  double seconds = 0.0;                          // moments + fit (em: sampling + EM)
   std::vector<GaussianComponent> initial_split;  // agm-hom: the last level's split before its fit
 };
 

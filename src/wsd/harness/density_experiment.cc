@@ -33,8 +33,7 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
   const Registry<DensityMethod>& methods = DensityMethods();
   std::vector<DensityRun> runs;
   const auto add = [&](Selection selection, const OptionOrigin& origin) {
-    if (selection.options.Has("seed"))
-      selection.options.Set("seed", static_cast<long long>(seed));
+    if (selection.options.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
     try {
       methods.Create(selection)->Validate(chain);
     } catch (const InputError& error) {
@@ -120,8 +119,8 @@ class DensityPlan : public RunPlan {
   }
 
   std::vector<std::string> ResultColumns() const override {
-    return {"components", "time_s", "iterations", "converged", "termination", "initial_residual", "final_residual",
-            "log_likelihood", "hellinger", "total_variation", "kl", "ise"};
+    return {"components",     "time_s",         "iterations", "converged",       "termination", "initial_residual",
+            "final_residual", "log_likelihood", "hellinger",  "total_variation", "kl",          "ise"};
   }
 
   std::vector<std::string> Describe(long long index) const override {
@@ -129,9 +128,16 @@ class DensityPlan : public RunPlan {
     const std::string& method = run.selection.entry->name;
     const OptionValues& o = run.selection.options;
     const bool second_order = method == "gaussian" || method == "batch";  // moments to order 2
-    return {experiment_,      chains_[robot].name(), method,           o.Format("fitter"),
-            second_order ? "2" : o.Format("order"), o.Format("depth"), o.Format("beta"), o.Format("batches"),
-            o.Format("samples"), o.Format("cells")};
+    return {experiment_,
+            chains_[robot].name(),
+            method,
+            o.Format("fitter"),
+            second_order ? "2" : o.Format("order"),
+            o.Format("depth"),
+            o.Format("beta"),
+            o.Format("batches"),
+            o.Format("samples"),
+            o.Format("cells")};
   }
 
   RunResult Run(long long index, const ExperimentContext& context) override {
@@ -150,11 +156,17 @@ class DensityPlan : public RunPlan {
     WriteArtifacts(context, chains_[robot], density ? &*density : nullptr);
     const bool has_fits = density && !density->fits.empty();
     RunResult result;
-    result.values = {ToText(estimate.components()), CsvNumber(estimate.seconds), density ? ToText(density->iterations) : "0",
-                     !density || density->converged ? "1" : "0", density ? density->termination : "exact",
+    result.values = {ToText(estimate.components()),
+                     CsvNumber(estimate.seconds),
+                     density ? ToText(density->iterations) : "0",
+                     !density || density->converged ? "1" : "0",
+                     density ? density->termination : "exact",
                      has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
-                     has_fits ? CsvNumber(density->fits.back().final_residual) : "", CsvNumber(accuracy.log_likelihood),
-                     CsvNumber(accuracy.hellinger), CsvNumber(accuracy.total_variation), CsvNumber(accuracy.kl),
+                     has_fits ? CsvNumber(density->fits.back().final_residual) : "",
+                     CsvNumber(accuracy.log_likelihood),
+                     CsvNumber(accuracy.hellinger),
+                     CsvNumber(accuracy.total_variation),
+                     CsvNumber(accuracy.kl),
                      CsvNumber(accuracy.ise)};
     return result;
   }

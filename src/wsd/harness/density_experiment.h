@@ -1,5 +1,5 @@
-// Experiment kind `density` (docs/mathematics.md, "Gaussian mixtures from moments" and "Density accuracy metrics"): workspace densities by AGM-HOM and the baselines,
-// scored against one independent Monte Carlo reference per robot.
+// Experiment kind `density` (docs/mathematics.md, "Gaussian mixtures from moments" and "Density accuracy metrics"):
+// workspace densities by AGM-HOM and the baselines, scored against one independent Monte Carlo reference per robot.
 //
 //   kind: density
 //   name: density_accuracy
@@ -20,12 +20,11 @@
 //   artifacts: {mixtures: true, samples: 20000}  # optional per-run files for figures (none by default)
 //
 // rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
-// order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination, initial_residual, final_residual,
-// log_likelihood, hellinger, total_variation, kl, ise, status, error.
-// artifacts, named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json (Mixture JSON,
-// docs/formats.md) of every mixture method and, for agm-hom, split_<i>.json (the last level's
-// split before its fit); samples: N → samples_<i>.csv (x, y[, z]) with the first N points of the
-// robot's Monte Carlo reference set.
+// order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination,
+// initial_residual, final_residual, log_likelihood, hellinger, total_variation, kl, ise, status, error. artifacts,
+// named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json (Mixture JSON, docs/formats.md) of every
+// mixture method and, for agm-hom, split_<i>.json (the last level's split before its fit); samples: N → samples_<i>.csv
+// (x, y[, z]) with the first N points of the robot's Monte Carlo reference set.
 #pragma once
 
 #include "wsd/harness/experiment.h"

@@ -11,10 +11,10 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/dexterity/maps_experiment.h"
+#include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity.h"
 #include "wsd/planning/path_metrics.h"
-#include "wsd/harness/plan_experiment.h"
 
 namespace wsd {
 namespace {

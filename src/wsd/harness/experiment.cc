@@ -7,7 +7,6 @@
 #include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/dexterity_experiment.h"
-#include "wsd/harness/dexterity_experiment.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"

@@ -25,7 +25,6 @@
 #pragma once
 
 #include <memory>
-
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -35,9 +34,9 @@ namespace wsd {
 class ConfigNode;
 
 struct ExperimentContext {
-  std::string name;         // the config's `name`, else its folder's name
-  std::string config_path;  // the YAML file
-  std::string out_dir;      // the results folder (empty while only planning or listing)
+  std::string name;            // the config's `name`, else its folder's name
+  std::string config_path;     // the YAML file
+  std::string out_dir;         // the results folder (empty while only planning or listing)
   bool validate_only = false;  // whole-experiment kinds: validate, then stop in PrepareOutput
   long long run = -1;          // in Run: the run's index in the whole run list (rows.csv `run`)
 };

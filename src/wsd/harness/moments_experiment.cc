@@ -57,8 +57,10 @@ RobotCase ParseRobot(const ConfigNode& node) {
 
 std::vector<ConfigNode> Values(const ConfigNode& node) {
   std::vector<ConfigNode> values;
-  if (node.IsSequence()) for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i]);
-  else if (!node.IsNull()) values.push_back(node);
+  if (node.IsSequence())
+    for (size_t i = 0; i < node.size(); ++i) values.push_back(node[i]);
+  else if (!node.IsNull())
+    values.push_back(node);
   return values;
 }
 
@@ -78,8 +80,7 @@ std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed
   const std::vector<int> orders = node.IsMap() ? ParseOrders(node["orders"]) : std::vector<int>{};
   std::vector<BackendCase> cases;
   for (Selection& selection : MomentBackends().Expand(node, {"orders"})) {
-    if (selection.options.Has("seed") && !node.Has("seed"))
-      selection.options.Set("seed", static_cast<long long>(seed));
+    if (selection.options.Has("seed") && !node.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
     cases.push_back({selection, OptionOrigin::Config(node), orders, false});
   }
   return cases;
@@ -104,7 +105,8 @@ class MomentsPlan : public RunPlan {
     const long long seed = config.Get("seed", 1);
     if (seed < 0) config["seed"].Fail("must be non-negative");
     const ConfigNode backends_node = config["backends"];
-    if (!backends_node.IsSequence() || backends_node.size() == 0) backends_node.Fail("backends must be a non-empty list");
+    if (!backends_node.IsSequence() || backends_node.size() == 0)
+      backends_node.Fail("backends must be a non-empty list");
     for (size_t i = 0; i < backends_node.size(); ++i) {
       for (BackendCase& item : ParseBackend(backends_node[i], static_cast<std::uint64_t>(seed))) {
         item.selection.name = MomentBackends().Create(item.selection)->name();
@@ -127,13 +129,15 @@ class MomentsPlan : public RunPlan {
     for (const Case& run : cases_) {
       const BackendCase& item = backends_[run.backend];
       CheckMomentCost(item.selection, item.origin, robots_[run.robot].chain, run.order);
-      operations += (EstimateMomentCost(item.selection, robots_[run.robot].chain, run.order).operations +
-                     kOperationsPerRun) * static_cast<double>(repetitions_);
+      operations +=
+          (EstimateMomentCost(item.selection, robots_[run.robot].chain, run.order).operations + kOperationsPerRun) *
+          static_cast<double>(repetitions_);
     }
     CheckResources({0.0, operations}, config.source(), repetitions_ > 1 ? "repetitions" : "backends",
                    repetitions_ > 1 ? ToText(repetitions_) : ToText(backends_.size()) + " cases",
-                   "the whole sweep of " + ToText(robots_.size()) + " robots x " + ToText(orders.size()) + " orders x " +
-                       ToText(backends_.size()) + " back-end cases x " + ToText(repetitions_) + " repetitions");
+                   "the whole sweep of " + ToText(robots_.size()) + " robots x " + ToText(orders.size()) +
+                       " orders x " + ToText(backends_.size()) + " back-end cases x " + ToText(repetitions_) +
+                       " repetitions");
   }
 
   long long size() const override { return RunCountProduct(static_cast<long long>(cases_.size()), repetitions_); }

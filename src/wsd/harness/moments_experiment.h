@@ -15,8 +15,8 @@
 //   repetitions: 1                   # random back ends use seeds seed, seed + 1, ...
 //   seed: 1
 //
-// rows.csv columns (after the engine's run, run_key, sweep.<path>): experiment, robot, joints, order, backend, samples, sampler, cells,
-// angular_nodes, repetition, seed, evaluations, time_s, exact_time_s, err_1 … err_<max order>,
+// rows.csv columns (after the engine's run, run_key, sweep.<path>): experiment, robot, joints, order, backend, samples,
+// sampler, cells, angular_nodes, repetition, seed, evaluations, time_s, exact_time_s, err_1 … err_<max order>,
 // max_abs_z (max |m̂ − m| / stderr over moments with a standard error), status, error. The exact
 // reference is computed once per (robot, order) in a process and timed (exact_time_s).
 // status: ok; unsupported (the back end cannot serve this chain, e.g. cut-joint:K has no rule for

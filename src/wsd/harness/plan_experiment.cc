@@ -559,8 +559,7 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     }
   }
   experiment.artifacts = config.Get("artifacts", true);
-  const PlannerChoice default_planner =
-      config.Has("planner") ? PlannerFromConfig(config["planner"]) : PlannerChoice{};
+  const PlannerChoice default_planner = config.Has("planner") ? PlannerFromConfig(config["planner"]) : PlannerChoice{};
 
   const ConfigNode task = config["task"];
   experiment.spacing = experiment.rrtstar.range;

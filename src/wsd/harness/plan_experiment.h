@@ -85,11 +85,11 @@ struct PlanExperiment {
   Scene scene;
   std::vector<ObjectiveSpec> planners;
   std::vector<PlannerChoice> algorithms;  // each planner's OMPL planner (planning/planners.h)
-  ObjectiveSpec evaluation_j2;  // the first j2 planner's spec (γ = 0.3 node form if there is none)
+  ObjectiveSpec evaluation_j2;            // the first j2 planner's spec (γ = 0.3 node form if there is none)
   RrtStarOptions rrtstar;
-  std::vector<double> anytime_s;  // rrtstar.anytime_s: the times of the cost_at_<t>s columns
-  bool artifacts = true;          // summary.json, density_plane.csv and the per-run files
-  std::string scene_name;         // scene.name
+  std::vector<double> anytime_s;                    // rrtstar.anytime_s: the times of the cost_at_<t>s columns
+  bool artifacts = true;                            // summary.json, density_plane.csv and the per-run files
+  std::string scene_name;                           // scene.name
   std::unique_ptr<SceneGeneratorOptions> generate;  // scene.generate: drawn once the plane is known
   // Task-space spacing [m] of the resampled path (J1, J2, waypoints, spline) and the default j2
   // integral length scale: the range on the task plane, task.resample_spacing (0.05) in joint space.

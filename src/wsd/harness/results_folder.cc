@@ -54,11 +54,13 @@ void PrepareResultsFolder(const std::string& dir, const std::string& key, bool f
   MakeDirectories(dir, key);  // refuses files and special files
   if (!FolderHasEntries(dir)) return;
   if (!force)
-    throw InputError(dir, key, "", "the folder is not empty; continue it with --resume DIR, replace it with --force, "
-                                   "or choose a new folder");
+    throw InputError(dir, key, "",
+                     "the folder is not empty; continue it with --resume DIR, replace it with --force, "
+                     "or choose a new folder");
   if (!fs::exists(fs::path(dir) / "meta.json"))
-    throw InputError(dir, key, "", "the folder is not empty and holds no meta.json (not a wsd results folder); "
-                                   "refusing to empty it, even with --force");
+    throw InputError(dir, key, "",
+                     "the folder is not empty and holds no meta.json (not a wsd results folder); "
+                     "refusing to empty it, even with --force");
   std::error_code error;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
     fs::remove_all(entry.path(), error);

@@ -92,7 +92,8 @@ Recorded ReadForResume(const std::string& dir, const std::string& hash, const Ru
         index >= total || index % options.shard_count != options.shard_index)
       throw InputError(rows_path, where, "", "a damaged row (wrong field count or run index); start a new folder");
     if (list->Key(index) != fields[1])
-      throw InputError(rows_path, where, fields[1], "the run key differs from this config's run " + std::to_string(index));
+      throw InputError(rows_path, where, fields[1],
+                       "the run key differs from this config's run " + std::to_string(index));
     if (!recorded.done.insert(index).second)
       throw InputError(rows_path, where, fields[0], "run recorded twice; start a new folder");
     const std::string& status = fields[fields.size() - 2];
@@ -120,8 +121,7 @@ void SortRows(const std::string& rows_path) {
     records.emplace_back(std::strtoll(line.c_str(), nullptr, 10), line);
     start = stop + 1;
   }
-  std::stable_sort(records.begin(), records.end(),
-                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::stable_sort(records.begin(), records.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
   std::string sorted = text.substr(0, header_end);
   for (const auto& record : records) sorted += record.second;
   WriteFileAtomically(rows_path, sorted);
@@ -157,7 +157,8 @@ void ParseShard(const std::string& text, RunOptions* options) {
   const int index = slash == std::string::npos ? -1 : number(text.substr(0, slash));
   const int count = slash == std::string::npos ? -1 : number(text.substr(slash + 1));
   if (index < 0 || count < 1 || index >= count)
-    throw InputError("command line", "--shard", text, "expected K/N with 0 <= K < N (shard K of N: runs i with i mod N = K)");
+    throw InputError("command line", "--shard", text,
+                     "expected K/N with 0 <= K < N (shard K of N: runs i with i mod N = K)");
   options->shard_index = index;
   options->shard_count = count;
 }
@@ -170,7 +171,9 @@ std::string HashText(const std::string& text) {
   return hex;
 }
 
-long long ValidateExperimentFile(const std::string& path) { return ValidateExperiment(ConfigNode::LoadFile(path), path); }
+long long ValidateExperimentFile(const std::string& path) {
+  return ValidateExperiment(ConfigNode::LoadFile(path), path);
+}
 
 long long ValidateExperiment(const ConfigNode& config, const std::string& path) {
   const ExperimentKind& kind = FindExperimentKind(config);
@@ -198,9 +201,11 @@ int RunExperimentFile(const RunOptions& options) {
   RunList list(config, kind, ExperimentContext{name, options.file, ""});
   if (options.list) {
     const long long total = list.List(options.shard_index, options.shard_count, stdout);
-    if (options.shard_count == 1) std::printf("# %lld runs\n", total);
-    else std::printf("# %lld of %lld runs (shard %d/%d)\n", ShardSize(total, options.shard_index, options.shard_count),
-                     total, options.shard_index, options.shard_count);
+    if (options.shard_count == 1)
+      std::printf("# %lld runs\n", total);
+    else
+      std::printf("# %lld of %lld runs (shard %d/%d)\n", ShardSize(total, options.shard_index, options.shard_count),
+                  total, options.shard_index, options.shard_count);
     CheckStdout();
     return 0;
   }

@@ -34,8 +34,8 @@ struct RunOptions {
   std::string resume_dir;  // --resume
   bool retry_failed = false;
   bool force = false;
-  bool list = false;       // print the run list (index, key) and its count, run nothing
-  int shard_index = 0;     // --shard K/N
+  bool list = false;    // print the run list (index, key) and its count, run nothing
+  int shard_index = 0;  // --shard K/N
   int shard_count = 1;
   long long max_runs = kDefaultMaxRuns;
   // Applied to the config right after it is read (command-line overrides such as `wsd plan

@@ -12,9 +12,8 @@ namespace {
 
 void AppendJsonString(const std::string& text, std::string* out) {
   *out += '"';
-  const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
-    return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20;
-  });
+  const bool plain = std::all_of(text.begin(), text.end(),
+                                 [](char c) { return c != '"' && c != '\\' && static_cast<unsigned char>(c) >= 0x20; });
   if (plain) {
     *out += text;
     *out += '"';
@@ -179,7 +178,7 @@ std::string RunList::RunRecord(long long index, const ExperimentContext& context
 long long RunList::List(int shard_index, int shard_count, std::FILE* out) {
   long long index = 0;
   std::string text;
-  static std::vector<char> buffer(1 << 20);  // lives as long as the stream may use it
+  static std::vector<char> buffer(1 << 20);                 // lives as long as the stream may use it
   std::setvbuf(out, buffer.data(), _IOFBF, buffer.size());  // before the first write to `out`
   for (long long point = 0; point < sweep_.points(); ++point) {
     Point& loaded = Load(point);

@@ -46,8 +46,8 @@ class RunList {
     long long index = -1;
     std::unique_ptr<RunPlan> plan;
     std::vector<std::string> sweep_values;
-    std::string sweep_key;                 // ,"sweep":{...} or empty
-    std::vector<size_t> parameter_order;   // parameter columns sorted by name, for the key
+    std::string sweep_key;                // ,"sweep":{...} or empty
+    std::vector<size_t> parameter_order;  // parameter columns sorted by name, for the key
     std::vector<std::string> parameter_names;
     std::vector<size_t> parameter_slots, result_slots;  // into the row, after PlanAll
   };

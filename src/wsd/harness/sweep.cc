@@ -46,9 +46,12 @@ Sweep::Sweep(const ConfigNode& config) : base_(config.Without("sweep")) {
     }
     const ConfigNode zip = sweep["zip"];
     std::vector<ConfigNode> groups;
-    if (zip.IsMap()) groups.push_back(zip);
-    else if (zip.IsSequence() && zip.size() > 0) groups = AxisValues(zip, "sweep.zip");
-    else zip.Fail("zip must be a map of key paths to lists (or a list of such maps)");
+    if (zip.IsMap())
+      groups.push_back(zip);
+    else if (zip.IsSequence() && zip.size() > 0)
+      groups = AxisValues(zip, "sweep.zip");
+    else
+      zip.Fail("zip must be a map of key paths to lists (or a list of such maps)");
     for (const ConfigNode& group : groups) {
       if (!group.IsMap() || group.Keys().empty()) group.Fail("a zip group must be a map of key paths to lists");
       Axis axis;

@@ -26,7 +26,7 @@ class Sweep {
   // the config.
   explicit Sweep(const ConfigNode& config);
 
-  long long points() const { return points_; }          // saturates at kRunCountCap
+  long long points() const { return points_; }                      // saturates at kRunCountCap
   const std::vector<std::string>& paths() const { return paths_; }  // every swept path, in order
   // The config of point p (no `sweep` key, the values of p substituted).
   ConfigNode PointConfig(long long point) const;
@@ -35,7 +35,7 @@ class Sweep {
 
  private:
   struct Axis {
-    std::vector<size_t> path_indices;         // into paths_
+    std::vector<size_t> path_indices;             // into paths_
     std::vector<std::vector<ConfigNode>> values;  // per path, one per step
     size_t length = 0;
   };

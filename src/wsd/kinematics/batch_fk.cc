@@ -91,7 +91,8 @@ void BatchPositions(const Chain& chain, const double* theta, int stride, int cou
       }
     }
   }
-  if (!chain.base().IsIdentity()) ApplyRigid(chain.base().Isometry().linear(), chain.base().translation, count, x, y, z);
+  if (!chain.base().IsIdentity())
+    ApplyRigid(chain.base().Isometry().linear(), chain.base().translation, count, x, y, z);
 }
 
 }  // namespace wsd

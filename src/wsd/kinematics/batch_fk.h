@@ -11,7 +11,6 @@ namespace wsd {
 
 // theta: joint-major, value of joint i in configuration s at theta[i * stride + s] (radians or
 // metres). x, y, z: `count` outputs each (z is written as 0 for planar chains).
-void BatchPositions(const Chain& chain, const double* theta, int stride, int count, double* x, double* y,
-                    double* z);
+void BatchPositions(const Chain& chain, const double* theta, int stride, int count, double* x, double* y, double* z);
 
 }  // namespace wsd

@@ -27,11 +27,11 @@ RigidLink RigidLink::FromIsometry(const Eigen::Isometry3d& transform) {
   const double sin_beta = std::hypot(rotation(0, 2), rotation(1, 2));
   link.beta = std::atan2(sin_beta, rotation(2, 2));
   link.gamma = sin_beta > 0.0 ? std::atan2(rotation(0, 2), -rotation(1, 2)) : 0.0;
-  const Eigen::Matrix3d rest = (Eigen::AngleAxisd(link.gamma, Eigen::Vector3d::UnitZ()) *
-                                Eigen::AngleAxisd(link.beta, Eigen::Vector3d::UnitX()))
-                                   .toRotationMatrix()
-                                   .transpose() *
-                               rotation;
+  const Eigen::Matrix3d rest =
+      (Eigen::AngleAxisd(link.gamma, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(link.beta, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix()
+          .transpose() *
+      rotation;
   link.delta = std::atan2(rest(1, 0), rest(0, 0));
   link.translation = transform.translation();
   return link;

@@ -28,7 +28,7 @@ enum class JointType { kRevolute, kPrismatic };
 
 // p ↦ Rz(gamma) · Rx(beta) · Rz(delta) · p + translation.
 struct RigidLink {
-  double gamma = 0.0, beta = 0.0, delta = 0.0;  // [rad]
+  double gamma = 0.0, beta = 0.0, delta = 0.0;            // [rad]
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();  // [m]
 
   Eigen::Isometry3d Isometry() const;

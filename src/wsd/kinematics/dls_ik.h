@@ -13,10 +13,10 @@
 namespace wsd {
 
 struct DlsOptions {
-  double damping = 1e-3;      // λ
-  double tolerance = 1e-10;   // on ‖e‖ (metres and radians)
+  double damping = 1e-3;     // λ
+  double tolerance = 1e-10;  // on ‖e‖ (metres and radians)
   int max_iterations = 100;
-  bool orientation = true;    // dh chains: also match the target's orientation
+  bool orientation = true;  // dh chains: also match the target's orientation
 };
 
 struct DlsResult {

@@ -111,9 +111,7 @@ Chain RobotFromConfig(const ConfigNode& node) {
   return Chain(name, joints, tool);
 }
 
-bool IsUrdfPath(const std::string& path) {
-  return path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0;
-}
+bool IsUrdfPath(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0; }
 
 Chain LoadRobotFile(const std::string& path) {
   if (IsUrdfPath(path)) return LoadUrdfFile(path);

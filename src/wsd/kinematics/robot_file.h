@@ -23,9 +23,9 @@ namespace wsd {
 class ConfigNode;
 
 constexpr int kMaxRobotJoints = 64;
-constexpr double kMaxRobotLength = 1000.0;         // [m]
-constexpr double kMaxRobotAngleDegrees = 1e4;      // [deg]
-constexpr double kMinJointWidthRadians = 1e-9;     // [rad]
+constexpr double kMaxRobotLength = 1000.0;      // [m]
+constexpr double kMaxRobotAngleDegrees = 1e4;   // [deg]
+constexpr double kMinJointWidthRadians = 1e-9;  // [rad]
 
 // A robot YAML, or a URDF when the path ends in .urdf (urdf_robot.h: base the root link, tip the
 // only leaf).
@@ -33,8 +33,8 @@ Chain LoadRobotFile(const std::string& path);
 bool IsUrdfPath(const std::string& path);
 Chain RobotFromConfig(const ConfigNode& node);
 
-// Presets: "ur10e" (manufacturer DH, docs/mathematics.md, "The UR10e / PASS experiment", limits ±180°) and "planar-N" (N ≥ 1 links of
-// length 1/N m, limits ±180°). Returns false when `name` is not a preset.
+// Presets: "ur10e" (manufacturer DH, docs/mathematics.md, "The UR10e / PASS experiment", limits ±180°) and "planar-N"
+// (N ≥ 1 links of length 1/N m, limits ±180°). Returns false when `name` is not a preset.
 bool MakePreset(const std::string& name, Chain* chain);
 std::vector<std::string> PresetNames();  // for help texts: "ur10e", "planar-N"
 

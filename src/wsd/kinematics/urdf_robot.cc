@@ -1,13 +1,13 @@
 #include "wsd/kinematics/urdf_robot.h"
 
 #include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 #include <sstream>
-#include <urdf_parser/urdf_parser.h>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -53,7 +53,8 @@ size_t FirstBadByte(const std::string& text) {
 urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& path) {
   const size_t bad = FirstBadByte(text);
   if (bad != std::string::npos) {
-    throw InputError(path, "byte " + std::to_string(bad), "", "not a valid URDF: a URDF is UTF-8 text without NUL bytes");
+    throw InputError(path, "byte " + std::to_string(bad), "",
+                     "not a valid URDF: a URDF is UTF-8 text without NUL bytes");
   }
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
@@ -119,7 +120,8 @@ Joint ReadJoint(const std::string& path, const urdf::Joint& source, const UrdfOp
     joint.upper = options.continuous_upper;
     return joint;
   }
-  if (!source.limits) throw InputError(path, Key(source, "limit"), "(none)", "a revolute or prismatic joint needs limits");
+  if (!source.limits)
+    throw InputError(path, Key(source, "limit"), "(none)", "a revolute or prismatic joint needs limits");
   const double lower = source.limits->lower, upper = source.limits->upper;
   const std::string value = "lower " + ToText(lower) + " upper " + ToText(upper);
   if (!std::isfinite(lower) || !std::isfinite(upper) || !(upper - lower > kMinJointWidthRadians)) {
@@ -128,9 +130,9 @@ Joint ReadJoint(const std::string& path, const urdf::Joint& source, const UrdfOp
   const double bound = joint.type == JointType::kRevolute ? 4.0 * M_PI : kMaxRobotLength;
   if (upper - lower > bound || std::fabs(lower) > kMaxRobotAngleDegrees || std::fabs(upper) > kMaxRobotAngleDegrees) {
     throw InputError(path, Key(source, "limit"), value,
-                     joint.type == JointType::kRevolute ? "a revolute range wider than 4π (720°) is not supported"
-                                                        : "a prismatic range wider than " + ToText(kMaxRobotLength) +
-                                                              " m is not supported");
+                     joint.type == JointType::kRevolute
+                         ? "a revolute range wider than 4π (720°) is not supported"
+                         : "a prismatic range wider than " + ToText(kMaxRobotLength) + " m is not supported");
   }
   joint.lower = lower;
   joint.upper = upper;
@@ -245,7 +247,8 @@ Chain UrdfRobotFromConfig(const ConfigNode& node) {
   const std::string file = urdf_node.AsString();
   std::filesystem::path resolved = std::filesystem::path(node.source()).parent_path() / file;
   if (std::filesystem::path(file).is_absolute() || !std::filesystem::exists(resolved)) resolved = file;
-  if (!std::filesystem::is_regular_file(resolved)) urdf_node.Fail("no such URDF file (relative to the robot file's folder)");
+  if (!std::filesystem::is_regular_file(resolved))
+    urdf_node.Fail("no such URDF file (relative to the robot file's folder)");
   UrdfOptions options;
   options.name = node.Get("name", "");
   options.base = node.Get("base", "");

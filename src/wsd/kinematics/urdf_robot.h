@@ -28,7 +28,7 @@ struct UrdfOptions {
   std::string base;  // "" = the root link
   std::string tip;   // "" = the only leaf link (an error when the tree branches)
   double continuous_lower = -M_PI, continuous_upper = M_PI;  // [rad]
-  std::string name;  // "" = the URDF's robot name
+  std::string name;                                          // "" = the URDF's robot name
 };
 
 // Reads `path` (a URDF file).

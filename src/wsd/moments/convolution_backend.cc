@@ -266,7 +266,8 @@ MomentSet GridMoments(const MassLattice& grid, int order) {
   for (int axis = 0; axis < 3; ++axis) {
     power[axis].assign(static_cast<size_t>(grid.counts[axis]) * powers, 1.0);
     for (int i = 0; i < grid.counts[axis]; ++i)
-      for (int e = 1; e < powers; ++e) power[axis][i * powers + e] = power[axis][i * powers + e - 1] * grid.Centre(axis, i);
+      for (int e = 1; e < powers; ++e)
+        power[axis][i * powers + e] = power[axis][i * powers + e - 1] * grid.Centre(axis, i);
   }
   // Separable sums: over z, then y, then x.
   const int nx = grid.counts[0], ny = grid.counts[1], nz = grid.counts[2];
@@ -295,9 +296,9 @@ MomentSet GridMoments(const MassLattice& grid, int order) {
 
 int ConvolutionBackend::AngularNodes(const Chain& chain, int order) const {
   if (angular_nodes_ != 0 && angular_nodes_ < order + 1) {
-    throw InputError("", "angular_nodes", std::to_string(angular_nodes_),
-                     "angular nodes must be at least the moment order + 1 = " + std::to_string(order + 1) +
-                         " (or 0 for automatic)");
+    throw InputError(
+        "", "angular_nodes", std::to_string(angular_nodes_),
+        "angular nodes must be at least the moment order + 1 = " + std::to_string(order + 1) + " (or 0 for automatic)");
   }
   if (chain.task_dim() == 3 && cells_ > 256) {
     throw InputError("", "cells", std::to_string(cells_),
@@ -313,8 +314,9 @@ int ConvolutionBackend::AngularNodes(const Chain& chain, int order) const {
 MassLattice ConvolutionBackend::Lattice(const Chain& chain, int order) const {
   const int nodes = AngularNodes(chain, order);
   if (chain.base().HasRotation()) {
-    throw UnsupportedError("", "name", name(),
-                           "no grid density for a chain with a rotated base frame (" + chain.name() + "; its moments are available)");
+    throw UnsupportedError(
+        "", "name", name(),
+        "no grid density for a chain with a rotated base frame (" + chain.name() + "; its moments are available)");
   }
   MassLattice grid = ConvolveWorkspace(chain, cells_, nodes, order);
   for (int axis = 0; axis < grid.dim; ++axis) grid.origin[axis] += chain.base().translation[axis];

@@ -1,5 +1,5 @@
-// `cut:K` (K = 4, 6, 8): the exact recursion of docs/mathematics.md, "Exact moment recursion" with each joint's characteristic
-// function from the 1-D CUT rule of order K on its limits (the paper's choice):
+// `cut:K` (K = 4, 6, 8): the exact recursion of docs/mathematics.md, "Exact moment recursion" with each joint's
+// characteristic function from the 1-D CUT rule of order K on its limits (the paper's choice):
 //     φ_i(k) ≈ Σ_j w_j e^{ik(c_i + h_i ξ_j + o_i)}.
 // In one dimension every CUT family is a pair ±r, so the generated rule (exact to degree K + 1
 // with K/2 + 1 points) coincides with the (K/2 + 1)-node Gauss–Legendre rule — a fact the tests

@@ -13,9 +13,9 @@ MomentResult CutJointBackend::Compute(const Chain& chain, int order) const {
   const CutRule* cut = dof <= kMaxCutDim ? FindCutRule(order_, dof) : nullptr;
   if (cut == nullptr) {
     throw UnsupportedError("", "name", name(),
-                     "no positive-weight CUT rule of order " + std::to_string(order_) + " for " +
-                         std::to_string(dof) + " joints (the rule table covers 1 … " + std::to_string(kMaxCutDim) +
-                         " joints; see cut_rules.h)");
+                           "no positive-weight CUT rule of order " + std::to_string(order_) + " for " +
+                               std::to_string(dof) + " joints (the rule table covers 1 … " +
+                               std::to_string(kMaxCutDim) + " joints; see cut_rules.h)");
   }
   const QuadratureRule& rule = cut->rule;
   const int count = rule.size();
@@ -34,10 +34,12 @@ MomentResult CutJointBackend::Compute(const Chain& chain, int order) const {
   std::vector<double> powers[3];
   for (int axis = 0; axis < 3; ++axis) {
     powers[axis].assign(static_cast<size_t>(order + 1) * count, 1.0);
-    if (axis == 0) for (int j = 0; j < count; ++j) powers[0][j] = rule.weights[j];
+    if (axis == 0)
+      for (int j = 0; j < count; ++j) powers[0][j] = rule.weights[j];
     if (axis >= basis.dim()) continue;
     for (int e = 1; e <= order; ++e)
-      for (int j = 0; j < count; ++j) powers[axis][e * count + j] = powers[axis][(e - 1) * count + j] * coordinate[axis][j];
+      for (int j = 0; j < count; ++j)
+        powers[axis][e * count + j] = powers[axis][(e - 1) * count + j] * coordinate[axis][j];
   }
   for (int index = 1; index < basis.size(); ++index) {
     const Exponent& k = basis.exponent(index);

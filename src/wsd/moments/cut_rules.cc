@@ -10,8 +10,8 @@
 #include <sstream>
 
 #include "wsd/core/errors.h"
-#include "wsd/core/rng.h"
 #include "wsd/core/monomials.h"
+#include "wsd/core/rng.h"
 
 namespace wsd {
 namespace {
@@ -72,8 +72,8 @@ Unknowns Index(const std::vector<CutFamilySpec>& layout) {
   for (const CutFamilySpec& family : layout) {
     const bool has_radius = family.kind != CutFamilyKind::kCentre;
     unknowns.radius.push_back(has_radius && family.radius == 0.0 ? unknowns.count++ : -1);
-    unknowns.scaled.push_back(family.kind == CutFamilyKind::kScaledConjugate && family.scaled_radius == 0.0
-                                  ? unknowns.count++ : -1);
+    unknowns.scaled.push_back(
+        family.kind == CutFamilyKind::kScaledConjugate && family.scaled_radius == 0.0 ? unknowns.count++ : -1);
     unknowns.weight.push_back(family.weight == 0.0 ? unknowns.count++ : -1);
   }
   return unknowns;
@@ -134,10 +134,9 @@ void AppendPoints(const CutFamily& family, int dim, std::vector<Eigen::VectorXd>
 // ("corners", on the box surface); scaled conjugate m = 2 … n; a second axes family} with exactly
 // as many unknowns as equations, in increasing point count: the first subset with a positive-weight
 // solution inside the box is listed. The closed-form CUT4 (axes + diagonals) needs r1 > 1 from
-// n = 6 on, so CUT4 at n = 6 uses m = 2 conjugates instead; (6, 3) is the check set of docs/mathematics.md, "CUT rules" (its
-// radius-1 diagonals carry the fixed weight 0.002). (8, 6): the search found no solution within
-// ten minutes, so there is no entry — not a proof that none exists. n = 1: every family is ±r, so
-// the rules are Gauss–Legendre's.
+// n = 6 on, so CUT4 at n = 6 uses m = 2 conjugates instead; (6, 3) is the check set of docs/mathematics.md, "CUT rules"
+// (its radius-1 diagonals carry the fixed weight 0.002). (8, 6): the search found no solution within ten minutes, so
+// there is no entry — not a proof that none exists. n = 1: every family is ±r, so the rules are Gauss–Legendre's.
 std::vector<std::vector<CutFamilySpec>> Layouts(int order, int dim);
 
 }  // namespace
@@ -196,10 +195,12 @@ std::optional<CutRule> SolveCutLayout(int order, int dim, const std::vector<CutF
     std::vector<double> weights;
     for (size_t f = 0; f < layout.size(); ++f) {
       const CutFamilySpec& spec = layout[f];
-      CutFamily family{spec.kind, spec.nonzeros,
+      CutFamily family{spec.kind,
+                       spec.nonzeros,
                        unknowns.radius[f] >= 0 ? x[unknowns.radius[f]] : spec.radius,
                        unknowns.scaled[f] >= 0 ? x[unknowns.scaled[f]] : spec.scaled_radius,
-                       unknowns.weight[f] >= 0 ? x[unknowns.weight[f]] : spec.weight, CutFamilySize(spec, dim)};
+                       unknowns.weight[f] >= 0 ? x[unknowns.weight[f]] : spec.weight,
+                       CutFamilySize(spec, dim)};
       positive = positive && family.weight > 1e-10;
       AppendPoints(family, dim, &points);
       weights.insert(weights.end(), family.points, family.weight);
@@ -238,9 +239,12 @@ std::string DescribeCutRule(const CutRule& rule) {
   out.precision(6);
   for (const CutFamily& family : rule.families) {
     if (&family != &rule.families.front()) out << "; ";
-    if (family.kind == CutFamilyKind::kCentre) out << "centre";
-    else if (family.kind == CutFamilyKind::kConjugate) out << "conjugate m=" << family.nonzeros << " r=" << family.radius;
-    else out << "scaled m=" << family.nonzeros << " r=" << family.radius << " t=" << family.scaled_radius;
+    if (family.kind == CutFamilyKind::kCentre)
+      out << "centre";
+    else if (family.kind == CutFamilyKind::kConjugate)
+      out << "conjugate m=" << family.nonzeros << " r=" << family.radius;
+    else
+      out << "scaled m=" << family.nonzeros << " r=" << family.radius << " t=" << family.scaled_radius;
     out << " w=" << family.weight << " (" << family.points << " points)";
   }
   return out.str();
@@ -255,23 +259,40 @@ std::vector<std::vector<CutFamilySpec>> Layouts(int order, int dim) {
   const auto scaled = [](int m) { return CutFamilySpec{CutFamilyKind::kScaledConjugate, m}; };
   const int n = dim;
   switch (order * 10 + dim) {
-    case 41: return {{centre, conjugate(1)}};                                      // 3 points (= Gauss–Legendre 3)
-    case 42: case 43: case 44: case 45:
-      return {{conjugate(1), conjugate(n)}};                                        // 2n + 2^n: the closed form
-    case 46: return {{conjugate(2), conjugate(6)}};                                 // 124; axes would need r > 1
-    case 61: return {{conjugate(1), conjugate(1)}};                                 // 4 (= Gauss–Legendre 4)
-    case 62: return {{centre, conjugate(1), conjugate(2), corners(2)}};             // 13
-    case 63:                                                                        // 35: the documented check set
-      return {{centre, conjugate(1), conjugate(3), conjugate(2), CutFamilySpec{CutFamilyKind::kConjugate, 3, 1.0, 0.0, 0.002}}};
-    case 64: return {{centre, conjugate(1), conjugate(3), conjugate(4)}};           // 57
-    case 65: return {{centre, conjugate(2), conjugate(4), conjugate(5)}};           // 153
-    case 66: return {{conjugate(1), conjugate(3), conjugate(6), corners(6)}};       // 300
-    case 81: return {{centre, conjugate(1), conjugate(1)}};                         // 5 (= Gauss–Legendre 5)
-    case 82: return {{conjugate(1), conjugate(2), scaled(2), conjugate(1)}};        // 20
-    case 83: return {{centre, conjugate(1), conjugate(2), conjugate(3), corners(3), scaled(3)}};  // 59
-    case 84: return {{conjugate(1), conjugate(2), conjugate(3), conjugate(4), corners(4), scaled(4)}};  // 160
-    case 85: return {{centre, conjugate(2), conjugate(3), conjugate(4), conjugate(5), scaled(5)}};  // 393
-    default: return {};
+    case 41:
+      return {{centre, conjugate(1)}};  // 3 points (= Gauss–Legendre 3)
+    case 42:
+    case 43:
+    case 44:
+    case 45:
+      return {{conjugate(1), conjugate(n)}};  // 2n + 2^n: the closed form
+    case 46:
+      return {{conjugate(2), conjugate(6)}};  // 124; axes would need r > 1
+    case 61:
+      return {{conjugate(1), conjugate(1)}};  // 4 (= Gauss–Legendre 4)
+    case 62:
+      return {{centre, conjugate(1), conjugate(2), corners(2)}};  // 13
+    case 63:                                                      // 35: the documented check set
+      return {{centre, conjugate(1), conjugate(3), conjugate(2),
+               CutFamilySpec{CutFamilyKind::kConjugate, 3, 1.0, 0.0, 0.002}}};
+    case 64:
+      return {{centre, conjugate(1), conjugate(3), conjugate(4)}};  // 57
+    case 65:
+      return {{centre, conjugate(2), conjugate(4), conjugate(5)}};  // 153
+    case 66:
+      return {{conjugate(1), conjugate(3), conjugate(6), corners(6)}};  // 300
+    case 81:
+      return {{centre, conjugate(1), conjugate(1)}};  // 5 (= Gauss–Legendre 5)
+    case 82:
+      return {{conjugate(1), conjugate(2), scaled(2), conjugate(1)}};  // 20
+    case 83:
+      return {{centre, conjugate(1), conjugate(2), conjugate(3), corners(3), scaled(3)}};  // 59
+    case 84:
+      return {{conjugate(1), conjugate(2), conjugate(3), conjugate(4), corners(4), scaled(4)}};  // 160
+    case 85:
+      return {{centre, conjugate(2), conjugate(3), conjugate(4), conjugate(5), scaled(5)}};  // 393
+    default:
+      return {};
   }
 }
 

@@ -1,5 +1,5 @@
-// `exact`: the recursion of docs/mathematics.md, "Exact moment recursion" with the closed-form characteristic functions of uniform
-// joints — rounding error only. The reference every other back end is measured against.
+// `exact`: the recursion of docs/mathematics.md, "Exact moment recursion" with the closed-form characteristic functions
+// of uniform joints — rounding error only. The reference every other back end is measured against.
 #pragma once
 
 #include "wsd/moments/moment_backend.h"

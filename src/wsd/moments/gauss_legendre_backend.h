@@ -1,5 +1,5 @@
-// `gauss-legendre:m`: the exact recursion of docs/mathematics.md, "Exact moment recursion" with each joint's characteristic function
-// taken from the m-node Gauss–Legendre rule on its limits instead of the closed form:
+// `gauss-legendre:m`: the exact recursion of docs/mathematics.md, "Exact moment recursion" with each joint's
+// characteristic function taken from the m-node Gauss–Legendre rule on its limits instead of the closed form:
 //     φ_i(k) ≈ Σ_j w_j e^{ik(c_i + h_i ξ_j + o_i)},   c_i, h_i the midpoint and half width.
 // The rule is exact for polynomials of degree 2m − 1 in θ, so the error in φ_i(k) falls like
 // (k h_i)^{2m} / (2m)!: fast for narrow joints, and for full ±180° joints once m ≳ e·k·π/2.

@@ -11,9 +11,9 @@
 
 #include <string>
 
+#include "wsd/core/registry.h"
 #include "wsd/core/resource_limits.h"
 #include "wsd/kinematics/chain.h"
-#include "wsd/core/registry.h"
 
 namespace wsd {
 

@@ -8,7 +8,8 @@
 namespace wsd {
 
 MomentSet::MomentSet(int dim, int order)
-    : basis_(dim, order), values_(Eigen::VectorXd::Zero(basis_.size())),
+    : basis_(dim, order),
+      values_(Eigen::VectorXd::Zero(basis_.size())),
       standard_errors_(Eigen::VectorXd::Zero(basis_.size())) {
   values_[0] = 1.0;
 }
@@ -71,7 +72,8 @@ std::vector<double> MaxRelativeErrorPerOrder(const MomentSet& estimate, const Mo
       scale[i] = std::sqrt(std::max(reference.Value(k), 0.0));
       total += scale[i] * scale[i];
     }
-    for (double& s : scale) if (s == 0.0) s = std::sqrt(total);  // a degenerate axis takes the overall size
+    for (double& s : scale)
+      if (s == 0.0) s = std::sqrt(total);  // a degenerate axis takes the overall size
   }
   std::vector<double> errors(order, 0.0);
   for (int d = 1; d <= order; ++d) {

@@ -11,7 +11,8 @@ double JointDistance(const std::vector<MotionSample>& samples) {
   return distance;
 }
 
-double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<MotionSample>& samples) {
+double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
+                  const std::vector<MotionSample>& samples) {
   const double joint_distance = JointDistance(samples);
   if (spec.kind == CostKind::kJ1) return joint_distance;
   WSD_CHECK(density != nullptr, "j2 needs a density");

@@ -26,7 +26,7 @@ enum class J2Form { kNode, kIntegral };
 struct ObjectiveSpec {
   std::string name = "j1";  // the planner's name in the results
   CostKind kind = CostKind::kJ1;
-  double gamma = 1.0;       // j2: weight of the joint distance, in [0, 1]
+  double gamma = 1.0;  // j2: weight of the joint distance, in [0, 1]
   J2Form form = J2Form::kNode;
   double length_scale = 0.1;  // j2 integral: ℓ [m]
 };
@@ -39,7 +39,8 @@ struct MotionSample {
 
 double JointDistance(const std::vector<MotionSample>& samples);
 // The cost of one motion; `density` may be null for j1 (required for j2).
-double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<MotionSample>& samples);
+double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
+                  const std::vector<MotionSample>& samples);
 
 // A planner entry {name, cost: j1 | j2, gamma, form: node | integral, length_scale}; γ outside
 // [0, 1], an unknown cost or form is an InputError naming the key. `default_length_scale` is the range.

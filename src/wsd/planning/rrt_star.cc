@@ -12,19 +12,17 @@
 #include <ompl/geometric/PathGeometric.h>
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
-
 #include <unistd.h>
-
-#include <atomic>
-#include <fstream>
-#include <mutex>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <fstream>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <unordered_map>
 
 #include "wsd/core/rng.h"
@@ -290,7 +288,8 @@ class AreaSampler : public ob::StateSampler {
 // nearest-neighbour structure answers exactly) and area-uniform seeded sampling.
 class PolarPlaneSpace : public ob::RealVectorStateSpace {
  public:
-  PolarPlaneSpace(const TaskPlaneModel* model, std::uint64_t seed) : ob::RealVectorStateSpace(2), model_(model), seed_(seed) {
+  PolarPlaneSpace(const TaskPlaneModel* model, std::uint64_t seed)
+      : ob::RealVectorStateSpace(2), model_(model), seed_(seed) {
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0, model->psi_min());
     bounds.setHigh(0, model->psi_max());
@@ -378,7 +377,8 @@ class BoxSampler : public ob::StateSampler {
   void sampleUniform(ob::State* state) override {
     const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
     double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    for (size_t i = 0; i < bounds.low.size(); ++i) v[i] = bounds.low[i] + (bounds.high[i] - bounds.low[i]) * rng_.Uniform();
+    for (size_t i = 0; i < bounds.low.size(); ++i)
+      v[i] = bounds.low[i] + (bounds.high[i] - bounds.low[i]) * rng_.Uniform();
   }
   void sampleUniformNear(ob::State* state, const ob::State* near, double distance) override {
     const auto& bounds = space_->as<ob::RealVectorStateSpace>()->getBounds();
@@ -399,8 +399,8 @@ class BoxSampler : public ob::StateSampler {
   Xoshiro256 rng_;
 };
 
-double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density, const std::vector<const ob::State*>& states,
-                const MotionSampler& sampler) {
+double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
+                const std::vector<const ob::State*>& states, const MotionSampler& sampler) {
   if (spec.kind == CostKind::kJ2 && density == nullptr) return NAN;
   double cost = 0.0;
   std::vector<MotionSample> samples;
@@ -434,9 +434,9 @@ std::vector<const ob::State*> States(const og::PathGeometric& path) {
 
 PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
                       const std::vector<double>& start, MotionCache* motions, const MotionSampler& sampler,
-                      const StateSampler& state_sample,
-                      const ObjectiveSpec& objective, const ObjectiveSpec& record_j2, const NormalisedDensity* density,
-                      const RrtStarOptions& options, std::uint64_t seed, const JointHeuristic* heuristic) {
+                      const StateSampler& state_sample, const ObjectiveSpec& objective, const ObjectiveSpec& record_j2,
+                      const NormalisedDensity* density, const RrtStarOptions& options, std::uint64_t seed,
+                      const JointHeuristic* heuristic) {
   PlanResult result;
   const bool symmetric = objective.kind == CostKind::kJ1 || objective.form == J2Form::kIntegral;
   if (!PlannerServes(options.planner.name, symmetric, goal->hasType(ob::GOAL_SAMPLEABLE_REGION), &result.why)) {
@@ -466,8 +466,7 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
     defaults.insert(defaults.end(), {{"use_k_nearest", "0"}, {"delay_collision_checking", "1"}});
   }
   if (options.planner.name == "rrt-star") defaults.push_back({"informed_sampling", heuristic != nullptr ? "1" : "0"});
-  const std::unique_ptr<OmplPlannerFactory> factory =
-      Planners().Create(Planners().Select(options.planner.name));
+  const std::unique_ptr<OmplPlannerFactory> factory = Planners().Create(Planners().Select(options.planner.name));
   if (factory->threaded()) {
     cost = std::make_shared<SerialObjective>(si, cost, &serial);
     si->setMotionValidator(std::make_shared<SerialMotionValidator>(si, si->getMotionValidator(), &serial));
@@ -475,7 +474,8 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   pdef->setOptimizationObjective(cost);
   const ob::PlannerPtr planner = factory->Create(si, seed, defaults, options.planner.params);
   planner->setProblemDefinition(pdef);
-  if (auto* rrt_star = dynamic_cast<og::RRTstar*>(planner.get())) rrt_star->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
+  if (auto* rrt_star = dynamic_cast<og::RRTstar*>(planner.get()))
+    rrt_star->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
   planner->setup();
   // A budget in iterations needs the planner's count, read between its steps; PRM* grows its
   // roadmap in a second thread, so it has only the time budget.
@@ -492,11 +492,11 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   std::mutex anytime_mutex;
   auto elapsed = [&] { return watch.Seconds() - recording; };
   if (factory->reports()) {
-    pdef->setIntermediateSolutionCallback([&](const ob::Planner*, const std::vector<const ob::State*>&,
-                                              const ob::Cost& cost) {
-      const std::lock_guard<std::mutex> lock(anytime_mutex);
-      result.anytime.push_back({elapsed(), cost.value()});
-    });
+    pdef->setIntermediateSolutionCallback(
+        [&](const ob::Planner*, const std::vector<const ob::State*>&, const ob::Cost& cost) {
+          const std::lock_guard<std::mutex> lock(anytime_mutex);
+          result.anytime.push_back({elapsed(), cost.value()});
+        });
   }
   auto note_solution = [&](double cost) {
     if (result.anytime.empty() || std::abs(cost - result.anytime.back().cost) > 1e-9 * std::max(1.0, std::abs(cost)))
@@ -701,8 +701,11 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   }
   space->setBounds(bounds);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  auto to_joints = [dof](const ob::State* state) { return Eigen::Map<const Eigen::VectorXd>(Values(state), dof).eval(); };
-  const MotionSampler direct = [&, to_joints](const ob::State* a, const ob::State* b, std::vector<MotionSample>* samples) {
+  auto to_joints = [dof](const ob::State* state) {
+    return Eigen::Map<const Eigen::VectorXd>(Values(state), dof).eval();
+  };
+  const MotionSampler direct = [&, to_joints](const ob::State* a, const ob::State* b,
+                                              std::vector<MotionSample>* samples) {
     const Eigen::VectorXd qa = to_joints(a), qb = to_joints(b);
     const int steps = std::max(1, static_cast<int>(std::ceil((qb - qa).cwiseAbs().maxCoeff() / problem.resolution)));
     samples->clear();
@@ -718,9 +721,8 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
     const Eigen::VectorXd q = to_joints(state);
     return MotionSample{q, chain.Position(q)};
   };
-  si->setStateValidityChecker([&, to_joints](const ob::State* state) {
-    return !problem.scene.ChainInCollision(chain, to_joints(state));
-  });
+  si->setStateValidityChecker(
+      [&, to_joints](const ob::State* state) { return !problem.scene.ChainInCollision(chain, to_joints(state)); });
   si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, &motions));
   auto samplers = std::make_shared<std::uint64_t>(0);
   space->setStateSamplerAllocator([seed, samplers](const ob::StateSpace* s) -> ob::StateSamplerPtr {
@@ -728,8 +730,8 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   });
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
-  return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), &motions, direct,
-                    state_sample, objective, record_j2, density, options, seed, nullptr);
+  return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), &motions,
+                    direct, state_sample, objective, record_j2, density, options, seed, nullptr);
 }
 
 }  // namespace wsd

@@ -45,15 +45,15 @@ struct RrtStarOptions {
   PlannerChoice planner;
   long long iterations = 5000;
   double max_time_s = 300.0;  // wall-clock budget of the planner
-  double range = 0.1;       // δ: metres on the task plane, radians in joint space
-  double goal_bias = 0.05;  // probability of sampling the goal region (task plane only)
+  double range = 0.1;         // δ: metres on the task plane, radians in joint space
+  double goal_bias = 0.05;    // probability of sampling the goal region (task plane only)
   long long record_every = 100;
   double anytime_step_s = 0.05;  // curve sampling of planners that report no improvements (planners.h)
 };
 
 struct CostRecord {
-  long long iteration = 0;  // -1 for planners without an iteration count
-  double seconds = 0.0;     // planning time so far
+  long long iteration = 0;                // -1 for planners without an iteration count
+  double seconds = 0.0;                   // planning time so far
   double j1 = NAN, j2 = NAN, cost = NAN;  // NaN until a path reaches the goal
 };
 
@@ -68,22 +68,22 @@ struct TreeEdge {
 };
 
 struct PlanResult {
-  std::string status;  // OMPL's planner status ("Exact solution", …), or "unsupported"
+  std::string status;        // OMPL's planner status ("Exact solution", …), or "unsupported"
   bool unsupported = false;  // the planner cannot serve this space or objective (planners.h) …
   std::string why;           // … and why
   bool reached = false;
   std::vector<MotionSample> nodes;  // the best path's states, start to end
   std::vector<MotionSample> dense;  // the same path at the motion check resolution
-  std::vector<TreeEdge> tree;      // sorted by (from, to)
+  std::vector<TreeEdge> tree;       // sorted by (from, to)
   std::vector<CostRecord> costs;
   std::vector<AnytimePoint> anytime;
   double first_solution_s = NAN;  // planning time to the first path that reaches the goal
-  double cost = NAN;       // the planner's objective of the returned path
-  double seconds = 0.0;    // time spent in RRT* (recording excluded)
-  long long iterations = 0;  // -1 for planners without an iteration count
-  bool out_of_time = false;  // stopped by max_time_s before `iterations`
-  std::string stopped_by;    // iterations | max_time_s | planner (it stopped by itself)
-  double memory_mb = NAN;    // growth of the process's resident memory during the run (Linux)
+  double cost = NAN;              // the planner's objective of the returned path
+  double seconds = 0.0;           // time spent in RRT* (recording excluded)
+  long long iterations = 0;       // -1 for planners without an iteration count
+  bool out_of_time = false;       // stopped by max_time_s before `iterations`
+  std::string stopped_by;         // iterations | max_time_s | planner (it stopped by itself)
+  double memory_mb = NAN;         // growth of the process's resident memory during the run (Linux)
 };
 
 // `density` may be null when neither `objective` nor `record_j2` is a j2 (J2 is then NaN).

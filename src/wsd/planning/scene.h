@@ -23,7 +23,7 @@ struct Obstacle {
   Type type = Type::kDisc;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   Eigen::Vector2d size = Eigen::Vector2d::Zero();  // box: width (x) and height (y)
-  double radius = 0.0;                               // disc
+  double radius = 0.0;                             // disc
 
   // Named constructors, so a box cannot be left with the default disc type.
   static Obstacle Box(double x, double y, double width, double height);

@@ -23,7 +23,8 @@ Eigen::Matrix<double, 8, 8> HermiteInverse() {
   Eigen::Matrix<double, 8, 8> constraints;
   for (int end = 0; end < 2; ++end) {
     for (int order = 0; order < 4; ++order) {
-      for (int power = 0; power < 8; ++power) constraints(4 * end + order, power) = MonomialDerivative(power, order, end);
+      for (int power = 0; power < 8; ++power)
+        constraints(4 * end + order, power) = MonomialDerivative(power, order, end);
     }
   }
   return constraints.inverse();

@@ -1,6 +1,6 @@
-// The task plane of the PASS experiment (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"): the flange moves on the plane z = z0
-// with the tool orientation fixed to the start's, joints from the analytic UR-family IK on the
-// start configuration's branch.
+// The task plane of the PASS experiment (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"): the flange
+// moves on the plane z = z0 with the tool orientation fixed to the start's, joints from the analytic UR-family IK on
+// the start configuration's branch.
 //
 // State (ψ, ρ): the point x = (ρ cos ψ, ρ sin ψ, z0), with the azimuth ψ UNWRAPPED — the plane
 // minus the base axis is not simply connected and UR joints span ±360°, so ψ and ψ + 2π are
@@ -36,11 +36,11 @@
 namespace wsd {
 
 struct TaskPlaneOptions {
-  double plane_z = 0.0;                              // z0 [m]
-  Vector6d start_joints = Vector6d::Zero();          // radians; its flange must lie on the plane
-  std::vector<std::pair<double, double>> limits;     // per joint [rad]; empty: ±2π (UR hardware)
-  double resolution = 0.01;                          // motion check spacing [m]
-  double max_joint_step = 0.2;                       // largest joint change between samples [rad]
+  double plane_z = 0.0;                           // z0 [m]
+  Vector6d start_joints = Vector6d::Zero();       // radians; its flange must lie on the plane
+  std::vector<std::pair<double, double>> limits;  // per joint [rad]; empty: ±2π (UR hardware)
+  double resolution = 0.01;                       // motion check spacing [m]
+  double max_joint_step = 0.2;                    // largest joint change between samples [rad]
 };
 
 struct PolarState {

@@ -7,7 +7,8 @@
 
 namespace wsd {
 
-TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::VectorXd& start, const LeaderOptions& options) {
+TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::VectorXd& start,
+                                    const LeaderOptions& options) {
   const int dof = spline.dof();
   WSD_CHECK(start.size() == dof, "one start angle per joint");
   Eigen::VectorXd gains = options.gains;
@@ -42,7 +43,8 @@ TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::Vect
       log.duration = step * dt;
       break;
     }
-    const double s_dot = std::clamp(options.delta * (n - s) - options.epsilon * error, options.sdot_min, options.sdot_max);
+    const double s_dot =
+        std::clamp(options.delta * (n - s) - options.epsilon * error, options.sdot_min, options.sdot_max);
     const double s_next = std::clamp(s + dt * s_dot, 0.0, n);
     const Eigen::VectorXd feed_forward = (spline.Evaluate(s_next) - leader) / dt;
     const Eigen::VectorXd command = feed_forward + gains.cwiseProduct(leader - theta);

@@ -22,16 +22,16 @@
 namespace wsd {
 
 struct LeaderOptions {
-  Eigen::VectorXd gains;         // diag K; empty: 0.25 for every joint but the last (0)
-  double delta = 0.1;            // δ
-  double epsilon = 1.0;          // ε
+  Eigen::VectorXd gains;  // diag K; empty: 0.25 for every joint but the last (0)
+  double delta = 0.1;     // δ
+  double epsilon = 1.0;   // ε
   double sdot_min = -1.0, sdot_max = 1.0;
   Eigen::VectorXd speed_limits;  // rad/s; empty: UR10e's
   double rate_hz = 500.0;
-  double lag_s = 0.02;           // τ of the joint velocity loop
+  double lag_s = 0.02;  // τ of the joint velocity loop
   double max_time_s = 300.0;
   double finish_tolerance = 1e-3;
-  int log_every = 10;            // log one step in this many (and the last)
+  int log_every = 10;  // log one step in this many (and the last)
 };
 
 struct TrajectoryLog {
@@ -43,6 +43,7 @@ struct TrajectoryLog {
 };
 
 // The robot starts at rest at `start` (normally θ_l(0)).
-TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::VectorXd& start, const LeaderOptions& options);
+TrajectoryLog SimulateVirtualLeader(const JointSpline& spline, const Eigen::VectorXd& start,
+                                    const LeaderOptions& options);
 
 }  // namespace wsd
