@@ -155,6 +155,49 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
   }
 }
 
+void ExpectSamePath(const PlanResult& first, const PlanResult& second) {
+  EXPECT_EQ(first.status, second.status);
+  EXPECT_EQ(first.iterations, second.iterations);
+  ASSERT_EQ(first.nodes.size(), second.nodes.size());
+  for (size_t k = 0; k < first.nodes.size(); ++k) EXPECT_EQ(first.nodes[k].joints, second.nodes[k].joints) << k;
+  EXPECT_EQ(first.tree.size(), second.tree.size());
+  if (std::isfinite(first.cost)) {
+    EXPECT_EQ(first.cost, second.cost);
+  }
+}
+
+// Same problem, same seed: the same path, node for node, on the task plane and in joint space, for
+// every planner whose budget is not wall-clock time. An OMPL generator that wsd does not seed would
+// make two runs differ.
+TEST_P(PlannerTest, TheSameSeedGivesTheSamePath) {
+  if (GetParam() == "prm-star") GTEST_SKIP() << "its budget is time: the roadmap grows in a second thread";
+  const Chain ur10e = ResolveRobot("ur10e");
+  TaskPlaneOptions plane_options;
+  plane_options.start_joints = Ur10eStartJoints();
+  plane_options.plane_z = ur10e.Position(plane_options.start_joints).z();
+  const TaskPlaneModel plane(ur10e, plane_options, Scene(PassObstacles()));
+  const auto plan_on_plane = [&] {
+    return PlanOnTaskPlane(plane, GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}, ObjectiveSpec(), ObjectiveSpec(), nullptr,
+                           Budget(GetParam(), false), 5);
+  };
+  {
+    SCOPED_TRACE("task plane");
+    ExpectSamePath(plan_on_plane(), plan_on_plane());
+  }
+  Eigen::VectorXd start(3);
+  start << M_PI / 2, 0.3, 0.3;
+  const JointSpaceProblem problem{ResolveRobot("planar-3"),
+                                  Scene({Obstacle::Box(0.0, 0.6, 0.2, 0.5), Obstacle::Disc(0.5, -0.5, 0.15)}),
+                                  start,
+                                  {Eigen::Vector2d(0.7, 0.2), 0.1},
+                                  0.01};
+  const auto plan_in_joints = [&] {
+    return PlanInJointSpace(problem, ObjectiveSpec(), ObjectiveSpec(), nullptr, Budget(GetParam(), true), 6);
+  };
+  SCOPED_TRACE("joint space");
+  ExpectSamePath(plan_in_joints(), plan_in_joints());
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryPlanner, PlannerTest, ::testing::ValuesIn(Planners().Names()), [](const auto& info) {
   std::string name = info.param;
   for (char& c : name)

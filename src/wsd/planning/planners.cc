@@ -2,6 +2,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
 #include <ompl/geometric/planners/informedtrees/AITstar.h>
@@ -46,6 +47,21 @@ ob::PlannerPtr MakePlain(const ob::SpaceInformationPtr& si, std::uint64_t) {
   return std::make_shared<Planner>(si);
 }
 
+// FMT* with a nearest-neighbour structure that draws no random numbers. OMPL's default, GNAT, picks
+// its pivots with an OMPL generator wsd cannot seed, and with it two FMT* runs of one seed built
+// different trees (FMT* relies on the order of the neighbourhoods the structure returns); with a
+// linear scan they agree. It costs O(n) a query, n the samples so far.
+class DeterministicFmt : public og::FMT {
+ public:
+  explicit DeterministicFmt(const ob::SpaceInformationPtr& si) : og::FMT(si) {
+    nn_ = std::make_shared<ompl::NearestNeighborsLinear<Motion*>>();
+  }
+};
+
+ob::PlannerPtr MakeFmt(const ob::SpaceInformationPtr& si, std::uint64_t) {
+  return std::make_shared<DeterministicFmt>(si);
+}
+
 struct PlannerKind {
   const char* name;
   const char* help;
@@ -71,8 +87,8 @@ const std::vector<PlannerKind>& Kinds() {
        "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "
        "Halperin 2014)",
        MakeSeeded<og::LBTRRT>, false, false, false, false, false},
-      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakePlain<og::FMT>, true, true, false,
-       false, false},
+      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakeFmt, true, true, false, false,
+       false},
       {"prm-star", "PRM* (Karaman & Frazzoli 2011)", MakeSeeded<og::PRMstar>, true, true, true, true, false},
       {"lazy-prm-star", "Lazy PRM* (Bohlin & Kavraki 2000, with the PRM* radius)", MakePlain<og::LazyPRMstar>, true,
        true, false, true, false},

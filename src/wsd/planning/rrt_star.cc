@@ -361,15 +361,6 @@ class JointSpaceGoal : public ob::GoalRegion {
   GoalDisc goal_;
 };
 
-// The joint box. No default projection: RRT* needs none, and OMPL's random projection matrix is an
-// Eigen object whose inline code, compiled here with other vector flags than libompl, must not be
-// mixed with the library's (it corrupts the heap under -march=native).
-class JointBoxSpace : public ob::RealVectorStateSpace {
- public:
-  explicit JointBoxSpace(int dof) : ob::RealVectorStateSpace(dof) {}
-  void registerProjections() override {}
-};
-
 // Uniform in the joint box, seeded.
 class BoxSampler : public ob::StateSampler {
  public:
@@ -397,6 +388,25 @@ class BoxSampler : public ob::StateSampler {
 
  private:
   Xoshiro256 rng_;
+};
+
+// The joint box with seeded uniform sampling. Every sampler comes from here, the default one too:
+// OMPL's informed samplers draw from allocDefaultStateSampler, whose stock sampler has an OMPL
+// generator wsd cannot seed (two runs of one seed then differed). No default projection: RRT*
+// needs none, and OMPL's random projection matrix is an Eigen object whose inline code, compiled
+// here with other vector flags than libompl, must not be mixed with the library's (it corrupts the
+// heap under -march=native).
+class JointBoxSpace : public ob::RealVectorStateSpace {
+ public:
+  JointBoxSpace(int dof, std::uint64_t seed) : ob::RealVectorStateSpace(dof), seed_(seed) {}
+  void registerProjections() override {}
+  ob::StateSamplerPtr allocDefaultStateSampler() const override {
+    return std::make_shared<BoxSampler>(this, seed_ + 7919 * samplers_++);
+  }
+
+ private:
+  std::uint64_t seed_;
+  mutable std::uint64_t samplers_ = 0;
 };
 
 double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
@@ -693,7 +703,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
                             const RrtStarOptions& options, std::uint64_t seed) {
   const Chain& chain = problem.chain;
   const int dof = chain.dof();
-  auto space = std::make_shared<JointBoxSpace>(dof);
+  auto space = std::make_shared<JointBoxSpace>(dof, seed);
   ob::RealVectorBounds bounds(dof);
   for (int i = 0; i < dof; ++i) {
     bounds.setLow(i, chain.joint(i).lower);
@@ -724,10 +734,6 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   si->setStateValidityChecker(
       [&, to_joints](const ob::State* state) { return !problem.scene.ChainInCollision(chain, to_joints(state)); });
   si->setMotionValidator(std::make_shared<SampledMotionValidator>(si, &motions));
-  auto samplers = std::make_shared<std::uint64_t>(0);
-  space->setStateSamplerAllocator([seed, samplers](const ob::StateSpace* s) -> ob::StateSamplerPtr {
-    return std::make_shared<BoxSampler>(s, seed + 7919 * (*samplers)++);
-  });
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
   return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), &motions,
