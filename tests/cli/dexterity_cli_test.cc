@@ -90,6 +90,29 @@ std::string PlanConfig() {
          "rrtstar: {iterations: 400, range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: false}\n";
 }
 
+// The dexterity objectives of a plan config: an unknown cost, γ outside [0, 1], an empty orientation
+// set or a grid step <= 0 of the jr field, and jm in joint space are refused before anything runs.
+TEST_F(DexterityCliTest, DexterityObjectivesRefuseBadInput) {
+  auto with = [](const std::string& from, const std::string& to) {
+    std::string text = PlanConfig();
+    text.replace(text.find(from), from.size(), to);
+    return text;
+  };
+  const std::string j2 = "{name: j2, cost: j2, gamma: 0.3}";
+  ExpectBadInput(with(j2, "{name: jd, cost: jdex, gamma: 0.3}"), {"planners[1].cost", "jdex"});
+  ExpectBadInput(with(j2, "{name: jm, cost: jm, gamma: 1.5}"), {"planners[1].gamma", "1.5"});
+  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: -0.2}"), {"planners[1].gamma", "-0.2"});
+  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: 0.3}]\nreachability: {orientations: 0}\n#"),
+                 {"reachability.orientations", "0"});
+  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: 0.3}]\nreachability: {step: -0.02}\n#"),
+                 {"reachability.step", "-0.02"});
+  const std::string joint_space =
+      "kind: plan\nrobot: planar-3\ndensity: {method: uniform}\n"
+      "task: {space: joint, start_joints_deg: [90, 20, 20], goal: {center: [0.7, 0.2], radius: 0.1}}\n"
+      "scene: {obstacles: []}\nplanners: [{name: jm, cost: jm, gamma: 0.3}]\nseeds: [1]\n";
+  ExpectBadInput(joint_space, {"planners[0].cost", "jm"});
+}
+
 TEST_F(DexterityCliTest, PathsWithAnEmptyOrientationSet) {
   Write("plan.yaml", PlanConfig());
   ExpectBadInput("kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 0}\n", {"scoring.orientations", "0"});

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "wsd/core/config_node.h"
@@ -45,6 +46,55 @@ TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {
   }
 }
 
+// jm and jr weigh their own measure field the way j2 weighs p̃: with m̃ = 1 everywhere both forms
+// are γ·J1 exactly (the measure term vanishes), whatever density is passed beside them.
+TEST(ObjectivesTest, DexterityCostsWithAConstantMeasureAreGammaTimesJ1) {
+  const NormalisedDensity bump = Bump();
+  const TaskPlaneModel plane = PassPlane();
+  std::vector<MotionSample> samples;
+  ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
+  const double j1 = JointDistance(samples);
+  for (CostKind kind : {CostKind::kJm, CostKind::kJr}) {
+    ObjectiveSpec spec;
+    spec.kind = kind;
+    spec.measure = std::make_shared<NormalisedDensity>(
+        std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return std::log(0.37); }), std::log(0.37));
+    for (double gamma : {0.0, 0.3, 1.0}) {
+      spec.gamma = gamma;
+      for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
+        spec.form = form;
+        EXPECT_EQ(MotionCost(spec, &bump, samples), gamma * j1) << CostKindName(kind);
+      }
+    }
+  }
+}
+
+// The measure term of jm and jr against an independent sum: node form −log m̃ at the motion's end,
+// integral form the trapezoid rule over the samples' task-space steps, both with m̃ = m / max m.
+TEST(ObjectivesTest, DexterityCostsWeighTheirMeasureNotTheDensity) {
+  const TaskPlaneModel plane = PassPlane();
+  std::vector<MotionSample> samples;
+  ASSERT_TRUE(plane.SampleMotion({plane.start().psi + 1.0, 1.0}, {plane.start().psi + 1.12, 0.93}, &samples));
+  auto m = [](const Eigen::Vector3d& x) { return 0.2 + 0.5 * x.head<2>().norm(); };  // max 2 (the given log max)
+  ObjectiveSpec spec;
+  spec.kind = CostKind::kJr;
+  spec.gamma = 0.4;
+  spec.length_scale = 0.1;
+  spec.measure = std::make_shared<NormalisedDensity>(
+      std::make_shared<FunctionDensity>([&](const Eigen::Vector3d& x) { return std::log(m(x)); }), std::log(2.0));
+  const double j1 = JointDistance(samples);
+  const double node = -std::log(m(samples.back().point) / 2.0);
+  double integral = 0.0;
+  for (size_t k = 1; k < samples.size(); ++k) {
+    integral += 0.5 * (-std::log(m(samples[k - 1].point) / 2.0) - std::log(m(samples[k].point) / 2.0)) *
+                (samples[k].point - samples[k - 1].point).norm();
+  }
+  const NormalisedDensity bump = Bump();
+  EXPECT_NEAR(MotionCost(spec, &bump, samples), 0.4 * j1 + 0.6 * node, 1e-12);
+  spec.form = J2Form::kIntegral;
+  EXPECT_NEAR(MotionCost(spec, &bump, samples), 0.4 * j1 + 0.6 * integral / 0.1, 1e-12);
+}
+
 TEST(ObjectivesTest, JointDistanceIsTheSumOfJointSteps) {
   std::vector<MotionSample> samples(3);
   samples[0].joints = Eigen::Vector2d(0.0, 0.0);
@@ -72,6 +122,18 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
       EXPECT_GE(MotionCost(j2, &density, samples), 0.0);
     }
     EXPECT_GE(MotionCost(ObjectiveSpec(), nullptr, samples), 0.0);
+    for (CostKind kind : {CostKind::kJm, CostKind::kJr}) {
+      // A measure whose maximum the normalisation underestimates (log max 0 < log m here): the clamp
+      // keeps −log m̃ ≥ 0.
+      ObjectiveSpec dexterity = j2;
+      dexterity.kind = kind;
+      dexterity.measure = std::make_shared<NormalisedDensity>(
+          std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return 2.0 * x.x(); }), 0.0);
+      for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
+        dexterity.form = form;
+        EXPECT_GE(MotionCost(dexterity, nullptr, samples), 0.0);
+      }
+    }
   }
   EXPECT_GT(checked, 50);
 }
@@ -112,6 +174,12 @@ TEST(ObjectivesTest, ConfigRejectsGammaOutsideTheUnitIntervalAndUnknownCosts) {
   EXPECT_THROW(parse("{cost: j2, gamma: 1.5}"), InputError);
   EXPECT_THROW(parse("{cost: j2, gamma: -0.1}"), InputError);
   EXPECT_THROW(parse("{cost: j3}"), InputError);
+  EXPECT_EQ(parse("{name: m, cost: jm, gamma: 0.3}").kind, CostKind::kJm);
+  EXPECT_EQ(parse("{name: r, cost: jr, gamma: 0.3, form: integral}").form, J2Form::kIntegral);
+  EXPECT_THROW(parse("{cost: jm, gamma: 1.01}"), InputError);
+  EXPECT_THROW(parse("{cost: jr, gamma: -0.5}"), InputError);
+  EXPECT_THROW(parse("{cost: jm}"), InputError);  // γ is required, as for j2
+  EXPECT_THROW(parse("{cost: jr, gamma: 0.3, form: edge}"), InputError);
   EXPECT_THROW(parse("{cost: j2, gamma: 0.3, form: edge}"), InputError);
   try {
     parse("{cost: j2, gamma: 2}");

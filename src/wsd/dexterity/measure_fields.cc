@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/parallel.h"
+#include "wsd/core/timing.h"
 
 namespace wsd {
 
@@ -46,6 +48,76 @@ std::shared_ptr<const DensityField> ReachabilityField(const Chain& chain, double
   const UrDexterity dexterity(chain, JointLimits(6, {-joint_limit, joint_limit}));
   return std::make_shared<GridField>(grid, ReachabilityMap(dexterity, grid, SuperFibonacciRotations(orientations)),
                                      0.5 / orientations);
+}
+
+namespace {
+
+PlaneMeasure ManipulabilityMeasure(const TaskPlaneModel& plane) {
+  const Chain& chain = plane.chain();
+  const Vector6d start = plane.options().start_joints;
+  const Eigen::Matrix3d rotation = chain.Pose(start).linear();
+  const int branch = UrIk(chain).BranchOf(start);
+  const ManipulabilityField search(chain, rotation, branch, 1e-300);
+  const Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
+  const double log_max = MaximiseLogDensity(
+      [&](const Eigen::VectorXd& u) {
+        return search.LogDensity(plane.Point({u[0], u[1]}));
+      },
+      lo, hi, 360 * 120, 1);
+  PlaneMeasure measure;
+  measure.max = std::exp(log_max);
+  measure.field = std::make_shared<NormalisedDensity>(
+      std::make_shared<ManipulabilityField>(chain, rotation, branch, kMeasureFloor * measure.max), log_max);
+  return measure;
+}
+
+PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasureOptions& options) {
+  WSD_CHECK(options.orientations >= 1 && options.step > 0.0, "a non-empty orientation set and a positive step");
+  const Chain& chain = plane.chain();
+  const JointLimits limits =
+      plane.options().limits.empty() ? JointLimits(6, {-2.0 * M_PI, 2.0 * M_PI}) : plane.options().limits;
+  const PlaneGrid grid{plane.options().plane_z, options.step, options.step * std::ceil(plane.rho_max() / options.step)};
+  const UrDexterity dexterity(chain, limits);
+  const std::vector<Eigen::Matrix3d> rotations = SuperFibonacciRotations(options.orientations);
+  std::vector<double> values = ReachabilityMap(dexterity, grid, rotations);
+  PlaneMeasure measure;
+  measure.max = *std::max_element(values.begin(), values.end());
+  WSD_CHECK(measure.max > 0.0, "some grid point of the task plane reaches an orientation");
+  const auto field = std::make_shared<GridField>(grid, std::move(values), 0.5 / options.orientations);
+  measure.field = std::make_shared<NormalisedDensity>(field, std::log(measure.max));
+  // The interpolation check: cell centres every `stride` cells in both directions, inside the annulus.
+  const int cells = grid.nx() - 1, stride = std::max(1, cells / 24);
+  std::vector<Eigen::Vector3d> centres;
+  for (int j = 0; j < cells; j += stride) {
+    for (int i = 0; i < cells; i += stride) {
+      const Eigen::Vector3d point(-grid.half_width + (i + 0.5) * grid.step, -grid.half_width + (j + 0.5) * grid.step,
+                                  grid.z);
+      const double rho = point.head<2>().norm();
+      if (rho >= plane.rho_min() && rho <= plane.rho_max()) centres.push_back(point);
+    }
+  }
+  std::vector<double> errors(centres.size());
+  ParallelFor(static_cast<long long>(centres.size()), [&](long long k, int) {
+    const double interpolated = std::exp(field->LogDensity(centres[k]));
+    const double exact = std::max(dexterity.ReachabilityIndex(centres[k], rotations), 0.5 / options.orientations);
+    errors[k] = std::abs(interpolated - exact);
+  });
+  measure.check_points = static_cast<int>(centres.size());
+  for (const double error : errors) {
+    measure.max_error = std::max(measure.max_error, error);
+    measure.mean_error += error / std::max<size_t>(1, errors.size());
+  }
+  return measure;
+}
+
+}  // namespace
+
+PlaneMeasure BuildPlaneMeasure(CostKind kind, const TaskPlaneModel& plane, const PlaneMeasureOptions& options) {
+  WSD_CHECK(kind == CostKind::kJm || kind == CostKind::kJr, "a dexterity objective (jm or jr)");
+  const Stopwatch watch;
+  PlaneMeasure measure = kind == CostKind::kJm ? ManipulabilityMeasure(plane) : ReachabilityMeasure(plane, options);
+  measure.seconds = watch.Seconds();
+  return measure;
 }
 
 }  // namespace wsd

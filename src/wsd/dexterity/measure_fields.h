@@ -8,14 +8,29 @@
 //   GridField             log max(v(x), floor), v bilinear in a plane map (plane_maps.h) — the
 //                         reachability index, too costly to evaluate per motion sample, is planned on
 //                         ReachabilityMap at `step` with `orientations` rotations; outside the grid: floor.
+//
+// PlaneMeasure builds the normalised field m̃ = m / max m of a jm or jr objective on a task plane
+// (docs/mathematics.md, "Dexterity objectives"):
+//   jm  ManipulabilityField on the plane's start branch at the start's tool orientation — exact at
+//       every point (one analytic IK and one Jacobian per sample); max m by MaximiseLogDensity over
+//       the plane's annulus (the search of density_field.h, as for p̃); floored at
+//       kMeasureFloor · max m, so −log m̃ ≤ −log kMeasureFloor ≈ 6.9 (w vanishes at singularities).
+//   jr  GridField of R on the grid of side `step` covering the annulus (half-width step·⌈ρ_max/step⌉;
+//       R costs milliseconds a point at 512 orientations, too much per motion sample), floored at
+//       half of one orientation; max m = the largest grid value. Bilinear interpolation of R is off
+//       by at most the oscillation of R over one cell; a regular subset of the cell centres inside
+//       the annulus (~400) is evaluated exactly and the largest and mean error are reported.
 #pragma once
 
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "wsd/dexterity/plane_maps.h"
 #include "wsd/kinematics/dexterity.h"
 #include "wsd/planning/density_field.h"
+#include "wsd/planning/objectives.h"
+#include "wsd/planning/task_plane.h"
 
 namespace wsd {
 
@@ -48,5 +63,24 @@ class GridField : public DensityField {
 // ±joint_limit), floored at half of one orientation (1 / (2 · orientations)).
 std::shared_ptr<const DensityField> ReachabilityField(const Chain& chain, double joint_limit, double plane_z,
                                                       double half_width, double step, int orientations);
+
+constexpr double kMeasureFloor = 1e-3;
+
+struct PlaneMeasureOptions {
+  int orientations = 512;  // jr: the super-Fibonacci orientation set's size
+  double step = 0.02;      // jr: grid side [m]
+};
+
+struct PlaneMeasure {
+  std::shared_ptr<const NormalisedDensity> field;
+  double max = 0.0;  // max m over the plane
+  double seconds = 0.0;
+  // jr only: the interpolation check described above.
+  int check_points = 0;
+  double max_error = 0.0, mean_error = 0.0;
+};
+
+// `kind` is jm or jr (R within the plane's joint limits).
+PlaneMeasure BuildPlaneMeasure(CostKind kind, const TaskPlaneModel& plane, const PlaneMeasureOptions& options);
 
 }  // namespace wsd

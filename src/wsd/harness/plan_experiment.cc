@@ -259,7 +259,7 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
 
 std::string Value(double value) { return std::isfinite(value) ? CsvNumber(value) : ""; }
 
-const char* CostName(const ObjectiveSpec& spec) { return spec.kind == CostKind::kJ1 ? "j1" : "j2"; }
+const char* CostName(const ObjectiveSpec& spec) { return CostKindName(spec.kind); }
 const char* FormName(const ObjectiveSpec& spec) { return spec.form == J2Form::kNode ? "node" : "integral"; }
 
 // The static description of summary.json (no timings, so every shard writes the same file).
@@ -297,6 +297,7 @@ Json SummaryJson(const PlanExperiment& experiment) {
                            {"algorithm", PlannerText(experiment.algorithms[&spec - experiment.planners.data()])}};
   }
   summary["planners"] = planners;
+  summary["measures"] = Json::parse(experiment.measures_description);
   summary["seeds"] = experiment.seeds;
   return summary;
 }
@@ -518,7 +519,7 @@ std::string PlannerText(const PlannerChoice& planner) {
 
 PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "planner",
-                          "rrtstar", "seeds", "trajectory", "artifacts", "limits"});
+                          "rrtstar", "seeds", "trajectory", "artifacts", "limits", "reachability"});
   PlanExperiment experiment;
   experiment.source = config.source();
   const ConfigNode robot = config["robot"];
@@ -568,11 +569,23 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     if (!(experiment.spacing > 0.0)) task["resample_spacing"].Fail("must be positive (metres)");
   }
 
+  const ConfigNode reachability = config["reachability"];
+  if (!reachability.IsNull()) reachability.RequireOnlyKeys({"orientations", "step"});
+  if (reachability.Has("orientations"))
+    experiment.measure_options.orientations = reachability["orientations"].AsInt32();
+  if (experiment.measure_options.orientations < 1)
+    reachability["orientations"].Fail("the orientation set needs at least 1 rotation");
+  experiment.measure_options.step = reachability.Get("step", experiment.measure_options.step);
+  if (!(experiment.measure_options.step > 0.0)) reachability["step"].Fail("must be positive (metres)");
+  const bool joint_space = task.IsMap() && task.Get("space", "task-plane") == "joint";
+
   const ConfigNode planners = config["planners"];
   if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
   bool have_j2 = false;
   for (size_t i = 0; i < planners.size(); ++i) {
     const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.spacing);
+    if (joint_space && (spec.kind == CostKind::kJm || spec.kind == CostKind::kJr))
+      planners[i]["cost"].Fail("jm and jr weigh dexterity fields of the task plane (task.space: task-plane)");
     experiment.algorithms.push_back(planners[i].Has("planner") ? PlannerFromConfig(planners[i]["planner"])
                                                                : default_planner);
     SafeFileName(spec.name, experiment.source, planners[i]["name"].path());
@@ -649,6 +662,32 @@ void PlanExperiment::PrepareDensity() {
   description["max_search"] = task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"
                                          : "20000 random joint samples + compass search";
   density_description = description.dump();
+  Json measures = Json::object();
+  for (ObjectiveSpec& spec : planners) {
+    if (spec.kind != CostKind::kJm && spec.kind != CostKind::kJr) continue;
+    std::shared_ptr<const PlaneMeasure>& measure = spec.kind == CostKind::kJm ? manipulability : reachability;
+    if (!measure) measure = std::make_shared<const PlaneMeasure>(BuildPlaneMeasure(spec.kind, *plane, measure_options));
+    spec.measure = measure->field;
+  }
+  if (manipulability) {
+    measures["jm"] = {{"measure", "manipulability sqrt(det(J J^T)) on the start branch, exact per point"},
+                      {"max", manipulability->max},
+                      {"floor", kMeasureFloor},
+                      {"max_search", "grid 360 x 120 over (psi, rho) of the annulus + compass search"},
+                      {"seconds", manipulability->seconds}};
+  }
+  if (reachability) {
+    measures["jr"] = {{"measure", "reachability index, bilinear on a grid"},
+                      {"orientations", measure_options.orientations},
+                      {"step", measure_options.step},
+                      {"max", reachability->max},
+                      {"floor", 0.5 / measure_options.orientations},
+                      {"check_points", reachability->check_points},
+                      {"max_interpolation_error", reachability->max_error},
+                      {"mean_interpolation_error", reachability->mean_error},
+                      {"seconds", reachability->seconds}};
+  }
+  measures_description = measures.dump();
 }
 
 PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {

@@ -13,7 +13,9 @@
 //         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5, resample_spacing: 0.05}
 //   scene: {name: pass, obstacles: [...]}          # planning/scene.h, or {name, generate: {...}}:
 //                                                  # planning/scene_generator.h (task plane only)
-//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node, planner: bit-star}]
+//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node, planner: bit-star},
+//              {name: jm, cost: jm, gamma: 0.3}, {name: jr, cost: jr, gamma: 0.3, form: integral}]
+//   reachability: {orientations: 512, step: 0.02}  # the jr field (dexterity/measure_fields.h)
 //   planner: rrt-star                              # or {name: bit-star, params: {...}}: planning/planners.h,
 //                                                  # for every entry without its own `planner`
 //   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100,
@@ -25,7 +27,8 @@
 //
 // The whole config is validated before the first run (PlanExperiment::Parse, no fit): a start in
 // collision or out of limits, a start off the plane, a goal disc with no reachable point, γ outside
-// [0, 1], an unknown cost, form, obstacle type, density method or key, a planner name that is not
+// [0, 1], an unknown cost, form, obstacle type, density method or key, jm or jr in joint space (their
+// measures are fields of the task plane), reachability.orientations < 1 or step ≤ 0, a planner name that is not
 // a safe file name (core/files.h SafeFileName) is an InputError naming the file, key and value.
 // Resource bounds, estimated up front from the inputs and refused with the key, the value, the
 // estimate and the limit: tree memory (iterations × kBytesPerIteration ≤ limits.memory_gb), motion
@@ -41,13 +44,13 @@
 // Runs (docs/formats.md, "Runs and sweeps"): one per planner × seed, planner outermost, in config
 // order; rows.csv holds the parameters (PlanParameterColumns) and results (PlanResultColumns) of
 // each. The density is fitted and normalised once per process, by the first run that needs it
-// (its time is that run's setup_time_s). Files in the results folder, the same in every shard:
-// summary.json (density, evaluation, task plane, scene, goal, planners and seeds — the static
-// description the figures draw; the per-run numbers are in rows.csv) and density_plane.csv (x, y,
-// density p̃ on the task plane, task-plane runs only); per run path_<planner>_<seed>.csv (the
-// planner's nodes: x, y, z, q1…qn, density, manipulability, inverse_condition),
-// tree_<planner>_<seed>.csv (x1, y1, z1, x2, y2, z2), costs_<planner>_<seed>.csv (iteration, J1,
-// J2, cost), trajectory_<planner>_<seed>.csv (t, s, leader joints, robot joints).
+// (its time is that run's setup_time_s), and so are the jm and jr measures the planners weigh
+// (every planner records J2 of the density whatever its own cost). Files in the results folder, the same in every
+// shard: summary.json (density, evaluation, task plane, scene, goal, planners and seeds — the static description the
+// figures draw; the per-run numbers are in rows.csv) and density_plane.csv (x, y, density p̃ on the task plane,
+// task-plane runs only); per run path_<planner>_<seed>.csv (the planner's nodes: x, y, z, q1…qn, density,
+// manipulability, inverse_condition), tree_<planner>_<seed>.csv (x1, y1, z1, x2, y2, z2), costs_<planner>_<seed>.csv
+// (iteration, J1, J2, cost), trajectory_<planner>_<seed>.csv (t, s, leader joints, robot joints).
 #pragma once
 
 #include <cstdint>
@@ -55,6 +58,7 @@
 #include <string>
 #include <vector>
 
+#include "wsd/dexterity/measure_fields.h"
 #include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/experiment.h"
 #include "wsd/kinematics/chain.h"
@@ -86,6 +90,11 @@ struct PlanExperiment {
   std::vector<ObjectiveSpec> planners;
   std::vector<PlannerChoice> algorithms;  // each planner's OMPL planner (planning/planners.h)
   ObjectiveSpec evaluation_j2;            // the first j2 planner's spec (γ = 0.3 node form if there is none)
+  PlaneMeasureOptions measure_options;    // reachability: {orientations, step}
+  // The jm and jr measures (built by PrepareDensity for the planners that weigh them; shared with
+  // their specs) and their description for summary.json.
+  std::shared_ptr<const PlaneMeasure> manipulability, reachability;
+  std::string measures_description = "{}";
   RrtStarOptions rrtstar;
   std::vector<double> anytime_s;                    // rrtstar.anytime_s: the times of the cost_at_<t>s columns
   bool artifacts = true;                            // summary.json, density_plane.csv and the per-run files
@@ -101,7 +110,8 @@ struct PlanExperiment {
 
   // Parses and validates everything without fitting; throws InputError on bad input.
   static PlanExperiment Parse(const ConfigNode& config);
-  // Fits the density (fitted methods) and finds p_max over the planning region; idempotent.
+  // Fits the density (fitted methods), finds p_max over the planning region and builds the jm and jr
+  // measures the planners need (attached to their specs); idempotent.
   void PrepareDensity();
   // Parse, then PrepareDensity.
   static PlanExperiment FromConfig(const ConfigNode& config);

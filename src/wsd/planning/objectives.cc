@@ -11,11 +11,28 @@ double JointDistance(const std::vector<MotionSample>& samples) {
   return distance;
 }
 
+bool WeighsMeasure(CostKind kind) { return kind != CostKind::kJ1; }
+
+const char* CostKindName(CostKind kind) {
+  switch (kind) {
+    case CostKind::kJ1:
+      return "j1";
+    case CostKind::kJ2:
+      return "j2";
+    case CostKind::kJm:
+      return "jm";
+    case CostKind::kJr:
+      return "jr";
+  }
+  return "j1";
+}
+
 double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
                   const std::vector<MotionSample>& samples) {
   const double joint_distance = JointDistance(samples);
   if (spec.kind == CostKind::kJ1) return joint_distance;
-  WSD_CHECK(density != nullptr, "j2 needs a density");
+  if (spec.kind != CostKind::kJ2) density = spec.measure.get();
+  WSD_CHECK(density != nullptr, std::string(CostKindName(spec.kind)) + " needs its measure field");
   WSD_CHECK(!samples.empty(), "a motion has at least one sample");
   double density_term = 0.0;
   if (spec.form == J2Form::kNode) {
@@ -42,12 +59,19 @@ ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_
   if (cost == "j1") {
     spec.kind = CostKind::kJ1;
     if (node.Has("gamma") || node.Has("form") || node.Has("length_scale")) {
-      node["cost"].Fail("j1 takes no gamma, form or length_scale (those are j2 options)");
+      node["cost"].Fail("j1 takes no gamma, form or length_scale (those are j2, jm and jr options)");
     }
     return spec;
   }
-  if (cost != "j2") node["cost"].Fail("unknown cost (valid: j1, j2)");
-  spec.kind = CostKind::kJ2;
+  if (cost == "j2") {
+    spec.kind = CostKind::kJ2;
+  } else if (cost == "jm") {
+    spec.kind = CostKind::kJm;
+  } else if (cost == "jr") {
+    spec.kind = CostKind::kJr;
+  } else {
+    node["cost"].Fail("unknown cost (valid: j1, j2, jm, jr)");
+  }
   spec.gamma = node["gamma"].AsDouble();
   if (!(spec.gamma >= 0.0 && spec.gamma <= 1.0)) node["gamma"].Fail("gamma must lie in [0, 1]");
   const std::string form = node.Get("form", "node");
@@ -56,7 +80,7 @@ ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_
   } else if (form == "integral") {
     spec.form = J2Form::kIntegral;
   } else {
-    node["form"].Fail("unknown j2 form (valid: node, integral)");
+    node["form"].Fail("unknown form (valid: node, integral)");
   }
   spec.length_scale = node.Get("length_scale", default_length_scale);
   if (!(spec.length_scale > 0.0)) node["length_scale"].Fail("length_scale must be positive (metres)");

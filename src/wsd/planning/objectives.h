@@ -6,11 +6,17 @@
 //   j2, integral    J2 = γ L + (1−γ)/ℓ Σ_k ½(−log p̃(x_k) − log p̃(x_{k+1})) ‖x_{k+1} − x_k‖
 //                   (trapezoid rule for ∫ −log p̃ ds, divided by the length scale ℓ — by default
 //                   the planner's range — so that with nodes ℓ apart both forms weigh density alike)
-// All are ≥ 0 because p̃ ≤ 1. A path's cost is the sum over its motions. The OMPL
-// OptimizationObjective wrapping these lives in rrt_star.cc, private to this family.
+//   jm, jr          the same two forms with p̃ replaced by a normalised dexterity measure m̃ =
+//                   m / max m ≤ 1 over the planning region: Yoshikawa's manipulability (jm) or the
+//                   reachability index (jr) — docs/mathematics.md, "Dexterity objectives"; the field
+//                   is the spec's `measure` (dexterity/measure_fields.h builds them), floored there
+//                   so that −log m̃ stays finite.
+// All are ≥ 0 because p̃, m̃ ≤ 1 (NormalisedDensity clamps log ≤ 0). A path's cost is the sum over its
+// motions. The OMPL OptimizationObjective wrapping these lives in rrt_star.cc, private to this family.
 #pragma once
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -20,16 +26,22 @@ namespace wsd {
 
 class ConfigNode;
 
-enum class CostKind { kJ1, kJ2 };
-enum class J2Form { kNode, kIntegral };
+enum class CostKind { kJ1, kJ2, kJm, kJr };
+enum class J2Form { kNode, kIntegral };  // the form of j2, jm and jr
 
 struct ObjectiveSpec {
   std::string name = "j1";  // the planner's name in the results
   CostKind kind = CostKind::kJ1;
-  double gamma = 1.0;  // j2: weight of the joint distance, in [0, 1]
+  double gamma = 1.0;  // j2, jm, jr: weight of the joint distance, in [0, 1]
   J2Form form = J2Form::kNode;
-  double length_scale = 0.1;  // j2 integral: ℓ [m]
+  double length_scale = 0.1;  // integral form: ℓ [m]
+  // jm, jr: m̃, attached by the caller once the plane is known (the config names only the kind).
+  std::shared_ptr<const NormalisedDensity> measure;
 };
+
+// Whether a cost weighs a measure field (j2, jm, jr), and the config name of each kind.
+bool WeighsMeasure(CostKind kind);
+const char* CostKindName(CostKind kind);
 
 // One sample of a motion or path: the joints and the end-effector point (base frame, metres).
 struct MotionSample {
@@ -38,12 +50,13 @@ struct MotionSample {
 };
 
 double JointDistance(const std::vector<MotionSample>& samples);
-// The cost of one motion; `density` may be null for j1 (required for j2).
+// The cost of one motion; `density` (p̃) is required for j2 only, `spec.measure` for jm and jr.
 double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
                   const std::vector<MotionSample>& samples);
 
-// A planner entry {name, cost: j1 | j2, gamma, form: node | integral, length_scale}; γ outside
-// [0, 1], an unknown cost or form is an InputError naming the key. `default_length_scale` is the range.
+// A planner entry {name, cost: j1 | j2 | jm | jr, gamma, form: node | integral, length_scale}; γ
+// outside [0, 1], an unknown cost or form is an InputError naming the key. `default_length_scale` is
+// the range. The measure of jm and jr is left null.
 ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_scale);
 
 }  // namespace wsd
