@@ -1,6 +1,7 @@
-"""The dexterity study's figure (a `wsd run experiments/dexterity_paths/experiment.yaml` folder):
-the paths of every planner and seed on the task plane, and for each measure the per-seed path mean
-(dots) and median (bar) by planner, from rows.csv, path_*.csv and summary.json.
+"""The dexterity study's figure (a `wsd run experiments/dexterity_paths/experiment.yaml` folder).
+Top row: every scene with the paths of every objective and seed. Bottom row: for each measure, the
+median over every path of each objective (bar) and each scene's median (dots, one marker per
+scene), from rows.csv, path_<scene>_<planner>_<seed>.csv and summary.json.
 Usage: /usr/bin/python3 plotting/dexterity_paths.py RESULTS_DIR [--out DIR]   -> DIR/dexterity_paths.png"""
 
 import matplotlib
@@ -12,48 +13,67 @@ import numpy as np
 from pass_common import draw_obstacles
 from results_folder import arguments, read_json, read_rows, save
 
-MEASURES = [("mean_density", "mean p~"), ("mean_reachability", "mean R"),
+MEASURES = [("mean_density", "mean p~"), ("mean_reachability", "mean R"), ("min_reachability", "min R"),
             ("mean_manipulability", "mean w (path branch)"), ("min_manipulability", "min w"),
             ("mean_inverse_condition", "mean 1/k"), ("J1", "J1 [rad]")]
 COLOURS = ["tab:blue", "tab:orange", "tab:green", "tab:red", "tab:purple", "tab:brown"]
+MARKERS = "os^vDP*X"
 
 
 def main():
     args = arguments(__doc__)
     folder = args.results
     summary = read_json(folder)
-    rows = read_rows(folder)
+    rows = [r for r in read_rows(folder) if r["reached"] == "1"]
     planners = list(summary["planners"])
-    fig, axes = plt.subplots(1, len(MEASURES) + 1, figsize=(3.0 * (len(MEASURES) + 1) + 2, 4.2),
-                             gridspec_kw={"width_ratios": [2.2] + [1] * len(MEASURES)})
-    ax = axes[0]
-    draw_obstacles(ax, summary["scene"], facecolor="0.6", alpha=1.0, zorder=1)
+    scenes = summary["scenes"]
+    columns = max(len(scenes), len(MEASURES))
+    fig, axes = plt.subplots(2, columns, figsize=(2.6 * columns, 6.2), squeeze=False)
     goal = summary["goal"]
-    ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.5))
-    ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=10)
-    for k, planner in enumerate(planners):
-        for seed in summary["seeds"]:
-            points = read_rows(folder, f"path_{planner}_{seed}.csv")
-            if points:
-                ax.plot([float(p["x"]) for p in points], [float(p["y"]) for p in points], "-", lw=0.8,
-                        color=COLOURS[k % len(COLOURS)], alpha=0.6, label=planner if seed == summary["seeds"][0] else None)
-    ax.set_aspect("equal")
-    ax.set_xlim(-1.5, 1.5)
-    ax.set_ylim(-1.5, 1.5)
-    ax.legend(fontsize=7, loc="lower left")
-    ax.set_title("paths, every seed")
-    for ax, (column, label) in zip(axes[1:], MEASURES):
+    for ax, scene in zip(axes[0], scenes):
+        draw_obstacles(ax, scene, facecolor="0.6", alpha=1.0, zorder=1)
+        ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.2))
+        ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=8)
         for k, planner in enumerate(planners):
-            values = [float(r[column]) for r in rows if r["planner"] == planner and r["reached"] == "1"]
-            if values:
-                ax.bar(k, np.median(values), color=COLOURS[k % len(COLOURS)], alpha=0.35)
-                ax.plot(np.full(len(values), k) + np.linspace(-0.2, 0.2, len(values)), values, ".",
-                        color=COLOURS[k % len(COLOURS)])
+            for seed in summary["seeds"]:
+                if not any(r["scene"] == scene["name"] and r["planner"] == planner and r["seed"] == str(seed)
+                           for r in rows):
+                    continue
+                points = read_rows(folder, f"path_{scene['name']}_{planner}_{seed}.csv")
+                ax.plot([float(p["x"]) for p in points], [float(p["y"]) for p in points], "-", lw=0.6,
+                        color=COLOURS[k % len(COLOURS)], alpha=0.5,
+                        label=planner if seed == summary["seeds"][0] else None)
+        ax.set_aspect("equal")
+        ax.set_xlim(-1.5, 1.5)
+        ax.set_ylim(-1.5, 1.5)
+        ax.tick_params(labelsize=6)
+        ax.set_title(scene["name"], fontsize=9)
+    axes[0][0].legend(fontsize=6, loc="lower left")
+    for ax in axes[0][len(scenes):]:
+        ax.axis("off")
+    for ax, (column, label) in zip(axes[1], MEASURES):
+        for k, planner in enumerate(planners):
+            values = [float(r[column]) for r in rows if r["planner"] == planner]
+            if not values:
+                continue
+            ax.bar(k, np.median(values), color=COLOURS[k % len(COLOURS)], alpha=0.35)
+            for s, scene in enumerate(scenes):
+                per_scene = [float(r[column]) for r in rows if r["planner"] == planner and r["scene"] == scene["name"]]
+                if per_scene:
+                    ax.plot(k - 0.3 + 0.6 * s / max(1, len(scenes) - 1), np.median(per_scene),
+                            MARKERS[s % len(MARKERS)], ms=3.5, color=COLOURS[k % len(COLOURS)],
+                            label=scene["name"] if k == 0 else None)
         ax.set_xticks(range(len(planners)))
-        ax.set_xticklabels(planners, rotation=45, fontsize=8)
-        ax.set_title(label, fontsize=10)
-    fig.suptitle(f"UR10e / PASS: paths scored by every dexterity measure (resampled every "
-                 f"{summary['scoring']['spacing_m']} m, R over {summary['scoring']['orientations']} orientations)")
+        ax.set_xticklabels(planners, fontsize=8)
+        ax.tick_params(axis="y", labelsize=7)
+        ax.set_title(label, fontsize=9)
+    axes[1][0].legend(fontsize=5, loc="best")
+    for ax in axes[1][len(MEASURES):]:
+        ax.axis("off")
+    fig.suptitle(f"UR10e task plane: paths of every objective scored by every dexterity measure (medians over "
+                 f"{len(scenes)} scenes x {len(summary['seeds'])} seeds; waypoints every "
+                 f"{summary['scoring']['spacing_m']} m, R over {summary['scoring']['orientations']} orientations)",
+                 fontsize=10)
     fig.tight_layout()
     save(fig, args.out, "dexterity_paths.png", 120)
 

@@ -1,6 +1,13 @@
-# The dexterity study: plan the PASS task (plan.yaml) with every objective and score each path by
-# every dexterity measure, resampled every 0.1 m (see README.md).
+# The dexterity study: plan the PASS task (plan.yaml) and the planner benchmark's five generated
+# scenes with every objective (j1, j2, jm, jr) and score each path by every dexterity measure,
+# resampled every 0.1 m (see README.md).
 kind: dexterity-paths
 name: dexterity_paths
 plan: plan.yaml
+scenes:  # each replaces plan.yaml's scene (the scenes of experiments/planner_benchmark)
+  - {name: random-1, generate: {seed: 1, boxes: 3, discs: 3}}
+  - {name: random-2, generate: {seed: 2, boxes: 3, discs: 3}}
+  - {name: random-3, generate: {seed: 3, boxes: 3, discs: 3}}
+  - {name: random-4, generate: {seed: 4, boxes: 4, discs: 4}}
+  - {name: random-5, generate: {seed: 5, boxes: 4, discs: 4}}
 scoring: {spacing: 0.1, orientations: 512}

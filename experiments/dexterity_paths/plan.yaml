@@ -7,6 +7,7 @@ density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}
 task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],
        goal: {center: [1.28, 0.17], radius: 0.1}}
 scene:
+  name: pass
   obstacles:
     - {type: disc, center: [0.0, 0.0], radius: 0.30}
     - {type: box, center: [0.0, -0.95], size: [0.6, 0.5]}
@@ -15,6 +16,9 @@ scene:
 planners:
   - {name: j1, cost: j1}
   - {name: j2, cost: j2, gamma: 0.3, form: node}
+  - {name: jm, cost: jm, gamma: 0.3, form: node}
+  - {name: jr, cost: jr, gamma: 0.3, form: node}
+reachability: {orientations: 512, step: 0.02}
 rrtstar: {iterations: 5000, range: 0.1, goal_bias: 0.05}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 trajectory: {simulate: false}

@@ -126,7 +126,8 @@ TEST_F(DexterityCliTest, PathsScoreEveryPlannedPath) {
                  " --out " + out,
              false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  for (const char* file : {"/rows.csv", "/table.csv", "/summary.json", "/path_j1_1.csv", "/path_j2_1.csv"}) {
+  for (const char* file :
+       {"/rows.csv", "/table.csv", "/table.md", "/summary.json", "/path_plan_j1_1.csv", "/path_plan_j2_1.csv"}) {
     EXPECT_TRUE(std::filesystem::exists(out + file)) << file;
   }
   std::ifstream rows(out + "/rows.csv");
@@ -134,6 +135,37 @@ TEST_F(DexterityCliTest, PathsScoreEveryPlannedPath) {
   int count = 0;
   while (std::getline(rows, line)) ++count;
   EXPECT_EQ(count, 3);  // header + j1 + j2
+}
+
+// The plan's scene and a generated one, with a jm planner: one row per scene x planner x seed, and
+// every path's mean R and mean w within [0, 1] and [0, max w].
+TEST_F(DexterityCliTest, PathsOnGeneratedScenesWithADexterityObjective) {
+  std::string plan = PlanConfig();
+  const std::string j2 = "{name: j2, cost: j2, gamma: 0.3}";
+  plan.replace(plan.find(j2), j2.size(), "{name: jm, cost: jm, gamma: 0.3, form: integral}");
+  Write("plan.yaml", plan);
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = RunWsd("run " +
+                                     Write("paths.yaml",
+                                           "kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 16}\n"
+                                           "scenes: [{name: random-1, generate: {seed: 1, boxes: 2, discs: 2}}]\n") +
+                                     " --out " + out,
+                                 false);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  EXPECT_TRUE(std::filesystem::exists(out + "/path_random-1_jm_1.csv"));
+  std::ifstream rows(out + "/rows.csv");
+  std::string line;
+  std::getline(rows, line);
+  EXPECT_EQ(line.rfind("scene,planner,seed,status,reached", 0), 0u) << line;
+  int count = 0;
+  while (std::getline(rows, line)) ++count;
+  EXPECT_EQ(count, 4);  // 2 scenes x (j1, jm) x 1 seed
+}
+
+TEST_F(DexterityCliTest, PathsRefuseABadScene) {
+  Write("plan.yaml", PlanConfig());
+  ExpectBadInput("kind: dexterity-paths\nplan: plan.yaml\nscenes: [{name: r, generate: {seed: -1}}]\n",
+                 {"scenes[0].generate.seed", "-1"});
 }
 
 }  // namespace

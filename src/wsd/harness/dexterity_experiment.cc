@@ -15,6 +15,8 @@
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity.h"
 #include "wsd/planning/path_metrics.h"
+#include "wsd/planning/scene.h"
+#include "wsd/planning/scene_generator.h"
 
 namespace wsd {
 namespace {
@@ -88,7 +90,7 @@ int RunDexterityMapsKind(const ConfigNode& config, const ExperimentContext& cont
 }
 
 int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& context) {
-  config.RequireOnlyKeys({"kind", "name", "description", "plan", "scoring"});
+  config.RequireOnlyKeys({"kind", "name", "description", "plan", "scenes", "scoring"});
   const ConfigNode plan_node = config["plan"];
   const std::string plan_path =
       (std::filesystem::path(config.source()).parent_path() / plan_node.AsString()).lexically_normal().string();
@@ -101,118 +103,227 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
   if (!(spacing > 0.0)) scoring["spacing"].Fail("must be positive (metres)");
   const int orientations = scoring.Has("orientations") ? scoring["orientations"].AsInt32() : 512;
   if (orientations < 1) scoring["orientations"].Fail("the orientation set needs at least 1 rotation");
-  const PlanExperiment plan = PlanExperiment::FromConfig(plan_config);
-  if (!plan.task_plane) plan_config["task"].Fail("dexterity paths are scored on the task plane (space: task-plane)");
+
+  // The plan's own scene, then every entry of `scenes` in its place; all validated before any fit.
+  std::vector<PlanExperiment> plans;
+  plans.push_back(PlanExperiment::Parse(plan_config));
+  const ConfigNode scenes = config["scenes"];
+  if (!scenes.IsNull() && !scenes.IsSequence()) scenes.Fail("scenes is a list of scenes (planning/scene.h)");
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    const ConfigNode scene = scenes[i];
+    if (!scene.IsMap() || !scene.Has("name")) scene.Fail("a scene is a map with a name and obstacles or generate");
+    if (scene.Has("generate")) {
+      scene.RequireOnlyKeys({"name", "generate"});
+      SceneGeneratorFromConfig(scene["generate"]);
+    } else {
+      SceneFromConfig(scene);
+    }
+    try {
+      plans.push_back(PlanExperiment::Parse(plan_config.Replaced("scene", scene, scene.path())));
+    } catch (const InputError& error) {
+      scene.Fail(error.problem());
+    }
+  }
+  for (size_t i = 0; i < plans.size(); ++i) {
+    if (!plans[i].task_plane)
+      plan_config["task"].Fail("dexterity paths are scored on the task plane (space: task-plane)");
+    if (plans[i].scene_name.empty()) plans[i].scene_name = i == 0 ? "plan" : "scene-" + std::to_string(i);
+    for (size_t j = 0; j < i; ++j) {
+      if (plans[j].scene_name == plans[i].scene_name) scenes[i - 1]["name"].Fail("scene names must be unique");
+    }
+    SafeFileName(plans[i].scene_name, config.source(), i == 0 ? "plan" : scenes[i - 1]["name"].path());
+  }
   if (!PrepareOutput(context, config)) return 0;
 
-  const PathScorer scorer(plan, orientations);
+  // The density and the jm, jr measures depend on the robot and the plane only: fitted once.
+  plans[0].PrepareDensity();
+  for (size_t i = 1; i < plans.size(); ++i) {
+    plans[i].density = plans[0].density;
+    plans[i].normalised = std::make_unique<NormalisedDensity>(*plans[0].normalised);
+    plans[i].density_description = plans[0].density_description;
+    plans[i].manipulability = plans[0].manipulability;
+    plans[i].reachability = plans[0].reachability;
+    plans[i].PrepareDensity();
+  }
+  const PlanExperiment& first = plans[0];
+
   const std::vector<std::string>& measures = PathMeasureNames();
-  std::vector<std::string> columns = {"planner", "seed", "status", "reached", "J1", "J2", "length_m", "waypoints"};
+  std::vector<std::string> columns = {"scene", "planner", "seed",     "status",   "reached",
+                                      "J1",    "J2",      "length_m", "waypoints"};
   for (const std::string& m : measures) {
     columns.push_back("mean_" + m);
     columns.push_back("min_" + m);
   }
   columns.push_back("planning_seconds");
+  const std::vector<std::string> summarised = [&] {
+    std::vector<std::string> names = {"J1", "J2"};
+    names.insert(names.end(), columns.begin() + 9, columns.end() - 1);
+    return names;
+  }();
   CsvWriter rows(context.out_dir + "/rows.csv", columns);
   std::string joint_header;
-  for (int i = 1; i <= plan.chain.dof(); ++i) joint_header += ",q" + std::to_string(i);
+  for (int i = 1; i <= first.chain.dof(); ++i) joint_header += ",q" + std::to_string(i);
 
-  Json planners = Json::object(), table = Json::object();
-  std::string table_csv = "planner,reached,runs,J1,J2";
-  for (const std::string& m : measures) table_csv += ",mean_" + m + ",min_" + m;
-  table_csv += "\n";
-  std::printf("%-12s %7s %6s %6s %8s %8s %8s %8s %8s\n", "planner", "reached", "J1", "J2", "mean_p~", "mean_R",
-              "mean_w", "min_w", "mean_1/k");
-  const long long total = static_cast<long long>(plan.planners.size() * plan.seeds.size());
+  // Per (scene, planner) and per planner over every scene ("all"): each column's values over the
+  // paths that reached the goal.
+  struct Cell {
+    std::map<std::string, std::vector<double>> values;
+    int reached = 0, runs = 0;
+  };
+  std::map<std::string, std::map<std::string, Cell>> cells;
+  const long long total = static_cast<long long>(plans.size() * first.planners.size() * first.seeds.size());
   long long done = 0;
-  for (const ObjectiveSpec& spec : plan.planners) {
-    std::map<std::string, std::vector<double>> by_column;
-    int reached = 0;
-    for (const std::uint64_t seed : plan.seeds) {
-      const PlanResult result =
-          PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2, plan.normalised.get(), plan.rrtstar, seed);
-      const std::string stem = spec.name + "_" + std::to_string(seed);
-      std::string path_csv = "x,y,z" + joint_header + "\n";
-      for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
-      WriteFileAtomically(context.out_dir + "/path_" + stem + ".csv", path_csv);
-      std::vector<std::string> row = {spec.name, std::to_string(seed), CsvField(result.status),
-                                      result.reached ? "1" : "0"};
-      if (result.reached) {
-        ++reached;
-        const PathMetrics metrics =
-            EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2, plan.normalised.get(), spacing);
-        const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, spacing);
-        std::string text = "x,y,z" + joint_header;
-        for (const std::string& m : measures) text += "," + m;
-        text += "\n";
-        std::vector<double> sum(measures.size(), 0.0), least(measures.size(), INFINITY);
-        for (const MotionSample& waypoint : waypoints) {
-          const std::vector<double> score = scorer.Score(waypoint);
-          text += SampleText(waypoint);
-          for (size_t m = 0; m < measures.size(); ++m) {
-            text += "," + CsvNumber(score[m]);
-            sum[m] += score[m];
-            least[m] = std::min(least[m], score[m]);
-          }
+  Json scene_list = Json::array();
+  for (const PlanExperiment& plan : plans) {
+    const PathScorer scorer(plan, orientations);
+    for (const ObjectiveSpec& spec : plan.planners) {
+      for (const std::uint64_t seed : plan.seeds) {
+        const PlanResult result = PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2,
+                                                  plan.normalised.get(), plan.rrtstar, seed);
+        const std::string stem = plan.scene_name + "_" + spec.name + "_" + std::to_string(seed);
+        std::string path_csv = "x,y,z" + joint_header + "\n";
+        for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
+        WriteFileAtomically(context.out_dir + "/path_" + stem + ".csv", path_csv);
+        std::vector<std::string> row = {plan.scene_name, spec.name, std::to_string(seed), CsvField(result.status),
+                                        result.reached ? "1" : "0"};
+        Cell* cell[2] = {&cells[plan.scene_name][spec.name], &cells["all"][spec.name]};
+        for (Cell* c : cell) ++c->runs;
+        if (result.reached) {
+          const PathMetrics metrics =
+              EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2, plan.normalised.get(), spacing);
+          const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, spacing);
+          std::string text = "x,y,z" + joint_header;
+          for (const std::string& m : measures) text += "," + m;
           text += "\n";
+          std::vector<double> sum(measures.size(), 0.0), least(measures.size(), INFINITY);
+          for (const MotionSample& waypoint : waypoints) {
+            const std::vector<double> score = scorer.Score(waypoint);
+            text += SampleText(waypoint);
+            for (size_t m = 0; m < measures.size(); ++m) {
+              text += "," + CsvNumber(score[m]);
+              sum[m] += score[m];
+              least[m] = std::min(least[m], score[m]);
+            }
+            text += "\n";
+          }
+          WriteFileAtomically(context.out_dir + "/waypoints_" + stem + ".csv", text);
+          row.insert(row.end(), {CsvNumber(metrics.j1), CsvNumber(metrics.j2), CsvNumber(metrics.length),
+                                 std::to_string(waypoints.size())});
+          for (Cell* c : cell) {
+            ++c->reached;
+            c->values["J1"].push_back(metrics.j1);
+            c->values["J2"].push_back(metrics.j2);
+          }
+          for (size_t m = 0; m < measures.size(); ++m) {
+            const double mean = sum[m] / waypoints.size();
+            row.push_back(CsvNumber(mean));
+            row.push_back(CsvNumber(least[m]));
+            for (Cell* c : cell) {
+              c->values["mean_" + measures[m]].push_back(mean);
+              c->values["min_" + measures[m]].push_back(least[m]);
+            }
+          }
+        } else {
+          row.resize(columns.size() - 1);
         }
-        WriteFileAtomically(context.out_dir + "/waypoints_" + stem + ".csv", text);
-        row.insert(row.end(), {CsvNumber(metrics.j1), CsvNumber(metrics.j2), CsvNumber(metrics.length),
-                               std::to_string(waypoints.size())});
-        by_column["J1"].push_back(metrics.j1);
-        by_column["J2"].push_back(metrics.j2);
-        for (size_t m = 0; m < measures.size(); ++m) {
-          const double mean = sum[m] / waypoints.size();
-          row.push_back(CsvNumber(mean));
-          row.push_back(CsvNumber(least[m]));
-          by_column["mean_" + measures[m]].push_back(mean);
-          by_column["min_" + measures[m]].push_back(least[m]);
-        }
-      } else {
-        row.resize(columns.size() - 1);
+        row.push_back(CsvNumber(result.seconds));
+        rows.Row(row);
+        std::fprintf(stderr, "[%lld/%lld] %s %s seed %llu: %s\n", ++done, total, plan.scene_name.c_str(),
+                     spec.name.c_str(), static_cast<unsigned long long>(seed),
+                     result.reached ? "reached" : result.status.c_str());
       }
-      row.push_back(CsvNumber(result.seconds));
-      rows.Row(row);
-      std::fprintf(stderr, "[%lld/%lld] %s seed %llu: %s\n", ++done, total, spec.name.c_str(),
-                   static_cast<unsigned long long>(seed), result.reached ? "reached" : result.status.c_str());
     }
-    Json medians = Json::object();
-    table_csv += spec.name + "," + std::to_string(reached) + "," + std::to_string(plan.seeds.size());
-    for (const std::string& column : std::vector<std::string>(columns.begin() + 4, columns.end() - 1)) {
-      if (column == "length_m" || column == "waypoints") continue;
-      const double median = Median(by_column[column]);
-      medians[column] = Number(median);
-      table_csv += "," + CsvNumber(median);
+    Json obstacles = Json::array();
+    for (const Obstacle& obstacle : plan.scene.obstacles()) {
+      const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
+      if (obstacle.type == Obstacle::Type::kDisc) {
+        obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
+      } else {
+        obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
+      }
     }
-    table_csv += "\n";
-    table[spec.name] = medians;
-    planners[spec.name] = {{"reached", reached}, {"runs", plan.seeds.size()}};
-    auto value = [&](const char* column) { return Median(by_column[column]); };
-    std::printf("%-12s %3d/%-3zu %6.2f %6.1f %8.3f %8.3f %8.3f %8.3f %8.3f\n", spec.name.c_str(), reached,
-                plan.seeds.size(), value("J1"), value("J2"), value("mean_density"), value("mean_reachability"),
-                value("mean_manipulability"), value("min_manipulability"), value("mean_inverse_condition"));
+    scene_list.push_back({{"name", plan.scene_name}, {"obstacles", obstacles}});
   }
+
+  // table.csv and table.md: medians over the paths that reached the goal, per scene and over all.
+  std::string table_csv = "scene,planner,reached,runs";
+  for (const std::string& column : summarised) table_csv += "," + column;
+  table_csv += "\n";
+  Json table = Json::object(), planners = Json::object();
+  std::vector<std::string> scene_order = {"all"};
+  for (const PlanExperiment& plan : plans) scene_order.push_back(plan.scene_name);
+  for (const std::string& scene : scene_order) {
+    for (const ObjectiveSpec& spec : first.planners) {
+      Cell& cell = cells[scene][spec.name];
+      Json medians = Json::object();
+      table_csv += scene + "," + spec.name + "," + std::to_string(cell.reached) + "," + std::to_string(cell.runs);
+      for (const std::string& column : summarised) {
+        const double median = Median(cell.values[column]);
+        medians[column] = Number(median);
+        table_csv += "," + CsvNumber(median);
+      }
+      table_csv += "\n";
+      medians["reached"] = cell.reached;
+      medians["runs"] = cell.runs;
+      table[scene][spec.name] = medians;
+    }
+  }
+  for (const ObjectiveSpec& spec : first.planners)
+    planners[spec.name] = {{"cost", CostKindName(spec.kind)},
+                           {"gamma", spec.gamma},
+                           {"form", spec.form == J2Form::kNode ? "node" : "integral"}};
   WriteFileAtomically(context.out_dir + "/table.csv", table_csv);
 
-  Json obstacles = Json::array();
-  for (const Obstacle& obstacle : plan.scene.obstacles()) {
-    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
-    if (obstacle.type == Obstacle::Type::kDisc) {
-      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
-    } else {
-      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
-    }
+  auto fixed = [](double value, int digits) {
+    if (!std::isfinite(value)) return std::string("–");
+    char text[32];
+    std::snprintf(text, sizeof text, "%.*f", digits, value);
+    return std::string(text);
+  };
+  std::string markdown = "Medians over every path that reached the goal (" + std::to_string(plans.size()) +
+                         " scenes x " + std::to_string(first.seeds.size()) +
+                         " seeds; each path's mean and minimum over waypoints every " + fixed(spacing, 2) +
+                         " m; R over " + std::to_string(orientations) + " orientations).\n\n" +
+                         "| objective | reached | J1 [rad] | mean p~ | mean R | min R | mean w | min w | mean 1/k |\n"
+                         "|---|---|---|---|---|---|---|---|---|\n";
+  for (const ObjectiveSpec& spec : first.planners) {
+    Cell& cell = cells["all"][spec.name];
+    auto median = [&](const char* column) { return Median(cell.values[column]); };
+    markdown += "| " + spec.name + " | " + std::to_string(cell.reached) + "/" + std::to_string(cell.runs) + " | " +
+                fixed(median("J1"), 2) + " | " + fixed(median("mean_density"), 3) + " | " +
+                fixed(median("mean_reachability"), 3) + " | " + fixed(median("min_reachability"), 3) + " | " +
+                fixed(median("mean_manipulability"), 3) + " | " + fixed(median("min_manipulability"), 3) + " | " +
+                fixed(median("mean_inverse_condition"), 3) + " |\n";
   }
-  const Eigen::Vector3d flange = plan.chain.Position(plan.plane->options().start_joints);
+  markdown += "\nPer scene: mean p~ / mean R / mean w (medians over the seeds).\n\n| scene |";
+  for (const ObjectiveSpec& spec : first.planners) markdown += " " + spec.name + " |";
+  markdown += "\n|---|";
+  for (size_t k = 0; k < first.planners.size(); ++k) markdown += "---|";
+  markdown += "\n";
+  for (const PlanExperiment& plan : plans) {
+    markdown += "| " + plan.scene_name + " |";
+    for (const ObjectiveSpec& spec : first.planners) {
+      Cell& cell = cells[plan.scene_name][spec.name];
+      markdown += " " + fixed(Median(cell.values["mean_density"]), 3) + " / " +
+                  fixed(Median(cell.values["mean_reachability"]), 3) + " / " +
+                  fixed(Median(cell.values["mean_manipulability"]), 3) + " |";
+    }
+    markdown += "\n";
+  }
+  WriteFileAtomically(context.out_dir + "/table.md", markdown);
+  std::printf("%s", markdown.c_str());
+
+  const Eigen::Vector3d flange = first.chain.Position(first.plane->options().start_joints);
   const Json summary = {
       {"config", config.source()},
       {"plan", plan_path},
       {"scoring", {{"spacing_m", spacing}, {"orientations", orientations}}},
       {"planners", planners},
-      {"seeds", plan.seeds},
+      {"seeds", first.seeds},
+      {"scenes", scene_list},
       {"table", table},
-      {"goal", {{"center", {plan.goal.center.x(), plan.goal.center.y()}}, {"radius", plan.goal.radius}}},
-      {"scene", {{"obstacles", obstacles}}},
+      {"measures", Json::parse(first.measures_description)},
+      {"goal", {{"center", {first.goal.center.x(), first.goal.center.y()}}, {"radius", first.goal.radius}}},
       {"start_flange", {flange.x(), flange.y(), flange.z()}}};
   WriteFileAtomically(context.out_dir + "/summary.json", summary.dump(2) + "\n");
   return 0;

@@ -1,22 +1,28 @@
 // Experiment kinds `dexterity-maps` (dexterity/maps_experiment.h) and `dexterity-paths`: validated in
 // full, then the output folder and meta.json, then the experiment.
 //
-// `dexterity-paths` (experiments/dexterity_paths) plans a task-plane `plan` config and scores every
-// path by every dexterity measure:
+// `dexterity-paths` (experiments/dexterity_paths) plans a task-plane `plan` config on its own scene and
+// on every scene of `scenes` (each replaces the plan's `scene`: obstacles or a planning/scene_generator.h
+// `generate` block) and scores every path by every dexterity measure:
 //
 //   kind: dexterity-paths
 //   plan: plan.yaml                        # a `plan` config (task plane), relative to this file
+//   scenes: [{name: random-1, generate: {seed: 1, boxes: 3, discs: 3}}, ...]   # optional
 //   scoring: {spacing: 0.1, orientations: 512}
 //
-// Each planner × seed path that reaches the goal is resampled every `spacing` metres
-// (planning/path_metrics.h) and scored at every waypoint by: density p̃ (the plan's normalised
-// density), reachability R (over `orientations` super-Fibonacci rotations, the plan's joint limits),
-// branches, manipulability and inverse_condition of the path's own configuration, and
+// Every scene's plan is validated before anything runs (a bad scene names `scenes[i]`). The density
+// and the jm, jr measures depend on the robot and the plane only, so they are built once, for the
+// first scene, and shared. Each scene × planner × seed path that reaches the goal is resampled every
+// `spacing` metres (planning/path_metrics.h) and scored at every waypoint by: density p̃ (the plan's
+// normalised density), reachability R (over `orientations` super-Fibonacci rotations, the plan's
+// joint limits), branches, manipulability and inverse_condition of the path's own configuration, and
 // manipulability_best, inverse_condition_best over every branch (kinematics/dexterity.h).
-// Outputs: rows.csv (one row per planner × seed: status, J1, J2, length, mean_<m> and min_<m> of
-// every measure m, planning time), table.csv (per planner, medians over the seeds that reached the
-// goal), waypoints_<planner>_<seed>.csv (x, y, z, q1…q6 and every measure), path_<planner>_<seed>.csv
-// (the planner's nodes: x, y, z, q1…q6), summary.json (planners, goal, scene, table).
+// Outputs: rows.csv (one row per scene × planner × seed: status, J1, J2, length, mean_<m> and min_<m>
+// of every measure m, planning time), table.csv (per scene and planner, and per planner over every
+// scene as scene `all`: medians over the paths that reached the goal), table.md (the same as markdown:
+// the `all` rows and mean p̃ / R / w per scene), waypoints_<scene>_<planner>_<seed>.csv (x, y, z,
+// q1…q6 and every measure), path_<scene>_<planner>_<seed>.csv (the planner's nodes: x, y, z, q1…q6),
+// summary.json (planners, scenes with their obstacles, goal, table, the jm and jr measures).
 #pragma once
 
 #include "wsd/harness/experiment.h"

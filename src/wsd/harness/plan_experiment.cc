@@ -475,6 +475,27 @@ class PlanKindPlan : public RunPlan {
   bool prepared_ = false;
 };
 
+// The fit (fitted methods) and p_max of PrepareDensity.
+void FitAndNormalise(PlanExperiment* experiment) {
+  PlanExperiment& e = *experiment;
+  Json description = Json::parse(e.density_description);
+  if (e.density_spec) {
+    const WorkspaceDensity fit = BuildWorkspaceDensity(e.chain, *e.density_spec);
+    e.density = std::make_shared<MixtureDensity>(fit.mixture);
+    description["components"] = fit.mixture.size();
+    description["converged"] = fit.converged;
+    description["termination"] = fit.termination;
+  }
+  Eigen::VectorXd argmax;
+  const double log_max = FindLogMax(e, &argmax);
+  e.normalised = std::make_unique<NormalisedDensity>(e.density, log_max);
+  description["log_max"] = log_max;
+  description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
+  description["max_search"] = e.task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"
+                                           : "20000 random joint samples + compass search";
+  e.density_description = description.dump();
+}
+
 }  // namespace
 
 std::vector<std::string> PlanParameterColumns() { return {"planner", "cost", "gamma", "form", "seed"}; }
@@ -645,23 +666,7 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
 }
 
 void PlanExperiment::PrepareDensity() {
-  if (normalised) return;
-  Json description = Json::parse(density_description);
-  if (density_spec) {
-    const WorkspaceDensity fit = BuildWorkspaceDensity(chain, *density_spec);
-    density = std::make_shared<MixtureDensity>(fit.mixture);
-    description["components"] = fit.mixture.size();
-    description["converged"] = fit.converged;
-    description["termination"] = fit.termination;
-  }
-  Eigen::VectorXd argmax;
-  const double log_max = FindLogMax(*this, &argmax);
-  normalised = std::make_unique<NormalisedDensity>(density, log_max);
-  description["log_max"] = log_max;
-  description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
-  description["max_search"] = task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"
-                                         : "20000 random joint samples + compass search";
-  density_description = description.dump();
+  if (!normalised) FitAndNormalise(this);
   Json measures = Json::object();
   for (ObjectiveSpec& spec : planners) {
     if (spec.kind != CostKind::kJm && spec.kind != CostKind::kJr) continue;
