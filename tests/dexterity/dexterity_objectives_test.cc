@@ -11,6 +11,7 @@
 #include "wsd/core/rng.h"
 #include "wsd/dexterity/measure_fields.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/planners.h"
 #include "wsd/planning/rrt_star.h"
 
 namespace wsd {
@@ -141,6 +142,61 @@ TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
     }
   }
 }
+
+// Every planner of the registry on jr's integral form (the form every planner serves; jr's grid field
+// keeps FMT*, whose neighbour distances are motion costs, fast): it reaches the goal, and its cost is
+// γ·J1 plus (1 − γ)/ℓ times the trapezoid rule of −log m̃ over its dense path — summed here from the
+// field's values (GridField's interpolation is checked above and in measure_fields_test.cc). No
+// density is passed: the cost can only come from the spec's measure.
+class DexterityPlannerTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(DexterityPlannerTest, EveryPlannerServesJrAndItsCostIsTheObjectiveOfItsPath) {
+  const TaskPlaneModel plane = PassPlane();
+  PlaneMeasureOptions options;
+  options.orientations = 24;
+  options.step = 0.1;
+  const PlaneMeasure jr = BuildPlaneMeasure(CostKind::kJr, plane, options);
+  ObjectiveSpec spec;
+  spec.kind = CostKind::kJr;
+  spec.gamma = 0.5;
+  spec.form = J2Form::kIntegral;
+  spec.length_scale = 0.1;
+  spec.measure = jr.field;
+  RrtStarOptions budget;
+  budget.planner.name = GetParam();
+  budget.iterations = 1500;
+  budget.max_time_s = 30.0;  // a guard: the planners stop by their own budgets first
+  if (GetParam() == "bit-star" || GetParam() == "abit-star") {
+    budget.planner.params = {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}};
+  } else if (GetParam() == "fmt-star") {
+    budget.planner.params = {{"num_samples", "50"}};
+  } else if (GetParam() == "prm-star") {
+    budget.max_time_s = 1.0;
+  } else if (GetParam() == "ait-star" || GetParam() == "lazy-prm-star") {
+    budget.iterations = 300;
+  }
+  ObjectiveSpec j1;
+  const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), spec, j1, nullptr, budget, 5);
+  ASSERT_FALSE(result.unsupported) << result.why;
+  ASSERT_TRUE(result.reached) << result.status;
+  auto minus_log_m = [&](const MotionSample& s) { return -jr.field->LogNormalised(s.point); };
+  double integral = 0.0;
+  for (size_t k = 1; k < result.dense.size(); ++k) {
+    integral += 0.5 * (minus_log_m(result.dense[k - 1]) + minus_log_m(result.dense[k])) *
+                (result.dense[k].point - result.dense[k - 1].point).norm();
+  }
+  const double expected = 0.5 * JointDistance(result.dense) + 0.5 * integral / 0.1;
+  EXPECT_NEAR(result.cost, expected, 1e-8 * expected);
+  EXPECT_GT(integral, 0.0);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryPlanner, DexterityPlannerTest, ::testing::ValuesIn(Planners().Names()),
+                         [](const auto& info) {
+                           std::string name = info.param;
+                           for (char& c : name)
+                             if (c == '-') c = '_';
+                           return name;
+                         });
 
 }  // namespace
 }  // namespace wsd
