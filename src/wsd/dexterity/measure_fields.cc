@@ -12,7 +12,7 @@ namespace wsd {
 ManipulabilityField::ManipulabilityField(const Chain& chain, const Eigen::Matrix3d& task_rotation, int branch,
                                          double floor)
     : chain_(chain), ik_(chain), pose_(Eigen::Isometry3d::Identity()), branch_(branch), log_floor_(std::log(floor)) {
-  WSD_CHECK(floor > 0.0, "a positive floor");
+  WSD_CHECK(floor > 0.0 && chain.dof() == 6, "a positive floor and a 6-joint (UR-family) chain");
   pose_.linear() = task_rotation;
 }
 
@@ -21,7 +21,9 @@ double ManipulabilityField::LogDensity(const Eigen::Vector3d& point) const {
   pose.translation() = point;
   Vector6d joints;
   if (!ik_.Solve(pose, branch_, Vector6d::Zero(), &joints)) return log_floor_;
-  return std::max(log_floor_, std::log(Manipulability(chain_.Jacobian(joints))));
+  // The UR Jacobian is square: √det(JJᵀ) = |det J| (an LU of a fixed 6 × 6, not Manipulability's SVD).
+  const Eigen::Matrix<double, 6, 6> jacobian = chain_.Jacobian(joints);
+  return std::max(log_floor_, std::log(std::abs(jacobian.determinant())));
 }
 
 GridField::GridField(PlaneGrid grid, std::vector<double> values, double floor)
