@@ -11,8 +11,6 @@ double JointDistance(const std::vector<MotionSample>& samples) {
   return distance;
 }
 
-bool WeighsMeasure(CostKind kind) { return kind != CostKind::kJ1; }
-
 const char* CostKindName(CostKind kind) {
   switch (kind) {
     case CostKind::kJ1:

@@ -39,8 +39,7 @@ struct ObjectiveSpec {
   std::shared_ptr<const NormalisedDensity> measure;
 };
 
-// Whether a cost weighs a measure field (j2, jm, jr), and the config name of each kind.
-bool WeighsMeasure(CostKind kind);
+// The config name of each kind ("j1", "j2", "jm", "jr").
 const char* CostKindName(CostKind kind);
 
 // One sample of a motion or path: the joints and the end-effector point (base frame, metres).
