@@ -17,6 +17,7 @@ namespace {
 
 constexpr long long kBlock = 256;           // points per vectorised block
 constexpr long long kParallelChunk = 8192;  // points per parallel chunk
+constexpr int kStackTerms = 512;            // ℓ_i values PointKernel keeps on the stack
 
 std::string ComponentKey(size_t i, const char* field) { return "components[" + std::to_string(i) + "]." + field; }
 
@@ -65,55 +66,91 @@ GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, cons
     if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0)) {
       throw InputError(source, ComponentKey(i, "covariance"), MatrixText(c.covariance), "not positive definite");
     }
+  }
+  const int triangle = dim_ * (dim_ + 1) / 2;
+  coefficients_.assign((dim_ + triangle + 1) * components_.size(), 0.0);
+  for (size_t i = 0; i < components_.size(); ++i) {
+    const GaussianComponent& c = components_[i];
+    Eigen::LLT<Eigen::MatrixXd> llt(c.covariance);
     const Eigen::MatrixXd inverse = llt.matrixL().solve(Eigen::MatrixXd::Identity(dim_, dim_));
-    for (int row = 0; row < dim_; ++row) {
-      means_.push_back(c.mean[row]);
-      for (int col = 0; col <= row; ++col) inverse_factors_.push_back(inverse(row, col));
-    }
+    int row_of_coefficients = 0;
+    const auto put = [&](double value) { coefficients_[row_of_coefficients++ * components_.size() + i] = value; };
+    for (int axis = 0; axis < dim_; ++axis) put(c.mean[axis]);
+    for (int row = 0; row < dim_; ++row)
+      for (int col = 0; col <= row; ++col) put(inverse(row, col));
     const Eigen::MatrixXd factor = llt.matrixL();
-    log_normalisers_.push_back(std::log(c.weight) - 0.5 * dim_ * std::log(2.0 * M_PI) -
-                               factor.diagonal().array().log().sum());
+    put(std::log(c.weight) - 0.5 * dim_ * std::log(2.0 * M_PI) - factor.diagonal().array().log().sum());
   }
   if (std::abs(total - 1.0) > 1e-9) {
     throw InputError(source, "components[*].weight", "sum " + ToText(total), "weights must sum to 1");
   }
 }
 
-// ℓ_i for `count` points of one block into out[i * stride + n].
+// ℓ_i = c_i − ½‖L_i⁻¹(x − μ_i)‖² of component i at the point (x, y, z) (coordinates past Dim are
+// ignored); coefficient row j of the mixture starts at rows[j] (see coefficients_).
+template <int Dim>
+inline double LogTerm(const double* const* rows, long long i, double x, double y, double z) {
+  const double dx = x - rows[0][i];
+  if constexpr (Dim == 1) {
+    const double u0 = rows[1][i] * dx;
+    return rows[2][i] - 0.5 * u0 * u0;
+  } else if constexpr (Dim == 2) {
+    const double dy = y - rows[1][i];
+    const double u0 = rows[2][i] * dx, u1 = rows[3][i] * dx + rows[4][i] * dy;
+    return rows[5][i] - 0.5 * (u0 * u0 + u1 * u1);
+  } else {
+    const double dy = y - rows[1][i], dz = z - rows[2][i];
+    const double u0 = rows[3][i] * dx, u1 = rows[4][i] * dx + rows[5][i] * dy;
+    const double u2 = rows[6][i] * dx + rows[7][i] * dy + rows[8][i] * dz;
+    return rows[9][i] - 0.5 * (u0 * u0 + u1 * u1 + u2 * u2);
+  }
+}
+
+template <int Dim>
+void GaussianMixture::CoefficientRows(const double** rows) const {
+  constexpr int kRows = Dim + Dim * (Dim + 1) / 2 + 1;
+  for (int j = 0; j < kRows; ++j) rows[j] = &coefficients_[j * components_.size()];
+}
+
+// ℓ_i for `count` points of one block into out[i * stride + n], vectorised over the points.
 template <int Dim>
 void GaussianMixture::ComponentKernel(const double* const* columns, long long count, long long stride,
                                       double* out) const {
-  constexpr int kTriangle = Dim * (Dim + 1) / 2;
+  const double* rows[10];
+  CoefficientRows<Dim>(rows);
   const double* x = columns[0];
   const double* y = Dim > 1 ? columns[1] : columns[0];
   const double* z = Dim > 2 ? columns[2] : columns[0];
   for (int i = 0; i < size(); ++i) {
-    const double* m = &means_[i * Dim];
-    const double* l = &inverse_factors_[i * kTriangle];
-    const double c = log_normalisers_[i];
     double* row = out + i * stride;
-    if constexpr (Dim == 1) {
 #pragma omp simd
-      for (long long n = 0; n < count; ++n) {
-        const double u = l[0] * (x[n] - m[0]);
-        row[n] = c - 0.5 * u * u;
-      }
-    } else if constexpr (Dim == 2) {
-#pragma omp simd
-      for (long long n = 0; n < count; ++n) {
-        const double dx = x[n] - m[0], dy = y[n] - m[1];
-        const double u0 = l[0] * dx, u1 = l[1] * dx + l[2] * dy;
-        row[n] = c - 0.5 * (u0 * u0 + u1 * u1);
-      }
-    } else {
-#pragma omp simd
-      for (long long n = 0; n < count; ++n) {
-        const double dx = x[n] - m[0], dy = y[n] - m[1], dz = z[n] - m[2];
-        const double u0 = l[0] * dx, u1 = l[1] * dx + l[2] * dy, u2 = l[3] * dx + l[4] * dy + l[5] * dz;
-        row[n] = c - 0.5 * (u0 * u0 + u1 * u1 + u2 * u2);
-      }
-    }
+    for (long long n = 0; n < count; ++n) row[n] = LogTerm<Dim>(rows, i, x[n], y[n], z[n]);
   }
+}
+
+// log p at one point, vectorised over the components.
+template <int Dim>
+double GaussianMixture::PointKernel(const double* point) const {
+  const double* rows[10];
+  CoefficientRows<Dim>(rows);
+  const double x = point[0], y = point[Dim > 1 ? 1 : 0], z = point[Dim > 2 ? 2 : 0];
+  double stack_terms[kStackTerms];
+  std::vector<double> heap_terms;
+  double* terms = stack_terms;
+  if (size() > kStackTerms) {
+    heap_terms.resize(size());
+    terms = heap_terms.data();
+  }
+  double peak = -INFINITY;
+#pragma omp simd reduction(max : peak)
+  for (int i = 0; i < size(); ++i) {
+    terms[i] = LogTerm<Dim>(rows, i, x, y, z);
+    peak = std::max(peak, terms[i]);
+  }
+  double sum = 0.0;
+#pragma omp simd reduction(+ : sum)
+  for (int i = 0; i < size(); ++i) sum += FastExp(terms[i] - peak);
+  return peak + std::log(sum);
 }
 
 template <int Dim>
@@ -174,9 +211,11 @@ void GaussianMixture::EvaluateBatch(const Eigen::MatrixXd& points, double* log_d
   }
 }
 
-double GaussianMixture::LogDensity(const Eigen::VectorXd& point) const {
+double GaussianMixture::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const {
   WSD_CHECK(point.size() == dim_, "point dimension");
-  return LogDensities(point.transpose())[0];
+  if (dim_ == 1) return PointKernel<1>(point.data());
+  if (dim_ == 2) return PointKernel<2>(point.data());
+  return PointKernel<3>(point.data());
 }
 
 double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std::exp(LogDensity(point)); }

@@ -35,8 +35,9 @@ class GaussianMixture {
   const std::vector<GaussianComponent>& components() const { return components_; }
   const GaussianComponent& component(int i) const { return components_[i]; }
 
-  // One point (length r).
-  double LogDensity(const Eigen::VectorXd& point) const;
+  // One point (length r), vectorised over the components and allocation-free up to 512 of them
+  // (the planner's access pattern); the same ℓ_i as the batches, summed in another order.
+  double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const;
   double Density(const Eigen::VectorXd& point) const;
   // Batches: `points` is N × r, one point per row; the result has length N.
   Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
@@ -78,11 +79,16 @@ class GaussianMixture {
                         long long gamma_stride) const;
   template <int Dim>
   void ComponentKernel(const double* const* columns, long long count, long long stride, double* out) const;
+  template <int Dim>
+  double PointKernel(const double* point) const;
+  template <int Dim>
+  void CoefficientRows(const double** rows) const;
 
   int dim_ = 0;
   std::vector<GaussianComponent> components_;
-  // Per component: the mean, the lower triangle of L⁻¹ row by row (r(r+1)/2 values) and c_i.
-  std::vector<double> means_, inverse_factors_, log_normalisers_;
+  // Coefficient-major (row j holds coefficient j of every component, K values): the r mean
+  // coordinates, the lower triangle of L⁻¹ row by row (r(r+1)/2 rows), then c_i.
+  std::vector<double> coefficients_;
 };
 
 struct GaussianMixture::Slice {

@@ -1,7 +1,5 @@
 #include "wsd/planning/density_field.h"
 
-#include <Eigen/Cholesky>
-#include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -14,33 +12,6 @@ namespace wsd {
 
 MixtureDensity::MixtureDensity(GaussianMixture mixture) : mixture_(std::move(mixture)) {
   WSD_CHECK(mixture_.dim() == 3, "a workspace density on the task plane needs a 3-D mixture");
-  for (const GaussianComponent& component : mixture_.components()) {
-    if (component.weight <= 0.0) continue;
-    const Eigen::Matrix3d factor = Eigen::Matrix3d(component.covariance).llt().matrixL();
-    means_.push_back(component.mean);
-    inverse_factors_.push_back(factor.inverse());
-    log_normalisers_.push_back(std::log(component.weight) - 1.5 * std::log(2.0 * M_PI) -
-                               factor.diagonal().array().log().sum());
-  }
-}
-
-double MixtureDensity::LogDensity(const Eigen::Vector3d& point) const {
-  double terms[256];
-  const size_t count = means_.size();
-  std::vector<double> heap;
-  double* values = terms;
-  if (count > 256) {
-    heap.resize(count);
-    values = heap.data();
-  }
-  double largest = -INFINITY;
-  for (size_t i = 0; i < count; ++i) {
-    values[i] = log_normalisers_[i] - 0.5 * (inverse_factors_[i] * (point - means_[i])).squaredNorm();
-    largest = std::max(largest, values[i]);
-  }
-  double sum = 0.0;
-  for (size_t i = 0; i < count; ++i) sum += std::exp(values[i] - largest);
-  return largest + std::log(sum);
 }
 
 double MaximiseLogDensity(const std::function<double(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& lo,

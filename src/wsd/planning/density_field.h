@@ -38,19 +38,15 @@ class FunctionDensity : public DensityField {
 };
 
 // A 3-D Gaussian mixture from the gmm family (AGM-HOM, EM, a mixture JSON, …), evaluated one point
-// at a time (the planner's access pattern) with fixed-size factors: per component
-// ℓ_i = c_i − ½‖L_i⁻¹(x − μ_i)‖², log p = log-sum-exp of the ℓ_i (as GaussianMixture::LogDensity).
+// at a time by GaussianMixture::LogDensity (the one mixture kernel).
 class MixtureDensity : public DensityField {
  public:
   explicit MixtureDensity(GaussianMixture mixture);
-  double LogDensity(const Eigen::Vector3d& point) const override;
+  double LogDensity(const Eigen::Vector3d& point) const override { return mixture_.LogDensity(point); }
   const GaussianMixture& mixture() const { return mixture_; }
 
  private:
   GaussianMixture mixture_;
-  std::vector<Eigen::Vector3d> means_;
-  std::vector<Eigen::Matrix3d> inverse_factors_;
-  std::vector<double> log_normalisers_;
 };
 
 // log p̃(x) = min(0, log p(x) − log p_max).
