@@ -15,6 +15,16 @@ foreach(family core kinematics moments gmm density planning dexterity harness cl
     gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
   endif()
 endforeach()
+# The fast kernels' path without FMA (core/fast_math.h, gmm/fast_exp.h) in a native build: their
+# tests again, compiled for baseline x86-64 (no wsd_core, whose -march=native they would inherit).
+if(WSD_NATIVE)
+  add_executable(wsd_portable_math_tests core/fast_math_test.cc gmm/fast_exp_test.cc ${PROJECT_SOURCE_DIR}/src/wsd/core/rng.cc)
+  target_include_directories(wsd_portable_math_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(wsd_portable_math_tests PRIVATE GTest::gtest GTest::gtest_main)
+  target_compile_options(wsd_portable_math_tests PRIVATE -fopenmp-simd)
+  wsd_target_flags(wsd_portable_math_tests)
+  gtest_discover_tests(wsd_portable_math_tests TEST_PREFIX portable. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endif()
 # The command-line tests run the real `wsd` binary and check exit codes and messages.
 if(TARGET wsd_cli_tests)
   add_dependencies(wsd_cli_tests wsd)

@@ -28,12 +28,12 @@ struct SinCos {
 // Returns by value: output pointers would make the locals addressable and block vectorisation.
 inline SinCos FastSinCos(double x) {
   constexpr double kTwoOverPi = 0.63661977236758134308;
-  constexpr double kPiOver2High = 1.5707963267948966;       // π/2 rounded to double
-  constexpr double kPiOver2Low = 6.123233995736766036e-17;  // π/2 − kPiOver2High
-  constexpr double kRound = 6755399441055744.0;             // 1.5 · 2^52: adding it rounds to an integer
-  const double shifted = x * kTwoOverPi + kRound;           // its low mantissa bits hold q mod 2^51
+  constexpr double kRound = 6755399441055744.0;    // 1.5 · 2^52: adding it rounds to an integer
+  const double shifted = x * kTwoOverPi + kRound;  // its low mantissa bits hold q mod 2^51
   const double q = shifted - kRound;
 #ifdef __FMA__
+  constexpr double kPiOver2High = 1.5707963267948966;       // π/2 rounded to double
+  constexpr double kPiOver2Low = 6.123233995736766036e-17;  // π/2 − kPiOver2High
   double r = std::fma(-q, kPiOver2High, x);
   r = std::fma(-q, kPiOver2Low, r);
 #else

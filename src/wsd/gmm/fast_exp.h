@@ -15,13 +15,13 @@ namespace wsd {
 
 inline double FastExp(double x) {
   constexpr double kLog2e = 1.4426950408889634074;
-  constexpr double kLn2High = 0.693147180559945286227;      // ln 2 rounded to double
-  constexpr double kLn2Low = 2.319046813846299558e-17;      // ln 2 − kLn2High
   constexpr double kShifter = 6755399441055744.0 + 1023.0;  // 1.5·2^52 + bias: rounds, and adds the bias
   x = x < -700.0 ? -700.0 : x;
   const double shifted = MulAdd(x, kLog2e, kShifter);
   const double n = shifted - kShifter;
 #ifdef __FMA__
+  constexpr double kLn2High = 0.693147180559945286227;  // ln 2 rounded to double
+  constexpr double kLn2Low = 2.319046813846299558e-17;  // ln 2 − kLn2High
   double r = std::fma(-n, kLn2High, x);
   r = std::fma(-n, kLn2Low, r);
 #else
