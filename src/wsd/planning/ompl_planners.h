@@ -2,6 +2,7 @@
 #pragma once
 
 #include <ompl/base/Planner.h>
+#include <ompl/base/State.h>
 
 #include <cstdint>
 #include <string>
@@ -11,6 +12,16 @@
 #include "wsd/planning/planners.h"
 
 namespace wsd {
+
+// A lower bound of an objective's motion costs, b(a, b) ≤ motionCost(a, b) for every motion, far
+// cheaper than the cost itself: +∞ for a motion known to be invalid, −∞ where nothing is known. The
+// objectives of rrt_star.cc offer it; rrt-star and informed-rrt-star use it to skip the neighbours
+// whose motion costs cannot change their tree (planners.cc, BoundedRrtStar).
+class MotionCostBound {
+ public:
+  virtual ~MotionCostBound() = default;
+  virtual double MotionCostLowerBound(const ompl::base::State* a, const ompl::base::State* b) const = 0;
+};
 
 // Makes planners of one OMPL class.
 class OmplPlannerFactory {

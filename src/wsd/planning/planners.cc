@@ -2,6 +2,7 @@
 
 #include <ompl/base/SpaceInformation.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/datastructures/NearestNeighborsLinear.h>
 #include <ompl/geometric/planners/fmt/FMT.h>
 #include <ompl/geometric/planners/informedtrees/ABITstar.h>
@@ -15,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 
+#include <algorithm>
 #include <map>
 #include <memory>
 
@@ -39,6 +41,101 @@ class Seeded : public Planner {
 template <class Planner>
 ob::PlannerPtr MakeSeeded(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
   return std::make_shared<Seeded<Planner>>(si, seed);
+}
+
+// RRT* (and Informed RRT*, which runs RRT*'s loop) whose neighbourhoods leave out the neighbours
+// whose motion costs cannot change the tree: the planner builds the same tree and computes fewer
+// motion costs (docs/planning.md, "Planners"). RRT* with delayed collision checking adds a state x
+// reached from its nearest tree state n at cost c_x = c(n) + c(n, x); with n among the neighbours v
+// it makes x's parent the first v in the order of c(v) + c(v, x) with a valid motion (n is valid, so
+// no v with c(v) + c(v, x) > c_x is reached), then rewires every v with c'_x + c(x, v) < c(v), where
+// x's final cost c'_x ≥ L = min(c_x, min_v c(v) + b(v, x)). With the objective's lower bound
+// b ≤ c (MotionCostBound), a v with c(v) + b(v, x) > c_x and L + b(x, v) ≥ c(v) is neither, and is
+// left out. Nothing is left out without a bound or when n is not among the neighbours (a rewiring
+// ball smaller than the step to x). The neighbours are exact (GNAT on the state space's metric).
+template <class Base>
+class BoundedRrtStar : public Seeded<Base> {
+ public:
+  BoundedRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed)
+      : Seeded<Base>(si, seed), neighbours_(std::make_shared<Neighbours>()) {
+    this->nn_ = neighbours_;
+  }
+  void setup() override {
+    Seeded<Base>::setup();
+    neighbours_->SetObjective(this->opt_.get());
+  }
+
+ private:
+  using Motion = typename Base::Motion;
+
+  class Neighbours : public ompl::NearestNeighbors<Motion*> {
+   public:
+    using typename ompl::NearestNeighbors<Motion*>::DistanceFunction;
+    void SetObjective(const ob::OptimizationObjective* objective) {
+      objective_ = objective;
+      bound_ = dynamic_cast<const MotionCostBound*>(objective);
+    }
+    void setDistanceFunction(const DistanceFunction& distance) override {
+      ompl::NearestNeighbors<Motion*>::setDistanceFunction(distance);
+      all_.setDistanceFunction(distance);
+    }
+    bool reportsSortedResults() const override { return all_.reportsSortedResults(); }
+    void clear() override { all_.clear(); }
+    void add(Motion* const& motion) override { all_.add(motion); }
+    void add(const std::vector<Motion*>& motions) override { all_.add(motions); }
+    bool remove(Motion* const& motion) override { return all_.remove(motion); }
+    Motion* nearest(Motion* const& motion) const override { return all_.nearest(motion); }
+    void nearestK(Motion* const& motion, std::size_t k, std::vector<Motion*>& found) const override {
+      all_.nearestK(motion, k, found);
+      LeaveOut(motion, &found);
+    }
+    void nearestR(Motion* const& motion, double radius, std::vector<Motion*>& found) const override {
+      all_.nearestR(motion, radius, found);
+      LeaveOut(motion, &found);
+    }
+    std::size_t size() const override { return all_.size(); }
+    void list(std::vector<Motion*>& motions) const override { all_.list(motions); }
+
+   private:
+    // The rule above, for RRT*'s query with the new motion x (its parent n and cost c_x set).
+    void LeaveOut(const Motion* x, std::vector<Motion*>* found) const {
+      if (bound_ == nullptr || x->parent == nullptr ||
+          std::find(found->begin(), found->end(), x->parent) == found->end())
+        return;
+      const ob::OptimizationObjective& cost = *objective_;
+      to_x_.resize(found->size());
+      ob::Cost lowest = x->cost;
+      for (std::size_t i = 0; i < found->size(); ++i) {
+        to_x_[i] = bound_->MotionCostLowerBound((*found)[i]->state, x->state);
+        const ob::Cost through = cost.combineCosts((*found)[i]->cost, ob::Cost(to_x_[i]));
+        if (cost.isCostBetterThan(through, lowest)) lowest = through;
+      }
+      const bool symmetric = cost.isSymmetric();
+      std::size_t kept = 0;
+      for (std::size_t i = 0; i < found->size(); ++i) {
+        Motion* v = (*found)[i];
+        const bool parent =
+            v == x->parent || !cost.isCostBetterThan(x->cost, cost.combineCosts(v->cost, ob::Cost(to_x_[i])));
+        // RRT* rewires a symmetric objective with c(v, x).
+        const double back = symmetric ? to_x_[i] : bound_->MotionCostLowerBound(x->state, v->state);
+        const bool rewired = cost.isCostBetterThan(cost.combineCosts(lowest, ob::Cost(back)), v->cost);
+        if (parent || rewired) (*found)[kept++] = v;
+      }
+      found->resize(kept);
+    }
+
+    ompl::NearestNeighborsGNAT<Motion*> all_;
+    const ob::OptimizationObjective* objective_ = nullptr;
+    const MotionCostBound* bound_ = nullptr;
+    mutable std::vector<double> to_x_;  // b(v, x) per neighbour
+  };
+
+  std::shared_ptr<Neighbours> neighbours_;
+};
+
+template <class Planner>
+ob::PlannerPtr MakeBounded(const ob::SpaceInformationPtr& si, std::uint64_t seed) {
+  return std::make_shared<BoundedRrtStar<Planner>>(si, seed);
 }
 
 // Classes without a generator of their own draw every sample from wsd's seeded samplers.
@@ -79,9 +176,9 @@ struct PlannerKind {
 // solve() call (its start is consumed), FMT* is one batch.
 const std::vector<PlannerKind>& Kinds() {
   static const std::vector<PlannerKind> kinds = {
-      {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeSeeded<og::RRTstar>, false, false, false, true, true},
-      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeSeeded<og::InformedRRTstar>, false, false, false,
-       true, true},
+      {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeBounded<og::RRTstar>, false, false, false, true, true},
+      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeBounded<og::InformedRRTstar>, false, false,
+       false, true, true},
       {"rrt-sharp", "RRT# (Arslan & Tsiotras 2013)", MakeSeeded<og::RRTsharp>, false, false, false, true, false},
       {"lbt-rrt",
        "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "

@@ -8,9 +8,7 @@
 #include <ompl/base/goals/GoalSampleableRegion.h>
 #include <ompl/base/samplers/informed/RejectionInfSampler.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/datastructures/NearestNeighborsGNAT.h>
 #include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <unistd.h>
 
@@ -40,12 +38,6 @@ using StateSampler = std::function<MotionSample(const ob::State*)>;
 
 const double* Values(const ob::State* state) { return state->as<ob::RealVectorStateSpace::StateType>()->values; }
 PolarState ToPolar(const ob::State* state) { return {Values(state)[0], Values(state)[1]}; }
-
-struct PairHash {
-  size_t operator()(const std::pair<double, double>& key) const {
-    return std::hash<double>()(key.first) * 1000003 ^ std::hash<double>()(key.second);
-  }
-};
 
 // Each motion's validity and cost, keyed by the exact coordinates of both ends: RRT* asks for a
 // motion's cost and then for its validity, and when rewiring for the motion back, so each motion
@@ -141,11 +133,18 @@ struct JointHeuristic {
 
 constexpr unsigned int kInformedDraws = 1000;
 
-class SampledObjective : public ob::OptimizationObjective {
+// b(a, b) ≤ the motion cost (ompl_planners.h, MotionCostBound); empty where none is known.
+using MotionBound = std::function<double(const ob::State*, const ob::State*)>;
+
+class SampledObjective : public ob::OptimizationObjective, public MotionCostBound {
  public:
   SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, MotionCache* motions,
-                   const JointHeuristic* heuristic)
-      : ob::OptimizationObjective(si), spec_(std::move(spec)), motions_(motions), heuristic_(heuristic) {
+                   const JointHeuristic* heuristic, MotionBound bound)
+      : ob::OptimizationObjective(si),
+        spec_(std::move(spec)),
+        motions_(motions),
+        heuristic_(heuristic),
+        bound_(std::move(bound)) {
     description_ = spec_.name;
     if (heuristic_ != nullptr) {
       setCostToGoHeuristic([this](const ob::State* state, const ob::Goal*) {
@@ -173,6 +172,9 @@ class SampledObjective : public ob::OptimizationObjective {
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
     return ob::Cost(motions_->Cost(s1, s2));
   }
+  double MotionCostLowerBound(const ob::State* s1, const ob::State* s2) const override {
+    return bound_ ? bound_(s1, s2) : -INFINITY;
+  }
   // The node form charges the motion's end, so it differs by direction.
   bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
 
@@ -180,6 +182,7 @@ class SampledObjective : public ob::OptimizationObjective {
   ObjectiveSpec spec_;
   MotionCache* motions_;
   const JointHeuristic* heuristic_;
+  MotionBound bound_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
@@ -285,17 +288,55 @@ class AreaSampler : public ob::StateSampler {
 };
 
 // (ψ, ρ) with the metric of TaskPlaneModel::Distance (a true metric, so OMPL's default GNAT
-// nearest-neighbour structure answers exactly) and area-uniform seeded sampling.
+// nearest-neighbour structure answers exactly) and area-uniform seeded sampling. A motion's end is
+// the end of many candidate motions, so each state keeps what was found about it (Facts): whether
+// it is valid, its joints and, given a density (the j2 node form), the density term −log p̃ of its
+// point — for the coordinates they were found at, so a state that moves is examined again.
 class PolarPlaneSpace : public ob::RealVectorStateSpace {
  public:
-  PolarPlaneSpace(const TaskPlaneModel* model, std::uint64_t seed)
-      : ob::RealVectorStateSpace(2), model_(model), seed_(seed) {
+  struct Known {
+    double psi = NAN, rho = NAN;  // the coordinates the rest is about
+    bool valid = false;
+    Vector6d joints;
+    double density_term = 0.0;
+  };
+  // The coordinates live in the state itself (one allocation, next to what is known about them).
+  class StateType : public ob::RealVectorStateSpace::StateType {
+   public:
+    StateType() { values = coordinates; }
+    double coordinates[2];
+    mutable Known known;
+  };
+
+  PolarPlaneSpace(const TaskPlaneModel* model, const NormalisedDensity* node_density, std::uint64_t seed)
+      : ob::RealVectorStateSpace(2), model_(model), node_density_(node_density), seed_(seed) {
     ob::RealVectorBounds bounds(2);
     bounds.setLow(0, model->psi_min());
     bounds.setHigh(0, model->psi_max());
     bounds.setLow(1, model->rho_min());
     bounds.setHigh(1, model->rho_max());
     setBounds(bounds);
+  }
+  ob::State* allocState() const override { return new StateType; }
+  void freeState(ob::State* state) const override { delete static_cast<StateType*>(state); }
+  void copyState(ob::State* destination, const ob::State* source) const override {
+    ob::RealVectorStateSpace::copyState(destination, source);
+    static_cast<StateType*>(destination)->known = static_cast<const StateType*>(source)->known;
+  }
+  // Not thread-safe: the planners' motion checks and costs reach it through MotionCache, which
+  // serialises them.
+  const Known& Facts(const ob::State* state) const {
+    const auto* polar = static_cast<const StateType*>(state);
+    Known& known = polar->known;
+    if (known.psi != polar->values[0] || known.rho != polar->values[1]) {
+      const PolarState at = ToPolar(state);
+      known.psi = at.psi;
+      known.rho = at.rho;
+      known.valid = model_->Valid(at, &known.joints);
+      if (node_density_ != nullptr && known.valid)
+        known.density_term = -node_density_->LogNormalised(model_->Point(at));
+    }
+    return known;
   }
   double distance(const ob::State* a, const ob::State* b) const override {
     return model_->Distance(ToPolar(a), ToPolar(b));
@@ -308,6 +349,7 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace {
 
  private:
   const TaskPlaneModel* model_;
+  const NormalisedDensity* node_density_;
   std::uint64_t seed_;
   mutable std::uint64_t samplers_ = 0;
 };
@@ -446,7 +488,7 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
                       const std::vector<double>& start, MotionCache* motions, const MotionSampler& sampler,
                       const StateSampler& state_sample, const ObjectiveSpec& objective, const ObjectiveSpec& record_j2,
                       const NormalisedDensity* density, const RrtStarOptions& options, std::uint64_t seed,
-                      const JointHeuristic* heuristic) {
+                      const JointHeuristic* heuristic, const MotionBound& bound) {
   PlanResult result;
   const bool symmetric = objective.kind == CostKind::kJ1 || objective.form == J2Form::kIntegral;
   if (!PlannerServes(options.planner.name, symmetric, goal->hasType(ob::GOAL_SAMPLEABLE_REGION), &result.why)) {
@@ -460,7 +502,7 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
-  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, motions, heuristic);
+  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, motions, heuristic, bound);
   std::mutex serial;
   // wsd's settings where the class declares them (the config's params override them): the range
   // and goal bias of the `rrtstar` block; r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d)),
@@ -484,8 +526,6 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   pdef->setOptimizationObjective(cost);
   const ob::PlannerPtr planner = factory->Create(si, seed, defaults, options.planner.params);
   planner->setProblemDefinition(pdef);
-  if (auto* rrt_star = dynamic_cast<og::RRTstar*>(planner.get()))
-    rrt_star->setNearestNeighbors<ompl::NearestNeighborsGNAT>();
   planner->setup();
   // A budget in iterations needs the planner's count, read between its steps; PRM* grows its
   // roadmap in a second thread, so it has only the time budget.
@@ -609,32 +649,30 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
 PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, const ObjectiveSpec& objective,
                            const ObjectiveSpec& record_j2, const NormalisedDensity* density,
                            const RrtStarOptions& options, std::uint64_t seed) {
-  auto space = std::make_shared<PolarPlaneSpace>(&model, seed);
+  const bool node_form = objective.kind == CostKind::kJ2 && objective.form == J2Form::kNode;
+  auto space = std::make_shared<PolarPlaneSpace>(&model, node_form ? density : nullptr, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
-  // Motion ends are tree states, each the end of many candidate motions: their joints are kept.
-  struct EndJoints {
-    bool valid = false;
-    Vector6d joints;
-  };
-  struct Ends {
-    std::mutex mutex;
-    std::unordered_map<std::pair<double, double>, EndJoints, PairHash> joints;
-  };
-  auto ends = std::make_shared<Ends>();
-  // Entries are never changed once made, and references to them stay valid as the map grows.
-  auto end_joints = [&model, ends](const PolarState& state) -> const EndJoints& {
-    const std::lock_guard<std::mutex> lock(ends->mutex);
-    auto [entry, inserted] = ends->joints.try_emplace({state.psi, state.rho});
-    if (inserted) entry->second.valid = model.Valid(state, &entry->second.joints);
-    return entry->second;
-  };
-  const MotionSampler sampler = [&model, end_joints](const ob::State* a, const ob::State* b,
-                                                     std::vector<MotionSample>* samples) {
-    const EndJoints& from = end_joints(ToPolar(a));
-    const EndJoints& to = end_joints(ToPolar(b));
+  const MotionSampler sampler = [&model, space](const ob::State* a, const ob::State* b,
+                                                std::vector<MotionSample>* samples) {
+    const PolarPlaneSpace::Known& from = space->Facts(a);
+    const PolarPlaneSpace::Known& to = space->Facts(b);
     return from.valid && to.valid && model.SampleMotion(ToPolar(a), from.joints, ToPolar(b), to.joints, samples);
   };
   MotionCache motions(sampler, 2, objective, density);
+  // The bound of MotionCostBound from the ends' joints: a sampled joint path is no shorter than its
+  // chord ‖θ_b − θ_a‖ (shrunk by 1e-9 of itself against rounding), the node form's density term is
+  // the end's, the integral form's is ≥ 0 (objectives.h).
+  MotionBound bound;
+  if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
+    bound = [&objective, space](const ob::State* a, const ob::State* b) -> double {
+      const PolarPlaneSpace::Known& from = space->Facts(a);
+      const PolarPlaneSpace::Known& to = space->Facts(b);
+      if (!from.valid || !to.valid) return INFINITY;
+      const double chord = (1.0 - 1e-9) * (to.joints - from.joints).norm();
+      if (objective.kind == CostKind::kJ1) return chord;
+      return objective.gamma * chord + (1.0 - objective.gamma) * to.density_term;
+    };
+  }
   const StateSampler state_sample = [&model](const ob::State* state) {
     Vector6d joints = Vector6d::Constant(NAN);
     model.Joints(ToPolar(state), &joints);
@@ -695,7 +733,7 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   heuristic.goal_low.array() -= 0.02;
   heuristic.goal_high.array() += 0.02;
   return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,
-                    record_j2, density, options, seed, have_goal ? &heuristic : nullptr);
+                    record_j2, density, options, seed, have_goal ? &heuristic : nullptr, bound);
 }
 
 PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpec& objective,
@@ -727,6 +765,15 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
     return true;
   };
   MotionCache motions(direct, dof, objective, density);
+  // The bound of MotionCostBound: J1 of a linear motion is its chord ‖θ_b − θ_a‖ (shrunk by 1e-9 of
+  // itself against rounding), a j2 density term is ≥ 0.
+  MotionBound bound;
+  if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
+    bound = [&objective, to_joints](const ob::State* a, const ob::State* b) {
+      const double chord = (1.0 - 1e-9) * (to_joints(b) - to_joints(a)).norm();
+      return objective.kind == CostKind::kJ1 ? chord : objective.gamma * chord;
+    };
+  }
   const StateSampler state_sample = [&, to_joints](const ob::State* state) {
     const Eigen::VectorXd q = to_joints(state);
     return MotionSample{q, chain.Position(q)};
@@ -737,7 +784,7 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   si->setup();
   auto goal_region = std::make_shared<JointSpaceGoal>(si, &chain, problem.goal);
   return RunPlanner(si, goal_region, std::vector<double>(problem.start.data(), problem.start.data() + dof), &motions,
-                    direct, state_sample, objective, record_j2, density, options, seed, nullptr);
+                    direct, state_sample, objective, record_j2, density, options, seed, nullptr, bound);
 }
 
 }  // namespace wsd
