@@ -1,16 +1,20 @@
 // Nearest-neighbour search on both planning spaces: the task-plane distance is a true metric
 // (symmetry, triangle inequality on random triples, against the closed form it is built from), and
-// OMPL's GNAT with it returns the same k nearest and radius neighbours as brute force, on random
-// states of the task plane (ψ unwrapped over several sheets, ρ) and of a 6-joint box.
+// OMPL's GNAT with it, and wsd's grid of the plane (plane_grid.h, before and after removals), return
+// the same k nearest and radius neighbours as brute force, on random states of the task plane (ψ
+// unwrapped over several sheets, ρ) and of a 6-joint box.
 #include <gtest/gtest.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <functional>
 #include <vector>
 
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/plane_grid.h"
 #include "wsd/planning/task_plane.h"
 
 namespace wsd {
@@ -35,25 +39,44 @@ std::vector<Eigen::VectorXd> RandomStates(const Eigen::VectorXd& lo, const Eigen
   return states;
 }
 
-// GNAT's k nearest and radius answers against sorting every state by distance.
+// A structure's k nearest, nearest and radius answers against sorting the states it holds by distance.
+void ExpectMatchesBruteForce(const ompl::NearestNeighbors<const Eigen::VectorXd*>& structure,
+                             const std::vector<const Eigen::VectorXd*>& states,
+                             const std::vector<Eigen::VectorXd>& queries, const Distance& distance, double radius) {
+  ASSERT_EQ(structure.size(), states.size());
+  for (const Eigen::VectorXd& query : queries) {
+    std::vector<std::pair<double, const Eigen::VectorXd*>> sorted;
+    for (const Eigen::VectorXd* state : states) sorted.emplace_back(distance(&query, state), state);
+    std::sort(sorted.begin(), sorted.end());
+    std::vector<const Eigen::VectorXd*> found;
+    structure.nearestK(&query, 10, found);
+    ASSERT_EQ(found.size(), 10u);
+    for (size_t k = 0; k < found.size(); ++k) EXPECT_DOUBLE_EQ(distance(&query, found[k]), sorted[k].first) << k;
+    EXPECT_DOUBLE_EQ(distance(&query, structure.nearest(&query)), sorted.front().first);
+    structure.nearestR(&query, radius, found);
+    const size_t inside = std::count_if(sorted.begin(), sorted.end(), [&](const auto& s) { return s.first <= radius; });
+    EXPECT_EQ(found.size(), inside);
+    for (size_t k = 0; k < found.size(); ++k) {
+      EXPECT_LE(distance(&query, found[k]), radius);
+      if (k > 0) {
+        EXPECT_LE(distance(&query, found[k - 1]), distance(&query, found[k]));  // sorted, as GNAT's
+      }
+    }
+  }
+}
+
+std::vector<const Eigen::VectorXd*> Pointers(const std::vector<Eigen::VectorXd>& states) {
+  std::vector<const Eigen::VectorXd*> pointers;
+  for (const Eigen::VectorXd& state : states) pointers.push_back(&state);
+  return pointers;
+}
+
 void ExpectGnatMatchesBruteForce(const std::vector<Eigen::VectorXd>& states,
                                  const std::vector<Eigen::VectorXd>& queries, const Distance& distance, double radius) {
   ompl::NearestNeighborsGNAT<const Eigen::VectorXd*> gnat;
   gnat.setDistanceFunction(distance);
   for (const Eigen::VectorXd& state : states) gnat.add(&state);
-  for (const Eigen::VectorXd& query : queries) {
-    std::vector<std::pair<double, const Eigen::VectorXd*>> sorted;
-    for (const Eigen::VectorXd& state : states) sorted.emplace_back(distance(&query, &state), &state);
-    std::sort(sorted.begin(), sorted.end());
-    std::vector<const Eigen::VectorXd*> found;
-    gnat.nearestK(&query, 10, found);
-    ASSERT_EQ(found.size(), 10u);
-    for (size_t k = 0; k < found.size(); ++k) EXPECT_DOUBLE_EQ(distance(&query, found[k]), sorted[k].first) << k;
-    gnat.nearestR(&query, radius, found);
-    const size_t inside = std::count_if(sorted.begin(), sorted.end(), [&](const auto& s) { return s.first <= radius; });
-    EXPECT_EQ(found.size(), inside);
-    for (const Eigen::VectorXd* state : found) EXPECT_LE(distance(&query, state), radius);
-  }
+  ExpectMatchesBruteForce(gnat, Pointers(states), queries, distance, radius);
 }
 
 TEST(NearestNeighborsTest, TaskPlaneDistanceIsAMetric) {
@@ -84,6 +107,41 @@ TEST(NearestNeighborsTest, GnatAgreesWithBruteForceOnTheTaskPlane) {
     return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
   };
   ExpectGnatMatchesBruteForce(RandomStates(lo, hi, 3000, 1), RandomStates(lo, hi, 50, 2), distance, 0.15);
+}
+
+// States on several sheets (the same point ψ and ψ + 2π far apart) and near the base axis, where
+// the distance is ρ_a + ρ_b beyond half a turn; cells of 0.05 m against radii of 0.15 m.
+TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
+  const TaskPlaneModel plane = PassPlane();
+  const Eigen::Vector2d lo(plane.psi_min(), 0.0), hi(plane.psi_max(), plane.rho_max());
+  const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
+    return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
+  };
+  PlaneGridNeighbors<const Eigen::VectorXd*> grid(
+      [](const Eigen::VectorXd* const& s) {
+        return std::array<double, 2>{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])};
+      },
+      plane.rho_max(), 0.05);
+  grid.setDistanceFunction(distance);
+  const std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 3000, 7);
+  for (const Eigen::VectorXd& state : states) grid.add(&state);
+  const std::vector<Eigen::VectorXd> queries = RandomStates(lo, hi, 50, 8);
+  ExpectMatchesBruteForce(grid, Pointers(states), queries, distance, 0.15);
+  std::vector<const Eigen::VectorXd*> kept;
+  for (size_t k = 0; k < states.size(); ++k) {
+    if (k % 3 == 0) {
+      EXPECT_TRUE(grid.remove(&states[k]));
+    } else {
+      kept.push_back(&states[k]);
+    }
+  }
+  EXPECT_FALSE(grid.remove(&states[0]));
+  ExpectMatchesBruteForce(grid, kept, queries, distance, 0.15);
+  std::vector<const Eigen::VectorXd*> listed;
+  grid.list(listed);
+  std::sort(listed.begin(), listed.end());
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(listed, kept);
 }
 
 TEST(NearestNeighborsTest, GnatAgreesWithBruteForceInJointSpace) {

@@ -22,6 +22,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/planning/ompl_planners.h"
+#include "wsd/planning/plane_grid.h"
 
 namespace wsd {
 namespace {
@@ -45,24 +46,33 @@ ob::PlannerPtr MakeSeeded(const ob::SpaceInformationPtr& si, std::uint64_t seed)
 
 // RRT* (and Informed RRT*, which runs RRT*'s loop) whose neighbourhoods leave out the neighbours
 // whose motion costs cannot change the tree: the planner builds the same tree and computes fewer
-// motion costs (docs/planning.md, "Planners"). RRT* with delayed collision checking adds a state x
-// reached from its nearest tree state n at cost c_x = c(n) + c(n, x); with n among the neighbours v
-// it makes x's parent the first v in the order of c(v) + c(v, x) with a valid motion (n is valid, so
-// no v with c(v) + c(v, x) > c_x is reached), then rewires every v with c'_x + c(x, v) < c(v), where
-// x's final cost c'_x ≥ L = min(c_x, min_v c(v) + b(v, x)). With the objective's lower bound
-// b ≤ c (MotionCostBound), a v with c(v) + b(v, x) > c_x and L + b(x, v) ≥ c(v) is neither, and is
-// left out. Nothing is left out without a bound or when n is not among the neighbours (a rewiring
-// ball smaller than the step to x). The neighbours are exact (GNAT on the state space's metric).
+// motion costs (docs/planning.md, "Planners"). RRT* adds a state x reached from its nearest tree
+// state n at cost c_x = c(n) + c(n, x); with n among the neighbours v it makes x's parent the valid
+// neighbour of least c(v) + c(v, x) (n is valid, so no v with c(v) + c(v, x) > c_x can be it), then
+// rewires every v with c'_x + c(x, v) < c(v), c'_x x's cost through its parent. With the objective's
+// lower bound b ≤ c (MotionCostBound):
+//   - radius neighbourhoods (the default): the parent p is found here, examining the v in the order
+//     of c(v) + b(v, x) while that is below the best valid c(v) + c(v, x) so far (motion costs and
+//     checks go through the planner's objective and validator, whose results MotionCache keeps for
+//     the planner's own calls); kept are p and every v with c'_x + b(x, v) < c(v);
+//   - k-nearest neighbourhoods (use_k_nearest: a farther v may not be connected): kept are the v
+//     with c(v) + b(v, x) ≤ c_x or L + b(x, v) < c(v), L = min(c_x, min_v c(v) + b(v, x)) ≤ c'_x.
+// Nothing is left out without a bound or when n is not among the neighbours (a rewiring ball
+// smaller than the step to x). The neighbours are exact: found on a grid of the plane where the
+// space's metric is bounded below by the plane's (PlaneBoundedSpace; the task plane), else by GNAT.
 template <class Base>
 class BoundedRrtStar : public Seeded<Base> {
  public:
   BoundedRrtStar(const ob::SpaceInformationPtr& si, std::uint64_t seed)
-      : Seeded<Base>(si, seed), neighbours_(std::make_shared<Neighbours>()) {
+      : Seeded<Base>(si, seed), neighbours_(std::make_shared<Neighbours>(si.get())) {
     this->nn_ = neighbours_;
   }
   void setup() override {
     Seeded<Base>::setup();
     neighbours_->SetObjective(this->opt_.get());
+    // Cells of half the range: a rewiring ball (radius ≤ range) spans at most 5 × 5 of them.
+    if (const auto* plane = dynamic_cast<const PlaneBoundedSpace*>(this->si_->getStateSpace().get()))
+      neighbours_->UsePlaneGrid(plane, std::max(0.5 * this->getRange(), plane->PlaneRadius() / 1024.0));
   }
 
  private:
@@ -71,63 +81,96 @@ class BoundedRrtStar : public Seeded<Base> {
   class Neighbours : public ompl::NearestNeighbors<Motion*> {
    public:
     using typename ompl::NearestNeighbors<Motion*>::DistanceFunction;
+    explicit Neighbours(const ob::SpaceInformation* si)
+        : si_(si), all_(std::make_unique<ompl::NearestNeighborsGNAT<Motion*>>()) {}
+    // Before the first motion is added.
+    void UsePlaneGrid(const PlaneBoundedSpace* plane, double cell) {
+      if (all_->size() != 0) return;
+      all_ = std::make_unique<PlaneGridNeighbors<Motion*>>(
+          [plane](Motion* const& motion) { return plane->PlanePoint(motion->state); }, plane->PlaneRadius(), cell);
+      all_->setDistanceFunction(this->distFun_);
+    }
     void SetObjective(const ob::OptimizationObjective* objective) {
       objective_ = objective;
       bound_ = dynamic_cast<const MotionCostBound*>(objective);
     }
     void setDistanceFunction(const DistanceFunction& distance) override {
       ompl::NearestNeighbors<Motion*>::setDistanceFunction(distance);
-      all_.setDistanceFunction(distance);
+      all_->setDistanceFunction(distance);
     }
-    bool reportsSortedResults() const override { return all_.reportsSortedResults(); }
-    void clear() override { all_.clear(); }
-    void add(Motion* const& motion) override { all_.add(motion); }
-    void add(const std::vector<Motion*>& motions) override { all_.add(motions); }
-    bool remove(Motion* const& motion) override { return all_.remove(motion); }
-    Motion* nearest(Motion* const& motion) const override { return all_.nearest(motion); }
+    bool reportsSortedResults() const override { return all_->reportsSortedResults(); }
+    void clear() override { all_->clear(); }
+    void add(Motion* const& motion) override { all_->add(motion); }
+    void add(const std::vector<Motion*>& motions) override { all_->add(motions); }
+    bool remove(Motion* const& motion) override { return all_->remove(motion); }
+    Motion* nearest(Motion* const& motion) const override { return all_->nearest(motion); }
     void nearestK(Motion* const& motion, std::size_t k, std::vector<Motion*>& found) const override {
-      all_.nearestK(motion, k, found);
-      LeaveOut(motion, &found);
+      all_->nearestK(motion, k, found);
+      LeaveOut(motion, false, &found);
     }
     void nearestR(Motion* const& motion, double radius, std::vector<Motion*>& found) const override {
-      all_.nearestR(motion, radius, found);
-      LeaveOut(motion, &found);
+      all_->nearestR(motion, radius, found);
+      LeaveOut(motion, true, &found);
     }
-    std::size_t size() const override { return all_.size(); }
-    void list(std::vector<Motion*>& motions) const override { all_.list(motions); }
+    std::size_t size() const override { return all_->size(); }
+    void list(std::vector<Motion*>& motions) const override { all_->list(motions); }
 
    private:
-    // The rule above, for RRT*'s query with the new motion x (its parent n and cost c_x set).
-    void LeaveOut(const Motion* x, std::vector<Motion*>* found) const {
+    ob::Cost Through(const Motion* v, double motion_cost) const {
+      return objective_->combineCosts(v->cost, ob::Cost(motion_cost));
+    }
+    bool Better(const ob::Cost& a, const ob::Cost& b) const { return objective_->isCostBetterThan(a, b); }
+
+    // The rules above, for RRT*'s query with the new motion x (its parent n and cost c_x set).
+    void LeaveOut(const Motion* x, bool find_parent, std::vector<Motion*>* found) const {
       if (bound_ == nullptr || x->parent == nullptr ||
           std::find(found->begin(), found->end(), x->parent) == found->end())
         return;
-      const ob::OptimizationObjective& cost = *objective_;
-      to_x_.resize(found->size());
-      ob::Cost lowest = x->cost;
-      for (std::size_t i = 0; i < found->size(); ++i) {
-        to_x_[i] = bound_->MotionCostLowerBound((*found)[i]->state, x->state);
-        const ob::Cost through = cost.combineCosts((*found)[i]->cost, ob::Cost(to_x_[i]));
-        if (cost.isCostBetterThan(through, lowest)) lowest = through;
+      const std::size_t count = found->size();
+      to_x_.resize(count);
+      for (std::size_t i = 0; i < count; ++i) to_x_[i] = bound_->MotionCostLowerBound((*found)[i]->state, x->state);
+      const Motion* parent = nullptr;
+      ob::Cost lowest = x->cost;  // find_parent: c'_x, else L
+      if (find_parent) {
+        parent = x->parent;
+        order_.clear();
+        for (std::size_t i = 0; i < count; ++i)
+          if (Better(Through((*found)[i], to_x_[i]), x->cost)) order_.push_back(i);
+        std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
+          return Better(Through((*found)[a], to_x_[a]), Through((*found)[b], to_x_[b]));
+        });
+        for (std::size_t i : order_) {
+          const Motion* v = (*found)[i];
+          if (!Better(Through(v, to_x_[i]), lowest)) break;
+          const ob::Cost through = objective_->combineCosts(v->cost, objective_->motionCost(v->state, x->state));
+          if (Better(through, lowest) && si_->checkMotion(v->state, x->state)) {
+            lowest = through;
+            parent = v;
+          }
+        }
+      } else {
+        for (std::size_t i = 0; i < count; ++i)
+          if (Better(Through((*found)[i], to_x_[i]), lowest)) lowest = Through((*found)[i], to_x_[i]);
       }
-      const bool symmetric = cost.isSymmetric();
+      const bool symmetric = objective_->isSymmetric();
       std::size_t kept = 0;
-      for (std::size_t i = 0; i < found->size(); ++i) {
+      for (std::size_t i = 0; i < count; ++i) {
         Motion* v = (*found)[i];
-        const bool parent =
-            v == x->parent || !cost.isCostBetterThan(x->cost, cost.combineCosts(v->cost, ob::Cost(to_x_[i])));
+        const bool may_be_parent = find_parent ? v == parent : v == x->parent || !Better(x->cost, Through(v, to_x_[i]));
         // RRT* rewires a symmetric objective with c(v, x).
         const double back = symmetric ? to_x_[i] : bound_->MotionCostLowerBound(x->state, v->state);
-        const bool rewired = cost.isCostBetterThan(cost.combineCosts(lowest, ob::Cost(back)), v->cost);
-        if (parent || rewired) (*found)[kept++] = v;
+        const bool may_be_rewired = Better(objective_->combineCosts(lowest, ob::Cost(back)), v->cost);
+        if (may_be_parent || may_be_rewired) (*found)[kept++] = v;
       }
       found->resize(kept);
     }
 
-    ompl::NearestNeighborsGNAT<Motion*> all_;
+    const ob::SpaceInformation* si_;
+    std::unique_ptr<ompl::NearestNeighbors<Motion*>> all_;  // GNAT, or the plane's grid
     const ob::OptimizationObjective* objective_ = nullptr;
     const MotionCostBound* bound_ = nullptr;
     mutable std::vector<double> to_x_;  // b(v, x) per neighbour
+    mutable std::vector<std::size_t> order_;
   };
 
   std::shared_ptr<Neighbours> neighbours_;

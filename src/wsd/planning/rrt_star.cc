@@ -292,7 +292,7 @@ class AreaSampler : public ob::StateSampler {
 // the end of many candidate motions, so each state keeps what was found about it (Facts): whether
 // it is valid, its joints and, given a density (the j2 node form), the density term −log p̃ of its
 // point — for the coordinates they were found at, so a state that moves is examined again.
-class PolarPlaneSpace : public ob::RealVectorStateSpace {
+class PolarPlaneSpace : public ob::RealVectorStateSpace, public PlaneBoundedSpace {
  public:
   struct Known {
     double psi = NAN, rho = NAN;  // the coordinates the rest is about
@@ -344,6 +344,12 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace {
   ob::StateSamplerPtr allocDefaultStateSampler() const override {
     return std::make_shared<AreaSampler>(this, model_, seed_ + 7919 * samplers_++);
   }
+  // The end-effector point (x, y): Distance is its chord within half a turn, ρ_a + ρ_b beyond.
+  std::array<double, 2> PlanePoint(const ob::State* state) const override {
+    const PolarState at = ToPolar(state);
+    return {at.rho * std::cos(at.psi), at.rho * std::sin(at.psi)};
+  }
+  double PlaneRadius() const override { return model_->rho_max(); }
   // In the units of the metric (m²), as RRT*'s rewiring radius needs; the box ψ × ρ would be rad·m.
   double getMeasure() const override { return model_->Area(); }
 
@@ -559,13 +565,19 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   double best_cost = INFINITY;
   std::atomic<bool> by_time{false}, by_iterations{false}, by_slice{false};
   // Each solve() call ends at the next record (record_every iterations, planners with a count), at
-  // the end of a time slice of anytime_step_s (planners that resume but report no improvements:
-  // their curve is sampled there), at max_time_s, or when the planner stops by itself.
+  // the end of a slice (planners that resume but report no improvements: their curve is sampled
+  // there), at max_time_s, or when the planner stops by itself. A slice ends after 10 % more
+  // iterations (at least one) for planners with a count — where solve() calls end changes what
+  // some of them do (Lazy PRM* restarts its search), so they end at the same iterations in every
+  // run of a seed — and after anytime_step_s for the others.
   const bool sliced = factory->resumes() && !factory->reports();
-  long long target = 0;
+  long long target = 0, record_at = 0;
   do {
-    target = chunked ? std::min(options.iterations, target + options.record_every) : options.iterations;
-    const double slice_end = sliced ? elapsed() + options.anytime_step_s : INFINITY;
+    const long long done = counts ? Iterations(*planner) : 0;
+    if (chunked && done >= record_at) record_at = std::min(options.iterations, record_at + options.record_every);
+    target = chunked ? record_at : options.iterations;
+    if (sliced && counts) target = std::min(target, std::max(done + 1, done + done / 10));
+    const double slice_end = sliced && !counts ? elapsed() + options.anytime_step_s : INFINITY;
     by_iterations = by_slice = false;
     pdef->clearSolutionPaths();
     status = planner->solve(ob::PlannerTerminationCondition([&] {

@@ -4,9 +4,12 @@
 // planner gets the same objective, state space, samplers and motion checks. Common settings, set
 // where the planner class declares them: range (steering step δ, θ_new = θ_p + δ (θ_s − θ_p)/‖θ_s −
 // θ_p‖ in the state metric) and goal bias. rrt-star rewires within the ball r = min(range, r_RRT*
-// (log n / n)^(1/d)) (Karaman & Frazzoli) with delayed collision checking; nearest neighbours are
-// exact (OMPL's GNAT on the metric of the state space: TaskPlaneModel::Distance on the task plane,
-// Euclidean in joint space); sampling is seeded, so a seed reproduces an iteration-bounded run. On
+// (log n / n)^(1/d)) (Karaman & Frazzoli) with delayed collision checking, given only the neighbours
+// whose motion costs can change its tree (planners.cc, from the objective's lower bound: the same
+// tree with fewer motion costs); nearest neighbours are exact (TaskPlaneModel::Distance on the task
+// plane, found on a grid of the plane by rrt-star and informed-rrt-star and by OMPL's GNAT
+// elsewhere; Euclidean in joint space); sampling is seeded, so a seed reproduces an
+// iteration-bounded run. On
 // the task plane the objective carries the admissible cost-to-go heuristic w·(distance from θ(x) to
 // a box holding the goal disc's joints) and the motion-cost heuristic w·‖θ_b − θ_a‖ (w = 1 for j1,
 // γ for j2; J1 ≥ the joint-space chord and the j2 density term is ≥ 0); rrt-star uses them for
@@ -22,7 +25,9 @@
 // current best path's J1, J2 (under `record_j2` in its own form) and objective cost are recorded
 // (`costs`). The anytime curve (`anytime`): every improvement the planner reports through OMPL's
 // intermediate-solution callback (its own cost of the new best path) and wsd's cost of the
-// solution path after each solve() call when it differs; recording time is not planning time. The
+// solution path after each solve() call when it differs (planners that do not report run in
+// slices of 10 % more iterations, or of anytime_step_s without a count, to sample their curve);
+// recording time is not planning time. The
 // optimising planners only report improvements, so the curve never increases (tests/planning
 // checks it for every planner against the final path's cost).
 #pragma once
@@ -48,7 +53,7 @@ struct RrtStarOptions {
   double range = 0.1;         // δ: metres on the task plane, radians in joint space
   double goal_bias = 0.05;    // probability of sampling the goal region (task plane only)
   long long record_every = 100;
-  double anytime_step_s = 0.05;  // curve sampling of planners that report no improvements (planners.h)
+  double anytime_step_s = 0.05;  // curve sampling of planners that neither report nor count (planners.h)
 };
 
 struct CostRecord {
