@@ -117,12 +117,15 @@ TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
   const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
     return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
   };
-  PlaneGridNeighbors<const Eigen::VectorXd*> grid(
+  using Grid = PlaneGridNeighbors<const Eigen::VectorXd*>;
+  Grid grid(
       [](const Eigen::VectorXd* const& s) {
-        return std::array<double, 2>{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])};
+        return Grid::Place{{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])}, {(*s)[0], (*s)[1]}};
+      },
+      [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+        return plane.Distance({a[0], a[1]}, {b[0], b[1]});
       },
       plane.rho_max(), 0.05);
-  grid.setDistanceFunction(distance);
   const std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 3000, 7);
   for (const Eigen::VectorXd& state : states) grid.add(&state);
   const std::vector<Eigen::VectorXd> queries = RandomStates(lo, hi, 50, 8);

@@ -24,14 +24,17 @@ class MotionCostBound {
   virtual double MotionCostLowerBound(const ompl::base::State* a, const ompl::base::State* b) const = 0;
 };
 
-// A state space whose metric is bounded below by the plane's, d(a, b) ≥ ‖P(a) − P(b)‖, for a map P
-// of its states into the disc ‖P‖ ≤ PlaneRadius() (the task plane: P is the end-effector point).
-// rrt-star and informed-rrt-star then search neighbours on a grid of the plane (plane_grid.h).
+// A state space of two coordinates c whose metric is bounded below by the plane's,
+// d(a, b) ≥ ‖P(a) − P(b)‖, for a map P of its states into the disc ‖P‖ ≤ PlaneRadius() (the task
+// plane: c = (ψ, ρ), P the end-effector point). rrt-star and informed-rrt-star then search
+// neighbours on a grid of the plane (plane_grid.h).
 class PlaneBoundedSpace {
  public:
   virtual ~PlaneBoundedSpace() = default;
   virtual std::array<double, 2> PlanePoint(const ompl::base::State* state) const = 0;
   virtual double PlaneRadius() const = 0;
+  // d of two states from their coordinates, as the state space computes it.
+  virtual double CoordinateDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const = 0;
 };
 
 // Makes planners of one OMPL class.

@@ -1,11 +1,13 @@
 // Exact nearest-neighbour search for a metric bounded below by the plane's (docs/planning.md,
 // "Planners"): d(a, b) ≥ ‖P(a) − P(b)‖ for a map P of the elements into the disc ‖P‖ ≤ R — the task
 // plane's length metric, with P the end-effector point (x, y): within half a turn d is that chord,
-// beyond it ρ_a + ρ_b ≥ ‖P(a) − P(b)‖. The elements are kept in square cells of side h over the
-// disc's box by P; a query examines only the cells that can hold an answer and computes d only for
-// the elements whose chord ‖P(a) − P(b)‖ does not already rule them out. Answers are those of a
-// brute-force scan with d (ties in d broken by the cells' order, the same in every run), sorted
-// by d as OMPL's GNAT sorts them. For this family's .cc files only (it names OMPL types).
+// beyond it ρ_a + ρ_b ≥ ‖P(a) − P(b)‖. Each element is kept with P and its two coordinates c (the
+// task plane's (ψ, ρ)), from which d is computed without touching the element, in square cells of
+// side h over the disc's box by P; a query examines only the cells that can hold an answer and
+// computes d only for the elements whose chord ‖P(a) − P(b)‖ does not already rule them out.
+// Answers are those of a brute-force scan with d (ties in d broken by the cells' order, the same in
+// every run), sorted by d as OMPL's GNAT sorts them; the distance function of NearestNeighbors is
+// not used. For this family's .cc files only (it names OMPL types).
 #pragma once
 
 #include <ompl/datastructures/NearestNeighbors.h>
@@ -23,11 +25,17 @@ template <typename T>
 class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
  public:
   using Point = std::array<double, 2>;
-  using PlaneMap = std::function<Point(const T&)>;
+  struct Place {
+    Point point;        // P
+    Point coordinates;  // c
+  };
+  using Locate = std::function<Place(const T&)>;
+  using Measure = std::function<double(const Point&, const Point&)>;  // d from the coordinates
 
-  // P, the disc radius R and the cell side h (0 < h ≤ 2R).
-  PlaneGridNeighbors(PlaneMap plane, double radius, double cell)
-      : plane_(std::move(plane)),
+  // P and c, d, the disc radius R and the cell side h (0 < h ≤ 2R).
+  PlaneGridNeighbors(Locate locate, Measure distance, double radius, double cell)
+      : locate_(std::move(locate)),
+        distance_(std::move(distance)),
         radius_(radius),
         cell_(cell),
         side_(std::max(1, static_cast<int>(std::ceil(2.0 * radius / cell)))),
@@ -39,12 +47,12 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
     size_ = 0;
   }
   void add(const T& data) override {
-    const Point p = plane_(data);
-    cells_[Cell(Index(p[0]), Index(p[1]))].push_back({p, data});
+    const Place place = locate_(data);
+    cells_[Cell(Index(place.point[0]), Index(place.point[1]))].push_back({place, data});
     ++size_;
   }
   bool remove(const T& data) override {
-    const Point p = plane_(data);
+    const Point p = locate_(data).point;
     std::vector<Entry>& entries = cells_[Cell(Index(p[0]), Index(p[1]))];
     for (size_t k = 0; k < entries.size(); ++k) {
       if (entries[k].data == data) {
@@ -65,15 +73,16 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   void nearestK(const T& data, std::size_t k, std::vector<T>& found) const override {
     found.clear();
     if (k == 0 || size_ == 0) return;
-    const Point q = plane_(data);
+    const Place place = locate_(data);
+    const Point& q = place.point;
     const int ci = Index(q[0]), cj = Index(q[1]);
     std::vector<std::pair<double, T>> best;  // a max-heap on d of at most k elements
     const auto farther = [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; };
     const auto visit = [&](int i, int j) {
       if (i < 0 || j < 0 || i >= side_ || j >= side_) return;
       for (const Entry& entry : cells_[Cell(i, j)]) {
-        if (best.size() == k && SquaredChord(q, entry.point) > Squared(best.front().first + kSlack)) continue;
-        const double d = this->distFun_(data, entry.data);
+        if (best.size() == k && SquaredChord(q, entry.place.point) > Squared(best.front().first + kSlack)) continue;
+        const double d = distance_(place.coordinates, entry.place.coordinates);
         if (best.size() < k) {
           best.emplace_back(d, entry.data);
           std::push_heap(best.begin(), best.end(), farther);
@@ -105,23 +114,28 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   }
   // Every element with d ≤ radius.
   void nearestR(const T& data, double radius, std::vector<T>& found) const override {
+    Within(data, radius, &within_);
+    std::stable_sort(within_.begin(), within_.end(),
+                     [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; });
     found.clear();
-    const Point q = plane_(data);
-    within_.clear();
+    for (const auto& [d, element] : within_) found.push_back(element);
+  }
+  // The same with each element's d, unsorted (in the cells' order).
+  void Within(const T& data, double radius, std::vector<std::pair<double, T>>* within) const {
+    const Place place = locate_(data);
+    const Point& q = place.point;
+    within->clear();
     const int i_low = Index(q[0] - radius), i_high = Index(q[0] + radius);
     const int j_low = Index(q[1] - radius), j_high = Index(q[1] + radius);
     for (int i = i_low; i <= i_high; ++i) {
       for (int j = j_low; j <= j_high; ++j) {
         for (const Entry& entry : cells_[Cell(i, j)]) {
-          if (SquaredChord(q, entry.point) > Squared(radius + kSlack)) continue;
-          const double d = this->distFun_(data, entry.data);
-          if (d <= radius) within_.emplace_back(d, entry.data);
+          if (SquaredChord(q, entry.place.point) > Squared(radius + kSlack)) continue;
+          const double d = distance_(place.coordinates, entry.place.coordinates);
+          if (d <= radius) within->emplace_back(d, entry.data);
         }
       }
     }
-    std::stable_sort(within_.begin(), within_.end(),
-                     [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; });
-    for (const auto& [d, element] : within_) found.push_back(element);
   }
   std::size_t size() const override { return size_; }
   void list(std::vector<T>& data) const override {
@@ -134,7 +148,7 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   // Rounding of d and of the chord computed from P: far below any distance the planners use.
   static constexpr double kSlack = 1e-9;
   struct Entry {
-    Point point;
+    Place place;
     T data;
   };
   static double Squared(double x) { return x * x; }
@@ -146,7 +160,8 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   }
   size_t Cell(int i, int j) const { return static_cast<size_t>(i) * side_ + j; }
 
-  PlaneMap plane_;
+  Locate locate_;
+  Measure distance_;
   double radius_, cell_;
   int side_;
   std::vector<std::vector<Entry>> cells_;

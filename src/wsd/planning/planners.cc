@@ -86,9 +86,19 @@ class BoundedRrtStar : public Seeded<Base> {
     // Before the first motion is added.
     void UsePlaneGrid(const PlaneBoundedSpace* plane, double cell) {
       if (all_->size() != 0) return;
-      all_ = std::make_unique<PlaneGridNeighbors<Motion*>>(
-          [plane](Motion* const& motion) { return plane->PlanePoint(motion->state); }, plane->PlaneRadius(), cell);
-      all_->setDistanceFunction(this->distFun_);
+      using Grid = PlaneGridNeighbors<Motion*>;
+      auto grid = std::make_unique<Grid>(
+          [plane](Motion* const& motion) {
+            const double* values = motion->state->template as<ob::RealVectorStateSpace::StateType>()->values;
+            return typename Grid::Place{plane->PlanePoint(motion->state), {values[0], values[1]}};
+          },
+          [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+            return plane->CoordinateDistance(a, b);
+          },
+          plane->PlaneRadius(), cell);
+      grid->setDistanceFunction(this->distFun_);
+      grid_ = grid.get();
+      all_ = std::move(grid);
     }
     void SetObjective(const ob::OptimizationObjective* objective) {
       objective_ = objective;
@@ -108,9 +118,24 @@ class BoundedRrtStar : public Seeded<Base> {
       all_->nearestK(motion, k, found);
       LeaveOut(motion, false, &found);
     }
+    // On the grid the neighbours are sorted by distance (as GNAT sorts them) once the few that are
+    // kept are known.
     void nearestR(Motion* const& motion, double radius, std::vector<Motion*>& found) const override {
-      all_->nearestR(motion, radius, found);
+      if (grid_ == nullptr) {
+        all_->nearestR(motion, radius, found);
+        LeaveOut(motion, true, &found);
+        return;
+      }
+      grid_->Within(motion, radius, &within_);
+      found.clear();
+      for (const auto& [d, v] : within_) found.push_back(v);
       LeaveOut(motion, true, &found);
+      within_.clear();
+      for (Motion* v : found) within_.emplace_back(this->distFun_(motion, v), v);
+      std::stable_sort(
+          within_.begin(), within_.end(),
+          [](const std::pair<double, Motion*>& a, const std::pair<double, Motion*>& b) { return a.first < b.first; });
+      for (std::size_t i = 0; i < found.size(); ++i) found[i] = within_[i].second;
     }
     std::size_t size() const override { return all_->size(); }
     void list(std::vector<Motion*>& motions) const override { all_->list(motions); }
@@ -166,7 +191,9 @@ class BoundedRrtStar : public Seeded<Base> {
     }
 
     const ob::SpaceInformation* si_;
-    std::unique_ptr<ompl::NearestNeighbors<Motion*>> all_;  // GNAT, or the plane's grid
+    std::unique_ptr<ompl::NearestNeighbors<Motion*>> all_;  // GNAT, or the plane's grid …
+    PlaneGridNeighbors<Motion*>* grid_ = nullptr;           // … then also here
+    mutable std::vector<std::pair<double, Motion*>> within_;
     const ob::OptimizationObjective* objective_ = nullptr;
     const MotionCostBound* bound_ = nullptr;
     mutable std::vector<double> to_x_;  // b(v, x) per neighbour

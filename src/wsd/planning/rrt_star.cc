@@ -350,6 +350,9 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace, public PlaneBoundedSpac
     return {at.rho * std::cos(at.psi), at.rho * std::sin(at.psi)};
   }
   double PlaneRadius() const override { return model_->rho_max(); }
+  double CoordinateDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const override {
+    return model_->Distance({a[0], a[1]}, {b[0], b[1]});
+  }
   // In the units of the metric (m²), as RRT*'s rewiring radius needs; the box ψ × ρ would be rad·m.
   double getMeasure() const override { return model_->Area(); }
 
