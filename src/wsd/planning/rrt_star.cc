@@ -557,9 +557,10 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
           result.anytime.push_back({elapsed(), cost.value()});
         });
   }
-  auto note_solution = [&](double cost) {
+  // At the planning time when the solve() call ended (elapsed() would count the recording so far).
+  auto note_solution = [&](double seconds, double cost) {
     if (result.anytime.empty() || std::abs(cost - result.anytime.back().cost) > 1e-9 * std::max(1.0, std::abs(cost)))
-      result.anytime.push_back({elapsed(), cost});
+      result.anytime.push_back({seconds, cost});
   };
 
   const ObjectiveSpec j1_spec;
@@ -602,7 +603,7 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
       if (best_path.getStateCount() == 0 || cost < best_cost) {
         best_path = path;
         best_cost = cost;
-        note_solution(cost);
+        note_solution(record.seconds, cost);
       }
     }
     if (best_path.getStateCount() > 0) {
