@@ -166,6 +166,11 @@ TEST_F(HardeningTest, EndlessFilesAndFoldersAreRefusedBeforeParsing) {
   ExpectBadInput("moments --robot /dev/zero --order 2", {"/dev/zero", "256 KiB"});
   std::filesystem::create_directories(dir_ / "folder.yaml");
   ExpectBadInput("moments --robot " + (dir_ / "folder.yaml").string() + " --order 2", {"folder.yaml", "is a folder"});
+  // A URDF is read up to its own bound (urdf_test: the bound itself).
+  const std::string urdf = Write("huge.urdf", "<robot name=\"arm\"><!--" + std::string(2 << 20, 'x') + "--></robot>");
+  ExpectBadInput("moments --robot " + urdf + " --order 2", {urdf, "at most 1 MiB"});
+  std::filesystem::create_directories(dir_ / "folder.urdf");
+  ExpectBadInput("moments --robot " + (dir_ / "folder.urdf").string() + " --order 2", {"folder.urdf", "is a folder"});
 }
 
 TEST_F(HardeningTest, NegativeDensitySeedsAreNotWrapped) {

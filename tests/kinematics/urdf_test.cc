@@ -157,6 +157,17 @@ void ExpectBadUrdf(const std::string& name, const std::string& text, const std::
 
 const char* kTwoLinks = R"(<link name="a"/><link name="b"/>)";
 
+// A URDF of exactly 1 MiB is read; one byte more is refused before urdfdom parses it.
+TEST(UrdfTest, FilesAreBoundedAtOneMebibyte) {
+  const std::string joint = R"(<link name="a"/><link name="b"/>
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)";
+  const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"arm\">" + joint + "<!--", tail = "--></robot>\n";
+  const size_t limit = 1024 * 1024;
+  EXPECT_EQ(LoadUrdfFile(WriteTemp("limit.urdf", head + std::string(limit - head.size() - tail.size(), 'x') + tail)).dof(), 1);
+  ExpectBadUrdf("over_limit.urdf", head + std::string(limit + 1 - head.size() - tail.size(), 'x') + tail,
+                {"at most 1 MiB"});
+}
+
 TEST(UrdfTest, BadFilesAreOneLineErrors) {
   ExpectBadUrdf("mimic.urdf", Urdf(std::string(kTwoLinks) + R"(<link name="c"/>
   <joint name="j1" type="revolute"><parent link="a"/><child link="b"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
-#include <sstream>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -15,6 +14,11 @@
 
 namespace wsd {
 namespace {
+
+// The largest URDF file LoadUrdfFile reads (docs/limits.md): the URDFs of the repository are
+// about 3 KiB, a humanoid's with every visual, collision and inertial element a few hundred KiB;
+// urdfdom takes about 0.7 s and 33 MB for 1 MiB, 6 s and 230 MB for 11 MB.
+constexpr size_t kMaxUrdfBytes = 1024 * 1024;
 
 // Keeps urdfdom's console_bridge messages off stderr and remembers the first error, so a parse
 // failure becomes one line of ours.
@@ -176,11 +180,20 @@ std::string OnlyLeaf(const std::string& path, const urdf::ModelInterface& model)
 }  // namespace
 
 Chain LoadUrdfFile(const std::string& path, const UrdfOptions& options) {
-  std::ifstream in(path);
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw InputError(path, "", "", "is a folder, not a URDF file");
+  std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, "", "", "cannot read the URDF file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return UrdfFromText(text.str(), path, options);
+  // At most one byte past the limit is read, so /dev/zero or a huge file cannot fill the memory.
+  std::string text(kMaxUrdfBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxUrdfBytes) {
+    throw InputError(path, "", "",
+                     "a URDF file may hold at most " + std::to_string(kMaxUrdfBytes / (1024 * 1024)) +
+                         " MiB (urdfdom would take seconds and hundreds of MB to parse more)");
+  }
+  return UrdfFromText(text, path, options);
 }
 
 Chain UrdfFromText(const std::string& text, const std::string& path, const UrdfOptions& options) {
