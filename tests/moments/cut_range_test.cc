@@ -9,9 +9,7 @@
 #include <limits>
 
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/moments/cut_rules.h"
 #include "wsd/moments/moment_backend.h"
-#include "wsd/moments/quadrature_rules.h"
 
 namespace wsd {
 namespace {
@@ -28,48 +26,51 @@ Chain Ur10eWithLimits(double half_width) {
   return chain.WithLimits(std::vector<std::pair<double, double>>(chain.dof(), {-half_width, half_width}));
 }
 
-// The bound on the order-4 error of a 1-D rule exact to degree p (in ξ) on every joint, from the
-// rule and the chain alone. Each characteristic φ_i(k) = E[e^{ik(c + hξ)}], k <= 4, is off by at
-// most Δ = δ + 2 (kh)^{p+1} / (p+1)! + 8ε: δ the rule's largest residual on its own moment
-// equations Σ w ξ^e = 1/(e+1), e <= p (measured here), the Taylor remainder of e^{ikhξ} beyond
-// degree p for the rule and for the integral, and the rounding of the entries. A moment of order
-// d is a combination of products of characteristics whose absolute coefficients sum to at most
-// R^d (R = Σ |a_i| + |d_i| + ℓ_i, the reach), so to first order |Δm_k| <= n Δ R^d; the relative-error
-// measure (MaxRelativeErrorPerOrder) divides by max(|m_k|, Π σ_j^{k_j}), σ_j² = E[x_j²]. The bound
-// depends on the rule's achieved accuracy and on ε, not on how the build rounds.
-double OrderFourBound(const QuadratureRule& rule, int exact_degree, const Chain& chain) {
-  double residual = 0.0;
-  for (int e = 0; e <= exact_degree; ++e) {
-    double sum = 0.0;
-    for (int j = 0; j < rule.size(); ++j) sum += rule.weights[j] * std::pow(rule.points(0, j), e);
-    residual = std::max(residual, std::fabs(sum - UniformBoxMoment({e})));
+// The bound on |m̂_k − m_k| between the recursion with a 1-D rule exact to degree p on every
+// revolute joint (m̂) and the exact recursion (m), at order d = |k|:
+//  - Quadrature. For joint i, m_k = Σ_{|a| <= d} C_a φ_i(a), C_a the Fourier coefficients of
+//    g(θ) = E[x^k | θ_i = θ] with the other joints under their exact law or under the rule (both
+//    probability measures: the CUT weights are positive and sum to 1). |x| <= R for all joint
+//    values (R: the lengths of the link, tool and base translations added up), so |g| <= R^d and,
+//    by Cauchy–Schwarz and Parseval, Σ |C_a| <= √(2d + 1) R^d. Replacing the joints' laws one at a
+//    time, |Δm_k| <= √(2d + 1) R^d Σ_i Δ_i exactly, where Δ_i = |φ̂_i(a) − φ_i(a)| <=
+//    2 (d h_i)^{p+1} / (p+1)!: the Taylor remainder of e^{i a h ξ} beyond degree p, for the rule
+//    and for the integral (the rule's exactness to degree p is cut_rules_test's).
+//  - Rounding. Each joint's stage (three plane rotations, three translations, the joint's rotation)
+//    rounds moments that are at most R^d by a few ulps of R^d; counted as 8ε per stage and per
+//    computation (the rule's and the exact one) and carried to the base like a perturbation of
+//    φ_i: 16 n ε √(2d + 1) R^d. Measured on UR10e at ±2°, every moment's error stays under
+//    0.5 ε R^d, below 1/600 of this bound, in both builds (GCC -O2: at most 3e-14 relative to the
+//    moment's scale; clang -O1 with the sanitizers, another rounding order: 5e-12 at k = (0, 0, 4),
+//    whose scale σ_z⁴ = 2e-5 is 5e5 times below R⁴ — where a fixed 1e-12 failed).
+// Either term grows with n, R^d and the rule's distance from exactness, not with how a build rounds.
+double MomentErrorBound(const Chain& chain, int exact_degree, int d) {
+  double reach = chain.tool().norm() + chain.base().translation.norm();
+  double quadrature = 0.0;
+  for (int i = 0; i < chain.dof(); ++i) {
+    const Joint& joint = chain.joint(i);
+    reach += joint.link.translation.norm();
+    const double h = 0.5 * (joint.upper - joint.lower);
+    quadrature += 2.0 * std::pow(d * h, exact_degree + 1) / std::tgamma(exact_degree + 2.0);
   }
-  const double h = 0.5 * (chain.joint(0).upper - chain.joint(0).lower);
-  const double remainder = 2.0 * std::pow(4.0 * h, exact_degree + 1) / std::tgamma(exact_degree + 2.0);
-  const double delta = residual + remainder + 8.0 * std::numeric_limits<double>::epsilon();
-  double reach = 0.0;
-  for (int i = 0; i < chain.dof(); ++i) reach += chain.joint(i).link.translation.cwiseAbs().sum();
-  const MomentSet reference = MomentBackend::Create("exact")->Compute(chain, 4).moments;
-  const double sigma[3] = {std::sqrt(reference.Value({2, 0, 0})), std::sqrt(reference.Value({0, 2, 0})),
-                           std::sqrt(reference.Value({0, 0, 2}))};
-  double bound = 0.0;
-  for (int index = 1; index < reference.size(); ++index) {
-    const Exponent& k = reference.basis().exponent(index);
-    const double natural = std::pow(sigma[0], k[0]) * std::pow(sigma[1], k[1]) * std::pow(sigma[2], k[2]);
-    const double degree = k[0] + k[1] + k[2];
-    bound = std::max(
-        bound, chain.dof() * delta * std::pow(reach, degree) / std::max(std::fabs(reference.values()[index]), natural));
-  }
-  return bound;
+  const double rounding = 16.0 * chain.dof() * std::numeric_limits<double>::epsilon();
+  return std::sqrt(2.0 * d + 1.0) * std::pow(reach, d) * (quadrature + rounding);
 }
 
 // ±2° (h = 0.035 rad): the degree-5 rules leave relative errors ~ h⁶-scaled, below 1e-5; the
-// degree-9 rule (cut:8) is exact up to its own accuracy and rounding (OrderFourBound).
+// degree-9 rule (cut:8) is exact up to rounding: every moment within MomentErrorBound.
 TEST(CutRange, NarrowJointsMakeLowOrderCutNearExact) {
   const Chain narrow = Ur10eWithLimits(2.0 * M_PI / 180.0);
   EXPECT_LT(OrderFourError("cut:4", narrow), 1e-5);
   EXPECT_LT(OrderFourError("cut-joint:4", narrow), 1e-5);
-  EXPECT_LT(OrderFourError("cut:8", narrow), OrderFourBound(FindCutRule(8, 1)->rule, 9, narrow));  // ~7e-9
+  const MomentSet exact = MomentBackend::Create("exact")->Compute(narrow, 4).moments;
+  const MomentSet cut = MomentBackend::Create("cut:8")->Compute(narrow, 4).moments;
+  for (int index = 0; index < exact.size(); ++index) {
+    const Exponent& k = exact.basis().exponent(index);
+    const int d = k[0] + k[1] + k[2];
+    EXPECT_LE(std::fabs(cut.values()[index] - exact.values()[index]), MomentErrorBound(narrow, 9, d))
+        << "k = " << k[0] << " " << k[1] << " " << k[2];
+  }
 }
 
 // Full ±180°: order-4 moments are off by tens of percent or more.
