@@ -163,7 +163,9 @@ TEST(UrdfTest, FilesAreBoundedAtOneMebibyte) {
   <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)";
   const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"arm\">" + joint + "<!--", tail = "--></robot>\n";
   const size_t limit = 1024 * 1024;
-  EXPECT_EQ(LoadUrdfFile(WriteTemp("limit.urdf", head + std::string(limit - head.size() - tail.size(), 'x') + tail)).dof(), 1);
+  EXPECT_EQ(
+      LoadUrdfFile(WriteTemp("limit.urdf", head + std::string(limit - head.size() - tail.size(), 'x') + tail)).dof(),
+      1);
   ExpectBadUrdf("over_limit.urdf", head + std::string(limit + 1 - head.size() - tail.size(), 'x') + tail,
                 {"at most 1 MiB"});
 }
