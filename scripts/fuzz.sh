@@ -28,9 +28,10 @@ status=0
 for target in "${targets[@]}"; do
   mkdir -p "$build_dir/corpus/$target" "$build_dir/findings/$target"
   log="$build_dir/findings/$target.log"
-  # -timeout: one input may take 10 s (a plan config fits its density); -rss_limit_mb: the
-  # resource guards keep every accepted input far below it.
-  if "$build_dir/fuzz/wsd_fuzz_$target" "${budget[@]}" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+  # -timeout: one input may take 30 s of wall-clock time (the slowest seed, dexterity_paths.yaml,
+  # builds a task plane: 3 s of CPU under ASan, 30 s on a machine loaded 5-fold); -rss_limit_mb:
+  # the resource guards keep every accepted input far below it.
+  if "$build_dir/fuzz/wsd_fuzz_$target" "${budget[@]}" -max_len=4096 -timeout=30 -rss_limit_mb=2048 \
       -artifact_prefix="$build_dir/findings/$target/" -print_final_stats=1 \
       "$build_dir/corpus/$target" "fuzz/corpus/$target" >"$log" 2>&1; then
     result=ok

@@ -1,4 +1,7 @@
 include(GoogleTest)
+# The timeout of each test: a net against hangs, not a timing assertion. The sanitizer build
+# (scripts/asan-configure.sh) raises it, as its tests run 10-60 times slower (docs/limits.md).
+set(WSD_TEST_TIMEOUT 300 CACHE STRING "ctest timeout of each test [s]")
 # Every test writes its scratch files under the build tree, so that test runs of several build
 # trees (worktrees, CI beside a developer) never share a folder in /tmp.
 set(WSD_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
@@ -12,7 +15,7 @@ foreach(family core kinematics moments gmm density planning dexterity harness cl
     target_link_libraries(wsd_${family}_tests PRIVATE wsd_${family} GTest::gtest GTest::gtest_main)
     wsd_target_flags(wsd_${family}_tests)
     target_compile_definitions(wsd_${family}_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-    gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
+    gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT} ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
   endif()
 endforeach()
 # The fast kernels' path without FMA (core/fast_math.h, gmm/fast_exp.h) in a native build: their
@@ -39,7 +42,7 @@ if(TARGET wsd_harness)
   wsd_target_flags(wsd_fuzz_regression_tests)
   target_include_directories(wsd_fuzz_regression_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   target_compile_definitions(wsd_fuzz_regression_tests PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(wsd_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300 ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
+  gtest_discover_tests(wsd_fuzz_regression_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT} ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
 endif()
 # The kinematics tests check wsd's FK against orocos-KDL (an independent peer).
 if(TARGET wsd_kinematics_tests)
@@ -54,7 +57,7 @@ endif()
 add_test(NAME planner_arena.ompl_log
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/planner_arena/test_ompl_log.py $<TARGET_FILE:wsd>
                  ${WSD_TEST_TMPDIR}/planner_arena ${PROJECT_SOURCE_DIR})
-set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT 300)
+set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT})
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
 # Every C++ file matches the committed .clang-format (scripts/format.sh rewrites them).
@@ -62,7 +65,7 @@ add_test(NAME structure.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format
 # The Python module's tests (pytest), against the `wsd` command and independent computations.
 if(TARGET wsd_python)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set_tests_properties(python_module PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT} ENVIRONMENT
                        "PYTHONPATH=${CMAKE_BINARY_DIR}/python;WSD_BINARY=$<TARGET_FILE:wsd>;WSD_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
 endif()
 # A project outside the tree builds against the installed wsd (find_package(wsd), wsd::moments).
@@ -72,4 +75,4 @@ if(TARGET wsd_python)
 endif()
 add_test(NAME install_consumer COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
          -DWORK=${CMAKE_BINARY_DIR}/consumer-test ${consumer_python} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
-set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)
+set_tests_properties(install_consumer PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT})

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <string>
 
+#include "../address_sanitizer.h"
 #include "cli_harness.h"
 
 namespace {
@@ -21,7 +22,7 @@ using wsd::cli_test::Outcome;
 // A safety net, not a timing assertion: a regressed guard must fail the test, not hang the suite
 // or exhaust the machine. Address space is capped too, except under AddressSanitizer (whose
 // shadow memory needs terabytes of it).
-#if defined(__SANITIZE_ADDRESS__)
+#if defined(WSD_ADDRESS_SANITIZER)
 constexpr const char* kBound = "timeout -s KILL 60 ";
 #else
 constexpr const char* kBound = "ulimit -v 4000000; timeout -s KILL 60 ";

@@ -6,7 +6,7 @@ function(figure_test name script experiment pngs)
            COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/draw_figure.py ${figures_out}/${name} ${pngs}
                    ${PROJECT_SOURCE_DIR}/plotting/${script}.py ${PROJECT_SOURCE_DIR}/results/${experiment}/reference
                    ${ARGN})
-  set_tests_properties(figures.${name} PROPERTIES LABELS figures TIMEOUT 300)
+  set_tests_properties(figures.${name} PROPERTIES LABELS figures TIMEOUT ${WSD_TEST_TIMEOUT})
 endfunction()
 # Two of its 22 one-robot figures (--robot), to keep the test short.
 figure_test(moment_accuracy moment_accuracy moment_accuracy
@@ -26,4 +26,4 @@ figure_test(planner_benchmark planner_benchmark planner_benchmark planner_cost.p
 add_test(NAME figures.missing_files
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/missing_files.py ${figures_out}/missing_files
                  ${PROJECT_SOURCE_DIR}/plotting)
-set_tests_properties(figures.missing_files PROPERTIES LABELS figures TIMEOUT 300)
+set_tests_properties(figures.missing_files PROPERTIES LABELS figures TIMEOUT ${WSD_TEST_TIMEOUT})

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "../address_sanitizer.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/rrt_star.h"
 
@@ -36,6 +37,14 @@ std::vector<Obstacle> PassObstacles() {
 }
 
 // A budget each planner ends quickly and deterministically where it can.
+// PRM*'s only budget is time: enough for its roadmap to reach the goal, 20 times more for the
+// instrumented code of the sanitizer build (10-50 times slower).
+#if defined(WSD_ADDRESS_SANITIZER)
+constexpr double kPrmStarSeconds = 20.0;
+#else
+constexpr double kPrmStarSeconds = 1.0;
+#endif
+
 RrtStarOptions Budget(const std::string& planner, bool joint_space) {
   RrtStarOptions options;
   options.planner.name = planner;
@@ -48,7 +57,7 @@ RrtStarOptions Budget(const std::string& planner, bool joint_space) {
   } else if (planner == "fmt-star") {
     options.planner.params = {{"num_samples", "50"}};
   } else if (planner == "prm-star") {
-    options.max_time_s = 1.0;  // time is its only budget (the roadmap grows in a second thread)
+    options.max_time_s = kPrmStarSeconds;  // time is its only budget (the roadmap grows in a second thread)
   } else if (planner == "ait-star" || planner == "lazy-prm-star") {
     options.iterations = 300;
   }
