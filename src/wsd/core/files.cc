@@ -114,6 +114,16 @@ bool FolderHasEntries(const std::string& path) {
   return fs::directory_iterator(path, error) != fs::directory_iterator();
 }
 
+bool PathExists(const std::string& path) {
+  std::error_code error;
+  return fs::exists(path, error);
+}
+
+bool IsRegularFile(const std::string& path) {
+  std::error_code error;
+  return fs::is_regular_file(path, error);
+}
+
 std::string ReadFile(const std::string& path, const std::string& key) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, key, "", "cannot read file");

@@ -36,6 +36,11 @@ void MakeDirectories(const std::string& path, const std::string& key = "");
 // Whether `path` names an existing folder (or a symlink to one) that holds anything.
 bool FolderHasEntries(const std::string& path);
 
+// Whether `path` exists, or is a regular file (or a symlink to one). Never throw: a path the system
+// refuses to look up (a name too long, a folder without permission) counts as absent.
+bool PathExists(const std::string& path);
+bool IsRegularFile(const std::string& path);
+
 // The whole content of a file; an InputError naming `path` and `key` if it cannot be read.
 std::string ReadFile(const std::string& path, const std::string& key = "");
 

@@ -94,7 +94,7 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
   const ConfigNode plan_node = config["plan"];
   const std::string plan_path =
       (std::filesystem::path(config.source()).parent_path() / plan_node.AsString()).lexically_normal().string();
-  if (!std::filesystem::is_regular_file(plan_path)) plan_node.Fail("not a readable plan config");
+  if (!IsRegularFile(plan_path)) plan_node.Fail("not a readable plan config");
   const ConfigNode plan_config = ConfigNode::LoadFile(plan_path);
   if (plan_config.Get("kind", "plan") != "plan") plan_config["kind"].Fail("the scored config must be of kind plan");
   const ConfigNode scoring = config["scoring"];

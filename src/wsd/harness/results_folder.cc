@@ -57,7 +57,7 @@ void PrepareResultsFolder(const std::string& dir, const std::string& key, bool f
     throw InputError(dir, key, "",
                      "the folder is not empty; continue it with --resume DIR, replace it with --force, "
                      "or choose a new folder");
-  if (!fs::exists(fs::path(dir) / "meta.json"))
+  if (!PathExists((fs::path(dir) / "meta.json").string()))
     throw InputError(dir, key, "",
                      "the folder is not empty and holds no meta.json (not a wsd results folder); "
                      "refusing to empty it, even with --force");
@@ -70,7 +70,7 @@ void PrepareResultsFolder(const std::string& dir, const std::string& key, bool f
 
 nlohmann::json ReadMetaJson(const std::string& dir, const std::string& key) {
   const std::string path = dir + "/meta.json";
-  if (!fs::exists(path)) throw InputError(dir, key, "", "not a results folder (no meta.json)");
+  if (!PathExists(path)) throw InputError(dir, key, "", "not a results folder (no meta.json)");
   try {
     return nlohmann::json::parse(ReadFile(path, key));
   } catch (const nlohmann::json::exception&) {

@@ -141,7 +141,7 @@ int RunWholeExperiment(const ConfigNode& config, const ExperimentKind& kind, con
   } else {
     const std::string base = "results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp();
     out_dir = base;
-    for (int attempt = 2; fs::exists(out_dir); ++attempt) out_dir = base + "-" + std::to_string(attempt);
+    for (int attempt = 2; PathExists(out_dir); ++attempt) out_dir = base + "-" + std::to_string(attempt);
   }
   return kind.run_whole(config, ExperimentContext{name, options.file, out_dir});
 }

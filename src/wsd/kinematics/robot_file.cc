@@ -6,6 +6,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/kinematics/urdf_robot.h"
 
 namespace wsd {
@@ -156,8 +157,8 @@ Chain ResolveConfigRobot(const ConfigNode& node) {
   Chain chain = Chain::Planar("", {Joint{}});
   if (MakePreset(name, &chain)) return chain;
   const std::filesystem::path relative = std::filesystem::path(node.source()).parent_path() / name;
-  if (std::filesystem::exists(relative)) return LoadRobotFile(relative.string());
-  if (std::filesystem::exists(name)) return LoadRobotFile(name);
+  if (PathExists(relative.string())) return LoadRobotFile(relative.string());
+  if (PathExists(name)) return LoadRobotFile(name);
   node.Fail("neither a preset (ur10e, planar-N for N = 1 ... 64) nor a robot file");
 }
 

@@ -10,6 +10,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/kinematics/robot_file.h"
 
 namespace wsd {
@@ -259,9 +260,8 @@ Chain UrdfRobotFromConfig(const ConfigNode& node) {
   const ConfigNode urdf_node = node["urdf"];
   const std::string file = urdf_node.AsString();
   std::filesystem::path resolved = std::filesystem::path(node.source()).parent_path() / file;
-  if (std::filesystem::path(file).is_absolute() || !std::filesystem::exists(resolved)) resolved = file;
-  if (!std::filesystem::is_regular_file(resolved))
-    urdf_node.Fail("no such URDF file (relative to the robot file's folder)");
+  if (std::filesystem::path(file).is_absolute() || !PathExists(resolved.string())) resolved = file;
+  if (!IsRegularFile(resolved.string())) urdf_node.Fail("no such URDF file (relative to the robot file's folder)");
   UrdfOptions options;
   options.name = node.Get("name", "");
   options.base = node.Get("base", "");
