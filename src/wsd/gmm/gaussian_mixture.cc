@@ -43,6 +43,7 @@ GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, cons
   if (dim_ < 1 || dim_ > 3) {
     throw InputError(source, ComponentKey(0, "mean"), ToText(dim_) + " entries", "the dimension must be 1, 2 or 3");
   }
+  coefficients_.assign((dim_ + dim_ * (dim_ + 1) / 2 + 1) * components_.size(), 0.0);
   double total = 0.0;
   for (size_t i = 0; i < components_.size(); ++i) {
     const GaussianComponent& c = components_[i];
@@ -66,12 +67,6 @@ GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, cons
     if (llt.info() != Eigen::Success || !(llt.matrixL().toDenseMatrix().diagonal().minCoeff() > 0.0)) {
       throw InputError(source, ComponentKey(i, "covariance"), MatrixText(c.covariance), "not positive definite");
     }
-  }
-  const int triangle = dim_ * (dim_ + 1) / 2;
-  coefficients_.assign((dim_ + triangle + 1) * components_.size(), 0.0);
-  for (size_t i = 0; i < components_.size(); ++i) {
-    const GaussianComponent& c = components_[i];
-    Eigen::LLT<Eigen::MatrixXd> llt(c.covariance);
     const Eigen::MatrixXd inverse = llt.matrixL().solve(Eigen::MatrixXd::Identity(dim_, dim_));
     int row_of_coefficients = 0;
     const auto put = [&](double value) { coefficients_[row_of_coefficients++ * components_.size() + i] = value; };
