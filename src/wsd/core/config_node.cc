@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/core/parse.h"
 
 namespace wsd {
@@ -96,19 +97,9 @@ ConfigNode::ConfigNode(std::shared_ptr<const Impl> impl, std::string source, std
     : impl_(std::move(impl)), source_(std::move(source)), path_(std::move(path)) {}
 
 ConfigNode ConfigNode::LoadFile(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(path, "", "", "is a folder, not a file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "", "cannot open file");
-  // Read at most one byte past the limit, so /dev/zero or a huge file cannot fill the memory.
-  std::string text(kMaxConfigBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxConfigBytes) {
-    throw InputError(path, "", "",
-                     "a config file may hold at most " + std::to_string(kMaxConfigBytes / 1024) +
-                         " KiB (yaml-cpp would take seconds to parse more)");
-  }
+  const std::string text = ReadFileAtMost(path, kMaxConfigBytes, "is a folder, not a file", "cannot open file",
+                                          "a config file may hold at most " + std::to_string(kMaxConfigBytes / 1024) +
+                                              " KiB (yaml-cpp would take seconds to parse more)");
   return Parse(text, path);
 }
 

@@ -124,6 +124,19 @@ bool IsRegularFile(const std::string& path) {
   return fs::is_regular_file(path, error);
 }
 
+std::string ReadFileAtMost(const std::string& path, size_t max_bytes, const std::string& folder,
+                           const std::string& unreadable, const std::string& too_large) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) throw InputError(path, "", "", folder);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, "", "", unreadable);
+  std::string text(max_bytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > max_bytes) throw InputError(path, "", "", too_large);
+  return text;
+}
+
 std::string ReadFile(const std::string& path, const std::string& key) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, key, "", "cannot read file");

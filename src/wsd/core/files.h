@@ -41,6 +41,12 @@ bool FolderHasEntries(const std::string& path);
 bool PathExists(const std::string& path);
 bool IsRegularFile(const std::string& path);
 
+// The content of `path`, read up to `max_bytes` (one byte past it at most, so /dev/zero or a huge
+// file cannot fill the memory); an InputError naming `path` with `folder`, `unreadable` or
+// `too_large` as its message when it is a folder, cannot be opened or holds more.
+std::string ReadFileAtMost(const std::string& path, size_t max_bytes, const std::string& folder,
+                           const std::string& unreadable, const std::string& too_large);
+
 // The whole content of a file; an InputError naming `path` and `key` if it cannot be read.
 std::string ReadFile(const std::string& path, const std::string& key = "");
 

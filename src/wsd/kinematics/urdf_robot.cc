@@ -181,19 +181,10 @@ std::string OnlyLeaf(const std::string& path, const urdf::ModelInterface& model)
 }  // namespace
 
 Chain LoadUrdfFile(const std::string& path, const UrdfOptions& options) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) throw InputError(path, "", "", "is a folder, not a URDF file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "", "cannot read the URDF file");
-  // At most one byte past the limit is read, so /dev/zero or a huge file cannot fill the memory.
-  std::string text(kMaxUrdfBytes + 1, '\0');
-  in.read(text.data(), static_cast<std::streamsize>(text.size()));
-  text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxUrdfBytes) {
-    throw InputError(path, "", "",
+  const std::string text =
+      ReadFileAtMost(path, kMaxUrdfBytes, "is a folder, not a URDF file", "cannot read the URDF file",
                      "a URDF file may hold at most " + std::to_string(kMaxUrdfBytes / (1024 * 1024)) +
                          " MiB (urdfdom would take seconds and hundreds of MB to parse more)");
-  }
   return UrdfFromText(text, path, options);
 }
 
