@@ -2,6 +2,7 @@
 # Records one benchmark run for the regression gate (README, "Regression gate").
 #
 #   scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S] [--mode time|instructions]
+#   scripts/bench.sh --out DIR --baseline-build BUILD [--filter REGEX] [--repetitions N] [--pairs P]
 #
 # time          every build/bench/wsd_*_bench (the Release build of scripts/setup.sh) in S
 #               independent sessions (default 5): a session runs every suite once, in its own
@@ -10,13 +11,22 @@
 #               calibration kernels (bench/calibration.cc, never filtered out), interleaved with its
 #               cases. DIR gets one Google Benchmark JSON per suite and session,
 #               SUITE.session-K.json. The gate's noise model needs the sessions.
+# paired time   with --baseline-build BUILD (the Release build folder of the baseline's tree): the
+#               baseline's and this tree's suite processes alternate, one case at a time. In each of
+#               P rounds (default 8) every case of both builds runs in a baseline process and in a
+#               current process back to back (which goes first alternates from round to round; the
+#               cases are shuffled), N repetitions (default 2) each, beside the compute-bound
+#               calibration kernel. DIR gets baseline/ and current/, two time-mode runs marked as
+#               one paired run (meta.json "pairing"), SUITE.session-K.case-J.json for round K and
+#               case J; scripts/gate.sh DIR/baseline DIR/current tests the pairs.
 # instructions  every case of wsd_workloads under valgrind --tool=callgrind (single-threaded,
 #               deterministic), from a portable build (WSD_NATIVE=OFF: valgrind cannot decode
 #               AVX-512) in ${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; N defaults to 1.
 #               DIR gets workloads.json (instruction counts in Google Benchmark JSON form).
-# Both write DIR/meta.json: mode, commit and dirty flag, compiler, flags, toolchain id, CPU model,
-# cores, date, load average. DIR is written whole or not at all; an existing DIR must be an
-# earlier bench run (it is replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
+# All write DIR/meta.json (in paired mode one per run): mode, commit and dirty flag, compiler,
+# flags, toolchain id, CPU model, cores, date, load average (at the end and sampled during the
+# run). DIR is written whole or not at all; an existing DIR must be an earlier bench run (it is
+# replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -25,10 +35,11 @@ fail() {
   exit 2
 }
 
-out="" filter="" repetitions="" sessions=5 mode=time
+usage="scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S | --baseline-build BUILD [--pairs P]] [--mode time|instructions]"
+out="" filter="" repetitions="" sessions="" mode=time baseline_build="" pairs=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    --out | --filter | --repetitions | --sessions | --mode)
+    --out | --filter | --repetitions | --sessions | --mode | --baseline-build | --pairs)
       [ $# -ge 2 ] || fail "$1: missing value"
       case "$1" in
         --out) out=$2 ;;
@@ -36,42 +47,62 @@ while [ $# -gt 0 ]; do
         --repetitions) repetitions=$2 ;;
         --sessions) sessions=$2 ;;
         --mode) mode=$2 ;;
+        --baseline-build) baseline_build=$2 ;;
+        --pairs) pairs=$2 ;;
       esac
       shift 2
       ;;
     -h | --help)
-      sed -n '2,20p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
-    *) fail "unknown argument '$1' (usage: scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S] [--mode time|instructions])" ;;
+    *) fail "unknown argument '$1' (usage: $usage)" ;;
   esac
 done
 [ -n "$out" ] || fail "--out DIR is required"
 case "$mode" in time | instructions) ;; *) fail "--mode: '$mode' is not time or instructions" ;; esac
-if [ -z "$repetitions" ]; then
-  if [ "$mode" = time ]; then repetitions=4; else repetitions=1; fi
+if [ -n "$baseline_build" ]; then
+  [ "$mode" = time ] || fail "--baseline-build: a paired run is a time-mode run (not --mode $mode)"
+  [ -z "$sessions" ] || fail "--sessions: a paired run has rounds of pairs (--pairs), not sessions"
+  [ -f "$baseline_build/CMakeCache.txt" ] && [ -d "$baseline_build/bench" ] ||
+    fail "--baseline-build: '$baseline_build' is not a build folder (no CMakeCache.txt and bench/)"
+  baseline_build=$(cd "$baseline_build" && pwd)
+  pairs=${pairs:-8}
+  [[ "$pairs" =~ ^[1-9][0-9]?$ ]] || fail "--pairs: '$pairs' is not an integer in 1 … 99"
+else
+  [ -z "$pairs" ] || fail "--pairs: only a paired run (--baseline-build BUILD) has pairs"
 fi
+if [ -z "$repetitions" ]; then
+  if [ "$mode" = instructions ]; then repetitions=1; elif [ -n "$baseline_build" ]; then repetitions=2; else repetitions=4; fi
+fi
+sessions=${sessions:-5}
 [[ "$repetitions" =~ ^[1-9][0-9]{0,3}$ ]] || fail "--repetitions: '$repetitions' is not an integer in 1 … 9999"
 [[ "$sessions" =~ ^[1-9][0-9]?$ ]] || fail "--sessions: '$sessions' is not an integer in 1 … 99"
 if [ -n "$filter" ]; then
   { echo | grep -E -- "$filter" >/dev/null; [ $? -le 1 ]; } 2>/dev/null || fail "--filter: '$filter' is not a valid regular expression"
 fi
-if [ -e "$out" ] && [ ! -f "$out/meta.json" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
+if [ -e "$out" ] && [ ! -f "$out/meta.json" ] && [ ! -f "$out/current/meta.json" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
   fail "--out: '$out' exists and is not a bench run (no meta.json); refusing to replace it"
 fi
 
-# The tree's state before anything is written (the output folder may lie inside it).
-commit=$(git rev-parse HEAD 2>/dev/null || echo unknown)
-dirty=false
-[ -z "$(git status --porcelain --untracked-files=no 2>/dev/null)" ] || dirty=true
+# "COMMIT DIRTY" of the source tree of build folder $1 (this tree while it is not configured), taken
+# before anything is written (the output folder may lie inside the tree).
+tree_state() {
+  local source=. dirty=false commit
+  [ ! -f "$1/CMakeCache.txt" ] || source=$(sed -n 's/^CMAKE_HOME_DIRECTORY:INTERNAL=//p' "$1/CMakeCache.txt")
+  commit=$(git -C "$source" rev-parse HEAD 2>/dev/null) || { echo "unknown false"; return; }
+  [ -z "$(git -C "$source" status --porcelain --untracked-files=no 2>/dev/null)" ] || dirty=true
+  echo "$commit $dirty"
+}
+if [ "$mode" = time ]; then build=${WSD_BUILD_DIR:-build}; else build=${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; fi
+read -r commit dirty < <(tree_state "$build")
+[ -z "$baseline_build" ] || read -r baseline_commit baseline_dirty < <(tree_state "$baseline_build")
 export WSD_THREADS=${WSD_THREADS:-1}
 
 if [ "$mode" = time ]; then
-  build=${WSD_BUILD_DIR:-build}
   bash scripts/setup.sh
 else
   command -v valgrind >/dev/null || fail "valgrind not found: install the Debian package valgrind (scripts/setup.sh does)"
-  build=${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}
   export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
   if [ ! -f "$build/build.ninja" ]; then
     cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSD_NATIVE=OFF -DWSD_BUILD_TESTS=OFF >/dev/null
@@ -85,18 +116,76 @@ mkdir -p "$(dirname "$out")"
 staging=$(mktemp -d "${out%/}.tmp.XXXXXX")
 trap 'rm -rf "$staging"' EXIT
 
-if [ "$mode" = time ]; then
-  suites=()
+# Suite SUITE's cases (not the calibration kernels) matching the filter, one per line; nothing for a
+# binary that is not a suite of a tree with calibration kernels (a stale binary).
+list_cases() {
+  local listed
+  listed=$("$1" --benchmark_list_tests ${filter:+--benchmark_filter="($filter)|^BM_Calibration"} 2>/dev/null) || return 0
+  grep -q '^BM_CalibrationThroughput$' <<<"$listed" || return 0
+  grep -v '^BM_Calibration' <<<"$listed" || true
+}
+
+# One suite process of a paired run: case $3 of binary $1 and the compute-bound calibration kernel,
+# interleaved, written to $2.
+run_case() {
+  local pattern
+  pattern=$(sed 's/[][\.*^$+?(){}|]/\\&/g' <<<"$3")
+  "$1" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
+    --benchmark_min_time=0.02 --benchmark_filter="^$pattern\$|^BM_CalibrationThroughput\$" \
+    --benchmark_out="$2" --benchmark_out_format=json >/dev/null 2>"$staging/run.log" ||
+    { cat "$staging/run.log" >&2; fail "$(basename "$1") failed on case '$3' ($1)"; }
+}
+
+if [ -n "$baseline_build" ]; then
+  case_suites=() case_names=()
   for binary in "$build"/bench/wsd_*_bench; do
     [ -x "$binary" ] || continue
-    listed=$("$binary" --benchmark_list_tests ${filter:+--benchmark_filter="($filter)|^BM_Calibration"} 2>/dev/null) || continue
-    grep -q '^BM_CalibrationThroughput$' <<<"$listed" || continue  # not a suite of this tree (a stale binary)
-    [ -z "$filter" ] || grep -qv '^BM_Calibration' <<<"$listed" || continue
-    suites+=("$binary")
+    suite=$(basename "$binary")
+    mapfile -t current_cases < <(list_cases "$binary")
+    baseline_cases=()
+    [ ! -x "$baseline_build/bench/$suite" ] || mapfile -t baseline_cases < <(list_cases "$baseline_build/bench/$suite")
+    for name in "${current_cases[@]}"; do
+      if printf '%s\n' "${baseline_cases[@]}" | grep -qxF -- "$name"; then
+        case_suites+=("$suite") case_names+=("$name")
+      else
+        echo "bench.sh: $suite/$name is not a case of the baseline build: not measured" >&2
+      fi
+    done
+    for name in "${baseline_cases[@]}"; do
+      printf '%s\n' "${current_cases[@]}" | grep -qxF -- "$name" ||
+        echo "bench.sh: $suite/$name is not a case of this build: not measured" >&2
+    done
+  done
+  [ ${#case_names[@]} -gt 0 ] ||
+    fail "no case common to $build/bench and $baseline_build/bench${filter:+ matching '$filter'} (build both with WSD_BUILD_BENCH=ON)"
+  mkdir "$staging/baseline" "$staging/current"
+  for ((round = 1; round <= pairs; ++round)); do
+    cut -d' ' -f1 /proc/loadavg >>"$staging/load.txt"
+    mapfile -t order < <(seq 0 $((${#case_names[@]} - 1)) | shuf)
+    for j in "${order[@]}"; do
+      suite=${case_suites[$j]} name=${case_names[$j]}
+      file="$suite.session-$round.case-$j.json"
+      echo "bench.sh: round $round/$pairs: $suite/$name" >&2
+      if (((round + j) % 2)); then
+        run_case "$build/bench/$suite" "$staging/current/$file" "$name"
+        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name"
+      else
+        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name"
+        run_case "$build/bench/$suite" "$staging/current/$file" "$name"
+      fi
+    done
+  done
+  cut -d' ' -f1 /proc/loadavg >>"$staging/load.txt"
+  rm -f "$staging/run.log"
+elif [ "$mode" = time ]; then
+  suites=()
+  for binary in "$build"/bench/wsd_*_bench; do
+    if [ -x "$binary" ] && [ -n "$(list_cases "$binary")" ]; then suites+=("$binary"); fi
   done
   [ ${#suites[@]} -gt 0 ] || fail "no benchmark suites in $build/bench${filter:+ with cases matching '$filter'} (build with WSD_BUILD_BENCH=ON)"
   selection=${filter:+--benchmark_filter=($filter)|^BM_Calibration}
   for ((session = 1; session <= sessions; ++session)); do
+    cut -d' ' -f1 /proc/loadavg >>"$staging/load.txt"
     mapfile -t order < <(printf '%s\n' "${suites[@]}" | shuf)
     for binary in "${order[@]}"; do
       suite=$(basename "$binary")
@@ -106,6 +195,7 @@ if [ "$mode" = time ]; then
         --benchmark_out="$staging/$suite.session-$session.json" --benchmark_out_format=json >&2
     done
   done
+  cut -d' ' -f1 /proc/loadavg >>"$staging/load.txt"
 else
   mapfile -t cases < <("$build/bench/wsd_workloads" --list)
   for name in "${cases[@]}"; do
@@ -126,9 +216,25 @@ else
   rm -f "$staging/valgrind.log"
 fi
 
-/usr/bin/python3 tools/gate/record_meta.py --mode "$mode" --build "$build" --commit "$commit" --dirty "$dirty" \
-  --repetitions "$repetitions" --sessions "$sessions" --filter "$filter" --staging "$staging"
+if [ -n "$baseline_build" ]; then
+  pairing=$(cat /proc/sys/kernel/random/uuid)
+  for role in baseline current; do
+    if [ $role = baseline ]; then set -- "$baseline_build" "$baseline_commit" "$baseline_dirty"; else set -- "$build" "$commit" "$dirty"; fi
+    cp "$staging/load.txt" "$staging/$role/load.txt"
+    /usr/bin/python3 tools/gate/record_meta.py --mode time --build "$1" --commit "$2" --dirty "$3" \
+      --repetitions "$repetitions" --sessions "$pairs" --filter "$filter" --staging "$staging/$role" \
+      --pairing "$pairing" --role $role
+  done
+  rm "$staging/load.txt"
+else
+  /usr/bin/python3 tools/gate/record_meta.py --mode "$mode" --build "$build" --commit "$commit" --dirty "$dirty" \
+    --repetitions "$repetitions" --sessions "$sessions" --filter "$filter" --staging "$staging"
+fi
 rm -rf "$out"
 mv "$staging" "$out"
 trap - EXIT
-echo "bench.sh: wrote $out ($mode mode)" >&2
+if [ -n "$baseline_build" ]; then
+  echo "bench.sh: wrote $out/baseline and $out/current (one paired run; gate: scripts/gate.sh $out/baseline $out/current)" >&2
+else
+  echo "bench.sh: wrote $out ($mode mode)" >&2
+fi

@@ -7,7 +7,10 @@ p < 0.05, since its smallest two-sided p is 2 / C(6, 3) = 0.1). Runs of several 
 the between-session noise model: per-session machine states (calibrated away), per-session drift
 of the cases alone (its noise floor recomputed here from the drift's sample variance), bursts in
 single repetitions. The U test itself is checked against its exact distribution computed by
-enumeration here.
+enumeration here. Paired runs (scripts/bench.sh --baseline-build) share each round's machine
+state and case drift between the baseline's and the current process, as back-to-back processes
+do; their expected change, noise floor and signed-rank p are recomputed here from the known
+per-round ratios (Walsh averages, the median absolute deviation, the 2^n sign flips).
 """
 
 import contextlib
@@ -73,6 +76,37 @@ def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0
     return folder
 
 
+def paired_run(folder, seed, pairs=8, repetitions=2, noise=0.005, machine=None, drift=None, slowdown=None,
+               speed=1.0, ratios=None, pairing="pair-1"):
+    """folder/baseline and folder/current as a paired bench run writes them: one file per case and
+    round (the case and the compute-bound kernel). In round k both processes run at machine[k]
+    (cases and calibration) and their cases at drift[k] (calibration cannot see it, pairing can);
+    the current process alone runs at `speed` (cases and calibration), its cases in `slowdown` at
+    their factor and every case at ratios[k] (the noise within a pair, known exactly)."""
+    rng = random.Random(seed)
+    folders = {}
+    for role in ("baseline", "current"):
+        folders[role] = os.path.join(folder, role)
+        os.makedirs(folders[role])
+        write_json(os.path.join(folders[role], "meta.json"),
+                   {"mode": "time", "commit": role, "pairing": {"id": pairing, "role": role},
+                    "load_samples": [3.0, 5.0]})
+    for k in range(pairs):
+        state = (machine[k] if machine else 1.0) * (drift[k] if drift else 1.0)
+        for j, (suite, name, seconds) in enumerate((s, n, t) for s, cases in CASES.items() for n, t in cases.items()):
+            for role in ("baseline", "current"):
+                current = role == "current"
+                factor = state * (speed * (slowdown or {}).get(name, 1.0) * (ratios[k] if ratios else 1.0)
+                                  if current else 1.0)
+                calibration = (machine[k] if machine else 1.0) * (speed if current else 1.0)
+                rows = rows_of(name, seconds * factor, rng, repetitions, noise)
+                rows += rows_of("BM_CalibrationThroughput", CALIBRATION["BM_CalibrationThroughput"] * calibration,
+                                rng, repetitions, noise)
+                path = os.path.join(folders[role], "%s.session-%d.case-%d.json" % (suite, k + 1, j))
+                write_json(path, {"context": {}, "benchmarks": rows})
+    return folders["baseline"], folders["current"]
+
+
 def instruction_run(folder, counts, toolchain_flags=("-O3",)):
     os.makedirs(folder)
     rows = [{"name": n, "run_name": n, "run_type": "iteration", "instructions": c} for n, c in counts.items()]
@@ -127,7 +161,7 @@ class TimeMode(Folders):
         self.assertEqual(code, 1, out)
         self.assertEqual(self.verdicts(report)["BM_MonteCarlo/ur10e/4"], "REGRESSION")
         self.assertEqual(self.verdicts(report)["BM_Exact/ur10e/8"], "ok")
-        self.assertTrue(out.splitlines()[4].startswith("wsd_moments_bench/BM_MonteCarlo"), out)  # regressions first
+        self.assertTrue(out.splitlines()[5].startswith("wsd_moments_bench/BM_MonteCarlo"), out)  # regressions first
         case = [c for c in report["cases"] if c["verdict"] == "REGRESSION"][0]
         self.assertAlmostEqual(case["change"], 0.10, delta=0.02)
         self.assertLess(case["p_value"], 1e-3)
@@ -272,6 +306,142 @@ class Sessions(Folders):
         code, out, err = run_gate(base, cur)
         self.assertEqual(code, 2, out + err)
         self.assertIn("wsd_gmm_bench.session-2.json: no BM_CalibrationThroughput rows", err)
+
+
+class Paired(Folders):
+    """Paired runs: the signed-rank test over rounds of back-to-back processes."""
+
+    MC = "BM_MonteCarlo/ur10e/4"
+    DRIFT = [1.0, 1.35, 0.8, 1.2, 0.9, 1.5, 1.1, 0.85]  # case drift between rounds, shared within a pair
+
+    def case(self, report, name=MC):
+        return [c for c in report["cases"] if c["case"].endswith("/" + name)][0]
+
+    def test_identical_builds_pass_despite_drift_between_rounds(self):
+        base, cur = paired_run(self.path("p"), 1, drift=self.DRIFT, noise=0.01)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(report["pairing"], "pair-1")
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+        self.assertEqual(self.case(report)["test_unit"], "pairs")
+        self.assertIn("paired run pair-1: 8 rounds", out)
+        self.assertIn("load average during the run 3.0-5.0", out)
+
+    def test_ten_percent_slowdown_with_low_noise_fails_where_the_unpaired_test_cannot_decide(self):
+        base, cur = paired_run(self.path("p"), 2, drift=self.DRIFT, slowdown={self.MC: 1.10})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
+        case = self.case(report)
+        self.assertEqual(case["verdict"], "REGRESSION")
+        self.assertAlmostEqual(case["p_value"], 2.0 / 2 ** 8, places=12)  # every round slower: the exact extreme
+        self.assertAlmostEqual(case["change"], 0.10, delta=0.01)
+        self.assertEqual(self.verdicts(report)["BM_Exact/ur10e/8"], "ok")
+        for role in ("baseline", "current"):  # the same rows as two unpaired runs of 8 sessions
+            meta = os.path.join(self.path("p"), role, "meta.json")
+            write_json(meta, {"mode": "time", "commit": role})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertIsNone(report["pairing"])
+        self.assertEqual(self.case(report)["test_unit"], "sessions")
+        self.assertEqual(self.case(report)["verdict"], "inconclusive")  # the drift between sessions hides it
+        self.assertIn("unpaired runs", out)
+
+    def test_slowdown_inside_the_paired_noise_is_inconclusive(self):
+        ratios = [1.30, 0.92, 1.25, 0.95, 1.28, 1.02, 0.90, 1.22]
+        base, cur = paired_run(self.path("p"), 3, drift=self.DRIFT, noise=0.0, ratios=ratios,
+                               slowdown={self.MC: 1.10})
+        code, report, out = self.report(base, cur, "--filter", "MonteCarlo")
+        self.assertEqual(code, 0, out)
+        d = [math.log(1.10 * r) for r in ratios]
+        walsh = [(a + b) / 2 for a, b in itertools.combinations_with_replacement(d, 2)]
+        centre = statistics.median(d)
+        spread = 1.4826 * statistics.median([abs(v - centre) for v in d])
+        floor = math.exp(gate.NOISE_K * math.sqrt(math.pi / 3) * spread / math.sqrt(8)) - 1
+        case = self.case(report)
+        self.assertAlmostEqual(case["change"], math.exp(statistics.median(walsh)) - 1, places=9)
+        self.assertAlmostEqual(case["noise_floor"], floor, places=9)
+        self.assertGreater(case["change"], 0.05)
+        self.assertGreater(floor, case["change"])
+        self.assertEqual(case["verdict"], "inconclusive")
+
+    def test_uniformly_slower_current_process_passes(self):
+        base, cur = paired_run(self.path("p"), 4, drift=self.DRIFT, speed=1.5)
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1 / 1.5,
+                               delta=0.02)
+        for case in report["cases"]:
+            self.assertAlmostEqual(case["raw_change"], 0.5, delta=0.02)
+            self.assertLess(abs(case["change"]), 0.02)
+            self.assertEqual(case["verdict"], "ok")
+
+    def test_improvement_is_reported_and_passes(self):
+        base, cur = paired_run(self.path("p"), 5, machine=self.DRIFT, slowdown={"BM_AgmHomFit/4/2": 0.8})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        self.assertEqual(self.verdicts(report)["BM_AgmHomFit/4/2"], "improvement")
+
+    def test_five_rounds_cannot_decide(self):
+        base, cur = paired_run(self.path("p"), 6, pairs=5, slowdown={self.MC: 2.0})
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 0, out)
+        case = self.case(report)
+        self.assertAlmostEqual(case["p_value"], 2.0 / 2 ** 5, places=12)  # 0.0625: the smallest there is
+        self.assertEqual(case["verdict"], "inconclusive")
+
+    def test_runs_of_different_pairings_are_compared_unpaired(self):
+        base, _ = paired_run(self.path("p"), 7, pairing="one")
+        _, cur = paired_run(self.path("q"), 8, pairing="other")
+        code, report, out = self.report(base, cur)
+        self.assertIsNone(report["pairing"])
+        self.assertEqual(self.case(report)["test_unit"], "sessions")
+
+    def test_a_missing_round_is_refused(self):
+        base, cur = paired_run(self.path("p"), 9)
+        os.remove(os.path.join(cur, "wsd_moments_bench.session-3.case-1.json"))
+        code, out, err = run_gate(base, cur)
+        self.assertEqual(code, 2, out + err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        self.assertIn("not one complete paired run", err)
+
+
+class SignedRank(unittest.TestCase):
+    def exact_p(self, d):
+        """Two-sided p of the signed-rank statistic by enumerating all 2^n sign flips (no ties)."""
+        ranks = {v: i + 1 for i, v in enumerate(sorted(abs(x) for x in d))}
+        n = len(d)
+        mean = n * (n + 1) / 4.0
+        w = sum(ranks[abs(x)] for x in d if x > 0)
+        extreme = sum(abs(sum(r for r, s in zip(ranks.values(), signs) if s) - mean) >= abs(w - mean)
+                      for signs in itertools.product((0, 1), repeat=n))
+        return extreme / 2.0 ** n
+
+    def test_against_enumeration(self):
+        rng = random.Random(11)
+        for n in (1, 4, 7, 10):
+            d = [rng.gauss(0.3, 1) for _ in range(n)]
+            self.assertAlmostEqual(gate.signed_rank(d), self.exact_p(d), places=12)
+        self.assertAlmostEqual(gate.signed_rank([0.1 * i for i in range(1, 9)]), 2.0 / 2 ** 8, places=12)
+        self.assertIsNone(gate.signed_rank([0.0, 0.0]))
+
+    def test_against_scipy(self):
+        from scipy.stats import wilcoxon
+        rng = random.Random(12)
+        for n, ties, zeros in ((8, False, 0), (20, False, 0), (12, True, 0), (40, False, 0), (15, True, 2)):
+            d = [rng.gauss(0.4, 1) for _ in range(n)] + [0.0] * zeros
+            if ties:
+                d = [round(v, 1) for v in d]
+            method = "approx" if ties or zeros or n > 30 else "exact"
+            expected = wilcoxon(d, zero_method="wilcox", correction=False, method=method).pvalue
+            self.assertAlmostEqual(gate.signed_rank(d), expected, delta=1e-9 * max(1.0, expected))
+
+    def test_hodges_lehmann_and_robust_sd(self):
+        d = [0.3, -0.1, 0.25, 0.05, 0.4, 0.12, -0.02]
+        walsh = [(a + b) / 2 for a, b in itertools.combinations_with_replacement(d, 2)]
+        self.assertAlmostEqual(gate.hodges_lehmann(d), statistics.median(walsh), places=15)
+        rng = random.Random(13)
+        normal = [rng.gauss(0, 0.2) for _ in range(20000)]
+        self.assertAlmostEqual(gate.robust_sd(normal), 0.2, delta=0.005)  # 3 standard errors: 3 sqrt(1.36 / n) 0.2
 
 
 class BadInput(Folders):

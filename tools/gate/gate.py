@@ -23,6 +23,13 @@ shared machine the calibration kernel has slow states of its own, and a regressi
 a faster calibration is none. A change beyond the threshold that is not decided so is
 "inconclusive" (the floor above the change, too few samples for the exact test to reach alpha,
 no significance, or calibrated and raw times disagree).
+Paired time mode (both folders of one `scripts/bench.sh --baseline-build` run, meta.json "pairing"
+with one id): round k measured every case in a baseline process and a current process back to
+back, so the log ratio d_k of their calibrated times holds the same machine state twice and only
+the noise within a pair. change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate), p from the
+two-sided Wilcoxon signed-rank test of d (exact below 31 untied nonzero d; 8 rounds reach
+p = 2 / 2^8), and the noise floor is NOISE_K standard errors of HL from the robust spread of d:
+exp(NOISE_K sqrt(pi / 3) 1.4826 MAD(d) / sqrt(n)) - 1. The verdict rule is the unpaired one.
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
 any increase above the threshold (default 2 %) regresses.
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
@@ -41,7 +48,7 @@ from common import BadInput, load_json, write_report
 CALIBRATION_PREFIX = "BM_Calibration"
 CALIBRATION_KERNEL = "BM_CalibrationThroughput"
 NOISE_K = 3.0
-SUITE_FILE = re.compile(r"^(wsd_[A-Za-z0-9_]+?)(?:\.session-([1-9][0-9]*))?\.json$")
+SUITE_FILE = re.compile(r"^(wsd_[A-Za-z0-9_]+?)(?:\.session-([1-9][0-9]*))?(?:\.case-[0-9]+)?\.json$")
 UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 ORDER = {"REGRESSION": 0, "inconclusive": 1, "improvement": 2, "ok": 3}
 
@@ -53,10 +60,12 @@ def median(values):
 
 
 def load_run(folder):
-    """(meta, cases, calibrations) of a bench run.
+    """(meta, cases, calibrations, processes) of a bench run.
 
-    Instruction mode: cases = {case: [counts]}, calibrations = None. Time mode: cases =
-    {case: {session: [seconds]}} and calibrations = {(suite, session): {kernel: fastest seconds}}.
+    Instruction mode: cases = {case: [counts]}, calibrations = processes = None. Time mode: cases
+    = {case: {session: [seconds]}}, calibrations = {case: {session: fastest seconds of
+    BM_CalibrationThroughput in the process that ran the case}} and processes = [{kernel: fastest
+    seconds}], one per suite process (file).
     """
     if not os.path.isdir(folder):
         raise BadInput("%s: no such folder" % folder)
@@ -70,25 +79,32 @@ def load_run(folder):
     names = sorted(f for f in os.listdir(folder) if SUITE_FILE.match(f) or f == "workloads.json")
     if not names:
         raise BadInput("%s: no benchmark JSON files (wsd_*.json or workloads.json)" % folder)
-    cases, calibrations = {}, {}
+    cases, calibrations, processes = {}, {}, []
     for name in names:
         path = os.path.join(folder, name)
         match = SUITE_FILE.match(name)
         suite, session = (match.group(1), int(match.group(2) or 1)) if match else ("workloads", 1)
-        kernels = {}
+        kernels, timed = {}, {}
         for case, value in read_rows(path, suite, mode):
             if mode == "instructions":
                 cases.setdefault(case, []).append(value)
             elif case.startswith(suite + "/" + CALIBRATION_PREFIX):
                 kernels.setdefault(case.split("/", 1)[1], []).append(value)
             else:
-                cases.setdefault(case, {}).setdefault(session, []).append(value)
+                timed.setdefault(case, []).append(value)
         if mode == "time":
             if CALIBRATION_KERNEL not in kernels:
                 raise BadInput("%s: no %s rows (every suite process of a time-mode run calibrates itself; "
                                "record the run with this tree's scripts/bench.sh)" % (path, CALIBRATION_KERNEL))
-            calibrations[(suite, session)] = {kernel: min(v) for kernel, v in kernels.items()}
-    return meta, cases, (calibrations if mode == "time" else None)
+            processes.append({kernel: min(v) for kernel, v in kernels.items()})
+            for case, values in timed.items():
+                if session in cases.get(case, {}):
+                    raise BadInput("%s: case '%s' appears twice in session %d" % (path, case, session))
+                cases.setdefault(case, {})[session] = values
+                calibrations.setdefault(case, {})[session] = processes[-1][CALIBRATION_KERNEL]
+    if mode == "instructions":
+        return meta, cases, None, None
+    return meta, cases, calibrations, processes
 
 
 def read_rows(path, suite, mode):
@@ -234,35 +250,116 @@ def compare_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alph
             "verdict": time_verdict(change, raw_change, p, max(threshold, floor), decidable, threshold, alpha)}
 
 
-def suite_calibration(calibrations, suite, folder):
-    found = {session: kernels[CALIBRATION_KERNEL] for (name, session), kernels in calibrations.items() if name == suite}
-    if not found:
-        raise BadInput("%s: no calibration of suite %s" % (folder, suite))
-    return found
+def average_ranks(values):
+    """The ranks (1-based) of values, ties sharing their average rank."""
+    order = sorted(range(len(values)), key=lambda i: values[i])
+    ranks = [0.0] * len(values)
+    start = 0
+    while start < len(order):
+        end = start
+        while end + 1 < len(order) and values[order[end + 1]] == values[order[start]]:
+            end += 1
+        for i in order[start:end + 1]:
+            ranks[i] = 0.5 * (start + end) + 1.0
+        start = end + 1
+    return ranks
 
 
-def machine_speed(base_calibrations, cur_calibrations):
+def signed_rank(differences):
+    """Two-sided p-value of the Wilcoxon signed-rank test that the differences are centred on 0;
+    None when none is nonzero.
+
+    Zero differences are dropped (as scipy.stats.wilcoxon's zero_method "wilcox"). Exact (the
+    distribution of the positive rank sum W+ by recursion over the ranks) when no two |d| tie and
+    at most 30 remain, else the normal approximation with the tie correction of the variance.
+    """
+    values = [d for d in differences if d != 0]
+    n = len(values)
+    if n == 0:
+        return None
+    ranks = average_ranks([abs(d) for d in values])
+    w = sum(r for r, d in zip(ranks, values) if d > 0)
+    if len(set(abs(d) for d in values)) == n and n <= 30:
+        counts = [1]  # counts[s]: the subsets of the ranks 1 .. i summing to s
+        for i in range(1, n + 1):
+            counts = [a + (counts[s - i] if s >= i else 0) for s, a in enumerate(counts + [0] * i)]
+        w = int(round(w))
+        return min(1.0, 2.0 * min(sum(counts[:w + 1]), sum(counts[w:])) / 2.0 ** n)
+    ties = {}
+    for r in ranks:
+        ties[r] = ties.get(r, 0) + 1
+    variance = n * (n + 1) * (2 * n + 1) / 24.0 - sum(t ** 3 - t for t in ties.values()) / 48.0
+    z = (w - n * (n + 1) / 4.0) / math.sqrt(variance)
+    return min(1.0, math.erfc(abs(z) / math.sqrt(2.0)))
+
+
+def hodges_lehmann(values):
+    """The Hodges-Lehmann estimate of the centre: the median of the Walsh averages (x_i + x_j) / 2,
+    i <= j (the estimate that goes with the signed-rank test)."""
+    return median([0.5 * (a + values[j]) for i, a in enumerate(values) for j in range(i, len(values))])
+
+
+def robust_sd(values):
+    """1.4826 times the median absolute deviation: the standard deviation for normal values,
+    unmoved by a few pairs a burst of interference hit."""
+    centre = median(values)
+    return 1.4826 * median([abs(v - centre) for v in values])
+
+
+def compare_paired_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
+    """One case of a paired time-mode gate: round k of both runs measured the baseline's and the
+    current build's process back to back, so d_k = log(calibrated current / calibrated baseline)
+    of round k holds the machine state of that moment in both and only the noise within a pair.
+    change = exp(HL(d)) - 1; p from the signed-rank test of d; the noise floor is NOISE_K
+    standard errors of HL, exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1."""
+    rounds = sorted(base_sessions)
+    d = [math.log(min(cur_sessions[k]) / cur_cal[k] * base_cal[k] / min(base_sessions[k])) for k in rounds]
+    raw = [math.log(min(cur_sessions[k]) / min(base_sessions[k])) for k in rounds]
+    change, raw_change = math.exp(hodges_lehmann(d)) - 1.0, math.exp(hodges_lehmann(raw)) - 1.0
+    floor = math.exp(NOISE_K * math.sqrt(math.pi / 3.0) * robust_sd(d) / math.sqrt(len(d))) - 1.0
+    p = signed_rank(d)
+    nonzero = sum(v != 0 for v in d)
+    decidable = nonzero > 0 and 2.0 ** (1 - nonzero) < alpha  # the smallest exact p is 2 / 2^n
+    return {"change": change, "raw_change": raw_change, "p_value": p, "noise_floor": floor, "test_unit": "pairs",
+            "sessions": [len(rounds), len(rounds)],
+            "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
+            "verdict": time_verdict(change, raw_change, p, max(threshold, floor), decidable, threshold, alpha)}
+
+
+def pairing(base_meta, cur_meta, base, cur, baseline, current):
+    """The id of the paired run both folders belong to, or None (an unpaired comparison); refuses
+    a paired run whose cases were not measured in the same rounds in both."""
+    ids = [m.get("pairing", {}).get("id") if isinstance(m.get("pairing"), dict) else None for m in (base_meta, cur_meta)]
+    if ids[0] is None or ids[0] != ids[1]:
+        return None
+    for case in sorted(base):
+        if sorted(base[case]) != sorted(cur[case]):
+            raise BadInput("case '%s' was measured in rounds %s of %s but %s of %s: not one complete paired run"
+                           % (case, sorted(base[case]), baseline, sorted(cur[case]), current))
+    return ids[0]
+
+
+def machine_speed(base_processes, cur_processes):
     """Per calibration kernel: the baseline's median time over the current's (above 1: faster now)."""
     ratios = {}
-    for kernel in sorted({k for kernels in base_calibrations.values() for k in kernels}):
-        b = [kernels[kernel] for kernels in base_calibrations.values() if kernel in kernels]
-        c = [kernels[kernel] for kernels in cur_calibrations.values() if kernel in kernels]
+    for kernel in sorted({k for kernels in base_processes for k in kernels}):
+        b = [kernels[kernel] for kernels in base_processes if kernel in kernels]
+        c = [kernels[kernel] for kernels in cur_processes if kernel in kernels]
         if b and c:
             ratios[kernel] = median(b) / median(c)
     return ratios
 
 
-def compare_time(base, cur, base_calibrations, cur_calibrations, baseline, current, threshold, alpha):
+def compare_time(base, cur, base_run, cur_run, threshold, alpha, paired):
+    """The rows of a time-mode gate; base_run and cur_run are (calibrations, processes) of load_run."""
+    compare = compare_paired_case if paired else compare_case
     rows = []
     for case in sorted(base):
-        suite = case.split("/", 1)[0]
         row = {"case": case, "unit": "s", "baseline": median([min(v) for v in base[case].values()]),
                "current": median([min(v) for v in cur[case].values()])}
-        row.update(compare_case(base[case], cur[case], suite_calibration(base_calibrations, suite, baseline),
-                                suite_calibration(cur_calibrations, suite, current), threshold, alpha))
+        row.update(compare(base[case], cur[case], base_run[0][case], cur_run[0][case], threshold, alpha))
         rows.append(row)
-    return rows, {"kernel": CALIBRATION_KERNEL,
-                  "machine_speed_ratio": machine_speed(base_calibrations, cur_calibrations)}
+    return rows, {"kernel": CALIBRATION_KERNEL, "machine_speed_ratio": machine_speed(base_run[1], cur_run[1])}
 
 
 def compare_instructions(base, cur, threshold):
@@ -288,6 +385,22 @@ def format_value(value, unit):
     if unit == "instructions":
         return "{:,.0f}".format(value)
     return "%.6g" % value
+
+
+def load_range(samples):
+    return "%.1f-%.1f" % (min(samples), max(samples)) if samples else "not recorded"
+
+
+def print_time_method(report, stream):
+    """The line saying how a time-mode gate compared the runs, and the machine's load meanwhile."""
+    if report["pairing"]:
+        loads = report["load_samples"][1]
+        print("paired run %s: %d rounds of a baseline and a current process per case back to back; Wilcoxon "
+              "signed-rank test of the rounds' log ratios; load average during the run %s"
+              % (report["pairing"], report["cases"][0]["sessions"][0], load_range(loads)), file=stream)
+    else:
+        print("unpaired runs: Mann-Whitney U test; load average during the runs %s (baseline), %s (current)"
+              % tuple(load_range(samples) for samples in report["load_samples"]), file=stream)
 
 
 def print_table(report, stream):
@@ -359,8 +472,8 @@ def run(argv):
         report["threshold"] = None if args.threshold is None else args.threshold / 100.0
         report["cases"] = accuracy.compare(args.baseline, args.current, args.threshold, pattern)
     else:
-        base_meta, base, base_calibrations = load_run(args.baseline)
-        cur_meta, cur, cur_calibrations = load_run(args.current)
+        base_meta, base, base_calibrations, base_processes = load_run(args.baseline)
+        cur_meta, cur, cur_calibrations, cur_processes = load_run(args.current)
         if base_meta["mode"] != cur_meta["mode"]:
             raise BadInput("mode differs: %s is %s mode, %s is %s mode" % (
                 args.baseline, base_meta["mode"], args.current, cur_meta["mode"]))
@@ -376,12 +489,15 @@ def run(argv):
             report["threshold"] = (5.0 if args.threshold is None else args.threshold) / 100.0
             report["alpha"] = args.alpha
             report["noise_k"] = NOISE_K
+            report["pairing"] = pairing(base_meta, cur_meta, base, cur, args.baseline, args.current)
+            report["load_samples"] = [base_meta.get("load_samples"), cur_meta.get("load_samples")]
             report["cases"], report["calibration"] = compare_time(
-                base, cur, base_calibrations, cur_calibrations, args.baseline, args.current,
-                report["threshold"], args.alpha)
+                base, cur, (base_calibrations, base_processes), (cur_calibrations, cur_processes),
+                report["threshold"], args.alpha, report["pairing"] is not None)
     report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
     print("gate: %s -> %s" % (args.baseline, args.current))
     if "calibration" in report:
+        print_time_method(report, sys.stdout)
         speeds = report["calibration"]["machine_speed_ratio"]
         print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
               "the median over sessions of the fastest CPU time, change is calibrated by %s" % (

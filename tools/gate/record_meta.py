@@ -1,11 +1,13 @@
 """Writes meta.json of a bench run (scripts/bench.sh), and in instruction mode workloads.json.
 
-meta.json: mode, commit, dirty, date, load_average (1, 5, 15 minutes, at the end of the run), cpu,
-cores, threads, repetitions, sessions, filter, build_type,
+meta.json: mode, commit, dirty, date, load_average (1, 5, 15 minutes, at the end of the run),
+load_samples (the 1-minute load average before each session or round and at the end), cpu,
+cores, threads, repetitions, sessions (the rounds of a paired run), filter, build_type,
 compiler, flags (the code-generation flags of the library's compile commands), libraries (Debian
 versions of the libraries the measured code links), toolchain (an id of compiler + flags +
 libraries: instruction counts are only comparable within one toolchain) and, in instruction mode,
-valgrind. workloads.json holds the counts in Google Benchmark's JSON form, one "iteration" row
+valgrind; in a paired run pairing ({"id": one id for both runs, "role": "baseline" or
+"current"}). workloads.json holds the counts in Google Benchmark's JSON form, one "iteration" row
 per case and repetition with the count in "instructions".
 """
 
@@ -93,6 +95,8 @@ def main():
     parser = argparse.ArgumentParser()
     for name in ["mode", "build", "commit", "dirty", "repetitions", "sessions", "filter", "staging"]:
         parser.add_argument("--" + name, required=True)
+    parser.add_argument("--pairing")
+    parser.add_argument("--role", choices=["baseline", "current"])
     args = parser.parse_args()
     cache = cmake_cache(args.build)
     meta = {
@@ -112,6 +116,13 @@ def main():
         "flags": codegen_flags(args.build),
         "libraries": library_versions(),
     }
+    loads = os.path.join(args.staging, "load.txt")
+    if os.path.isfile(loads):
+        with open(loads, encoding="utf-8") as stream:
+            meta["load_samples"] = [float(line) for line in stream if line.strip()]
+        os.remove(loads)
+    if args.pairing:
+        meta["pairing"] = {"id": args.pairing, "role": args.role}
     key = json.dumps([meta["compiler"]["id"], meta["compiler"]["version"], meta["flags"], meta["libraries"]])
     meta["toolchain"] = "%s-%s-%s" % (meta["compiler"]["id"].lower(), meta["compiler"]["version"],
                                       hashlib.sha1(key.encode()).hexdigest()[:8])
