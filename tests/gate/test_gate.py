@@ -364,16 +364,28 @@ class Paired(Folders):
         self.assertGreater(floor, case["change"])
         self.assertEqual(case["verdict"], "inconclusive")
 
-    def test_uniformly_slower_current_process_passes(self):
-        base, cur = paired_run(self.path("p"), 4, drift=self.DRIFT, speed=1.5)
+    def test_uniformly_slower_machine_passes(self):
+        slow = [1.5 if k % 2 else 1.0 for k in range(8)]  # every other round 1.5x slower, cases and kernel alike
+        base, cur = paired_run(self.path("p"), 4, machine=slow)
         code, report, out = self.report(base, cur)
         self.assertEqual(code, 0, out)
+        self.assertEqual(set(self.verdicts(report).values()), {"ok"})
+        for case in report["cases"]:
+            self.assertLess(abs(case["change"]), 0.01)
+        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1.0,
+                               delta=0.01)
+
+    def test_a_build_slower_in_everything_regresses(self):
+        base, cur = paired_run(self.path("p"), 4, drift=self.DRIFT, speed=1.5)  # the fixed kernel too: other flags
+        code, report, out = self.report(base, cur)
+        self.assertEqual(code, 1, out)
         self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1 / 1.5,
                                delta=0.02)
         for case in report["cases"]:
-            self.assertAlmostEqual(case["raw_change"], 0.5, delta=0.02)
-            self.assertLess(abs(case["change"]), 0.02)
-            self.assertEqual(case["verdict"], "ok")
+            self.assertAlmostEqual(case["change"], 0.5, delta=0.02)
+            self.assertLess(abs(case["calibrated_change"]), 0.02)
+            self.assertEqual(case["verdict"], "REGRESSION")
+        self.assertIn("calibrated", out.splitlines()[3])
 
     def test_improvement_is_reported_and_passes(self):
         base, cur = paired_run(self.path("p"), 5, machine=self.DRIFT, slowdown={"BM_AgmHomFit/4/2": 0.8})

@@ -25,11 +25,16 @@ a faster calibration is none. A change beyond the threshold that is not decided 
 no significance, or calibrated and raw times disagree).
 Paired time mode (both folders of one `scripts/bench.sh --baseline-build` run, meta.json "pairing"
 with one id): round k measured every case in a baseline process and a current process back to
-back, so the log ratio d_k of their calibrated times holds the same machine state twice and only
-the noise within a pair. change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate), p from the
-two-sided Wilcoxon signed-rank test of d (exact below 31 untied nonzero d; 8 rounds reach
-p = 2 / 2^8), and the noise floor is NOISE_K standard errors of HL from the robust spread of d:
-exp(NOISE_K sqrt(pi / 3) 1.4826 MAD(d) / sqrt(n)) - 1. The verdict rule is the unpaired one.
+back, so both saw the machine state of that moment and the log ratio d_k of their fastest CPU
+times holds only the noise within a pair: the pairing, not the calibration kernel, removes the
+machine's state (dividing by the kernel's time measured beside the case added its own noise; the
+calibrated change is reported beside). change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate),
+p from the two-sided Wilcoxon signed-rank test of d (exact below 31 untied nonzero d; 8 rounds
+reach p = 2 / 2^8), and the noise floor is NOISE_K standard errors of HL from the robust spread of
+d: exp(NOISE_K sqrt(pi / 3) 1.4826 MAD(d) / sqrt(n)) - 1. A case regresses (improves) when its
+change exceeds max(threshold, floor) and p < alpha; beyond the threshold otherwise, inconclusive.
+A build that is slower in everything, the fixed kernel included (other compiler flags), regresses:
+a slower machine slows both processes of a pair.
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
 any increase above the threshold (default 2 %) regresses.
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
@@ -307,23 +312,22 @@ def robust_sd(values):
 
 
 def compare_paired_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
-    """One case of a paired time-mode gate: round k of both runs measured the baseline's and the
-    current build's process back to back, so d_k = log(calibrated current / calibrated baseline)
-    of round k holds the machine state of that moment in both and only the noise within a pair.
-    change = exp(HL(d)) - 1; p from the signed-rank test of d; the noise floor is NOISE_K
-    standard errors of HL, exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1."""
+    """One case of a paired time-mode gate from {round: [seconds]} and {round: calibration seconds}
+    of each run: d_k = log(fastest current / fastest baseline) of round k, change = exp(HL(d)) - 1,
+    p from the signed-rank test of d, the noise floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) /
+    sqrt(n)) - 1 (NOISE_K standard errors of HL)."""
     rounds = sorted(base_sessions)
-    d = [math.log(min(cur_sessions[k]) / cur_cal[k] * base_cal[k] / min(base_sessions[k])) for k in rounds]
-    raw = [math.log(min(cur_sessions[k]) / min(base_sessions[k])) for k in rounds]
-    change, raw_change = math.exp(hodges_lehmann(d)) - 1.0, math.exp(hodges_lehmann(raw)) - 1.0
+    d = [math.log(min(cur_sessions[k]) / min(base_sessions[k])) for k in rounds]
+    calibrated = [v - math.log(cur_cal[k] / base_cal[k]) for v, k in zip(d, rounds)]
+    change = math.exp(hodges_lehmann(d)) - 1.0
     floor = math.exp(NOISE_K * math.sqrt(math.pi / 3.0) * robust_sd(d) / math.sqrt(len(d))) - 1.0
     p = signed_rank(d)
     nonzero = sum(v != 0 for v in d)
     decidable = nonzero > 0 and 2.0 ** (1 - nonzero) < alpha  # the smallest exact p is 2 / 2^n
-    return {"change": change, "raw_change": raw_change, "p_value": p, "noise_floor": floor, "test_unit": "pairs",
-            "sessions": [len(rounds), len(rounds)],
+    return {"change": change, "raw_change": change, "calibrated_change": math.exp(hodges_lehmann(calibrated)) - 1.0,
+            "p_value": p, "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
             "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
-            "verdict": time_verdict(change, raw_change, p, max(threshold, floor), decidable, threshold, alpha)}
+            "verdict": time_verdict(change, change, p, max(threshold, floor), decidable, threshold, alpha)}
 
 
 def pairing(base_meta, cur_meta, base, cur, baseline, current):
@@ -395,8 +399,9 @@ def print_time_method(report, stream):
     """The line saying how a time-mode gate compared the runs, and the machine's load meanwhile."""
     if report["pairing"]:
         loads = report["load_samples"][1]
-        print("paired run %s: %d rounds of a baseline and a current process per case back to back; Wilcoxon "
-              "signed-rank test of the rounds' log ratios; load average during the run %s"
+        print("paired run %s: %d rounds of a baseline and a current process per case back to back; change: "
+              "of the fastest CPU times, Wilcoxon signed-rank test of the rounds' log ratios; load average during "
+              "the run %s"
               % (report["pairing"], report["cases"][0]["sessions"][0], load_range(loads)), file=stream)
     else:
         print("unpaired runs: Mann-Whitney U test; load average during the runs %s (baseline), %s (current)"
@@ -407,11 +412,13 @@ def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
     timed = report["kind"] == "time"
-    header = ("case", "baseline", "current", "change") + (("raw", "noise") if timed else ()) + ("p-value", "verdict")
+    other = "calibrated_change" if report.get("pairing") else "raw_change"
+    header = ("case", "baseline", "current", "change") + ((other.split("_")[0], "noise") if timed else ()) + (
+        "p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
-        noise = ("%+.1f%%" % (100.0 * r["raw_change"]), "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
+        noise = ("%+.1f%%" % (100.0 * r[other]), "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
                       change) + noise + (p, r["verdict"]))
