@@ -77,8 +77,11 @@ void BM_PassRrtStar(benchmark::State& state) {
   options.record_every = options.iterations;
   options.max_time_s = 1e9;
   const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
+  // Built before the timed loop, so that the first case measured does not include the density fit.
+  const TaskPlaneModel& plane = PassPlane();
+  const NormalisedDensity& density = PassDensity();
   for (auto _ : state) {
-    const PlanResult result = PlanOnTaskPlane(PassPlane(), goal, objective, record, &PassDensity(), options, 1);
+    const PlanResult result = PlanOnTaskPlane(plane, goal, objective, record, &density, options, 1);
     state.counters["reached"] = result.reached;
     state.counters["cost"] = result.cost;
   }

@@ -125,6 +125,7 @@ TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
       [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
         return plane.Distance({a[0], a[1]}, {b[0], b[1]});
       },
+      [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::abs(b[0] - a[0]) < M_PI; },
       plane.rho_max(), 0.05);
   const std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 3000, 7);
   for (const Eigen::VectorXd& state : states) grid.add(&state);

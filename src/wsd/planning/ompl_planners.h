@@ -17,11 +17,14 @@ namespace wsd {
 // A lower bound of an objective's motion costs, b(a, b) ≤ motionCost(a, b) for every motion, far
 // cheaper than the cost itself: +∞ for a motion known to be invalid, −∞ where nothing is known. The
 // objectives of rrt_star.cc offer it; rrt-star and informed-rrt-star use it to skip the neighbours
-// whose motion costs cannot change their tree (planners.cc, BoundedRrtStar).
+// whose motion costs cannot change their tree (planners.cc, BoundedRrtStar), on the values of the
+// costs: an objective offering it keeps OMPL's default cost algebra (costs add and compare by value).
+// One call serves a whole neighbourhood: bounds[i] = b(others[i], x), or b(x, others[i]) when `from_x`.
 class MotionCostBound {
  public:
   virtual ~MotionCostBound() = default;
-  virtual double MotionCostLowerBound(const ompl::base::State* a, const ompl::base::State* b) const = 0;
+  virtual void MotionCostLowerBounds(const std::vector<const ompl::base::State*>& others, const ompl::base::State* x,
+                                     bool from_x, std::vector<double>* bounds) const = 0;
 };
 
 // A state space of two coordinates c whose metric is bounded below by the plane's,
@@ -35,6 +38,8 @@ class PlaneBoundedSpace {
   virtual double PlaneRadius() const = 0;
   // d of two states from their coordinates, as the state space computes it.
   virtual double CoordinateDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const = 0;
+  // d(a, b) is the chord ‖P(a) − P(b)‖ (up to rounding), from their coordinates.
+  virtual bool ChordIsDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const = 0;
 };
 
 // Makes planners of one OMPL class.

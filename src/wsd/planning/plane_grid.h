@@ -4,7 +4,9 @@
 // beyond it ρ_a + ρ_b ≥ ‖P(a) − P(b)‖. Each element is kept with P and its two coordinates c (the
 // task plane's (ψ, ρ)), from which d is computed without touching the element, in square cells of
 // side h over the disc's box by P; a query examines only the cells that can hold an answer and
-// computes d only for the elements whose chord ‖P(a) − P(b)‖ does not already rule them out.
+// computes d only for the elements whose chord ‖P(a) − P(b)‖ does not already decide the answer (it
+// rules an element out, or it is d itself — for the task plane within half a turn — and inside the
+// radius).
 // Answers are those of a brute-force scan with d (ties in d broken by the cells' order, the same in
 // every run), sorted by d as OMPL's GNAT sorts them; the distance function of NearestNeighbors is
 // not used. For this family's .cc files only (it names OMPL types).
@@ -31,11 +33,13 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   };
   using Locate = std::function<Place(const T&)>;
   using Measure = std::function<double(const Point&, const Point&)>;  // d from the coordinates
+  using Exact = std::function<bool(const Point&, const Point&)>;      // d is the chord, from the coordinates
 
-  // P and c, d, the disc radius R and the cell side h (0 < h ≤ 2R).
-  PlaneGridNeighbors(Locate locate, Measure distance, double radius, double cell)
+  // P and c, d, where d equals the chord, the disc radius R and the cell side h (0 < h ≤ 2R).
+  PlaneGridNeighbors(Locate locate, Measure distance, Exact chord_is_distance, double radius, double cell)
       : locate_(std::move(locate)),
         distance_(std::move(distance)),
+        chord_is_distance_(std::move(chord_is_distance)),
         radius_(radius),
         cell_(cell),
         side_(std::max(1, static_cast<int>(std::ceil(2.0 * radius / cell)))),
@@ -114,25 +118,32 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   }
   // Every element with d ≤ radius.
   void nearestR(const T& data, double radius, std::vector<T>& found) const override {
-    Within(data, radius, &within_);
+    Within(data, radius, &found);
+    const Point coordinates = locate_(data).coordinates;
+    within_.clear();
+    for (const T& element : found) within_.emplace_back(distance_(coordinates, locate_(element).coordinates), element);
     std::stable_sort(within_.begin(), within_.end(),
                      [](const std::pair<double, T>& a, const std::pair<double, T>& b) { return a.first < b.first; });
     found.clear();
     for (const auto& [d, element] : within_) found.push_back(element);
   }
-  // The same with each element's d, unsorted (in the cells' order).
-  void Within(const T& data, double radius, std::vector<std::pair<double, T>>* within) const {
+  // The same unsorted (in the cells' order). A chord inside the radius by more than the slack, where
+  // it is d, answers without d.
+  void Within(const T& data, double radius, std::vector<T>* within) const {
     const Place place = locate_(data);
     const Point& q = place.point;
     within->clear();
+    const double outer = Squared(radius + kSlack), inner = radius > kSlack ? Squared(radius - kSlack) : 0.0;
     const int i_low = Index(q[0] - radius), i_high = Index(q[0] + radius);
     const int j_low = Index(q[1] - radius), j_high = Index(q[1] + radius);
     for (int i = i_low; i <= i_high; ++i) {
       for (int j = j_low; j <= j_high; ++j) {
         for (const Entry& entry : cells_[Cell(i, j)]) {
-          if (SquaredChord(q, entry.place.point) > Squared(radius + kSlack)) continue;
-          const double d = distance_(place.coordinates, entry.place.coordinates);
-          if (d <= radius) within->emplace_back(d, entry.data);
+          const double chord = SquaredChord(q, entry.place.point);
+          if (chord > outer) continue;
+          if ((chord < inner && chord_is_distance_(place.coordinates, entry.place.coordinates)) ||
+              distance_(place.coordinates, entry.place.coordinates) <= radius)
+            within->push_back(entry.data);
         }
       }
     }
@@ -162,6 +173,7 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
 
   Locate locate_;
   Measure distance_;
+  Exact chord_is_distance_;
   double radius_, cell_;
   int side_;
   std::vector<std::vector<Entry>> cells_;

@@ -95,6 +95,9 @@ class BoundedRrtStar : public Seeded<Base> {
           [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
             return plane->CoordinateDistance(a, b);
           },
+          [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+            return plane->ChordIsDistance(a, b);
+          },
           plane->PlaneRadius(), cell);
       grid->setDistanceFunction(this->distFun_);
       grid_ = grid.get();
@@ -126,9 +129,7 @@ class BoundedRrtStar : public Seeded<Base> {
         LeaveOut(motion, true, &found);
         return;
       }
-      grid_->Within(motion, radius, &within_);
-      found.clear();
-      for (const auto& [d, v] : within_) found.push_back(v);
+      grid_->Within(motion, radius, &found);
       LeaveOut(motion, true, &found);
       within_.clear();
       for (Motion* v : found) within_.emplace_back(this->distFun_(motion, v), v);
@@ -141,50 +142,49 @@ class BoundedRrtStar : public Seeded<Base> {
     void list(std::vector<Motion*>& motions) const override { all_->list(motions); }
 
    private:
-    ob::Cost Through(const Motion* v, double motion_cost) const {
-      return objective_->combineCosts(v->cost, ob::Cost(motion_cost));
-    }
-    bool Better(const ob::Cost& a, const ob::Cost& b) const { return objective_->isCostBetterThan(a, b); }
-
-    // The rules above, for RRT*'s query with the new motion x (its parent n and cost c_x set).
+    // The rules above, for RRT*'s query with the new motion x (its parent n and cost c_x set), on the
+    // costs' values (they add and compare as numbers: MotionCostBound).
     void LeaveOut(const Motion* x, bool find_parent, std::vector<Motion*>* found) const {
       if (bound_ == nullptr || x->parent == nullptr ||
           std::find(found->begin(), found->end(), x->parent) == found->end())
         return;
       const std::size_t count = found->size();
-      to_x_.resize(count);
-      for (std::size_t i = 0; i < count; ++i) to_x_[i] = bound_->MotionCostLowerBound((*found)[i]->state, x->state);
+      states_.resize(count);
+      for (std::size_t i = 0; i < count; ++i) states_[i] = (*found)[i]->state;
+      bound_->MotionCostLowerBounds(states_, x->state, false, &to_x_);
+      through_.resize(count);
+      for (std::size_t i = 0; i < count; ++i) through_[i] = (*found)[i]->cost.value() + to_x_[i];
+      const double cost_x = x->cost.value();
       const Motion* parent = nullptr;
-      ob::Cost lowest = x->cost;  // find_parent: c'_x, else L
+      double lowest = cost_x;  // find_parent: c'_x, else L
       if (find_parent) {
         parent = x->parent;
         order_.clear();
         for (std::size_t i = 0; i < count; ++i)
-          if (Better(Through((*found)[i], to_x_[i]), x->cost)) order_.push_back(i);
-        std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) {
-          return Better(Through((*found)[a], to_x_[a]), Through((*found)[b], to_x_[b]));
-        });
+          if (through_[i] < cost_x) order_.push_back(i);
+        std::sort(order_.begin(), order_.end(),
+                  [&](std::size_t a, std::size_t b) { return through_[a] < through_[b]; });
         for (std::size_t i : order_) {
+          if (!(through_[i] < lowest)) break;
           const Motion* v = (*found)[i];
-          if (!Better(Through(v, to_x_[i]), lowest)) break;
-          const ob::Cost through = objective_->combineCosts(v->cost, objective_->motionCost(v->state, x->state));
-          if (Better(through, lowest) && si_->checkMotion(v->state, x->state)) {
+          const double through = v->cost.value() + objective_->motionCost(v->state, x->state).value();
+          if (through < lowest && si_->checkMotion(v->state, x->state)) {
             lowest = through;
             parent = v;
           }
         }
       } else {
-        for (std::size_t i = 0; i < count; ++i)
-          if (Better(Through((*found)[i], to_x_[i]), lowest)) lowest = Through((*found)[i], to_x_[i]);
+        for (std::size_t i = 0; i < count; ++i) lowest = std::min(lowest, through_[i]);
       }
+      // RRT* rewires a symmetric objective with c(v, x).
       const bool symmetric = objective_->isSymmetric();
+      if (!symmetric) bound_->MotionCostLowerBounds(states_, x->state, true, &from_x_);
+      const std::vector<double>& back = symmetric ? to_x_ : from_x_;
       std::size_t kept = 0;
       for (std::size_t i = 0; i < count; ++i) {
         Motion* v = (*found)[i];
-        const bool may_be_parent = find_parent ? v == parent : v == x->parent || !Better(x->cost, Through(v, to_x_[i]));
-        // RRT* rewires a symmetric objective with c(v, x).
-        const double back = symmetric ? to_x_[i] : bound_->MotionCostLowerBound(x->state, v->state);
-        const bool may_be_rewired = Better(objective_->combineCosts(lowest, ob::Cost(back)), v->cost);
+        const bool may_be_parent = find_parent ? v == parent : v == x->parent || !(cost_x < through_[i]);
+        const bool may_be_rewired = lowest + back[i] < v->cost.value();
         if (may_be_parent || may_be_rewired) (*found)[kept++] = v;
       }
       found->resize(kept);
@@ -196,7 +196,9 @@ class BoundedRrtStar : public Seeded<Base> {
     mutable std::vector<std::pair<double, Motion*>> within_;
     const ob::OptimizationObjective* objective_ = nullptr;
     const MotionCostBound* bound_ = nullptr;
-    mutable std::vector<double> to_x_;  // b(v, x) per neighbour
+    mutable std::vector<const ob::State*> states_;  // the neighbours' states
+    mutable std::vector<double> to_x_, from_x_;     // b(v, x) and b(x, v) per neighbour
+    mutable std::vector<double> through_;           // c(v) + b(v, x)
     mutable std::vector<std::size_t> order_;
   };
 

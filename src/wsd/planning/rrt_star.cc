@@ -133,8 +133,9 @@ struct JointHeuristic {
 
 constexpr unsigned int kInformedDraws = 1000;
 
-// b(a, b) ≤ the motion cost (ompl_planners.h, MotionCostBound); empty where none is known.
-using MotionBound = std::function<double(const ob::State*, const ob::State*)>;
+// The bounds b ≤ the motion cost of MotionCostBound (ompl_planners.h); empty where none is known.
+using MotionBound =
+    std::function<void(const std::vector<const ob::State*>&, const ob::State*, bool, std::vector<double>*)>;
 
 class SampledObjective : public ob::OptimizationObjective, public MotionCostBound {
  public:
@@ -148,17 +149,15 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
     description_ = spec_.name;
     if (heuristic_ != nullptr) {
       setCostToGoHeuristic([this](const ob::State* state, const ob::Goal*) {
-        Eigen::VectorXd q;
-        if (!heuristic_->joints(state, &q)) return identityCost();
-        const Eigen::VectorXd gap = (heuristic_->goal_low - q).cwiseMax(q - heuristic_->goal_high).cwiseMax(0.0);
-        return ob::Cost(Weight() * gap.norm());
+        if (!heuristic_->joints(state, &q1_)) return identityCost();
+        gap_ = (heuristic_->goal_low - q1_).cwiseMax(q1_ - heuristic_->goal_high).cwiseMax(0.0);
+        return ob::Cost(Weight() * gap_.norm());
       });
     }
   }
   ob::Cost motionCostHeuristic(const ob::State* s1, const ob::State* s2) const override {
-    Eigen::VectorXd q1, q2;
-    if (heuristic_ == nullptr || !heuristic_->joints(s1, &q1) || !heuristic_->joints(s2, &q2)) return identityCost();
-    return ob::Cost(Weight() * (q2 - q1).norm());
+    if (heuristic_ == nullptr || !heuristic_->joints(s1, &q1_) || !heuristic_->joints(s2, &q2_)) return identityCost();
+    return ob::Cost(Weight() * (q2_ - q1_).norm());
   }
   // OMPL's rejection sampler of the informed set, with at most kInformedDraws draws per sample: BIT*,
   // ABIT* and AIT* ask for an unbounded number, and once their informed set is a sliver of the plane
@@ -172,8 +171,13 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
   ob::Cost motionCost(const ob::State* s1, const ob::State* s2) const override {
     return ob::Cost(motions_->Cost(s1, s2));
   }
-  double MotionCostLowerBound(const ob::State* s1, const ob::State* s2) const override {
-    return bound_ ? bound_(s1, s2) : -INFINITY;
+  void MotionCostLowerBounds(const std::vector<const ob::State*>& others, const ob::State* x, bool from_x,
+                             std::vector<double>* bounds) const override {
+    if (bound_) {
+      bound_(others, x, from_x, bounds);
+    } else {
+      bounds->assign(others.size(), -INFINITY);
+    }
   }
   // The node form charges the motion's end, so it differs by direction.
   bool isSymmetric() const override { return spec_.kind == CostKind::kJ1 || spec_.form == J2Form::kIntegral; }
@@ -183,6 +187,9 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
   MotionCache* motions_;
   const JointHeuristic* heuristic_;
   MotionBound bound_;
+  // Buffers of the heuristics, which informed sampling calls for every draw (the planners that call
+  // from two threads reach them through SerialObjective, one call at a time).
+  mutable Eigen::VectorXd q1_, q2_, gap_;
   double Weight() const { return spec_.kind == CostKind::kJ1 ? 1.0 : spec_.gamma; }
 };
 
@@ -352,6 +359,10 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace, public PlaneBoundedSpac
   double PlaneRadius() const override { return model_->rho_max(); }
   double CoordinateDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const override {
     return model_->Distance({a[0], a[1]}, {b[0], b[1]});
+  }
+  // Within half a turn (TaskPlaneModel::Distance).
+  bool ChordIsDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const override {
+    return std::abs(b[0] - a[0]) < M_PI;
   }
   // In the units of the metric (m²), as RRT*'s rewiring radius needs; the box ψ × ρ would be rad·m.
   double getMeasure() const override { return model_->Area(); }
@@ -680,13 +691,21 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // the end's, the integral form's is ≥ 0 (objectives.h).
   MotionBound bound;
   if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
-    bound = [&objective, space](const ob::State* a, const ob::State* b) -> double {
-      const PolarPlaneSpace::Known& from = space->Facts(a);
-      const PolarPlaneSpace::Known& to = space->Facts(b);
-      if (!from.valid || !to.valid) return INFINITY;
-      const double chord = (1.0 - 1e-9) * (to.joints - from.joints).norm();
-      if (objective.kind == CostKind::kJ1) return chord;
-      return objective.gamma * chord + (1.0 - objective.gamma) * to.density_term;
+    bound = [&objective, space](const std::vector<const ob::State*>& others, const ob::State* x, bool from_x,
+                                std::vector<double>* bounds) {
+      const PolarPlaneSpace::Known& at_x = space->Facts(x);
+      bounds->resize(others.size());
+      for (size_t i = 0; i < others.size(); ++i) {
+        const PolarPlaneSpace::Known& other = space->Facts(others[i]);
+        double& b = (*bounds)[i];
+        if (!at_x.valid || !other.valid) {
+          b = INFINITY;
+          continue;
+        }
+        b = (1.0 - 1e-9) * (at_x.joints - other.joints).norm();
+        if (objective.kind == CostKind::kJ2)
+          b = objective.gamma * b + (1.0 - objective.gamma) * (from_x ? other : at_x).density_term;
+      }
     };
   }
   const StateSampler state_sample = [&model](const ob::State* state) {
@@ -703,8 +722,9 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // after the other: the start's joints and the last state's are kept.
   Vector6d start_joints = model.options().start_joints;
   model.Joints(model.start(), &start_joints);
+  // Not locked: the objective's heuristics are its only users, called one at a time (SerialObjective
+  // for the planners that call from two threads).
   struct LastJoints {
-    std::mutex mutex;
     PolarState state{NAN, NAN};
     bool solved = false;
     Vector6d joints;
@@ -716,7 +736,6 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
       *q = start_joints;
       return true;
     }
-    const std::lock_guard<std::mutex> lock(last->mutex);
     if (polar.psi != last->state.psi || polar.rho != last->state.rho) {
       last->state = polar;
       last->solved = model.Joints(polar, &last->joints);
@@ -785,9 +804,14 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   // itself against rounding), a j2 density term is ≥ 0.
   MotionBound bound;
   if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
-    bound = [&objective, to_joints](const ob::State* a, const ob::State* b) {
-      const double chord = (1.0 - 1e-9) * (to_joints(b) - to_joints(a)).norm();
-      return objective.kind == CostKind::kJ1 ? chord : objective.gamma * chord;
+    bound = [&objective, dof](const std::vector<const ob::State*>& others, const ob::State* x, bool,
+                              std::vector<double>* bounds) {
+      const Eigen::Map<const Eigen::VectorXd> at_x(Values(x), dof);
+      bounds->resize(others.size());
+      for (size_t i = 0; i < others.size(); ++i) {
+        const double chord = (1.0 - 1e-9) * (at_x - Eigen::Map<const Eigen::VectorXd>(Values(others[i]), dof)).norm();
+        (*bounds)[i] = objective.kind == CostKind::kJ1 ? chord : objective.gamma * chord;
+      }
     };
   }
   const StateSampler state_sample = [&, to_joints](const ob::State* state) {
