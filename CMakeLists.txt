@@ -9,9 +9,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
-# On by default: the kernels are 14-30x faster with this CPU's vector units (docs/architecture.md,
-# "Build", for the figures and for what it means for Debian's prebuilt OMPL and Ceres).
-option(WSD_NATIVE "Compile wsd for this machine's CPU (-march=native)" ON)
+# On by default: the vectorised kernels (src/wsd/kernels) are 5-7x faster with this CPU's vector
+# units; only they get -march=native, so the rest of wsd keeps the code generation of Debian's
+# prebuilt OMPL and Ceres (docs/architecture.md, "Build").
+option(WSD_NATIVE "Compile the kernels of src/wsd/kernels for this machine's CPU (-march=native)" ON)
 option(WSD_WERROR "Treat compiler warnings as errors" OFF)
 option(WSD_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(WSD_BUILD_BENCH "Build the Google Benchmark suites" ON)
@@ -66,16 +67,11 @@ if(WSD_BUILD_PYTHON)
 endif()
 
 # Compiler flags are set per target. wsd_target_flags(TARGET) gives a target the project's
-# warnings (errors with WSD_WERROR, as CI builds). Code-generation flags that must agree between
-# every translation unit exchanging Eigen objects (-march) travel as a PUBLIC option of wsd_core,
-# so everything linking wsd gets the same ones (src/wsd/core/CMakeLists.txt).
+# warnings (errors with WSD_WERROR, as CI builds). WSD_KERNEL_FLAGS: the code generation of the
+# native kernels (src/wsd/kernels/CMakeLists.txt) and of their tests; no other target gets it.
+set(WSD_KERNEL_FLAGS -fopenmp-simd $<$<BOOL:${WSD_NATIVE}>:-march=native>)
 function(wsd_target_flags target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
-  if(WSD_NATIVE)
-    # GCC 12 reports false positives inside its own AVX-512 intrinsics when it inlines Eigen's
-    # vectorised kernels (uninitialised '__Y', array bounds of a Vector3d load).
-    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized -Wno-uninitialized -Wno-array-bounds)
-  endif()
   if(WSD_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -8,7 +8,7 @@ set(WSD_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${WSD_TEST_TMPDIR})
 set(WSD_TEST_ENVIRONMENT "TMPDIR=${WSD_TEST_TMPDIR};TEST_TMPDIR=${WSD_TEST_TMPDIR}")
 # One test executable per family, from every .cc in tests/<family>; it links that family's library.
-foreach(family core kinematics moments gmm density planning dexterity harness cli)
+foreach(family kernels core kinematics moments gmm density planning dexterity harness cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cc)
   if(sources AND TARGET wsd_${family})
     add_executable(wsd_${family}_tests ${sources})
@@ -18,13 +18,16 @@ foreach(family core kinematics moments gmm density planning dexterity harness cl
     gtest_discover_tests(wsd_${family}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT} ENVIRONMENT "${WSD_TEST_ENVIRONMENT}")
   endif()
 endforeach()
-# The fast kernels' path without FMA (core/fast_math.h, gmm/fast_exp.h) in a native build: their
-# tests again, compiled for baseline x86-64 (no wsd_core, whose -march=native they would inherit).
+# The kernel tests are compiled as the kernels are (the fused path of kernels/fast_math.h in a
+# native build); with WSD_NATIVE their math tests run again compiled for baseline x86-64 (the
+# unfused path, which every other translation unit of wsd would get).
+if(TARGET wsd_kernels_tests)
+  target_compile_options(wsd_kernels_tests PRIVATE ${WSD_KERNEL_FLAGS})
+  target_link_libraries(wsd_kernels_tests PRIVATE wsd_core)
+endif()
 if(WSD_NATIVE)
-  add_executable(wsd_portable_math_tests core/fast_math_test.cc gmm/fast_exp_test.cc ${PROJECT_SOURCE_DIR}/src/wsd/core/rng.cc)
-  target_include_directories(wsd_portable_math_tests PRIVATE ${PROJECT_SOURCE_DIR}/src)
-  target_link_libraries(wsd_portable_math_tests PRIVATE GTest::gtest GTest::gtest_main)
-  target_compile_options(wsd_portable_math_tests PRIVATE -fopenmp-simd)
+  add_executable(wsd_portable_math_tests kernels/fast_math_test.cc kernels/fast_exp_test.cc)
+  target_link_libraries(wsd_portable_math_tests PRIVATE wsd_core GTest::gtest GTest::gtest_main)
   wsd_target_flags(wsd_portable_math_tests)
   gtest_discover_tests(wsd_portable_math_tests TEST_PREFIX portable. DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endif()

@@ -1,6 +1,6 @@
 wsd_add_family(core DEPS Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json PRIVATE yaml-cpp)
-# Code generation every user of wsd must share (see the top CMakeLists.txt).
-target_compile_options(wsd_core PUBLIC -fopenmp-simd $<$<BOOL:${WSD_NATIVE}>:-march=native>)
+# `#pragma omp simd` (vectorisation hints only, no OpenMP runtime) in every family.
+target_compile_options(wsd_core PUBLIC -fopenmp-simd)
 add_dependencies(wsd_core wsd_git_describe)
 target_include_directories(wsd_core PRIVATE ${WSD_GENERATED_DIR})
 target_compile_definitions(wsd_core PRIVATE WSD_BUILD_TYPE="${CMAKE_BUILD_TYPE}"

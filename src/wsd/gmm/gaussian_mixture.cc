@@ -10,14 +10,12 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
 #include "wsd/core/rng.h"
-#include "wsd/gmm/fast_exp.h"
+#include "wsd/kernels/mixture_log_density.h"
 
 namespace wsd {
 namespace {
 
-constexpr long long kBlock = 256;           // points per vectorised block
 constexpr long long kParallelChunk = 8192;  // points per parallel chunk
-constexpr int kStackTerms = 512;            // ℓ_i values PointKernel keeps on the stack
 
 std::string ComponentKey(size_t i, const char* field) { return "components[" + std::to_string(i) + "]." + field; }
 
@@ -81,107 +79,13 @@ GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, cons
   }
 }
 
-// ℓ_i = c_i − ½‖L_i⁻¹(x − μ_i)‖² of component i at the point (x, y, z) (coordinates past Dim are
-// ignored); coefficient row j of the mixture starts at rows[j] (see coefficients_).
-template <int Dim>
-inline double LogTerm(const double* const* rows, long long i, double x, double y, double z) {
-  const double dx = x - rows[0][i];
-  if constexpr (Dim == 1) {
-    const double u0 = rows[1][i] * dx;
-    return rows[2][i] - 0.5 * u0 * u0;
-  } else if constexpr (Dim == 2) {
-    const double dy = y - rows[1][i];
-    const double u0 = rows[2][i] * dx, u1 = rows[3][i] * dx + rows[4][i] * dy;
-    return rows[5][i] - 0.5 * (u0 * u0 + u1 * u1);
-  } else {
-    const double dy = y - rows[1][i], dz = z - rows[2][i];
-    const double u0 = rows[3][i] * dx, u1 = rows[4][i] * dx + rows[5][i] * dy;
-    const double u2 = rows[6][i] * dx + rows[7][i] * dy + rows[8][i] * dz;
-    return rows[9][i] - 0.5 * (u0 * u0 + u1 * u1 + u2 * u2);
-  }
-}
-
-template <int Dim>
-void GaussianMixture::CoefficientRows(const double** rows) const {
-  constexpr int kRows = Dim + Dim * (Dim + 1) / 2 + 1;
-  for (int j = 0; j < kRows; ++j) rows[j] = &coefficients_[j * components_.size()];
-}
-
-// ℓ_i for `count` points of one block into out[i * stride + n], vectorised over the points.
-template <int Dim>
-void GaussianMixture::ComponentKernel(const double* const* columns, long long count, long long stride,
-                                      double* out) const {
-  const double* rows[10];
-  CoefficientRows<Dim>(rows);
-  const double* x = columns[0];
-  const double* y = Dim > 1 ? columns[1] : columns[0];
-  const double* z = Dim > 2 ? columns[2] : columns[0];
-  for (int i = 0; i < size(); ++i) {
-    double* row = out + i * stride;
-#pragma omp simd
-    for (long long n = 0; n < count; ++n) row[n] = LogTerm<Dim>(rows, i, x[n], y[n], z[n]);
-  }
-}
-
-// log p at one point, vectorised over the components.
-template <int Dim>
-double GaussianMixture::PointKernel(const double* point) const {
-  const double* rows[10];
-  CoefficientRows<Dim>(rows);
-  const double x = point[0], y = point[Dim > 1 ? 1 : 0], z = point[Dim > 2 ? 2 : 0];
-  double stack_terms[kStackTerms];
-  std::vector<double> heap_terms;
-  double* terms = stack_terms;
-  if (size() > kStackTerms) {
-    heap_terms.resize(size());
-    terms = heap_terms.data();
-  }
-  double peak = -INFINITY;
-#pragma omp simd reduction(max : peak)
-  for (int i = 0; i < size(); ++i) {
-    terms[i] = LogTerm<Dim>(rows, i, x, y, z);
-    peak = std::max(peak, terms[i]);
-  }
-  double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-  for (int i = 0; i < size(); ++i) sum += FastExp(terms[i] - peak);
-  return peak + std::log(sum);
-}
-
-template <int Dim>
-void GaussianMixture::LogDensityKernel(const double* const* columns, long long count, double* out, double* gamma,
-                                       long long gamma_stride) const {
-  std::vector<double> terms(size() * kBlock);
-  double peak[kBlock], sum[kBlock];
-  for (long long begin = 0; begin < count; begin += kBlock) {
-    const long long n_block = std::min(kBlock, count - begin);
-    const double* block[3] = {columns[0] + begin, columns[Dim > 1 ? 1 : 0] + begin, columns[Dim > 2 ? 2 : 0] + begin};
-    ComponentKernel<Dim>(block, n_block, kBlock, terms.data());
-    std::fill(peak, peak + n_block, -INFINITY);
-    std::fill(sum, sum + n_block, 0.0);
-    for (int i = 0; i < size(); ++i) {
-      const double* row = &terms[i * kBlock];
-#pragma omp simd
-      for (long long n = 0; n < n_block; ++n) peak[n] = std::max(peak[n], row[n]);
-    }
-    for (int i = 0; i < size(); ++i) {
-      double* row = &terms[i * kBlock];
-#pragma omp simd
-      for (long long n = 0; n < n_block; ++n) {
-        row[n] = FastExp(row[n] - peak[n]);
-        sum[n] += row[n];
-      }
-    }
-    for (long long n = 0; n < n_block; ++n) out[begin + n] = peak[n] + std::log(sum[n]);
-    if (gamma == nullptr) continue;
-    for (long long n = 0; n < n_block; ++n) sum[n] = 1.0 / sum[n];
-    for (int i = 0; i < size(); ++i) {
-      const double* row = &terms[i * kBlock];
-      double* target = gamma + i * gamma_stride + begin;
-#pragma omp simd
-      for (long long n = 0; n < n_block; ++n) target[n] = row[n] * sum[n];
-    }
-  }
+MixtureRows GaussianMixture::Rows() const {
+  MixtureRows rows;
+  rows.dim = dim_;
+  rows.size = size();
+  const int count = dim_ + dim_ * (dim_ + 1) / 2 + 1;
+  for (int j = 0; j < count; ++j) rows.row[j] = &coefficients_[j * components_.size()];
+  return rows;
 }
 
 // Runs the kernel over `points` in parallel chunks of kParallelChunk; log p into `log_densities`
@@ -190,14 +94,12 @@ void GaussianMixture::EvaluateBatch(const Eigen::MatrixXd& points, double* log_d
   WSD_CHECK(points.cols() == dim_, "points must be N x dim");
   const long long count = points.rows();
   const long long chunks = (count + kParallelChunk - 1) / kParallelChunk;
+  const MixtureRows rows = Rows();
   auto run = [&](long long chunk, int) {
     const long long first = chunk * kParallelChunk, n = std::min(kParallelChunk, count - first);
     const double* columns[3];
     for (int axis = 0; axis < 3; ++axis) columns[axis] = points.data() + std::min(axis, dim_ - 1) * count + first;
-    double* gamma_chunk = gamma == nullptr ? nullptr : gamma + first;
-    if (dim_ == 1) LogDensityKernel<1>(columns, n, log_densities + first, gamma_chunk, count);
-    if (dim_ == 2) LogDensityKernel<2>(columns, n, log_densities + first, gamma_chunk, count);
-    if (dim_ == 3) LogDensityKernel<3>(columns, n, log_densities + first, gamma_chunk, count);
+    MixtureLogDensities(rows, columns, n, log_densities + first, gamma == nullptr ? nullptr : gamma + first, count);
   };
   if (chunks <= 1) {
     if (count > 0) run(0, 0);
@@ -208,9 +110,7 @@ void GaussianMixture::EvaluateBatch(const Eigen::MatrixXd& points, double* log_d
 
 double GaussianMixture::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const {
   WSD_CHECK(point.size() == dim_, "point dimension");
-  if (dim_ == 1) return PointKernel<1>(point.data());
-  if (dim_ == 2) return PointKernel<2>(point.data());
-  return PointKernel<3>(point.data());
+  return MixtureLogDensityAt(Rows(), point.data());
 }
 
 double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std::exp(LogDensity(point)); }

@@ -20,6 +20,8 @@
 
 namespace wsd {
 
+struct MixtureRows;  // kernels/mixture_log_density.h
+
 struct GaussianComponent {
   double weight = 1.0;
   Eigen::VectorXd mean;
@@ -73,16 +75,8 @@ class GaussianMixture {
 
  private:
   void EvaluateBatch(const Eigen::MatrixXd& points, double* log_densities, double* gamma) const;
-  // log p for `count` points into out; with gamma != null also γ_i into gamma[i * gamma_stride + n].
-  template <int Dim>
-  void LogDensityKernel(const double* const* columns, long long count, double* out, double* gamma,
-                        long long gamma_stride) const;
-  template <int Dim>
-  void ComponentKernel(const double* const* columns, long long count, long long stride, double* out) const;
-  template <int Dim>
-  double PointKernel(const double* point) const;
-  template <int Dim>
-  void CoefficientRows(const double** rows) const;
+  // The kernel's view of coefficients_ (kernels/mixture_log_density.h).
+  MixtureRows Rows() const;
 
   int dim_ = 0;
   std::vector<GaussianComponent> components_;

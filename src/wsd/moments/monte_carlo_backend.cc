@@ -8,6 +8,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
 #include "wsd/core/rng.h"
+#include "wsd/kernels/monomial_sums.h"
 #include "wsd/kinematics/batch_fk.h"
 
 namespace wsd {
@@ -78,32 +79,8 @@ void AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sam
   for (long long done = 0; done < count; done += kBatch) {
     const int n = static_cast<int>(std::min<long long>(kBatch, count - done));
     DrawBatch(chain, &source, n, &batch);
-    const double* coordinate[3] = {batch.x.data(), batch.y.data(), batch.z.data()};
-    for (int axis = 0; axis < basis.dim(); ++axis) {
-      double* base = powers.data() + axis * (order + 1) * kBatch;
-      for (int s = 0; s < n; ++s) base[s] = 1.0;
-      for (int e = 1; e <= order; ++e) {
-        double* current = base + e * kBatch;
-        const double* previous = current - kBatch;
-        for (int s = 0; s < n; ++s) current[s] = previous[s] * coordinate[axis][s];
-      }
-    }
-    const double* ones = powers.data();  // x^0: also stands in for the powers of a missing axis
-    for (int index = 0; index < basis.size(); ++index) {
-      const Exponent& k = basis.exponent(index);
-      const double* px = powers.data() + (0 * (order + 1) + k[0]) * kBatch;
-      const double* py = powers.data() + (1 * (order + 1) + k[1]) * kBatch;
-      const double* pz = basis.dim() == 3 ? powers.data() + (2 * (order + 1) + k[2]) * kBatch : ones;
-      double sum = 0.0, square = 0.0;
-#pragma omp simd reduction(+ : sum, square)
-      for (int s = 0; s < n; ++s) {
-        const double value = px[s] * py[s] * pz[s];
-        sum += value;
-        square += value * value;
-      }
-      sums[index] += sum;
-      squares[index] += square;
-    }
+    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), n, basis.dim(), order,
+                           basis.exponents().data(), basis.size(), kBatch, powers.data(), sums, squares);
   }
 }
 

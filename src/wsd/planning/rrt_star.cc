@@ -455,9 +455,8 @@ class BoxSampler : public ob::StateSampler {
 // The joint box with seeded uniform sampling. Every sampler comes from here, the default one too:
 // OMPL's informed samplers draw from allocDefaultStateSampler, whose stock sampler has an OMPL
 // generator wsd cannot seed (two runs of one seed then differed). No default projection: RRT*
-// needs none, and OMPL's random projection matrix is an Eigen object whose inline code, compiled
-// here with other vector flags than libompl, must not be mixed with the library's (it corrupts the
-// heap under -march=native).
+// needs none, and OMPL's random projection matrix is an Eigen object allocated inside libompl and
+// destroyed by inline code compiled here (docs/architecture.md, "Build").
 class JointBoxSpace : public ob::RealVectorStateSpace {
  public:
   JointBoxSpace(int dof, std::uint64_t seed) : ob::RealVectorStateSpace(dof), seed_(seed) {}

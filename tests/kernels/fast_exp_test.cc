@@ -1,13 +1,12 @@
-// FastExp (fast_exp.h) against std::exp over its stated domain [−700, 700] with its stated error
+// FastExp (kernels/fast_math.h) against std::exp over its stated domain [−700, 700] with its stated error
 // (a few ulp: here at most 4 ulp relative, 4 · 2^-52), and its clamp below −700.
-#include "wsd/gmm/fast_exp.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
 #include "wsd/core/rng.h"
+#include "wsd/kernels/fast_math.h"
 
 namespace wsd {
 namespace {

@@ -1,4 +1,4 @@
-#include "wsd/core/fast_math.h"
+#include "wsd/kernels/fast_math.h"
 
 #include <gtest/gtest.h>
 

@@ -1,0 +1,6 @@
+# The native kernels: the vectorised inner loops, compiled for this machine's CPU when WSD_NATIVE
+# is on. They include no Eigen (the family does not link it, so an include fails to compile):
+# only plain arrays cross into them, and the rest of wsd, like Debian's prebuilt OMPL and Ceres,
+# keeps baseline x86-64 code and one Eigen memory layout (docs/architecture.md, "Build").
+wsd_add_family(kernels)
+target_compile_options(wsd_kernels PRIVATE ${WSD_KERNEL_FLAGS})
