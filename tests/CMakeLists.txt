@@ -63,6 +63,9 @@ add_test(NAME planner_arena.ompl_log
 set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT})
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
+# -march=native only on the Eigen-free kernels (docs/architecture.md, "Build").
+add_test(NAME structure.native_flags COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/structure/check_native_flags.py
+                                             ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${WSD_NATIVE})
 # Every C++ file matches the committed .clang-format (scripts/format.sh rewrites them).
 add_test(NAME structure.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 # The Python module's tests (pytest), against the `wsd` command and independent computations.

@@ -12,6 +12,15 @@ namespace {
 constexpr long long kBlock = 256;  // points per vectorised block
 constexpr int kStackTerms = 512;   // ℓ_i values MixtureLogDensityAt keeps on the stack
 
+// The row pointers as a local array: read through the MixtureRows reference inside a vectorised
+// loop, GCC gathers every coefficient instead of loading them contiguously (2× slower per point).
+struct LocalRows {
+  explicit LocalRows(const MixtureRows& mixture) {
+    for (int j = 0; j < 10; ++j) row[j] = mixture.row[j];
+  }
+  const double* row[10];
+};
+
 // ℓ_i of component i at the point (x, y, z); coordinates past Dim are ignored.
 template <int Dim>
 inline double LogTerm(const double* const* rows, long long i, double x, double y, double z) {
@@ -38,10 +47,11 @@ void ComponentTerms(const MixtureRows& mixture, const double* const* columns, lo
   const double* x = columns[0];
   const double* y = Dim > 1 ? columns[1] : columns[0];
   const double* z = Dim > 2 ? columns[2] : columns[0];
+  const LocalRows rows(mixture);
   for (int i = 0; i < mixture.size; ++i) {
     double* row = out + i * stride;
 #pragma omp simd
-    for (long long n = 0; n < count; ++n) row[n] = LogTerm<Dim>(mixture.row, i, x[n], y[n], z[n]);
+    for (long long n = 0; n < count; ++n) row[n] = LogTerm<Dim>(rows.row, i, x[n], y[n], z[n]);
   }
 }
 
@@ -55,11 +65,12 @@ double LogDensityAt(const MixtureRows& mixture, const double* point) {
     heap_terms.resize(mixture.size);
     terms = heap_terms.data();
   }
+  const LocalRows rows(mixture);
   double peak = -INFINITY;
 #pragma omp simd reduction(max : peak)
   for (int i = 0; i < mixture.size; ++i) {
-    terms[i] = LogTerm<Dim>(mixture.row, i, x, y, z);
-    peak = std::max(peak, terms[i]);
+    terms[i] = LogTerm<Dim>(rows.row, i, x, y, z);
+    peak = terms[i] > peak ? terms[i] : peak;
   }
   double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
