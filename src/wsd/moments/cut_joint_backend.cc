@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "wsd/core/errors.h"
+#include "wsd/kernels/monomial_sums.h"
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/moments/cut_rules.h"
 
@@ -29,28 +30,11 @@ MomentResult CutJointBackend::Compute(const Chain& chain, int order) const {
 
   MomentSet moments(chain.task_dim(), order);
   const MonomialBasis& basis = moments.basis();
-  // powers[axis][e * count + j] = coordinate_axis(θ_j)^e, the weight folded into axis 0.
-  const double* coordinate[3] = {x.data(), y.data(), z.data()};
-  std::vector<double> powers[3];
-  for (int axis = 0; axis < 3; ++axis) {
-    powers[axis].assign(static_cast<size_t>(order + 1) * count, 1.0);
-    if (axis == 0)
-      for (int j = 0; j < count; ++j) powers[0][j] = rule.weights[j];
-    if (axis >= basis.dim()) continue;
-    for (int e = 1; e <= order; ++e)
-      for (int j = 0; j < count; ++j)
-        powers[axis][e * count + j] = powers[axis][(e - 1) * count + j] * coordinate[axis][j];
-  }
-  for (int index = 1; index < basis.size(); ++index) {
-    const Exponent& k = basis.exponent(index);
-    const double* px = &powers[0][k[0] * count];
-    const double* py = &powers[1][k[1] * count];
-    const double* pz = &powers[2][(basis.dim() == 3 ? k[2] : 0) * count];
-    double sum = 0.0;
-#pragma omp simd reduction(+ : sum)
-    for (int j = 0; j < count; ++j) sum += px[j] * py[j] * pz[j];
-    moments.values()[index] = sum;
-  }
+  // Σ_j w_j θ_j^k for every monomial but k = 0 (whose value, 1, the moment set holds).
+  std::vector<double> powers(3 * static_cast<size_t>(order + 1) * count), sums(basis.size() - 1, 0.0);
+  AccumulateMonomialSums(x.data(), y.data(), z.data(), rule.weights.data(), count, basis.dim(), order,
+                         basis.exponents().data() + 1, basis.size() - 1, count, powers.data(), sums.data(), nullptr);
+  for (int index = 1; index < basis.size(); ++index) moments.values()[index] = sums[index - 1];
   return {moments, count};
 }
 

@@ -79,7 +79,7 @@ void AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sam
   for (long long done = 0; done < count; done += kBatch) {
     const int n = static_cast<int>(std::min<long long>(kBatch, count - done));
     DrawBatch(chain, &source, n, &batch);
-    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), n, basis.dim(), order,
+    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), nullptr, n, basis.dim(), order,
                            basis.exponents().data(), basis.size(), kBatch, powers.data(), sums, squares);
   }
 }
