@@ -506,10 +506,11 @@ def run(argv):
     if "calibration" in report:
         print_time_method(report, sys.stdout)
         speeds = report["calibration"]["machine_speed_ratio"]
+        use = ("the calibrated column divides by %s" if report["pairing"] else "change is calibrated by %s")
         print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
-              "the median over sessions of the fastest CPU time, change is calibrated by %s" % (
+              "the median over sessions of the fastest CPU time, %s" % (
                   ", ".join("%.3fx (%s)" % (ratio, kernel[len(CALIBRATION_PREFIX):]) for kernel, ratio in speeds.items()),
-                  report["calibration"]["kernel"]))
+                  use % report["calibration"]["kernel"]))
     print_table(report, sys.stdout)
     code = 1 if report["summary"]["REGRESSION"] else 0
     report["exit"] = code
