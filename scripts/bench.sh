@@ -15,11 +15,11 @@
 #               baseline's and this tree's suite processes alternate, one case at a time. In each of
 #               P rounds (default 8) every case of both builds runs in a baseline process and in a
 #               current process back to back (which goes first alternates from round to round; the
-#               cases are shuffled), N repetitions (default 1) each, beside the compute-bound
-#               calibration kernel (recorded; the pairing, not the kernel, shares the machine state).
-#               DIR gets baseline/ and current/, two time-mode runs marked as one paired run
-#               (meta.json "pairing"), SUITE.session-K.case-J.json for round K and case J;
-#               scripts/gate.sh DIR/baseline DIR/current tests the pairs.
+#               cases are shuffled), N repetitions (default 3) of at least 0.1 s each, no
+#               calibration kernel (the pairing shares the machine state). DIR gets baseline/ and
+#               current/, two time-mode runs marked as one paired run (meta.json "pairing"),
+#               SUITE.session-K.case-J.json for round K and case J; scripts/gate.sh DIR/baseline
+#               DIR/current tests the pairs.
 # instructions  every case of wsd_workloads under valgrind --tool=callgrind (single-threaded,
 #               deterministic), from a portable build (WSD_NATIVE=OFF: valgrind cannot decode
 #               AVX-512) in ${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; N defaults to 1.
@@ -74,7 +74,7 @@ else
   [ -z "$pairs" ] || fail "--pairs: only a paired run (--baseline-build BUILD) has pairs"
 fi
 if [ -z "$repetitions" ]; then
-  if [ "$mode" = instructions ] || [ -n "$baseline_build" ]; then repetitions=1; else repetitions=4; fi
+  if [ "$mode" = instructions ]; then repetitions=1; elif [ -n "$baseline_build" ]; then repetitions=3; else repetitions=4; fi
 fi
 sessions=${sessions:-5}
 [[ "$repetitions" =~ ^[1-9][0-9]{0,3}$ ]] || fail "--repetitions: '$repetitions' is not an integer in 1 … 9999"
@@ -126,13 +126,11 @@ list_cases() {
   grep -v '^BM_Calibration' <<<"$listed" || true
 }
 
-# One suite process of a paired run: case $3 of binary $1 and the compute-bound calibration kernel,
-# interleaved, written to $2.
+# One suite process of a paired run: case $3 of binary $1 alone, written to $2.
 run_case() {
   local pattern
   pattern=$(sed 's/[][\.*^$+?(){}|]/\\&/g' <<<"$3")
-  "$1" --benchmark_repetitions="$repetitions" --benchmark_enable_random_interleaving=true \
-    --benchmark_min_time=0.02 --benchmark_filter="^$pattern\$|^BM_CalibrationThroughput\$" \
+  "$1" --benchmark_repetitions="$repetitions" --benchmark_min_time=0.1 --benchmark_filter="^$pattern\$" \
     --benchmark_out="$2" --benchmark_out_format=json >/dev/null 2>"$staging/run.log" ||
     { cat "$staging/run.log" >&2; fail "$(basename "$1") failed on case '$3' ($1)"; }
 }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The regression gate (README, "Regression gate"): compares two bench runs of scripts/bench.sh
-# (time or instruction mode) or two experiment results folders (rows.csv).
+# (time or instruction mode; DIR/baseline and DIR/current of one paired run are tested pair by
+# pair) or two experiment results folders (rows.csv).
 #
 #   scripts/gate.sh BASELINE_DIR CURRENT_DIR [--threshold PCT] [--report FILE] [--filter REGEX]
 #

@@ -77,11 +77,11 @@ def bench_run(folder, seed, repetitions=10, noise=0.01, slowdown=None, speed=1.0
 
 
 def paired_run(folder, seed, pairs=8, repetitions=2, noise=0.005, machine=None, drift=None, slowdown=None,
-               speed=1.0, ratios=None, pairing="pair-1"):
+               speed=1.0, ratios=None, pairing="pair-1", calibration=False):
     """folder/baseline and folder/current as a paired bench run writes them: one file per case and
-    round (the case and the compute-bound kernel). In round k both processes run at machine[k]
-    (cases and calibration) and their cases at drift[k] (calibration cannot see it, pairing can);
-    the current process alone runs at `speed` (cases and calibration), its cases in `slowdown` at
+    round, no calibration kernel (with `calibration`, one that the machine state slows as it slows
+    the cases, so that the folders also pass as unpaired runs). In round k both processes run at
+    machine[k] and drift[k]; the current process alone runs at `speed`, its cases in `slowdown` at
     their factor and every case at ratios[k] (the noise within a pair, known exactly)."""
     rng = random.Random(seed)
     folders = {}
@@ -95,13 +95,12 @@ def paired_run(folder, seed, pairs=8, repetitions=2, noise=0.005, machine=None, 
         state = (machine[k] if machine else 1.0) * (drift[k] if drift else 1.0)
         for j, (suite, name, seconds) in enumerate((s, n, t) for s, cases in CASES.items() for n, t in cases.items()):
             for role in ("baseline", "current"):
-                current = role == "current"
                 factor = state * (speed * (slowdown or {}).get(name, 1.0) * (ratios[k] if ratios else 1.0)
-                                  if current else 1.0)
-                calibration = (machine[k] if machine else 1.0) * (speed if current else 1.0)
+                                  if role == "current" else 1.0)
                 rows = rows_of(name, seconds * factor, rng, repetitions, noise)
-                rows += rows_of("BM_CalibrationThroughput", CALIBRATION["BM_CalibrationThroughput"] * calibration,
-                                rng, repetitions, noise)
+                if calibration:
+                    rows += rows_of("BM_CalibrationThroughput", CALIBRATION["BM_CalibrationThroughput"] *
+                                    (machine[k] if machine else 1.0), rng, repetitions, noise)
                 path = os.path.join(folders[role], "%s.session-%d.case-%d.json" % (suite, k + 1, j))
                 write_json(path, {"context": {}, "benchmarks": rows})
     return folders["baseline"], folders["current"]
@@ -328,7 +327,7 @@ class Paired(Folders):
         self.assertIn("load average during the run 3.0-5.0", out)
 
     def test_ten_percent_slowdown_with_low_noise_fails_where_the_unpaired_test_cannot_decide(self):
-        base, cur = paired_run(self.path("p"), 2, drift=self.DRIFT, slowdown={self.MC: 1.10})
+        base, cur = paired_run(self.path("p"), 2, drift=self.DRIFT, slowdown={self.MC: 1.10}, calibration=True)
         code, report, out = self.report(base, cur)
         self.assertEqual(code, 1, out)
         case = self.case(report)
@@ -372,20 +371,15 @@ class Paired(Folders):
         self.assertEqual(set(self.verdicts(report).values()), {"ok"})
         for case in report["cases"]:
             self.assertLess(abs(case["change"]), 0.01)
-        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1.0,
-                               delta=0.01)
+        self.assertIn("calibration: none", out)
 
     def test_a_build_slower_in_everything_regresses(self):
-        base, cur = paired_run(self.path("p"), 4, drift=self.DRIFT, speed=1.5)  # the fixed kernel too: other flags
+        base, cur = paired_run(self.path("p"), 4, drift=self.DRIFT, speed=1.5)  # e.g. other compiler flags
         code, report, out = self.report(base, cur)
         self.assertEqual(code, 1, out)
-        self.assertAlmostEqual(report["calibration"]["machine_speed_ratio"]["BM_CalibrationThroughput"], 1 / 1.5,
-                               delta=0.02)
         for case in report["cases"]:
             self.assertAlmostEqual(case["change"], 0.5, delta=0.02)
-            self.assertLess(abs(case["calibrated_change"]), 0.02)
             self.assertEqual(case["verdict"], "REGRESSION")
-        self.assertIn("calibrated", out.splitlines()[3])
 
     def test_improvement_is_reported_and_passes(self):
         base, cur = paired_run(self.path("p"), 5, machine=self.DRIFT, slowdown={"BM_AgmHomFit/4/2": 0.8})
@@ -401,9 +395,14 @@ class Paired(Folders):
         self.assertAlmostEqual(case["p_value"], 2.0 / 2 ** 5, places=12)  # 0.0625: the smallest there is
         self.assertEqual(case["verdict"], "inconclusive")
 
-    def test_runs_of_different_pairings_are_compared_unpaired(self):
+    def test_runs_of_different_pairings_are_compared_unpaired_only_when_calibrated(self):
         base, _ = paired_run(self.path("p"), 7, pairing="one")
         _, cur = paired_run(self.path("q"), 8, pairing="other")
+        code, out, err = run_gate(base, cur)
+        self.assertEqual(code, 2, out + err)
+        self.assertIn("compare only with each other", err)
+        base, _ = paired_run(self.path("r"), 7, pairing="one", calibration=True)
+        _, cur = paired_run(self.path("s"), 8, pairing="other", calibration=True)
         code, report, out = self.report(base, cur)
         self.assertIsNone(report["pairing"])
         self.assertEqual(self.case(report)["test_unit"], "sessions")
@@ -620,7 +619,12 @@ class BenchUsage(Folders):
                                (["--out", self.path("o"), "--repetitions", "0"], "--repetitions"),
                                (["--out", self.path("o"), "--sessions", "x"], "--sessions"),
                                (["--out", self.path("o"), "--filter", "("], "--filter"),
-                               (["--out", taken], "not a bench run"), (["--bogus"], "unknown argument")):
+                               (["--out", taken], "not a bench run"), (["--bogus"], "unknown argument"),
+                               (["--out", self.path("o"), "--pairs", "8"], "only a paired run"),
+                               (["--out", self.path("o"), "--baseline-build", taken], "not a build folder"),
+                               (["--out", self.path("o"), "--baseline-build", taken, "--mode", "instructions"],
+                                "time-mode run"),
+                               (["--out", self.path("o"), "--baseline-build", taken, "--sessions", "3"], "--pairs")):
             result = subprocess.run(["bash", bench] + args, capture_output=True, text=True)
             self.assertEqual(result.returncode, 2, result.stderr)
             self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)

@@ -70,7 +70,7 @@ def load_run(folder):
     Instruction mode: cases = {case: [counts]}, calibrations = processes = None. Time mode: cases
     = {case: {session: [seconds]}}, calibrations = {case: {session: fastest seconds of
     BM_CalibrationThroughput in the process that ran the case}} and processes = [{kernel: fastest
-    seconds}], one per suite process (file).
+    seconds}], one per suite process (file). The processes of a paired run need no calibration.
     """
     if not os.path.isdir(folder):
         raise BadInput("%s: no such folder" % folder)
@@ -98,7 +98,7 @@ def load_run(folder):
             else:
                 timed.setdefault(case, []).append(value)
         if mode == "time":
-            if CALIBRATION_KERNEL not in kernels:
+            if CALIBRATION_KERNEL not in kernels and not isinstance(meta.get("pairing"), dict):
                 raise BadInput("%s: no %s rows (every suite process of a time-mode run calibrates itself; "
                                "record the run with this tree's scripts/bench.sh)" % (path, CALIBRATION_KERNEL))
             processes.append({kernel: min(v) for kernel, v in kernels.items()})
@@ -106,7 +106,8 @@ def load_run(folder):
                 if session in cases.get(case, {}):
                     raise BadInput("%s: case '%s' appears twice in session %d" % (path, case, session))
                 cases.setdefault(case, {})[session] = values
-                calibrations.setdefault(case, {})[session] = processes[-1][CALIBRATION_KERNEL]
+                if CALIBRATION_KERNEL in kernels:
+                    calibrations.setdefault(case, {})[session] = processes[-1][CALIBRATION_KERNEL]
     if mode == "instructions":
         return meta, cases, None, None
     return meta, cases, calibrations, processes
@@ -312,20 +313,22 @@ def robust_sd(values):
 
 
 def compare_paired_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
-    """One case of a paired time-mode gate from {round: [seconds]} and {round: calibration seconds}
-    of each run: d_k = log(fastest current / fastest baseline) of round k, change = exp(HL(d)) - 1,
-    p from the signed-rank test of d, the noise floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) /
-    sqrt(n)) - 1 (NOISE_K standard errors of HL)."""
+    """One case of a paired time-mode gate from {round: [seconds]} of each run ({round: calibration
+    seconds} when the processes calibrated themselves): d_k = log(current / baseline) of the median
+    repetitions of round k, change = exp(HL(d)) - 1, p from the signed-rank test of d, the noise
+    floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1 (NOISE_K standard errors of HL)."""
     rounds = sorted(base_sessions)
-    d = [math.log(min(cur_sessions[k]) / min(base_sessions[k])) for k in rounds]
-    calibrated = [v - math.log(cur_cal[k] / base_cal[k]) for v, k in zip(d, rounds)]
+    d = [math.log(median(cur_sessions[k]) / median(base_sessions[k])) for k in rounds]
+    calibrated = None
+    if base_cal and cur_cal:
+        calibrated = math.exp(hodges_lehmann([v - math.log(cur_cal[k] / base_cal[k]) for v, k in zip(d, rounds)])) - 1
     change = math.exp(hodges_lehmann(d)) - 1.0
     floor = math.exp(NOISE_K * math.sqrt(math.pi / 3.0) * robust_sd(d) / math.sqrt(len(d))) - 1.0
     p = signed_rank(d)
     nonzero = sum(v != 0 for v in d)
     decidable = nonzero > 0 and 2.0 ** (1 - nonzero) < alpha  # the smallest exact p is 2 / 2^n
-    return {"change": change, "raw_change": change, "calibrated_change": math.exp(hodges_lehmann(calibrated)) - 1.0,
-            "p_value": p, "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
+    return {"change": change, "raw_change": change, "calibrated_change": calibrated, "p_value": p,
+            "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
             "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
             "verdict": time_verdict(change, change, p, max(threshold, floor), decidable, threshold, alpha)}
 
@@ -354,14 +357,18 @@ def machine_speed(base_processes, cur_processes):
     return ratios
 
 
-def compare_time(base, cur, base_run, cur_run, threshold, alpha, paired):
+def compare_time(base, cur, base_run, cur_run, baseline, current, threshold, alpha, paired):
     """The rows of a time-mode gate; base_run and cur_run are (calibrations, processes) of load_run."""
-    compare = compare_paired_case if paired else compare_case
+    compare, value = (compare_paired_case, median) if paired else (compare_case, min)
     rows = []
     for case in sorted(base):
-        row = {"case": case, "unit": "s", "baseline": median([min(v) for v in base[case].values()]),
-               "current": median([min(v) for v in cur[case].values()])}
-        row.update(compare(base[case], cur[case], base_run[0][case], cur_run[0][case], threshold, alpha))
+        for folder, calibrations in ((baseline, base_run[0]), (current, cur_run[0])):
+            if not paired and case not in calibrations:
+                raise BadInput("%s: case '%s' has no %s rows: the processes of a paired run do not calibrate "
+                               "themselves, so its folders compare only with each other" % (folder, case, CALIBRATION_KERNEL))
+        row = {"case": case, "unit": "s", "baseline": median([value(v) for v in base[case].values()]),
+               "current": median([value(v) for v in cur[case].values()])}
+        row.update(compare(base[case], cur[case], base_run[0].get(case), cur_run[0].get(case), threshold, alpha))
         rows.append(row)
     return rows, {"kernel": CALIBRATION_KERNEL, "machine_speed_ratio": machine_speed(base_run[1], cur_run[1])}
 
@@ -418,7 +425,8 @@ def print_table(report, stream):
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
-        noise = ("%+.1f%%" % (100.0 * r[other]), "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
+        beside = "-" if r.get(other) is None else "%+.1f%%" % (100.0 * r[other])
+        noise = (beside, "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
                       change) + noise + (p, r["verdict"]))
@@ -500,12 +508,16 @@ def run(argv):
             report["load_samples"] = [base_meta.get("load_samples"), cur_meta.get("load_samples")]
             report["cases"], report["calibration"] = compare_time(
                 base, cur, (base_calibrations, base_processes), (cur_calibrations, cur_processes),
-                report["threshold"], args.alpha, report["pairing"] is not None)
+                args.baseline, args.current, report["threshold"], args.alpha, report["pairing"] is not None)
     report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
     print("gate: %s -> %s" % (args.baseline, args.current))
+    speeds = report.get("calibration", {}).get("machine_speed_ratio")
     if "calibration" in report:
         print_time_method(report, sys.stdout)
-        speeds = report["calibration"]["machine_speed_ratio"]
+    if "calibration" in report and not speeds:
+        print("calibration: none (the processes of a paired run run no calibration kernel; the pairing shares "
+              "the machine state); times are the median over rounds of each process's median repetition")
+    elif speeds:
         use = ("the calibrated column divides by %s" if report["pairing"] else "change is calibrated by %s")
         print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
               "the median over sessions of the fastest CPU time, %s" % (

@@ -5,11 +5,11 @@
 #
 # Makes two detached git worktrees of HEAD in WORK (kept for the next call; `git worktree remove`
 # drops them): WORK/clean, and WORK/inject with tools/gate/monte-carlo-10pct.patch applied (the
-# Monte Carlo kernel draws 10 % more samples and discards them). Builds the benchmarks of both
+# Monte Carlo kernel draws 10 % more samples through its own loop). Builds the benchmarks of both
 # (Release, no tests), then runs N times (default 10), alternately, a paired run of the clean build
 # against itself (a self-comparison: a failure is a false alarm) and a paired run of the clean
-# build against the injected one (a failure is a catch), each with the clean worktree's
-# scripts/bench.sh, and gates each with its scripts/gate.sh. WORK/runs/{self,inject}-K hold the
+# build against the injected one (a failure is a catch), with this tree's scripts/bench.sh, and
+# gates each with its scripts/gate.sh. WORK/runs/{self,inject}-K hold the
 # runs and report.json; WORK/tally.txt one line per comparison (verdict, Monte Carlo change, noise
 # floor, minutes, load average range) and the counts. Exit 0 done, 2 bad usage.
 set -euo pipefail
@@ -45,7 +45,7 @@ for tree in clean inject; do
   )
 done
 
-cd "$work/clean"
+cd "$repo"
 tally=$work/tally.txt
 : >"$tally"
 for ((k = 1; k <= count; ++k)); do
