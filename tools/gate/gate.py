@@ -25,16 +25,15 @@ a faster calibration is none. A change beyond the threshold that is not decided 
 no significance, or calibrated and raw times disagree).
 Paired time mode (both folders of one `scripts/bench.sh --baseline-build` run, meta.json "pairing"
 with one id): round k measured every case in a baseline process and a current process back to
-back, so both saw the machine state of that moment and the log ratio d_k of their fastest CPU
-times holds only the noise within a pair: the pairing, not the calibration kernel, removes the
-machine's state (dividing by the kernel's time measured beside the case added its own noise; the
-calibrated change is reported beside). change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate),
+back, so both saw the machine state of that moment, and d_k, the log ratio of the two processes'
+median repetitions (CPU time), holds only the noise within a pair: the pairing, not a calibration
+kernel, removes the machine's state. change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate),
 p from the two-sided Wilcoxon signed-rank test of d (exact below 31 untied nonzero d; 8 rounds
 reach p = 2 / 2^8), and the noise floor is NOISE_K standard errors of HL from the robust spread of
 d: exp(NOISE_K sqrt(pi / 3) 1.4826 MAD(d) / sqrt(n)) - 1. A case regresses (improves) when its
 change exceeds max(threshold, floor) and p < alpha; beyond the threshold otherwise, inconclusive.
-A build that is slower in everything, the fixed kernel included (other compiler flags), regresses:
-a slower machine slows both processes of a pair.
+A build that is slower in everything (other compiler flags) regresses: a slower machine slows
+both processes of a pair.
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
 any increase above the threshold (default 2 %) regresses.
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
@@ -312,23 +311,19 @@ def robust_sd(values):
     return 1.4826 * median([abs(v - centre) for v in values])
 
 
-def compare_paired_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
-    """One case of a paired time-mode gate from {round: [seconds]} of each run ({round: calibration
-    seconds} when the processes calibrated themselves): d_k = log(current / baseline) of the median
-    repetitions of round k, change = exp(HL(d)) - 1, p from the signed-rank test of d, the noise
-    floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1 (NOISE_K standard errors of HL)."""
+def compare_paired_case(base_sessions, cur_sessions, threshold, alpha):
+    """One case of a paired time-mode gate from {round: [seconds]} of each run: d_k =
+    log(current / baseline) of the median repetitions of round k, change = exp(HL(d)) - 1, p from
+    the signed-rank test of d, the noise floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1
+    (NOISE_K standard errors of HL)."""
     rounds = sorted(base_sessions)
     d = [math.log(median(cur_sessions[k]) / median(base_sessions[k])) for k in rounds]
-    calibrated = None
-    if base_cal and cur_cal:
-        calibrated = math.exp(hodges_lehmann([v - math.log(cur_cal[k] / base_cal[k]) for v, k in zip(d, rounds)])) - 1
     change = math.exp(hodges_lehmann(d)) - 1.0
     floor = math.exp(NOISE_K * math.sqrt(math.pi / 3.0) * robust_sd(d) / math.sqrt(len(d))) - 1.0
     p = signed_rank(d)
     nonzero = sum(v != 0 for v in d)
     decidable = nonzero > 0 and 2.0 ** (1 - nonzero) < alpha  # the smallest exact p is 2 / 2^n
-    return {"change": change, "raw_change": change, "calibrated_change": calibrated, "p_value": p,
-            "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
+    return {"change": change, "raw_change": change, "p_value": p, "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
             "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
             "verdict": time_verdict(change, change, p, max(threshold, floor), decidable, threshold, alpha)}
 
@@ -359,16 +354,20 @@ def machine_speed(base_processes, cur_processes):
 
 def compare_time(base, cur, base_run, cur_run, baseline, current, threshold, alpha, paired):
     """The rows of a time-mode gate; base_run and cur_run are (calibrations, processes) of load_run."""
-    compare, value = (compare_paired_case, median) if paired else (compare_case, min)
+    value = median if paired else min
     rows = []
     for case in sorted(base):
         for folder, calibrations in ((baseline, base_run[0]), (current, cur_run[0])):
             if not paired and case not in calibrations:
                 raise BadInput("%s: case '%s' has no %s rows: the processes of a paired run do not calibrate "
-                               "themselves, so its folders compare only with each other" % (folder, case, CALIBRATION_KERNEL))
+                               "themselves, so its folders compare only with each other"
+                               % (folder, case, CALIBRATION_KERNEL))
         row = {"case": case, "unit": "s", "baseline": median([value(v) for v in base[case].values()]),
                "current": median([value(v) for v in cur[case].values()])}
-        row.update(compare(base[case], cur[case], base_run[0].get(case), cur_run[0].get(case), threshold, alpha))
+        if paired:
+            row.update(compare_paired_case(base[case], cur[case], threshold, alpha))
+        else:
+            row.update(compare_case(base[case], cur[case], base_run[0][case], cur_run[0][case], threshold, alpha))
         rows.append(row)
     return rows, {"kernel": CALIBRATION_KERNEL, "machine_speed_ratio": machine_speed(base_run[1], cur_run[1])}
 
@@ -406,9 +405,8 @@ def print_time_method(report, stream):
     """The line saying how a time-mode gate compared the runs, and the machine's load meanwhile."""
     if report["pairing"]:
         loads = report["load_samples"][1]
-        print("paired run %s: %d rounds of a baseline and a current process per case back to back; change: "
-              "of the fastest CPU times, Wilcoxon signed-rank test of the rounds' log ratios; load average during "
-              "the run %s"
+        print("paired run %s: %d rounds of a baseline and a current process per case back to back; Wilcoxon "
+              "signed-rank test of the rounds' log ratios; load average during the run %s"
               % (report["pairing"], report["cases"][0]["sessions"][0], load_range(loads)), file=stream)
     else:
         print("unpaired runs: Mann-Whitney U test; load average during the runs %s (baseline), %s (current)"
@@ -419,14 +417,14 @@ def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
     timed = report["kind"] == "time"
-    other = "calibrated_change" if report.get("pairing") else "raw_change"
-    header = ("case", "baseline", "current", "change") + ((other.split("_")[0], "noise") if timed else ()) + (
+    raw = timed and not report.get("pairing")  # in a paired run the change is of the raw times
+    header = ("case", "baseline", "current", "change") + (("raw",) if raw else ()) + (("noise",) if timed else ()) + (
         "p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
-        beside = "-" if r.get(other) is None else "%+.1f%%" % (100.0 * r[other])
-        noise = (beside, "%.1f%%" % (100.0 * r["noise_floor"])) if timed else ()
+        noise = (("%+.1f%%" % (100.0 * r["raw_change"]),) if raw else ()) + (
+            ("%.1f%%" % (100.0 * r["noise_floor"]),) if timed else ())
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
                       change) + noise + (p, r["verdict"]))
@@ -511,18 +509,17 @@ def run(argv):
                 args.baseline, args.current, report["threshold"], args.alpha, report["pairing"] is not None)
     report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
     print("gate: %s -> %s" % (args.baseline, args.current))
-    speeds = report.get("calibration", {}).get("machine_speed_ratio")
     if "calibration" in report:
         print_time_method(report, sys.stdout)
-    if "calibration" in report and not speeds:
-        print("calibration: none (the processes of a paired run run no calibration kernel; the pairing shares "
-              "the machine state); times are the median over rounds of each process's median repetition")
-    elif speeds:
-        use = ("the calibrated column divides by %s" if report["pairing"] else "change is calibrated by %s")
+    if report.get("pairing"):
+        print("calibration: none (the pairing shares the machine state); times are the median over rounds of "
+              "each process's median repetition")
+    elif "calibration" in report:
+        speeds = report["calibration"]["machine_speed_ratio"]
         print("calibration: the current run executes the fixed kernels at %s the baseline's speed; times are "
-              "the median over sessions of the fastest CPU time, %s" % (
+              "the median over sessions of the fastest CPU time, change is calibrated by %s" % (
                   ", ".join("%.3fx (%s)" % (ratio, kernel[len(CALIBRATION_PREFIX):]) for kernel, ratio in speeds.items()),
-                  use % report["calibration"]["kernel"]))
+                  report["calibration"]["kernel"]))
     print_table(report, sys.stdout)
     code = 1 if report["summary"]["REGRESSION"] else 0
     report["exit"] = code
