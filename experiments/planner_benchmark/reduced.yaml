@@ -1,6 +1,6 @@
-# The reduced planner benchmark that made results/planner_benchmark/reference (docs/planning.md,
-# "The planner benchmark"): experiment.yaml with one seed per planner and 10 s reference runs
-# (~10 min on two shards), for a machine shared with other work.
+# A reduced planner benchmark (docs/planning.md, "The planner benchmark"): experiment.yaml with one
+# seed per planner and 10 s reference runs (~10 min on two shards), for a machine shared with other
+# work; results/planner_benchmark/reference is a run of the full experiment.yaml.
 kind: plan
 name: planner_benchmark_reduced
 robot: ur10e
