@@ -72,6 +72,12 @@ endif()
 set(WSD_KERNEL_FLAGS -fopenmp-simd $<$<BOOL:${WSD_NATIVE}>:-march=native>)
 function(wsd_target_flags target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wno-unused-parameter)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    # `#pragma omp simd` is a hint: GCC drops it silently where it cannot vectorise, clang warns
+    # (-Wpass-failed; every such loop at -O1, where its loop vectoriser does not run: the sanitizer
+    # build of scripts/asan-configure.sh). Speed is measured by the benchmarks, not by warnings.
+    target_compile_options(${target} PRIVATE -Wno-pass-failed)
+  endif()
   if(WSD_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

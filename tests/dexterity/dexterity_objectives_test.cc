@@ -8,6 +8,7 @@
 #include <cmath>
 #include <memory>
 
+#include "../address_sanitizer.h"
 #include "wsd/core/rng.h"
 #include "wsd/dexterity/measure_fields.h"
 #include "wsd/kinematics/robot_file.h"
@@ -165,13 +166,14 @@ TEST_P(DexterityPlannerTest, EveryPlannerServesJrAndItsCostIsTheObjectiveOfItsPa
   RrtStarOptions budget;
   budget.planner.name = GetParam();
   budget.iterations = 1500;
-  budget.max_time_s = 30.0;  // a guard: the planners stop by their own budgets first
+  // A guard, scaled for the sanitizer build: the planners stop by their own budgets first.
+  budget.max_time_s = 30.0 * kSanitizerTimeScale;
   if (GetParam() == "bit-star" || GetParam() == "abit-star") {
     budget.planner.params = {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}};
   } else if (GetParam() == "fmt-star") {
     budget.planner.params = {{"num_samples", "50"}};
   } else if (GetParam() == "prm-star") {
-    budget.max_time_s = 1.0;
+    budget.max_time_s = 1.0 * kSanitizerTimeScale;  // time is its only budget
   } else if (GetParam() == "ait-star" || GetParam() == "lazy-prm-star") {
     budget.iterations = 300;
   }

@@ -36,21 +36,19 @@ std::vector<Obstacle> PassObstacles() {
           Obstacle::Box(-0.75, 0.75, 0.35, 0.35)};
 }
 
-// A budget each planner ends quickly and deterministically where it can.
-// PRM*'s only budget is time: enough for its roadmap to reach the goal, 20 times more for the
-// instrumented code of the sanitizer build (10-50 times slower).
-#if defined(WSD_ADDRESS_SANITIZER)
-constexpr double kPrmStarSeconds = 20.0;
-#else
-constexpr double kPrmStarSeconds = 1.0;
-#endif
+// A budget each planner ends quickly and deterministically where it can: iterations, or its own
+// stop. The time cap is a guard, 30 s here and kSanitizerTimeScale times more in the instrumented
+// sanitizer build, where one plan takes seconds to a minute of CPU. PRM*'s only budget is time:
+// enough for its roadmap to reach the goal, scaled alike.
+constexpr double kGuardSeconds = 30.0 * kSanitizerTimeScale;
+constexpr double kPrmStarSeconds = 1.0 * kSanitizerTimeScale;
 
 RrtStarOptions Budget(const std::string& planner, bool joint_space) {
   RrtStarOptions options;
   options.planner.name = planner;
   options.iterations = 1500;
   options.record_every = 250;
-  options.max_time_s = 30.0;  // a guard: the planners below stop by themselves first
+  options.max_time_s = kGuardSeconds;  // the planners below stop by themselves first
   if (joint_space) options.range = 0.3;
   if (planner == "bit-star" || planner == "abit-star") {
     options.planner.params = {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}};
@@ -164,7 +162,12 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
   }
 }
 
+// Two runs whose budget was iterations or the planner's own stop, never the time guard (which would
+// make the comparison depend on the machine's speed), give the same path.
 void ExpectSamePath(const PlanResult& first, const PlanResult& second) {
+  for (const PlanResult* run : {&first, &second})
+    ASSERT_NE(run->stopped_by, "max_time_s")
+        << "the time guard stopped a run after " << run->iterations << " iterations: raise kGuardSeconds";
   EXPECT_EQ(first.status, second.status);
   EXPECT_EQ(first.iterations, second.iterations);
   ASSERT_EQ(first.nodes.size(), second.nodes.size());
