@@ -74,7 +74,7 @@ TEST(ConfigNode, ScalarsBecomeJsonValuesOnce) {
   EXPECT_EQ(json["key \"q\""], "x\ty");
   EXPECT_EQ(json["name"], "wsd–ü");
   EXPECT_EQ(json["big"], 1e6);
-  EXPECT_NO_THROW(nlohmann::json::parse(json.dump()));  // written and read back as JSON
+  EXPECT_EQ(nlohmann::json::parse(json.dump()), json);  // written and read back as JSON
   EXPECT_EQ(config["beta"].AsDouble(), 0.5);
   EXPECT_EQ(config["big"].AsInt(), 1000000);
   EXPECT_NE(ProblemOf([&] { config["hex"].AsInt(); }).find("hexadecimal"), std::string::npos);
