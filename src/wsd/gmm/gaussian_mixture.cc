@@ -41,7 +41,7 @@ GaussianMixture::GaussianMixture(std::vector<GaussianComponent> components, cons
   if (dim_ < 1 || dim_ > 3) {
     throw InputError(source, ComponentKey(0, "mean"), ToText(dim_) + " entries", "the dimension must be 1, 2 or 3");
   }
-  coefficients_.assign((dim_ + dim_ * (dim_ + 1) / 2 + 1) * components_.size(), 0.0);
+  coefficients_.assign(MixtureRowCount(dim_) * components_.size(), 0.0);
   double total = 0.0;
   for (size_t i = 0; i < components_.size(); ++i) {
     const GaussianComponent& c = components_[i];
@@ -83,8 +83,7 @@ MixtureRows GaussianMixture::Rows() const {
   MixtureRows rows;
   rows.dim = dim_;
   rows.size = size();
-  const int count = dim_ + dim_ * (dim_ + 1) / 2 + 1;
-  for (int j = 0; j < count; ++j) rows.row[j] = &coefficients_[j * components_.size()];
+  for (int j = 0; j < MixtureRowCount(dim_); ++j) rows.row[j] = &coefficients_[j * components_.size()];
   return rows;
 }
 

@@ -80,8 +80,7 @@ class GaussianMixture {
 
   int dim_ = 0;
   std::vector<GaussianComponent> components_;
-  // Coefficient-major (row j holds coefficient j of every component, K values): the r mean
-  // coordinates, the lower triangle of L⁻¹ row by row (r(r+1)/2 rows), then c_i.
+  // The kernel's coefficient rows (MixtureRows, kernels/mixture_log_density.h), row j from j·K.
   std::vector<double> coefficients_;
 };
 

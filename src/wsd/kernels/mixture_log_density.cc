@@ -16,9 +16,9 @@ constexpr int kStackTerms = 512;   // ℓ_i values MixtureLogDensityAt keeps on 
 // loop, GCC gathers every coefficient instead of loading them contiguously (2× slower per point).
 struct LocalRows {
   explicit LocalRows(const MixtureRows& mixture) {
-    for (int j = 0; j < 10; ++j) row[j] = mixture.row[j];
+    for (int j = 0; j < MixtureRowCount(3); ++j) row[j] = mixture.row[j];
   }
-  const double* row[10];
+  const double* row[MixtureRowCount(3)];
 };
 
 // ℓ_i of component i at the point (x, y, z); coordinates past Dim are ignored.

@@ -8,11 +8,12 @@ namespace wsd {
 
 // Coefficient-major rows of a mixture of `size` components: row j (size values, one per
 // component) is coefficient j — the r mean coordinates, the lower triangle of L⁻¹ row by row
-// (r(r+1)/2 rows), then c_i; r + r(r+1)/2 + 1 rows in all.
+// (r(r+1)/2 rows), then c_i; MixtureRowCount(r) rows in all.
+constexpr int MixtureRowCount(int dim) { return dim + dim * (dim + 1) / 2 + 1; }
 struct MixtureRows {
   int dim = 0;
   int size = 0;
-  const double* row[10] = {};
+  const double* row[MixtureRowCount(3)] = {};
 };
 
 // log p at one point (dim values), vectorised over the components; no allocation up to 512 of them.
