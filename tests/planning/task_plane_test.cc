@@ -1,6 +1,7 @@
 // The task-plane model: IK round trips on the plane, the sheet structure of the unwrapped azimuth,
-// motion sampling with known end joints against IK at every sample, and the state box's area
-// against the area element of the metric found from Distance by finite differences.
+// the IK's first stage against the whole IK, motion sampling with known end joints against IK at
+// every sample, and the state box's area against the area element of the metric found from
+// Distance by finite differences.
 #include "wsd/planning/task_plane.h"
 
 #include <gtest/gtest.h>
@@ -69,6 +70,41 @@ TEST(TaskPlaneTest, TurningAboutTheBaseChangesOnlyTheFirstAndLastJoint) {
   Vector6d other;
   if (plane.Joints({state.psi + 2.0 * M_PI, state.rho}, &other)) {
     EXPECT_NEAR(other[0] - base[0], 2.0 * M_PI, 1e-9);
+  }
+}
+
+// The informed sampler's test before the IK (rrt_star.cc) rests on WristJoints giving θ1, θ5 and θ6
+// exactly as Joints does, and failing only where Joints fails: checked on random states of and
+// beyond the state box (out of reach, out of limits), for the PASS start and a start whose tool
+// axis is tilted off the vertical.
+TEST(TaskPlaneTest, WristJointsAreThoseOfJointsBitForBit) {
+  Vector6d tilted = Ur10eStartJoints();
+  tilted[3] += 0.4;
+  tilted[4] -= 0.3;
+  const Vector6d pass = Ur10eStartJoints();
+  for (const Vector6d& start : {pass, tilted}) {
+    const TaskPlaneModel plane = PassPlane(start);
+    ASSERT_FALSE(plane.refines());
+    Xoshiro256 rng(11);
+    int solved = 0, unsolved = 0, wrist_only = 0;
+    for (int trial = 0; trial < 4000; ++trial) {
+      const PolarState state{plane.psi_min() - 1.0 + (plane.psi_max() - plane.psi_min() + 2.0) * rng.Uniform(),
+                             1.3 * plane.rho_max() * rng.Uniform()};
+      Vector6d joints, wrist = Vector6d::Constant(NAN);
+      const bool full = plane.Joints(state, &joints), first = plane.WristJoints(state, &wrist);
+      if (full) {
+        ++solved;
+        ASSERT_TRUE(first) << state.psi << " " << state.rho;
+        for (int i : {0, 4, 5}) EXPECT_EQ(wrist[i], joints[i]) << i;
+        for (int i : {1, 2, 3}) EXPECT_TRUE(std::isnan(wrist[i])) << "WristJoints wrote joint " << i;
+      } else {
+        ++unsolved;
+        wrist_only += first;
+      }
+    }
+    EXPECT_GT(solved, 1000);
+    EXPECT_GT(unsolved, 200);
+    EXPECT_GT(wrist_only, 0);  // the elbow stage can fail after the wrist stage succeeded
   }
 }
 

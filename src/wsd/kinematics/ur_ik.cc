@@ -64,9 +64,9 @@ UrIk::UrIk(const Chain& chain) : chain_(chain) {
   for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
 }
 
-bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+bool UrIk::WristAngles(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* u) const {
   WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const int shoulder = branch >> 2, wrist = (branch >> 1) & 1, elbow = branch & 1;
+  const int shoulder = branch >> 2, wrist = (branch >> 1) & 1;
   const Eigen::Matrix3d& rotation = pose.linear();
   const Eigen::Vector3d x6 = rotation.col(0), y6 = rotation.col(1), z6 = rotation.col(2);
   const Eigen::Vector3d wrist_centre = pose.translation() - d6_ * z6;
@@ -74,17 +74,30 @@ bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& refe
   if (radius < std::abs(d4_) || radius == 0.0) return false;
   const double azimuth = std::atan2(wrist_centre.y(), wrist_centre.x());
   const double lean = std::asin(d4_ / radius);
-  Vector6d u;
-  u[0] = shoulder == 0 ? azimuth + lean : azimuth + M_PI - lean;
-  const Eigen::Vector3d z1(std::sin(u[0]), -std::cos(u[0]), 0.0);
+  (*u)[0] = shoulder == 0 ? azimuth + lean : azimuth + M_PI - lean;
+  const Eigen::Vector3d z1(std::sin((*u)[0]), -std::cos((*u)[0]), 0.0);
   const double cos5 = std::clamp(z6.dot(z1), -1.0, 1.0);
-  u[4] = (wrist == 0 ? 1.0 : -1.0) * std::acos(cos5);
-  const double sin5 = std::sin(u[4]);
+  (*u)[4] = (wrist == 0 ? 1.0 : -1.0) * std::acos(cos5);
+  const double sin5 = std::sin((*u)[4]);
   if (std::abs(sin5) < 1e-12) {
-    u[5] = reference[5] + offsets_[5];
+    (*u)[5] = reference[5] + offsets_[5];
   } else {
-    u[5] = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
+    (*u)[5] = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
   }
+  return true;
+}
+
+bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+  Vector6d u;
+  if (!WristAngles(pose, branch, reference, &u)) return false;
+  for (int i : {0, 4, 5}) (*joints)[i] = NearestRepresentative(u[i] - offsets_[i], reference[i]);
+  return true;
+}
+
+bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+  Vector6d u;
+  if (!WristAngles(pose, branch, reference, &u)) return false;
+  const int elbow = branch & 1;
   Eigen::Isometry3d flange = pose;
   flange.translate(Eigen::Vector3d(0.0, 0.0, -chain_.tool().z()));
   const Eigen::Isometry3d t14 = DhLink(u[0], d1_, 0.0, 0.0, 1.0).inverse() * flange *

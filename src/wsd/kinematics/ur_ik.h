@@ -44,11 +44,18 @@ class UrIk {
   // angle taken as the representative θ + 2πk nearest to reference[i]. False when the pose is out
   // of reach on that branch. Limits are not checked here.
   bool Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const;
+  // The first stage of Solve alone: θ1, θ5 and θ6 (entries 0, 4 and 5 of *joints, the others left
+  // alone), exactly as Solve gives them; false when the wrist centre is out of reach (then Solve
+  // fails too). Solve can still fail after it (the elbow out of reach).
+  bool SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const;
   // The branch whose solution for Pose(joints) is nearest to `joints` modulo 2π (the branch of a
   // configuration); −1 when none is within 1e-3 rad.
   int BranchOf(const Vector6d& joints) const;
 
  private:
+  // The DH angles u1, u5, u6 (entries 0, 4, 5 of *u) of SolveWrist.
+  bool WristAngles(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* u) const;
+
   double d1_, a2_, a3_, d4_, d5_, d6_;
   std::array<double, 6> offsets_;
   const Chain chain_;

@@ -122,6 +122,49 @@ class MotionCache {
   std::mutex mutex_;
 };
 
+// Rejection sampling of the informed set X(c) = {x : ĥ(x) < c} (ĥ the objective's admissible
+// start-to-goal heuristic, InformedSampler::heuristicSolnCost; at most max_calls uniform draws per
+// sample), the draws and tests of OMPL's RejectionInfSampler but for one: a draw that `outside`
+// proves out of X(c), from a part of the IK, is rejected before ĥ (the whole IK) is computed. The
+// proof costs part of an IK, so it is tried only while most draws are rejected (over the last
+// window of kWindow draws); whether it is tried changes no answer. Its measure is the whole
+// space's, as RejectionInfSampler's.
+class PlaneRejectionSampler : public ob::InformedSampler {
+ public:
+  using Outside = std::function<bool(const ob::State*, double)>;
+  PlaneRejectionSampler(const ob::ProblemDefinitionPtr& problem, unsigned int max_calls, Outside outside)
+      : ob::InformedSampler(problem, max_calls),
+        base_(space_->allocDefaultStateSampler()),
+        outside_(std::move(outside)) {}
+  bool sampleUniform(ob::State* state, const ob::Cost& max_cost) override {
+    return sampleUniform(state, ob::Cost(-INFINITY), max_cost);
+  }
+  bool sampleUniform(ob::State* state, const ob::Cost& min_cost, const ob::Cost& max_cost) override {
+    for (unsigned int i = 0; i < numIters_; ++i) {
+      base_->sampleUniform(state);
+      if (++drawn_ == kWindow) {
+        prove_ = 2 * rejected_ > drawn_;
+        drawn_ = rejected_ = 0;
+      }
+      const bool proved = prove_ && max_cost.value() < INFINITY && outside_(state, max_cost.value());
+      const double h = proved ? INFINITY : heuristicSolnCost(state).value();
+      if (!(h < min_cost.value()) && h < max_cost.value()) return true;
+      ++rejected_;
+    }
+    return false;
+  }
+  bool hasInformedMeasure() const override { return false; }
+  double getInformedMeasure(const ob::Cost&) const override { return space_->getMeasure(); }
+  double getInformedMeasure(const ob::Cost&, const ob::Cost&) const override { return space_->getMeasure(); }
+
+ private:
+  static constexpr unsigned int kWindow = 1024;
+  ob::StateSamplerPtr base_;
+  Outside outside_;
+  bool prove_ = false;
+  unsigned int drawn_ = 0, rejected_ = 0;  // in the current window
+};
+
 // The costs of objectives.h as an OMPL objective: motion costs only (state costs are the identity).
 // Admissible heuristics (for informed sampling): a path's J1 is at least the joint-space chord
 // ‖θ_b − θ_a‖ (the sampled polyline is no shorter), every cost is at least its J1 times the weight
@@ -129,6 +172,7 @@ class MotionCache {
 struct JointHeuristic {
   std::function<bool(const ob::State*, Eigen::VectorXd*)> joints;
   Eigen::VectorXd goal_low, goal_high;  // a box holding every goal state's joints
+  PlaneRejectionSampler::Outside outside;  // unset: OMPL's RejectionInfSampler
 };
 
 constexpr unsigned int kInformedDraws = 1000;
@@ -139,13 +183,15 @@ using MotionBound =
 
 class SampledObjective : public ob::OptimizationObjective, public MotionCostBound {
  public:
+  // `plane_sampler`: informed sampling by PlaneRejectionSampler where the heuristic has its tests.
   SampledObjective(const ob::SpaceInformationPtr& si, ObjectiveSpec spec, MotionCache* motions,
-                   const JointHeuristic* heuristic, MotionBound bound)
+                   const JointHeuristic* heuristic, MotionBound bound, bool plane_sampler)
       : ob::OptimizationObjective(si),
         spec_(std::move(spec)),
         motions_(motions),
         heuristic_(heuristic),
-        bound_(std::move(bound)) {
+        bound_(std::move(bound)),
+        plane_sampler_(plane_sampler && heuristic != nullptr && heuristic->outside) {
     description_ = spec_.name;
     if (heuristic_ != nullptr) {
       setCostToGoHeuristic([this](const ob::State* state, const ob::Goal*) {
@@ -165,6 +211,9 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
   // RRT* and Informed RRT* ask for their number_sampling_attempts (100), which this leaves alone.
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
                                                    unsigned int max_calls) const override {
+    if (plane_sampler_) {
+      return std::make_shared<PlaneRejectionSampler>(problem, std::min(max_calls, kInformedDraws), heuristic_->outside);
+    }
     return std::make_shared<ob::RejectionInfSampler>(problem, std::min(max_calls, kInformedDraws));
   }
   ob::Cost stateCost(const ob::State*) const override { return identityCost(); }
@@ -187,6 +236,7 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
   MotionCache* motions_;
   const JointHeuristic* heuristic_;
   MotionBound bound_;
+  bool plane_sampler_;
   // Buffers of the heuristics, which informed sampling calls for every draw (the planners that call
   // from two threads reach them through SerialObjective, one call at a time).
   mutable Eigen::VectorXd q1_, q2_, gap_;
@@ -521,7 +571,10 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   for (size_t i = 0; i < start.size(); ++i) start_state[i] = start[i];
   pdef->addStartState(start_state);
   pdef->setGoal(goal);
-  ob::OptimizationObjectivePtr cost = std::make_shared<SampledObjective>(si, objective, motions, heuristic, bound);
+  // rrt-star and informed-rrt-star sample the informed set with PlaneRejectionSampler.
+  const bool rrt_star = options.planner.name == "rrt-star" || options.planner.name == "informed-rrt-star";
+  ob::OptimizationObjectivePtr cost =
+      std::make_shared<SampledObjective>(si, objective, motions, heuristic, bound, rrt_star);
   std::mutex serial;
   // wsd's settings where the class declares them (the config's params override them): the range
   // and goal bias of the `rrtstar` block; r-disc rewiring, r = min(range, r_RRT* (log n / n)^(1/d)),
@@ -766,6 +819,30 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // Grid points miss the disc's extreme joints by at most a step: widen the box by 0.02 rad.
   heuristic.goal_low.array() -= 0.02;
   heuristic.goal_high.array() += 0.02;
+  // PlaneRejectionSampler's test. ĥ(x) = w (‖θ − θ_s‖ + ‖gap(θ)‖) (the objective's heuristics, gap
+  // the distance to the goal box per joint; 0 where the IK fails) is at least w (‖·‖ + ‖·‖) of θ1,
+  // θ5 and θ6 alone — norms over a subset of the same coordinates (shrunk by 1e-12 of themselves
+  // against rounding) — so a draw whose θ1, θ5, θ6 bound reaches c is outside X(c), and θ2, θ3, θ4
+  // (half the IK's cost) are not solved for it. A draw whose wrist stage fails or breaks a limit
+  // has ĥ = 0 and is left to the full test; one whose elbow stage alone fails (its wrist bound
+  // reaching c) would have ĥ = 0 too but is rejected here: on the PASS task no draw is (the state
+  // box's ρ comes from the IK at every radius, the same about the base). Not with the IK's
+  // refinement, which moves every joint.
+  if (!model.refines()) {
+    const double weight = objective.kind == CostKind::kJ1 ? 1.0 : objective.gamma;
+    const Vector6d low = heuristic.goal_low, high = heuristic.goal_high;
+    heuristic.outside = [&model, start_joints, low, high, weight](const ob::State* state, double cost) {
+      Vector6d joints;
+      if (!model.WristJoints(ToPolar(state), &joints)) return false;
+      double to_start = 0.0, to_goal = 0.0;
+      for (int i : {0, 4, 5}) {
+        to_start += (joints[i] - start_joints[i]) * (joints[i] - start_joints[i]);
+        const double gap = std::max({low[i] - joints[i], joints[i] - high[i], 0.0});
+        to_goal += gap * gap;
+      }
+      return (1.0 - 1e-12) * weight * (std::sqrt(to_start) + std::sqrt(to_goal)) >= cost;
+    };
+  }
   return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,
                     record_j2, density, options, seed, have_goal ? &heuristic : nullptr, bound);
 }

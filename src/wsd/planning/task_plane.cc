@@ -61,13 +61,30 @@ Eigen::Vector3d TaskPlaneModel::Point(const PolarState& state) const {
   return Eigen::Vector3d(state.rho * std::cos(state.psi), state.rho * std::sin(state.psi), options_.plane_z);
 }
 
-bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
+Eigen::Isometry3d TaskPlaneModel::Target(const PolarState& state, Vector6d* reference) const {
   Eigen::Isometry3d target = start_pose_;
   target.translation() = Point(state);
   const double turn = state.psi - start_.psi;
-  Vector6d reference = options_.start_joints;
-  reference[0] += turn;
-  reference[5] -= theta6_sign_ * turn;
+  *reference = options_.start_joints;
+  (*reference)[0] += turn;
+  (*reference)[5] -= theta6_sign_ * turn;
+  return target;
+}
+
+bool TaskPlaneModel::WristJoints(const PolarState& state, Vector6d* joints) const {
+  WSD_CHECK(!refine_, "WristJoints needs the unrefined analytic IK");
+  Vector6d reference;
+  const Eigen::Isometry3d target = Target(state, &reference);
+  if (!ik_.SolveWrist(target, branch_, reference, joints)) return false;
+  for (int i : {0, 4, 5}) {
+    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
+  }
+  return true;
+}
+
+bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
+  Vector6d reference;
+  const Eigen::Isometry3d target = Target(state, &reference);
   if (!ik_.Solve(target, branch_, reference, joints)) return false;
   if (refine_ && Residual(state, *joints) > kRefineTolerance) {
     const DlsResult refined = SolveDls(chain_, target, *joints);

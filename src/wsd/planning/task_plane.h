@@ -72,6 +72,10 @@ class TaskPlaneModel {
   Eigen::Vector3d Point(const PolarState& state) const;
   // IK on the start branch with the representatives above; false if unreachable or out of limits.
   bool Joints(const PolarState& state, Vector6d* joints) const;
+  // θ1, θ5 and θ6 of Joints(state) (entries 0, 4 and 5 of *joints, the others left alone) from the
+  // first stage of the IK (UrIk::SolveWrist), with their limits; false if Joints(state) fails for
+  // them. Requires !refines() (the refinement moves every joint).
+  bool WristJoints(const PolarState& state, Vector6d* joints) const;
   // Joints succeed and the point is outside every obstacle; `joints` (if given) receives them.
   bool Valid(const PolarState& state, Vector6d* joints = nullptr) const;
   bool refines() const { return refine_; }
@@ -85,6 +89,8 @@ class TaskPlaneModel {
                     std::vector<MotionSample>* samples) const;
 
  private:
+  // The state's target pose, and the IK's reference joints for it (the representatives above).
+  Eigen::Isometry3d Target(const PolarState& state, Vector6d* reference) const;
   // max(‖position error‖, max |rotation error|) of `joints` against the state's target pose.
   double Residual(const PolarState& state, const Vector6d& joints) const;
 
