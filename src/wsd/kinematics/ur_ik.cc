@@ -20,6 +20,38 @@ Eigen::Isometry3d DhLink(double theta, double d, double a, double cos_alpha, dou
   return link;
 }
 
+// The wrist stage of UrIk::Solve: the DH angles u1, u5 and u6 (one function for Solve and
+// SolveWrist, so that they agree bit for bit); false when the wrist centre is out of reach.
+struct WristAngles {
+  bool reached = false;
+  double u1 = 0.0, u5 = 0.0, u6 = 0.0;
+};
+
+inline WristAngles SolveWristAngles(const Eigen::Isometry3d& pose, int branch, double d4, double d6,
+                                    double reference_u6) {
+  WristAngles angles;
+  const int shoulder = branch >> 2, wrist = (branch >> 1) & 1;
+  const Eigen::Matrix3d& rotation = pose.linear();
+  const Eigen::Vector3d x6 = rotation.col(0), y6 = rotation.col(1), z6 = rotation.col(2);
+  const Eigen::Vector3d wrist_centre = pose.translation() - d6 * z6;
+  const double radius = std::hypot(wrist_centre.x(), wrist_centre.y());
+  if (radius < std::abs(d4) || radius == 0.0) return angles;
+  const double azimuth = std::atan2(wrist_centre.y(), wrist_centre.x());
+  const double lean = std::asin(d4 / radius);
+  angles.u1 = shoulder == 0 ? azimuth + lean : azimuth + M_PI - lean;
+  const Eigen::Vector3d z1(std::sin(angles.u1), -std::cos(angles.u1), 0.0);
+  const double cos5 = std::clamp(z6.dot(z1), -1.0, 1.0);
+  angles.u5 = (wrist == 0 ? 1.0 : -1.0) * std::acos(cos5);
+  const double sin5 = std::sin(angles.u5);
+  if (std::abs(sin5) < 1e-12) {
+    angles.u6 = reference_u6;
+  } else {
+    angles.u6 = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
+  }
+  angles.reached = true;
+  return angles;
+}
+
 }  // namespace
 
 double NearestRepresentative(double angle, double reference) {
@@ -64,40 +96,25 @@ UrIk::UrIk(const Chain& chain) : chain_(chain) {
   for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
 }
 
-bool UrIk::WristAngles(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* u) const {
-  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const int shoulder = branch >> 2, wrist = (branch >> 1) & 1;
-  const Eigen::Matrix3d& rotation = pose.linear();
-  const Eigen::Vector3d x6 = rotation.col(0), y6 = rotation.col(1), z6 = rotation.col(2);
-  const Eigen::Vector3d wrist_centre = pose.translation() - d6_ * z6;
-  const double radius = std::hypot(wrist_centre.x(), wrist_centre.y());
-  if (radius < std::abs(d4_) || radius == 0.0) return false;
-  const double azimuth = std::atan2(wrist_centre.y(), wrist_centre.x());
-  const double lean = std::asin(d4_ / radius);
-  (*u)[0] = shoulder == 0 ? azimuth + lean : azimuth + M_PI - lean;
-  const Eigen::Vector3d z1(std::sin((*u)[0]), -std::cos((*u)[0]), 0.0);
-  const double cos5 = std::clamp(z6.dot(z1), -1.0, 1.0);
-  (*u)[4] = (wrist == 0 ? 1.0 : -1.0) * std::acos(cos5);
-  const double sin5 = std::sin((*u)[4]);
-  if (std::abs(sin5) < 1e-12) {
-    (*u)[5] = reference[5] + offsets_[5];
-  } else {
-    (*u)[5] = std::atan2(-z1.dot(y6) / sin5, z1.dot(x6) / sin5);
-  }
-  return true;
-}
-
 bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
-  Vector6d u;
-  if (!WristAngles(pose, branch, reference, &u)) return false;
-  for (int i : {0, 4, 5}) (*joints)[i] = NearestRepresentative(u[i] - offsets_[i], reference[i]);
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  const WristAngles wrist = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  if (!wrist.reached) return false;
+  (*joints)[0] = NearestRepresentative(wrist.u1 - offsets_[0], reference[0]);
+  (*joints)[4] = NearestRepresentative(wrist.u5 - offsets_[4], reference[4]);
+  (*joints)[5] = NearestRepresentative(wrist.u6 - offsets_[5], reference[5]);
   return true;
 }
 
 bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
-  Vector6d u;
-  if (!WristAngles(pose, branch, reference, &u)) return false;
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  const WristAngles wrist = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  if (!wrist.reached) return false;
   const int elbow = branch & 1;
+  Vector6d u;
+  u[0] = wrist.u1;
+  u[4] = wrist.u5;
+  u[5] = wrist.u6;
   Eigen::Isometry3d flange = pose;
   flange.translate(Eigen::Vector3d(0.0, 0.0, -chain_.tool().z()));
   const Eigen::Isometry3d t14 = DhLink(u[0], d1_, 0.0, 0.0, 1.0).inverse() * flange *

@@ -53,9 +53,6 @@ class UrIk {
   int BranchOf(const Vector6d& joints) const;
 
  private:
-  // The DH angles u1, u5, u6 (entries 0, 4, 5 of *u) of SolveWrist.
-  bool WristAngles(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* u) const;
-
   double d1_, a2_, a3_, d4_, d5_, d6_;
   std::array<double, 6> offsets_;
   const Chain chain_;

@@ -760,9 +760,11 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
       }
     };
   }
-  const StateSampler state_sample = [&model](const ob::State* state) {
-    Vector6d joints = Vector6d::Constant(NAN);
-    model.Joints(ToPolar(state), &joints);
+  // A valid state's joints are those the planner found (the tree's states: no IK for them here).
+  const StateSampler state_sample = [&model, space](const ob::State* state) {
+    const PolarPlaneSpace::Known& known = space->Facts(state);
+    Vector6d joints = known.valid ? known.joints : Vector6d::Constant(NAN);
+    if (!known.valid) model.Joints(ToPolar(state), &joints);
     return MotionSample{joints, model.Point(ToPolar(state))};
   };
   si->setStateValidityChecker([&model](const ob::State* state) { return model.Valid(ToPolar(state)); });
