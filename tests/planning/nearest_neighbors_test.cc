@@ -1,8 +1,9 @@
 // Nearest-neighbour search on both planning spaces: the task-plane distance is a true metric
 // (symmetry, triangle inequality on random triples, against the closed form it is built from), and
-// OMPL's GNAT with it, and wsd's grid of the plane (plane_grid.h, before and after removals), return
-// the same k nearest and radius neighbours as brute force, on random states of the task plane (ψ
-// unwrapped over several sheets, ρ) and of a 6-joint box.
+// OMPL's GNAT with it, and wsd's grid of the plane (plane_grid.h, before and after removals, coarse
+// and refined where the states crowd), return the same k nearest and radius neighbours as brute
+// force, on random states of the task plane (ψ unwrapped over several sheets, ρ) and of a 6-joint
+// box.
 #include <gtest/gtest.h>
 #include <ompl/datastructures/NearestNeighborsGNAT.h>
 
@@ -146,6 +147,48 @@ TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
   std::sort(listed.begin(), listed.end());
   std::sort(kept.begin(), kept.end());
   EXPECT_EQ(listed, kept);
+}
+
+// A dense cluster (as informed sampling packs the tree) makes the grid halve its cells; answers
+// still agree with brute force, inside the cluster and beyond it, before and after removals.
+TEST(NearestNeighborsTest, PlaneGridRefinedWhereDenseAgreesWithBruteForce) {
+  const TaskPlaneModel plane = PassPlane();
+  const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
+    return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
+  };
+  using Grid = PlaneGridNeighbors<const Eigen::VectorXd*>;
+  Grid grid(
+      [](const Eigen::VectorXd* const& s) {
+        return Grid::Place{{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])}, {(*s)[0], (*s)[1]}};
+      },
+      [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+        return plane.Distance({a[0], a[1]}, {b[0], b[1]});
+      },
+      [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::abs(b[0] - a[0]) < M_PI; },
+      plane.rho_max(), 0.05, 0.01);
+  const double psi = plane.start().psi;
+  const Eigen::Vector2d lo(psi - 0.3, 1.0), hi(psi + 0.3, 1.2);
+  std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 4000, 9);
+  const std::vector<Eigen::VectorXd> sparse =
+      RandomStates(Eigen::Vector2d(plane.psi_min(), 0.0), Eigen::Vector2d(plane.psi_max(), plane.rho_max()), 500, 10);
+  states.insert(states.end(), sparse.begin(), sparse.end());
+  for (const Eigen::VectorXd& state : states) grid.add(&state);
+  EXPECT_LT(grid.cell(), 0.05);
+  EXPECT_GE(grid.cell(), 0.01);
+  std::vector<Eigen::VectorXd> queries = RandomStates(lo, hi, 40, 11);
+  const std::vector<Eigen::VectorXd> far =
+      RandomStates(Eigen::Vector2d(plane.psi_min(), 0.0), Eigen::Vector2d(plane.psi_max(), plane.rho_max()), 20, 12);
+  queries.insert(queries.end(), far.begin(), far.end());
+  ExpectMatchesBruteForce(grid, Pointers(states), queries, distance, 0.04);
+  std::vector<const Eigen::VectorXd*> kept;
+  for (size_t k = 0; k < states.size(); ++k) {
+    if (k % 4 == 0) {
+      EXPECT_TRUE(grid.remove(&states[k]));
+    } else {
+      kept.push_back(&states[k]);
+    }
+  }
+  ExpectMatchesBruteForce(grid, kept, queries, distance, 0.04);
 }
 
 TEST(NearestNeighborsTest, GnatAgreesWithBruteForceInJointSpace) {

@@ -35,15 +35,20 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   using Measure = std::function<double(const Point&, const Point&)>;  // d from the coordinates
   using Exact = std::function<bool(const Point&, const Point&)>;      // d is the chord, from the coordinates
 
-  // P and c, d, where d equals the chord, the disc radius R and the cell side h (0 < h ≤ 2R).
-  PlaneGridNeighbors(Locate locate, Measure distance, Exact chord_is_distance, double radius, double cell)
+  // P and c, d, where d equals the chord, the disc radius R and the cell side h (0 < h ≤ 2R). Where
+  // the elements crowd (a cell holding more than kCrowded), h halves, down to min_cell (default h:
+  // never), and every element moves to its new cell, so that a query examines few elements where
+  // the planner packs its tree (informed sampling) as where it does not.
+  PlaneGridNeighbors(Locate locate, Measure distance, Exact chord_is_distance, double radius, double cell,
+                     double min_cell = 0.0)
       : locate_(std::move(locate)),
         distance_(std::move(distance)),
         chord_is_distance_(std::move(chord_is_distance)),
         radius_(radius),
-        cell_(cell),
-        side_(std::max(1, static_cast<int>(std::ceil(2.0 * radius / cell)))),
-        cells_(static_cast<size_t>(side_) * side_) {}
+        min_cell_(std::min(cell, min_cell > 0.0 ? min_cell : cell)) {
+    Resize(cell);
+  }
+  double cell() const { return cell_; }
 
   bool reportsSortedResults() const override { return true; }
   void clear() override {
@@ -52,8 +57,10 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   }
   void add(const T& data) override {
     const Place place = locate_(data);
-    cells_[Cell(Index(place.point[0]), Index(place.point[1]))].push_back({place, data});
+    std::vector<Entry>& entries = cells_[Cell(Index(place.point[0]), Index(place.point[1]))];
+    entries.push_back({place, data});
     ++size_;
+    if (entries.size() > kCrowded && 0.5 * cell_ >= min_cell_) Refine();
   }
   bool remove(const T& data) override {
     const Point p = locate_(data).point;
@@ -158,6 +165,7 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
  private:
   // Rounding of d and of the chord computed from P: far below any distance the planners use.
   static constexpr double kSlack = 1e-9;
+  static constexpr std::size_t kCrowded = 32;
   struct Entry {
     Place place;
     T data;
@@ -170,12 +178,27 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
     return std::clamp(static_cast<int>(std::floor((coordinate + radius_) / cell_)), 0, side_ - 1);
   }
   size_t Cell(int i, int j) const { return static_cast<size_t>(i) * side_ + j; }
+  void Resize(double cell) {
+    cell_ = cell;
+    side_ = std::max(1, static_cast<int>(std::ceil(2.0 * radius_ / cell)));
+    cells_.assign(static_cast<size_t>(side_) * side_, {});
+  }
+  // Halves h; the elements keep their order (cell by cell, then within a cell), so the answers of a
+  // run do not depend on when this happened.
+  void Refine() {
+    std::vector<std::vector<Entry>> old;
+    old.swap(cells_);
+    Resize(0.5 * cell_);
+    for (const std::vector<Entry>& entries : old)
+      for (const Entry& entry : entries)
+        cells_[Cell(Index(entry.place.point[0]), Index(entry.place.point[1]))].push_back(entry);
+  }
 
   Locate locate_;
   Measure distance_;
   Exact chord_is_distance_;
-  double radius_, cell_;
-  int side_;
+  double radius_, min_cell_, cell_ = 0.0;
+  int side_ = 0;
   std::vector<std::vector<Entry>> cells_;
   std::size_t size_ = 0;
   mutable std::vector<std::pair<double, T>> within_;

@@ -70,9 +70,12 @@ class BoundedRrtStar : public Seeded<Base> {
   void setup() override {
     Seeded<Base>::setup();
     neighbours_->SetObjective(this->opt_.get());
-    // Cells of half the range: a rewiring ball (radius ≤ range) spans at most 5 × 5 of them.
-    if (const auto* plane = dynamic_cast<const PlaneBoundedSpace*>(this->si_->getStateSpace().get()))
-      neighbours_->UsePlaneGrid(plane, std::max(0.5 * this->getRange(), plane->PlaneRadius() / 1024.0));
+    // Cells of half the range (a rewiring ball, radius ≤ range, spans at most 5 × 5 of them), down
+    // to an eighth of it where the tree is dense.
+    if (const auto* plane = dynamic_cast<const PlaneBoundedSpace*>(this->si_->getStateSpace().get())) {
+      const double cell = std::max(0.5 * this->getRange(), plane->PlaneRadius() / 1024.0);
+      neighbours_->UsePlaneGrid(plane, cell, 0.25 * cell);
+    }
   }
 
  private:
@@ -84,7 +87,7 @@ class BoundedRrtStar : public Seeded<Base> {
     explicit Neighbours(const ob::SpaceInformation* si)
         : si_(si), all_(std::make_unique<ompl::NearestNeighborsGNAT<Motion*>>()) {}
     // Before the first motion is added.
-    void UsePlaneGrid(const PlaneBoundedSpace* plane, double cell) {
+    void UsePlaneGrid(const PlaneBoundedSpace* plane, double cell, double min_cell) {
       if (all_->size() != 0) return;
       using Grid = PlaneGridNeighbors<Motion*>;
       auto grid = std::make_unique<Grid>(
@@ -98,7 +101,7 @@ class BoundedRrtStar : public Seeded<Base> {
           [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
             return plane->ChordIsDistance(a, b);
           },
-          plane->PlaneRadius(), cell);
+          plane->PlaneRadius(), cell, min_cell);
       grid->setDistanceFunction(this->distFun_);
       grid_ = grid.get();
       all_ = std::move(grid);
