@@ -126,8 +126,7 @@ TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
       [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
         return plane.Distance({a[0], a[1]}, {b[0], b[1]});
       },
-      [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::abs(b[0] - a[0]) < M_PI; },
-      plane.rho_max(), 0.05);
+      M_PI, plane.rho_max(), 0.05);
   const std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 3000, 7);
   for (const Eigen::VectorXd& state : states) grid.add(&state);
   const std::vector<Eigen::VectorXd> queries = RandomStates(lo, hi, 50, 8);
@@ -164,8 +163,7 @@ TEST(NearestNeighborsTest, PlaneGridRefinedWhereDenseAgreesWithBruteForce) {
       [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
         return plane.Distance({a[0], a[1]}, {b[0], b[1]});
       },
-      [](const std::array<double, 2>& a, const std::array<double, 2>& b) { return std::abs(b[0] - a[0]) < M_PI; },
-      plane.rho_max(), 0.05, 0.01);
+      M_PI, plane.rho_max(), 0.05, 0.01);
   const double psi = plane.start().psi;
   const Eigen::Vector2d lo(psi - 0.3, 1.0), hi(psi + 0.3, 1.2);
   std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 4000, 9);

@@ -38,8 +38,8 @@ class PlaneBoundedSpace {
   virtual double PlaneRadius() const = 0;
   // d of two states from their coordinates, as the state space computes it.
   virtual double CoordinateDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const = 0;
-  // d(a, b) is the chord ‖P(a) − P(b)‖ (up to rounding), from their coordinates.
-  virtual bool ChordIsDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const = 0;
+  // d(a, b) is the chord ‖P(a) − P(b)‖ (up to rounding) where |c_b[0] − c_a[0]| < ChordSpan().
+  virtual double ChordSpan() const = 0;
 };
 
 // Makes planners of one OMPL class.

@@ -5,8 +5,8 @@
 // task plane's (ψ, ρ)), from which d is computed without touching the element, in square cells of
 // side h over the disc's box by P; a query examines only the cells that can hold an answer and
 // computes d only for the elements whose chord ‖P(a) − P(b)‖ does not already decide the answer (it
-// rules an element out, or it is d itself — for the task plane within half a turn — and inside the
-// radius).
+// rules an element out, or it is d itself — where the first coordinates differ by less than a span
+// (the task plane: half a turn in ψ) — and inside the radius).
 // Answers are those of a brute-force scan with d (ties in d broken by the cells' order, the same in
 // every run), sorted by d as OMPL's GNAT sorts them; the distance function of NearestNeighbors is
 // not used. For this family's .cc files only (it names OMPL types).
@@ -33,17 +33,17 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   };
   using Locate = std::function<Place(const T&)>;
   using Measure = std::function<double(const Point&, const Point&)>;  // d from the coordinates
-  using Exact = std::function<bool(const Point&, const Point&)>;      // d is the chord, from the coordinates
 
-  // P and c, d, where d equals the chord, the disc radius R and the cell side h (0 < h ≤ 2R). Where
+  // P and c, d, the span s (d is the chord where |c_b[0] − c_a[0]| < s), the disc radius R and the
+  // cell side h (0 < h ≤ 2R). Where
   // the elements crowd (a cell holding more than kCrowded), h halves, down to min_cell (default h:
   // never), and every element moves to its new cell, so that a query examines few elements where
   // the planner packs its tree (informed sampling) as where it does not.
-  PlaneGridNeighbors(Locate locate, Measure distance, Exact chord_is_distance, double radius, double cell,
+  PlaneGridNeighbors(Locate locate, Measure distance, double chord_span, double radius, double cell,
                      double min_cell = 0.0)
       : locate_(std::move(locate)),
         distance_(std::move(distance)),
-        chord_is_distance_(std::move(chord_is_distance)),
+        chord_span_(chord_span),
         radius_(radius),
         min_cell_(std::min(cell, min_cell > 0.0 ? min_cell : cell)) {
     Resize(cell);
@@ -148,7 +148,7 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
         for (const Entry& entry : cells_[Cell(i, j)]) {
           const double chord = SquaredChord(q, entry.place.point);
           if (chord > outer) continue;
-          if ((chord < inner && chord_is_distance_(place.coordinates, entry.place.coordinates)) ||
+          if ((chord < inner && std::abs(entry.place.coordinates[0] - place.coordinates[0]) < chord_span_) ||
               distance_(place.coordinates, entry.place.coordinates) <= radius)
             within->push_back(entry.data);
         }
@@ -196,7 +196,7 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
 
   Locate locate_;
   Measure distance_;
-  Exact chord_is_distance_;
+  double chord_span_;
   double radius_, min_cell_, cell_ = 0.0;
   int side_ = 0;
   std::vector<std::vector<Entry>> cells_;

@@ -98,10 +98,7 @@ class BoundedRrtStar : public Seeded<Base> {
           [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
             return plane->CoordinateDistance(a, b);
           },
-          [plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-            return plane->ChordIsDistance(a, b);
-          },
-          plane->PlaneRadius(), cell, min_cell);
+          plane->ChordSpan(), plane->PlaneRadius(), cell, min_cell);
       grid->setDistanceFunction(this->distFun_);
       grid_ = grid.get();
       all_ = std::move(grid);

@@ -411,9 +411,7 @@ class PolarPlaneSpace : public ob::RealVectorStateSpace, public PlaneBoundedSpac
     return model_->Distance({a[0], a[1]}, {b[0], b[1]});
   }
   // Within half a turn (TaskPlaneModel::Distance).
-  bool ChordIsDistance(const std::array<double, 2>& a, const std::array<double, 2>& b) const override {
-    return std::abs(b[0] - a[0]) < M_PI;
-  }
+  double ChordSpan() const override { return M_PI; }
   // In the units of the metric (m²), as RRT*'s rewiring radius needs; the box ψ × ρ would be rad·m.
   double getMeasure() const override { return model_->Area(); }
 
