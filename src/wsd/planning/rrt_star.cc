@@ -171,7 +171,7 @@ class PlaneRejectionSampler : public ob::InformedSampler {
 // (γ for j2: the density term is ≥ 0); `joints` maps a state to θ (false if it has none).
 struct JointHeuristic {
   std::function<bool(const ob::State*, Eigen::VectorXd*)> joints;
-  Eigen::VectorXd goal_low, goal_high;  // a box holding every goal state's joints
+  Eigen::VectorXd goal_low, goal_high;     // a box holding every goal state's joints
   PlaneRejectionSampler::Outside outside;  // unset: OMPL's RejectionInfSampler
 };
 
