@@ -12,14 +12,16 @@
 #               cases. DIR gets one Google Benchmark JSON per suite and session,
 #               SUITE.session-K.json. The gate's noise model needs the sessions.
 # paired time   with --baseline-build BUILD (the Release build folder of the baseline's tree): the
-#               baseline's and this tree's suite processes alternate, one case at a time. In each of
-#               P rounds (default 8) every case of both builds runs in a baseline process and in a
-#               current process back to back (which goes first alternates from round to round; the
-#               cases are shuffled), N repetitions (default 3) of at least 0.1 s each, no
-#               calibration kernel (the pairing shares the machine state). DIR gets baseline/ and
-#               current/, two time-mode runs marked as one paired run (meta.json "pairing"),
-#               SUITE.session-K.case-J.json for round K and case J; scripts/gate.sh DIR/baseline
-#               DIR/current tests the pairs.
+#               baseline's and this tree's suite processes alternate, one case at a time. A pilot
+#               process of this build times one iteration of every case and fixes its plan
+#               (tools/gate/case_plan.py: a warm-up, then repetitions of about 0.3 s in all, or one
+#               iteration of a slower case; N repetitions for every case with --repetitions N). In
+#               each of P rounds (default 10) every case of both builds runs in a baseline
+#               process and in a current process back to back (which goes first alternates from
+#               round to round; the cases are shuffled), no calibration kernel (the pairing shares
+#               the machine state). DIR gets baseline/ and current/, two time-mode runs marked as
+#               one paired run (meta.json "pairing", "plan"), SUITE.session-K.case-J.json for round K
+#               and case J; scripts/gate.sh DIR/baseline DIR/current tests the pairs.
 # instructions  every case of wsd_workloads under valgrind --tool=callgrind (single-threaded,
 #               deterministic), from a portable build (WSD_NATIVE=OFF: valgrind cannot decode
 #               AVX-512) in ${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; N defaults to 1.
@@ -54,7 +56,7 @@ while [ $# -gt 0 ]; do
       shift 2
       ;;
     -h | --help)
-      sed -n '2,29p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,31p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) fail "unknown argument '$1' (usage: $usage)" ;;
@@ -68,16 +70,17 @@ if [ -n "$baseline_build" ]; then
   [ -f "$baseline_build/CMakeCache.txt" ] && [ -d "$baseline_build/bench" ] ||
     fail "--baseline-build: '$baseline_build' is not a build folder (no CMakeCache.txt and bench/)"
   baseline_build=$(cd "$baseline_build" && pwd)
-  pairs=${pairs:-8}
+  pairs=${pairs:-10}
   [[ "$pairs" =~ ^[1-9][0-9]?$ ]] || fail "--pairs: '$pairs' is not an integer in 1 … 99"
 else
   [ -z "$pairs" ] || fail "--pairs: only a paired run (--baseline-build BUILD) has pairs"
 fi
-if [ -z "$repetitions" ]; then
-  if [ "$mode" = instructions ]; then repetitions=1; elif [ -n "$baseline_build" ]; then repetitions=3; else repetitions=4; fi
+if [ -z "$repetitions" ] && [ -z "$baseline_build" ]; then
+  if [ "$mode" = instructions ]; then repetitions=1; else repetitions=4; fi
 fi
 sessions=${sessions:-5}
-[[ "$repetitions" =~ ^[1-9][0-9]{0,3}$ ]] || fail "--repetitions: '$repetitions' is not an integer in 1 … 9999"
+[ -z "$repetitions" ] || [[ "$repetitions" =~ ^[1-9][0-9]{0,3}$ ]] ||
+  fail "--repetitions: '$repetitions' is not an integer in 1 … 9999"
 [[ "$sessions" =~ ^[1-9][0-9]?$ ]] || fail "--sessions: '$sessions' is not an integer in 1 … 99"
 if [ -n "$filter" ]; then
   { echo | grep -E -- "$filter" >/dev/null; [ $? -le 1 ]; } 2>/dev/null || fail "--filter: '$filter' is not a valid regular expression"
@@ -126,13 +129,14 @@ list_cases() {
   grep -v '^BM_Calibration' <<<"$listed" || true
 }
 
-# One suite process of a paired run: case $3 of binary $1 alone, written to $2.
+# One suite process of a paired run: case $3 of binary $1 alone, written to $2, with Google
+# Benchmark arguments $4 … (the case's plan).
 run_case() {
-  local pattern
-  pattern=$(sed 's/[][\.*^$+?(){}|]/\\&/g' <<<"$3")
-  "$1" --benchmark_repetitions="$repetitions" --benchmark_min_time=0.1 --benchmark_filter="^$pattern\$" \
-    --benchmark_out="$2" --benchmark_out_format=json >/dev/null 2>"$staging/run.log" ||
-    { cat "$staging/run.log" >&2; fail "$(basename "$1") failed on case '$3' ($1)"; }
+  local binary=$1 output=$2 name=$3 pattern
+  shift 3
+  pattern=$(sed 's/[][\.*^$+?(){}|]/\\&/g' <<<"$name")
+  "$binary" "$@" --benchmark_filter="^$pattern\$" --benchmark_out="$output" --benchmark_out_format=json \
+    >/dev/null 2>"$staging/run.log" || { cat "$staging/run.log" >&2; fail "$(basename "$binary") failed on case '$name' ($binary)"; }
 }
 
 if [ -n "$baseline_build" ]; then
@@ -157,7 +161,17 @@ if [ -n "$baseline_build" ]; then
   done
   [ ${#case_names[@]} -gt 0 ] ||
     fail "no case common to $build/bench and $baseline_build/bench${filter:+ matching '$filter'} (build both with WSD_BUILD_BENCH=ON)"
-  mkdir "$staging/baseline" "$staging/current"
+  mkdir "$staging/baseline" "$staging/current" "$staging/pilot"
+  plans=()
+  for j in "${!case_names[@]}"; do
+    suite=${case_suites[$j]} name=${case_names[$j]}
+    echo "bench.sh: pilot $((j + 1))/${#case_names[@]}: $suite/$name" >&2
+    run_case "$build/bench/$suite" "$staging/pilot/case-$j.json" "$name" --benchmark_repetitions=1 --benchmark_min_time=0.01
+    read -r case_repetitions min_time warmup seconds < <(/usr/bin/python3 tools/gate/case_plan.py "$staging/pilot/case-$j.json" $repetitions)
+    plans[j]="--benchmark_repetitions=$case_repetitions --benchmark_min_time=$min_time --benchmark_min_warmup_time=$warmup"
+    printf '%s\t%s\t%s\t%s\t%s\n' "$suite/$name" "$seconds" "$case_repetitions" "$min_time" "$warmup" >>"$staging/plan.tsv"
+  done
+  rm -rf "$staging/pilot"
   for ((round = 1; round <= pairs; ++round)); do
     cut -d' ' -f1 /proc/loadavg >>"$staging/load.txt"
     mapfile -t order < <(seq 0 $((${#case_names[@]} - 1)) | shuf)
@@ -165,12 +179,13 @@ if [ -n "$baseline_build" ]; then
       suite=${case_suites[$j]} name=${case_names[$j]}
       file="$suite.session-$round.case-$j.json"
       echo "bench.sh: round $round/$pairs: $suite/$name" >&2
+      read -ra plan <<<"${plans[j]}"
       if (((round + j) % 2)); then
-        run_case "$build/bench/$suite" "$staging/current/$file" "$name"
-        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name"
+        run_case "$build/bench/$suite" "$staging/current/$file" "$name" "${plan[@]}"
+        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name" "${plan[@]}"
       else
-        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name"
-        run_case "$build/bench/$suite" "$staging/current/$file" "$name"
+        run_case "$baseline_build/bench/$suite" "$staging/baseline/$file" "$name" "${plan[@]}"
+        run_case "$build/bench/$suite" "$staging/current/$file" "$name" "${plan[@]}"
       fi
     done
   done
@@ -220,11 +235,12 @@ if [ -n "$baseline_build" ]; then
   for role in baseline current; do
     if [ $role = baseline ]; then set -- "$baseline_build" "$baseline_commit" "$baseline_dirty"; else set -- "$build" "$commit" "$dirty"; fi
     cp "$staging/load.txt" "$staging/$role/load.txt"
+    cp "$staging/plan.tsv" "$staging/$role/plan.tsv"
     /usr/bin/python3 tools/gate/record_meta.py --mode time --build "$1" --commit "$2" --dirty "$3" \
-      --repetitions "$repetitions" --sessions "$pairs" --filter "$filter" --staging "$staging/$role" \
+      --repetitions "${repetitions:-0}" --sessions "$pairs" --filter "$filter" --staging "$staging/$role" \
       --pairing "$pairing" --role $role
   done
-  rm "$staging/load.txt"
+  rm "$staging/load.txt" "$staging/plan.tsv"
 else
   /usr/bin/python3 tools/gate/record_meta.py --mode "$mode" --build "$build" --commit "$commit" --dirty "$dirty" \
     --repetitions "$repetitions" --sessions "$sessions" --filter "$filter" --staging "$staging"

@@ -7,7 +7,8 @@ compiler, flags (the code-generation flags of the library's compile commands), l
 versions of the libraries the measured code links), toolchain (an id of compiler + flags +
 libraries: instruction counts are only comparable within one toolchain) and, in instruction mode,
 valgrind; in a paired run pairing ({"id": one id for both runs, "role": "baseline" or
-"current"}). workloads.json holds the counts in Google Benchmark's JSON form, one "iteration" row
+"current"}) and plan ({case: {"iteration_seconds" of the pilot, "repetitions", "min_time",
+"warmup"}}, see case_plan.py; "repetitions" is then null unless --repetitions fixed it). workloads.json holds the counts in Google Benchmark's JSON form, one "iteration" row
 per case and repetition with the count in "instructions".
 """
 
@@ -91,6 +92,18 @@ def write_workloads(staging, meta):
         out.write("\n")
 
 
+def read_plan(path):
+    """The per-case plan of a paired run from bench.sh's plan.tsv (removed once read)."""
+    plan = {}
+    with open(path, encoding="utf-8") as stream:
+        for line in stream:
+            case, seconds, repetitions, min_time, warmup = line.rstrip("\n").split("\t")
+            plan[case] = {"iteration_seconds": float(seconds), "repetitions": int(repetitions),
+                          "min_time": float(min_time), "warmup": float(warmup)}
+    os.remove(path)
+    return plan
+
+
 def main():
     parser = argparse.ArgumentParser()
     for name in ["mode", "build", "commit", "dirty", "repetitions", "sessions", "filter", "staging"]:
@@ -108,7 +121,7 @@ def main():
         "cpu": cpu_model(),
         "cores": os.cpu_count(),
         "threads": os.environ.get("WSD_THREADS", ""),
-        "repetitions": int(args.repetitions),
+        "repetitions": int(args.repetitions) or None,
         "sessions": int(args.sessions) if args.mode == "time" else 1,
         "filter": args.filter,
         "build_type": cache.get("CMAKE_BUILD_TYPE", ""),
@@ -123,6 +136,7 @@ def main():
         os.remove(loads)
     if args.pairing:
         meta["pairing"] = {"id": args.pairing, "role": args.role}
+        meta["plan"] = read_plan(os.path.join(args.staging, "plan.tsv"))
     key = json.dumps([meta["compiler"]["id"], meta["compiler"]["version"], meta["flags"], meta["libraries"]])
     meta["toolchain"] = "%s-%s-%s" % (meta["compiler"]["id"].lower(), meta["compiler"]["version"],
                                       hashlib.sha1(key.encode()).hexdigest()[:8])
