@@ -30,6 +30,7 @@ import unittest
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 GATE = os.path.join(ROOT, "scripts", "gate.sh")
 sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
+import case_plan  # noqa: E402
 import gate  # noqa: E402
 
 CASES = {"wsd_moments_bench": {"BM_Exact/ur10e/8": 40e-6, "BM_MonteCarlo/ur10e/4": 0.1},
@@ -387,6 +388,20 @@ class Paired(Folders):
         self.assertEqual(code, 0, out)
         self.assertEqual(self.verdicts(report)["BM_AgmHomFit/4/2"], "improvement")
 
+    def test_ten_rounds_reach_the_exact_extreme_and_a_reversed_round_still_decides(self):
+        ratios = [1.0 + 0.004 * k for k in range(10)]
+        ratios[3] = 0.87  # one round measured the current build 4 % faster (1.10 * 0.87 = 0.957)
+        base, cur = paired_run(self.path("p"), 10, pairs=10, noise=0.0, ratios=ratios, slowdown={self.MC: 1.10})
+        code, report, out = self.report(base, cur, "--filter", "MonteCarlo")
+        self.assertEqual(code, 1, out)
+        expected = enumerated_signed_rank_p([math.log(1.10 * r) for r in ratios])
+        self.assertAlmostEqual(self.case(report)["p_value"], expected, places=12)
+        self.assertLess(expected, 0.05)
+        self.assertEqual(self.case(report)["verdict"], "REGRESSION")
+        base, cur = paired_run(self.path("q"), 11, pairs=10, slowdown={self.MC: 1.10})
+        code, report, out = self.report(base, cur, "--filter", "MonteCarlo")
+        self.assertAlmostEqual(self.case(report)["p_value"], 2.0 / 2 ** 10, places=12)
+
     def test_five_rounds_cannot_decide(self):
         base, cur = paired_run(self.path("p"), 6, pairs=5, slowdown={self.MC: 2.0})
         code, report, out = self.report(base, cur)
@@ -416,22 +431,23 @@ class Paired(Folders):
         self.assertIn("not one complete paired run", err)
 
 
-class SignedRank(unittest.TestCase):
-    def exact_p(self, d):
-        """Two-sided p of the signed-rank statistic by enumerating all 2^n sign flips (no ties)."""
-        ranks = {v: i + 1 for i, v in enumerate(sorted(abs(x) for x in d))}
-        n = len(d)
-        mean = n * (n + 1) / 4.0
-        w = sum(ranks[abs(x)] for x in d if x > 0)
-        extreme = sum(abs(sum(r for r, s in zip(ranks.values(), signs) if s) - mean) >= abs(w - mean)
-                      for signs in itertools.product((0, 1), repeat=n))
-        return extreme / 2.0 ** n
+def enumerated_signed_rank_p(d):
+    """Two-sided p of the signed-rank statistic by enumerating all 2^n sign flips (no ties)."""
+    ranks = {v: i + 1 for i, v in enumerate(sorted(abs(x) for x in d))}
+    n = len(d)
+    mean = n * (n + 1) / 4.0
+    w = sum(ranks[abs(x)] for x in d if x > 0)
+    extreme = sum(abs(sum(r for r, s in zip(ranks.values(), signs) if s) - mean) >= abs(w - mean)
+                  for signs in itertools.product((0, 1), repeat=n))
+    return extreme / 2.0 ** n
 
+
+class SignedRank(unittest.TestCase):
     def test_against_enumeration(self):
         rng = random.Random(11)
         for n in (1, 4, 7, 10):
             d = [rng.gauss(0.3, 1) for _ in range(n)]
-            self.assertAlmostEqual(gate.signed_rank(d), self.exact_p(d), places=12)
+            self.assertAlmostEqual(gate.signed_rank(d), enumerated_signed_rank_p(d), places=12)
         self.assertAlmostEqual(gate.signed_rank([0.1 * i for i in range(1, 9)]), 2.0 / 2 ** 8, places=12)
         self.assertIsNone(gate.signed_rank([0.0, 0.0]))
 
@@ -453,6 +469,26 @@ class SignedRank(unittest.TestCase):
         rng = random.Random(13)
         normal = [rng.gauss(0, 0.2) for _ in range(20000)]
         self.assertAlmostEqual(gate.robust_sd(normal), 0.2, delta=0.005)  # 3 standard errors: 3 sqrt(1.36 / n) 0.2
+
+
+class CasePlan(Folders):
+    """The per-case plan of a paired run: about 0.3 s of repetitions a process, one iteration of a
+    slower case, a warm-up up to 0.3 s an iteration."""
+
+    def test_repetitions_and_warmup_by_iteration_time(self):
+        for seconds, repetitions, warmup in ((1e-7, 3, 0.05), (0.09, 3, 0.05), (0.15, 2, 0.05), (0.18, 2, 0.05),
+                                             (0.25, 1, 0.05), (0.3, 1, 0.05), (0.31, 1, 0.0), (5.7, 1, 0.0)):
+            self.assertEqual(case_plan.plan(seconds), (repetitions, 0.07, warmup), seconds)
+        self.assertEqual(case_plan.plan(5.7, repetitions=4), (4, 0.07, 0.0))
+
+    def test_pilot_iteration_time(self):
+        path = self.path("pilot.json")
+        write_json(path, {"benchmarks": [{"name": "BM_X", "run_type": "iteration", "real_time": 250.0,
+                                          "cpu_time": 240.0, "time_unit": "ms", "iterations": 1}]})
+        self.assertAlmostEqual(case_plan.iteration_seconds(path), 0.25, places=15)
+        write_json(path, {"benchmarks": []})
+        with self.assertRaises(gate.BadInput):
+            case_plan.iteration_seconds(path)
 
 
 class BadInput(Folders):
