@@ -2,8 +2,8 @@
 // wsd_*_bench, see bench/CMakeLists.txt) so that its repetitions interleave with the suite's own
 // cases in the same process and see the same machine state. The regression gate divides a case's
 // time by the compute-bound kernel's time of the same suite process, so a uniformly slower
-// machine is no regression; the memory-bound kernel is recorded and reported beside it (README,
-// "Regression gate", says why it is not divided by). Fixed kernels no wsd change touches:
+// machine is no regression; the memory-bound kernel is recorded and reported beside it
+// (docs/gate.md, "Unpaired time mode", says why it is not divided by). Fixed kernels no wsd change touches:
 //
 //   BM_CalibrationThroughput  sin(x) exp(-x) summed over 4096 independent values, 16 times
 //                             (compute-bound, throughput of the floating-point ports, data in L1;

@@ -14,9 +14,9 @@
 # paired time   with --baseline-build BUILD (the Release build folder of the baseline's tree): the
 #               baseline's and this tree's suite processes alternate, one case at a time. A pilot
 #               process of this build times one iteration of every case and fixes its plan
-#               (tools/gate/case_plan.py: a warm-up, then repetitions of about 0.3 s in all, or one
+#               (tools/gate/case_plan.py: a warm-up, then up to 3 repetitions, one
 #               iteration of a slower case; N repetitions for every case with --repetitions N). In
-#               each of P rounds (default 8) every case of both builds runs in a baseline
+#               each of P rounds (default 10) every case of both builds runs in a baseline
 #               process and in a current process back to back (which goes first alternates from
 #               round to round; the cases are shuffled), no calibration kernel (the pairing shares
 #               the machine state). DIR gets baseline/ and current/, two time-mode runs marked as
@@ -70,7 +70,7 @@ if [ -n "$baseline_build" ]; then
   [ -f "$baseline_build/CMakeCache.txt" ] && [ -d "$baseline_build/bench" ] ||
     fail "--baseline-build: '$baseline_build' is not a build folder (no CMakeCache.txt and bench/)"
   baseline_build=$(cd "$baseline_build" && pwd)
-  pairs=${pairs:-8}
+  pairs=${pairs:-10}
   [[ "$pairs" =~ ^[1-9][0-9]?$ ]] || fail "--pairs: '$pairs' is not an integer in 1 … 99"
 else
   [ -z "$pairs" ] || fail "--pairs: only a paired run (--baseline-build BUILD) has pairs"

@@ -472,14 +472,14 @@ class SignedRank(unittest.TestCase):
 
 
 class CasePlan(Folders):
-    """The per-case plan of a paired run: about 0.3 s of repetitions a process, one iteration of a
-    slower case, a warm-up up to 0.3 s an iteration."""
+    """The per-case plan of a paired run: three repetitions of a case up to 0.1 s an iteration, one
+    iteration of a case above 0.2 s, a warm-up up to 0.3 s an iteration."""
 
     def test_repetitions_and_warmup_by_iteration_time(self):
         for seconds, repetitions, warmup in ((1e-7, 3, 0.05), (0.09, 3, 0.05), (0.15, 2, 0.05), (0.18, 2, 0.05),
                                              (0.25, 1, 0.05), (0.3, 1, 0.05), (0.31, 1, 0.0), (5.7, 1, 0.0)):
-            self.assertEqual(case_plan.plan(seconds), (repetitions, 0.07, warmup), seconds)
-        self.assertEqual(case_plan.plan(5.7, repetitions=4), (4, 0.07, 0.0))
+            self.assertEqual(case_plan.plan(seconds), (repetitions, 0.03, warmup), seconds)
+        self.assertEqual(case_plan.plan(5.7, repetitions=4), (4, 0.03, 0.0))
 
     def test_pilot_iteration_time(self):
         path = self.path("pilot.json")

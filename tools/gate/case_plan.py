@@ -5,11 +5,14 @@
 
 A pilot process of the current build (one repetition, Google Benchmark's --benchmark_min_time
 0.01) gives t, the wall time of one iteration of the case. Every process of both builds in every
-round then measures about MEASURE_SECONDS, or one iteration when that takes longer:
+round then runs MAX_REPETITIONS repetitions of a case up to 0.1 s an iteration, fewer of a slower
+one, one iteration of a case above 0.2 s (what varies is the process, not its repetitions: the
+spread of the process medians of a case between rounds was 3-21 %, of the repetitions inside a
+process 1-5 %, so rounds buy more than repetitions):
 
   repetitions = clamp(floor(MEASURE_SECONDS / t + 1/2), 1, MAX_REPETITIONS)
   min_time    = MIN_TIME_SECONDS (Google Benchmark then sizes a repetition of a fast case to about
-                1.4 x min_time = 0.1 s; a case of t >= min_time runs one iteration a repetition)
+                1.4 x min_time = 0.04 s; a case of t >= min_time runs one iteration a repetition)
   warmup      = WARMUP_SECONDS when t <= WARMUP_LIMIT_SECONDS, else 0 (at least one iteration
                 before the measured repetitions: the first execution of a case in a process is up to
                 25 % slower, e.g. the first RRT* solve; a case slower than the limit is not run once
@@ -26,7 +29,7 @@ from common import BadInput, load_json
 
 MEASURE_SECONDS = 0.3
 MAX_REPETITIONS = 3
-MIN_TIME_SECONDS = 0.07
+MIN_TIME_SECONDS = 0.03
 WARMUP_SECONDS = 0.05
 WARMUP_LIMIT_SECONDS = 0.3
 UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}

@@ -29,7 +29,7 @@ back, so both saw the machine state of that moment, and d_k, the log ratio of th
 median repetitions (CPU time), holds only the noise within a pair: the pairing, not a calibration
 kernel, removes the machine's state. change = exp(HL(d)) - 1 (HL: the Hodges-Lehmann estimate),
 p from the two-sided Wilcoxon signed-rank test of d (exact below 31 untied nonzero d; the default
-8 rounds reach p = 2 / 2^8), and the noise floor is NOISE_K standard errors of HL from the robust
+10 rounds reach p = 2 / 2^10), and the noise floor is NOISE_K standard errors of HL from the robust
 spread of d: exp(NOISE_K sqrt(pi / 3) 1.4826 MAD(d) / sqrt(n)) - 1. A case regresses (improves) when its
 change exceeds max(threshold, floor) and p < alpha; beyond the threshold otherwise, inconclusive.
 A build that is slower in everything (other compiler flags) regresses: a slower machine slows

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Measures the paired time gate's false alarms and sensitivity (README, "Regression gate").
+# Measures the paired time gate's false alarms and sensitivity (docs/gate.md, "The sensitivity measurement").
 #
 #   tools/gate/sensitivity.sh WORK [N] [scripts/bench.sh arguments, e.g. --filter REGEX --pairs P]
 #
