@@ -8,7 +8,7 @@ A pilot process of the current build (one repetition, Google Benchmark's --bench
 round then runs MAX_REPETITIONS repetitions of a case up to 0.1 s an iteration, fewer of a slower
 one, one iteration of a case above 0.2 s (what varies is the process, not its repetitions: the
 spread of the process medians of a case between rounds was 3-21 %, of the repetitions inside a
-process 1-5 %, so rounds buy more than repetitions):
+process 1-5 % but for one case's slow first repetition, so rounds buy more than repetitions):
 
   repetitions = clamp(floor(MEASURE_SECONDS / t + 1/2), 1, MAX_REPETITIONS)
   min_time    = MIN_TIME_SECONDS (Google Benchmark then sizes a repetition of a fast case to about
