@@ -74,9 +74,9 @@ TEST(TaskPlaneTest, TurningAboutTheBaseChangesOnlyTheFirstAndLastJoint) {
 }
 
 // The informed sampler's test before the IK (rrt_star.cc) rests on WristJoints giving θ1, θ5 and θ6
-// exactly as Joints does, and failing only where Joints fails: checked on random states of and
-// beyond the state box (out of reach, out of limits), for the PASS start and a start whose tool
-// axis is tilted off the vertical.
+// exactly as Joints does, failing only where Joints fails, and on JointsFromWrist then giving what
+// Joints gives: checked on random states of and beyond the state box (out of reach, out of
+// limits), for the PASS start and a start whose tool axis is tilted off the vertical.
 TEST(TaskPlaneTest, WristJointsAreThoseOfJointsBitForBit) {
   Vector6d tilted = Ur10eStartJoints();
   tilted[3] += 0.4;
@@ -91,7 +91,15 @@ TEST(TaskPlaneTest, WristJointsAreThoseOfJointsBitForBit) {
       const PolarState state{plane.psi_min() - 1.0 + (plane.psi_max() - plane.psi_min() + 2.0) * rng.Uniform(),
                              1.3 * plane.rho_max() * rng.Uniform()};
       Vector6d joints, wrist = Vector6d::Constant(NAN);
-      const bool full = plane.Joints(state, &joints), first = plane.WristJoints(state, &wrist);
+      UrIk::Wrist stage;
+      const bool full = plane.Joints(state, &joints), first = plane.WristJoints(state, &wrist, &stage);
+      if (first) {
+        Vector6d second;
+        ASSERT_EQ(plane.JointsFromWrist(state, stage, &second), full) << state.psi << " " << state.rho;
+        if (full) {
+          for (int i = 0; i < 6; ++i) EXPECT_EQ(second[i], joints[i]) << i;
+        }
+      }
       if (full) {
         ++solved;
         ASSERT_TRUE(first) << state.psi << " " << state.rho;

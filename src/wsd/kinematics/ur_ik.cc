@@ -96,20 +96,27 @@ UrIk::UrIk(const Chain& chain) : chain_(chain) {
   for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
 }
 
-bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Wrist* wrist,
+                      Vector6d* joints) const {
   WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const WristAngles wrist = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
-  if (!wrist.reached) return false;
-  (*joints)[0] = NearestRepresentative(wrist.u1 - offsets_[0], reference[0]);
-  (*joints)[4] = NearestRepresentative(wrist.u5 - offsets_[4], reference[4]);
-  (*joints)[5] = NearestRepresentative(wrist.u6 - offsets_[5], reference[5]);
+  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  if (!angles.reached) return false;
+  *wrist = {angles.u1, angles.u5, angles.u6};
+  (*joints)[0] = NearestRepresentative(angles.u1 - offsets_[0], reference[0]);
+  (*joints)[4] = NearestRepresentative(angles.u5 - offsets_[4], reference[4]);
+  (*joints)[5] = NearestRepresentative(angles.u6 - offsets_[5], reference[5]);
   return true;
 }
 
 bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
   WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const WristAngles wrist = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
-  if (!wrist.reached) return false;
+  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  return angles.reached && SolveFromWrist(pose, branch, reference, {angles.u1, angles.u5, angles.u6}, joints);
+}
+
+bool UrIk::SolveFromWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, const Wrist& wrist,
+                          Vector6d* joints) const {
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
   const int elbow = branch & 1;
   Vector6d u;
   u[0] = wrist.u1;

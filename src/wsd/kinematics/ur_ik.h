@@ -44,10 +44,17 @@ class UrIk {
   // angle taken as the representative θ + 2πk nearest to reference[i]. False when the pose is out
   // of reach on that branch. Limits are not checked here.
   bool Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const;
-  // The first stage of Solve alone: θ1, θ5 and θ6 (entries 0, 4 and 5 of *joints, the others left
-  // alone), exactly as Solve gives them; false when the wrist centre is out of reach (then Solve
-  // fails too). Solve can still fail after it (the elbow out of reach).
-  bool SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const;
+  // Solve in two stages, with the same joints bit for bit. The first, the wrist: θ1, θ5 and θ6
+  // (entries 0, 4 and 5 of *joints, the others left alone) and their DH angles in *wrist; false when
+  // the wrist centre is out of reach (Solve fails then). The second, from the first's *wrist: every
+  // joint, or false when the elbow is out of reach.
+  struct Wrist {
+    double u1 = 0.0, u5 = 0.0, u6 = 0.0;
+  };
+  bool SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Wrist* wrist,
+                  Vector6d* joints) const;
+  bool SolveFromWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, const Wrist& wrist,
+                      Vector6d* joints) const;
   // The branch whose solution for Pose(joints) is nearest to `joints` modulo 2π (the branch of a
   // configuration); −1 when none is within 1e-3 rad.
   int BranchOf(const Vector6d& joints) const;

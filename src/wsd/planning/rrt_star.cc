@@ -823,7 +823,8 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // the distance to the goal box per joint; 0 where the IK fails) is at least w (‖·‖ + ‖·‖) of θ1,
   // θ5 and θ6 alone — norms over a subset of the same coordinates (shrunk by 1e-12 of themselves
   // against rounding) — so a draw whose θ1, θ5, θ6 bound reaches c is outside X(c), and θ2, θ3, θ4
-  // (half the IK's cost) are not solved for it. A draw whose wrist stage fails or breaks a limit
+  // (half the IK's cost) are not solved for it; for any other draw the IK's second stage gives the
+  // heuristic its joints (`last`), so no stage is solved twice. A draw whose wrist stage fails or breaks a limit
   // has ĥ = 0 and is left to the full test; one whose elbow stage alone fails (its wrist bound
   // reaching c) would have ĥ = 0 too but is rejected here: on the PASS task no draw is (the state
   // box's ρ comes from the IK at every radius, the same about the base). Not with the IK's
@@ -831,16 +832,21 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   if (!model.refines()) {
     const double weight = objective.kind == CostKind::kJ1 ? 1.0 : objective.gamma;
     const Vector6d low = heuristic.goal_low, high = heuristic.goal_high;
-    heuristic.outside = [&model, start_joints, low, high, weight](const ob::State* state, double cost) {
+    heuristic.outside = [&model, start_joints, low, high, weight, last](const ob::State* state, double cost) {
+      const PolarState polar = ToPolar(state);
       Vector6d joints;
-      if (!model.WristJoints(ToPolar(state), &joints)) return false;
+      UrIk::Wrist wrist;
+      if (!model.WristJoints(polar, &joints, &wrist)) return false;
       double to_start = 0.0, to_goal = 0.0;
       for (int i : {0, 4, 5}) {
         to_start += (joints[i] - start_joints[i]) * (joints[i] - start_joints[i]);
         const double gap = std::max({low[i] - joints[i], joints[i] - high[i], 0.0});
         to_goal += gap * gap;
       }
-      return (1.0 - 1e-12) * weight * (std::sqrt(to_start) + std::sqrt(to_goal)) >= cost;
+      if ((1.0 - 1e-12) * weight * (std::sqrt(to_start) + std::sqrt(to_goal)) >= cost) return true;
+      last->state = polar;
+      last->solved = model.JointsFromWrist(polar, wrist, &last->joints);
+      return false;
     };
   }
   return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,

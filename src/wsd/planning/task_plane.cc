@@ -71,12 +71,23 @@ Eigen::Isometry3d TaskPlaneModel::Target(const PolarState& state, Vector6d* refe
   return target;
 }
 
-bool TaskPlaneModel::WristJoints(const PolarState& state, Vector6d* joints) const {
+bool TaskPlaneModel::WristJoints(const PolarState& state, Vector6d* joints, UrIk::Wrist* wrist) const {
   WSD_CHECK(!refine_, "WristJoints needs the unrefined analytic IK");
   Vector6d reference;
   const Eigen::Isometry3d target = Target(state, &reference);
-  if (!ik_.SolveWrist(target, branch_, reference, joints)) return false;
+  if (!ik_.SolveWrist(target, branch_, reference, wrist, joints)) return false;
   for (int i : {0, 4, 5}) {
+    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
+  }
+  return true;
+}
+
+bool TaskPlaneModel::JointsFromWrist(const PolarState& state, const UrIk::Wrist& wrist, Vector6d* joints) const {
+  WSD_CHECK(!refine_, "JointsFromWrist needs the unrefined analytic IK");
+  Vector6d reference;
+  const Eigen::Isometry3d target = Target(state, &reference);
+  if (!ik_.SolveFromWrist(target, branch_, reference, wrist, joints)) return false;
+  for (int i = 0; i < 6; ++i) {
     if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
   }
   return true;

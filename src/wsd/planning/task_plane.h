@@ -72,10 +72,12 @@ class TaskPlaneModel {
   Eigen::Vector3d Point(const PolarState& state) const;
   // IK on the start branch with the representatives above; false if unreachable or out of limits.
   bool Joints(const PolarState& state, Vector6d* joints) const;
-  // θ1, θ5 and θ6 of Joints(state) (entries 0, 4 and 5 of *joints, the others left alone) from the
-  // first stage of the IK (UrIk::SolveWrist), with their limits; false if Joints(state) fails for
-  // them. Requires !refines() (the refinement moves every joint).
-  bool WristJoints(const PolarState& state, Vector6d* joints) const;
+  // Joints in the IK's two stages (UrIk::SolveWrist), with the same joints bit for bit; both require
+  // !refines() (the refinement moves every joint). The first: θ1, θ5 and θ6 of Joints(state)
+  // (entries 0, 4 and 5 of *joints, the others left alone) with their limits, and the stage's *wrist;
+  // false if Joints(state) fails for them. The second, from the first's *wrist: Joints(state).
+  bool WristJoints(const PolarState& state, Vector6d* joints, UrIk::Wrist* wrist) const;
+  bool JointsFromWrist(const PolarState& state, const UrIk::Wrist& wrist, Vector6d* joints) const;
   // Joints succeed and the point is outside every obstacle; `joints` (if given) receives them.
   bool Valid(const PolarState& state, Vector6d* joints = nullptr) const;
   bool refines() const { return refine_; }
