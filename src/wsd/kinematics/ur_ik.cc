@@ -96,27 +96,10 @@ UrIk::UrIk(const Chain& chain) : chain_(chain) {
   for (int i = 0; i < 6; ++i) offsets_[i] = chain.joint(i).offset;
 }
 
-bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Wrist* wrist,
-                      Vector6d* joints) const {
-  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
-  if (!angles.reached) return false;
-  *wrist = {angles.u1, angles.u5, angles.u6};
-  (*joints)[0] = NearestRepresentative(angles.u1 - offsets_[0], reference[0]);
-  (*joints)[4] = NearestRepresentative(angles.u5 - offsets_[4], reference[4]);
-  (*joints)[5] = NearestRepresentative(angles.u6 - offsets_[5], reference[5]);
-  return true;
-}
-
-bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
-  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
-  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
-  return angles.reached && SolveFromWrist(pose, branch, reference, {angles.u1, angles.u5, angles.u6}, joints);
-}
-
-bool UrIk::SolveFromWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, const Wrist& wrist,
-                          Vector6d* joints) const {
-  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+// The second stage of Solve, inlined into Solve (which runs it on every call) and SolveFromWrist.
+[[gnu::always_inline]] inline bool UrIk::SolveElbowStage(const Eigen::Isometry3d& pose, int branch,
+                                                         const Vector6d& reference, const Wrist& wrist,
+                                                         Vector6d* joints) const {
   const int elbow = branch & 1;
   Vector6d u;
   u[0] = wrist.u1;
@@ -135,6 +118,30 @@ bool UrIk::SolveFromWrist(const Eigen::Isometry3d& pose, int branch, const Vecto
   u[3] = std::atan2(t14.linear()(1, 0), t14.linear()(0, 0)) - u[1] - u[2];
   for (int i = 0; i < 6; ++i) (*joints)[i] = NearestRepresentative(u[i] - offsets_[i], reference[i]);
   return true;
+}
+
+bool UrIk::SolveWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Wrist* wrist,
+                      Vector6d* joints) const {
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  if (!angles.reached) return false;
+  *wrist = {angles.u1, angles.u5, angles.u6};
+  (*joints)[0] = NearestRepresentative(angles.u1 - offsets_[0], reference[0]);
+  (*joints)[4] = NearestRepresentative(angles.u5 - offsets_[4], reference[4]);
+  (*joints)[5] = NearestRepresentative(angles.u6 - offsets_[5], reference[5]);
+  return true;
+}
+
+bool UrIk::Solve(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, Vector6d* joints) const {
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  const WristAngles angles = SolveWristAngles(pose, branch, d4_, d6_, reference[5] + offsets_[5]);
+  return angles.reached && SolveElbowStage(pose, branch, reference, {angles.u1, angles.u5, angles.u6}, joints);
+}
+
+bool UrIk::SolveFromWrist(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, const Wrist& wrist,
+                          Vector6d* joints) const {
+  WSD_CHECK(branch >= 0 && branch < kBranches, "branch out of range");
+  return SolveElbowStage(pose, branch, reference, wrist, joints);
 }
 
 int UrIk::BranchOf(const Vector6d& joints) const {

@@ -60,6 +60,9 @@ class UrIk {
   int BranchOf(const Vector6d& joints) const;
 
  private:
+  bool SolveElbowStage(const Eigen::Isometry3d& pose, int branch, const Vector6d& reference, const Wrist& wrist,
+                       Vector6d* joints) const;
+
   double d1_, a2_, a3_, d4_, d5_, d6_;
   std::array<double, 6> offsets_;
   const Chain chain_;
