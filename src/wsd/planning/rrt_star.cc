@@ -21,10 +21,12 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <unordered_map>
 
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
+#include "wsd/planning/informed_region.h"
 #include "wsd/planning/ompl_planners.h"
 
 namespace wsd {
@@ -123,25 +125,37 @@ class MotionCache {
 };
 
 // Rejection sampling of the informed set X(c) = {x : ĥ(x) < c} (ĥ the objective's admissible
-// start-to-goal heuristic, InformedSampler::heuristicSolnCost; at most max_calls uniform draws per
-// sample), the draws and tests of OMPL's RejectionInfSampler but for one: a draw that `outside`
-// proves out of X(c), from a part of the IK, is rejected before ĥ (the whole IK) is computed. The
-// proof costs part of an IK, so it is tried only while most draws are rejected (over the last
-// window of kWindow draws); whether it is tried changes no answer. Its measure is the whole
-// space's, as RejectionInfSampler's.
+// start-to-goal heuristic, InformedSampler::heuristicSolnCost; at most max_calls draws per sample),
+// the test of OMPL's RejectionInfSampler but for two changes that keep the accepted draws uniform
+// on the accepted set: given a PlaneProposalRegion (informed_region.h), the draws are uniform by
+// area on its R(c), which holds every draw the test accepts, instead of on the whole plane (one
+// draw of the plane's sampler gives the two uniform variates); and a draw that `outside` proves
+// out of X(c), from a part of the IK, is rejected before ĥ (the whole IK) is computed. The proof
+// costs part of an IK, so it is tried only while most draws are rejected (over the last window of
+// kWindow draws); whether it is tried changes no answer. Its measure is the whole space's, as
+// RejectionInfSampler's.
 class PlaneRejectionSampler : public ob::InformedSampler {
  public:
   using Outside = std::function<bool(const ob::State*, double)>;
-  PlaneRejectionSampler(const ob::ProblemDefinitionPtr& problem, unsigned int max_calls, Outside outside)
+  PlaneRejectionSampler(const ob::ProblemDefinitionPtr& problem, unsigned int max_calls, Outside outside,
+                        const std::optional<PlaneProposalRegion>& region, const TaskPlaneModel* model)
       : ob::InformedSampler(problem, max_calls),
         base_(space_->allocDefaultStateSampler()),
-        outside_(std::move(outside)) {}
+        outside_(std::move(outside)),
+        region_(region),
+        model_(model) {}
   bool sampleUniform(ob::State* state, const ob::Cost& max_cost) override {
     return sampleUniform(state, ob::Cost(-INFINITY), max_cost);
   }
   bool sampleUniform(ob::State* state, const ob::Cost& min_cost, const ob::Cost& max_cost) override {
+    const bool propose = region_ && max_cost.value() < INFINITY;
+    if (propose && max_cost.value() != region_cost_) {
+      region_->SetCost(max_cost.value());
+      region_cost_ = max_cost.value();
+    }
     for (unsigned int i = 0; i < numIters_; ++i) {
       base_->sampleUniform(state);
+      if (propose) Propose(state);
       if (++drawn_ == kWindow) {
         prove_ = 2 * rejected_ > drawn_;
         drawn_ = rejected_ = 0;
@@ -159,8 +173,20 @@ class PlaneRejectionSampler : public ob::InformedSampler {
 
  private:
   static constexpr unsigned int kWindow = 1024;
+  // The plane sampler's draw (ψ uniform, ρ² uniform on the state box) as the variates of R(c)'s.
+  void Propose(ob::State* state) const {
+    double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
+    const double rho2_min = model_->rho_min() * model_->rho_min(), rho2_max = model_->rho_max() * model_->rho_max();
+    const PolarState at = region_->Sample((v[0] - model_->psi_min()) / (model_->psi_max() - model_->psi_min()),
+                                          (v[1] * v[1] - rho2_min) / (rho2_max - rho2_min));
+    v[0] = at.psi;
+    v[1] = at.rho;
+  }
   ob::StateSamplerPtr base_;
   Outside outside_;
+  std::optional<PlaneProposalRegion> region_;
+  const TaskPlaneModel* model_;
+  double region_cost_ = NAN;
   bool prove_ = false;
   unsigned int drawn_ = 0, rejected_ = 0;  // in the current window
 };
@@ -171,8 +197,10 @@ class PlaneRejectionSampler : public ob::InformedSampler {
 // (γ for j2: the density term is ≥ 0); `joints` maps a state to θ (false if it has none).
 struct JointHeuristic {
   std::function<bool(const ob::State*, Eigen::VectorXd*)> joints;
-  Eigen::VectorXd goal_low, goal_high;     // a box holding every goal state's joints
-  PlaneRejectionSampler::Outside outside;  // unset: OMPL's RejectionInfSampler
+  Eigen::VectorXd goal_low, goal_high;        // a box holding every goal state's joints
+  PlaneRejectionSampler::Outside outside;     // unset: OMPL's RejectionInfSampler
+  std::optional<PlaneProposalRegion> region;  // unset: draws from the whole plane
+  const TaskPlaneModel* model = nullptr;      // the plane of `region`
 };
 
 constexpr unsigned int kInformedDraws = 1000;
@@ -212,7 +240,8 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
   ob::InformedSamplerPtr allocInformedStateSampler(const ob::ProblemDefinitionPtr& problem,
                                                    unsigned int max_calls) const override {
     if (plane_sampler_) {
-      return std::make_shared<PlaneRejectionSampler>(problem, std::min(max_calls, kInformedDraws), heuristic_->outside);
+      return std::make_shared<PlaneRejectionSampler>(problem, std::min(max_calls, kInformedDraws), heuristic_->outside,
+                                                     heuristic_->region, heuristic_->model);
     }
     return std::make_shared<ob::RejectionInfSampler>(problem, std::min(max_calls, kInformedDraws));
   }
@@ -848,6 +877,8 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
       last->solved = model.JointsFromWrist(polar, wrist, &last->joints);
       return false;
     };
+    heuristic.region = PlaneProposalRegion::Build(model, start_joints, low, high, weight);
+    heuristic.model = &model;
   }
   return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,
                     record_j2, density, options, seed, have_goal ? &heuristic : nullptr, bound);
