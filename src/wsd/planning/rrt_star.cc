@@ -153,6 +153,7 @@ class PlaneRejectionSampler : public ob::InformedSampler {
       region_->SetCost(max_cost.value());
       region_cost_ = max_cost.value();
     }
+    if (propose && region_->Fraction() == 0.0) return false;  // R(c) is empty: no draw passes the test
     for (unsigned int i = 0; i < numIters_; ++i) {
       base_->sampleUniform(state);
       if (propose) Propose(state);
