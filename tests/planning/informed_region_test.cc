@@ -10,18 +10,12 @@
 #include <array>
 #include <cmath>
 
+#include "pass_plane.h"
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/robot_file.h"
 
 namespace wsd {
 namespace {
-
-TaskPlaneModel PassPlane(Vector6d start = Ur10eStartJoints()) {
-  TaskPlaneOptions options;
-  options.plane_z = ResolveRobot("ur10e").Position(start).z();
-  options.start_joints = start;
-  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene());
-}
 
 struct Informed {
   const TaskPlaneModel& plane;

@@ -13,6 +13,7 @@
 #include <functional>
 #include <vector>
 
+#include "pass_plane.h"
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/plane_grid.h"
@@ -23,11 +24,19 @@ namespace {
 
 using Distance = std::function<double(const Eigen::VectorXd* const&, const Eigen::VectorXd* const&)>;
 
-TaskPlaneModel PassPlane() {
-  TaskPlaneOptions options;
-  options.plane_z = ResolveRobot("ur10e").Position(Ur10eStartJoints()).z();
-  options.start_joints = Ur10eStartJoints();
-  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene());
+using PlaneGrid = PlaneGridNeighbors<const Eigen::VectorXd*>;
+
+// The planners' grid on task-plane states (ψ, ρ), radius queries up to ρ_max: cells of `cell`
+// metres, halved where dense down to `min_cell` (0: never).
+PlaneGrid MakePlaneGrid(const TaskPlaneModel& plane, double cell, double min_cell) {
+  return PlaneGrid(
+      [](const Eigen::VectorXd* const& s) {
+        return PlaneGrid::Place{{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])}, {(*s)[0], (*s)[1]}};
+      },
+      [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
+        return plane.Distance({a[0], a[1]}, {b[0], b[1]});
+      },
+      M_PI, plane.rho_max(), cell, min_cell);
 }
 
 std::vector<Eigen::VectorXd> RandomStates(const Eigen::VectorXd& lo, const Eigen::VectorXd& hi, int count,
@@ -118,15 +127,7 @@ TEST(NearestNeighborsTest, PlaneGridAgreesWithBruteForceOnTheTaskPlane) {
   const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
     return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
   };
-  using Grid = PlaneGridNeighbors<const Eigen::VectorXd*>;
-  Grid grid(
-      [](const Eigen::VectorXd* const& s) {
-        return Grid::Place{{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])}, {(*s)[0], (*s)[1]}};
-      },
-      [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-        return plane.Distance({a[0], a[1]}, {b[0], b[1]});
-      },
-      M_PI, plane.rho_max(), 0.05);
+  PlaneGrid grid = MakePlaneGrid(plane, 0.05, 0.0);
   const std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 3000, 7);
   for (const Eigen::VectorXd& state : states) grid.add(&state);
   const std::vector<Eigen::VectorXd> queries = RandomStates(lo, hi, 50, 8);
@@ -155,15 +156,7 @@ TEST(NearestNeighborsTest, PlaneGridRefinedWhereDenseAgreesWithBruteForce) {
   const Distance distance = [&plane](const Eigen::VectorXd* const& a, const Eigen::VectorXd* const& b) {
     return plane.Distance({(*a)[0], (*a)[1]}, {(*b)[0], (*b)[1]});
   };
-  using Grid = PlaneGridNeighbors<const Eigen::VectorXd*>;
-  Grid grid(
-      [](const Eigen::VectorXd* const& s) {
-        return Grid::Place{{(*s)[1] * std::cos((*s)[0]), (*s)[1] * std::sin((*s)[0])}, {(*s)[0], (*s)[1]}};
-      },
-      [&plane](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-        return plane.Distance({a[0], a[1]}, {b[0], b[1]});
-      },
-      M_PI, plane.rho_max(), 0.05, 0.01);
+  PlaneGrid grid = MakePlaneGrid(plane, 0.05, 0.01);
   const double psi = plane.start().psi;
   const Eigen::Vector2d lo(psi - 0.3, 1.0), hi(psi + 0.3, 1.2);
   std::vector<Eigen::VectorXd> states = RandomStates(lo, hi, 4000, 9);

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 
+#include "pass_plane.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/rng.h"
@@ -20,13 +21,6 @@ NormalisedDensity Bump() {
   auto field = std::make_shared<FunctionDensity>(
       [](const Eigen::Vector3d& x) { return -0.5 * ((x.head<2>() - Eigen::Vector2d(0.6, 0.0)) / 0.3).squaredNorm(); });
   return NormalisedDensity(field, 0.0);
-}
-
-TaskPlaneModel PassPlane() {
-  TaskPlaneOptions options;
-  options.plane_z = ResolveRobot("ur10e").Position(Ur10eStartJoints()).z();
-  options.start_joints = Ur10eStartJoints();
-  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene());
 }
 
 TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {

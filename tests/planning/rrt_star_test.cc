@@ -6,16 +6,14 @@
 
 #include <memory>
 
+#include "pass_plane.h"
 #include "wsd/kinematics/robot_file.h"
 
 namespace wsd {
 namespace {
 
-TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, Vector6d start = Ur10eStartJoints()) {
-  TaskPlaneOptions options;
-  options.plane_z = ResolveRobot("ur10e").Position(start).z();
-  options.start_joints = start;
-  return TaskPlaneModel(ResolveRobot("ur10e"), options, Scene(obstacles));
+TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, const Vector6d& start = Ur10eStartJoints()) {
+  return PassPlane(start, Scene(obstacles));
 }
 
 GoalDisc PassGoal() { return GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}; }
