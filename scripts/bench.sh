@@ -167,7 +167,9 @@ if [ -n "$baseline_build" ]; then
     suite=${case_suites[$j]} name=${case_names[$j]}
     echo "bench.sh: pilot $((j + 1))/${#case_names[@]}: $suite/$name" >&2
     run_case "$build/bench/$suite" "$staging/pilot/case-$j.json" "$name" --benchmark_repetitions=1 --benchmark_min_time=0.01
-    read -r case_repetitions min_time warmup seconds < <(/usr/bin/python3 tools/gate/case_plan.py "$staging/pilot/case-$j.json" $repetitions)
+    case_plan=$(/usr/bin/python3 tools/gate/case_plan.py "$staging/pilot/case-$j.json" $repetitions) ||
+      fail "no plan for case '$name' from its pilot process ($suite)"
+    read -r case_repetitions min_time warmup seconds <<<"$case_plan"
     plans[j]="--benchmark_repetitions=$case_repetitions --benchmark_min_time=$min_time --benchmark_min_warmup_time=$warmup"
     printf '%s\t%s\t%s\t%s\t%s\n' "$suite/$name" "$seconds" "$case_repetitions" "$min_time" "$warmup" >>"$staging/plan.tsv"
   done

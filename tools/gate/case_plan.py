@@ -5,7 +5,7 @@
 
 A pilot process of the current build (one repetition, Google Benchmark's --benchmark_min_time
 0.01) gives t, the wall time of one iteration of the case. Every process of both builds in every
-round then runs MAX_REPETITIONS repetitions of a case up to 0.1 s an iteration, fewer of a slower
+round then runs MAX_REPETITIONS repetitions of a case up to 0.12 s an iteration, fewer of a slower
 one, one iteration of a case above 0.2 s (what varies is the process, not its repetitions: the
 spread of the process medians of a case between rounds was 3-21 %, of the repetitions inside a
 process 1-5 % but for one case's slow first repetition, so rounds buy more than repetitions):

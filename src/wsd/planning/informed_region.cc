@@ -23,7 +23,8 @@ std::optional<PlaneProposalRegion> PlaneProposalRegion::Build(const TaskPlaneMod
   region.psi_min_ = model.psi_min();
   region.psi_max_ = model.psi_max();
   region.rho2_min_ = model.rho_min() * model.rho_min();
-  region.rho2_step_ = (model.rho_max() * model.rho_max() - region.rho2_min_) / kBands;
+  region.rho2_span_ = model.rho_max() * model.rho_max() - region.rho2_min_;
+  region.rho2_step_ = region.rho2_span_ / kBands;
   region.theta1_ = start_joints[0];
   region.theta6_ = start_joints[5];
   region.goal1_low_ = goal_low[0];
@@ -124,6 +125,10 @@ PolarState PlaneProposalRegion::Sample(double u, double v) const {
   const double psi = std::clamp(interval.high - (ends_[i] - at), interval.low, interval.high);
   const double rho2 = rho2_min_ + (interval.band + std::clamp(v, 0.0, 1.0)) * rho2_step_;
   return {psi, std::sqrt(rho2)};
+}
+
+PolarState PlaneProposalRegion::FromBoxDraw(const PolarState& draw) const {
+  return Sample((draw.psi - psi_min_) / (psi_max_ - psi_min_), (draw.rho * draw.rho - rho2_min_) / rho2_span_);
 }
 
 }  // namespace wsd

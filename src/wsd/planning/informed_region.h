@@ -50,6 +50,9 @@ class PlaneProposalRegion {
   bool Contains(const PolarState& state) const;
   // The state of R(c) at (u, v) ∈ [0, 1]²: uniform by area on R(c) for uniform (u, v).
   PolarState Sample(double u, double v) const;
+  // Sample at the variates of `draw`, a draw uniform by area on the whole state box (ψ uniform, ρ²
+  // uniform, as the plane's sampler draws): uniform by area on R(c).
+  PolarState FromBoxDraw(const PolarState& draw) const;
 
  private:
   struct Band {
@@ -65,7 +68,7 @@ class PlaneProposalRegion {
   int BandOf(double rho) const;
 
   PolarState start_;
-  double psi_min_ = 0.0, psi_max_ = 0.0, rho2_min_ = 0.0, rho2_step_ = 0.0;
+  double psi_min_ = 0.0, psi_max_ = 0.0, rho2_min_ = 0.0, rho2_span_ = 0.0, rho2_step_ = 0.0;
   double theta1_ = 0.0, theta6_ = 0.0, goal1_low_ = 0.0, goal1_high_ = 0.0, weight_ = 1.0, sign6_ = 1.0;
   std::pair<double, double> limit1_, limit6_;
   std::vector<Band> bands_;

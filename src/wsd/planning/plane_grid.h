@@ -35,10 +35,10 @@ class PlaneGridNeighbors : public ompl::NearestNeighbors<T> {
   using Measure = std::function<double(const Point&, const Point&)>;  // d from the coordinates
 
   // P and c, d, the span s (d is the chord where |c_b[0] − c_a[0]| < s), the disc radius R and the
-  // cell side h (0 < h ≤ 2R). Where
-  // the elements crowd (a cell holding more than kCrowded), h halves, down to min_cell (default h:
-  // never), and every element moves to its new cell, so that a query examines few elements where
-  // the planner packs its tree (informed sampling) as where it does not.
+  // cell side h (0 < h ≤ 2R). Where the elements crowd (a cell holding more than kCrowded), h
+  // halves, down to min_cell (default h: never), and every element moves to its new cell, so that
+  // a query examines few elements where the planner packs its tree (informed sampling) as where it
+  // does not.
   PlaneGridNeighbors(Locate locate, Measure distance, double chord_span, double radius, double cell,
                      double min_cell = 0.0)
       : locate_(std::move(locate)),

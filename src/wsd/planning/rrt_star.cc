@@ -138,12 +138,11 @@ class PlaneRejectionSampler : public ob::InformedSampler {
  public:
   using Outside = std::function<bool(const ob::State*, double)>;
   PlaneRejectionSampler(const ob::ProblemDefinitionPtr& problem, unsigned int max_calls, Outside outside,
-                        const std::optional<PlaneProposalRegion>& region, const TaskPlaneModel* model)
+                        const std::optional<PlaneProposalRegion>& region)
       : ob::InformedSampler(problem, max_calls),
         base_(space_->allocDefaultStateSampler()),
         outside_(std::move(outside)),
-        region_(region),
-        model_(model) {}
+        region_(region) {}
   bool sampleUniform(ob::State* state, const ob::Cost& max_cost) override {
     return sampleUniform(state, ob::Cost(-INFINITY), max_cost);
   }
@@ -174,19 +173,16 @@ class PlaneRejectionSampler : public ob::InformedSampler {
 
  private:
   static constexpr unsigned int kWindow = 1024;
-  // The plane sampler's draw (ψ uniform, ρ² uniform on the state box) as the variates of R(c)'s.
+  // The plane sampler's draw moved into R(c) (PlaneProposalRegion::FromBoxDraw).
   void Propose(ob::State* state) const {
     double* v = state->as<ob::RealVectorStateSpace::StateType>()->values;
-    const double rho2_min = model_->rho_min() * model_->rho_min(), rho2_max = model_->rho_max() * model_->rho_max();
-    const PolarState at = region_->Sample((v[0] - model_->psi_min()) / (model_->psi_max() - model_->psi_min()),
-                                          (v[1] * v[1] - rho2_min) / (rho2_max - rho2_min));
+    const PolarState at = region_->FromBoxDraw({v[0], v[1]});
     v[0] = at.psi;
     v[1] = at.rho;
   }
   ob::StateSamplerPtr base_;
   Outside outside_;
   std::optional<PlaneProposalRegion> region_;
-  const TaskPlaneModel* model_;
   double region_cost_ = NAN;
   bool prove_ = false;
   unsigned int drawn_ = 0, rejected_ = 0;  // in the current window
@@ -201,7 +197,6 @@ struct JointHeuristic {
   Eigen::VectorXd goal_low, goal_high;        // a box holding every goal state's joints
   PlaneRejectionSampler::Outside outside;     // unset: OMPL's RejectionInfSampler
   std::optional<PlaneProposalRegion> region;  // unset: draws from the whole plane
-  const TaskPlaneModel* model = nullptr;      // the plane of `region`
 };
 
 constexpr unsigned int kInformedDraws = 1000;
@@ -242,7 +237,7 @@ class SampledObjective : public ob::OptimizationObjective, public MotionCostBoun
                                                    unsigned int max_calls) const override {
     if (plane_sampler_) {
       return std::make_shared<PlaneRejectionSampler>(problem, std::min(max_calls, kInformedDraws), heuristic_->outside,
-                                                     heuristic_->region, heuristic_->model);
+                                                     heuristic_->region);
     }
     return std::make_shared<ob::RejectionInfSampler>(problem, std::min(max_calls, kInformedDraws));
   }
@@ -879,7 +874,6 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
       return false;
     };
     heuristic.region = PlaneProposalRegion::Build(model, start_joints, low, high, weight);
-    heuristic.model = &model;
   }
   return RunPlanner(si, goal_region, {model.start().psi, model.start().rho}, &motions, sampler, state_sample, objective,
                     record_j2, density, options, seed, have_goal ? &heuristic : nullptr, bound);

@@ -71,15 +71,18 @@ Eigen::Isometry3d TaskPlaneModel::Target(const PolarState& state, Vector6d* refe
   return target;
 }
 
+bool TaskPlaneModel::WithinLimits(const Vector6d& joints, std::initializer_list<int> indices) const {
+  return std::all_of(indices.begin(), indices.end(), [&](int i) {
+    return joints[i] >= options_.limits[i].first && joints[i] <= options_.limits[i].second;
+  });
+}
+
 bool TaskPlaneModel::WristJoints(const PolarState& state, Vector6d* joints, UrIk::Wrist* wrist) const {
   WSD_CHECK(!refine_, "WristJoints needs the unrefined analytic IK");
   Vector6d reference;
   const Eigen::Isometry3d target = Target(state, &reference);
   if (!ik_.SolveWrist(target, branch_, reference, wrist, joints)) return false;
-  for (int i : {0, 4, 5}) {
-    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
-  }
-  return true;
+  return WithinLimits(*joints, {0, 4, 5});
 }
 
 bool TaskPlaneModel::JointsFromWrist(const PolarState& state, const UrIk::Wrist& wrist, Vector6d* joints) const {
@@ -87,10 +90,7 @@ bool TaskPlaneModel::JointsFromWrist(const PolarState& state, const UrIk::Wrist&
   Vector6d reference;
   const Eigen::Isometry3d target = Target(state, &reference);
   if (!ik_.SolveFromWrist(target, branch_, reference, wrist, joints)) return false;
-  for (int i = 0; i < 6; ++i) {
-    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
-  }
-  return true;
+  return WithinLimits(*joints, {0, 1, 2, 3, 4, 5});
 }
 
 bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
@@ -102,10 +102,7 @@ bool TaskPlaneModel::Joints(const PolarState& state, Vector6d* joints) const {
     if (!refined.converged) return false;
     *joints = refined.joints;
   }
-  for (int i = 0; i < 6; ++i) {
-    if ((*joints)[i] < options_.limits[i].first || (*joints)[i] > options_.limits[i].second) return false;
-  }
-  return true;
+  return WithinLimits(*joints, {0, 1, 2, 3, 4, 5});
 }
 
 bool TaskPlaneModel::Valid(const PolarState& state, Vector6d* joints) const {

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <initializer_list>
 #include <utility>
 #include <vector>
 
@@ -93,6 +94,8 @@ class TaskPlaneModel {
  private:
   // The state's target pose, and the IK's reference joints for it (the representatives above).
   Eigen::Isometry3d Target(const PolarState& state, Vector6d* reference) const;
+  // Every joint of `indices` within its limits.
+  bool WithinLimits(const Vector6d& joints, std::initializer_list<int> indices) const;
   // max(‖position error‖, max |rotation error|) of `joints` against the state's target pose.
   double Residual(const PolarState& state, const Vector6d& joints) const;
 
