@@ -25,7 +25,8 @@
 # instructions  every case of wsd_workloads under valgrind --tool=callgrind (single-threaded,
 #               deterministic), from a portable build (WSD_NATIVE=OFF: valgrind cannot decode
 #               AVX-512) in ${WSD_INSTRUCTIONS_BUILD_DIR:-build-instructions}; N defaults to 1.
-#               DIR gets workloads.json (instruction counts in Google Benchmark JSON form).
+#               DIR gets workloads.json (instruction counts in Google Benchmark JSON form) and
+#               the profiles, CASE.K.callgrind.gz (the gate attributes a change to functions).
 # All write DIR/meta.json (in paired mode one per run): mode, commit and dirty flag, compiler,
 # flags, toolchain id, CPU model, cores, date, load average (at the end and sampled during the
 # run). DIR is written whole or not at all; an existing DIR must be an earlier bench run (it is
@@ -56,7 +57,7 @@ while [ $# -gt 0 ]; do
       shift 2
       ;;
     -h | --help)
-      sed -n '2,32p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) fail "unknown argument '$1' (usage: $usage)" ;;
@@ -108,10 +109,11 @@ if [ "$mode" = time ]; then
 else
   command -v valgrind >/dev/null || fail "valgrind not found: install the Debian package valgrind (scripts/setup.sh does)"
   export CCACHE_BASEDIR="$PWD" CCACHE_NOHASHDIR=1
+  # -g: file:line in the profiles for the gate's attribution (GCC's -g leaves the code unchanged).
   if [ ! -f "$build/build.ninja" ]; then
-    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSD_NATIVE=OFF -DWSD_BUILD_TESTS=OFF >/dev/null
+    cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DWSD_NATIVE=OFF -DWSD_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-g >/dev/null
   else
-    cmake "$build" >/dev/null
+    cmake -DCMAKE_CXX_FLAGS=-g "$build" >/dev/null
   fi
   cmake --build "$build" --target wsd_workloads -- -j"$(nproc)" >&2
 fi
@@ -225,7 +227,7 @@ else
       count=$(awk '/^(summary|totals):/ {print $2; exit}' "$profile")
       [ -n "$count" ] || fail "no instruction total in the callgrind profile of '$name'"
       echo "$name $i $count" >>"$staging/counts.txt"
-      rm -f "$profile"
+      gzip -n "$profile"
     done
   done
   [ -f "$staging/counts.txt" ] || fail "--filter: '$filter' matches no workload ($("$build/bench/wsd_workloads" --list | tr '\n' ' '))"

@@ -35,7 +35,13 @@ change exceeds max(threshold, floor) and p < alpha; beyond the threshold otherwi
 A build that is slower in everything (other compiler flags) regresses: a slower machine slows
 both processes of a pair.
 Instruction mode: the counts of one toolchain (refused across compilers, flags or libraries);
-any increase above the threshold (default 2 %) regresses.
+any increase above the case's limit regresses (a decrease below it improves). The limit is the
+threshold (default 2 %) unless the performance history of the toolchain (results/history/<toolchain>,
+see history.py; --history DIR or none) has at least 3 consecutive records of the case whose commit
+changed no code: then it is max(threshold, 3 x the root mean square of their relative changes),
+or 0.5 % when those never moved (exactly stable counts). When both runs kept their callgrind
+profiles (CASE.K.callgrind.gz, scripts/bench.sh), a regression or improvement is attributed to
+the ten functions whose self and whose inclusive counts changed most (callgrind.py).
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
 """
 
@@ -47,6 +53,8 @@ import re
 import sys
 
 import accuracy
+import callgrind
+import history
 from common import BadInput, load_json, write_report
 
 CALIBRATION_PREFIX = "BM_Calibration"
@@ -372,15 +380,59 @@ def compare_time(base, cur, base_run, cur_run, baseline, current, threshold, alp
     return rows, {"kernel": CALIBRATION_KERNEL, "machine_speed_ratio": machine_speed(base_run[1], cur_run[1])}
 
 
-def compare_instructions(base, cur, threshold):
+def compare_instructions(base, cur, threshold, records=None):
+    """The rows of an instruction gate; records: the toolchain's history (per-case limits)."""
     rows = []
     for case in sorted(base):
         b, c = median(base[case]), median(cur[case])
         change = c / b - 1.0 if b > 0 else 0.0
-        verdict = "REGRESSION" if change > threshold else "improvement" if change < -threshold else "ok"
+        limit, source, noise, pairs = history.case_limit(records or [], case, threshold)
+        verdict = "REGRESSION" if change > limit else "improvement" if change < -limit else "ok"
         rows.append({"case": case, "baseline": b, "current": c, "unit": "instructions", "change": change,
-                     "p_value": None, "verdict": verdict})
+                     "p_value": None, "verdict": verdict, "limit": limit, "limit_source": source,
+                     "history_noise": noise, "history_pairs": pairs})
     return rows
+
+
+def history_records(option, toolchain):
+    """(folder, records) of the history the instruction gate reads: --history DIR, none, or by
+    default results/history/<toolchain> when it exists."""
+    if option == "none":
+        return None, None
+    folder = option or os.path.join(history.STORE, str(toolchain))
+    path = os.path.join(folder, history.RECORDS)
+    if not os.path.isfile(path):
+        if option:
+            raise BadInput("--history: %s has no %s" % (folder, history.RECORDS))
+        return None, None
+    records = history.read_records(path)
+    if any(r["toolchain"] != toolchain for r in records):
+        raise BadInput("--history: %s holds records of another toolchain than %s" % (folder, toolchain))
+    return folder, records
+
+
+def profile_of(folder, case):
+    """The callgrind profile a bench run kept of a workload (its first repetition), or None."""
+    name = case.split("/", 1)[-1]
+    for suffix in (".callgrind.gz", ".callgrind"):
+        path = os.path.join(folder, name + ".0" + suffix)
+        if os.path.isfile(path):
+            return path
+    return None
+
+
+def attribute_rows(rows, baseline, current):
+    """Adds "functions" (callgrind.attribute) to every regressed or improved row whose two
+    profiles exist, else "functions_missing" saying which is absent."""
+    for row in rows:
+        if row["verdict"] not in ("REGRESSION", "improvement"):
+            continue
+        paths = [profile_of(baseline, row["case"]), profile_of(current, row["case"])]
+        if None in paths:
+            row["functions_missing"] = "no callgrind profile of %s in %s" % (
+                row["case"], baseline if paths[0] is None else current)
+            continue
+        row["functions"] = callgrind.attribute(paths[0], paths[1])
 
 
 def format_value(value, unit):
@@ -417,14 +469,16 @@ def print_table(report, stream):
     rows = sorted(report["cases"], key=lambda r: (ORDER[r["verdict"]], -(r["change"] if r["change"] is not None else 0)))
     shown = [r for r in rows if r["verdict"] != "ok" or report["kind"] != "accuracy"]
     timed = report["kind"] == "time"
+    counted = report["kind"] == "instructions"
     raw = timed and not report.get("pairing")  # in a paired run the change is of the raw times
     header = ("case", "baseline", "current", "change") + (("raw",) if raw else ()) + (("noise",) if timed else ()) + (
-        "p-value", "verdict")
+        ("limit",) if counted else ()) + ("p-value", "verdict")
     lines = [header]
     for r in shown:
         change = "-" if r["change"] is None else "%+.1f%%" % (100.0 * r["change"])
         noise = (("%+.1f%%" % (100.0 * r["raw_change"]),) if raw else ()) + (
-            ("%.1f%%" % (100.0 * r["noise_floor"]),) if timed else ())
+            ("%.1f%%" % (100.0 * r["noise_floor"]),) if timed else ()) + (
+            ("%.2g%% %s" % (100.0 * r["limit"], r["limit_source"]),) if counted else ())
         p = "-" if r["p_value"] is None else "%.3g" % r["p_value"]
         lines.append((r["case"], format_value(r["baseline"], r["unit"]), format_value(r["current"], r["unit"]),
                       change) + noise + (p, r["verdict"]))
@@ -437,16 +491,34 @@ def print_table(report, stream):
             print("  ".join(cells), file=stream)
             if i == 0:
                 print("  ".join("-" * w for w in widths), file=stream)
+            else:
+                print_functions(shown[i - 1], stream)
     summary = report["summary"]
     if report["threshold"] is None:
         criterion = "tolerances per column"
     else:
         criterion = "threshold %.3g%%" % (100.0 * report["threshold"])
+    if counted:
+        sources = [r["limit_source"] for r in report["cases"]]
+        criterion += "; limits from %s: %s" % (
+            report.get("history") or "no history", ", ".join(
+                "%d %s" % (sources.count(s), s) for s in ("stable", "history", "threshold", "fixed") if s in sources))
     print("gate (%s, %s): %d regressed, %d inconclusive, %d improved, %d ok -> %s"
           % (report["kind"], criterion, summary["REGRESSION"], summary["inconclusive"],
              summary["improvement"], summary["ok"],
              "FAIL" if summary["REGRESSION"] else "INCONCLUSIVE (not a failure)" if summary["inconclusive"] else "PASS"),
           file=stream)
+
+
+def print_functions(row, stream, shown=3):
+    """The top functions of an attributed row, by change of their self count, under its line."""
+    if "functions_missing" in row:
+        print("    (no attribution: %s)" % row["functions_missing"], file=stream)
+    for entry in row.get("functions", {}).get("self", [])[:shown]:
+        share = "" if entry["share"] is None else " (%.0f%% of the change)" % (100.0 * entry["share"])
+        name = entry["function"] if len(entry["function"]) <= 90 else entry["function"][:87] + "..."
+        print("    self %+14s%s  %s  %s" % ("{:,}".format(entry["change"]), share, name, callgrind.where(entry)),
+              file=stream)
 
 
 class Parser(argparse.ArgumentParser):
@@ -462,6 +534,8 @@ def run(argv):
     parser.add_argument("--report", help="also write the report as JSON to this file")
     parser.add_argument("--filter", help="compare only the cases whose name matches this regular expression")
     parser.add_argument("--alpha", type=float, default=0.05, help="significance level of the U test (default 0.05)")
+    parser.add_argument("--history", help="instruction mode: the history folder of the toolchain for per-case limits "
+                        "(default results/history/<toolchain> when it exists; none: the fixed threshold)")
     args = parser.parse_args(argv)
     if args.threshold is not None and not (0.0 <= args.threshold < 1000.0):
         raise BadInput("--threshold: %r is not a percentage in [0, 1000)" % args.threshold)
@@ -497,7 +571,9 @@ def run(argv):
             check_toolchains(base_meta, cur_meta, args.baseline, args.current)
             report["toolchain"] = cur_meta.get("toolchain")
             report["threshold"] = (2.0 if args.threshold is None else args.threshold) / 100.0
-            report["cases"] = compare_instructions(base, cur, report["threshold"])
+            report["history"], records = history_records(args.history, cur_meta.get("toolchain"))
+            report["cases"] = compare_instructions(base, cur, report["threshold"], records)
+            attribute_rows(report["cases"], args.baseline, args.current)
         else:
             report["threshold"] = (5.0 if args.threshold is None else args.threshold) / 100.0
             report["alpha"] = args.alpha

@@ -48,8 +48,9 @@ def compiler(build, cache):
 
 
 def codegen_flags(build):
-    """The flags that shape generated code (-O, -m, -f, -g, -std, -D but not the -DWSD_ build info)
-    of a library source file."""
+    """The flags that shape generated code (-O, -m, -f, -std, -D but not the -DWSD_ build info) of a
+    library source file. -g is not one: GCC emits the same code with and without debug information
+    (the instruction build has it for the gate's file:line attribution)."""
     with open(os.path.join(build, "compile_commands.json"), encoding="utf-8") as commands:
         entries = json.load(commands)
     library = [e for e in entries if "/src/wsd/" in e["file"]]
@@ -58,7 +59,7 @@ def codegen_flags(build):
     words = shlex.split(library[0]["command"])[1:]
     flags = []
     for word in words:
-        if re.match(r"^-(O|m|f|g|std=|D)", word) and not word.startswith("-DWSD_") and word not in flags:
+        if re.match(r"^-(O|m|f|std=|D)", word) and not word.startswith("-DWSD_") and word not in flags:
             flags.append(word)
     return flags
 
