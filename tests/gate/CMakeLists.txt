@@ -7,3 +7,14 @@ set_tests_properties(gate.accuracy_reference PROPERTIES ENVIRONMENT "WSD_BIN=$<T
 # the first time; ccache makes later builds cheap).
 add_test(NAME gate.instructions_twice COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/instructions_twice.sh)
 set_tests_properties(gate.instructions_twice PROPERTIES TIMEOUT 900 RESOURCE_LOCK build-instructions)
+# Attribution end to end: the 10 %-more-samples Monte Carlo build against this tree's.
+add_test(NAME gate.attribution COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/attribution_monte_carlo.sh)
+set_tests_properties(gate.attribution PROPERTIES TIMEOUT 900 RESOURCE_LOCK build-instructions)
+# scripts/history.sh record (kill and resume, a commit that does not build) and
+# scripts/gate-bisect.sh on a synthetic repository made by the test.
+add_test(NAME gate.history_synthetic COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/synthetic_history.py)
+set_tests_properties(gate.history_synthetic PROPERTIES TIMEOUT 300)
+# The published dashboard in headless Chromium; the screenshot stays in the build tree.
+add_test(NAME gate.dashboard_browser
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser.py ${CMAKE_CURRENT_BINARY_DIR}/dashboard.png)
+set_tests_properties(gate.dashboard_browser PROPERTIES TIMEOUT 120)
