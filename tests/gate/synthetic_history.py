@@ -127,7 +127,9 @@ class SyntheticHistory(unittest.TestCase):
         return result
 
     def test_record_resume_and_bisect(self):
-        store, work = os.path.join(self.scratch, "store"), os.path.join(self.scratch, "work")
+        # The bisect's own store (WORK/store): it finds every commit counted already.
+        work = os.path.join(self.scratch, "work")
+        store = os.path.join(work, "store")
         everything = "%s..%s" % (self.commits[0], self.commits[-1])  # commits 1 .. 6
         # A record killed while it counts its second commit.
         process = subprocess.Popen(["bash", HISTORY, "record", everything, "--store", store, "--work", work,
@@ -167,7 +169,8 @@ class SyntheticHistory(unittest.TestCase):
         again = os.path.join(self.scratch, "again")
         self.history("record", self.commits[JUMP], store=again, work=work)
         self.assertEqual(records_of(again)[0]["instructions"], counts[JUMP])
-        # Bisect from the first to the last commit finds JUMP, with the function behind it.
+        # Bisect from the first to the last commit finds JUMP, with the function behind it
+        # (git bisect run over the 5 commits between them, counts read back from the store).
         result = subprocess.run(["bash", BISECT, self.commits[0], self.commits[-1], "--case", "spin", "--work", work,
                                  "--repo", self.repo], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)

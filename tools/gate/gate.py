@@ -517,7 +517,7 @@ def print_functions(row, stream, shown=3):
     for entry in row.get("functions", {}).get("self", [])[:shown]:
         share = "" if entry["share"] is None else " (%.0f%% of the change)" % (100.0 * entry["share"])
         name = entry["function"] if len(entry["function"]) <= 90 else entry["function"][:87] + "..."
-        print("    self %+14s%s  %s  %s" % ("{:,}".format(entry["change"]), share, name, callgrind.where(entry)),
+        print("    self %14s%s  %s  %s" % ("{:+,}".format(entry["change"]), share, name, callgrind.where(entry)),
               file=stream)
 
 
