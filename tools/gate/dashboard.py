@@ -245,8 +245,9 @@ def draw_gallery(out):
         for name in sorted(os.listdir(folder)):
             if name.endswith(".png"):
                 items.append('<figure><a href="figures/%s/%s"><img src="figures/%s/%s" alt="%s"></a>'
-                             '<figcaption>%s <small>(plotting/%s.py results/%s/reference)</small></figcaption></figure>'
-                             % (script, name, script, name, html.escape(caption), html.escape(caption), script, experiment))
+                             '<figcaption>%s <small>(%s: plotting/%s.py results/%s/reference)</small></figcaption></figure>'
+                             % (script, name, script, name, html.escape(caption), html.escape(caption), name, script,
+                                experiment))
     return "<div class=\"gallery\">%s</div>" % "\n".join(items) if items else "<p>No figure could be drawn.</p>"
 
 
