@@ -183,7 +183,10 @@ class GateWithHistory(unittest.TestCase):
     def gate(self, *args):
         report = os.path.join(self.dir, "report-%d.json" % len(os.listdir(self.dir)))
         result = subprocess.run(["bash", GATE] + list(args) + ["--report", report], capture_output=True, text=True)
-        return result, (json.load(open(report)) if os.path.exists(report) else None)
+        if not os.path.exists(report):
+            return result, None
+        with open(report, encoding="utf-8") as stream:
+            return result, json.load(stream)
 
     def test_stable_history_tightens_the_limit_and_attribution_names_the_function(self):
         store = os.path.join(self.dir, "history")
@@ -260,6 +263,54 @@ class Store(unittest.TestCase):
             result = subprocess.run(["bash", HISTORY, "check", "--store", store], capture_output=True, text=True)
             self.assertEqual(result.returncode, 0)
             self.assertIn("3 records, 3 commits", result.stdout)
+
+
+class Import(unittest.TestCase):
+    """history.sh import of a paired time run: the median over rounds of each process's median
+    repetition, per case and role, with the machine and the load range."""
+
+    def paired(self, folder, dirty=False):
+        head = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+        values = {}
+        for role, scale in (("baseline", 1.0), ("current", 1.1)):
+            os.makedirs(os.path.join(folder, role))
+            with open(os.path.join(folder, role, "meta.json"), "w", encoding="utf-8") as stream:
+                json.dump({"mode": "time", "commit": head, "dirty": dirty, "toolchain": TOOLCHAIN, "cpu": "Test CPU",
+                           "cores": 2, "load_samples": [1.5, 3.25, 2.0], "pairing": {"id": "p-1", "role": role}}, stream)
+            for k in range(4):
+                for j, name in enumerate(("BM_A", "BM_B")):
+                    times = [scale * (1 + j) * (1 + 0.01 * k) * t for t in (1.0, 1.2, 0.9)]  # median 1.0
+                    values.setdefault((role, name), []).append(scale * (1 + j) * (1 + 0.01 * k))
+                    rows = [{"name": name, "run_name": name, "run_type": "iteration", "cpu_time": t, "time_unit": "ms"}
+                            for t in times]
+                    with open(os.path.join(folder, role, "wsd_x_bench.session-%d.case-%d.json" % (k + 1, j)), "w") as out:
+                        json.dump({"benchmarks": rows}, out)
+        return head, values
+
+    def test_paired_run_medians(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            head, values = self.paired(os.path.join(tmp, "pair"))
+            store = os.path.join(tmp, "store")
+            result = subprocess.run(["bash", HISTORY, "import", os.path.join(tmp, "pair"), "--store", store],
+                                    capture_output=True, text=True)
+            self.assertEqual(result.returncode, 0, result.stderr)
+            records = history.read_records(os.path.join(store, TOOLCHAIN, "records.jsonl"))
+            # Both roles measured the same commit in one paired run: one record per case (the first role's).
+            self.assertEqual(sorted(r["case"] for r in records), ["wsd_x_bench/BM_A", "wsd_x_bench/BM_B"])
+            for r in records:
+                rounds = sorted(values[("baseline", r["case"].split("/")[1])])
+                self.assertAlmostEqual(r["seconds"], 1e-3 * (rounds[1] + rounds[2]) / 2, places=15)
+                self.assertEqual((r["mode"], r["rounds"], r["pairing"], r["commit"]), ("time", 4, "p-1", head))
+                self.assertEqual((r["machine"], r["load"]), ("Test CPU, 2 cores", [1.5, 3.25]))
+
+    def test_a_dirty_tree_is_refused(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            self.paired(os.path.join(tmp, "pair"), dirty=True)
+            result = subprocess.run(["bash", HISTORY, "import", os.path.join(tmp, "pair"), "--store",
+                                     os.path.join(tmp, "store")], capture_output=True, text=True)
+            self.assertEqual(result.returncode, 2)
+            self.assertEqual(len(result.stderr.strip().splitlines()), 1)
+            self.assertIn("dirty", result.stderr)
 
 
 if __name__ == "__main__":
