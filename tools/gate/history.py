@@ -355,7 +355,6 @@ def record(args):
 def import_run(args):
     """Adds a bench run's values: a paired run's medians (both commits) or an instruction run's
     counts."""
-    sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
     import gate
     folder = args.run.rstrip("/")
     roles = [os.path.join(folder, "baseline"), os.path.join(folder, "current")]
