@@ -52,6 +52,7 @@ def write_store(store, records, toolchain=TOOLCHAIN):
 class AdaptiveLimit(unittest.TestCase):
     def expected(self, counts, code_changed, threshold=0.02):
         changes = [counts[i] / counts[i - 1] - 1 for i in range(1, len(counts)) if not code_changed[i]]
+        changes = [c if abs(c) >= 1e-5 else 0.0 for c in changes]  # below the counts' resolution
         if len(changes) < 3:
             return threshold, "fixed"
         rms = math.sqrt(sum(c * c for c in changes) / len(changes))
@@ -62,7 +63,7 @@ class AdaptiveLimit(unittest.TestCase):
     def test_the_limit_moves_with_the_noise(self):
         rng = random.Random(7)
         limits = []
-        for amplitude in (0.0, 0.001, 0.004, 0.01, 0.03):
+        for amplitude in (0.0, 2e-6, 0.001, 0.004, 0.01, 0.03):
             counts = [int(1e8 * (1 + amplitude * rng.uniform(-1, 1))) for _ in range(16)]
             code = [i % 4 == 0 for i in range(16)]
             counts[8:] = [int(c * 1.5) for c in counts[8:]]  # a code change of +50 % does not count as noise
@@ -73,9 +74,10 @@ class AdaptiveLimit(unittest.TestCase):
             self.assertEqual(source, want[1])
             limits.append(limit)
         self.assertEqual(limits[0], 0.005)  # exactly stable: the small floor
-        self.assertEqual(limits[1], 0.02)  # small noise: the threshold
-        self.assertGreater(limits[3], 0.02)  # noisy: 3 x noise, and more noise, a higher limit
-        self.assertGreater(limits[4], limits[3])
+        self.assertEqual(limits[1], 0.005)  # jitter below the resolution: stable too
+        self.assertEqual(limits[2], 0.02)  # small noise: the threshold
+        self.assertGreater(limits[4], 0.02)  # noisy: 3 x noise, and more noise, a higher limit
+        self.assertGreater(limits[5], limits[4])
 
     def test_too_little_history_keeps_the_threshold(self):
         counts, code = [100, 100, 100, 100], [True, False, False, True]

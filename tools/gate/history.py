@@ -11,8 +11,8 @@ A record is one JSON object per line, one per commit x case x mode (x paired run
   (workloads/NAME, or SUITE/BENCHMARK in time mode), mode ("instructions" or "time"), toolchain,
   code_changed (the commit changed what the workloads are built from: CODE_PATHS);
   instructions: instructions (the count of scripts/bench.sh --mode instructions) and, where the
-  first parent was recorded on this machine and the count moved, functions (the top three of the
-  attribution against it, see callgrind.py);
+  first parent was recorded on this machine and the count moved by RESOLUTION or more, functions
+  (the top three of the attribution against it, see callgrind.py);
   time: seconds (the median over rounds of each process's median repetition, the gate's value of
   a paired run), rounds, pairing (the paired run's id), machine (CPU model and cores) and load
   (the least and greatest load average sampled during the run).
@@ -58,6 +58,10 @@ MODE_KEYS = {"instructions": {"instructions": int}, "time": {"seconds": float, "
 MIN_PAIRS = 3
 NOISE_K = 3.0
 STABLE_FLOOR = 0.005
+# A count's resolution: relative changes below it are the process's own jitter, not a change (a
+# few to a few thousand instructions of string work on paths and the environment, which differ
+# between build folders; docs/gate.md, "Adaptive limits").
+RESOLUTION = 1e-5
 
 
 def fail(message):
@@ -170,10 +174,12 @@ def chain(records, case, mode="instructions"):
 def case_noise(records, case):
     """(noise, pairs) of a case's instruction counts: the root mean square of the relative change
     between consecutive records (a record whose parent is the record before it) of commits that
-    changed no code, and how many such pairs there were; noise is None below MIN_PAIRS."""
+    changed no code, a change below RESOLUTION counted as 0, and how many such pairs there were;
+    noise is None below MIN_PAIRS."""
     ordered = chain(records, case)
     changes = [cur["instructions"] / prev["instructions"] - 1.0 for prev, cur in zip(ordered, ordered[1:])
                if cur["parent"] == prev["commit"] and not cur["code_changed"]]
+    changes = [c if abs(c) >= RESOLUTION else 0.0 for c in changes]
     if len(changes) < MIN_PAIRS:
         return None, len(changes)
     return math.sqrt(sum(c * c for c in changes) / len(changes)), len(changes)
@@ -181,7 +187,7 @@ def case_noise(records, case):
 
 def case_limit(records, case, threshold, k=NOISE_K):
     """(limit, source, noise, pairs): the instruction gate's threshold for one case from its history:
-    STABLE_FLOOR when the counts never moved without a code change ("stable"), max(threshold,
+    STABLE_FLOOR when the counts never moved (beyond RESOLUTION) without a code change ("stable"), max(threshold,
     k noise) when they did ("history" when k noise is the larger, else "threshold"), the fixed
     threshold without enough history ("fixed")."""
     noise, pairs = case_noise(records, case) if records else (None, 0)
@@ -315,7 +321,7 @@ def record_commit(commit, args, repo, done):
         parent_profile = os.path.join(parent_profiles, name + ".callgrind.gz") if parent_profiles else None
         if parent_profile and os.path.isfile(parent_profile):
             moved = callgrind.attribute(parent_profile, profile, top=3)
-            if moved["current_total"] != moved["baseline_total"]:
+            if abs(moved["current_total"] / moved["baseline_total"] - 1.0) >= RESOLUTION:
                 record["functions"] = [{"function": e["function"], "where": callgrind.where(e), "change": e["change"]}
                                        for e in moved["self"]]
         records.append(record)
