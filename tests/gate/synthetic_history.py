@@ -172,6 +172,7 @@ class SyntheticHistory(unittest.TestCase):
         # Bisect from the first to the last commit finds JUMP, with the function behind it
         # (git bisect run over the 5 commits between them, counts read back from the store).
         result = subprocess.run(["bash", BISECT, self.commits[0], self.commits[-1], "--case", "spin", "--work", work,
+                                 "--history-store", os.path.join(self.scratch, "no-history"),
                                  "--repo", self.repo], capture_output=True, text=True)
         self.assertEqual(result.returncode, 0, result.stdout + result.stderr)
         self.assertEqual(result.stdout.strip().splitlines()[-1], self.commits[JUMP], result.stdout)
@@ -179,6 +180,7 @@ class SyntheticHistory(unittest.TestCase):
         self.assertIn("wsd::Spin(long)", result.stdout)
         # Nothing rose between two commits after the jump: exit 1.
         result = subprocess.run(["bash", BISECT, self.commits[JUMP], self.commits[-1], "--work", work,
+                                 "--history-store", os.path.join(self.scratch, "no-history"),
                                  "--repo", self.repo], capture_output=True, text=True)
         self.assertEqual(result.returncode, 1, result.stdout + result.stderr)
 

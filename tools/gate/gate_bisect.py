@@ -3,7 +3,8 @@
   gate_bisect.py GOOD BAD [--case NAME] [--threshold PCT] [--repo DIR] [--work DIR]
 
 Counts GOOD and BAD as history.py record does (a worktree per commit, this tree's bench.sh,
-kept profiles; the counts go to WORK/store, not to results/history). The case is NAME (a
+kept profiles; the counts go to WORK/store, not to results/history; a commit already in
+results/history or WORK/store is not counted again). The case is NAME (a
 workload, with or without "workloads/"), else the one that rose most from GOOD to BAD. Its limit
 is the gate's: the threshold (default 2 %), or what the case's history in results/history/
 <toolchain> gives (history.case_limit). Then `git bisect run` on the first-parent commits between
@@ -29,21 +30,34 @@ def options(parser):
     parser.add_argument("--repo", default=history.ROOT, help="the repository (default this tree's)")
     parser.add_argument("--work", default=os.path.join(history.ROOT, "build-history"),
                         help="worktrees, logs, profiles (default build-history/)")
+    parser.add_argument("--history-store", default=history.STORE,
+                        help="counts already recorded are read from here (default results/history)")
 
 
-def counts(commit, args, case=None):
-    """{case: count} of a commit (recorded into WORK/store when it is not yet there); None when
-    it does not build."""
-    store = os.path.join(args.work, "store")
-    rec = argparse.Namespace(work=args.work, store=store, filter=None)
-    done = history.recorded_commits(store)
-    if history.record_commit(commit, rec, args.repo, done) == "unbuildable":
-        return None, None
+def recorded(commit, store):
     for toolchain, records in history.load_store(store).items():
         found = {r["case"]: r["instructions"] for r in records if r["commit"] == commit and r["mode"] == "instructions"}
         if found:
             return found, toolchain
-    raise BadInput("%s: recorded but not in %s" % (commit, store))
+    return None, None
+
+
+def counts(commit, args):
+    """({case: count}, toolchain) of a commit: from the committed history (--history-store) or
+    WORK/store when either has it, else recorded into WORK/store; (None, None) when it does not
+    build."""
+    store = os.path.join(args.work, "store")
+    for folder in (args.history_store, store):
+        found, toolchain = recorded(commit, folder)
+        if found:
+            return found, toolchain
+    rec = argparse.Namespace(work=args.work, store=store, filter=None)
+    if history.record_commit(commit, rec, args.repo, history.recorded_commits(store)) == "unbuildable":
+        return None, None
+    found, toolchain = recorded(commit, store)
+    if not found:
+        raise BadInput("%s: recorded but not in %s" % (commit, store))
+    return found, toolchain
 
 
 def full_case(name):
@@ -75,7 +89,7 @@ def bisect(args):
     if good_counts is None or bad_counts is None:
         raise BadInput("%s does not build: nothing to bisect from" % (args.good if good_counts is None else args.bad))
     threshold = (2.0 if args.threshold is None else args.threshold) / 100.0
-    path = os.path.join(history.STORE, toolchain, history.RECORDS)
+    path = os.path.join(args.history_store, toolchain, history.RECORDS)
     records = history.read_records(path) if os.path.isfile(path) else []
     common = sorted(set(good_counts) & set(bad_counts))
     if args.case:
@@ -102,7 +116,8 @@ def bisect(args):
     try:
         history.git("bisect", "start", "--first-parent", bad, good, cwd=tree)
         command = [sys.executable, os.path.abspath(__file__), "step", "--case", case, "--good-count",
-                   str(good_counts[case]), "--limit", repr(limit), "--repo", repo, "--work", args.work]
+                   str(good_counts[case]), "--limit", repr(limit), "--repo", repo, "--work", args.work,
+                   "--history-store", args.history_store]
         run = subprocess.run(["git", "-C", tree, "bisect", "run"] + command, capture_output=True, text=True)
         first = subprocess.run(["git", "-C", tree, "rev-parse", "--verify", "--quiet", "refs/bisect/bad"],
                                capture_output=True, text=True).stdout.strip()
