@@ -255,6 +255,16 @@ class Store(unittest.TestCase):
         self.check([json.dumps(dict(good[0], toolchain="other"))], "a record of toolchain other")
         self.check([json.dumps({k: v for k, v in good[0].items() if k != "parent"})], "key 'parent' is null")
 
+    def test_history_order_follows_the_parents_not_the_dates(self):
+        records = records_for([100, 101, 102, 103, 104], [True] * 5)
+        records[1]["date"], records[3]["date"] = "2026-12-09T00:00:00Z", "2026-11-01T00:00:00Z"  # rebased
+        unrelated = dict(records_for([7], [True])[0], commit=commit_id(50), parent=commit_id(49),
+                         date="2026-12-01T00:01:30Z")  # a second chain, between the first's dates
+        places = history.commit_places(records + [unrelated])
+        self.assertEqual(sorted(places, key=places.get), [commit_id(i) for i in range(5)] + [commit_id(50)])
+        self.assertEqual([r["instructions"] for r in history.chain(list(reversed(records)), "workloads/a")],
+                         [100, 101, 102, 103, 104])
+
     def test_good_records_are_counted_and_written_sorted(self):
         with tempfile.TemporaryDirectory() as store:
             records = records_for([100, 101, 102], [True] * 3)

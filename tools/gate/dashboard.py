@@ -57,6 +57,7 @@ vertical-align:top}td.num,th.num{text-align:right;font-variant-numeric:tabular-n
 .plot svg{width:100%;height:auto}.plot [id^=pt-],.plot [id^=tpt-]{cursor:pointer}
 #detail{border:1px solid #bbb;background:#fafafa;padding:.6em .9em;min-height:4.5em;white-space:pre-wrap;
 font-family:ui-monospace,monospace;font-size:12.5px}
+td.fn{max-width:430px;overflow-wrap:anywhere;font-size:12px}
 .gallery figure{display:inline-block;margin:0 1em 1.5em 0;max-width:520px;vertical-align:top}
 .gallery img{max-width:520px;border:1px solid #ddd}small{color:#666}"""
 
@@ -106,7 +107,7 @@ def page(title, body, scripts=False):
 def commit_order(records):
     """The commits of a toolchain's records in the store's order, with their date and subject."""
     seen, order = set(), []
-    for r in sorted(records, key=history.sort_key):
+    for r in history.sorted_records(records):
         if r["commit"] not in seen:
             seen.add(r["commit"])
             order.append(r)
@@ -210,7 +211,7 @@ def case_page(toolchain, case, panels, limit, commits):
                 for f in p["functions"])
             flag = '<span class="%s">%s</span>' % ("flag" if p["flag"] == "regression" else "better", p["flag"]) if p["flag"] else ""
             rows.append("<tr><td>%s</td><td><code>%s</code></td><td>%s</td><td>%s</td><td class=num>%s</td>"
-                        "<td class=num>%s %s</td><td>%s</td></tr>" % (
+                        "<td class=num>%s %s</td><td class=fn>%s</td></tr>" % (
                             mode, p["commit"][:12], p["date"], html.escape(p["subject"][:90]), p["label"],
                             change_text(p["change"]), flag, functions))
     data = {mode: points for mode, points in panels}

@@ -16,7 +16,7 @@ A record is one JSON object per line, one per commit x case x mode (x paired run
   time: seconds (the median over rounds of each process's median repetition, the gate's value of
   a paired run), rounds, pairing (the paired run's id), machine (CPU model and cores) and load
   (the least and greatest load average sampled during the run).
-The file is sorted (date, commit, mode, case, pairing) and rewritten whole (a temporary file
+The file is sorted in history order (along the parent links; then mode, case, pairing) and rewritten whole (a temporary file
 renamed), so a killed `record` leaves it as it was before the commit it was on.
 
 record builds every commit (REV alone, or the first-parent commits of A..B, oldest first) in a git
@@ -94,8 +94,34 @@ def record_key(record):
     return (record["commit"], record["case"], record["mode"], record.get("pairing", ""))
 
 
-def sort_key(record):
-    return (record["date"], record["commit"], record["mode"], record["case"], record.get("pairing", ""))
+def commit_places(records):
+    """{commit: place} in history order: along the first-parent links the records carry (a
+    child after its parent, whatever the dates say: a rebase rewrites committer dates), the
+    chains that a missing commit separates ordered by their first commit's date."""
+    dates, parents, children = {}, {}, {}
+    for r in records:
+        if r["commit"] not in dates:
+            dates[r["commit"]], parents[r["commit"]] = r["date"], r["parent"]
+            children.setdefault(r["parent"], []).append(r["commit"])
+    places = {}
+    starts = sorted((c for c in dates if parents[c] not in dates), key=lambda c: (dates[c], c))
+    for start in starts:
+        stack = [start]
+        while stack:
+            commit = stack.pop()
+            if commit in places:
+                continue
+            places[commit] = len(places)
+            stack.extend(sorted(children.get(commit, []), key=lambda c: (dates[c], c), reverse=True))
+    for commit in sorted(dates, key=lambda c: (dates[c], c)):  # a cycle (bad parents): by date
+        places.setdefault(commit, len(places))
+    return places
+
+
+def sorted_records(records):
+    """The records in history order (commit_places), then mode, case and paired run."""
+    places = commit_places(records)
+    return sorted(records, key=lambda r: (places[r["commit"]], r["mode"], r["case"], r.get("pairing", "")))
 
 
 def read_records(path):
@@ -147,7 +173,7 @@ def write_records(path, records):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     handle, temporary = tempfile.mkstemp(dir=os.path.dirname(path), prefix=RECORDS + ".tmp.")
     with os.fdopen(handle, "w", encoding="utf-8") as stream:
-        for record in sorted(records, key=sort_key):
+        for record in sorted_records(records):
             stream.write(json.dumps(record, sort_keys=True, separators=(",", ":")) + "\n")
         stream.flush()
         os.fsync(stream.fileno())
@@ -167,8 +193,8 @@ def add_records(store, toolchain, new):
 
 
 def chain(records, case, mode="instructions"):
-    """The case's records of one mode in commit order (by date, then first-parent links)."""
-    return sorted((r for r in records if r["case"] == case and r["mode"] == mode), key=sort_key)
+    """The case's records of one mode in history order (commit_places of all the records)."""
+    return [r for r in sorted_records(records) if r["case"] == case and r["mode"] == mode]
 
 
 def case_noise(records, case):
