@@ -1,8 +1,8 @@
 // Mixture evaluation throughput, AGM-HOM fit time and EM time on ur10e.
 #include <benchmark/benchmark.h>
 
+#include "wsd/density/density_method.h"
 #include "wsd/gmm/em.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/monte_carlo_backend.h"
 
@@ -11,7 +11,7 @@ namespace {
 
 void BM_MixtureLogDensity(benchmark::State& state) {
   const Chain chain = ResolveRobot("ur10e");
-  const GaussianMixture mixture = FitWorkspaceDensity(chain);  // 36 components in 3-D
+  const GaussianMixture mixture = *CreateDensityMethod(chain)->Estimate(chain, nullptr).density->mixture();  // 36, 3-D
   const Eigen::MatrixXd points = SampleWorkspace(chain, state.range(0), 5);
   for (auto _ : state) benchmark::DoNotOptimize(mixture.LogDensities(points).data());
   state.SetItemsProcessed(state.iterations() * points.rows());
@@ -20,10 +20,8 @@ BENCHMARK(BM_MixtureLogDensity)->Arg(1 << 20)->Unit(benchmark::kMillisecond)->Us
 
 void BM_AgmHomFit(benchmark::State& state) {
   const Chain chain = ResolveRobot("ur10e");
-  DensitySpec spec;
-  spec.order = static_cast<int>(state.range(0));
-  spec.depth = static_cast<int>(state.range(1));
-  for (auto _ : state) benchmark::DoNotOptimize(BuildWorkspaceDensity(chain, spec).seconds);
+  const auto method = CreateDensityMethod(chain, "agm-hom", {{"order", state.range(0)}, {"depth", state.range(1)}});
+  for (auto _ : state) benchmark::DoNotOptimize(method->Estimate(chain, nullptr).seconds);
 }
 BENCHMARK(BM_AgmHomFit)
     ->Args({4, 1})

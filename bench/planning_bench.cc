@@ -5,7 +5,7 @@
 
 #include <memory>
 
-#include "wsd/gmm/workspace_density.h"
+#include "wsd/density/density_method.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/rrt_star.h"
 
@@ -26,7 +26,9 @@ const TaskPlaneModel& PassPlane() {
 }
 
 const NormalisedDensity& PassDensity() {
-  static const auto field = std::make_shared<MixtureDensity>(FitWorkspaceDensity(ResolveRobot("ur10e")));
+  static const Chain ur10e = ResolveRobot("ur10e");
+  static const auto field =
+      std::make_shared<WorkspaceDensityField>(CreateDensityMethod(ur10e)->Estimate(ur10e, nullptr).density);
   static const NormalisedDensity density(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, 0.4452)));
   return density;
 }

@@ -18,8 +18,8 @@
 #include <memory>
 #include <string>
 
+#include "wsd/density/density_method.h"
 #include "wsd/gmm/em.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/monte_carlo_backend.h"
@@ -42,11 +42,11 @@ Workload Moments(const std::string& robot, const std::string& backend_name, int 
 Workload AgmHom() {
   const Chain chain = ResolveRobot("ur10e");
   return [chain] {
-    DensitySpec spec;
-    spec.order = 4;
-    spec.depth = 2;
-    spec.fitter = "ceres";
-    return BuildWorkspaceDensity(chain, spec).mixture.LogDensities(Eigen::MatrixXd::Zero(1, 3)).sum();
+    const OptionValues options = {{"order", 4LL}, {"depth", 2LL}, {"fitter", std::string("ceres")}};
+    return CreateDensityMethod(chain, "agm-hom", options)
+        ->Estimate(chain, nullptr)
+        .density->LogDensities(Eigen::MatrixXd::Zero(1, 3))
+        .sum();
   };
 }
 
@@ -64,7 +64,9 @@ Workload RrtStar() {
       ResolveRobot("ur10e"), plane_options,
       Scene({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5), Obstacle::Box(0, 1.05, 0.5, 0.4),
              Obstacle::Box(-0.75, 0.75, 0.35, 0.35)}));
-  const auto field = std::make_shared<MixtureDensity>(FitWorkspaceDensity(ResolveRobot("ur10e")));
+  const Chain ur10e = ResolveRobot("ur10e");
+  const auto field =
+      std::make_shared<WorkspaceDensityField>(CreateDensityMethod(ur10e)->Estimate(ur10e, nullptr).density);
   auto density =
       std::make_shared<NormalisedDensity>(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, plane_options.plane_z)));
   return [plane, density] {

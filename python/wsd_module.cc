@@ -3,7 +3,7 @@
 //
 // Options go through the same parsers as the command line and configs: moment back-end keywords
 // through the moment back-end registry (as flag text), fit_density keywords as a `density` map
-// (DensitySpecFromConfig). Bad input raises ValueError carrying the InputError's one-line text —
+// (DensityMethodFromConfig). Bad input raises ValueError carrying the InputError's one-line text —
 // the command line's message, with the Python function and keyword where the CLI names a flag
 // ("wsd.moments: samples = 0: ..."); file errors read exactly as on the command line. IoError
 // raises OSError. Every call that computes releases the GIL.
@@ -22,7 +22,6 @@
 #include "wsd/core/files.h"
 #include "wsd/density/density_method.h"
 #include "wsd/gmm/gaussian_mixture.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/run_engine.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
@@ -101,15 +100,22 @@ py::dict Moments(const Chain& chain, long long order, const std::string& backend
   return out;
 }
 
-// wsd.fit_density: method and keywords form a config's `density` map, parsed by DensitySpecFromConfig.
+// wsd.fit_density: method and keywords form a config's `density` map, parsed by DensityMethodFromConfig.
 GaussianMixture FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
   py::dict density;
   density["method"] = method;
   for (const auto& item : kwargs) density[item.first] = item.second;
   const std::string text = py::str(py::module_::import("json").attr("dumps")(density));
-  const DensitySpec spec = DensitySpecFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);
-  py::gil_scoped_release release;
-  return BuildWorkspaceDensity(chain, spec).mixture;
+  const std::unique_ptr<DensityMethod> spec =
+      DensityMethodFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);
+  DensityEstimate estimate;
+  {
+    py::gil_scoped_release release;
+    estimate = spec->Estimate(chain, nullptr);
+  }
+  if (estimate.density->mixture() == nullptr)
+    throw InputError("wsd.fit_density", "method", method, "gives no Gaussian mixture (fit_density returns one)");
+  return *estimate.density->mixture();
 }
 
 using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted

@@ -11,5 +11,5 @@ robots: [planar-2]
 reference_samples: 100000
 reference_seed: 987654321
 seed: 1
-agm_hom: {orders: [4], depths: [1], beta: 0.5, fitters: [ceres]}
+methods: [{name: agm-hom, fitter: ceres, order: 4, depth: 1, beta: 0.5}]
 artifacts: {mixtures: true, samples: 20000}

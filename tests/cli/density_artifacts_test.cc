@@ -26,7 +26,7 @@ constexpr int kSamples = 20000;
 
 const char* kConfig =
     "kind: density\nname: fig2\nrobots: [planar-2]\nreference_samples: 20000\ngrid_cells: 8\nseed: 1\n"
-    "agm_hom: {orders: [4], depths: [1], beta: 0.5, fitters: [ceres]}\ngaussian: true\n";
+    "methods: [{name: agm-hom, order: 4, depth: 1, beta: 0.5, fitter: ceres}, gaussian]\n";
 
 class DensityArtifactsTest : public CliFixture {
  protected:
@@ -114,6 +114,21 @@ TEST_F(DensityArtifactsTest, NoArtifactsUnlessAskedAndBadValuesAreOneLineErrors)
                  {"key.yaml", "artifacts", "mixture"});
   EXPECT_FALSE(std::filesystem::exists(dir_ / "many"));
   EXPECT_FALSE(std::filesystem::exists(dir_ / "key"));
+}
+
+TEST_F(DensityArtifactsTest, TheOldPerMethodBlocksNameMethods) {
+  const std::string head = "kind: density\nrobots: [planar-2]\nreference_samples: 20000\n";
+  for (const char* block : {"agm_hom: {orders: [4], depths: [1], fitters: [ceres]}", "gaussian: true",
+                            "batch: {batches: [2]}", "em: {components: [2]}", "histogram: {cells: [4]}"}) {
+    const std::string key = std::string(block).substr(0, std::string(block).find(':'));
+    ExpectBadInput("run " + Write("old.yaml", head + block + "\n") + " --out " + (dir_ / "old").string(),
+                   {"old.yaml", key, "methods:"});
+  }
+  ExpectBadInput("run " + Write("none.yaml", head) + " --out " + (dir_ / "none").string(), {"none.yaml", "methods"});
+  ExpectBadInput(
+      "run " + Write("seed.yaml", head + "methods: [{name: em, seed: 3}]\n") + " --out " + (dir_ / "s").string(),
+      {"seed.yaml", "methods[0].seed", "experiment's `seed`"});
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "old"));
 }
 
 }  // namespace

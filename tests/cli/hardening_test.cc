@@ -105,8 +105,9 @@ TEST_F(HardeningTest, RepetitionsThatWouldRunForEver) {
 TEST_F(HardeningTest, HistogramOnlyDensitySweepOnAFlatRobot) {
   Write("flat.yaml", kFlatRobot);
   ExpectRunRefused(
-      "kind: density\nrobots: [flat.yaml]\nreference_samples: 1000\nhistogram: {cells: [4], samples: [1000]}\n",
-      {"histogram", "flat", "degenerate"});
+      "kind: density\nrobots: [flat.yaml]\nreference_samples: 1000\nmethods: [{name: histogram, cells: [4], samples: "
+      "[1000]}]\n",
+      {"methods[0]", "flat", "degenerate"});
 }
 
 TEST_F(HardeningTest, OptionListsWhoseProductIsABillionCases) {
@@ -134,8 +135,9 @@ TEST_F(HardeningTest, EmInsideAPlanConfigIsRefusedInValidation) {
 
 TEST_F(HardeningTest, HistogramSamplesOverTheMemoryLimit) {
   ExpectRunRefused(
-      "kind: density\nrobots: [ur10e]\nreference_samples: 1000\nhistogram: {cells: [4], samples: [1e12]}\n",
-      {"histogram.samples = 1000000000000", "memory"});
+      "kind: density\nrobots: [ur10e]\nreference_samples: 1000\nmethods: [{name: histogram, cells: [4], samples: "
+      "[1e12]}]\n",
+      {"methods[0].samples = 1000000000000", "memory"});
 }
 
 TEST_F(HardeningTest, MonteCarloSampleCountBeyondTheIntegerLimitIsNotClamped) {
@@ -175,7 +177,7 @@ TEST_F(HardeningTest, EndlessFilesAndFoldersAreRefusedBeforeParsing) {
 }
 
 TEST_F(HardeningTest, NegativeDensitySeedsAreNotWrapped) {
-  ExpectRunRefused("kind: density\nrobots: [planar-2]\nreference_samples: 1000\nseed: -1\ngaussian: true\n",
+  ExpectRunRefused("kind: density\nrobots: [planar-2]\nreference_samples: 1000\nseed: -1\nmethods: [gaussian]\n",
                    {"seed", "-1", "non-negative"});
   ExpectRunRefused(PlanConfig("{method: em, components: 2, samples: 1000, seed: -1}", "{iterations: 100}",
                               "trajectory: {simulate: false}\n"),

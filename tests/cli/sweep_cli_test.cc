@@ -256,11 +256,12 @@ TEST_F(SweepCliTest, TornLastLineIsDroppedAndRerun) {
 // writes a 4000-point samples_<run>.csv per run, beyond a 64 KiB file-size limit (ulimit -f), so
 // its three runs fail with the write error while the point with 10 samples succeeds.
 TEST_F(SweepCliTest, RetryFailedRerunsExactlyTheFailedRunsInRunOrder) {
-  const std::string config = Write("retry.yaml",
-                                   "kind: density\nname: retry\nrobots: [planar-2]\nreference_samples: 4000\n"
-                                   "grid_cells: 8\nseed: 1\nagm_hom: {orders: [2, 4], depths: [1], fitters: [ceres]}\n"
-                                   "gaussian: true\nartifacts: {mixtures: true, samples: 10}\n"
-                                   "sweep:\n  artifacts.samples: [10, 4000]\n");
+  const std::string config =
+      Write("retry.yaml",
+            "kind: density\nname: retry\nrobots: [planar-2]\nreference_samples: 4000\n"
+            "grid_cells: 8\nseed: 1\nmethods: [{name: agm-hom, order: [2, 4], depth: 1, fitter: ceres}, gaussian]\n"
+            "artifacts: {mixtures: true, samples: 10}\n"
+            "sweep:\n  artifacts.samples: [10, 4000]\n");
   const std::string whole = Out("whole");
   ASSERT_EQ(Shell(Wsd() + " run " + config + " --out " + whole).exit_code, 0);
   const std::string failed = Out("failed");

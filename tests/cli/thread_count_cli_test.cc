@@ -57,12 +57,13 @@ TEST_F(ThreadCountCliTest, MomentRowsDoNotDependOnTheThreadCount) {
 }
 
 TEST_F(ThreadCountCliTest, DensityRowsDoNotDependOnTheThreadCount) {
-  ExpectSameRows(Write("density.yaml",
-                       "kind: density\nname: threads\nrobots: [ur10e, planar-3]\nreference_samples: 140000\n"
-                       "reference_seed: 9\ngrid_cells: 8\nseed: 1\n"
-                       "agm_hom: {orders: [4], depths: [1], fitters: [ceres]}\ngaussian: true\nbatch: {batches: [2]}\n"
-                       "em: {components: [4], samples: [140000]}\nhistogram: {cells: [8], samples: [140000]}\n"),
-                 10);
+  ExpectSameRows(
+      Write("density.yaml",
+            "kind: density\nname: threads\nrobots: [ur10e, planar-3]\nreference_samples: 140000\n"
+            "reference_seed: 9\ngrid_cells: 8\nseed: 1\n"
+            "methods: [{name: agm-hom, order: 4, depth: 1, fitter: ceres}, gaussian, {name: batch, batches: 2},\n"
+            "  {name: em, components: 4, samples: 140000}, {name: histogram, cells: 8, samples: 140000}]\n"),
+      10);
 }
 
 }  // namespace

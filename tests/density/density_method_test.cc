@@ -48,17 +48,36 @@ TEST(DensityMethods, EveryMethodIsANormalisedDensityThatBeatsTheUniformBox) {
     const auto method = DensityMethods().Create(DensityMethods().Select(name, SmallOptions(name)));
     method->Validate(chain);
     const DensityEstimate estimate = method->Estimate(chain, &far);
-    EXPECT_EQ(estimate.mixture.has_value(), method->MixtureSpec().has_value());
-    EXPECT_GE(estimate.components(), 1);
+    const Density& density = *estimate.density;
+    EXPECT_EQ(density.dim(), 2);
+    EXPECT_GE(density.components(), 1);
+    // The single-point log-density is the batched one, and a mixture's is its mixture's.
+    const Eigen::VectorXd batched = density.LogDensities(held_out.topRows(50));
+    for (int i = 0; i < 50; ++i) EXPECT_NEAR(density.LogDensity(held_out.row(i).transpose()), batched[i], 1e-12);
+    if (density.mixture() != nullptr) {
+      EXPECT_EQ(density.mixture()->size(), density.components());
+      EXPECT_NEAR((density.mixture()->LogDensities(held_out.topRows(50)) - batched).cwiseAbs().maxCoeff(), 0.0, 1e-12);
+    }
     // ∫ p ≈ wide_area · mean p(u), u uniform on the wide box, within 5 standard errors.
-    const Eigen::ArrayXd p = estimate.LogDensities(box).array().exp();
+    const Eigen::ArrayXd p = density.LogDensities(box).array().exp();
     const double integral = wide_area * p.mean();
     const double error = wide_area * std::sqrt((p - p.mean()).square().mean() / n);
     EXPECT_NEAR(integral, 1.0, 5.0 * error + 1e-3);
     // The uniform density on the reach box scores −log(area); every method knows more (≈ 0.45 nats).
-    const double log_likelihood = estimate.LogDensities(held_out).mean();
+    const double log_likelihood = density.LogDensities(held_out).mean();
     EXPECT_GT(log_likelihood, -std::log(area) + 0.25);
   }
+}
+
+TEST(DensityMethods, RejectBadOptions) {
+  const Chain chain = ResolveRobot("planar-3");
+  EXPECT_THROW(CreateDensityMethod(chain, "agm-hom", {{"depth", 0LL}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "agm-hom", {{"beta", 1.0}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "agm-hom", {{"fitter", std::string("simplex")}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "kde"), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "batch", {{"batches", 0LL}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "em", {{"components", 10LL}, {"samples", 9LL}}), InputError);
+  EXPECT_NO_THROW(CreateDensityMethod(chain, "em", {{"components", 10LL}, {"samples", 10LL}}));
 }
 
 TEST(DensityMethods, ErrorsNameTheKey) {
@@ -71,22 +90,37 @@ TEST(DensityMethods, ErrorsNameTheKey) {
   const Chain chain = ResolveRobot("ur10e");
   const auto config = [](const std::string& text) { return ConfigNode::Parse(text, "plan.yaml")["density"]; };
   try {
-    DensitySpecFromConfig(config("density: {method: histogram, cells: 8}"), chain);
-    FAIL() << "a histogram served a density map";
+    DensityMethodFromConfig(config("density: {method: histogramm, cells: 8}"), chain);
+    FAIL() << "an unknown method served a density map";
   } catch (const InputError& error) {
     EXPECT_EQ(error.source(), "plan.yaml");
     EXPECT_EQ(error.key(), "density.method");
   }
   try {
-    DensitySpecFromConfig(config("density: {method: em, seed: -1}"), chain);
+    DensityMethodFromConfig(config("density: {method: batch, batches: 10}"), chain);
+    FAIL() << "10^6 batch components were accepted";
+  } catch (const InputError& error) {
+    EXPECT_EQ(error.key(), "density.batches");
+  }
+  try {
+    DensityMethodFromConfig(config("density: {method: em, seed: -1}"), chain);
     FAIL() << "a negative seed was accepted";
   } catch (const InputError& error) {
     EXPECT_EQ(error.key(), "density.seed");
   }
-  const DensitySpec spec = DensitySpecFromConfig(config("density: {method: em, components: 5, samples: 900}"), chain);
-  EXPECT_EQ(spec.method, "em");
-  EXPECT_EQ(spec.components, 5);
-  EXPECT_EQ(spec.samples, 900);
+  const auto em = DensityMethodFromConfig(config("density: {method: em, components: 5, samples: 900}"), chain);
+  EXPECT_EQ(em->selection().name, "em");
+  EXPECT_EQ(em->selection().options.Int("components"), 5);
+  EXPECT_EQ(em->selection().options.Int("samples"), 900);
+  // Any method serves a density map, the histogram too; a missing map is the paper's density.
+  EXPECT_EQ(DensityMethodFromConfig(config("density: {method: histogram, cells: 8}"), chain)
+                ->selection()
+                .options.Int("cells"),
+            8);
+  const auto paper = DensityMethodFromConfig(config("other: 1"), chain);
+  EXPECT_EQ(paper->selection().name, "agm-hom");
+  EXPECT_EQ(paper->matched_order(), 4);
+  EXPECT_EQ(paper->selection().options.Int("depth"), 2);
 }
 
 }  // namespace

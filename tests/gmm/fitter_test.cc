@@ -7,12 +7,12 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/gmm/agm_hom.h"
+#include "wsd/gmm/batch_mixture.h"
 #include "wsd/gmm/em.h"
 #include "wsd/gmm/mixture_fitter.h"
 #include "wsd/gmm/mixture_moments.h"
 #include "wsd/gmm/moment_residual.h"
 #include "wsd/gmm/splitting.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/affine_moments.h"
 #include "wsd/moments/moment_recursion.h"
@@ -165,23 +165,6 @@ TEST(MixtureFitter, RejectsUnknownNamesListingTheValidOnes) {
   }
 }
 
-TEST(WorkspaceDensity, RejectsBadSpecs) {
-  const Chain chain = ResolveRobot("planar-3");
-  DensitySpec spec;
-  spec.depth = 0;
-  EXPECT_THROW(ValidateDensitySpec(chain, spec), InputError);
-  spec = DensitySpec();
-  spec.beta = 1.0;
-  EXPECT_THROW(ValidateDensitySpec(chain, spec), InputError);
-  spec = DensitySpec();
-  spec.method = "kde";
-  EXPECT_THROW(ValidateDensitySpec(chain, spec), InputError);
-  spec = DensitySpec();
-  spec.method = "batch";
-  spec.batches = 0;
-  EXPECT_THROW(ValidateDensitySpec(chain, spec), InputError);
-}
-
 TEST(Em, RecoversAKnownMixtureAndNeverDecreasesTheLikelihood) {
   Eigen::Matrix2d a, b;
   a << 0.05, 0.01, 0.01, 0.03;
@@ -210,10 +193,7 @@ TEST(Em, RecoversAKnownMixtureAndNeverDecreasesTheLikelihood) {
 TEST(BatchMixture, HasBToTheNComponentsAndTheExactMeanAndCovariance) {
   const Chain chain = ResolveRobot("planar-3");
   const MomentSet exact = ChainMoments(chain, 2, UniformCharacteristics(chain, 2));
-  DensitySpec spec;
-  spec.method = "batch";
-  spec.batches = 3;
-  const GaussianMixture batch = FitWorkspaceDensity(chain, spec);
+  const GaussianMixture batch = BatchMixture(chain, 3);
   EXPECT_EQ(batch.size(), 27);
   // Law of total variance: the b^n conditional Gaussians reproduce the overall mean and covariance.
   EXPECT_LT((batch.Mean() - exact.Mean()).cwiseAbs().maxCoeff(), 1e-12);

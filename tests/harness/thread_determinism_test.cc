@@ -14,6 +14,7 @@
 #include "wsd/density/density_method.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
+#include "wsd/moments/monte_carlo_backend.h"
 
 namespace wsd {
 namespace {
@@ -114,6 +115,7 @@ TEST(ThreadDeterminismTest, EveryMomentBackendGivesTheSameBitsOnAnyThreadCount) 
 
 TEST(ThreadDeterminismTest, EveryDensityMethodGivesTheSameBitsOnAnyThreadCount) {
   const Chain chain = ResolveRobot("ur10e");
+  const Eigen::MatrixXd probe = SampleWorkspace(chain, 1000, 17);  // where a method without a mixture is compared
   for (const std::string& name : DensityMethods().Names()) {
     SCOPED_TRACE(name);
     OptionValues options;
@@ -126,9 +128,9 @@ TEST(ThreadDeterminismTest, EveryDensityMethodGivesTheSameBitsOnAnyThreadCount) 
     for (int threads : kThreadCounts) {
       const std::vector<double> result = WithThreads(threads, [&] {
         const DensityEstimate estimate = method->Estimate(chain, nullptr);
-        if (estimate.mixture) return Flatten(estimate.mixture->mixture);
-        const Eigen::VectorXd& density = estimate.grid->density();
-        return std::vector<double>(density.data(), density.data() + density.size());
+        if (estimate.density->mixture() != nullptr) return Flatten(*estimate.density->mixture());
+        const Eigen::VectorXd logs = estimate.density->LogDensities(probe);
+        return std::vector<double>(logs.data(), logs.data() + logs.size());
       });
       ASSERT_FALSE(result.empty());
       if (reference.empty()) reference = result;

@@ -34,7 +34,7 @@ long double DirectLogDensity(const GaussianMixture& mixture, const Eigen::Vector
   return std::log(sum);
 }
 
-TEST(DensityFieldTest, MixtureDensityIsTheMixtureFromItsDefinition) {
+TEST(DensityFieldTest, AMixtureFieldIsTheMixtureFromItsDefinition) {
   Xoshiro256 random(23);
   std::vector<GaussianComponent> components;
   for (int i = 0; i < 7; ++i) {
@@ -45,7 +45,7 @@ TEST(DensityFieldTest, MixtureDensityIsTheMixtureFromItsDefinition) {
   for (const GaussianComponent& c : components) total += c.weight;
   for (GaussianComponent& c : components) c.weight /= total;
   const GaussianMixture mixture(components);
-  const MixtureDensity density(mixture);
+  const WorkspaceDensityField density(std::make_shared<MixtureDensity>(mixture));
   for (int trial = 0; trial < 2000; ++trial) {
     // Near the mass and far out (up to ~40 σ, where a double sum would underflow).
     const double spread = trial % 2 ? 1.0 : 8.0;
@@ -63,20 +63,21 @@ TEST(DensityFieldTest, MaximumOfOneGaussianIsItsPeak) {
   Xoshiro256 random(4);
   const Eigen::Vector3d mean(0.1, -0.2, 0.3);
   const Eigen::Matrix3d covariance = RandomCovariance(&random);
-  const MixtureDensity density(GaussianMixture({{1.0, mean, covariance}}));
+  const auto density = std::make_shared<WorkspaceDensityField>(
+      std::make_shared<MixtureDensity>(GaussianMixture({{1.0, mean, covariance}})));
   const double peak = -1.5 * std::log(2.0 * M_PI) - 0.5 * std::log(covariance.determinant());
   const Eigen::VectorXd lo = Eigen::Vector3d(-1.0, -1.0, -1.0), hi = Eigen::Vector3d(1.0, 1.0, 1.0);
   Eigen::VectorXd argmax;
   const double found =
-      MaximiseLogDensity([&](const Eigen::VectorXd& u) { return density.LogDensity(u); }, lo, hi, 4000, 9, &argmax);
+      MaximiseLogDensity([&](const Eigen::VectorXd& u) { return density->LogDensity(u); }, lo, hi, 4000, 9, &argmax);
   EXPECT_LE(found, peak + 1e-12);
   EXPECT_NEAR(found, peak, 1e-6);
   EXPECT_LT((argmax - mean).norm(), 1e-3);
-  const NormalisedDensity normalised(std::make_shared<MixtureDensity>(density), found);
+  const NormalisedDensity normalised(density, found);
   EXPECT_NEAR(normalised.LogNormalised(mean), 0.0, 1e-6);
   EXPECT_LE(normalised.LogNormalised(mean), 0.0);  // clamped: never above the found maximum
   const Eigen::Vector3d away = mean + Eigen::Vector3d(0.3, 0.0, 0.0);
-  EXPECT_NEAR(normalised.LogNormalised(away), density.LogDensity(away) - found, 1e-15);
+  EXPECT_NEAR(normalised.LogNormalised(away), density->LogDensity(away) - found, 1e-15);
 }
 
 }  // namespace

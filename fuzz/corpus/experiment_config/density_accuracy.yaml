@@ -15,12 +15,11 @@ reference_samples: 1000000
 reference_seed: 987654321
 grid_cells: 32
 seed: 1
-agm_hom:
-  orders: [2, 4, 6, 8]
-  depths: [1, 2, 3]
-  beta: 0.5
-  fitters: [ceres, {name: nlopt:LD_SLSQP, depths: [1, 2]}, {name: nlopt:LN_BOBYQA, depths: [1]}]
-gaussian: true
-batch: {batches: [2, 3]}
-em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
-histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}
+methods:
+  - {name: agm-hom, fitter: ceres, order: [2, 4, 6, 8], depth: [1, 2, 3], beta: 0.5}
+  - {name: agm-hom, fitter: nlopt:LD_SLSQP, order: [2, 4, 6, 8], depth: [1, 2], beta: 0.5}
+  - {name: agm-hom, fitter: nlopt:LN_BOBYQA, order: [2, 4, 6, 8], depth: [1], beta: 0.5}
+  - gaussian
+  - {name: batch, batches: [2, 3]}
+  - {name: em, components: [6, 36], samples: [1e4, 1e5, 1e6]}
+  - {name: histogram, cells: [16, 32], samples: [1e4, 1e5, 1e6]}

@@ -8,10 +8,7 @@ reference_samples: 100000
 reference_seed: 987654321
 grid_cells: 16
 seed: 1
-agm_hom:
-  orders: [4]
-  depths: [2]
-  beta: 0.5
-  fitters: [ceres]
-gaussian: true
-em: {components: [36], samples: [2e4]}
+methods:
+  - {name: agm-hom, fitter: ceres, order: 4, depth: 2, beta: 0.5}
+  - gaussian
+  - {name: em, components: 36, samples: 2e4}

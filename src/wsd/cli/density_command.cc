@@ -46,24 +46,24 @@ int DensityCommand(const Args& args) {
   const long long grid_cells = parser.Int("--grid-cells");
   if (grid_cells < 1 || grid_cells > 256)
     throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
-  if (!method->MixtureSpec()) {
-    throw InputError("command line", "--method", selection.name,
-                     "gives no Gaussian mixture to write; use it in a density experiment (kind: density)");
-  }
   try {
     method->Validate(chain);
   } catch (const InputError& error) {
     RethrowLocated(error, origin);
   }
-  const DensitySpec spec = *method->MixtureSpec();
-  const WorkspaceDensity density = BuildWorkspaceDensity(chain, spec);
+  const DensityEstimate density = method->Estimate(chain, nullptr);
+  const GaussianMixture* mixture = density.density->mixture();
+  if (mixture == nullptr) {
+    throw InputError("command line", "--method", selection.name,
+                     "gives no Gaussian mixture to write; use it in a density experiment (kind: density)");
+  }
   const std::string meta = nlohmann::ordered_json{
       {"robot", chain.name()},
-      {"method", spec.method},
+      {"method", selection.entry->name},
       {"seconds", density.seconds},
       {"termination",
        density.termination}}.dump();
-  const std::string json = density.mixture.ToJson(meta);
+  const std::string json = mixture->ToJson(meta);
   if (parser.FlagSet("--out"))
     WriteFileAtomically(parser.String("--out"), json, "--out");
   else
@@ -74,14 +74,15 @@ int DensityCommand(const Args& args) {
         selection.options.Has("seed") ? static_cast<std::uint64_t>(selection.options.Int("seed")) : 1;
     const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, seed + 1000003);
     const DensityAccuracy accuracy =
-        MeasureAccuracy([&](const Eigen::MatrixXd& points) { return density.mixture.LogDensities(points); }, reference,
+        MeasureAccuracy([&](const Eigen::MatrixXd& points) { return mixture->LogDensities(points); }, reference,
                         static_cast<int>(grid_cells));
-    const int order = std::max(2, spec.order);
+    // Moment errors to the method's `order` option (4 for methods without one).
+    const int order = static_cast<int>(selection.options.Has("order") ? selection.options.Int("order") : 4);
     const MomentSet exact = ChainMoments(chain, order, UniformCharacteristics(chain, order));
-    const std::vector<double> moment_errors = MaxRelativeErrorPerOrder(MixtureMoments(density.mixture, order), exact);
+    const std::vector<double> moment_errors = MaxRelativeErrorPerOrder(MixtureMoments(*mixture, order), exact);
     std::FILE* stream = parser.FlagSet("--out") ? stdout : stderr;
-    std::fprintf(stream, "components %d\nseconds %.6g\niterations %d\nconverged %d\n", density.mixture.size(),
-                 density.seconds, density.iterations, density.converged ? 1 : 0);
+    std::fprintf(stream, "components %d\nseconds %.6g\niterations %d\nconverged %d\n", mixture->size(), density.seconds,
+                 density.iterations, density.converged ? 1 : 0);
     std::fprintf(stream, "log_likelihood %.6f\nhellinger %.6f\ntotal_variation %.6f\nkl %.6f\nise %.6g\n",
                  accuracy.log_likelihood, accuracy.hellinger, accuracy.total_variation, accuracy.kl, accuracy.ise);
     for (size_t d = 0; d < moment_errors.size(); ++d)

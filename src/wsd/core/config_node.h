@@ -68,7 +68,7 @@ class ConfigNode {
   // The node as JSON values (converted once at Parse for the document), for meta.json.
   nlohmann::json ToJson() const;
 
-  // A copy of this document with the node at `key_path` ("robots[0].limits_deg", "agm_hom.depths")
+  // A copy of this document with the node at `key_path` ("robots[0].limits_deg", "methods[0].depth")
   // replaced by `value` (for sweep points). The path must name an existing node: otherwise an
   // InputError naming `error_key` (the option that gave the path) and the path.
   ConfigNode Replaced(const std::string& key_path, const ConfigNode& value, const std::string& error_key) const;

@@ -1,5 +1,5 @@
 // The density family: every way wsd estimates the workspace density of a chain, one registry entry
-// each (docs/architecture.md, "Back-end families and the registry"):
+// each, one file pair per method (docs/architecture.md, "The density family"):
 //
 //   agm-hom    order, depth, fitter, beta   exact moments to `order`, then AGM-HOM: (2r)^depth components
 //   gaussian                                one Gaussian with the exact mean and covariance
@@ -8,33 +8,25 @@
 //   histogram  cells, samples, seed         a grid histogram of `samples` Monte Carlo points,
 //                                           `cells` per axis, pseudocount ½ per cell (grid_density.h)
 //
-// The first four give a Gaussian mixture (gmm/workspace_density.h builds it from a DensitySpec);
-// the planners' J2 cost and the mixture files need one, so only those four serve a `density:` map.
+// A method's factory builds it from its validated options; its Estimate is a Density (density.h),
+// which every consumer (the density experiment, a `density:` map, the mixture files) takes as is.
 #pragma once
 
 #include <Eigen/Core>
 #include <memory>
-#include <optional>
+#include <string>
 
 #include "wsd/core/registry.h"
-#include "wsd/density/grid_density.h"
-#include "wsd/gmm/workspace_density.h"
+#include "wsd/density/density.h"
 #include "wsd/kinematics/chain.h"
 
 namespace wsd {
 
 class ConfigNode;
 
-// One density estimate: a mixture or a grid.
-struct DensityEstimate {
-  std::optional<WorkspaceDensity> mixture;  // agm-hom, gaussian, batch, em
-  std::optional<GridDensity> grid;          // histogram
-  double seconds = 0.0;                     // the whole estimate (moments, sampling, fit)
-
-  long long components() const;  // mixture components or grid cells
-  // log p̃ at each row of `points` (N × r).
-  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
-};
+// The most Monte Carlo samples held in memory at once (EM training sets, reference sets): 1e8
+// spatial points are 2.4 GB.
+inline constexpr long long kMaxHeldSamples = 100000000;
 
 class DensityMethod {
  public:
@@ -42,12 +34,12 @@ class DensityMethod {
   virtual ~DensityMethod() = default;
 
   const Selection& selection() const { return selection_; }
+  // The highest moment order the estimate matches exactly (the `order` column), 0 for none.
+  virtual int matched_order() const { return 0; }
   // The checks that depend on the chain (a degenerate workspace, batches per joint, the memory an
   // estimate needs): InputErrors with an empty source keyed by the option's name ("robot" for the
   // chain), for RethrowLocated.
   virtual void Validate(const Chain& chain) const = 0;
-  // The spec of a mixture method, nullopt for a method that gives no Gaussian mixture.
-  virtual std::optional<DensitySpec> MixtureSpec() const = 0;
   // The estimate. `support`, when given, is a sample whose bounding box a grid estimate spans (so
   // that held-out points of that sample fall inside it); else the grid spans its own samples.
   virtual DensityEstimate Estimate(const Chain& chain, const Eigen::MatrixXd* support) const = 0;
@@ -56,11 +48,27 @@ class DensityMethod {
   Selection selection_;
 };
 
+using DensityMethodEntry = Registry<DensityMethod>::Entry;
+
 const Registry<DensityMethod>& DensityMethods();
 
+// The method `name` with `options` (defaults for the rest), validated for `chain` (errors: as
+// Validate, keyed by the option's name); the default is the paper's density, AGM-HOM order 4 depth 2.
+std::unique_ptr<DensityMethod> CreateDensityMethod(const Chain& chain, const std::string& name = "agm-hom",
+                                                   const OptionValues& options = {});
+
 // The `density` map of a plan or dexterity config — {method: NAME, option: value, …}; missing: the
-// paper's density, AGM-HOM order 4 depth 2 — as the spec of a mixture method validated for
-// `chain`. Errors name the config file, key path and value; a method that gives no mixture is one.
-DensitySpec DensitySpecFromConfig(const ConfigNode& node, const Chain& chain);
+// paper's density, AGM-HOM order 4 depth 2 — as a method validated for `chain`. Errors name the
+// config file, key path and value.
+std::unique_ptr<DensityMethod> DensityMethodFromConfig(const ConfigNode& node, const Chain& chain);
+
+// A workspace flat along some direction (e.g. a DH chain with every α = 0) has no density in its
+// task space: an InputError(source, key, chain name) then.
+void RequireSpatialWorkspace(const Chain& chain, const std::string& source, const std::string& key);
+
+// The options shared by the sampling methods (em, histogram): N Monte Carlo samples up to `highest`,
+// and their seed.
+OptionSpec SamplesOption(double highest, const std::string& help);
+OptionSpec SeedOption(const std::string& help);
 
 }  // namespace wsd

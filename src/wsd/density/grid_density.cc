@@ -76,4 +76,10 @@ Eigen::VectorXd GridDensity::LogDensities(const Eigen::MatrixXd& points) const {
   return result;
 }
 
+double GridDensity::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const {
+  WSD_CHECK(point.size() == dim(), "a point of dim entries");
+  const long long cell = CellOf(point.data(), 1);
+  return cell < 0 ? -INFINITY : std::log(density_[cell]);
+}
+
 }  // namespace wsd

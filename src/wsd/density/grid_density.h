@@ -10,9 +10,11 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "wsd/density/density.h"
+
 namespace wsd {
 
-class GridDensity {
+class GridDensity : public Density {
  public:
   // lower < upper per axis (r = 1 … 3 entries), cells >= 1 per axis; density in row order of
   // the cell index (axis 0 fastest). Used by FromSamples; values must integrate to ~1.
@@ -23,7 +25,8 @@ class GridDensity {
   // Same grid as `like`, filled from `samples` (points outside the box are dropped but counted in N).
   static GridDensity FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like, double pseudocount);
 
-  int dim() const { return static_cast<int>(lower_.size()); }
+  int dim() const override { return static_cast<int>(lower_.size()); }
+  long long components() const override { return cell_count(); }
   long long cell_count() const { return density_.size(); }
   double cell_volume() const { return cell_volume_; }
   const Eigen::VectorXd& density() const { return density_; }
@@ -35,8 +38,9 @@ class GridDensity {
   // Cell index of a point, −1 outside the box.
   long long CellOf(const double* point, long long stride) const;
 
-  // log p at each row of `points` (N × r); −∞ outside the box or in an empty cell.
-  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const;
+  // log p at each row of `points` (N × r), or at one point; −∞ outside the box or in an empty cell.
+  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const override;
+  double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const override;
 
  private:
   Eigen::VectorXd lower_, upper_;

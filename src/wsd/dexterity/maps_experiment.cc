@@ -87,10 +87,11 @@ Maps ComputeMaps(const DexterityMapsExperiment& experiment) {
   }
   if (Wanted(experiment, "density")) {
     Stopwatch watch;
-    const WorkspaceDensity density = BuildWorkspaceDensity(chain, experiment.density);
-    maps.values["density"] = MixtureDensityMap(density.mixture, grid);
+    const DensityEstimate density = experiment.density->Estimate(chain, nullptr);
+    maps.values["density"] = DensityMap(*density.density, grid);
     maps.seconds["density"] = watch.Seconds();
-    progress(("density (" + experiment.density.method + " fit and evaluation)").c_str(), maps.seconds["density"]);
+    progress(("density (" + experiment.density->selection().name + " fit and evaluation)").c_str(),
+             maps.seconds["density"]);
   }
   if (Wanted(experiment, "density_mc")) {
     Stopwatch watch;
@@ -181,7 +182,7 @@ DexterityMapsExperiment DexterityMapsExperiment::FromConfig(const ConfigNode& co
       experiment.measures.push_back(name);
     }
   }
-  if (Wanted(experiment, "density")) experiment.density = DensitySpecFromConfig(config["density"], experiment.chain);
+  if (Wanted(experiment, "density")) experiment.density = DensityMethodFromConfig(config["density"], experiment.chain);
 
   const ConfigNode task = config["task"];
   if (!task.IsMap()) task.Fail("task is a map {plane_z, start_joints_deg, joint_limits_deg}");

@@ -3,7 +3,7 @@
 //
 //   kind: dexterity-maps
 //   robot: ur10e                                           # a UR-family preset or robot file
-//   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}   # any mixture method of density/density_method.h
+//   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}   # any method of density/density_method.h
 //   task: {plane_z: 0.4452, start_joints_deg: [...], joint_limits_deg: 360}
 //         # the task orientation and the planner's IK branch are the start's; the limits bound R and the branches
 //   grid: {step: 0.02, half_width: 1.46}                   # metres; step > 0
@@ -24,11 +24,12 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "wsd/density/density_method.h"
 #include "wsd/dexterity/plane_maps.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/kinematics/ur_ik.h"
 #include "wsd/planning/scene.h"
@@ -40,7 +41,7 @@ class ConfigNode;
 struct DexterityMapsExperiment {
   std::string source;
   Chain chain = Chain::Planar("none", {Joint{}});
-  DensitySpec density;
+  std::shared_ptr<const DensityMethod> density;  // the `density` measure's method (validated)
   Vector6d start_joints = Vector6d::Zero();
   double joint_limit = 2.0 * M_PI;  // R and branches: |θ_i| ≤ joint_limit
   PlaneGrid grid;

@@ -30,14 +30,14 @@ const std::vector<std::string>& DexterityMeasureNames() {
   return names;
 }
 
-std::vector<double> MixtureDensityMap(const GaussianMixture& mixture, const PlaneGrid& grid) {
+std::vector<double> DensityMap(const Density& density, const PlaneGrid& grid) {
   Eigen::MatrixXd points(grid.size(), 3);
   for (long long k = 0; k < grid.size(); ++k) points.row(k) = grid.Point(k).transpose();
-  const Eigen::VectorXd logs = mixture.LogDensities(points);
-  std::vector<double> density(grid.size());
-  for (long long k = 0; k < grid.size(); ++k) density[k] = std::exp(logs[k]);
-  NormaliseByMaximum(&density);
-  return density;
+  const Eigen::VectorXd logs = density.LogDensities(points);
+  std::vector<double> values(grid.size());
+  for (long long k = 0; k < grid.size(); ++k) values[k] = std::exp(logs[k]);
+  NormaliseByMaximum(&values);
+  return values;
 }
 
 std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& grid, double slab, long long samples,

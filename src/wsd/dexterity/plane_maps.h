@@ -20,7 +20,7 @@
 #include <string>
 #include <vector>
 
-#include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/density/density.h"
 #include "wsd/kinematics/dexterity.h"
 
 namespace wsd {
@@ -38,7 +38,7 @@ struct PlaneGrid {
 const std::vector<std::string>& DexterityMeasureNames();
 
 // p / max p on the grid.
-std::vector<double> MixtureDensityMap(const GaussianMixture& mixture, const PlaneGrid& grid);
+std::vector<double> DensityMap(const Density& density, const PlaneGrid& grid);
 // The Monte Carlo slab reference above; samples ≥ 1, slab > 0.
 std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& grid, double slab, long long samples,
                                          std::uint64_t seed);

@@ -12,7 +12,6 @@
 #include "wsd/core/timing.h"
 #include "wsd/density/accuracy.h"
 #include "wsd/density/density_method.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_cost.h"
@@ -26,56 +25,38 @@ struct DensityRun {
   OptionOrigin origin;  // the config block, for errors
 };
 
-// One run per method and combination of its options, validated for `chain` before any work starts.
-// The `agm_hom` block names its lists `orders` and `depths` and may give each fitter its own
-// depths; `em`, `histogram` and `batch` hold the method's options (lists expand); `gaussian: true`.
+// One run per entry of `methods:` and combination of its list-valued options (the registry's
+// expansion, in the entry's option order), validated for `chain` before any work starts. A method's
+// samples are drawn with the experiment's `seed`.
 std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, std::uint64_t seed) {
   const Registry<DensityMethod>& methods = DensityMethods();
+  const ConfigNode list = config["methods"];
+  if (!list.IsSequence() || list.size() == 0) list.Fail("methods must be a non-empty list of density methods");
   std::vector<DensityRun> runs;
-  const auto add = [&](Selection selection, const OptionOrigin& origin) {
-    if (selection.options.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
-    try {
-      methods.Create(selection)->Validate(chain);
-    } catch (const InputError& error) {
-      RethrowLocated(error, origin);
-    }
-    runs.push_back({std::move(selection), origin});
-  };
-  const auto origin_of = [&](const ConfigNode& node) {
-    return OptionOrigin{config.source(), node.path() + ".method", node.path() + "."};
-  };
-  const ConfigNode agm = config["agm_hom"];
-  if (!agm.IsNull()) {
-    agm.RequireOnlyKeys({"orders", "depths", "beta", "fitters"});
-    const double beta = agm.Get("beta", 0.5);
-    for (const ConfigNode& entry : agm["fitters"].Items()) {
-      if (entry.IsMap()) entry.RequireOnlyKeys({"name", "depths"});
-      const std::string fitter = entry.IsMap() ? entry["name"].AsString() : entry.AsString();
-      const ConfigNode depths = entry.IsMap() && entry.Has("depths") ? entry["depths"] : agm["depths"];
-      for (const ConfigNode& order : agm["orders"].Items()) {
-        for (const ConfigNode& depth : depths.Items()) {
-          const OptionValues options = {{"order", static_cast<long long>(order.AsInt32())},
-                                        {"depth", static_cast<long long>(depth.AsInt32())},
-                                        {"fitter", fitter},
-                                        {"beta", beta}};
-          try {
-            add(methods.Select("agm-hom", options), origin_of(agm));
-          } catch (const InputError& error) {
-            RethrowLocated(error, origin_of(agm));
-          }
-        }
+  for (const ConfigNode& entry : list.Items()) {
+    if (entry.Has("seed")) entry["seed"].Fail("the samples' seed is the experiment's `seed`");
+    const OptionOrigin origin = OptionOrigin::Config(entry);
+    for (Selection& selection : methods.Expand(entry)) {
+      if (selection.options.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
+      try {
+        methods.Create(selection)->Validate(chain);
+      } catch (const InputError& error) {
+        RethrowLocated(error, origin);
       }
+      runs.push_back({std::move(selection), origin});
     }
-  }
-  if (config.Get("gaussian", false)) add(methods.Select("gaussian"), origin_of(config["gaussian"]));
-  for (const char* method : {"batch", "em", "histogram"}) {
-    const ConfigNode node = config[method];
-    if (node.IsNull()) continue;
-    if (node.Has("seed")) node["seed"].Fail("the samples' seed is the experiment's `seed`");
-    for (Selection& selection : methods.ExpandOptions(method, node, {}, origin_of(node)))
-      add(std::move(selection), origin_of(node));
   }
   return runs;
+}
+
+// The per-method blocks of the old dialect, refused with the one key that replaced them.
+void RefuseMethodBlocks(const ConfigNode& config) {
+  for (const char* key : {"agm_hom", "gaussian", "batch", "em", "histogram"}) {
+    if (config.Has(key))
+      config[key].Fail(
+          std::string("per-method blocks are gone: list the method under methods:, e.g. methods: [{name: ") +
+          (std::string(key) == "agm_hom" ? "agm-hom, order: [4, 6], depth: [1, 2]" : key) + "}]");
+  }
 }
 
 // The runs of one config: per robot (in order) the runs of PlanRuns. The Monte Carlo reference of
@@ -83,8 +64,9 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
 class DensityPlan : public RunPlan {
  public:
   DensityPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
+    RefuseMethodBlocks(config);
     config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference_samples", "reference_seed",
-                            "grid_cells", "seed", "agm_hom", "gaussian", "batch", "em", "histogram", "artifacts"});
+                            "grid_cells", "seed", "methods", "artifacts"});
     reference_samples_ = config["reference_samples"].AsInt();
     if (reference_samples_ < 1000 || reference_samples_ > kMaxHeldSamples)
       config["reference_samples"].Fail("must be from 1000 to " + ToText(kMaxHeldSamples));
@@ -125,14 +107,13 @@ class DensityPlan : public RunPlan {
 
   std::vector<std::string> Describe(long long index) const override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
-    const std::string& method = run.selection.entry->name;
     const OptionValues& o = run.selection.options;
-    const bool second_order = method == "gaussian" || method == "batch";  // moments to order 2
+    const int order = DensityMethods().Create(run.selection)->matched_order();
     return {experiment_,
             chains_[robot].name(),
-            method,
+            run.selection.entry->name,
             o.Format("fitter"),
-            second_order ? "2" : o.Format("order"),
+            order > 0 ? ToText(order) : "",
             o.Format("depth"),
             o.Format("beta"),
             o.Format("batches"),
@@ -149,20 +130,20 @@ class DensityPlan : public RunPlan {
       reference_robot_ = robot;
     }
     const DensityEstimate estimate = DensityMethods().Create(run.selection)->Estimate(chain, &reference_);
-    const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return estimate.LogDensities(x); };
+    const Density& density = *estimate.density;
+    const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density.LogDensities(x); };
     DensityAccuracy accuracy = GridMetrics(model, *reference_grid_);
     accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
-    const std::optional<WorkspaceDensity>& density = estimate.mixture;
-    WriteArtifacts(context, chains_[robot], density ? &*density : nullptr);
-    const bool has_fits = density && !density->fits.empty();
+    WriteArtifacts(context, chains_[robot], estimate);
+    const auto optional = [](const std::optional<double>& value) { return value ? CsvNumber(*value) : ""; };
     RunResult result;
-    result.values = {ToText(estimate.components()),
+    result.values = {ToText(density.components()),
                      CsvNumber(estimate.seconds),
-                     density ? ToText(density->iterations) : "0",
-                     !density || density->converged ? "1" : "0",
-                     density ? density->termination : "exact",
-                     has_fits ? CsvNumber(density->fits.back().initial_residual) : "",
-                     has_fits ? CsvNumber(density->fits.back().final_residual) : "",
+                     ToText(estimate.iterations),
+                     estimate.converged ? "1" : "0",
+                     estimate.termination,
+                     optional(estimate.initial_residual),
+                     optional(estimate.final_residual),
                      CsvNumber(accuracy.log_likelihood),
                      CsvNumber(accuracy.hellinger),
                      CsvNumber(accuracy.total_variation),
@@ -173,14 +154,15 @@ class DensityPlan : public RunPlan {
 
  private:
   // The optional per-run files of `artifacts:` (see density_experiment.h), named by the run index.
-  void WriteArtifacts(const ExperimentContext& context, const Chain& chain, const WorkspaceDensity* density) const {
+  void WriteArtifacts(const ExperimentContext& context, const Chain& chain, const DensityEstimate& estimate) const {
     const std::string stem = context.out_dir + "/";
     const std::string run = ToText(context.run);
-    if (write_mixtures_ && density) {
+    const GaussianMixture* mixture = estimate.density->mixture();
+    if (write_mixtures_ && mixture != nullptr) {
       const std::string meta = nlohmann::json{{"run", context.run}, {"robot", chain.name()}}.dump();
-      WriteFileAtomically(stem + "mixture_" + run + ".json", density->mixture.ToJson(meta));
-      if (!density->initial_split.empty())
-        WriteFileAtomically(stem + "split_" + run + ".json", GaussianMixture(density->initial_split).ToJson(meta));
+      WriteFileAtomically(stem + "mixture_" + run + ".json", mixture->ToJson(meta));
+      if (estimate.initial_split)
+        WriteFileAtomically(stem + "split_" + run + ".json", estimate.initial_split->ToJson(meta));
     }
     if (written_samples_ == 0) return;
     static const char* const kAxes[] = {"x", "y", "z"};

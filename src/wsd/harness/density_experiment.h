@@ -8,16 +8,17 @@
 //   reference_seed: 987654321              # must differ from `seed`
 //   grid_cells: 32                         # grid metrics: cells per axis over the reference box
 //   seed: 1                                # EM / histogram training samples
-//   agm_hom:
-//     orders: [2, 4, 6, 8]
-//     depths: [1, 2, 3]
-//     beta: 0.5
-//     fitters: [ceres, {name: nlopt:LN_BOBYQA, depths: [1]}]   # optional per-fitter depths
-//   gaussian: true
-//   batch: {batches: [2, 3]}
-//   em: {components: [6, 36], samples: [1e4, 1e5, 1e6]}
-//   histogram: {cells: [16, 32], samples: [1e4, 1e5, 1e6]}  # pseudocount 0.5, on the reference box
+//   methods:                               # the density family (density/density_method.h); list values
+//     - {name: agm-hom, fitter: ceres, order: [2, 4, 6, 8], depth: [1, 2, 3], beta: 0.5}   # expand
+//     - {name: agm-hom, fitter: nlopt:LN_BOBYQA, order: [2, 4], depth: 1}
+//     - gaussian
+//     - {name: batch, batches: [2, 3]}
+//     - {name: em, components: [6, 36], samples: [1e4, 1e5, 1e6]}
+//     - {name: histogram, cells: [16, 32], samples: [1e4, 1e5, 1e6]}  # pseudocount 0.5, on the reference box
 //   artifacts: {mixtures: true, samples: 20000}  # optional per-run files for figures (none by default)
+//
+// One run per entry and combination of its list values (fitter × order × depth for agm-hom), in
+// list order. The old per-method blocks (agm_hom:, em:, …) fail naming `methods:`.
 //
 // rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
 // order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination,

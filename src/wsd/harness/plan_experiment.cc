@@ -4,6 +4,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <variant>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
@@ -35,35 +36,28 @@ Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
   return joints;
 }
 
-// Validates the density block; mixture files and the uniform density are read at once, fitted
-// methods keep their spec for PrepareDensity.
+// Validates the density block; mixture files and the uniform density are read at once, the methods
+// of the density family keep their validated method for PrepareDensity.
 void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
-  if (!node.IsMap())
-    node.Fail("density is a map {method: agm-hom | gaussian | batch | em | mixture-file | uniform, ...}");
+  if (!node.IsMap()) node.Fail("density is a map {method: a density method | mixture-file | uniform, ...}");
   const std::string method = node["method"].AsString();
   experiment->density_method = method;
   Json description = {{"method", method}};
-  const std::vector<std::string> fitted = DensityMethods().Names();  // histogram: refused, no mixture
-  if (std::find(fitted.begin(), fitted.end(), method) != fitted.end()) {
-    if (experiment->chain.task_dim() != 3)
-      node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
-    experiment->density_spec = std::make_unique<DensitySpec>(DensitySpecFromConfig(node, experiment->chain));
-    description["order"] = experiment->density_spec->order;
-    description["depth"] = experiment->density_spec->depth;
-    description["fitter"] = experiment->density_spec->fitter;
-  } else if (method == "mixture-file") {
+  if (method == "mixture-file") {
     node.RequireOnlyKeys({"method", "file"});
     const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
     if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
-    experiment->density = std::make_shared<MixtureDensity>(mixture);
+    experiment->density = std::make_shared<WorkspaceDensityField>(std::make_shared<MixtureDensity>(mixture));
     description["file"] = node["file"].AsString();
   } else if (method == "uniform") {
     node.RequireOnlyKeys({"method"});
     experiment->density = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
   } else {
-    std::string valid;
-    for (const std::string& name : fitted) valid += name + ", ";
-    node["method"].Fail("unknown density method (valid: " + valid + "mixture-file, uniform)");
+    if (experiment->chain.task_dim() != 3)
+      node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
+    experiment->pending_density = DensityMethodFromConfig(node, experiment->chain);
+    for (const auto& [name, value] : experiment->pending_density->selection().options.values())
+      std::visit([&, key = name](const auto& v) { description[key] = v; }, value);
   }
   experiment->density_description = description.dump();
 }
@@ -479,10 +473,10 @@ class PlanKindPlan : public RunPlan {
 void FitAndNormalise(PlanExperiment* experiment) {
   PlanExperiment& e = *experiment;
   Json description = Json::parse(e.density_description);
-  if (e.density_spec) {
-    const WorkspaceDensity fit = BuildWorkspaceDensity(e.chain, *e.density_spec);
-    e.density = std::make_shared<MixtureDensity>(fit.mixture);
-    description["components"] = fit.mixture.size();
+  if (e.pending_density) {
+    const DensityEstimate fit = e.pending_density->Estimate(e.chain, nullptr);
+    e.density = std::make_shared<WorkspaceDensityField>(fit.density);
+    description["components"] = fit.density->components();
     description["converged"] = fit.converged;
     description["termination"] = fit.termination;
   }

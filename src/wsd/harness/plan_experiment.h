@@ -6,7 +6,7 @@
 //   kind: plan
 //   robot: ur10e                                   # preset or robot file
 //   density: {method: agm-hom, order: 4, depth: 2, fitter: ceres, beta: 0.5}
-//            # any mixture method of density/density_method.h (agm-hom, gaussian, batch, em, with its options),
+//            # any method of density/density_method.h (agm-hom, gaussian, batch, em, histogram, with its options),
 //            # or {method: mixture-file, file: m.json} (a 3-D mixture JSON), or {method: uniform}
 //   task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [...], goal: {center: [x, y], radius: r},
 //          joint_limits_deg: 360, resolution: 0.01, max_joint_step_deg: 11.5}
@@ -58,8 +58,8 @@
 #include <string>
 #include <vector>
 
+#include "wsd/density/density_method.h"
 #include "wsd/dexterity/measure_fields.h"
-#include "wsd/gmm/workspace_density.h"
 #include "wsd/harness/experiment.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/planning/density_field.h"
@@ -78,10 +78,10 @@ struct PlanExperiment {
   std::string source;  // the config file
   Chain chain = Chain::Planar("none", {Joint{}});
   std::string density_method;
-  std::unique_ptr<DensitySpec> density_spec;      // fitted methods, until PrepareDensity
-  std::shared_ptr<const DensityField> density;    // mixture-file and uniform at once, fitted ones later
-  std::unique_ptr<NormalisedDensity> normalised;  // p̃, normalised over the planning region
-  std::string density_description;                // JSON object text for summary.json
+  std::unique_ptr<DensityMethod> pending_density;  // density-family methods, until PrepareDensity
+  std::shared_ptr<const DensityField> density;     // mixture-file and uniform at once, fitted ones later
+  std::unique_ptr<NormalisedDensity> normalised;   // p̃, normalised over the planning region
+  std::string density_description;                 // JSON object text for summary.json
   bool task_plane = true;
   std::unique_ptr<TaskPlaneModel> plane;             // task-plane runs
   std::unique_ptr<JointSpaceProblem> joint_problem;  // joint-space runs

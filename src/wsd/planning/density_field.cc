@@ -10,8 +10,8 @@
 
 namespace wsd {
 
-MixtureDensity::MixtureDensity(GaussianMixture mixture) : mixture_(std::move(mixture)) {
-  WSD_CHECK(mixture_.dim() == 3, "a workspace density on the task plane needs a 3-D mixture");
+WorkspaceDensityField::WorkspaceDensityField(std::shared_ptr<const Density> density) : density_(std::move(density)) {
+  WSD_CHECK(density_->dim() == 3, "a workspace density on the task plane needs a 3-D density");
 }
 
 double MaximiseLogDensity(const std::function<double(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& lo,

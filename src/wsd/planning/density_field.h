@@ -15,7 +15,7 @@
 #include <memory>
 #include <vector>
 
-#include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/density/density.h"
 
 namespace wsd {
 
@@ -37,16 +37,15 @@ class FunctionDensity : public DensityField {
   std::function<double(const Eigen::Vector3d&)> log_density_;
 };
 
-// A 3-D Gaussian mixture from the gmm family (AGM-HOM, EM, a mixture JSON, …), evaluated one point
-// at a time by GaussianMixture::LogDensity (the one mixture kernel).
-class MixtureDensity : public DensityField {
+// A 3-D workspace density of any density method (density/density.h), evaluated one point at a time.
+class WorkspaceDensityField : public DensityField {
  public:
-  explicit MixtureDensity(GaussianMixture mixture);
-  double LogDensity(const Eigen::Vector3d& point) const override { return mixture_.LogDensity(point); }
-  const GaussianMixture& mixture() const { return mixture_; }
+  explicit WorkspaceDensityField(std::shared_ptr<const Density> density);
+  double LogDensity(const Eigen::Vector3d& point) const override { return density_->LogDensity(point); }
+  const Density& density() const { return *density_; }
 
  private:
-  GaussianMixture mixture_;
+  std::shared_ptr<const Density> density_;
 };
 
 // log p̃(x) = min(0, log p(x) − log p_max).
