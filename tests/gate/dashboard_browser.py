@@ -21,6 +21,7 @@ Keeps a screenshot of the regressed case's page at SCREENSHOT. Prints the load t
 """
 
 import base64
+import hashlib
 import json
 import os
 import queue
@@ -181,7 +182,7 @@ def synthetic_store(store):
     records, parent = [], ""
     expected = {}
     for i in range(COMMITS):
-        commit = "%040x" % (0xabc0000 + i * 7919)
+        commit = hashlib.sha1(b"synthetic %d" % i).hexdigest()
         info = {"commit": commit, "parent": parent, "date": "2026-12-%02dT10:00:00Z" % (1 + i),
                 "subject": "synthetic commit %d" % i, "toolchain": TOOLCHAIN, "code_changed": i % 3 != 1}
         counts = {"workloads/steady": 5000000, "workloads/jitter": 8000000 + (i % 4) * 16000,
@@ -275,7 +276,7 @@ def main():
                               case, shown["points"], shown["timePoints"], want["instructions"], want["time"]))
                     markers = shown["markers"]
                     if case == "workloads/regressed":
-                        injected = "%040x" % (0xabc0000 + INJECTED * 7919)
+                        injected = hashlib.sha1(b"synthetic %d" % INJECTED).hexdigest()
                         check(len(markers) == 1 and markers[0]["i"] == INJECTED and markers[0]["commit"] == injected,
                               "%s: regression markers %s, expected one at commit %d (%s)" % (
                                   case, [(m["i"], m["commit"][:7]) for m in markers], INJECTED, injected[:7]))
