@@ -162,16 +162,16 @@ def main():
             print("gate-bisect: %s" % error, file=sys.stderr)
             return 255  # git bisect run stops
     parser = argparse.ArgumentParser(prog="gate-bisect.sh", description=__doc__.split("\n\n")[0])
-    parser.error = lambda message: (_ for _ in ()).throw(BadInput(
-        "%s (usage: scripts/gate-bisect.sh GOOD BAD [--case NAME] [--threshold PCT])" % message))
+    def refuse(message):
+        raise BadInput("%s (usage: scripts/gate-bisect.sh GOOD BAD [--case NAME] [--threshold PCT])" % message)
+    parser.error = refuse
     parser.add_argument("good")
     parser.add_argument("bad")
     parser.add_argument("--case")
     parser.add_argument("--threshold", type=float, help="percent (default 2, or the case's limit from the history)")
     options(parser)
-    args = parser.parse_args()
     try:
-        return bisect(args)
+        return bisect(parser.parse_args())
     except BadInput as error:
         print("gate-bisect: %s" % error, file=sys.stderr)
         return 2

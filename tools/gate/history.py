@@ -243,7 +243,10 @@ def commits_of(spec, cwd=ROOT):
         if not listed:
             fail("%s: no commits in this range" % spec)
         return listed
-    return [git("rev-parse", "--verify", "--quiet", spec + "^{commit}", cwd=cwd).strip()]
+    found = git("rev-parse", "--verify", "--quiet", spec + "^{commit}", cwd=cwd, check=False).strip()
+    if not found:
+        fail("%s: not a commit of %s" % (spec, cwd))
+    return [found]
 
 
 def commit_info(commit, cwd=ROOT):
