@@ -6,7 +6,8 @@ Without SITE: builds a history store whose counts follow a known construction (t
 over 14 commits, one of them 4 % slower from commit INJECTED on, one with paired time medians
 too), publishes it with scripts/history.sh publish --no-gallery into a temporary folder and checks
 it; with SITE, checks an existing site (only the generic checks: every case page has as many
-points as its data island, no console error, no request outside SITE).
+points as its data island, no console error, no request outside SITE; the gallery's images load)
+and keeps a screenshot of its last page with a regression marker.
 
 Chromium (Debian chromium, headless) is driven over the DevTools protocol on a pipe
 (--remote-debugging-pipe: JSON messages separated by NUL bytes on file descriptors 3 and 4), so
@@ -175,6 +176,15 @@ class Page:
         return result["result"].get("value")
 
 
+def shoot(page, path):
+    page.call("Emulation.setDeviceMetricsOverride", width=1280, height=1000, deviceScaleFactor=1, mobile=False)
+    shot = page.call("Page.captureScreenshot", format="png")["data"]
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    with open(path, "wb") as stream:
+        stream.write(base64.b64decode(shot))
+    print("screenshot: %s" % path)
+
+
 def synthetic_store(store):
     """Three workloads over COMMITS commits: steady (exactly stable), jitter (code changes of a
     few tenths of a percent at every commit), regressed (stable, then 4 % more from INJECTED on),
@@ -288,15 +298,20 @@ def main():
                           return document.getElementById('detail').textContent; })()""" % INJECTED)
                         check("synthetic commit %d" % INJECTED in text and "+4.00 %" in text and "SyntheticKernel" in text,
                               "%s: hovering the injected point shows %r" % (case, text))
-                        page.call("Emulation.setDeviceMetricsOverride", width=1280, height=1000, deviceScaleFactor=1,
-                                  mobile=False)
-                        shot = page.call("Page.captureScreenshot", format="png")["data"]
-                        os.makedirs(os.path.dirname(screenshot), exist_ok=True)
-                        with open(screenshot, "wb") as stream:
-                            stream.write(base64.b64decode(shot))
-                        print("screenshot: %s" % screenshot)
+                        shoot(page, screenshot)
                     else:
                         check(not markers, "%s: regression markers %s where none was injected" % (case, markers))
+                elif shown["markers"] or href == links[-1][1]:  # an existing site: the last flagged page
+                    shoot(page, screenshot)
+            if expected is None and os.path.isfile(os.path.join(site, "gallery.html")):
+                errors, urls, seconds = page.open(prefix + "gallery.html")
+                print("gallery.html: loaded in %s s" % ("%.3f" % seconds if seconds is not None else "-"))
+                images = page.evaluate("Array.from(document.images).map(i => [i.getAttribute('src'), i.complete && i.naturalWidth > 0])")
+                check(images and all(ok for _, ok in images), "gallery.html: images not shown: %s" % [i for i in images if not i[1]])
+                check(not errors, "gallery.html: console errors %s" % errors)
+                outside = [u for u in urls if not u.startswith(prefix)]
+                check(not outside, "gallery.html requested outside the site: %s" % outside)
+                print("gallery.html: %d figures" % len(images))
         finally:
             browser.close()
     finally:

@@ -141,7 +141,7 @@ def bisect(args):
             moved = callgrind.attribute(before, after)
             for kind in ("self", "inclusive"):
                 for entry in moved[kind][:3]:
-                    print("    %-9s %+14s  %s  %s" % (kind, "{:,}".format(entry["change"]), entry["function"][:90],
+                    print("    %-9s %14s  %s  %s" % (kind, "{:+,}".format(entry["change"]), entry["function"][:90],
                                                      callgrind.where(entry)))
     print(first)
     return 0
