@@ -7,7 +7,7 @@
 
 #include "wsd/density/density_method.h"
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 
 namespace wsd {
 namespace {
@@ -74,17 +74,17 @@ void BM_PassRrtStar(benchmark::State& state) {
   ObjectiveSpec record = objective;
   record.kind = CostKind::kJ2;
   record.gamma = 0.3;
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = state.range(1);
   options.record_every = options.iterations;
-  options.max_time_s = 1e9;
+  options.time_s = 1e9;
   const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
   // Built before the timed loop, so that the first case measured does not include the density fit.
   const TaskPlaneModel& plane = PassPlane();
   const NormalisedDensity& density = PassDensity();
   for (auto _ : state) {
     const PlanResult result = PlanOnTaskPlane(plane, goal, objective, record, &density, options, 1);
-    state.counters["reached"] = result.reached;
+    state.counters["reached"] = result.reached();
     state.counters["cost"] = result.cost;
   }
 }

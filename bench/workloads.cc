@@ -23,7 +23,7 @@
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/monte_carlo_backend.h"
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 
 namespace wsd {
 namespace {
@@ -73,7 +73,7 @@ Workload RrtStar() {
     ObjectiveSpec objective;
     objective.kind = CostKind::kJ2;
     objective.gamma = 0.3;
-    RrtStarOptions options;
+    PlanOptions options;
     options.iterations = 1000;
     const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
     return PlanOnTaskPlane(*plane, goal, objective, objective, density.get(), options, 1).tree.size();

@@ -97,7 +97,7 @@ TEST_F(PlanCommandTest, GoalWithNoReachablePoint) {
 
 TEST_F(PlanCommandTest, GammaOutsideTheUnitInterval) {
   ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j2, cost: j2, gamma: 1.5}]"),
-                 {"gamma", "1.5", "[0, 1]"});
+                 {"gamma", "1.5", "0 to 1"});
 }
 
 TEST_F(PlanCommandTest, UnknownCost) {
@@ -227,7 +227,7 @@ TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   std::ifstream rows(out + "/rows.csv");
   std::string header, row;
   std::getline(rows, header);
-  while (std::getline(rows, row)) EXPECT_NE(row.find(",max_time_s,"), std::string::npos) << row;
+  while (std::getline(rows, row)) EXPECT_NE(row.find(",time_s,"), std::string::npos) << row;
 }
 
 TEST_F(PlanCommandTest, PlannerNamesMustBeSafeFileNameParts) {

@@ -12,8 +12,8 @@
 #include "wsd/core/rng.h"
 #include "wsd/dexterity/measure_fields.h"
 #include "wsd/kinematics/robot_file.h"
+#include "wsd/planning/plan.h"
 #include "wsd/planning/planners.h"
-#include "wsd/planning/rrt_star.h"
 
 namespace wsd {
 namespace {
@@ -104,7 +104,7 @@ TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
   options.step = 0.1;
   const PlaneMeasure jm = BuildPlaneMeasure(CostKind::kJm, plane, options);
   const PlaneMeasure jr = BuildPlaneMeasure(CostKind::kJr, plane, options);
-  RrtStarOptions budget;
+  PlanOptions budget;
   budget.iterations = 1500;
   for (const CostKind kind : {CostKind::kJm, CostKind::kJr}) {
     for (const J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
@@ -115,7 +115,7 @@ TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
       spec.measure = (kind == CostKind::kJm ? jm : jr).field;
       SCOPED_TRACE(std::string(CostKindName(kind)) + (form == J2Form::kNode ? " node" : " integral"));
       const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), spec, j2, &density, budget, 2);
-      ASSERT_TRUE(result.reached) << result.status;
+      ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome);
       EXPECT_TRUE(PassGoal().Contains(result.nodes.back().point.head<2>()));
       EXPECT_LT((result.nodes.front().joints - plane.options().start_joints).norm(), 1e-9);
       for (const MotionSample& sample : result.dense)
@@ -163,24 +163,25 @@ TEST_P(DexterityPlannerTest, EveryPlannerServesJrAndItsCostIsTheObjectiveOfItsPa
   spec.form = J2Form::kIntegral;
   spec.length_scale = 0.1;
   spec.measure = jr.field;
-  RrtStarOptions budget;
-  budget.planner.name = GetParam();
+  PlanOptions budget;
+  budget.planner = CheckedPlanner(GetParam(), {});
   budget.iterations = 1500;
   // A guard, scaled for the sanitizer build: the planners stop by their own budgets first.
-  budget.max_time_s = 30.0 * kSanitizerTimeScale;
+  budget.time_s = 30.0 * kSanitizerTimeScale;
   if (GetParam() == "bit-star" || GetParam() == "abit-star") {
-    budget.planner.params = {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}};
+    budget.planner =
+        CheckedPlanner(GetParam(), {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}});
   } else if (GetParam() == "fmt-star") {
-    budget.planner.params = {{"num_samples", "50"}};
+    budget.planner = CheckedPlanner(GetParam(), {{"num_samples", "50"}});
   } else if (GetParam() == "prm-star") {
-    budget.max_time_s = 1.0 * kSanitizerTimeScale;  // time is its only budget
+    budget.time_s = 1.0 * kSanitizerTimeScale;  // time is its only budget
   } else if (GetParam() == "ait-star" || GetParam() == "lazy-prm-star") {
     budget.iterations = 300;
   }
   ObjectiveSpec j1;
   const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), spec, j1, nullptr, budget, 5);
-  ASSERT_FALSE(result.unsupported) << result.why;
-  ASSERT_TRUE(result.reached) << result.status;
+  ASSERT_NE(result.outcome, PlanOutcome::kUnsupported) << result.message;
+  ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome);
   auto minus_log_m = [&](const MotionSample& s) { return -jr.field->LogNormalised(s.point); };
   double integral = 0.0;
   for (size_t k = 1; k < result.dense.size(); ++k) {

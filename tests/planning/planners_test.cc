@@ -15,7 +15,7 @@
 
 #include "../address_sanitizer.h"
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 
 namespace wsd {
 namespace {
@@ -43,19 +43,20 @@ std::vector<Obstacle> PassObstacles() {
 constexpr double kGuardSeconds = 30.0 * kSanitizerTimeScale;
 constexpr double kPrmStarSeconds = 1.0 * kSanitizerTimeScale;
 
-RrtStarOptions Budget(const std::string& planner, bool joint_space) {
-  RrtStarOptions options;
-  options.planner.name = planner;
+PlanOptions Budget(const std::string& planner, bool joint_space) {
+  PlanOptions options;
+  options.planner = CheckedPlanner(planner, {});
   options.iterations = 1500;
   options.record_every = 250;
-  options.max_time_s = kGuardSeconds;  // the planners below stop by themselves first
+  options.time_s = kGuardSeconds;  // the planners below stop by themselves first
   if (joint_space) options.range = 0.3;
   if (planner == "bit-star" || planner == "abit-star") {
-    options.planner.params = {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}};
+    options.planner =
+        CheckedPlanner(planner, {{"stop_on_each_solution_improvement", "1"}, {"samples_per_batch", "100"}});
   } else if (planner == "fmt-star") {
-    options.planner.params = {{"num_samples", "50"}};
+    options.planner = CheckedPlanner(planner, {{"num_samples", "50"}});
   } else if (planner == "prm-star") {
-    options.max_time_s = kPrmStarSeconds;  // time is its only budget (the roadmap grows in a second thread)
+    options.time_s = kPrmStarSeconds;  // time is its only budget (the roadmap grows in a second thread)
   } else if (planner == "ait-star" || planner == "lazy-prm-star") {
     options.iterations = 300;
   }
@@ -93,8 +94,8 @@ TEST_P(PlannerTest, TaskPlanePathsReachTheGoalAndPassAnIndependentCheck) {
     const PlanResult result =
         PlanOnTaskPlane(plane, goal, ObjectiveSpec(), ObjectiveSpec(), nullptr, Budget(GetParam(), false), 5);
     SCOPED_TRACE(cluttered ? "cluttered" : "free");
-    ASSERT_FALSE(result.unsupported) << result.why;
-    ASSERT_TRUE(result.reached) << result.status;
+    ASSERT_NE(result.outcome, PlanOutcome::kUnsupported) << result.message;
+    ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome);
     ExpectAnytimeCurveConsistent(result);
     EXPECT_LT((result.dense.front().joints - plane_options.start_joints).norm(), 1e-9);
     EXPECT_TRUE(goal.Contains(chain.Position(result.dense.back().joints).head<2>()));
@@ -125,14 +126,14 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
   const PlanResult result = PlanInJointSpace({chain, Scene(obstacles), start, goal, 0.01}, ObjectiveSpec(),
                                              ObjectiveSpec(), nullptr, Budget(GetParam(), true), 6);
   std::string why;
-  if (!PlannerServes(GetParam(), true, false, &why)) {
-    EXPECT_TRUE(result.unsupported);
-    EXPECT_EQ(result.why, why);
+  if (!PlannerServes(CheckedPlanner(GetParam(), {}), true, false, &why)) {
+    EXPECT_EQ(result.outcome, PlanOutcome::kUnsupported);
+    EXPECT_EQ(result.message, why);
     EXPECT_NE(why.find("sample"), std::string::npos) << why;
     return;
   }
-  ASSERT_TRUE(result.reached) << result.status << ", stopped by " << result.stopped_by << " after "
-                              << result.iterations;
+  ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome) << ", stopped by " << StopName(result.stopped_by)
+                                << " after " << result.iterations;
   ExpectAnytimeCurveConsistent(result);
   EXPECT_TRUE(goal.Contains(chain.Position(result.dense.back().joints).head<2>()))
       << (chain.Position(result.dense.back().joints).head<2>() - goal.center).norm() << " from the centre; "
@@ -166,9 +167,9 @@ TEST_P(PlannerTest, JointSpacePathsReachTheGoalOrTheRunIsUnsupported) {
 // make the comparison depend on the machine's speed), give the same path.
 void ExpectSamePath(const PlanResult& first, const PlanResult& second) {
   for (const PlanResult* run : {&first, &second})
-    ASSERT_NE(run->stopped_by, "max_time_s")
+    ASSERT_NE(run->stopped_by, PlanStop::kTime)
         << "the time guard stopped a run after " << run->iterations << " iterations: raise kGuardSeconds";
-  EXPECT_EQ(first.status, second.status);
+  EXPECT_EQ(first.outcome, second.outcome);
   EXPECT_EQ(first.iterations, second.iterations);
   ASSERT_EQ(first.nodes.size(), second.nodes.size());
   for (size_t k = 0; k < first.nodes.size(); ++k) EXPECT_EQ(first.nodes[k].joints, second.nodes[k].joints) << k;
@@ -220,11 +221,11 @@ INSTANTIATE_TEST_SUITE_P(EveryPlanner, PlannerTest, ::testing::ValuesIn(Planners
 TEST(PlannerServesTest, RoadmapsRefuseTheDirectedNodeForm) {
   std::string why;
   for (const std::string planner : {"prm-star", "lazy-prm-star", "fmt-star"}) {
-    EXPECT_FALSE(PlannerServes(planner, false, true, &why)) << planner;
-    EXPECT_TRUE(PlannerServes(planner, true, true, &why)) << planner;
+    EXPECT_FALSE(PlannerServes(CheckedPlanner(planner, {}), false, true, &why)) << planner;
+    EXPECT_TRUE(PlannerServes(CheckedPlanner(planner, {}), true, true, &why)) << planner;
   }
   for (const std::string planner : {"rrt-star", "informed-rrt-star", "rrt-sharp", "lbt-rrt"})
-    EXPECT_TRUE(PlannerServes(planner, false, false, &why)) << planner;
+    EXPECT_TRUE(PlannerServes(CheckedPlanner(planner, {}), false, false, &why)) << planner;
 }
 
 TEST(PlannerServesTest, TheJ2NodeFormRunIsUnsupportedForPrmStar) {
@@ -240,8 +241,8 @@ TEST(PlannerServesTest, TheJ2NodeFormRunIsUnsupportedForPrmStar) {
   j2.gamma = 0.3;
   const PlanResult result = PlanOnTaskPlane(plane, GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}, j2, j2, &density,
                                             Budget("prm-star", false), 1);
-  EXPECT_TRUE(result.unsupported);
-  EXPECT_EQ(result.status, "unsupported");
+  EXPECT_EQ(result.outcome, PlanOutcome::kUnsupported);
+  EXPECT_EQ(std::string(OutcomeName(result.outcome)), "unsupported");
   EXPECT_TRUE(result.anytime.empty());
 }
 

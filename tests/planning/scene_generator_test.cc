@@ -12,7 +12,7 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/kinematics/robot_file.h"
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 
 namespace wsd {
 namespace {
@@ -120,11 +120,11 @@ TEST(SceneGeneratorTest, APlannerFindsAPathThroughAGeneratedScene) {
   options.boxes = 5;
   options.discs = 5;
   const TaskPlaneModel plane(setup.chain, setup.options, GenerateScene(options, setup.region));
-  RrtStarOptions budget;
+  PlanOptions budget;
   budget.iterations = 3000;
   const PlanResult result =
       PlanOnTaskPlane(plane, setup.region.goal, ObjectiveSpec(), ObjectiveSpec(), nullptr, budget, 1);
-  EXPECT_TRUE(result.reached) << result.status;
+  EXPECT_TRUE(result.reached()) << OutcomeName(result.outcome);
 }
 
 TEST(SceneGeneratorTest, TheFloodFillSeesAWall) {

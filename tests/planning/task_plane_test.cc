@@ -67,7 +67,7 @@ TEST(TaskPlaneTest, TurningAboutTheBaseChangesOnlyTheFirstAndLastJoint) {
   }
 }
 
-// The informed sampler's test before the IK (rrt_star.cc) rests on WristJoints giving θ1, θ5 and θ6
+// The informed sampler's test before the IK (task_plane_problem.cc) rests on WristJoints giving θ1, θ5 and θ6
 // exactly as Joints does, failing only where Joints fails, and on JointsFromWrist then giving what
 // Joints gives: checked on random states of and beyond the state box (out of reach, out of
 // limits), for the PASS start and a start whose tool axis is tilted off the vertical.

@@ -184,11 +184,11 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
         std::string path_csv = "x,y,z" + joint_header + "\n";
         for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
         WriteFileAtomically(context.out_dir + "/path_" + stem + ".csv", path_csv);
-        std::vector<std::string> row = {plan.scene_name, spec.name, std::to_string(seed), CsvField(result.status),
-                                        result.reached ? "1" : "0"};
+        std::vector<std::string> row = {plan.scene_name, spec.name, std::to_string(seed), OutcomeName(result.outcome),
+                                        result.reached() ? "1" : "0"};
         Cell* cell[2] = {&cells[plan.scene_name][spec.name], &cells["all"][spec.name]};
         for (Cell* c : cell) ++c->runs;
-        if (result.reached) {
+        if (result.reached()) {
           const PathMetrics metrics =
               EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2, plan.normalised.get(), spacing);
           const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, spacing);
@@ -230,7 +230,7 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
         rows.Row(row);
         std::fprintf(stderr, "[%lld/%lld] %s %s seed %llu: %s\n", ++done, total, plan.scene_name.c_str(),
                      spec.name.c_str(), static_cast<unsigned long long>(seed),
-                     result.reached ? "reached" : result.status.c_str());
+                     result.reached() ? "reached" : OutcomeName(result.outcome));
       }
     }
     Json obstacles = Json::array();

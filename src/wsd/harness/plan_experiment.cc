@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <variant>
@@ -324,7 +325,7 @@ void WritePathArtifacts(const PlanExperiment& experiment, const PlanResult& resu
 // finished, duration and maximum tracking error values (empty when there is no trajectory).
 std::vector<std::string> SimulatePath(const PlanExperiment& experiment, const PlanResult& result,
                                       const std::string& stem, const std::string& out_dir) {
-  if (!experiment.simulate || !result.reached) return {"", "", ""};
+  if (!experiment.simulate || !result.reached()) return {"", "", ""};
   std::vector<Eigen::VectorXd> waypoints;
   for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.spacing)) waypoints.push_back(w.joints);
   if (waypoints.size() < 2) return {"", "", ""};
@@ -377,7 +378,7 @@ class PlanKindPlan : public RunPlan {
     const ObjectiveSpec& spec = Spec(index);
     const std::uint64_t seed = Seed(index);
     const NormalisedDensity* density = experiment_.normalised.get();
-    RrtStarOptions options = experiment_.rrtstar;
+    PlanOptions options = experiment_.rrtstar;
     options.planner = Algorithm(index);
     RunResult run;
     PlanResult result;
@@ -395,9 +396,9 @@ class PlanKindPlan : public RunPlan {
       AppendAnytime(options.planner, result, &run.values);
       return run;
     }
-    if (result.unsupported) {
+    if (result.outcome == PlanOutcome::kUnsupported) {
       run.status = "unsupported";
-      run.error = result.why;
+      run.error = result.message;
       run.values.assign(PlanResultColumns().size() - kAnytimeColumns, "");  // no metrics
       AppendAnytime(options.planner, result, &run.values);
       return run;
@@ -410,9 +411,9 @@ class PlanKindPlan : public RunPlan {
       WritePathArtifacts(experiment_, result, stem, context.out_dir);
       trajectory = SimulatePath(experiment_, result, stem, context.out_dir);
     }
-    run.status = result.reached ? "ok" : "unreached";
-    run.values = {result.reached ? "1" : "0",
-                  result.stopped_by,
+    run.status = result.reached() ? "ok" : "unreached";
+    run.values = {result.reached() ? "1" : "0",
+                  StopName(result.stopped_by),
                   Value(metrics.j1),
                   Value(metrics.j2),
                   Value(metrics.j2_nodes),
@@ -433,7 +434,7 @@ class PlanKindPlan : public RunPlan {
                   trajectory[0],
                   trajectory[1],
                   trajectory[2],
-                  result.status,
+                  OutcomeName(result.outcome),
                   CsvNumber(setup_seconds)};
     AppendAnytime(options.planner, result, &run.values);
     return run;
@@ -468,6 +469,33 @@ class PlanKindPlan : public RunPlan {
   PlanExperiment experiment_;
   bool prepared_ = false;
 };
+
+ObjectiveSpec LegacyObjective(const ConfigNode& node, double spacing) {
+  node.RequireOnlyKeys({"name", "cost", "gamma", "form", "length_scale", "planner"});
+  std::map<std::string, std::string> given;
+  for (const char* key : {"gamma", "form", "length_scale"})
+    if (node.Has(key)) given[key] = node[key].AsString();
+  OptionOrigin origin = OptionOrigin::Config(node);
+  origin.name_key = node["cost"].path();
+  ObjectiveSpec spec = MakeObjective(Objectives().Select(node["cost"].AsString(), given, origin), spacing);
+  spec.name = node.Get("name", node["cost"].AsString());
+  return spec;
+}
+
+PlannerChoice LegacyPlanner(const ConfigNode& node) {
+  OptionOrigin origin = OptionOrigin::Config(node);
+  if (node.IsScalar()) {
+    origin.name_key = node.path();
+    return CheckedPlanner(node.AsString(), {}, origin);
+  }
+  node.RequireOnlyKeys({"name", "params"});
+  origin.name_key = node["name"].path();
+  origin.option_prefix = node.path() + ".params.";
+  std::vector<std::pair<std::string, std::string>> params;
+  if (node.Has("params"))
+    for (const std::string& key : node["params"].Keys()) params.emplace_back(key, node["params"][key].AsString());
+  return CheckedPlanner(node["name"].AsString(), params, origin);
+}
 
 // The fit (fitted methods) and p_max of PrepareDensity.
 void FitAndNormalise(PlanExperiment* experiment) {
@@ -553,12 +581,12 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     rrtstar.RequireOnlyKeys(
         {"iterations", "max_time_s", "range", "goal_bias", "record_every", "anytime_s", "anytime_step_s"});
   experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
-  experiment.rrtstar.max_time_s = rrtstar.Get("max_time_s", experiment.rrtstar.max_time_s);
+  experiment.rrtstar.time_s = rrtstar.Get("max_time_s", experiment.rrtstar.time_s);
   experiment.rrtstar.range = rrtstar.Get("range", 0.1);
   experiment.rrtstar.goal_bias = rrtstar.Get("goal_bias", 0.05);
   experiment.rrtstar.record_every = rrtstar.Get("record_every", 100LL);
   if (experiment.rrtstar.iterations < 1) rrtstar["iterations"].Fail("must be at least 1");
-  if (!(experiment.rrtstar.max_time_s > 0.0)) rrtstar["max_time_s"].Fail("must be positive (seconds)");
+  if (!(experiment.rrtstar.time_s > 0.0)) rrtstar["max_time_s"].Fail("must be positive (seconds)");
   if (!(experiment.rrtstar.range > 0.0)) rrtstar["range"].Fail("must be positive");
   if (!(experiment.rrtstar.goal_bias >= 0.0 && experiment.rrtstar.goal_bias <= 1.0)) {
     rrtstar["goal_bias"].Fail("must lie in [0, 1]");
@@ -575,7 +603,7 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
     }
   }
   experiment.artifacts = config.Get("artifacts", true);
-  const PlannerChoice default_planner = config.Has("planner") ? PlannerFromConfig(config["planner"]) : PlannerChoice{};
+  const PlannerChoice default_planner = config.Has("planner") ? LegacyPlanner(config["planner"]) : PlannerChoice{};
 
   const ConfigNode task = config["task"];
   experiment.spacing = experiment.rrtstar.range;
@@ -598,10 +626,10 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
   bool have_j2 = false;
   for (size_t i = 0; i < planners.size(); ++i) {
-    const ObjectiveSpec spec = ObjectiveFromConfig(planners[i], experiment.spacing);
+    const ObjectiveSpec spec = LegacyObjective(planners[i], experiment.spacing);
     if (joint_space && (spec.kind == CostKind::kJm || spec.kind == CostKind::kJr))
       planners[i]["cost"].Fail("jm and jr weigh dexterity fields of the task plane (task.space: task-plane)");
-    experiment.algorithms.push_back(planners[i].Has("planner") ? PlannerFromConfig(planners[i]["planner"])
+    experiment.algorithms.push_back(planners[i].Has("planner") ? LegacyPlanner(planners[i]["planner"])
                                                                : default_planner);
     SafeFileName(spec.name, experiment.source, planners[i]["name"].path());
     for (const ObjectiveSpec& other : experiment.planners) {

@@ -64,7 +64,7 @@
 #include "wsd/kinematics/chain.h"
 #include "wsd/planning/density_field.h"
 #include "wsd/planning/objectives.h"
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 #include "wsd/planning/scene.h"
 #include "wsd/planning/scene_generator.h"
 #include "wsd/planning/task_plane.h"
@@ -95,7 +95,7 @@ struct PlanExperiment {
   // their specs) and their description for summary.json.
   std::shared_ptr<const PlaneMeasure> manipulability, reachability;
   std::string measures_description = "{}";
-  RrtStarOptions rrtstar;
+  PlanOptions rrtstar;
   std::vector<double> anytime_s;                    // rrtstar.anytime_s: the times of the cost_at_<t>s columns
   bool artifacts = true;                            // summary.json, density_plane.csv and the per-run files
   std::string scene_name;                           // scene.name

@@ -1,5 +1,8 @@
 #include "wsd/planning/objectives.h"
 
+#include <cmath>
+#include <memory>
+
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 
@@ -47,42 +50,102 @@ double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
   return spec.gamma * joint_distance + (1.0 - spec.gamma) * density_term;
 }
 
-ObjectiveSpec ObjectiveFromConfig(const ConfigNode& node, double default_length_scale) {
-  if (!node.IsMap()) node.Fail("a planner is a map {name, cost, gamma, form}");
-  node.RequireOnlyKeys({"name", "cost", "gamma", "form", "length_scale", "planner"});  // planner: planners.h
-  ObjectiveSpec spec;
-  const std::string cost = node["cost"].AsString();
-  spec.name = node.Get("name", cost);
-  spec.length_scale = default_length_scale;
-  if (cost == "j1") {
-    spec.kind = CostKind::kJ1;
-    if (node.Has("gamma") || node.Has("form") || node.Has("length_scale")) {
-      node["cost"].Fail("j1 takes no gamma, form or length_scale (those are j2, jm and jr options)");
+const char* FormName(J2Form form) { return form == J2Form::kNode ? "node" : "integral"; }
+
+namespace {
+
+// The options of j2, jm and jr.
+std::vector<OptionSpec> FieldOptions(const std::string& field) {
+  OptionSpec gamma{"gamma", OptionType::kNumber, "0.3", 0.0, 1.0, {}, "weight of the joint distance"};
+  OptionSpec form{"form",
+                  OptionType::kText,
+                  "node",
+                  -INFINITY,
+                  INFINITY,
+                  {"node", "integral"},
+                  "node: -log of " + field + " at each motion's end (eq. 21); integral: its integral along the motion"};
+  OptionSpec length_scale{"length_scale",
+                          OptionType::kNumber,
+                          "0",
+                          0.0,
+                          INFINITY,
+                          {},
+                          "l [m] of the integral form; 0: the planner's range"};
+  return {gamma, form, length_scale};
+}
+
+struct ObjectiveKind {
+  CostKind kind;
+  const char* help;
+  const char* field;  // what the options weigh; empty: no options
+};
+
+const std::vector<ObjectiveKind>& Kinds() {
+  static const std::vector<ObjectiveKind> kinds = {
+      {CostKind::kJ1, "J1: joint distance travelled", ""},
+      {CostKind::kJ2, "J2: joint distance and the workspace density p~ (the paper's eq. 21)", "p~"},
+      {CostKind::kJm, "Jm: joint distance and Yoshikawa's manipulability m~", "m~"},
+      {CostKind::kJr, "Jr: joint distance and the reachability index m~", "m~"},
+  };
+  return kinds;
+}
+
+// The label of a case: the name, then each option that differs from its default (objectives.h).
+std::string Label(const Selection& selection) {
+  std::string label = selection.entry->name;
+  for (const OptionSpec& option : selection.entry->options) {
+    const std::string value = selection.options.Format(option.name);
+    if (value == FormatOptionValue(option.type == OptionType::kText ? OptionValue(option.fallback)
+                                                                    : OptionValue(std::stod(option.fallback))))
+      continue;
+    label += "-" + (option.type == OptionType::kText ? value : option.name + value);
+  }
+  return label;
+}
+
+}  // namespace
+
+const Registry<ObjectiveSpec>& Objectives() {
+  static const Registry<ObjectiveSpec> registry = [] {
+    std::vector<Registry<ObjectiveSpec>::Entry> entries;
+    for (const ObjectiveKind& kind : Kinds()) {
+      EntrySpec spec;
+      spec.name = CostKindName(kind.kind);
+      spec.help = kind.help;
+      if (*kind.field != '\0') spec.options = FieldOptions(kind.field);
+      const CostKind cost = kind.kind;
+      entries.push_back({spec, [cost](const Selection& selection) {
+                           auto objective = std::make_unique<ObjectiveSpec>();
+                           objective->kind = cost;
+                           objective->name = Label(selection);
+                           if (cost == CostKind::kJ1) return objective;
+                           objective->gamma = selection.options.Number("gamma");
+                           objective->form =
+                               selection.options.Text("form") == "node" ? J2Form::kNode : J2Form::kIntegral;
+                           objective->length_scale = selection.options.Number("length_scale");
+                           return objective;
+                         }});
     }
-    return spec;
+    return Registry<ObjectiveSpec>("objective", std::move(entries));
+  }();
+  return registry;
+}
+
+ObjectiveSpec MakeObjective(const Selection& selection, double default_length_scale) {
+  ObjectiveSpec objective = *Objectives().Create(selection);
+  if (objective.kind == CostKind::kJ1 || objective.length_scale == 0.0) objective.length_scale = default_length_scale;
+  return objective;
+}
+
+std::vector<ObjectiveSpec> ObjectivesFromConfig(const ConfigNode& node, double default_length_scale) {
+  if (node.IsMap() && node.Has("cost")) {
+    node["cost"].Fail("the objective is the entry's name: {name: " + node["cost"].AsString() +
+                      ", gamma: ..., form: ...} (objectives:)");
   }
-  if (cost == "j2") {
-    spec.kind = CostKind::kJ2;
-  } else if (cost == "jm") {
-    spec.kind = CostKind::kJm;
-  } else if (cost == "jr") {
-    spec.kind = CostKind::kJr;
-  } else {
-    node["cost"].Fail("unknown cost (valid: j1, j2, jm, jr)");
-  }
-  spec.gamma = node["gamma"].AsDouble();
-  if (!(spec.gamma >= 0.0 && spec.gamma <= 1.0)) node["gamma"].Fail("gamma must lie in [0, 1]");
-  const std::string form = node.Get("form", "node");
-  if (form == "node") {
-    spec.form = J2Form::kNode;
-  } else if (form == "integral") {
-    spec.form = J2Form::kIntegral;
-  } else {
-    node["form"].Fail("unknown form (valid: node, integral)");
-  }
-  spec.length_scale = node.Get("length_scale", default_length_scale);
-  if (!(spec.length_scale > 0.0)) node["length_scale"].Fail("length_scale must be positive (metres)");
-  return spec;
+  std::vector<ObjectiveSpec> objectives;
+  for (const Selection& selection : Objectives().Expand(node))
+    objectives.push_back(MakeObjective(selection, default_length_scale));
+  return objectives;
 }
 
 }  // namespace wsd

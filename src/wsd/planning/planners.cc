@@ -17,6 +17,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <initializer_list>
 #include <map>
 #include <memory>
 
@@ -235,35 +236,44 @@ struct PlannerKind {
   const char* name;
   const char* help;
   OmplPlannerFactory::Make make;
-  bool symmetric_costs_only;
-  bool sampleable_goal_only;
-  bool threaded;  // OmplPlannerFactory::threaded, resumes and reports
-  bool resumes;
-  bool reports;
+  PlannerTraits traits;
 };
 
-// RRT#'s intermediate costs are its lazily propagated estimates, sometimes below the cost of the
-// path it returns, and AIT* reports only when solve() returns, so their curves are sampled between
-// solve() calls instead; LBT-RRT refuses a second
+// The traits of each class (ompl_planners.h). RRT#'s intermediate costs are its lazily propagated
+// estimates, sometimes below the cost of the path it returns, and AIT* reports only when solve()
+// returns, so their curves are sampled between solve() calls instead; LBT-RRT refuses a second
 // solve() call (its start is consumed), FMT* is one batch.
+PlannerTraits Traits(std::initializer_list<bool PlannerTraits::*> set) {
+  PlannerTraits traits;
+  for (bool PlannerTraits::*flag : set) traits.*flag = true;
+  return traits;
+}
+
 const std::vector<PlannerKind>& Kinds() {
+  using T = PlannerTraits;
   static const std::vector<PlannerKind> kinds = {
-      {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeBounded<og::RRTstar>, false, false, false, true, true},
-      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeBounded<og::InformedRRTstar>, false, false,
-       false, true, true},
-      {"rrt-sharp", "RRT# (Arslan & Tsiotras 2013)", MakeSeeded<og::RRTsharp>, false, false, false, true, false},
+      {"rrt-star", "RRT* (Karaman & Frazzoli 2011)", MakeBounded<og::RRTstar>,
+       Traits({&T::resumes, &T::reports, &T::rdisc_rewiring, &T::informed_sampling, &T::bounded_rewiring})},
+      {"informed-rrt-star", "Informed RRT* (Gammell et al. 2014)", MakeBounded<og::InformedRRTstar>,
+       Traits({&T::resumes, &T::reports, &T::rdisc_rewiring, &T::bounded_rewiring})},
+      {"rrt-sharp", "RRT# (Arslan & Tsiotras 2013)", MakeSeeded<og::RRTsharp>,
+       Traits({&T::resumes, &T::rdisc_rewiring})},
       {"lbt-rrt",
        "LBT-RRT, (1 + epsilon)-asymptotically near-optimal; stops at its first solution (Salzman & "
        "Halperin 2014)",
-       MakeSeeded<og::LBTRRT>, false, false, false, false, false},
-      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakeFmt, true, true, false, false,
-       false},
-      {"prm-star", "PRM* (Karaman & Frazzoli 2011)", MakeSeeded<og::PRMstar>, true, true, true, true, false},
-      {"lazy-prm-star", "Lazy PRM* (Bohlin & Kavraki 2000, with the PRM* radius)", MakePlain<og::LazyPRMstar>, true,
-       true, false, true, false},
-      {"bit-star", "BIT* (Gammell et al. 2015)", MakePlain<og::BITstar>, false, true, false, true, true},
-      {"abit-star", "ABIT* (Strub & Gammell 2020)", MakePlain<og::ABITstar>, false, true, false, true, true},
-      {"ait-star", "AIT* (Strub & Gammell 2020)", MakePlain<og::AITstar>, false, true, false, true, false},
+       MakeSeeded<og::LBTRRT>, Traits({})},
+      {"fmt-star", "FMT*, one batch of num_samples samples (Janson et al. 2015)", MakeFmt,
+       Traits({&T::symmetric_costs_only, &T::sampleable_goal_only})},
+      {"prm-star", "PRM* (Karaman & Frazzoli 2011)", MakeSeeded<og::PRMstar>,
+       Traits({&T::symmetric_costs_only, &T::sampleable_goal_only, &T::threaded, &T::resumes})},
+      {"lazy-prm-star", "Lazy PRM* (Bohlin & Kavraki 2000, with the PRM* radius)", MakePlain<og::LazyPRMstar>,
+       Traits({&T::symmetric_costs_only, &T::sampleable_goal_only, &T::resumes})},
+      {"bit-star", "BIT* (Gammell et al. 2015)", MakePlain<og::BITstar>,
+       Traits({&T::sampleable_goal_only, &T::resumes, &T::reports})},
+      {"abit-star", "ABIT* (Strub & Gammell 2020)", MakePlain<og::ABITstar>,
+       Traits({&T::sampleable_goal_only, &T::resumes, &T::reports})},
+      {"ait-star", "AIT* (Strub & Gammell 2020)", MakePlain<og::AITstar>,
+       Traits({&T::sampleable_goal_only, &T::resumes})},
   };
   return kinds;
 }
@@ -295,6 +305,16 @@ ob::PlannerPtr OmplPlannerFactory::Create(const ob::SpaceInformationPtr& si, std
   return planner;
 }
 
+std::vector<std::pair<std::string, std::string>> OmplPlannerFactory::Defaults(double range, double goal_bias,
+                                                                              bool have_heuristic) const {
+  std::vector<std::pair<std::string, std::string>> defaults = {{"range", FormatOptionValue(range)},
+                                                               {"goal_bias", FormatOptionValue(goal_bias)}};
+  if (traits_.rdisc_rewiring)
+    defaults.insert(defaults.end(), {{"use_k_nearest", "0"}, {"delay_collision_checking", "1"}});
+  if (traits_.informed_sampling) defaults.push_back({"informed_sampling", have_heuristic ? "1" : "0"});
+  return defaults;
+}
+
 const Registry<OmplPlannerFactory>& Planners() {
   static const Registry<OmplPlannerFactory> registry = [] {
     ompl::msg::setLogLevel(ompl::msg::LOG_ERROR);
@@ -317,8 +337,7 @@ const Registry<OmplPlannerFactory>& Planners() {
       }
       const PlannerKind* chosen = &kind;
       entries.push_back({spec, [chosen](const Selection&) {
-                           return std::make_unique<OmplPlannerFactory>(chosen->make, chosen->threaded, chosen->resumes,
-                                                                       chosen->reports);
+                           return std::make_unique<OmplPlannerFactory>(chosen->make, chosen->traits);
                          }});
     }
     return Registry<OmplPlannerFactory>("planner", std::move(entries));
@@ -355,39 +374,46 @@ PlannerChoice CheckedPlanner(const std::string& name, const std::vector<std::pai
   PlannerChoice choice;
   choice.name = selection.entry->name;
   choice.params = params;
+  choice.factory = Planners().Create(selection);
   return choice;
 }
 
-PlannerChoice PlannerFromConfig(const ConfigNode& node) {
+PlannerChoice::PlannerChoice() : name("rrt-star"), factory(Planners().Create(Planners().Select("rrt-star"))) {}
+
+std::vector<PlannerChoice> PlannersFromConfig(const ConfigNode& node) {
   if (node.IsScalar()) {
     OptionOrigin origin = OptionOrigin::Config(node);
     origin.name_key = node.path();
-    return CheckedPlanner(node.AsString(), {}, origin);
+    return {CheckedPlanner(node.AsString(), {}, origin)};
   }
-  if (!node.IsMap()) node.Fail("a planner is a name or a map {name: NAME, params: {parameter: value, ...}}");
-  node.RequireOnlyKeys({"name", "params"});
+  if (!node.IsMap()) node.Fail("a planner is a name or a map {name: NAME, parameter: value, ...}");
+  if (node.Has("cost")) node["cost"].Fail("an entry with cost: is an objective; use objectives:");
+  if (node.Has("params")) {
+    node["params"].Fail("the OMPL parameters are the entry's own keys: {name: " + node.Get("name", "NAME") +
+                        ", parameter: value, ...}");
+  }
   OptionOrigin origin = OptionOrigin::Config(node);
-  origin.name_key = node["name"].path();
-  origin.option_prefix = node.path() + ".params.";
-  std::vector<std::pair<std::string, std::string>> params;
-  const ConfigNode given = node["params"];
-  if (!given.IsNull()) {
-    if (!given.IsMap()) given.Fail("params is a map of the planner's OMPL parameters");
-    for (const std::string& key : given.Keys()) params.emplace_back(key, given[key].AsString());
+  std::vector<PlannerChoice> choices;
+  // The registry expands list values and checks names and parameters; the ParamSet checks each value.
+  for (const Selection& selection : Planners().Expand(node)) {
+    std::vector<std::pair<std::string, std::string>> params;
+    for (const std::string& key : node.Keys())
+      if (key != "name") params.emplace_back(key, selection.options.Text(key));
+    choices.push_back(CheckedPlanner(selection.entry->name, params, origin));
   }
-  return CheckedPlanner(node["name"].AsString(), params, origin);
+  return choices;
 }
 
-bool PlannerServes(const std::string& planner, bool symmetric_costs, bool sampleable_goal, std::string* why) {
-  const PlannerKind& kind = KindOf(planner);
-  if (kind.symmetric_costs_only && !symmetric_costs) {
-    *why = planner +
+bool PlannerServes(const PlannerChoice& planner, bool symmetric_costs, bool sampleable_goal, std::string* why) {
+  const PlannerTraits& traits = planner.factory->traits();
+  if (traits.symmetric_costs_only && !symmetric_costs) {
+    *why = planner.name +
            " keeps an undirected roadmap and needs direction-independent motion costs (the j2 node form "
            "charges the motion's end)";
     return false;
   }
-  if (kind.sampleable_goal_only && !sampleable_goal) {
-    *why = planner + " needs a goal region it can sample (the joint-space goal, an end-effector disc, is not)";
+  if (traits.sampleable_goal_only && !sampleable_goal) {
+    *why = planner.name + " needs a goal region it can sample (the joint-space goal, an end-effector disc, is not)";
     return false;
   }
   return true;

@@ -1,9 +1,15 @@
 // The OMPL optimising planners wsd runs by name (docs/planning.md, "Planners"), one registry of
 // core/registry.h. Each entry is one OMPL 1.5 planner class; its options are the class's own
 // OMPL parameters (`ompl::base::ParamSet`, read from the class, with OMPL's defaults), set from a
-// planner entry of a config and validated before anything runs:
+// planner entry of a config and validated before anything runs (list values expand):
 //
-//   planners: [{name: j1-bit, cost: j1, planner: {name: bit-star, params: {samples_per_batch: 200}}}]
+//   planners: [rrt-star, {name: bit-star, samples_per_batch: [100, 200]}]
+//
+// Each entry also holds the planner's traits (ompl_planners.h, PlannerTraits): wsd's defaults for
+// the parameters the class declares (range and goal bias for all; r-disc rewiring and delayed
+// collision checking for the RRT* family; informed sampling for rrt-star), whether it rewires with
+// the objective's cost bound and samples the task plane's informed set from its proposal region,
+// how its anytime curve is read and what it can serve:
 //
 // | name              | OMPL class                 | can serve                                    |
 // |-------------------|----------------------------|----------------------------------------------|
@@ -26,6 +32,7 @@
 // a problem is reported by PlannerServes, and its run is a row with status `unsupported`.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -37,25 +44,30 @@ namespace wsd {
 class ConfigNode;
 class OmplPlannerFactory;  // planning/ompl_planners.h (OMPL types, this family's .cc files only)
 
-// A planner chosen by name with the OMPL parameters the config gave (text, as ParamSet takes them).
+// A planner chosen from the registry with the OMPL parameters the config gave (text, as ParamSet
+// takes them); `factory` is the registry entry's product, carried to the run (no second look-up).
+// Default: rrt-star with no parameters.
 struct PlannerChoice {
-  std::string name = "rrt-star";
+  PlannerChoice();
+  std::string name;
   std::vector<std::pair<std::string, std::string>> params;  // in the config's order
+  std::shared_ptr<const OmplPlannerFactory> factory;
 };
 
 // Every planner, its options (OMPL parameters) and help. Built on first use (it reads each class's
 // ParamSet), so never before main.
 const Registry<OmplPlannerFactory>& Planners();
 
-// Reads a planner node: a name ("bit-star") or {name: NAME, params: {parameter: value, …}}. An
-// unknown planner, an unknown parameter (the message lists the valid ones) or a value the planner's
-// ParamSet refuses is an InputError naming the key and the value.
-PlannerChoice PlannerFromConfig(const ConfigNode& node);
-// The same from code or the command line; `origin` names where the values came from.
+// Reads a planner entry: a name ("bit-star") or {name: NAME, parameter: value | [values], …}; one
+// choice per combination of list values. An unknown planner, an unknown parameter (the message lists
+// the valid ones) or a value the planner's ParamSet refuses is an InputError naming the key and the
+// value; so is the old form {name, params: {…}} (one line naming the new form).
+std::vector<PlannerChoice> PlannersFromConfig(const ConfigNode& node);
+// One planner from code or the command line; `origin` names where the values came from.
 PlannerChoice CheckedPlanner(const std::string& name, const std::vector<std::pair<std::string, std::string>>& params,
-                             const OptionOrigin& origin);
+                             const OptionOrigin& origin = {});
 
 // Whether the planner can serve a problem with these properties; else *why says what it lacks.
-bool PlannerServes(const std::string& planner, bool symmetric_costs, bool sampleable_goal, std::string* why);
+bool PlannerServes(const PlannerChoice& planner, bool symmetric_costs, bool sampleable_goal, std::string* why);
 
 }  // namespace wsd

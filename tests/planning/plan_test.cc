@@ -1,6 +1,6 @@
 // RRT* on the task plane and in joint space: goals reached in free and cluttered scenes, both ways
 // around the base, best cost never increasing. Small iteration counts keep the suite fast.
-#include "wsd/planning/rrt_star.h"
+#include "wsd/planning/plan.h"
 
 #include <gtest/gtest.h>
 
@@ -19,7 +19,7 @@ TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, const Vector6d& sta
 GoalDisc PassGoal() { return GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}; }
 
 void ExpectValidReachingPath(const TaskPlaneModel& plane, const GoalDisc& goal, const PlanResult& result) {
-  ASSERT_TRUE(result.reached) << result.status;
+  ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome);
   EXPECT_TRUE(goal.Contains(result.nodes.back().point.head<2>()));
   EXPECT_LT((result.nodes.front().joints - plane.options().start_joints).norm(), 1e-9);
   for (size_t k = 1; k < result.dense.size(); ++k) {
@@ -42,7 +42,7 @@ void ExpectNonIncreasingCost(const PlanResult& result) {
 
 TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) {
   const TaskPlaneModel plane = Plane({});
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = 1500;
   const ObjectiveSpec j1;
   const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j1, ObjectiveSpec(), nullptr, options, 1);
@@ -59,13 +59,13 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalWithoutObstaclesAndCostNeverIncreases) 
 // Recording reads the tree between batches of iterations; the planner must not depend on when.
 TEST(RrtStarTest, RecordingDoesNotChangeThePlan) {
   const TaskPlaneModel plane = Plane({});
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = 800;
   options.record_every = 800;
   const PlanResult once = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
   options.record_every = 7;
   const PlanResult often = PlanOnTaskPlane(plane, PassGoal(), ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 3);
-  ASSERT_TRUE(once.reached);
+  ASSERT_TRUE(once.reached());
   EXPECT_EQ(once.cost, often.cost);
   EXPECT_EQ(once.tree.size(), often.tree.size());
   EXPECT_EQ(often.costs.size(), 115u);
@@ -79,7 +79,7 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
   j2.gamma = 0.3;
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = 2000;
   const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j2, j2, &density, options, 2);
   ExpectValidReachingPath(plane, PassGoal(), result);
@@ -93,7 +93,7 @@ TEST(RrtStarTest, GoalIsReachableGoingAroundTheBaseBothWays) {
   // θ6 = 45° leaves room for ±180° about the base; a wall on one side forces the other.
   Vector6d start = Ur10eStartJoints();
   start[5] -= M_PI;
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = 2000;
   const Obstacle column = Obstacle::Disc(0, 0, 0.3);
   for (double side : {1.0, -1.0}) {
@@ -116,7 +116,7 @@ TEST(RrtStarTest, JointSpaceReachesTheGoalInFreeAndClutteredScenes) {
   Eigen::VectorXd start(3);
   start << M_PI / 2, 0.3, 0.3;  // tip on the −x side
   const GoalDisc goal{Eigen::Vector2d(0.7, 0.2), 0.1};
-  RrtStarOptions options;
+  PlanOptions options;
   options.iterations = 1500;
   options.range = 0.3;
   for (const bool cluttered : {false, true}) {
@@ -125,7 +125,7 @@ TEST(RrtStarTest, JointSpaceReachesTheGoalInFreeAndClutteredScenes) {
     ASSERT_FALSE(scene.ChainInCollision(chain, start));
     const PlanResult result =
         PlanInJointSpace({chain, scene, start, goal, 0.01}, ObjectiveSpec(), ObjectiveSpec(), nullptr, options, 4);
-    ASSERT_TRUE(result.reached) << result.status << (cluttered ? " cluttered" : " free");
+    ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome) << (cluttered ? " cluttered" : " free");
     EXPECT_TRUE(goal.Contains(chain.Position(result.nodes.back().joints).head<2>()));
     for (const MotionSample& sample : result.dense) EXPECT_FALSE(scene.ChainInCollision(chain, sample.joints));
     ExpectNonIncreasingCost(result);
