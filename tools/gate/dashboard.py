@@ -188,7 +188,8 @@ def plot_svg(case, panels, commits):
 def sparkline(points, width=140, height=26):
     values = [p["value"] for p in points]
     low, high = min(values), max(values)
-    span = (high - low) or 1.0
+    span = max(high - low, 0.01 * high) or 1.0  # at least 1 %: jitter of a few instructions stays flat
+    low = 0.5 * (low + high - span)
     step = width / max(len(values) - 1, 1)
     coords = [(i * step, height - 3 - (v - low) / span * (height - 6)) for i, v in enumerate(values)]
     dots = "".join('<circle cx="%.1f" cy="%.1f" r="2.5" fill="%s"/>' % (x, y, "#c62828" if p["flag"] == "regression" else "#2e7d32")
@@ -199,7 +200,9 @@ def sparkline(points, width=140, height=26):
 
 
 def change_text(change):
-    return "-" if change is None else "%+.2f %%" % (100.0 * change)
+    if change is None:
+        return "-"
+    return "0.00 %" if abs(change) < 5e-5 else "%+.2f %%" % (100.0 * change)
 
 
 def case_page(toolchain, case, panels, limit, commits):
