@@ -16,7 +16,8 @@ messages and exceptions (Runtime, Log), every request the page makes (Network), 
 load. Checks: the index links one page per case; each case page's plot has one point per record
 of the case (counted here from the store, not from the page's data), the regression marker is at
 the injected commit's point (same index, same x position in the SVG), hovering a point shows its
-commit's subject and change; no console error or exception, no request outside the site folder.
+commit's subject and change; no console error or exception, no request outside the site folder
+(and a control page that logs an error and loads a file outside the folder fails both checks).
 Keeps a screenshot of the regressed case's page at SCREENSHOT. Prints the load time of each page
 (a measurement, not a check). Exit 0 all checks passed, 1 a check failed, 2 no chromium.
 """
@@ -303,6 +304,15 @@ def main():
                         check(not markers, "%s: regression markers %s where none was injected" % (case, markers))
                 elif shown["markers"] or href == links[-1][1]:  # an existing site: the last flagged page
                     shoot(page, screenshot)
+            if expected is not None:
+                # A control: a page of the site that requests a file outside it and logs an error
+                # must be caught by the same two checks (they are not vacuous).
+                with open(os.path.join(site, "control.html"), "w", encoding="utf-8") as stream:
+                    stream.write('<!DOCTYPE html><html><body><img src="file://%s/outside.png">'
+                                 '<script>console.error("control")</script></body></html>' % urllib.parse.quote(scratch))
+                errors, urls, _ = page.open(prefix + "control.html")
+                check(any("control" in e for e in errors), "the control page's console error was not seen: %s" % errors)
+                check(any(not u.startswith(prefix) for u in urls), "the control page's outside request was not seen: %s" % urls)
             if expected is None and os.path.isfile(os.path.join(site, "gallery.html")):
                 errors, urls, seconds = page.open(prefix + "gallery.html")
                 print("gallery.html: loaded in %s s" % ("%.3f" % seconds if seconds is not None else "-"))
