@@ -39,7 +39,7 @@ any increase above the case's limit regresses (a decrease below it improves). Th
 threshold (default 2 %) unless the performance history of the toolchain (results/history/<toolchain>,
 see history.py; --history DIR or none) has at least 3 consecutive records of the case whose commit
 changed no code: then it is max(threshold, 3 x the root mean square of their relative changes),
-or 0.5 % when those never moved (exactly stable counts). When both runs kept their callgrind
+or 0.5 % when those never moved (exactly stable counts; a change below 1e-5 counts as none). When both runs kept their callgrind
 profiles (CASE.K.callgrind.gz, scripts/bench.sh), a regression or improvement is attributed to
 the ten functions whose self and whose inclusive counts changed most (callgrind.py).
 Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
