@@ -3,8 +3,11 @@
 // a small map run writes every output, with R in [0, 1] and p~ in [0, 1].
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -50,6 +53,81 @@ TEST_F(DexterityCliTest, GridStepNotPositive) {
 }
 
 TEST_F(DexterityCliTest, EmptyOrientationSet) { ExpectBadInput(Config("{step: 0.2}", "0"), {"orientations", "0"}); }
+
+// Ranks 1 … n with ties averaged, and Pearson's correlation of the ranks, in long double: an
+// independent Spearman for the maps.csv check below.
+std::vector<long double> Ranks(const std::vector<double>& values) {
+  std::vector<size_t> order(values.size());
+  for (size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return values[a] < values[b]; });
+  std::vector<long double> ranks(values.size());
+  for (size_t start = 0; start < order.size();) {
+    size_t stop = start;
+    while (stop + 1 < order.size() && values[order[stop + 1]] == values[order[start]]) ++stop;
+    for (size_t k = start; k <= stop; ++k) ranks[order[k]] = (start + stop) / 2.0L + 1.0L;
+    start = stop + 1;
+  }
+  return ranks;
+}
+
+long double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
+  const std::vector<long double> ra = Ranks(a), rb = Ranks(b);
+  const long double n = static_cast<long double>(a.size()), mean = (n + 1.0L) / 2.0L;
+  long double ab = 0.0L, aa = 0.0L, bb = 0.0L;
+  for (size_t k = 0; k < a.size(); ++k) {
+    ab += (ra[k] - mean) * (rb[k] - mean);
+    aa += (ra[k] - mean) * (ra[k] - mean);
+    bb += (rb[k] - mean) * (rb[k] - mean);
+  }
+  return ab / std::sqrt(aa * bb);
+}
+
+std::vector<std::vector<std::string>> ReadCsv(const std::string& path) {
+  std::ifstream file(path);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(file, line);) {
+    std::stringstream fields(line);
+    rows.emplace_back();
+    for (std::string field; std::getline(fields, field, ',');) rows.back().push_back(field);
+  }
+  return rows;
+}
+
+// maps.csv is written in shortest round-trip precision, so a reader recomputes correlations.csv from it:
+// the mirror-symmetric density's near-ties stay apart as they were when the correlations were computed.
+TEST_F(DexterityCliTest, SpearmanFromMapsCsvEqualsCorrelationsCsv) {
+  const std::string out = (dir_ / "out").string();
+  const std::string config =
+      Config("{step: 0.1, half_width: 1.4}", "16",
+             "[density, reachability, branches, manipulability, inverse_condition, manipulability_branch]");
+  const Outcome outcome = RunWsd("run " + Write("maps.yaml", config) + " --out " + out, false);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  const auto maps = ReadCsv(out + "/maps.csv");
+  ASSERT_GT(maps.size(), 2u);
+  const std::vector<std::string>& header = maps.front();
+  const size_t branches = std::find(header.begin(), header.end(), "branches") - header.begin();
+  ASSERT_LT(branches, header.size());
+  std::map<std::string, std::vector<double>> reachable;  // each measure over the points with branches >= 1
+  for (size_t row = 1; row < maps.size(); ++row) {
+    if (std::stod(maps[row][branches]) < 1.0) continue;
+    for (size_t column = 2; column < header.size(); ++column)
+      reachable[header[column]].push_back(std::stod(maps[row][column]));
+  }
+  const auto correlations = ReadCsv(out + "/correlations.csv");
+  ASSERT_EQ(correlations.front(), (std::vector<std::string>{"measure_a", "measure_b", "spearman", "points"}));
+  ASSERT_EQ(correlations.size(), 1u + 6u * 5u / 2u);
+  for (size_t row = 1; row < correlations.size(); ++row) {
+    const std::vector<std::string>& r = correlations[row];
+    SCOPED_TRACE(r[0] + " vs " + r[1]);
+    EXPECT_EQ(std::stoul(r[3]), reachable.at(r[0]).size());
+    const long double expected = Spearman(reachable.at(r[0]), reachable.at(r[1]));
+    if (r[2] == "nan" || r[2] == "-nan") {
+      EXPECT_FALSE(std::isfinite(static_cast<double>(expected)));
+    } else {
+      EXPECT_NEAR(std::stod(r[2]), static_cast<double>(expected), 1e-9);
+    }
+  }
+}
 
 TEST_F(DexterityCliTest, SmallMapRunWritesEveryOutput) {
   const std::string out = (dir_ / "out").string();

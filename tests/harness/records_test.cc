@@ -1,5 +1,5 @@
 // The CSV format of records.h: quoting against hand-written records, ParseCsvLine(CsvLine(x)) = x,
-// and CsvNumber against strtod and printf — every double reads back as the same bits (subnormals,
+// and FormatNumber against strtod and printf — every double reads back as the same bits (subnormals,
 // the extremes, signed zero, random bit patterns), and one digit fewer would not.
 #include "wsd/harness/records.h"
 
@@ -55,10 +55,10 @@ TEST(RecordsTest, ParseCsvLineUndoesCsvLine) {
   EXPECT_EQ(ParseCsvLine(CsvLine({"a\nb"}).substr(0, 3)), (std::vector<std::string>{"a b"}));
 }
 
-// strtod(CsvNumber(x)) has the bits of x; a text with a point or an exponent has at most 17
+// strtod(FormatNumber(x)) has the bits of x; a text with a point or an exponent has at most 17
 // significant digits, and one fewer would not read back.
 void ExpectRoundTrip(double value) {
-  const std::string text = CsvNumber(value);
+  const std::string text = FormatNumber(value);
   char* end = nullptr;
   const double back = std::strtod(text.c_str(), &end);
   EXPECT_EQ(*end, '\0') << text;
@@ -84,7 +84,7 @@ void ExpectRoundTrip(double value) {
   }
 }
 
-TEST(RecordsTest, CsvNumberRoundTripsEveryDouble) {
+TEST(RecordsTest, FormatNumberRoundTripsEveryDouble) {
   using Limits = std::numeric_limits<double>;
   for (double value : {0.0,
                        -0.0,
@@ -108,8 +108,8 @@ TEST(RecordsTest, CsvNumberRoundTripsEveryDouble) {
                        123456789012345678.0}) {
     ExpectRoundTrip(value);
   }
-  EXPECT_EQ(std::strtod(CsvNumber(-0.0).c_str(), nullptr), 0.0);
-  EXPECT_TRUE(std::signbit(std::strtod(CsvNumber(-0.0).c_str(), nullptr)));
+  EXPECT_EQ(std::strtod(FormatNumber(-0.0).c_str(), nullptr), 0.0);
+  EXPECT_TRUE(std::signbit(std::strtod(FormatNumber(-0.0).c_str(), nullptr)));
   // Random bit patterns over the whole range (NaNs and infinities skipped), and random subnormals.
   Xoshiro256 random(17);
   for (int trial = 0; trial < 20000; ++trial) {
@@ -119,13 +119,13 @@ TEST(RecordsTest, CsvNumberRoundTripsEveryDouble) {
   }
 }
 
-TEST(RecordsTest, CsvNumberIsTheShortestDecimal) {
-  EXPECT_EQ(CsvNumber(0.1), "0.1");
-  EXPECT_EQ(CsvNumber(1.5), "1.5");
-  EXPECT_EQ(CsvNumber(100.0), "100");
-  EXPECT_EQ(CsvNumber(5e-324), "5e-324");
-  EXPECT_EQ(CsvNumber(0.30000000000000004), "0.30000000000000004");  // 0.1 + 0.2
-  EXPECT_EQ(CsvNumber(1.0 / 3.0), "0.3333333333333333");
+TEST(RecordsTest, FormatNumberIsTheShortestDecimal) {
+  EXPECT_EQ(FormatNumber(0.1), "0.1");
+  EXPECT_EQ(FormatNumber(1.5), "1.5");
+  EXPECT_EQ(FormatNumber(100.0), "100");
+  EXPECT_EQ(FormatNumber(5e-324), "5e-324");
+  EXPECT_EQ(FormatNumber(0.30000000000000004), "0.30000000000000004");  // 0.1 + 0.2
+  EXPECT_EQ(FormatNumber(1.0 / 3.0), "0.3333333333333333");
 }
 
 }  // namespace

@@ -1,10 +1,10 @@
 #include "wsd/core/registry.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "wsd/core/config_node.h"
+#include "wsd/core/format.h"
 #include "wsd/core/parse.h"
 
 namespace wsd {
@@ -96,11 +96,7 @@ std::string FlagName(const std::string& option) {
 
 std::string FormatOptionValue(const OptionValue& value) {
   if (const auto* integer = std::get_if<long long>(&value)) return std::to_string(*integer);
-  if (const auto* number = std::get_if<double>(&value)) {
-    char buffer[32];
-    const auto result = std::to_chars(buffer, buffer + sizeof buffer, *number);
-    return std::string(buffer, result.ptr);
-  }
+  if (const auto* number = std::get_if<double>(&value)) return FormatNumber(*number);
   return std::get<std::string>(value);
 }
 

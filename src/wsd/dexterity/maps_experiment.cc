@@ -7,9 +7,11 @@
 #include <nlohmann/json.hpp>
 #include <numeric>
 
+#include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/format.h"
 #include "wsd/core/parallel.h"
 #include "wsd/core/registry.h"
 #include "wsd/core/timing.h"
@@ -23,14 +25,6 @@ namespace {
 using Json = nlohmann::json;
 
 constexpr int kDisagreementsPerPair = 5;
-
-double Radians(double degrees) { return degrees * M_PI / 180.0; }
-
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.10g", value);
-  return text;
-}
 
 struct Maps {
   std::map<std::string, std::vector<double>> values;
@@ -138,19 +132,6 @@ Agreement Compare(const Maps& maps, const std::string& a, const std::string& b) 
   return agreement;
 }
 
-Json SceneJson(const Scene& scene) {
-  Json obstacles = Json::array();
-  for (const Obstacle& obstacle : scene.obstacles()) {
-    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
-    if (obstacle.type == Obstacle::Type::kDisc) {
-      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
-    } else {
-      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
-    }
-  }
-  return obstacles;
-}
-
 }  // namespace
 
 DexterityMapsExperiment DexterityMapsExperiment::FromConfig(const ConfigNode& config) {
@@ -242,15 +223,15 @@ int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::strin
   text += "\n";
   for (long long k = 0; k < grid.size(); ++k) {
     const Eigen::Vector3d point = grid.Point(k);
-    text += Number(point.x()) + "," + Number(point.y());
-    for (const std::string& name : experiment.measures) text += "," + Number(maps.values.at(name)[k]);
+    text += FormatNumber(point.x()) + "," + FormatNumber(point.y());
+    for (const std::string& name : experiment.measures) text += "," + FormatNumber(maps.values.at(name)[k]);
     text += "\n";
   }
   WriteFileAtomically(out_dir + "/maps.csv", text);
 
   std::string rows = "measure,seconds,points,threads\n";
   for (const std::string& name : experiment.measures) {
-    rows += name + "," + Number(maps.seconds.at(name)) + "," + std::to_string(grid.size()) + "," +
+    rows += name + "," + FormatNumber(maps.seconds.at(name)) + "," + std::to_string(grid.size()) + "," +
             std::to_string(WorkerCount()) + "\n";
   }
   WriteFileAtomically(out_dir + "/rows.csv", rows);
@@ -264,14 +245,15 @@ int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::strin
       const std::string &a = experiment.measures[i], &b = experiment.measures[j];
       const Agreement agreement = Compare(maps, a, b);
       correlations +=
-          a + "," + b + "," + Number(agreement.spearman) + "," + std::to_string(maps.reachable.size()) + "\n";
+          a + "," + b + "," + FormatNumber(agreement.spearman) + "," + std::to_string(maps.reachable.size()) + "\n";
       Json worst = Json::array();
       for (size_t n = 0; n < agreement.disagreements.size(); ++n) {
         const Agreement::Point& p = agreement.disagreements[n];
         const Eigen::Vector3d point = grid.Point(p.index);
-        disagreements += a + "," + b + "," + std::to_string(n + 1) + "," + Number(point.x()) + "," + Number(point.y()) +
-                         "," + Number(maps.values.at(a)[p.index]) + "," + Number(maps.values.at(b)[p.index]) + "," +
-                         Number(p.quantile_a) + "," + Number(p.quantile_b) + "\n";
+        disagreements += a + "," + b + "," + std::to_string(n + 1) + "," + FormatNumber(point.x()) + "," +
+                         FormatNumber(point.y()) + "," + FormatNumber(maps.values.at(a)[p.index]) + "," +
+                         FormatNumber(maps.values.at(b)[p.index]) + "," + FormatNumber(p.quantile_a) + "," +
+                         FormatNumber(p.quantile_b) + "\n";
         worst.push_back(
             {{"x", point.x()}, {"y", point.y()}, {"quantile_a", p.quantile_a}, {"quantile_b", p.quantile_b}});
       }
@@ -305,7 +287,7 @@ int RunDexterityMaps(const DexterityMapsExperiment& experiment, const std::strin
         {"points", grid.size()}}},
       {"orientations", experiment.orientations},
       {"orientation_set", "super-Fibonacci"},
-      {"joint_limit_deg", experiment.joint_limit * 180.0 / M_PI},
+      {"joint_limit_deg", Degrees(experiment.joint_limit)},
       {"planner_branch", UrIk(experiment.chain).BranchOf(experiment.start_joints)},
       {"reachable_points", maps.reachable.size()},
       {"threads", WorkerCount()},

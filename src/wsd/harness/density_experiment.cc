@@ -135,20 +135,20 @@ class DensityPlan : public RunPlan {
     DensityAccuracy accuracy = GridMetrics(model, *reference_grid_);
     accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
     WriteArtifacts(context, chains_[robot], estimate);
-    const auto optional = [](const std::optional<double>& value) { return value ? CsvNumber(*value) : ""; };
+    const auto optional = [](const std::optional<double>& value) { return value ? FormatNumber(*value) : ""; };
     RunResult result;
     result.values = {ToText(density.components()),
-                     CsvNumber(estimate.seconds),
+                     FormatNumber(estimate.seconds),
                      ToText(estimate.iterations),
                      estimate.converged ? "1" : "0",
                      estimate.termination,
                      optional(estimate.initial_residual),
                      optional(estimate.final_residual),
-                     CsvNumber(accuracy.log_likelihood),
-                     CsvNumber(accuracy.hellinger),
-                     CsvNumber(accuracy.total_variation),
-                     CsvNumber(accuracy.kl),
-                     CsvNumber(accuracy.ise)};
+                     FormatNumber(accuracy.log_likelihood),
+                     FormatNumber(accuracy.hellinger),
+                     FormatNumber(accuracy.total_variation),
+                     FormatNumber(accuracy.kl),
+                     FormatNumber(accuracy.ise)};
     return result;
   }
 
@@ -171,7 +171,7 @@ class DensityPlan : public RunPlan {
     text += "\n";
     for (long long i = 0; i < written_samples_; ++i) {
       for (Eigen::Index axis = 0; axis < reference_.cols(); ++axis)
-        text += (axis ? "," : "") + CsvNumber(reference_(static_cast<Eigen::Index>(i), axis));
+        text += (axis ? "," : "") + FormatNumber(reference_(static_cast<Eigen::Index>(i), axis));
       text += "\n";
     }
     WriteFileAtomically(stem + "samples_" + run + ".csv", text);

@@ -66,8 +66,8 @@ class PathScorer {
 
 std::string SampleText(const MotionSample& sample) {
   std::string text =
-      CsvNumber(sample.point.x()) + "," + CsvNumber(sample.point.y()) + "," + CsvNumber(sample.point.z());
-  for (int i = 0; i < sample.joints.size(); ++i) text += "," + CsvNumber(sample.joints[i]);
+      FormatNumber(sample.point.x()) + "," + FormatNumber(sample.point.y()) + "," + FormatNumber(sample.point.z());
+  for (int i = 0; i < sample.joints.size(); ++i) text += "," + FormatNumber(sample.joints[i]);
   return text;
 }
 
@@ -200,14 +200,14 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
             const std::vector<double> score = scorer.Score(waypoint);
             text += SampleText(waypoint);
             for (size_t m = 0; m < measures.size(); ++m) {
-              text += "," + CsvNumber(score[m]);
+              text += "," + FormatNumber(score[m]);
               sum[m] += score[m];
               least[m] = std::min(least[m], score[m]);
             }
             text += "\n";
           }
           WriteFileAtomically(context.out_dir + "/waypoints_" + stem + ".csv", text);
-          row.insert(row.end(), {CsvNumber(metrics.j1), CsvNumber(metrics.j2), CsvNumber(metrics.length),
+          row.insert(row.end(), {FormatNumber(metrics.j1), FormatNumber(metrics.j2), FormatNumber(metrics.length),
                                  std::to_string(waypoints.size())});
           for (Cell* c : cell) {
             ++c->reached;
@@ -216,8 +216,8 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
           }
           for (size_t m = 0; m < measures.size(); ++m) {
             const double mean = sum[m] / waypoints.size();
-            row.push_back(CsvNumber(mean));
-            row.push_back(CsvNumber(least[m]));
+            row.push_back(FormatNumber(mean));
+            row.push_back(FormatNumber(least[m]));
             for (Cell* c : cell) {
               c->values["mean_" + measures[m]].push_back(mean);
               c->values["min_" + measures[m]].push_back(least[m]);
@@ -226,23 +226,14 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
         } else {
           row.resize(columns.size() - 1);
         }
-        row.push_back(CsvNumber(result.seconds));
+        row.push_back(FormatNumber(result.seconds));
         rows.Row(row);
         std::fprintf(stderr, "[%lld/%lld] %s %s seed %llu: %s\n", ++done, total, plan.scene_name.c_str(),
                      spec.name.c_str(), static_cast<unsigned long long>(seed),
                      result.reached() ? "reached" : OutcomeName(result.outcome));
       }
     }
-    Json obstacles = Json::array();
-    for (const Obstacle& obstacle : plan.scene.obstacles()) {
-      const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
-      if (obstacle.type == Obstacle::Type::kDisc) {
-        obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
-      } else {
-        obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
-      }
-    }
-    scene_list.push_back({{"name", plan.scene_name}, {"obstacles", obstacles}});
+    scene_list.push_back({{"name", plan.scene_name}, {"obstacles", SceneJson(plan.scene)}});
   }
 
   // table.csv and table.md: medians over the paths that reached the goal, per scene and over all.
@@ -260,7 +251,7 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
       for (const std::string& column : summarised) {
         const double median = Median(cell.values[column]);
         medians[column] = Number(median);
-        table_csv += "," + CsvNumber(median);
+        table_csv += "," + FormatNumber(median);
       }
       table_csv += "\n";
       medians["reached"] = cell.reached;

@@ -45,10 +45,7 @@ RobotCase ParseRobot(const ConfigNode& node) {
       limits.Fail("give one [lower, upper] for all joints or one per joint (" + std::to_string(chain.dof()) + ")");
     for (int i = 0; i < chain.dof(); ++i) {
       const ConfigNode entry = one_for_all ? limits : limits[i];
-      const std::vector<double> pair = entry.AsDoubles();
-      if (pair.size() != 2) entry.Fail("limits must be [lower, upper] in degrees");
-      if (!(pair[0] < pair[1])) entry.Fail("lower limit must be below upper limit");
-      ranges.emplace_back(pair[0] * M_PI / 180.0, pair[1] * M_PI / 180.0);
+      ranges.push_back(JointLimitsFromConfig(entry));
     }
     chain = chain.WithLimits(ranges);
   }
@@ -194,9 +191,9 @@ class MomentsPlan : public RunPlan {
       if (se > 0.0) max_z = std::max(max_z, std::fabs(result.moments.values()[i] - reference_->values()[i]) / se);
     }
     RunResult outcome;
-    outcome.values = {std::to_string(result.evaluations), CsvNumber(seconds), CsvNumber(exact_time_)};
-    for (int d = 1; d <= max_order_; ++d) outcome.values.push_back(d <= run.order ? CsvNumber(errors[d - 1]) : "");
-    outcome.values.push_back(item.random ? CsvNumber(max_z) : "");
+    outcome.values = {std::to_string(result.evaluations), FormatNumber(seconds), FormatNumber(exact_time_)};
+    for (int d = 1; d <= max_order_; ++d) outcome.values.push_back(d <= run.order ? FormatNumber(errors[d - 1]) : "");
+    outcome.values.push_back(item.random ? FormatNumber(max_z) : "");
     return outcome;
   }
 

@@ -7,6 +7,7 @@
 #include <sstream>
 #include <variant>
 
+#include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -25,8 +26,6 @@ using Json = nlohmann::json;
 
 // The last columns of PlanResultColumns: algorithm, scene, first_solution_time_s, memory_mb, anytime.
 constexpr size_t kAnytimeColumns = 5;
-
-double Radians(double degrees) { return degrees * M_PI / 180.0; }
 
 Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
   const std::vector<double> degrees = node.AsDoubles();
@@ -163,16 +162,10 @@ void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
   }
 }
 
-std::string Csv(double value) {
-  std::ostringstream out;
-  out.precision(10);
-  out << value;
-  return out.str();
-}
-
 std::string SampleRow(const MotionSample& sample) {
-  std::string row = Csv(sample.point.x()) + "," + Csv(sample.point.y()) + "," + Csv(sample.point.z());
-  for (int i = 0; i < sample.joints.size(); ++i) row += "," + Csv(sample.joints[i]);
+  std::string row =
+      FormatNumber(sample.point.x()) + "," + FormatNumber(sample.point.y()) + "," + FormatNumber(sample.point.z());
+  for (int i = 0; i < sample.joints.size(); ++i) row += "," + FormatNumber(sample.joints[i]);
   return row;
 }
 
@@ -188,7 +181,8 @@ void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_
   for (double y = -extent; y <= extent + 1e-9; y += step) {
     for (double x = -extent; x <= extent + 1e-9; x += step) {
       const Eigen::Vector3d point(x, y, experiment.plane->options().plane_z);
-      text += Csv(x) + "," + Csv(y) + "," + Csv(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
+      text += FormatNumber(x) + "," + FormatNumber(y) + "," +
+              FormatNumber(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
     }
   }
   WriteFileAtomically(out_dir + "/density_plane.csv", text);
@@ -252,7 +246,7 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
   }
 }
 
-std::string Value(double value) { return std::isfinite(value) ? CsvNumber(value) : ""; }
+std::string Value(double value) { return std::isfinite(value) ? FormatNumber(value) : ""; }
 
 const char* CostName(const ObjectiveSpec& spec) { return CostKindName(spec.kind); }
 const char* FormName(const ObjectiveSpec& spec) { return spec.form == J2Form::kNode ? "node" : "integral"; }
@@ -272,16 +266,7 @@ Json SummaryJson(const PlanExperiment& experiment) {
                              {"psi_min", plane.psi_min()},         {"psi_max", plane.psi_max()},
                              {"rho_start", plane.start().rho}};
   }
-  Json obstacles = Json::array();
-  for (const Obstacle& obstacle : experiment.scene.obstacles()) {
-    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
-    if (obstacle.type == Obstacle::Type::kDisc) {
-      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
-    } else {
-      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
-    }
-  }
-  summary["scene"] = {{"obstacles", obstacles}};
+  summary["scene"] = {{"obstacles", SceneJson(experiment.scene)}};
   summary["goal"] = {{"center", {experiment.goal.center.x(), experiment.goal.center.y()}},
                      {"radius", experiment.goal.radius}};
   Json planners = Json::object();
@@ -303,20 +288,21 @@ void WritePathArtifacts(const PlanExperiment& experiment, const PlanResult& resu
   std::string path_csv = "x,y,z" + JointHeader("q", chain.dof()) + ",density,manipulability,inverse_condition\n";
   for (const MotionSample& node : result.nodes) {
     const WaypointDexterity dexterity = DexterityAt(chain, experiment.normalised.get(), node);
-    path_csv += SampleRow(node) + "," + Csv(dexterity.density) + "," + Csv(dexterity.manipulability) + "," +
-                Csv(dexterity.inverse_condition) + "\n";
+    path_csv += SampleRow(node) + "," + FormatNumber(dexterity.density) + "," + FormatNumber(dexterity.manipulability) +
+                "," + FormatNumber(dexterity.inverse_condition) + "\n";
   }
   WriteFileAtomically(out_dir + "/path_" + stem + ".csv", path_csv);
   std::string tree_csv = "x1,y1,z1,x2,y2,z2\n";
   for (const TreeEdge& edge : result.tree) {
-    tree_csv += Csv(edge.from.x()) + "," + Csv(edge.from.y()) + "," + Csv(edge.from.z()) + "," + Csv(edge.to.x()) +
-                "," + Csv(edge.to.y()) + "," + Csv(edge.to.z()) + "\n";
+    tree_csv += FormatNumber(edge.from.x()) + "," + FormatNumber(edge.from.y()) + "," + FormatNumber(edge.from.z()) +
+                "," + FormatNumber(edge.to.x()) + "," + FormatNumber(edge.to.y()) + "," + FormatNumber(edge.to.z()) +
+                "\n";
   }
   WriteFileAtomically(out_dir + "/tree_" + stem + ".csv", tree_csv);
   std::string costs_csv = "iteration,J1,J2,cost\n";
   for (const CostRecord& record : result.costs) {
-    costs_csv +=
-        std::to_string(record.iteration) + "," + Csv(record.j1) + "," + Csv(record.j2) + "," + Csv(record.cost) + "\n";
+    costs_csv += std::to_string(record.iteration) + "," + FormatNumber(record.j1) + "," + FormatNumber(record.j2) +
+                 "," + FormatNumber(record.cost) + "\n";
   }
   WriteFileAtomically(out_dir + "/costs_" + stem + ".csv", costs_csv);
 }
@@ -334,9 +320,9 @@ std::vector<std::string> SimulatePath(const PlanExperiment& experiment, const Pl
   const TrajectoryLog log = SimulateVirtualLeader(spline, waypoints.front(), experiment.leader);
   std::string text = "t,s" + JointHeader("leader_q", dof) + JointHeader("robot_q", dof) + "\n";
   for (size_t k = 0; k < log.time.size(); ++k) {
-    text += Csv(log.time[k]) + "," + Csv(log.s[k]);
-    for (int i = 0; i < dof; ++i) text += "," + Csv(log.leader[k][i]);
-    for (int i = 0; i < dof; ++i) text += "," + Csv(log.robot[k][i]);
+    text += FormatNumber(log.time[k]) + "," + FormatNumber(log.s[k]);
+    for (int i = 0; i < dof; ++i) text += "," + FormatNumber(log.leader[k][i]);
+    for (int i = 0; i < dof; ++i) text += "," + FormatNumber(log.robot[k][i]);
     text += "\n";
   }
   WriteFileAtomically(out_dir + "/trajectory_" + stem + ".csv", text);
@@ -354,12 +340,12 @@ class PlanKindPlan : public RunPlan {
   std::vector<std::string> ParameterColumns() const override { return PlanParameterColumns(); }
   std::vector<std::string> ResultColumns() const override {
     std::vector<std::string> columns = PlanResultColumns();
-    for (const double time : experiment_.anytime_s) columns.push_back("cost_at_" + CsvNumber(time) + "s");
+    for (const double time : experiment_.anytime_s) columns.push_back("cost_at_" + FormatNumber(time) + "s");
     return columns;
   }
   std::vector<std::string> Describe(long long index) const override {
     const ObjectiveSpec& spec = Spec(index);
-    return {spec.name, CostName(spec), CsvNumber(spec.gamma), FormName(spec), std::to_string(Seed(index))};
+    return {spec.name, CostName(spec), FormatNumber(spec.gamma), FormName(spec), std::to_string(Seed(index))};
   }
 
   RunResult Run(long long index, const ExperimentContext& context) override {
@@ -428,14 +414,14 @@ class PlanKindPlan : public RunPlan {
                   Value(metrics.mean_manipulability),
                   Value(metrics.min_manipulability),
                   Value(metrics.mean_inverse_condition),
-                  CsvNumber(result.seconds),
+                  FormatNumber(result.seconds),
                   result.iterations >= 0 ? std::to_string(result.iterations) : "",
                   std::to_string(result.tree.size()),
                   trajectory[0],
                   trajectory[1],
                   trajectory[2],
                   OutcomeName(result.outcome),
-                  CsvNumber(setup_seconds)};
+                  FormatNumber(setup_seconds)};
     AppendAnytime(options.planner, result, &run.values);
     return run;
   }
@@ -446,7 +432,7 @@ class PlanKindPlan : public RunPlan {
   void AppendAnytime(const PlannerChoice& planner, const PlanResult& result, std::vector<std::string>* values) const {
     std::string curve;
     for (const AnytimePoint& point : result.anytime)
-      curve += (curve.empty() ? "" : ";") + CsvNumber(point.seconds) + ":" + CsvNumber(point.cost);
+      curve += (curve.empty() ? "" : ";") + FormatNumber(point.seconds) + ":" + FormatNumber(point.cost);
     values->insert(values->end(), {PlannerText(planner), experiment_.scene_name, Value(result.first_solution_s),
                                    Value(result.memory_mb), curve});
     for (const double time : experiment_.anytime_s) {

@@ -1,6 +1,5 @@
 #include "wsd/harness/records.h"
 
-#include <charconv>
 #include <thread>
 
 #include "wsd/core/build_info.h"
@@ -31,12 +30,6 @@ std::string CsvField(const std::string& text) {
   std::string quoted = "\"";
   for (char c : field) quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
   return quoted + "\"";
-}
-
-std::string CsvNumber(double value) {
-  char text[32];
-  const auto result = std::to_chars(text, text + sizeof text, value);
-  return std::string(text, result.ptr);
 }
 
 std::string CsvLine(const std::vector<std::string>& fields) {

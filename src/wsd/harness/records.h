@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "wsd/core/files.h"
+#include "wsd/core/format.h"  // FormatNumber: every number of a record
 
 namespace wsd {
 
@@ -30,8 +31,6 @@ class CsvWriter {
 
 // Quotes a CSV field when it holds a comma or quote; control characters become spaces.
 std::string CsvField(const std::string& text);
-// A number as CSV text: the shortest decimal that reads back to the same double (std::to_chars).
-std::string CsvNumber(double value);
 // One record: the fields joined by commas, ending in '\n'.
 std::string CsvLine(const std::vector<std::string>& fields);
 // Splits one record (without its '\n') into fields, undoing the quoting of CsvField.

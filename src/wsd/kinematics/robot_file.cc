@@ -3,7 +3,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
+#include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -11,8 +13,6 @@
 
 namespace wsd {
 namespace {
-
-double Radians(double degrees) { return degrees * M_PI / 180.0; }
 
 // A finite length within ±kMaxRobotLength metres (non-finite or absurd geometry fails up front,
 // before it can become non-finite moments).
@@ -34,8 +34,9 @@ double ReadAngle(const ConfigNode& node) {
   return Radians(value);
 }
 
-void ReadLimits(const ConfigNode& node, Joint* joint) {
-  if (node.IsNull()) return;  // default ±180°
+}  // namespace
+
+std::pair<double, double> JointLimitsFromConfig(const ConfigNode& node) {
   const std::vector<double> limits = node.AsDoubles();
   if (limits.size() != 2) node.Fail("limits must be [lower, upper] in degrees");
   if (!std::isfinite(limits[0]) || !std::isfinite(limits[1])) node.Fail("limits must be finite");
@@ -44,11 +45,18 @@ void ReadLimits(const ConfigNode& node, Joint* joint) {
   if (std::fabs(limits[0]) > kMaxRobotAngleDegrees || std::fabs(limits[1]) > kMaxRobotAngleDegrees) {
     node.Fail("limits must be within ±" + ToText(kMaxRobotAngleDegrees) + " degrees");
   }
-  joint->lower = Radians(limits[0]);
-  joint->upper = Radians(limits[1]);
-  if (!(joint->upper - joint->lower > kMinJointWidthRadians)) {
+  const std::pair<double, double> radians(Radians(limits[0]), Radians(limits[1]));
+  if (!(radians.second - radians.first > kMinJointWidthRadians)) {
     node.Fail("the joint range is narrower than " + ToText(kMinJointWidthRadians) + " rad once in radians");
   }
+  return radians;
+}
+
+namespace {
+
+void ReadLimits(const ConfigNode& node, Joint* joint) {
+  if (node.IsNull()) return;  // default ±180°
+  std::tie(joint->lower, joint->upper) = JointLimitsFromConfig(node);
 }
 
 void ReadDistribution(const ConfigNode& node) {

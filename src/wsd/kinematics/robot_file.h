@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "wsd/kinematics/chain.h"
@@ -40,6 +41,10 @@ std::vector<std::string> PresetNames();  // for help texts: "ur10e", "planar-N"
 
 // A preset name or a robot file path; `flag` names the option in errors ("--robot").
 Chain ResolveRobot(const std::string& name_or_path, const std::string& flag = "--robot");
+
+// One joint's `[lower, upper]` in degrees (a robot file's `limits`, a config's `limits_deg`), in radians:
+// finite, lower < upper, within ±kMaxRobotAngleDegrees, at most 720° wide and not empty in radians.
+std::pair<double, double> JointLimitsFromConfig(const ConfigNode& node);
 
 // A robot named in a config file: a preset, or a robot file path relative to the config file's
 // folder (node.source()), then to the working directory. Errors name the config file and key.

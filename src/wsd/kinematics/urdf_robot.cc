@@ -8,6 +8,7 @@
 #include <fstream>
 #include <mutex>
 
+#include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -264,8 +265,8 @@ Chain UrdfRobotFromConfig(const ConfigNode& node) {
         limits[1] - limits[0] > 720.0) {
       range.Fail("continuous_limits must be [lower, upper] in degrees, lower < upper, at most 720 apart");
     }
-    options.continuous_lower = limits[0] * M_PI / 180.0;
-    options.continuous_upper = limits[1] * M_PI / 180.0;
+    options.continuous_lower = Radians(limits[0]);
+    options.continuous_upper = Radians(limits[1]);
   }
   return LoadUrdfFile(resolved.string(), options);
 }

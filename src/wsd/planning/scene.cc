@@ -126,4 +126,17 @@ GoalDisc GoalFromConfig(const ConfigNode& node) {
   return goal;
 }
 
+nlohmann::json SceneJson(const Scene& scene) {
+  nlohmann::json obstacles = nlohmann::json::array();
+  for (const Obstacle& obstacle : scene.obstacles()) {
+    const std::vector<double> center = {obstacle.center.x(), obstacle.center.y()};
+    if (obstacle.type == Obstacle::Type::kDisc) {
+      obstacles.push_back({{"type", "disc"}, {"center", center}, {"radius", obstacle.radius}});
+    } else {
+      obstacles.push_back({{"type", "box"}, {"center", center}, {"size", {obstacle.size.x(), obstacle.size.y()}}});
+    }
+  }
+  return obstacles;
+}
+
 }  // namespace wsd

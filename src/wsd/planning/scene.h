@@ -9,6 +9,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -60,5 +61,8 @@ class Scene {
 // size or radius is an InputError naming the key path ("scene.obstacles[2].type").
 Scene SceneFromConfig(const ConfigNode& node);
 GoalDisc GoalFromConfig(const ConfigNode& node);
+// The obstacles as the JSON list the results' summary.json files carry (and the plotting scripts read):
+// [{type: disc, center: [x, y], radius: r} | {type: box, center: [x, y], size: [w, h]}, …].
+nlohmann::json SceneJson(const Scene& scene);
 
 }  // namespace wsd
