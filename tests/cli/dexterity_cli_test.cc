@@ -2,12 +2,14 @@
 // orientation set) is exit code 2 with one line naming the file, key and value and no output folder;
 // a small map run writes every output, with R in [0, 1] and p~ in [0, 1].
 #include <gtest/gtest.h>
+#include <signal.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -157,6 +159,91 @@ TEST_F(DexterityCliTest, SmallMapRunWritesEveryOutput) {
   }
   EXPECT_EQ(rows, 15 * 15);
   EXPECT_GT(reachable, 50);
+}
+
+// The maps kind on the run-list engine: the maps of row blocks, of three shards merged, and of a run
+// killed inside a row write and resumed are the maps of one unsharded run, file for file (summary.json
+// apart from its times and thread count).
+class DexterityMapsEngineTest : public DexterityCliTest {
+ protected:
+  std::string MapsConfig(int row_blocks) const {
+    return Config("{step: 0.2, half_width: 1.4}", "16",
+                  "[density, density_mc, reachability, branches, manipulability, inverse_condition, "
+                  "manipulability_branch, inverse_condition_branch]") +
+           "row_blocks: " + std::to_string(row_blocks) + "\n";
+  }
+  std::string Run(const std::string& config_name, int row_blocks, const std::string& out, const std::string& flags = "",
+                  int expected_exit = 0) const {
+    const std::string config = Write(config_name, MapsConfig(row_blocks));
+    const Outcome outcome = RunWsd("run " + config + " " + flags + " --out " + out, false);
+    EXPECT_EQ(outcome.exit_code, expected_exit) << outcome.output;
+    return config;
+  }
+  static std::string Text(const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream text;
+    text << in.rdbuf();
+    return text.str();
+  }
+  static void ExpectSameMaps(const std::string& expected, const std::string& actual) {
+    for (const char* file : {"/maps.csv", "/correlations.csv", "/disagreements.csv"}) {
+      ASSERT_TRUE(std::filesystem::exists(actual + file)) << actual << file;
+      EXPECT_EQ(Text(actual + file), Text(expected + file)) << actual << file;
+    }
+    nlohmann::json a = nlohmann::json::parse(Text(expected + "/summary.json"));
+    nlohmann::json b = nlohmann::json::parse(Text(actual + "/summary.json"));
+    for (nlohmann::json* summary : {&a, &b}) {
+      summary->erase("seconds");
+      summary->erase("threads");
+      summary->erase("config");
+    }
+    EXPECT_EQ(a, b) << actual;
+  }
+};
+
+TEST_F(DexterityMapsEngineTest, RowBlocksShardsAndMergeGiveTheMapsOfOneRun) {
+  const std::string whole = (dir_ / "whole").string(), blocks = (dir_ / "blocks").string();
+  Run("whole.yaml", 1, whole);
+  const std::string config = Run("blocks.yaml", 3, blocks);
+  ExpectSameMaps(whole, blocks);
+  // 3 task-orientation blocks, 3 reachability blocks, density, density_mc.
+  const Outcome listed = RunWsd("run " + config + " --list", false);
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("# 8 runs"), std::string::npos) << listed.output;
+  std::string shards;
+  for (int k = 0; k < 3; ++k) {
+    const std::string out = (dir_ / ("shard" + std::to_string(k))).string();
+    const Outcome outcome = RunWsd("run " + config + " --shard " + std::to_string(k) + "/3 --out " + out, false);
+    ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+    EXPECT_FALSE(std::filesystem::exists(out + "/maps.csv"));  // a shard holds part of the runs only
+    shards += " " + out;
+  }
+  const std::string merged = (dir_ / "merged").string();
+  const Outcome outcome = RunWsd("merge " + merged + shards, false);
+  ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
+  ExpectSameMaps(whole, merged);
+}
+
+TEST_F(DexterityMapsEngineTest, KilledInsideARowWriteThenResumedGivesTheMapsOfOneRun) {
+  const std::string whole = (dir_ / "whole").string();
+  const std::string config = Run("whole.yaml", 3, whole);
+  for (int record : {2, 5, 9}) {  // the first run's row, a middle one, the last
+    const std::string out = (dir_ / ("torn" + std::to_string(record))).string();
+    const Outcome killed =
+        wsd::cli_test::RunShell("WSD_TEST_TEAR_RECORD=" + std::to_string(record) + " " + std::string(WSD_BINARY) +
+                                " run " + config + " --out " + out + " 2>&1");
+    EXPECT_EQ(killed.exit_code, 128 + SIGKILL) << killed.output;
+    EXPECT_FALSE(std::filesystem::exists(out + "/maps.csv"));
+    const Outcome resumed = RunWsd("run " + config + " --resume " + out, false);
+    ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+    ExpectSameMaps(whole, out);
+  }
+}
+
+TEST_F(DexterityMapsEngineTest, SweepAxesAndBadRowBlocksAreRefused) {
+  ExpectBadInput(MapsConfig(1) + "sweep: {orientations: [8, 16]}\n", {"sweep", "one experiment per folder"});
+  ExpectBadInput(MapsConfig(0), {"row_blocks", "0"});
+  ExpectBadInput(MapsConfig(16), {"row_blocks", "16", "15 rows"});
 }
 
 std::string PlanConfig() {

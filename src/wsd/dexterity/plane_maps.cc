@@ -77,21 +77,28 @@ std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& gr
 }
 
 std::vector<double> ReachabilityMap(const UrDexterity& dexterity, const PlaneGrid& grid,
-                                    const std::vector<Eigen::Matrix3d>& rotations) {
+                                    const std::vector<Eigen::Matrix3d>& rotations, int first_row, int rows) {
   const int nx = grid.nx();
-  std::vector<double> index(grid.size());
-  ParallelFor(nx, [&](long long row, int) {
-    for (int i = 0; i < nx; ++i) index[row * nx + i] = dexterity.ReachabilityIndex(grid.Point(row * nx + i), rotations);
+  if (rows < 0) rows = nx - first_row;
+  WSD_CHECK(first_row >= 0 && first_row + rows <= nx, "grid rows within the grid");
+  std::vector<double> index(static_cast<size_t>(rows) * nx);
+  ParallelFor(rows, [&](long long row, int) {
+    for (int i = 0; i < nx; ++i)
+      index[row * nx + i] = dexterity.ReachabilityIndex(grid.Point((first_row + row) * nx + i), rotations);
   });
   return index;
 }
 
 std::vector<PointDexterity> TaskOrientationMap(const UrDexterity& dexterity, const PlaneGrid& grid,
-                                               const Eigen::Matrix3d& task_rotation, int branch) {
+                                               const Eigen::Matrix3d& task_rotation, int branch, int first_row,
+                                               int rows) {
   const int nx = grid.nx();
-  std::vector<PointDexterity> map(grid.size());
-  ParallelFor(nx, [&](long long row, int) {
-    for (int i = 0; i < nx; ++i) map[row * nx + i] = dexterity.At(grid.Point(row * nx + i), task_rotation, branch);
+  if (rows < 0) rows = nx - first_row;
+  WSD_CHECK(first_row >= 0 && first_row + rows <= nx, "grid rows within the grid");
+  std::vector<PointDexterity> map(static_cast<size_t>(rows) * nx);
+  ParallelFor(rows, [&](long long row, int) {
+    for (int i = 0; i < nx; ++i)
+      map[row * nx + i] = dexterity.At(grid.Point((first_row + row) * nx + i), task_rotation, branch);
   });
   return map;
 }

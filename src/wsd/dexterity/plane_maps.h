@@ -42,9 +42,12 @@ std::vector<double> DensityMap(const Density& density, const PlaneGrid& grid);
 // The Monte Carlo slab reference above; samples ≥ 1, slab > 0.
 std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& grid, double slab, long long samples,
                                          std::uint64_t seed);
+// These two on the grid rows first_row … first_row + rows − 1 (rows < 0: to the last row), their
+// points in grid order: the values do not depend on how the grid is cut into row blocks.
 std::vector<double> ReachabilityMap(const UrDexterity& dexterity, const PlaneGrid& grid,
-                                    const std::vector<Eigen::Matrix3d>& rotations);
+                                    const std::vector<Eigen::Matrix3d>& rotations, int first_row = 0, int rows = -1);
 std::vector<PointDexterity> TaskOrientationMap(const UrDexterity& dexterity, const PlaneGrid& grid,
-                                               const Eigen::Matrix3d& task_rotation, int branch);
+                                               const Eigen::Matrix3d& task_rotation, int branch, int first_row = 0,
+                                               int rows = -1);
 
 }  // namespace wsd

@@ -10,7 +10,6 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
-#include "wsd/dexterity/maps_experiment.h"
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity.h"
@@ -82,12 +81,6 @@ double Median(std::vector<double> values) {
 Json Number(double value) { return std::isfinite(value) ? Json(value) : Json(); }
 
 }  // namespace
-
-int RunDexterityMapsKind(const ConfigNode& config, const ExperimentContext& context) {
-  const DexterityMapsExperiment experiment = DexterityMapsExperiment::FromConfig(config);
-  if (!PrepareOutput(context, config)) return 0;
-  return RunDexterityMaps(experiment, context.out_dir);
-}
 
 int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& context) {
   config.RequireOnlyKeys({"kind", "name", "description", "plan", "scenes", "scoring"});

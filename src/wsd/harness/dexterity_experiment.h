@@ -1,5 +1,5 @@
-// Experiment kinds `dexterity-maps` (dexterity/maps_experiment.h) and `dexterity-paths`: validated in
-// full, then the output folder and meta.json, then the experiment.
+// Experiment kind `dexterity-paths`, validated in full, then the output folder and meta.json, then the
+// experiment (`dexterity-maps` is harness/dexterity_maps.h).
 //
 // `dexterity-paths` (experiments/dexterity_paths) plans a task-plane `plan` config on its own scene and
 // on every scene of `scenes` (each replaces the plan's `scene`: obstacles or a planning/scene_generator.h
@@ -29,7 +29,6 @@
 
 namespace wsd {
 
-int RunDexterityMapsKind(const ConfigNode& config, const ExperimentContext& context);
 int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& context);
 
 }  // namespace wsd

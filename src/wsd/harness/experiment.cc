@@ -7,6 +7,7 @@
 #include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/dexterity_experiment.h"
+#include "wsd/harness/dexterity_maps.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
@@ -15,11 +16,11 @@ namespace wsd {
 
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {
-      {"moments", MakeMomentsPlan, nullptr},
-      {"density", MakeDensityPlan, nullptr},
-      {"plan", MakePlanKindPlan, nullptr},
-      {"dexterity-maps", nullptr, RunDexterityMapsKind},
-      {"dexterity-paths", nullptr, RunDexterityPathsKind},
+      {"moments", MakeMomentsPlan, nullptr, nullptr},
+      {"density", MakeDensityPlan, nullptr, nullptr},
+      {"plan", MakePlanKindPlan, nullptr, nullptr},
+      {"dexterity-maps", MakeDexterityMapsPlan, nullptr, FinishDexterityMaps},
+      {"dexterity-paths", nullptr, RunDexterityPathsKind, nullptr},
   };
   return kinds;
 }
@@ -34,6 +35,12 @@ const ExperimentKind& FindExperimentKind(const ConfigNode& config) {
     valid += (valid.empty() ? "" : ", ") + std::string(entry.kind);
   }
   kind.Fail("unknown experiment kind (valid: " + valid + ")");
+}
+
+const ExperimentKind* FindExperimentKind(const std::string& kind) {
+  for (const ExperimentKind& entry : ExperimentKinds())
+    if (kind == entry.kind) return &entry;
+  return nullptr;
 }
 
 std::string ExperimentName(const ConfigNode& config, const std::string& path) {

@@ -64,10 +64,17 @@ using PlanFactory = std::unique_ptr<RunPlan> (*)(const ConfigNode& config, const
 // --list, --shard and --resume are refused for such kinds.
 using WholeExperimentRunner = int (*)(const ConfigNode& config, const ExperimentContext& context);
 
+// A run-list kind whose outputs span its runs (the maps of dexterity-maps) writes them once the
+// folder holds every run of the list, none failed: at the end of `wsd run` without --shard, of the
+// --resume that completes the folder, and of `wsd merge`. Such a kind takes no `sweep:` (one
+// experiment per folder).
+using FolderFinisher = void (*)(const std::string& out_dir);
+
 struct ExperimentKind {
   const char* kind;
   PlanFactory make_plan;            // run-list kinds
   WholeExperimentRunner run_whole;  // else: whole-experiment kinds
+  FolderFinisher finish;            // run-list kinds with outputs over all runs, else nullptr
 };
 
 // For whole-experiment kinds, once the whole config is validated: creates context.out_dir and
@@ -81,6 +88,8 @@ struct ValidationDone {};
 const std::vector<ExperimentKind>& ExperimentKinds();
 // The entry for `config`'s `kind` key; an InputError listing the valid kinds otherwise.
 const ExperimentKind& FindExperimentKind(const ConfigNode& config);
+// The entry named `kind`, nullptr when there is none.
+const ExperimentKind* FindExperimentKind(const std::string& kind);
 // The experiment's name: the config's `name`, else the config file's folder name, else its stem.
 std::string ExperimentName(const ConfigNode& config, const std::string& path);
 

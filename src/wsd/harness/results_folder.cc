@@ -8,6 +8,7 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/harness/experiment.h"
 #include "wsd/harness/records.h"
 
 namespace wsd {
@@ -170,6 +171,8 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
                                    {"date_utc", metas[i].value("date_utc", "")},
                                    {"complete", metas[i].value("complete", false)}});
   WriteFileAtomically(out_dir + "/meta.json", meta.dump(2) + "\n");
+  const ExperimentKind* kind = FindExperimentKind(meta.value("kind", ""));
+  if (kind != nullptr && kind->finish != nullptr && failed == 0) kind->finish(out_dir);
   std::fprintf(stderr, "merged %zu folders into %s/rows.csv (%lld runs, %lld failed)\n", shard_dirs.size(),
                out_dir.c_str(), total, failed);
   return failed ? 1 : 0;

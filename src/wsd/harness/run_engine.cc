@@ -127,6 +127,13 @@ void SortRows(const std::string& rows_path) {
   WriteFileAtomically(rows_path, sorted);
 }
 
+// A kind whose outputs span its runs writes them into one folder: one experiment, no sweep points.
+void RefuseSweepOfFinishingKind(const ConfigNode& config, const ExperimentKind& kind) {
+  if (kind.finish && config.Has("sweep"))
+    config["sweep"].Fail(std::string("sweep axes are not available for kind ") + kind.kind +
+                         " (its files span every run: one experiment per folder)");
+}
+
 // A kind that runs its whole experiment in one call (experiment.h, WholeExperimentRunner).
 int RunWholeExperiment(const ConfigNode& config, const ExperimentKind& kind, const std::string& name,
                        const RunOptions& options) {
@@ -184,6 +191,7 @@ long long ValidateExperiment(const ConfigNode& config, const std::string& path) 
     }
     return 1;
   }
+  RefuseSweepOfFinishingKind(config, kind);
   RunList list(config, kind, ExperimentContext{ExperimentName(config, path), path, ""});
   if (list.sweep().points() > RunOptions::kDefaultMaxRuns)
     throw InputError(path, "sweep", std::to_string(list.sweep().points()) + " points",
@@ -198,6 +206,7 @@ int RunExperimentFile(const RunOptions& options) {
   const ExperimentKind& kind = FindExperimentKind(config);
   const std::string name = ExperimentName(config, options.file);
   if (!kind.make_plan) return RunWholeExperiment(config, kind, name, options);
+  RefuseSweepOfFinishingKind(config, kind);
   RunList list(config, kind, ExperimentContext{name, options.file, ""});
   if (options.list) {
     const long long total = list.List(options.shard_index, options.shard_count, stdout);
@@ -276,6 +285,13 @@ int RunExperimentFile(const RunOptions& options) {
     meta["runs_failed"] = failed;
     meta["runs_unsupported"] = unsupported;
     WriteFileAtomically(out_dir + "/meta.json", meta.dump(2) + "\n");
+    if (kind.finish && options.shard_count == 1) {
+      if (failed == 0)
+        kind.finish(out_dir);
+      else
+        std::fprintf(stderr, "%lld runs failed: the experiment's files need every run (--resume %s --retry-failed)\n",
+                     failed, out_dir.c_str());
+    }
   } catch (const IoError& error) {
     throw IoError(out_dir, std::string(error.what()) + " (the results folder is incomplete)");
   }

@@ -1,0 +1,263 @@
+#include "wsd/harness/dexterity_maps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <nlohmann/json.hpp>
+
+#include "wsd/core/angles.h"
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/files.h"
+#include "wsd/core/format.h"
+#include "wsd/core/parallel.h"
+#include "wsd/core/timing.h"
+#include "wsd/density/density_method.h"
+#include "wsd/dexterity/plane_maps.h"
+#include "wsd/harness/records.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/kinematics/ur_ik.h"
+#include "wsd/planning/scene.h"
+
+namespace wsd {
+namespace {
+
+using Json = nlohmann::json;
+
+struct DexterityMapsExperiment {
+  Chain chain = Chain::Planar("none", {Joint{}});
+  std::shared_ptr<const DensityMethod> density;  // the `density` measure's method (validated)
+  Vector6d start_joints = Vector6d::Zero();
+  double joint_limit = 2.0 * M_PI;  // R and branches: |θ_i| ≤ joint_limit
+  PlaneGrid grid;
+  int row_blocks = 1;
+  int orientations = 512;
+  long long mc_samples = 100000000;
+  double mc_slab = 0.02;
+  std::uint64_t mc_seed = 1;
+  std::vector<std::string> measures;
+  Scene scene;
+};
+
+bool Wanted(const DexterityMapsExperiment& experiment, const std::string& measure) {
+  return std::find(experiment.measures.begin(), experiment.measures.end(), measure) != experiment.measures.end();
+}
+
+// Parses and validates everything; throws InputError on bad input.
+DexterityMapsExperiment FromConfig(const ConfigNode& config) {
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "grid", "row_blocks",
+                          "orientations", "monte_carlo", "measures", "scene"});
+  DexterityMapsExperiment experiment;
+  const ConfigNode robot = config["robot"];
+  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
+  std::string why;
+  if (!UrIk::IsUrFamily(experiment.chain, &why)) robot.Fail("dexterity maps need a UR-family robot: " + why);
+
+  const ConfigNode measures = config["measures"];
+  const std::vector<std::string>& names = DexterityMeasureNames();
+  if (measures.IsNull()) {
+    experiment.measures = names;
+  } else {
+    if (!measures.IsSequence() || measures.size() == 0) measures.Fail("expected a non-empty list of measures");
+    std::string valid;
+    for (const std::string& name : names) valid += (valid.empty() ? "" : ", ") + name;
+    for (size_t i = 0; i < measures.size(); ++i) {
+      const std::string name = measures[i].AsString();
+      if (std::find(names.begin(), names.end(), name) == names.end()) {
+        measures[i].Fail("unknown dexterity measure (valid: " + valid + ")");
+      }
+      if (std::find(experiment.measures.begin(), experiment.measures.end(), name) != experiment.measures.end()) {
+        measures[i].Fail("measure listed twice");
+      }
+      experiment.measures.push_back(name);
+    }
+  }
+  if (Wanted(experiment, "density")) experiment.density = DensityMethodFromConfig(config["density"], experiment.chain);
+
+  const ConfigNode task = config["task"];
+  if (!task.IsMap()) task.Fail("task is a map {plane_z, start_joints_deg, joint_limits_deg}");
+  task.RequireOnlyKeys({"plane_z", "start_joints_deg", "joint_limits_deg"});
+  const ConfigNode start = task["start_joints_deg"];
+  const std::vector<double> degrees = start.AsDoubles();
+  if (degrees.size() != 6) start.Fail("expected 6 joint angles in degrees");
+  for (int i = 0; i < 6; ++i) experiment.start_joints[i] = Radians(degrees[i]);
+  experiment.joint_limit = Radians(task.Get("joint_limits_deg", 360.0));
+  if (!(experiment.joint_limit > 0.0 && experiment.joint_limit <= 2.0 * M_PI)) {
+    task["joint_limits_deg"].Fail("must lie in (0, 360] degrees");
+  }
+  for (int i = 0; i < 6; ++i) {
+    if (std::abs(experiment.start_joints[i]) > experiment.joint_limit) {
+      start.Fail("joint " + std::to_string(i + 1) + " is outside the joint limits");
+    }
+  }
+  experiment.grid.z = task["plane_z"].AsDouble();
+  const double start_z = experiment.chain.Position(experiment.start_joints).z();
+  if (std::abs(start_z - experiment.grid.z) > 1e-3) {
+    task["plane_z"].Fail("the start's flange is at z = " + ToText(start_z) + " m, not on the plane");
+  }
+
+  const ConfigNode grid = config["grid"];
+  if (!grid.IsNull()) grid.RequireOnlyKeys({"step", "half_width"});
+  experiment.grid.step = grid.Get("step", 0.02);
+  experiment.grid.half_width = grid.Get("half_width", 1.46);
+  if (!(experiment.grid.step > 0.0)) grid["step"].Fail("must be positive (metres)");
+  if (!(experiment.grid.half_width > 0.0)) grid["half_width"].Fail("must be positive (metres)");
+  if (2.0 * experiment.grid.half_width / experiment.grid.step > 4000.0) {
+    grid["step"].Fail("gives more than 4001 x 4001 grid points");
+  }
+  if (config.Has("row_blocks")) {
+    experiment.row_blocks = config["row_blocks"].AsInt32();
+    if (experiment.row_blocks < 1 || experiment.row_blocks > experiment.grid.nx())
+      config["row_blocks"].Fail("must be from 1 to the grid's " + std::to_string(experiment.grid.nx()) + " rows");
+  }
+  if (config.Has("orientations")) {
+    experiment.orientations = config["orientations"].AsInt32();
+    if (experiment.orientations < 1) config["orientations"].Fail("the orientation set needs at least 1 rotation");
+  }
+
+  const ConfigNode monte_carlo = config["monte_carlo"];
+  if (!monte_carlo.IsNull()) monte_carlo.RequireOnlyKeys({"samples", "slab", "seed"});
+  experiment.mc_samples = monte_carlo.Get("samples", experiment.mc_samples);
+  experiment.mc_slab = monte_carlo.Get("slab", experiment.mc_slab);
+  const long long seed = monte_carlo.Get("seed", 1LL);
+  if (experiment.mc_samples < 1) monte_carlo["samples"].Fail("must be at least 1");
+  if (!(experiment.mc_slab > 0.0)) monte_carlo["slab"].Fail("must be positive (metres)");
+  if (seed < 0) monte_carlo["seed"].Fail("must be non-negative");
+  experiment.mc_seed = static_cast<std::uint64_t>(seed);
+  experiment.scene = SceneFromConfig(config["scene"]);
+  return experiment;
+}
+
+// The groups of measures one run computes, in the order of the run list.
+constexpr const char* kTaskGroup = "task-orientation";
+const std::vector<std::string> kTaskMeasures = {"manipulability", "inverse_condition", "manipulability_branch",
+                                                "inverse_condition_branch"};
+
+struct MapRun {
+  std::string group;  // kTaskGroup, reachability, density or density_mc
+  int first_row = 0, rows = 0;
+};
+
+class DexterityMapsPlan : public RunPlan {
+ public:
+  DexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context)
+      : name_(context.name), experiment_(FromConfig(config)) {
+    const int nx = experiment_.grid.nx(), blocks = experiment_.row_blocks;
+    for (const std::string group : {kTaskGroup, "reachability"}) {
+      if (group != kTaskGroup && !Wanted(experiment_, group)) continue;
+      for (int b = 0; b < blocks; ++b) {
+        const int first = static_cast<int>(static_cast<long long>(nx) * b / blocks);
+        runs_.push_back({group, first, static_cast<int>(static_cast<long long>(nx) * (b + 1) / blocks) - first});
+      }
+    }
+    for (const char* group : {"density", "density_mc"})
+      if (Wanted(experiment_, group)) runs_.push_back({group, 0, nx});
+  }
+
+  long long size() const override { return static_cast<long long>(runs_.size()); }
+  std::vector<std::string> ParameterColumns() const override { return {"experiment", "group", "first_row", "rows"}; }
+  std::vector<std::string> ResultColumns() const override { return {"measures", "time_s", "points", "threads"}; }
+  std::vector<std::string> Describe(long long index) const override {
+    const MapRun& run = runs_[static_cast<size_t>(index)];
+    return {name_, run.group, std::to_string(run.first_row), std::to_string(run.rows)};
+  }
+
+  RunResult Run(long long index, const ExperimentContext& context) override {
+    if (!plan_written_) WritePlan(context.out_dir);
+    plan_written_ = true;
+    const MapRun& run = runs_[static_cast<size_t>(index)];
+    const Stopwatch watch;
+    const std::map<std::string, std::vector<double>> values = Compute(run);
+    const double seconds = watch.Seconds();
+    std::string text, names;
+    for (const auto& [name, column] : values) names += (names.empty() ? "" : " ") + name;
+    for (const auto& [name, column] : values) text += (text.empty() ? "" : ",") + name;
+    text += "\n";
+    const size_t points = values.begin()->second.size();
+    for (size_t k = 0; k < points; ++k) {
+      bool first = true;
+      for (const auto& [name, column] : values) {
+        text += (first ? "" : ",") + FormatNumber(column[k]);
+        first = false;
+      }
+      text += "\n";
+    }
+    WriteFileAtomically(context.out_dir + "/map_" + std::to_string(context.run) + ".csv", text);
+    std::fprintf(stderr, "dexterity-maps: %s, rows %d-%d (%zu points): %.2f s\n", run.group.c_str(), run.first_row,
+                 run.first_row + run.rows - 1, points, seconds);
+    RunResult result;
+    result.values = {names, FormatNumber(seconds), std::to_string(points), std::to_string(WorkerCount())};
+    return result;
+  }
+
+ private:
+  // The values of the run's measures at its points (grid order), by measure name.
+  std::map<std::string, std::vector<double>> Compute(const MapRun& run) const {
+    const DexterityMapsExperiment& e = experiment_;
+    const PlaneGrid& grid = e.grid;
+    std::map<std::string, std::vector<double>> values;
+    if (run.group == "density") {
+      values["density"] = DensityMap(*e.density->Estimate(e.chain, nullptr).density, grid);
+      return values;
+    }
+    if (run.group == "density_mc") {
+      values["density_mc"] = MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed);
+      return values;
+    }
+    const UrDexterity dexterity(e.chain, JointLimits(6, {-e.joint_limit, e.joint_limit}));
+    if (run.group == "reachability") {
+      values["reachability"] =
+          ReachabilityMap(dexterity, grid, SuperFibonacciRotations(e.orientations), run.first_row, run.rows);
+      return values;
+    }
+    const Eigen::Matrix3d task_rotation = e.chain.Pose(e.start_joints).linear();
+    const int branch = UrIk(e.chain).BranchOf(e.start_joints);
+    const std::vector<PointDexterity> task =
+        TaskOrientationMap(dexterity, grid, task_rotation, branch, run.first_row, run.rows);
+    const auto field = [&](double PointDexterity::*member) {
+      std::vector<double> column(task.size());
+      for (size_t k = 0; k < task.size(); ++k) column[k] = task[k].*member;
+      return column;
+    };
+    std::vector<double> branches(task.size());
+    for (size_t k = 0; k < task.size(); ++k) branches[k] = task[k].branches;
+    values["branches"] = branches;
+    const std::map<std::string, double PointDexterity::*> members = {
+        {"manipulability", &PointDexterity::manipulability},
+        {"inverse_condition", &PointDexterity::inverse_condition},
+        {"manipulability_branch", &PointDexterity::branch_manipulability},
+        {"inverse_condition_branch", &PointDexterity::branch_inverse_condition}};
+    for (const auto& [name, member] : members)
+      if (Wanted(e, name)) values[name] = field(member);
+    return values;
+  }
+
+  // maps_plan.json: what FinishDexterityMaps needs besides the runs; the same in every shard.
+  void WritePlan(const std::string& out_dir) const {
+    const DexterityMapsExperiment& e = experiment_;
+    const Eigen::Vector3d flange = e.chain.Position(e.start_joints);
+    const Json plan = {{"measures", e.measures},
+                       {"grid", {{"plane_z", e.grid.z}, {"step", e.grid.step}, {"half_width", e.grid.half_width}}},
+                       {"orientations", e.orientations},
+                       {"joint_limit_deg", Degrees(e.joint_limit)},
+                       {"planner_branch", UrIk(e.chain).BranchOf(e.start_joints)},
+                       {"monte_carlo", {{"samples", e.mc_samples}, {"slab", e.mc_slab}, {"seed", e.mc_seed}}},
+                       {"scene", {{"obstacles", SceneJson(e.scene)}}},
+                       {"start_flange", {flange.x(), flange.y(), flange.z()}}};
+    WriteFileAtomically(out_dir + "/maps_plan.json", plan.dump(2) + "\n");
+  }
+
+  std::string name_;
+  DexterityMapsExperiment experiment_;
+  std::vector<MapRun> runs_;
+  bool plan_written_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<RunPlan> MakeDexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context) {
+  return std::make_unique<DexterityMapsPlan>(config, context);
+}
+
+}  // namespace wsd
