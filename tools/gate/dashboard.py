@@ -16,7 +16,7 @@ runs in the browser, no library is vendored, and each point is an SVG group with
 tpt-I), each marker regression-I or improvement-I, that site.js makes interactive. A change
 counts as a regression (improvement) when it exceeds the case's limit as the gate computes it
 from the same history (history.case_limit with the default 2 % threshold); time changes are
-marked beyond 5 %.
+flagged beyond 5 % (in the table).
 """
 
 import html
@@ -135,7 +135,10 @@ def series(records, case, mode, threshold):
             flag = "regression"
         elif change is not None and change < -limit:
             flag = "improvement"
-        label = "{:,}".format(value) if mode == "instructions" else "%.4g ms" % (1e3 * value)
+        if mode == "instructions":
+            label = "{:,}".format(value)
+        else:
+            label = "%.4g µs" % (1e6 * value) if value < 1e-3 else "%.4g ms" % (1e3 * value)
         extra = None
         if mode == "time":
             extra = "paired, %d rounds, %s, load %s" % (r["rounds"], r["machine"],
@@ -157,7 +160,12 @@ def plot_svg(case, panels, commits):
     place = {c["commit"]: i for i, c in enumerate(commits)}
     fig, axes = plt.subplots(len(panels), 1, figsize=(10, 2.9 * len(panels)), squeeze=False, sharex=True)
     for ax, (mode, points) in zip(axes[:, 0], panels):
-        scale, unit = (1e-6, "instructions [millions]") if mode == "instructions" else (1e3, "CPU time [ms]")
+        if mode == "instructions":
+            scale, unit = 1e-6, "instructions [millions]"
+        elif max(p["value"] for p in points) < 1e-3:
+            scale, unit = 1e6, "CPU time [µs]"
+        else:
+            scale, unit = 1e3, "CPU time [ms]"
         xs = [place[p["commit"]] for p in points]
         ys = [p["value"] * scale for p in points]
         ax.plot(xs, ys, "-", color="#90a4ae", lw=1, zorder=1)
@@ -221,13 +229,17 @@ def case_page(toolchain, case, panels, limit, commits):
     data.setdefault("instructions", [])
     data.setdefault("time", [])
     island = json.dumps(data, sort_keys=True).replace("</", "<\\/")
+    if "instructions" in dict(panels):
+        rule = "instruction limit %.2g %% (from the history, as the gate computes it)" % (100.0 * limit)
+    else:
+        rule = "paired time medians, changes beyond %.0f %% flagged in the table" % (100.0 * TIME_THRESHOLD)
     body = ("<p><a href=\"index.html\">&larr; all cases</a></p><h1>%s</h1><p>toolchain <code>%s</code>; "
-            "instruction limit %.2g %% (from the history, as the gate computes it); hover or click a point.</p>"
+            "%s; hover or click a point.</p>"
             "<div class=\"plot\" id=\"plot\">%s</div><div id=\"detail\">hover over a point</div>"
             "<h2>Records</h2><table><tr><th>mode</th><th>commit</th><th>date</th><th>subject</th>"
             "<th class=num>value</th><th class=num>change</th><th>top functions (self)</th></tr>%s</table>"
             "<script type=\"application/json\" id=\"case-data\">%s</script>"
-            % (html.escape(case), html.escape(toolchain), 100.0 * limit, plot_svg(case, panels, commits),
+            % (html.escape(case), html.escape(toolchain), rule, plot_svg(case, panels, commits),
                "\n".join(rows), island))
     return page("wsd: " + case, body, scripts=True)
 
