@@ -1,9 +1,9 @@
 #include "wsd/moments/moment_set.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/format.h"
 
 namespace wsd {
 
@@ -49,15 +49,13 @@ MomentSet MomentSet::Truncated(int order) const {
 }
 
 std::string MomentSet::ToCsv() const {
-  std::ostringstream out;
-  out.precision(17);
-  out << (dim() == 3 ? "kx,ky,kz,value,stderr\n" : "kx,ky,value,stderr\n");
+  std::string out = dim() == 3 ? "kx,ky,kz,value,stderr\n" : "kx,ky,value,stderr\n";
   for (int i = 0; i < size(); ++i) {
     const Exponent& k = basis_.exponent(i);
-    for (int axis = 0; axis < dim(); ++axis) out << k[axis] << ',';
-    out << values_[i] << ',' << standard_errors_[i] << '\n';
+    for (int axis = 0; axis < dim(); ++axis) out += std::to_string(k[axis]) + ',';
+    out += FormatNumber(values_[i]) + ',' + FormatNumber(standard_errors_[i]) + '\n';
   }
-  return out.str();
+  return out;
 }
 
 std::vector<double> MaxRelativeErrorPerOrder(const MomentSet& estimate, const MomentSet& reference) {
