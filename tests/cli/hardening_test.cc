@@ -165,8 +165,9 @@ TEST_F(HardeningTest, PlanarPresetsOutOfRangeStateTheRange) {
 }
 
 TEST_F(HardeningTest, EndlessFilesAndFoldersAreRefusedBeforeParsing) {
-  // Read up to the size bound only (robot_cli_test: a 1.3 MB robot file).
-  ExpectBadInput("moments --robot /dev/zero --order 2", {"/dev/zero", "256 KiB"});
+  // A device is refused before a byte is read; a regular file is read up to the size bound only
+  // (robot_cli_test: a 1.3 MB robot file).
+  ExpectBadInput("moments --robot /dev/zero --order 2", {"/dev/zero", "is a device"});
   std::filesystem::create_directories(dir_ / "folder.yaml");
   ExpectBadInput("moments --robot " + (dir_ / "folder.yaml").string() + " --order 2", {"folder.yaml", "is a folder"});
   // A URDF is read up to its own bound (urdf_test: the bound itself).

@@ -1,6 +1,6 @@
 // Safe outputs through the real binary: I/O faults are exit 1 naming the file and leave the
 // results folder marked incomplete; existing results are never silently replaced; special files are
-// refused and symlinks written through; default folders are unique.
+// refused, and so are symlinks (never written through); default folders are unique.
 #include <gtest/gtest.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -105,7 +105,7 @@ TEST_F(OutputSafetyTest, DefaultFoldersOfRunsStartedInOneSecondDiffer) {
   EXPECT_EQ(folders, 3) << outcome.output;
 }
 
-TEST_F(OutputSafetyTest, SpecialFilesAreRefusedAndSymlinksWrittenThrough) {
+TEST_F(OutputSafetyTest, SpecialFilesAndSymlinksAreRefused) {
   const std::string config = Write("s.yaml", kSweep);
   const std::string fifo = Out("fifo");
   ASSERT_EQ(mkfifo(fifo.c_str(), 0644), 0);
@@ -113,20 +113,20 @@ TEST_F(OutputSafetyTest, SpecialFilesAreRefusedAndSymlinksWrittenThrough) {
   ExpectBadInput("run " + config + " --out " + fifo, {fifo, "not a folder"});
   ExpectBadInput("moments --robot planar-2 --order 2 --backend exact --out /dev/null", {"/dev/null", "special file"});
   EXPECT_TRUE(fs::is_fifo(fifo));
-  // A symlink to a file: the link stays, its target gets the new content.
+  // A symlink to a file: refused, the link and its target untouched.
   const std::string target = Out("target.csv"), link = Out("link.csv");
   std::ofstream(target) << "old\n";
   fs::create_symlink(target, link);
-  ASSERT_EQ(RunWsd("moments --robot planar-2 --order 2 --backend exact --out " + link).exit_code, 0);
+  ExpectBadInput("moments --robot planar-2 --order 2 --backend exact --out " + link, {link, "symlink"});
   EXPECT_TRUE(fs::is_symlink(link));
-  EXPECT_EQ(Read(target).rfind("kx,ky,value,stderr", 0), 0u) << Read(target);
-  // A symlink to a folder: the results go into the target folder.
+  EXPECT_EQ(Read(target), "old\n");
+  // A symlink to a folder: refused, nothing written into the target folder.
   const std::string folder = Out("real"), folder_link = Out("folder_link");
   fs::create_directories(folder);
   fs::create_directory_symlink(folder, folder_link);
-  ASSERT_EQ(RunWsd("run " + config + " --out " + folder_link).exit_code, 0);
+  ExpectBadInput("run " + config + " --out " + folder_link, {folder_link, "symlink"});
   EXPECT_TRUE(fs::is_symlink(folder_link));
-  EXPECT_TRUE(fs::exists(folder + "/rows.csv"));
+  EXPECT_TRUE(fs::is_empty(folder));
 }
 
 TEST_F(OutputSafetyTest, AFailingConfigLeavesNoFolder) {

@@ -34,6 +34,7 @@ int DensityCommand(const Args& args) {
               "metrics: Monte Carlo reference size (seed = the method's seed, else 1, + 1000003)", "1000000")
       .Option("--grid-cells", "C", "metrics: grid cells per axis", "32");
   if (!parser.Parse(args)) return 0;
+  if (parser.FlagSet("--out")) RefuseOutputOverInputs(parser.String("--out"), {parser.String("--robot")}, "--out");
 
   const Chain chain = ResolveRobot(parser.String("--robot"));
   const OptionOrigin origin = OptionOrigin::Flags("--method");

@@ -26,6 +26,7 @@ int MomentsCommand(const Args& args) {
   AddRegistryOptions(backends, &parser);
   parser.Option("--out", "FILE", "write the CSV here instead of stdout", "", true);
   if (!parser.Parse(args)) return 0;
+  if (parser.FlagSet("--out")) RefuseOutputOverInputs(parser.String("--out"), {parser.String("--robot")}, "--out");
 
   const long long order = parser.Int("--order");
   ValidateMomentOrder(order, "command line", "--order");

@@ -5,15 +5,23 @@
 // results) is an InputError (exit 2, nothing written); an I/O fault while writing (full disk,
 // short write, read-only medium) is an IoError naming the path (exit 1).
 //
-// Symlinks: an output path that is a symlink is written through — the link stays and its target is
-// replaced atomically — provided the target is a regular file (or, for folders, a directory);
-// anything else (FIFO, device, socket, a link to one) is refused.
+// One rule for every file wsd reads or writes (docs/limits.md, "Files"):
+//  - an input file (config, robot, URDF, mixture) is opened O_NONBLOCK and checked with fstat to be
+//    a regular file before a byte is read, so a FIFO, /dev/zero or a folder is an InputError, never
+//    a hang or an allocation failure; symlinks to regular files are followed;
+//  - a file inside a results folder, and every output file, is looked up with lstat / opened with
+//    O_NOFOLLOW: anything but a regular file — a symlink, FIFO, device, socket, folder — is an
+//    InputError before anything is modified;
+//  - a new or replaced file is written through a temporary file in the same folder (O_EXCL), then
+//    renamed over the old one;
+//  - a results folder is locked (FolderLock) by every writer for the whole command.
 #pragma once
 
 #include <sys/types.h>
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace wsd {
 
@@ -30,10 +38,10 @@ class IoError : public std::runtime_error {
 void WriteFileAtomically(const std::string& path, const std::string& content, const std::string& key = "");
 
 // Creates `path` and its parents; an InputError naming the path (and `key`) if that fails or if
-// `path` exists and is not a directory (or a symlink to one).
+// `path` exists and is not a directory (a symlink, even to a folder, is refused).
 void MakeDirectories(const std::string& path, const std::string& key = "");
 
-// Whether `path` names an existing folder (or a symlink to one) that holds anything.
+// Whether `path` names an existing folder that holds anything.
 bool FolderHasEntries(const std::string& path);
 
 // Whether `path` exists, or is a regular file (or a symlink to one). Never throw: a path the system
@@ -41,14 +49,61 @@ bool FolderHasEntries(const std::string& path);
 bool PathExists(const std::string& path);
 bool IsRegularFile(const std::string& path);
 
-// The content of `path`, read up to `max_bytes` (one byte past it at most, so /dev/zero or a huge
-// file cannot fill the memory); an InputError naming `path` with `folder`, `unreadable` or
-// `too_large` as its message when it is a folder, cannot be opened or holds more.
+// The content of the input file `path` (symlinks followed), read up to `max_bytes`; an InputError
+// naming `path` with `folder`, `unreadable` or `too_large` as its message when it is a folder,
+// cannot be opened or holds more, and one naming the kind of file when it is not a regular file
+// (a FIFO, a device, a socket: checked before reading, so nothing blocks).
 std::string ReadFileAtMost(const std::string& path, size_t max_bytes, const std::string& folder,
                            const std::string& unreadable, const std::string& too_large);
 
-// The whole content of a file; an InputError naming `path` and `key` if it cannot be read.
-std::string ReadFile(const std::string& path, const std::string& key = "");
+// The content of a file inside a results folder (rows.csv, meta.json, an artifact), opened with
+// O_NOFOLLOW: an InputError naming `path` and `key` if it is a symlink, not a regular file, larger
+// than `max_bytes` or unreadable.
+constexpr size_t kMaxResultsFileBytes = size_t{1} << 32;  // 4 GiB
+std::string ReadFile(const std::string& path, const std::string& key = "", size_t max_bytes = kMaxResultsFileBytes);
+
+// Truncates the regular file `path` (opened O_NOFOLLOW) to `size` bytes: an InputError if it is not a
+// regular file, an IoError if truncating fails.
+void TruncateRegularFile(const std::string& path, size_t size);
+
+// What lstat says `path` is, for messages: "a symlink", "a FIFO", "a device", "a socket", "a folder",
+// "a regular file", or "" when it does not exist.
+std::string FileKind(const std::string& path);
+
+// An InputError naming `path` and `key` unless `path` is absent or a regular file (not a symlink),
+// so a later write or truncation cannot touch anything else.
+void CheckRegularOrAbsent(const std::string& path, const std::string& key);
+
+// A path as printed in a message or a success line: control characters and bytes that are not
+// UTF-8 escaped (errors.h OneLine), so a file name holding a newline stays on one line.
+std::string ShownPath(const std::string& path);
+
+// Refuses (InputError naming `key` and `output`) an output path that is one of `inputs`, holds one
+// of them (a folder that --force would empty) or lies inside one (an input folder that would be
+// modified); paths are compared after resolving symlinks and `..`, so two spellings of one file
+// are one file. Inputs that do not exist are ignored.
+void RefuseOutputOverInputs(const std::string& output, const std::vector<std::string>& inputs,
+                            const std::string& key);
+
+// An advisory lock on a results folder (flock(2) on the folder itself, so no lock file is left
+// behind and a killed holder's lock is released by the kernel). Every writer of a folder — wsd run
+// (new folders, --resume), plan, merge's output, the Python run — holds it exclusively for the
+// whole command; merge holds it shared on its input shards, so a shard being written is not read.
+// A folder locked by another process is an InputError naming `key`, the folder and the holder's
+// pid (from /proc/locks). The folder must exist and not be a symlink.
+class FolderLock {
+ public:
+  enum class Mode { kExclusive, kShared };
+  FolderLock(const std::string& dir, const std::string& key, Mode mode = Mode::kExclusive);
+  ~FolderLock();
+  FolderLock(FolderLock&& other) noexcept;
+  FolderLock& operator=(FolderLock&& other) noexcept;
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
 
 // Replaces stdout's failure state by an IoError ("writing stdout: No space left on device") —
 // call after the last write to stdout; fflush is part of the check.

@@ -4,10 +4,12 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/files.h"
 #include "wsd/core/parallel.h"
 #include "wsd/core/rng.h"
 #include "wsd/kernels/mixture_log_density.h"
@@ -107,9 +109,20 @@ void GaussianMixture::EvaluateBatch(const Eigen::MatrixXd& points, double* log_d
   }
 }
 
+namespace {
+// A point without NaN coordinates whose quadratic form overflowed (|x| beyond about 1e154, or ±inf)
+// lies infinitely far out: its log density is -inf, where the kernel's inf - inf gives NaN.
+double FarPointLogDensity(double log_density, const double* point, long long stride, int dim) {
+  if (!std::isnan(log_density)) return log_density;
+  for (int axis = 0; axis < dim; ++axis)
+    if (std::isnan(point[axis * stride])) return log_density;
+  return -std::numeric_limits<double>::infinity();
+}
+}  // namespace
+
 double GaussianMixture::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const {
   WSD_CHECK(point.size() == dim_, "point dimension");
-  return MixtureLogDensityAt(Rows(), point.data());
+  return FarPointLogDensity(MixtureLogDensityAt(Rows(), point.data()), point.data(), 1, dim_);
 }
 
 double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std::exp(LogDensity(point)); }
@@ -117,6 +130,8 @@ double GaussianMixture::Density(const Eigen::VectorXd& point) const { return std
 Eigen::VectorXd GaussianMixture::LogDensities(const Eigen::MatrixXd& points) const {
   Eigen::VectorXd result(points.rows());
   EvaluateBatch(points, result.data(), nullptr);
+  for (Eigen::Index i = 0; i < points.rows(); ++i)
+    result[i] = FarPointLogDensity(result[i], points.data() + i, points.rows(), dim_);
   return result;
 }
 
@@ -240,8 +255,10 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
   nlohmann::json root;
   try {
     root = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception& error) {  // syntax errors, and numbers beyond double's range
-    throw InputError(source, "(document)", "", std::string("malformed JSON: ") + error.what());
+  } catch (const nlohmann::json::parse_error& error) {  // the position, never the file's bytes
+    throw InputError(source, "byte " + std::to_string(error.byte), "", "malformed JSON");
+  } catch (const nlohmann::json::exception&) {  // numbers beyond double's range
+    throw InputError(source, "(document)", "", "malformed JSON (a number beyond the range of a double?)");
   }
   auto number = [&](const nlohmann::json& node, const std::string& key) {
     if (!node.is_number()) throw InputError(source, key, node.dump(), "expected a number");
@@ -290,11 +307,11 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
 }
 
 GaussianMixture GaussianMixture::ReadJsonFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, "(file)", path, "cannot open the mixture file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return FromJson(text.str(), path);
+  // 64 MiB: a mixture of 10^5 components in 3-D is about 20 MB of JSON.
+  constexpr size_t kMaxMixtureBytes = size_t{64} << 20;
+  return FromJson(ReadFileAtMost(path, kMaxMixtureBytes, "is a folder, not a mixture file", "cannot open the mixture file",
+                                 "a mixture file may hold at most 64 MiB"),
+                  path);
 }
 
 }  // namespace wsd

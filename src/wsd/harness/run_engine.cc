@@ -7,12 +7,14 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <optional>
 #include <unordered_set>
 
 #include "wsd/core/build_info.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/interrupt.h"
 #include "wsd/harness/progress.h"
 #include "wsd/harness/records.h"
 #include "wsd/harness/results_folder.h"
@@ -46,29 +48,27 @@ struct Recorded {
 
 Recorded ReadForResume(const std::string& dir, const std::string& hash, const RunOptions& options, RunList* list,
                        const std::vector<std::string>& header) {
-  const nlohmann::json meta = ReadMetaJson(dir, "--resume");
+  // Everything is read and checked before anything in the folder is modified.
+  CheckResultsFolderEntries(dir, "--resume");
+  const ResultsMeta meta = ReadMetaJson(dir, "--resume");
   const std::string meta_path = dir + "/meta.json";
-  if (meta.value("config_hash", "") != hash)
-    throw InputError(meta_path, "config_hash", meta.value("config_hash", ""),
+  if (meta.config_hash != hash)
+    throw InputError(meta_path, "config_hash", meta.config_hash,
                      "the results were made by a different config (this config's hash is " + hash +
                          "); resume with the same config, or start a new folder");
   const std::string shard = std::to_string(options.shard_index) + "/" + std::to_string(options.shard_count);
   if (ShardText(meta) != shard)
     throw InputError(meta_path, "shard", ShardText(meta), "the folder holds another shard than --shard " + shard);
   const std::string rows_path = dir + "/rows.csv";
-  if (!fs::exists(rows_path)) {  // killed between meta.json and the header
+  if (FileKind(rows_path).empty()) {  // killed between meta.json and the header
     WriteFileAtomically(rows_path, CsvLine(header));
     return {};
   }
   std::string text = ReadFile(rows_path, "--resume");
   const size_t end = text.rfind('\n');
   const size_t kept = end == std::string::npos ? 0 : end + 1;
-  if (kept != text.size()) {  // a torn last record: drop it
-    std::error_code error;
-    fs::resize_file(rows_path, kept, error);
-    if (error) throw IoError(rows_path, "cannot drop the torn last line: " + error.message());
-    text.resize(kept);
-  }
+  const bool torn = kept != text.size();  // a torn last record: dropped once the rest is checked
+  text.resize(kept);
   const std::string header_line = CsvLine(header);
   if (text.empty()) {
     WriteFileAtomically(rows_path, header_line);
@@ -106,7 +106,10 @@ Recorded ReadForResume(const std::string& dir, const std::string& hash, const Ru
     recorded.unsupported += status == "unsupported";
     rewritten += line + "\n";
   }
-  if (recorded.retried) WriteFileAtomically(rows_path, rewritten);
+  if (recorded.retried)
+    WriteFileAtomically(rows_path, rewritten);
+  else if (torn)
+    TruncateRegularFile(rows_path, kept);
   return recorded;
 }
 
@@ -142,13 +145,17 @@ int RunWholeExperiment(const ConfigNode& config, const ExperimentKind& kind, con
   if (options.shard_count != 1) throw InputError("command line", "--shard", "", why);
   if (!options.resume_dir.empty()) throw InputError("command line", "--resume", options.resume_dir, why);
   if (config.Has("sweep")) config["sweep"].Fail("sweep axes are not available for kind " + std::string(kind.kind));
+  try {  // the whole config is checked before a folder is made
+    kind.run_whole(config, ExperimentContext{name, options.file, "", true});
+  } catch (const ValidationDone&) {
+  }
   std::string out_dir = options.out_dir;
+  std::optional<FolderLock> lock;
   if (!out_dir.empty()) {
-    if (FolderHasEntries(out_dir)) PrepareResultsFolder(out_dir, "--out", options.force);
+    lock = PrepareResultsFolder(out_dir, "--out", options.force);
   } else {
-    const std::string base = "results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp();
-    out_dir = base;
-    for (int attempt = 2; PathExists(out_dir); ++attempt) out_dir = base + "-" + std::to_string(attempt);
+    out_dir = MakeUniqueFolder("results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp());
+    lock.emplace(out_dir, "--out");
   }
   return kind.run_whole(config, ExperimentContext{name, options.file, out_dir});
 }
@@ -201,6 +208,7 @@ long long ValidateExperiment(const ConfigNode& config, const std::string& path) 
 }
 
 int RunExperimentFile(const RunOptions& options) {
+  if (!options.out_dir.empty()) RefuseOutputOverInputs(options.out_dir, {options.file}, "--out");
   const ConfigNode config =
       options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file);
   const ExperimentKind& kind = FindExperimentKind(config);
@@ -208,16 +216,6 @@ int RunExperimentFile(const RunOptions& options) {
   if (!kind.make_plan) return RunWholeExperiment(config, kind, name, options);
   RefuseSweepOfFinishingKind(config, kind);
   RunList list(config, kind, ExperimentContext{name, options.file, ""});
-  if (options.list) {
-    const long long total = list.List(options.shard_index, options.shard_count, stdout);
-    if (options.shard_count == 1)
-      std::printf("# %lld runs\n", total);
-    else
-      std::printf("# %lld of %lld runs (shard %d/%d)\n", ShardSize(total, options.shard_index, options.shard_count),
-                  total, options.shard_index, options.shard_count);
-    CheckStdout();
-    return 0;
-  }
   const bool resuming = !options.resume_dir.empty();
   if (resuming && !options.out_dir.empty())
     throw InputError("command line", "--out", options.out_dir, "give --out or --resume DIR, not both");
@@ -231,19 +229,33 @@ int RunExperimentFile(const RunOptions& options) {
   if (in_shard > options.max_runs)
     throw InputError(options.file, "runs", std::to_string(in_shard),
                      "more runs than the limit of " + std::to_string(options.max_runs) + " (raise it with --max-runs)");
+  // --list is bounded like a run: the same limits, checked before a line is printed.
+  if (options.list) {
+    const long long total = list.List(options.shard_index, options.shard_count, stdout);
+    if (options.shard_count == 1)
+      std::printf("# %lld runs\n", total);
+    else
+      std::printf("# %lld of %lld runs (shard %d/%d)\n", ShardSize(total, options.shard_index, options.shard_count),
+                  total, options.shard_index, options.shard_count);
+    CheckStdout();
+    return 0;
+  }
   const std::string hash = HashText(config.ToJson().dump());
   const std::vector<std::string> header = list.Header();
 
   Recorded recorded;
   std::string out_dir;
+  std::optional<FolderLock> lock;  // held until the command ends (files.h FolderLock)
   if (resuming) {
     out_dir = options.resume_dir;
+    lock.emplace(out_dir, "--resume");
     recorded = ReadForResume(out_dir, hash, options, &list, header);
   } else if (!options.out_dir.empty()) {
     out_dir = options.out_dir;
-    PrepareResultsFolder(out_dir, "--out", options.force);
+    lock = PrepareResultsFolder(out_dir, "--out", options.force);
   } else {
     out_dir = MakeUniqueFolder("results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp());
+    lock.emplace(out_dir, "--out");
   }
   list.set_out_dir(out_dir);
   nlohmann::json meta = MetaJson(config);
@@ -264,6 +276,7 @@ int RunExperimentFile(const RunOptions& options) {
     Progress progress(todo, name);
     for (long long index = options.shard_index; index < total; index += options.shard_count) {
       if (recorded.done.count(index)) continue;
+      CheckInterrupt();  // between runs: the Python host's Ctrl-C
       std::string status;
       const std::string record = list.RunRecord(index, list.context(), &status);
       rows.Append(record);
@@ -296,7 +309,7 @@ int RunExperimentFile(const RunOptions& options) {
     throw IoError(out_dir, std::string(error.what()) + " (the results folder is incomplete)");
   }
   const std::string resumed = resuming ? ", " + std::to_string(done) + " run now" : "";
-  std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", rows_path.c_str(), in_shard,
+  std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", ShownPath(rows_path).c_str(), in_shard,
                resumed.c_str(), failed, unsupported);
   return failed ? 1 : 0;
 }

@@ -1,5 +1,6 @@
 #include "wsd/kinematics/robot_file.h"
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -120,7 +121,11 @@ Chain RobotFromConfig(const ConfigNode& node) {
   return Chain(name, joints, tool);
 }
 
-bool IsUrdfPath(const std::string& path) { return path.size() > 5 && path.compare(path.size() - 5, 5, ".urdf") == 0; }
+bool IsUrdfPath(const std::string& path) {
+  std::string extension = std::filesystem::path(path).extension().string();
+  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return extension == ".urdf" || extension == ".xml";
+}
 
 Chain LoadRobotFile(const std::string& path) {
   if (IsUrdfPath(path)) return LoadUrdfFile(path);
@@ -155,7 +160,7 @@ std::vector<std::string> PresetNames() { return {"ur10e", "planar-N (N = 1 ... 6
 Chain ResolveRobot(const std::string& name_or_path, const std::string& flag) {
   Chain chain = Chain::Planar("", {Joint{}});
   if (MakePreset(name_or_path, &chain)) return chain;
-  if (std::ifstream(name_or_path).good()) return LoadRobotFile(name_or_path);
+  if (PathExists(name_or_path)) return LoadRobotFile(name_or_path);  // never opened here: a FIFO must not block
   throw InputError("command line", flag, name_or_path,
                    "neither a preset (ur10e, planar-N for N = 1 ... 64) nor a readable robot file");
 }
