@@ -1,5 +1,6 @@
 #include "wsd/cli/args.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "wsd/core/errors.h"
@@ -45,6 +46,12 @@ ArgParser& ArgParser::Positional(const std::string& name, const std::string& hel
   return *this;
 }
 
+ArgParser& ArgParser::Rest(const std::string& name, const std::string& help) {
+  rest_name_ = name;
+  rest_help_ = help;
+  return *this;
+}
+
 const ArgParser::Spec* ArgParser::Find(const std::string& name) const {
   for (const Spec& spec : specs_)
     if (spec.name == name) return &spec;
@@ -56,8 +63,22 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
   std::vector<const Spec*> positionals;
   for (const Spec& spec : specs_)
     if (spec.positional) positionals.push_back(&spec);
+  bool only_positionals = false;  // after "--"
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
+    if (!only_positionals && arg == "--") {
+      only_positionals = true;
+      continue;
+    }
+    if (only_positionals) {
+      if (next_positional < positionals.size())
+        values_[positionals[next_positional++]->name] = arg;
+      else if (!rest_name_.empty())
+        rest_values_.push_back(arg);
+      else
+        Bad("argument", arg, "unexpected argument (see --help)");
+      continue;
+    }
     if (arg == "--help" || arg == "-h") {
       std::fputs(Help().c_str(), stdout);
       return false;
@@ -79,11 +100,21 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
         values_[name] = args[++i];
       else
         Bad(name, "", "needs a value: " + name + " " + spec->value_name);
+      if (values_[name].empty()) Bad(name, "", "an empty value (give " + name + " " + spec->value_name + ")");
       continue;
     }
-    if (next_positional >= positionals.size()) Bad("argument", arg, "unexpected argument (see --help)");
-    values_[positionals[next_positional++]->name] = arg;
+    if (arg.size() > 1 && arg[0] == '-')
+      Bad("argument", arg, "unknown option (see --help; put -- before an argument that starts with -)");
+    if (arg.empty()) Bad("argument", "", "an empty argument (see --help)");
+    if (next_positional < positionals.size())
+      values_[positionals[next_positional++]->name] = arg;
+    else if (!rest_name_.empty())
+      rest_values_.push_back(arg);
+    else
+      Bad("argument", arg, "unexpected argument (see --help)");
   }
+  if (!rest_name_.empty() && rest_values_.empty())
+    Bad(rest_name_, "", "missing argument " + rest_name_ + " (give at least one; see --help)");
   for (const Spec& spec : specs_) {
     if (!spec.optional && !values_.count(spec.name)) {
       Bad(spec.name, "",
@@ -146,7 +177,12 @@ std::string ArgParser::Help() const {
     if (!spec.fallback.empty()) text += " (default: " + spec.fallback + ")";
     text += "\n";
   }
-  return text + "  --help                  this text\n";
+  if (!rest_name_.empty()) {
+    std::string left = "  " + rest_name_ + "...";
+    left.resize(std::max<size_t>(left.size(), 26), ' ');
+    text += left + rest_help_ + "\n";
+  }
+  return text + "  --help                  this text\n  --                      every argument after it is a positional one\n";
 }
 
 void AddRegistryOptions(const RegistryBase& registry, ArgParser* parser) {

@@ -1,7 +1,10 @@
 // A small command-line parser for the `wsd` subcommands: long options with values
-// ("--order 4" or "--order=4"), flags, positionals, and a generated --help. Every bad value — and
-// an option given twice — is an InputError("command line", "--flag", value, problem), which main
-// turns into exit code 2. Numbers are read by the one parser of core/parse.h.
+// ("--order 4" or "--order=4"), flags, positionals (and one trailing list of them), `--` (every
+// argument after it is a positional, so a folder named "-x" or "--out" can be given), and a
+// generated --help. Options and flags may come anywhere among the positionals. Every bad value —
+// an option given twice, an empty value ("--out ''") — is an InputError("command line", "--flag",
+// value, problem), which main turns into exit code 2. Numbers are read by the one parser of
+// core/parse.h.
 #pragma once
 
 #include <map>
@@ -21,6 +24,8 @@ class ArgParser {
                     const std::string& fallback = "", bool optional = false);
   ArgParser& Flag(const std::string& name, const std::string& help);
   ArgParser& Positional(const std::string& name, const std::string& help);
+  // Every positional after the declared ones (at least one): `wsd merge OUT DIR...`.
+  ArgParser& Rest(const std::string& name, const std::string& help);
 
   // Parses; returns false when --help was asked for (the help text is already printed).
   bool Parse(const std::vector<std::string>& args);
@@ -31,6 +36,7 @@ class ArgParser {
   long long Int(const std::string& name) const;  // integer (ParseInteger: "1e6" when integral)
   int Int32(const std::string& name) const;      // an integer that fits in int, else an error
   double Double(const std::string& name) const;
+  const std::vector<std::string>& RestValues() const { return rest_values_; }
   std::string Help() const;
 
  private:
@@ -42,6 +48,8 @@ class ArgParser {
   std::string usage_, description_;
   std::vector<Spec> specs_;
   std::map<std::string, std::string> values_;
+  std::string rest_name_, rest_help_;
+  std::vector<std::string> rest_values_;
 };
 
 // Declares one optional flag per option of a registry (RegistryBase::AllOptions), e.g. --cells.

@@ -12,17 +12,11 @@ int MergeCommand(const Args& args) {
                    "share one config hash and build (else exit 2), and every run must be recorded exactly\n"
                    "once (else the missing and duplicated runs are listed and the exit code is 1). Example:\n"
                    "  wsd merge results/sweep part0 part1 part2");
-  parser.Positional("OUT", "output folder (new or empty)").Flag("--force", "replace the results in OUT");
-  std::vector<std::string> shards;
-  Args own;
-  for (const std::string& arg : args) {
-    if (own.empty() || arg.rfind("--", 0) == 0)
-      own.push_back(arg);
-    else
-      shards.push_back(arg);
-  }
-  if (!parser.Parse(own)) return 0;
-  return MergeResults(parser.String("OUT"), shards, parser.FlagSet("--force"));
+  parser.Positional("OUT", "output folder (new or empty; not one of the shards)")
+      .Rest("DIR", "the shards' results folders (only read)")
+      .Flag("--force", "replace the results in OUT");
+  if (!parser.Parse(args)) return 0;
+  return MergeResults(parser.String("OUT"), parser.RestValues(), parser.FlagSet("--force"));
 }
 
 }  // namespace wsd

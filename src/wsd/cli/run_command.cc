@@ -27,6 +27,22 @@ int RunCommand(const Args& args) {
               std::to_string(RunOptions::kDefaultMaxRuns))
       .Flag("--force", "replace the results in an existing --out folder");
   if (!parser.Parse(args)) return 0;
+  // Contradictions are refused, never resolved by ignoring a flag.
+  const auto conflict = [&](const std::string& a, const std::string& b, const std::string& why) {
+    if (parser.FlagSet(a) && parser.FlagSet(b))
+      throw InputError("command line", a, parser.FlagSet(a) && a != "--list" && a != "--force" ? parser.String(a) : "",
+                       "cannot be combined with " + b + " (" + why + ")");
+  };
+  conflict("--list", "--out", "--list writes nothing");
+  conflict("--list", "--resume", "--list writes nothing");
+  conflict("--list", "--force", "--list writes nothing");
+  conflict("--list", "--retry-failed", "--list runs nothing");
+  conflict("--resume", "--out", "--resume DIR writes into DIR");
+  conflict("--resume", "--force", "--resume keeps the recorded runs; --force would replace them");
+  if (parser.FlagSet("--retry-failed") && !parser.FlagSet("--resume"))
+    throw InputError("command line", "--retry-failed", "", "needs --resume DIR");
+  if (parser.FlagSet("--force") && !parser.FlagSet("--out"))
+    throw InputError("command line", "--force", "", "needs --out DIR (a default folder is always new)");
   RunOptions options;
   options.file = parser.String("FILE");
   if (parser.FlagSet("--out")) options.out_dir = parser.String("--out");

@@ -267,7 +267,7 @@ void ConfigNode::RequireOnlyKeys(const std::vector<std::string>& allowed) const 
     if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
       std::string valid;
       for (const std::string& name : allowed) valid += (valid.empty() ? "" : ", ") + name;
-      (*this)[key].Fail("unknown key '" + key + "' (valid keys: " + valid + ")");
+      (*this)[key].Fail("unknown key (valid keys: " + valid + ")");
     }
   }
 }

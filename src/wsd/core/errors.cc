@@ -6,11 +6,18 @@
 
 namespace wsd {
 namespace {
+// Whether `source` names a file (its keys and values are then the file's own bytes), not the
+// command line, the environment or a Python function.
+bool IsFileSource(const std::string& source) {
+  return source != "command line" && source != "environment" && source.rfind("wsd.", 0) != 0;
+}
+
 std::string Describe(const std::string& source, const std::string& key, const std::string& value,
                      const std::string& problem) {
+  const bool from_file = IsFileSource(source);
   std::string text = OneLine(source, kMaxMessageField);
-  if (!key.empty()) text += (text.empty() ? "" : ": ") + OneLine(key, kMaxMessageField);
-  if (!value.empty()) text += " = " + OneLine(value, kMaxMessageField);
+  if (!key.empty()) text += (text.empty() ? "" : ": ") + OneLine(key, from_file ? kMaxFileKeyShown : kMaxMessageField);
+  if (!value.empty()) text += " = " + OneLine(value, from_file ? kMaxFileValueShown : kMaxMessageField);
   return text + ": " + OneLine(problem, 4 * kMaxMessageField);
 }
 }  // namespace

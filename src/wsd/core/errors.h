@@ -37,6 +37,11 @@ class UnsupportedError : public InputError {
 
 // The longest source, key or value shown in a message, in bytes (the problem text: 4×).
 inline constexpr size_t kMaxMessageField = 200;
+// A key or value taken from a file (any source but "command line", "environment" and a Python
+// function "wsd.…") is cut shorter: a message names the file and the position, and quotes its
+// bytes only as a short escaped token (an unreadable file such as /etc/shadow is never echoed).
+inline constexpr size_t kMaxFileKeyShown = 80;
+inline constexpr size_t kMaxFileValueShown = 32;
 // `text` on one line: control characters and bytes that are not well-formed UTF-8 escaped (\n, \t,
 // \r, \xNN), at most max_bytes of output (cut between characters, never inside an escape or a
 // UTF-8 sequence) followed by the count of input bytes left out. Every InputError message is built
