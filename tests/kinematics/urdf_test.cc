@@ -8,6 +8,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/xml_guard.h"
 #include "wsd/core/rng.h"
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/kinematics/robot_file.h"
@@ -213,6 +214,64 @@ TEST(UrdfTest, BadFilesAreOneLineErrors) {
   ExpectBadUrdf("unknown_tip.urdf", Urdf(std::string(kTwoLinks) + R"(
   <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)"),
                 {"tip = nowhere", "no such link"}, unknown);
+}
+
+// Nesting is bounded before TinyXML recurses: the limit passes (inside an ignored element of a
+// valid URDF), one level more is refused naming the byte, and the probe's 50 000 levels too.
+TEST(UrdfTest, XmlNestingIsBoundedBeforeParsing) {
+  auto nested = [](size_t levels) {  // `levels` elements in all: robot, link, then visual elements
+    std::string open = "<link name=\"a\">", close = "</link>";
+    for (size_t i = 2; i < levels; ++i) {
+      open += "<visual>";
+      close = "</visual>" + close;
+    }
+    return Urdf(open + close + R"(<link name="b"/>
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)");
+  };
+  EXPECT_EQ(LoadUrdfFile(WriteTemp("at_limit.urdf", nested(kMaxXmlDepth))).dof(), 1);
+  ExpectBadUrdf("beyond_limit.urdf", nested(kMaxXmlDepth + 1), {"byte ", "deeper than 100"});
+  ExpectBadUrdf("probe_depth.urdf", nested(50000), {"byte ", "deeper than 100"});
+}
+
+TEST(UrdfTest, AxesLinksAndContinuousRangesThatWouldSilentlyChangeTheRobotAreRefused) {
+  // |axis| overflows: normalised it would become 0 0 0 (and then the z axis).
+  ExpectBadUrdf("huge_axis.urdf", Urdf(std::string(kTwoLinks) + R"(
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/><axis xyz="1e200 1e200 0"/></joint>)"),
+                {"joint[j1].axis", "1e+200"});
+  // A large but representable axis is fine: its direction is kept.
+  const Chain large = LoadUrdfFile(WriteTemp("large_axis.urdf", Urdf(std::string(kTwoLinks) + R"(
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/><origin xyz="1 0 0"/><axis xyz="0 1e150 0"/></joint>
+  <link name="c"/><joint name="tool" type="fixed"><parent link="b"/><child link="c"/><origin xyz="0 0 1"/></joint>)")));
+  Eigen::VectorXd q(1);
+  q << M_PI / 2;  // about +y: the tool point [0, 0, 1] turns to [1, 0, 0]
+  EXPECT_LT((large.Position(q) - Eigen::Vector3d(2, 0, 0)).norm(), 1e-12) << large.Position(q).transpose();
+  // A link that is the child of two joints: urdfdom would keep one and cut the chain.
+  ExpectBadUrdf("two_parents.urdf", Urdf(std::string(kTwoLinks) + R"(<link name="c"/>
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>
+  <joint name="j2" type="continuous"><parent link="b"/><child link="c"/></joint>
+  <joint name="j3" type="continuous"><parent link="a"/><child link="c"/></joint>)"),
+                {"child", "link c is already the child of joint"});
+  // A continuous range at or below the minimum width, or beyond 720°.
+  const std::string text = Urdf(std::string(kTwoLinks) + R"(
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)");
+  for (const auto& [lower, upper] : std::vector<std::pair<double, double>>{{0.0, 1e-10}, {1.0, 1.0}, {0.0, 4 * M_PI + 0.1}}) {
+    UrdfOptions options;
+    options.continuous_lower = lower;
+    options.continuous_upper = upper;
+    ExpectBadUrdf("continuous_range.urdf", text, {"continuous_limits"}, options);
+  }
+  const std::string tiny = WriteTemp("tiny_range.yaml", "urdf: " + WriteTemp("c.urdf", text) + "\ncontinuous_limits: [0, 1e-9]\n");
+  EXPECT_THROW(LoadRobotFile(tiny), InputError);
+}
+
+TEST(UrdfTest, UrdfAndXmlFilesInAnyCaseAreUrdf) {
+  const std::string text = Urdf(std::string(kTwoLinks) + R"(
+  <joint name="j1" type="continuous"><parent link="a"/><child link="b"/><origin xyz="0.5 0 0"/></joint>)");
+  for (const std::string name : {"upper.URDF", "mixed.Urdf", "robot.xml", "robot.XML"})
+    EXPECT_EQ(LoadRobotFile(WriteTemp(name, text)).dof(), 1) << name;
+  EXPECT_TRUE(IsUrdfPath("a/b.URDF"));
+  EXPECT_FALSE(IsUrdfPath("a/b.yaml"));
+  EXPECT_FALSE(IsUrdfPath("a.urdf/b.yaml"));
 }
 
 TEST(UrdfTest, RobotYamlErrorsNameTheYaml) {

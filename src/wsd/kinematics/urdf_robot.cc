@@ -6,12 +6,14 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <mutex>
 
 #include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/xml_guard.h"
 #include "wsd/kinematics/robot_file.h"
 
 namespace wsd {
@@ -62,6 +64,7 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& 
     throw InputError(path, "byte " + std::to_string(bad), "",
                      "not a valid URDF: a URDF is UTF-8 text without NUL bytes");
   }
+  CheckXmlDepth(text, path);  // before TinyXML, which recurses once per level
   static std::mutex mutex;  // console_bridge's output handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CaptureErrors capture;
@@ -191,6 +194,22 @@ Chain LoadUrdfFile(const std::string& path, const UrdfOptions& options) {
 
 Chain UrdfFromText(const std::string& text, const std::string& path, const UrdfOptions& options) {
   const urdf::ModelInterfaceSharedPtr model = Parse(text, path);
+  // urdfdom keeps only the last joint naming a link as its child, which would silently cut a chain.
+  std::map<std::string, std::string> parent_joint_of;
+  for (const auto& [name, joint] : model->joints_) {
+    if (!joint) continue;
+    const auto [found, inserted] = parent_joint_of.emplace(joint->child_link_name, name);
+    if (!inserted)
+      throw InputError(path, "joint[" + name + "].child", joint->child_link_name,
+                       "link " + joint->child_link_name + " is already the child of joint " + found->second +
+                           "; a link has at most one parent joint");
+  }
+  if (options.continuous_upper - options.continuous_lower <= kMinJointWidthRadians ||
+      options.continuous_upper - options.continuous_lower > 4.0 * M_PI + 1e-12)
+    throw InputError(path, "continuous_limits",
+                     ToText(options.continuous_lower) + " " + ToText(options.continuous_upper) + " rad",
+                     "a continuous joint's range must be wider than " + ToText(kMinJointWidthRadians) +
+                         " rad and at most 4π (720°)");
   const std::string base_name = options.base.empty() ? model->getRoot()->name : options.base;
   const std::string tip_name = options.tip.empty() ? OnlyLeaf(path, *model) : options.tip;
   if (!model->getLink(base_name)) throw InputError(path, "base", base_name, "no such link in the URDF");
@@ -220,14 +239,16 @@ Chain UrdfFromText(const std::string& text, const std::string& path, const UrdfO
                        "only revolute, continuous, prismatic and fixed joints form a chain");
     }
     const Eigen::Vector3d axis(source->axis.x, source->axis.y, source->axis.z);
-    if (!axis.allFinite() || axis.norm() < 1e-9) {
+    const Eigen::Vector3d unit = axis.normalized();  // all zeros when the norm overflows
+    if (!axis.allFinite() || !(axis.norm() >= 1e-9) || !std::isfinite(axis.norm()) || !unit.allFinite() ||
+        std::fabs(unit.norm() - 1.0) > 1e-9) {
       throw InputError(path, Key(*source, "axis"), ToText(axis.x()) + " " + ToText(axis.y()) + " " + ToText(axis.z()),
-                       "a joint axis must be a finite non-zero vector");
+                       "a joint axis must be a finite non-zero vector whose length is finite (|axis| < 1e154)");
     }
     if (static_cast<int>(joints.size()) == kMaxRobotJoints) {
       throw InputError(path, "tip", tip_name, "more than " + ToText(kMaxRobotJoints) + " moving joints to the tip");
     }
-    const Eigen::Matrix3d alignment = AlignZ(axis.normalized());
+    const Eigen::Matrix3d alignment = AlignZ(unit);
     Eigen::Isometry3d aligned = pending;
     aligned.linear() = pending.linear() * alignment;
     if (joints.empty()) {
@@ -261,9 +282,12 @@ Chain UrdfRobotFromConfig(const ConfigNode& node) {
   const ConfigNode range = node["continuous_limits"];
   if (!range.IsNull()) {
     const std::vector<double> limits = range.AsDoubles();
-    if (limits.size() != 2 || !std::isfinite(limits[0]) || !std::isfinite(limits[1]) || !(limits[0] < limits[1]) ||
-        limits[1] - limits[0] > 720.0) {
-      range.Fail("continuous_limits must be [lower, upper] in degrees, lower < upper, at most 720 apart");
+    if (limits.size() != 2 || !std::isfinite(limits[0]) || !std::isfinite(limits[1]) ||
+        !((limits[1] - limits[0]) * M_PI / 180.0 > kMinJointWidthRadians) || limits[1] - limits[0] > 720.0 ||
+        std::fabs(limits[0]) > kMaxRobotAngleDegrees || std::fabs(limits[1]) > kMaxRobotAngleDegrees) {
+      range.Fail("continuous_limits must be [lower, upper] in degrees, lower < upper (wider than " +
+                 ToText(kMinJointWidthRadians) + " rad once in radians), at most 720 apart, each within ±" +
+                 ToText(kMaxRobotAngleDegrees));
     }
     options.continuous_lower = Radians(limits[0]);
     options.continuous_upper = Radians(limits[1]);
