@@ -6,7 +6,10 @@
 // (DensityMethodFromConfig). Bad input raises ValueError carrying the InputError's one-line text —
 // the command line's message, with the Python function and keyword where the CLI names a flag
 // ("wsd.moments: samples = 0: ..."); file errors read exactly as on the command line. IoError
-// raises OSError. Every call that computes releases the GIL.
+// raises OSError. Every call that computes releases the GIL, and checks for Ctrl-C between chunks of
+// its work (core/interrupt.h: the GIL re-acquired for PyErr_CheckSignals at most every 50 ms), so a
+// KeyboardInterrupt stops it within a chunk; logpdf is -inf at points beyond the reach of a double's
+// quadratic form (|x| > 1e154, ±inf) and NaN only at points with a NaN coordinate.
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -20,6 +23,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/interrupt.h"
 #include "wsd/density/density_method.h"
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/harness/run_engine.h"
@@ -147,6 +151,24 @@ py::array_t<double> LogPdf(const GaussianMixture& mixture, Points points) {
   return out;
 }
 
+// The exception Python's signal handler raised (KeyboardInterrupt for Ctrl-C), kept from the
+// interrupt check until the call unwinds to the translator.
+PyObject* pending_type = nullptr;
+PyObject* pending_value = nullptr;
+PyObject* pending_traceback = nullptr;
+
+// core/interrupt.h's check: re-acquires the GIL for a moment and runs the interpreter's signal
+// handlers; a handler that raised stops the call.
+bool PythonInterrupted() {
+  py::gil_scoped_acquire acquire;
+  if (PyErr_CheckSignals() == 0) return false;
+  Py_XDECREF(pending_type);
+  Py_XDECREF(pending_value);
+  Py_XDECREF(pending_traceback);
+  PyErr_Fetch(&pending_type, &pending_value, &pending_traceback);
+  return true;
+}
+
 int Run(const std::string& config, const std::string& out, const std::string& resume, bool force, bool retry_failed) {
   RunOptions options;
   options.file = config;
@@ -164,9 +186,17 @@ int Run(const std::string& config, const std::string& out, const std::string& re
 PYBIND11_MODULE(wsd, m) {
   using namespace wsd;
   m.doc() = "wsd: workspace density approximation of robot manipulators";
+  SetInterruptCheck(&PythonInterrupted);
   py::register_exception_translator([](std::exception_ptr error) {
     try {
       if (error) std::rethrow_exception(error);
+    } catch (const Interrupted&) {
+      if (pending_type) {
+        PyErr_Restore(pending_type, pending_value, pending_traceback);
+        pending_type = pending_value = pending_traceback = nullptr;
+      } else {
+        PyErr_SetNone(PyExc_KeyboardInterrupt);
+      }
     } catch (const InputError& input) {
       PyErr_SetString(PyExc_ValueError, input.what());
     } catch (const IoError& io) {

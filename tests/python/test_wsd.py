@@ -255,3 +255,49 @@ def test_run_writes_the_rows_of_the_cli(tmp_path):
         wsd.run(str(tmp_path / "missing.yaml"), str(tmp_path / "out2"))
     assert str(error.value) == message
     assert not (tmp_path / "out2").exists()
+
+
+def test_logpdf_is_minus_infinity_far_out_and_nan_only_for_nan_points():
+    mixture = wsd.fit_density(wsd.robot("planar-2"), "gaussian")
+    points = np.array([[0.1, 0.2], [1e154, 0.0], [1e200, 1e200], [-1e300, 3.0], [np.inf, 0.0], [0.0, -np.inf],
+                       [np.nan, 0.0], [1e20, 1e20]])
+    values = mixture.logpdf(points)
+    assert np.isfinite(values[0])
+    assert np.all(values[1:6] == -np.inf), values
+    assert np.isnan(values[6])
+    # |x| = 1e20 is representable: the log density is finite or -inf, never NaN, and below the centre's.
+    assert not np.isnan(values[7]) and values[7] < values[0]
+
+
+def test_ctrl_c_interrupts_a_long_call_between_chunks():
+    # A Monte Carlo moment call of 1e10 samples takes minutes; SIGINT after 0.5 s must stop it within a
+    # chunk with KeyboardInterrupt (the child's timeout is only a net, not a timing assertion).
+    script = (
+        "import os, signal, threading, wsd\n"
+        "threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT)).start()\n"
+        "try:\n"
+        "    wsd.moments(wsd.robot('ur10e'), 2, 'monte-carlo', samples=10**10)\n"
+        "    print('finished')\n"
+        "except KeyboardInterrupt:\n"
+        "    print('interrupted')\n"
+        "print(wsd.moments(wsd.robot('planar-2'), 1)['values'][0])\n")
+    result = subprocess.run([sys.executable, "-c", script], capture_output=True, text=True, timeout=120,
+                            env=dict(os.environ, WSD_THREADS="1"))
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split() == ["interrupted", "1.0"], result.stdout + result.stderr
+
+
+def test_run_takes_the_results_folders_lock(tmp_path):
+    import fcntl
+    config = tmp_path / "sweep.yaml"
+    config.write_text("kind: moments\nname: py\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n")
+    out = tmp_path / "out"
+    out.mkdir()
+    descriptor = os.open(out, os.O_RDONLY | os.O_DIRECTORY)
+    try:
+        fcntl.flock(descriptor, fcntl.LOCK_EX)
+        with pytest.raises(ValueError, match="in use by process %d" % os.getpid()):
+            wsd.run(str(config), out=str(out))
+    finally:
+        os.close(descriptor)
+    assert wsd.run(str(config), out=str(out)) == 0

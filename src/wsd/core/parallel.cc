@@ -8,12 +8,19 @@
 #include <thread>
 #include <vector>
 
+#include "wsd/core/errors.h"
+#include "wsd/core/interrupt.h"
+#include "wsd/core/parse.h"
+
 namespace wsd {
 
 int WorkerCount() {
   if (const char* text = std::getenv("WSD_THREADS")) {
-    const int requested = std::atoi(text);
-    if (requested > 0) return requested;
+    const ParsedInteger parsed = ParseInteger(text);
+    if (!parsed.value || *parsed.value < 1 || *parsed.value > kMaxWorkerThreads)
+      throw InputError("environment", "WSD_THREADS", text,
+                       parsed.value ? "must be from 1 to " + std::to_string(kMaxWorkerThreads) : parsed.problem);
+    return static_cast<int>(*parsed.value);
   }
   return std::max(1u, std::thread::hardware_concurrency());
 }
@@ -27,6 +34,7 @@ void ParallelFor(long long chunks, const std::function<void(long long, int)>& bo
     for (long long chunk; (chunk = next.fetch_add(1)) < chunks;) {
       try {
         body(chunk, worker);
+        if (worker == 0) CheckInterrupt();  // the calling thread: the host's Ctrl-C, between chunks
       } catch (...) {
         std::lock_guard<std::mutex> lock(failure_mutex);
         if (!failure) failure = std::current_exception();

@@ -6,7 +6,10 @@
 
 namespace wsd {
 
-// Threads used by ParallelFor: WSD_THREADS if set, else std::thread::hardware_concurrency().
+// Threads used by ParallelFor: WSD_THREADS if set (an integer 1 ... kMaxWorkerThreads, read by
+// core/parse.h; anything else is an InputError naming the variable, exit 2), else
+// std::thread::hardware_concurrency().
+constexpr int kMaxWorkerThreads = 1024;
 int WorkerCount();
 
 // Calls body(chunk, worker) for chunk in [0, chunks), each exactly once, spread over
@@ -14,7 +17,8 @@ int WorkerCount();
 // per thread), for per-thread scratch space. Which chunks a worker runs depends on scheduling, so a
 // per-worker floating-point sum is not reproducible: keep partial results per chunk and combine
 // them in chunk order (or sum exactly, in integers). Rethrows the first exception; chunks not yet
-// started then do not run.
+// started then do not run. The calling thread checks for an interrupt (core/interrupt.h) after each
+// chunk it runs.
 void ParallelFor(long long chunks, const std::function<void(long long chunk, int worker)>& body);
 
 }  // namespace wsd

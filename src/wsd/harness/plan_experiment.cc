@@ -10,6 +10,7 @@
 #include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/interrupt.h"
 #include "wsd/core/files.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/density_method.h"
@@ -374,6 +375,8 @@ class PlanKindPlan : public RunPlan {
                                       : PlanInJointSpace(*experiment_.joint_problem, spec, experiment_.evaluation_j2,
                                                          density, options, seed);
     } catch (const InputError&) {
+      throw;
+    } catch (const Interrupted&) {
       throw;
     } catch (const std::exception& error) {  // a planner's own exception (OMPL's LazyPRM* throws some)
       run.status = "failed";

@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include "wsd/core/errors.h"
+#include "wsd/core/interrupt.h"
 #include "wsd/harness/records.h"
 
 namespace wsd {
@@ -162,6 +163,8 @@ std::string RunList::RunRecord(long long index, const ExperimentContext& context
   RunResult result;
   try {
     result = point.plan->Run(local, run_context);
+  } catch (const Interrupted&) {
+    throw;  // the host's Ctrl-C ends the command, it fails no run
   } catch (const UnsupportedError& unsupported) {
     result = RunResult{{}, "unsupported", unsupported.what()};
   } catch (const std::exception& failure) {
