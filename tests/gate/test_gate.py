@@ -628,6 +628,82 @@ class Accuracy(Folders):
         self.assertIn("no run experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=1000 ", err)
 
 
+class FileRule(Folders):
+    """Inputs must be regular files (opened without following a symlink, never blocking); the report
+    must be new or a regular file that is no input; bad tolerances.json keys are one line."""
+
+    def assert_bad(self, *args, mentions):
+        code, out, err = run_gate(*args)
+        self.assertEqual(code, 2, out + err)
+        self.assertEqual(len(err.strip().splitlines()), 1, err)
+        for fragment in mentions:
+            self.assertIn(fragment, err)
+
+    def accuracy_pair(self):
+        base, cur = self.path("a"), self.path("b")
+        write_rows(base, MOMENT_ROWS, MOMENT_COLUMNS)
+        write_rows(cur, MOMENT_ROWS, MOMENT_COLUMNS)
+        return base, cur
+
+    def test_a_report_over_a_device_fifo_symlink_folder_or_input_is_refused_and_left_as_it_was(self):
+        base, cur = self.accuracy_pair()
+        fifo = self.path("fifo")
+        os.mkfifo(fifo)
+        target = self.path("target.json")
+        with open(target, "w") as stream:
+            stream.write("keep")
+        link = self.path("link.json")
+        os.symlink(target, link)
+        folder = self.path("folder")
+        os.makedirs(folder)
+        for report, kind in (("/dev/full", "a device"), (fifo, "a FIFO"), (link, "a symlink"), (folder, "a folder"),
+                             (os.path.join(base, "rows.csv"), "one of the gate's inputs")):
+            self.assert_bad(base, cur, "--report", report, mentions=["--report", kind])
+        self.assertTrue(os.path.exists("/dev/full") and not os.path.isfile("/dev/full"))
+        self.assertTrue(os.path.exists(fifo) and not os.path.isfile(fifo))
+        self.assertTrue(os.path.islink(link))
+        with open(target) as stream:
+            self.assertEqual(stream.read(), "keep")
+        self.assertEqual(os.listdir(folder), [])
+        self.assertFalse([f for f in os.listdir(self.path("")) if ".tmp." in f])
+        self.assertEqual(run_gate(base, cur, "--report", self.path("new.json"))[0], 0)
+
+    def test_inputs_that_are_fifos_or_symlinks_are_refused_without_blocking(self):
+        base, cur = self.accuracy_pair()
+        os.rename(os.path.join(cur, "rows.csv"), self.path("real.csv"))
+        os.symlink(self.path("real.csv"), os.path.join(cur, "rows.csv"))
+        self.assert_bad(base, cur, mentions=["rows.csv", "a symlink"])
+        os.remove(os.path.join(cur, "rows.csv"))
+        os.mkfifo(os.path.join(cur, "rows.csv"))
+        self.assert_bad(base, cur, mentions=["rows.csv", "a FIFO"])
+        run = bench_run(self.path("bench"), 1)
+        os.remove(os.path.join(run, "meta.json"))
+        os.mkfifo(os.path.join(run, "meta.json"))
+        self.assert_bad(run, run, mentions=["meta.json", "a FIFO"])
+
+    def test_every_bad_tolerances_key_is_one_line_naming_the_file_and_key(self):
+        base, cur = self.accuracy_pair()
+        path = os.path.join(base, "tolerances.json")
+        for spec, key in (([1], "expected an object"), ({"columns": 5}, "columns"),
+                          ({"columns": {"(": {"worse": "higher"}}}, "columns.("),
+                          ({"columns": {"err_1": {"worse": "up"}}}, "columns.err_1.worse"),
+                          ({"columns": {"err_1": {"worse": "higher", "relative": "x"}}}, "columns.err_1.relative"),
+                          ({"columns": {"err_1": {"worse": "higher", "absolute": -1}}}, "columns.err_1.absolute"),
+                          ({"columns": {"err_1": {"worse": "higher", "relative": float("inf")}}}, "relative"),
+                          ({"columns": {"err_1": {"worse": "higher", "slack": 1}}}, "slack"),
+                          ({"ignore": 5}, "ignore"), ({"ignore": ["("]}, "ignore[0]"), ({"key": [1]}, "key"),
+                          ({"colums": {}}, "colums")):
+            write_json(path, spec)
+            self.assert_bad(base, cur, mentions=["tolerances.json", key])
+        with open(path, "w") as stream:
+            stream.write('{"columns": ')
+        self.assert_bad(base, cur, mentions=["tolerances.json", "not valid JSON"])
+        result = subprocess.run([GATE, base, cur], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 2)
+        self.assertNotIn("Traceback", result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+
+
 class Command(Folders):
     """scripts/gate.sh itself: exit codes, one line on stderr for bad input."""
 

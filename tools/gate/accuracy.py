@@ -16,7 +16,7 @@ import math
 import os
 import re
 
-from common import BadInput, load_json
+from common import BadInput, load_json, open_input
 
 DEFAULTS = {
     r"err_[0-9]+": {"worse": "higher", "relative": 0.5, "absolute": 1e-9},
@@ -48,21 +48,58 @@ def is_results_folder(folder):
 def tolerances(folder, threshold):
     spec = {"columns": dict(DEFAULTS), "ignore": list(IGNORED), "key": []}
     path = os.path.join(folder, "tolerances.json")
-    if os.path.isfile(path):
+    if os.path.lexists(path):
         extra = load_json(path)
         if not isinstance(extra, dict):
-            raise BadInput("%s: expected an object with 'columns' and 'ignore'" % path)
-        for pattern, rule in extra.get("columns", {}).items():
+            raise BadInput("%s: expected an object with 'columns', 'ignore' and 'key'" % path)
+        unknown = sorted(set(extra) - {"columns", "ignore", "key"})
+        if unknown:
+            raise BadInput("%s: unknown key '%s' (valid: columns, ignore, key)" % (path, unknown[0]))
+        columns = extra.get("columns", {})
+        if not isinstance(columns, dict):
+            raise BadInput("%s: columns must be an object {REGEX: {worse, relative, absolute}}" % path)
+        for pattern, rule in columns.items():
+            where = "%s: columns.%s" % (path, pattern)
+            regex(pattern, where)
             if not isinstance(rule, dict) or rule.get("worse") not in ("higher", "lower"):
-                raise BadInput("%s: columns.%s.worse must be 'higher' or 'lower'" % (path, pattern))
-            spec["columns"][pattern] = {"worse": rule["worse"], "relative": float(rule.get("relative", 0.0)),
-                                        "absolute": float(rule.get("absolute", 0.0))}
+                raise BadInput("%s.worse must be 'higher' or 'lower'" % where)
+            unknown = sorted(set(rule) - {"worse", "relative", "absolute"})
+            if unknown:
+                raise BadInput("%s: unknown key '%s' (valid: worse, relative, absolute)" % (where, unknown[0]))
+            spec["columns"][pattern] = {"worse": rule["worse"],
+                                        "relative": tolerance(rule.get("relative", 0.0), where + ".relative"),
+                                        "absolute": tolerance(rule.get("absolute", 0.0), where + ".absolute")}
+        for name in ("ignore", "key"):
+            values = extra.get(name, [])
+            if not isinstance(values, list) or not all(isinstance(v, str) for v in values):
+                raise BadInput("%s: %s must be a list of strings" % (path, name))
+            if name == "ignore":
+                for index, value in enumerate(values):
+                    regex(value, "%s: ignore[%d]" % (path, index))
         spec["ignore"] += list(extra.get("ignore", []))
         spec["key"] = list(extra.get("key", []))
     if threshold is not None:
         for rule in spec["columns"].values():
             rule["relative"] = threshold / 100.0
     return spec
+
+
+def regex(pattern, where):
+    try:
+        re.compile(pattern)
+    except re.error as error:
+        raise BadInput("%s: %r is not a regular expression (%s)" % (where, pattern[:40], error))
+
+
+def tolerance(value, where):
+    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
+        raise BadInput("%s: %s is not a finite number >= 0" % (where, json_text(value)))
+    return float(value)
+
+
+def json_text(value):
+    text = repr(value)
+    return text if len(text) <= 40 else text[:40] + "..."
 
 
 def rule_for(column, spec):
@@ -74,7 +111,7 @@ def rule_for(column, spec):
 
 def read_rows(path):
     try:
-        with open(path, newline="", encoding="utf-8") as stream:
+        with open_input(path, newline="") as stream:
             reader = csv.DictReader(stream)
             rows = list(reader)
             return reader.fieldnames or [], rows

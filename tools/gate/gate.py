@@ -55,7 +55,7 @@ import sys
 import accuracy
 import callgrind
 import history
-from common import BadInput, load_json, write_report
+from common import BadInput, check_report_path, load_json, write_report
 
 CALIBRATION_PREFIX = "BM_Calibration"
 CALIBRATION_KERNEL = "BM_CalibrationThroughput"
@@ -82,7 +82,7 @@ def load_run(folder):
     if not os.path.isdir(folder):
         raise BadInput("%s: no such folder" % folder)
     meta_path = os.path.join(folder, "meta.json")
-    if not os.path.isfile(meta_path):
+    if not os.path.lexists(meta_path):
         raise BadInput("%s: no meta.json and no rows.csv (not a bench run or a results folder)" % folder)
     meta = load_json(meta_path)
     mode = meta.get("mode") if isinstance(meta, dict) else None
@@ -548,6 +548,8 @@ def run(argv):
     for folder in (args.baseline, args.current):
         if not os.path.isdir(folder):
             raise BadInput("%s: no such folder" % folder)
+    if args.report is not None:
+        check_report_path(args.report)  # before any work, and again once the inputs are known
     kinds = [accuracy.is_results_folder(f) for f in (args.baseline, args.current)]
     if kinds[0] != kinds[1]:
         raise BadInput("%s is %s but %s is %s: mismatched runs" % (
