@@ -12,6 +12,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/gmm/gaussian_mixture.h"
+#include "wsd/harness/results_folder.h"
 #include "wsd/harness/run_engine.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/urdf_robot.h"
@@ -79,6 +80,11 @@ inline std::string CheckExperimentConfig(const std::string& text, const std::str
 // A URDF file (kinematics/urdf_robot.h) with its default base and tip.
 inline std::string CheckUrdf(const std::string& text) {
   return Check([&] { UrdfFromText(text, "robot.urdf"); });
+}
+
+// A results folder's meta.json as `--resume` and `merge` read it back (harness/results_folder.h).
+inline std::string CheckMetaJson(const std::string& text) {
+  return Check([&] { ParseMetaJson(text, "results/meta.json", "DIR"); });
 }
 
 }  // namespace wsd::fuzz

@@ -22,8 +22,10 @@ std::string CheckInput(const std::string& text) {
   return wsd::fuzz::CheckMixtureJson(text);
 #elif WSD_FUZZ_READER == 5
   return wsd::fuzz::CheckUrdf(text);
+#elif WSD_FUZZ_READER == 6
+  return wsd::fuzz::CheckMetaJson(text);
 #else
-#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON) or 5 (URDF)"
+#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON), 5 (URDF) or 6 (meta.json)"
 #endif
 }
 

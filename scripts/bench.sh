@@ -32,6 +32,7 @@
 # run). DIR is written whole or not at all; an existing DIR must be an earlier bench run (it is
 # replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
 set -euo pipefail
+caller=$PWD  # relative --out and --baseline-build paths are the caller's, not the repository's
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
 fail() {
@@ -64,6 +65,11 @@ while [ $# -gt 0 ]; do
   esac
 done
 [ -n "$out" ] || fail "--out DIR is required"
+case "$out" in /*) ;; *) out=$caller/$out ;; esac
+case "$baseline_build" in "" | /*) ;; *) baseline_build=$caller/$baseline_build ;; esac
+if [ -L "$out" ] || { [ -e "$out" ] && [ ! -d "$out" ]; }; then
+  fail "--out: '$out' is a symlink or not a folder; refusing to replace it"
+fi
 case "$mode" in time | instructions) ;; *) fail "--mode: '$mode' is not time or instructions" ;; esac
 if [ -n "$baseline_build" ]; then
   [ "$mode" = time ] || fail "--baseline-build: a paired run is a time-mode run (not --mode $mode)"

@@ -1,41 +1,75 @@
 #!/usr/bin/env bash
-# scripts/sweep-parallel.sh FILE N OUT — runs the sweep FILE as N shards side by side on this
+# scripts/sweep-parallel.sh [--] FILE N OUT — runs the sweep FILE as N shards side by side on this
 # machine with GNU parallel (Debian `parallel`), then merges them into OUT (wsd merge).
 #
+# Before anything runs, every argument is checked and the whole config is validated by a bounded
+# `wsd run --list` (bad input: exit 2, nothing started); N must be 1 … min(runs, 10000), and at most
+# `nproc` shards run at once. Paths may start with '-' (give `--` first when FILE does).
 # Shard K runs `wsd run FILE --shard K/N` into OUT.shards/K (continued with --resume when that
 # folder already has a meta.json, so running the script again after a crash finishes the job).
 # Threads: every shard gets WSD_THREADS = max(1, cores / N) (cores from nproc) unless WSD_THREADS
 # is set, so multi-threaded runs (Monte Carlo, convolution, EM) of N shards never ask for more
 # threads than the machine has. Results do not depend on the thread count.
-# Environment: WSD (the binary, default build/bin/wsd). Exit code: that of wsd merge (0 all runs
-# ok, 1 a run failed or a shard is missing runs, 2 bad input).
+# Environment: WSD (the binary; default build/bin/wsd of this repository, else `wsd` on PATH).
+# Exit code: that of wsd merge (0 all runs ok, 1 a run failed or a shard is missing runs, 2 bad input).
 set -euo pipefail
-if [ $# -ne 3 ] || ! [[ $2 =~ ^[1-9][0-9]*$ ]]; then
-  echo "usage: scripts/sweep-parallel.sh FILE N OUT   (N shards with GNU parallel, merged into OUT)" >&2
+usage() {
+  echo "usage: scripts/sweep-parallel.sh [--] FILE N OUT   (N shards with GNU parallel, merged into OUT)" >&2
   exit 2
-fi
+}
+fail() {
+  echo "sweep-parallel: $*" >&2
+  exit 2
+}
+case "${1:-}" in
+  -h | --help) sed -n '2,15p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  --) shift ;;
+  -*) usage ;;
+esac
+[ $# -eq 3 ] || usage
 file=$1 shards=$2 out=$3
-wsd=${WSD:-build/bin/wsd}
-command -v parallel >/dev/null || { echo "sweep-parallel: GNU parallel is missing (apt-get install parallel)" >&2; exit 2; }
-[ -x "$wsd" ] || { echo "sweep-parallel: $wsd is not an executable (set WSD)" >&2; exit 2; }
+[[ $shards =~ ^[1-9][0-9]{0,5}$ ]] && [ "$shards" -le 10000 ] || fail "N: '$shards' is not an integer in 1 ... 10000"
+[ -n "$out" ] || fail "OUT: an empty path"
+here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
+if [ -n "${WSD:-}" ]; then
+  wsd=$WSD
+elif [ -x "$here/../build/bin/wsd" ]; then
+  wsd=$here/../build/bin/wsd
+else
+  wsd=$(command -v wsd) || fail "no wsd binary: build it (scripts/setup.sh) or set WSD"
+fi
+[ -x "$wsd" ] && [ -f "$wsd" ] || fail "$wsd is not an executable (set WSD)"
+command -v parallel >/dev/null || fail "GNU parallel is missing (apt-get install parallel)"
+[ -f "$file" ] || fail "FILE: '$file' is not a regular file"
+parts=$out.shards
+for path in "$out" "$parts"; do
+  if [ -L "$path" ] || { [ -e "$path" ] && [ ! -d "$path" ]; }; then
+    fail "'$path' is a symlink or not a folder; refusing to use it"
+  fi
+done
+# The whole config, bounded like a run: bad input fails here, before any shard starts.
+listing=$("$wsd" run --list --shard 0/"$shards" -- "$file" | tail -n 1) || exit 2
+total=$(sed -n 's/^# [0-9]* of \([0-9]*\) runs.*$/\1/p; s/^# \([0-9]*\) runs$/\1/p' <<<"$listing")
+[ -n "$total" ] || fail "cannot read the run count of $file from wsd run --list ('$listing')"
+[ "$shards" -le "$total" ] || fail "N: $shards shards for $total runs; give N <= $total"
 cores=$(nproc)
 threads=${WSD_THREADS:-$(( cores / shards > 0 ? cores / shards : 1 ))}
-parts=$out.shards
-mkdir -p "$parts"
+jobs=$(( shards < cores ? shards : cores ))
+mkdir -p -- "$parts"
 
 run_shard() {
   local dir=$parts/$1
   if [ -f "$dir/meta.json" ]; then
-    WSD_THREADS=$threads "$wsd" run "$file" --shard "$1/$shards" --resume "$dir"
+    WSD_THREADS=$threads "$wsd" run --shard "$1/$shards" --resume "$dir" -- "$file"
   else
-    WSD_THREADS=$threads "$wsd" run "$file" --shard "$1/$shards" --out "$dir"
+    WSD_THREADS=$threads "$wsd" run --shard "$1/$shards" --out "$dir" -- "$file"
   fi
 }
 export -f run_shard
 export wsd file shards parts threads
-echo "sweep-parallel: $shards shards of $file, WSD_THREADS=$threads each, into $parts/" >&2
+echo "sweep-parallel: $shards shards of $file ($total runs), $jobs at once, WSD_THREADS=$threads each, into $parts/" >&2
 # A shard that exits 1 (some run failed) still holds every row; merge decides what is missing.
-parallel --will-cite --line-buffer --jobs "$shards" run_shard ::: $(seq 0 $((shards - 1))) || true
+seq 0 $((shards - 1)) | parallel --will-cite --line-buffer --jobs "$jobs" run_shard || true
 folders=()
 for ((k = 0; k < shards; ++k)); do folders+=("$parts/$k"); done
-exec "$wsd" merge "$out" "${folders[@]}"
+exec "$wsd" merge -- "$out" "${folders[@]}"

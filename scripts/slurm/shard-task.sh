@@ -8,9 +8,9 @@ wsd=$1 file=$2 shards=$3 parts=$4
 k=${SLURM_ARRAY_TASK_ID:?not a Slurm array task}
 dir=$parts/$k
 if [ -f "$dir/meta.json" ]; then
-  "$wsd" run "$file" --shard "$k/$shards" --resume "$dir"
+  "$wsd" run --shard "$k/$shards" --resume "$dir" -- "$file"
 else
-  "$wsd" run "$file" --shard "$k/$shards" --out "$dir"
+  "$wsd" run --shard "$k/$shards" --out "$dir" -- "$file"
 fi
 status=$?
 if [ $status -eq 1 ] && grep -q '"complete": true' "$dir/meta.json" 2>/dev/null; then exit 0; fi

@@ -50,6 +50,7 @@ TEST(FuzzRegression, RobotFile) { ReplayAll("robot_file", CheckRobotFile); }
 TEST(FuzzRegression, Scene) { ReplayAll("scene", CheckScene); }
 TEST(FuzzRegression, MixtureJson) { ReplayAll("mixture_json", CheckMixtureJson); }
 TEST(FuzzRegression, Urdf) { ReplayAll("urdf", CheckUrdf); }
+TEST(FuzzRegression, MetaJson) { ReplayAll("meta_json", CheckMetaJson); }
 TEST(FuzzRegression, ExperimentConfig) {
   const std::string experiments = (std::filesystem::path(WSD_SOURCE_DIR) / "experiments").string();
   ReplayAll("experiment_config", [&](const std::string& text) { return CheckExperimentConfig(text, experiments); });
