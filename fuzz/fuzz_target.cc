@@ -25,7 +25,8 @@ std::string CheckInput(const std::string& text) {
 #elif WSD_FUZZ_READER == 6
   return wsd::fuzz::CheckMetaJson(text);
 #else
-#error "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON), 5 (URDF) or 6 (meta.json)"
+#error \
+    "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON), 5 (URDF) or 6 (meta.json)"
 #endif
 }
 

@@ -68,6 +68,9 @@ add_test(NAME structure.native_flags COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SO
                                              ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${WSD_NATIVE})
 # Every C++ file matches the committed .clang-format (scripts/format.sh rewrites them).
 add_test(NAME structure.format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+# The sweep scripts' argument and config checks (scripts/sweep-parallel.sh, scripts/slurm/submit.sh).
+add_test(NAME scripts.arguments COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/scripts -p "test_*.py")
+set_tests_properties(scripts.arguments PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT} ENVIRONMENT "WSD=$<TARGET_FILE:wsd>")
 # The Python module's tests (pytest), against the `wsd` command and independent computations.
 if(TARGET wsd_python)
   add_test(NAME python_module COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)

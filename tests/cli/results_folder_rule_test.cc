@@ -63,7 +63,7 @@ class ResultsFolderRuleTest : public CliFixture {
   static std::map<std::string, std::string> Snapshot(const std::string& folder) {
     std::map<std::string, std::string> files;
     for (const auto& entry : fs::recursive_directory_iterator(folder))
-      files[entry.path().string()] = fs::is_symlink(entry.symlink_status())       ? "-> " + fs::read_symlink(entry).string()
+      files[entry.path().string()] = fs::is_symlink(entry.symlink_status()) ? "-> " + fs::read_symlink(entry).string()
                                      : fs::is_regular_file(entry.symlink_status()) ? Read(entry.path().string())
                                                                                    : "(special)";
     return files;
@@ -174,7 +174,8 @@ TEST_F(ResultsFolderRuleTest, NoCommandModifiesItsInputsAndAnOutputThatIsAnInput
   EXPECT_TRUE(fs::exists(holder + "/sweep.yaml"));
   fs::remove_all(holder);
   EXPECT_EQ(Snapshot(dir_.string()), before);
-  const std::string robot = Write("arm.yaml", "name: arm\nconvention: planar\njoints: [{length: 1, limits: [-90, 90]}]\n");
+  const std::string robot =
+      Write("arm.yaml", "name: arm\nconvention: planar\njoints: [{length: 1, limits: [-90, 90]}]\n");
   ExpectBadInput("moments --robot " + robot + " --order 2 --backend exact --out " + robot, {"is also an input"});
   EXPECT_EQ(Read(robot).rfind("name: arm", 0), 0u);
 }
@@ -209,10 +210,18 @@ TEST_F(ResultsFolderRuleTest, OurOwnJsonIsCheckedKeyByKeyWithOneLine) {
     std::string text, key;
   };
   std::vector<Case> cases = {{"[1]", "(top level)"}, {"{", "not valid JSON"}, {"", "not valid JSON"}};
-  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
-           {"config_hash", 5}, {"shard", nullptr}, {"shard", {{"index", 2}, {"count", 2}}}, {"shard", {{"index", "0"}, {"count", 1}}},
-           {"runs_total", "6"}, {"runs_total", -1}, {"runs_total", 1e300}, {"runs_total", 1ULL << 63}, {"build", "x"},
-           {"complete", 1}, {"date_utc", 7}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, nlohmann::json>>{{"config_hash", 5},
+                                                           {"shard", nullptr},
+                                                           {"shard", {{"index", 2}, {"count", 2}}},
+                                                           {"shard", {{"index", "0"}, {"count", 1}}},
+                                                           {"runs_total", "6"},
+                                                           {"runs_total", -1},
+                                                           {"runs_total", 1e300},
+                                                           {"runs_total", 1ULL << 63},
+                                                           {"build", "x"},
+                                                           {"complete", 1},
+                                                           {"date_utc", 7}}) {
     nlohmann::json bad = meta;
     bad[key] = value;
     cases.push_back({bad.dump(), key});
@@ -236,8 +245,8 @@ TEST_F(ResultsFolderRuleTest, MergeNeverAllocatesPerRunIndexOfAClaimedRunCount) 
   nlohmann::json meta = nlohmann::json::parse(Read(out + "/meta.json"));
   meta["runs_total"] = 400000000;
   std::ofstream(out + "/meta.json") << meta.dump();
-  const Outcome outcome =
-      RunShell("ulimit -v 1000000; timeout -s KILL 60 " + std::string(WSD_BINARY) + " merge " + Path("m") + " " + out + " 2>&1");
+  const Outcome outcome = RunShell("ulimit -v 1000000; timeout -s KILL 60 " + std::string(WSD_BINARY) + " merge " +
+                                   Path("m") + " " + out + " 2>&1");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_NE(outcome.output.find("missing runs 6, 7, 8"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("(399999994 in all)"), std::string::npos) << outcome.output;

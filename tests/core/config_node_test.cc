@@ -144,8 +144,11 @@ TEST(InputError, MessagesAreOneLineOfBoundedLength) {
   EXPECT_EQ(what.find('\t'), std::string::npos);
   EXPECT_NE(what.find("a\\nb"), std::string::npos);
   EXPECT_NE(what.find("bad\\tvalue\\x01"), std::string::npos);
-  EXPECT_NE(what.find("(4801 more bytes)"), std::string::npos) << what;
+  // A value from a file is a short token; from the command line it is shown up to kMaxMessageField.
+  EXPECT_NE(what.find("(" + std::to_string(5001 - kMaxFileValueShown) + " more bytes)"), std::string::npos) << what;
   EXPECT_LT(what.size(), 2 * kMaxMessageField + 100);
+  const std::string flag = InputError("command line", "--out", std::string(5000, 'v'), "bad").what();
+  EXPECT_NE(flag.find("(4800 more bytes)"), std::string::npos) << flag;
   // A cut never splits a UTF-8 character: 199 ASCII bytes then a two-byte 'ü'.
   const std::string cut = OneLine(std::string(199, 'x') + "\xC3\xBC" + "tail", kMaxMessageField);
   EXPECT_EQ(cut.substr(0, 200), std::string(199, 'x') + "\xE2");  // then the ellipsis, not half a 'ü'

@@ -121,7 +121,8 @@ TEST_F(FileRuleTest, OutputsAreNeverASymlinkOrASpecialFileAndTheirTargetsStayUnt
   wsd::WriteFileAtomically(target, "new\n");
   EXPECT_EQ(Read(target), "new\n");
   int entries = 0;
-  for (const auto& entry : fs::directory_iterator(dir_)) entries += entry.path().filename().string().find(".tmp.") != std::string::npos;
+  for (const auto& entry : fs::directory_iterator(dir_))
+    entries += entry.path().filename().string().find(".tmp.") != std::string::npos;
   EXPECT_EQ(entries, 0);
 }
 
@@ -134,16 +135,16 @@ TEST_F(FileRuleTest, AnOutputIsNeverOneOfTheInputsUnderAnySpelling) {
     return !InputErrorOf([&] { wsd::RefuseOutputOverInputs(output, {input}, "OUT"); }).empty();
   };
   EXPECT_TRUE(refused(shard, shard));
-  EXPECT_TRUE(refused(dir_.string() + "/./s0/", shard));        // another spelling
-  EXPECT_TRUE(refused(dir_.string() + "/s0/sub/../", shard));   // and another
-  EXPECT_TRUE(refused(Path("s0_link"), shard));                 // through a symlink
-  EXPECT_TRUE(refused(dir_.string(), shard));                   // holds the input (--force would empty it)
-  EXPECT_TRUE(refused(shard + "/sub/new", shard));              // inside the input
-  EXPECT_TRUE(refused(dir_.string(), file));                    // a folder holding the input file
+  EXPECT_TRUE(refused(dir_.string() + "/./s0/", shard));       // another spelling
+  EXPECT_TRUE(refused(dir_.string() + "/s0/sub/../", shard));  // and another
+  EXPECT_TRUE(refused(Path("s0_link"), shard));                // through a symlink
+  EXPECT_TRUE(refused(dir_.string(), shard));                  // holds the input (--force would empty it)
+  EXPECT_TRUE(refused(shard + "/sub/new", shard));             // inside the input
+  EXPECT_TRUE(refused(dir_.string(), file));                   // a folder holding the input file
   EXPECT_TRUE(refused(file, file));
   EXPECT_FALSE(refused(Path("s1"), shard));
-  EXPECT_FALSE(refused(Path("s00"), shard));                    // a common prefix is not containment
-  EXPECT_FALSE(refused(Path("out"), Path("absent")));           // an absent input is no input
+  EXPECT_FALSE(refused(Path("s00"), shard));           // a common prefix is not containment
+  EXPECT_FALSE(refused(Path("out"), Path("absent")));  // an absent input is no input
   const std::string message = InputErrorOf([&] { wsd::RefuseOutputOverInputs(shard, {shard}, "OUT"); });
   EXPECT_NE(message.find("OUT"), std::string::npos) << message;
   EXPECT_EQ(message.find('\n'), std::string::npos);

@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "wsd/core/errors.h"
+
 namespace wsd {
 namespace {
 
@@ -37,7 +39,22 @@ TEST(ParallelTest, WorkerCountFollowsWsdThreads) {
     const ThreadCount threads(3);
     EXPECT_EQ(WorkerCount(), 3);
   }
-  const ThreadCount invalid(0);  // not a positive count: the hardware's
+  {
+    const ThreadCount at_the_bound(kMaxWorkerThreads);
+    EXPECT_EQ(WorkerCount(), kMaxWorkerThreads);
+  }
+  // Not an integer 1 ... kMaxWorkerThreads (read by core/parse.h): bad input naming the variable.
+  for (const char* text : {"0", "-2", "abc", "3x", " 3", "1025", "99999999999999999999", ""}) {
+    setenv("WSD_THREADS", text, 1);
+    try {
+      WorkerCount();
+      ADD_FAILURE() << "WSD_THREADS=" << text << " accepted";
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.source(), "environment");
+      EXPECT_EQ(error.key(), "WSD_THREADS");
+    }
+  }
+  unsetenv("WSD_THREADS");
   EXPECT_EQ(WorkerCount(), static_cast<int>(std::max(1u, std::thread::hardware_concurrency())));
 }
 

@@ -170,7 +170,9 @@ TEST(MixtureJson, RoundTripsAndRejectsBadMixtures) {
              "components[0].covariance");
   expect_key(R"({"dim": 2, "components": [{"weight": 0.5, "mean": [0, 0], "covariance": [[1, 0], [0, 1]]}]})",
              "components[*].weight");
-  expect_key("{not json", "(document)");
+  // Syntax errors name the position (nlohmann's 1-based index of the byte it stopped at), never the text.
+  expect_key("{not json", "byte 3");
+  expect_key("[1, 2, 3, x]", "byte 11");
 }
 
 }  // namespace

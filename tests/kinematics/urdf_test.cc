@@ -8,8 +8,8 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
-#include "wsd/core/xml_guard.h"
 #include "wsd/core/rng.h"
+#include "wsd/core/xml_guard.h"
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/urdf_robot.h"
@@ -220,12 +220,12 @@ TEST(UrdfTest, BadFilesAreOneLineErrors) {
 // valid URDF), one level more is refused naming the byte, and the probe's 50 000 levels too.
 TEST(UrdfTest, XmlNestingIsBoundedBeforeParsing) {
   auto nested = [](size_t levels) {  // `levels` elements in all: robot, link, then visual elements
-    std::string open = "<link name=\"a\">", close = "</link>";
+    std::string open = "<link name=\"a\">", close;
     for (size_t i = 2; i < levels; ++i) {
       open += "<visual>";
-      close = "</visual>" + close;
+      close += "</visual>";
     }
-    return Urdf(open + close + R"(<link name="b"/>
+    return Urdf(open + close + "</link>" + R"(<link name="b"/>
   <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)");
   };
   EXPECT_EQ(LoadUrdfFile(WriteTemp("at_limit.urdf", nested(kMaxXmlDepth))).dof(), 1);
@@ -254,13 +254,15 @@ TEST(UrdfTest, AxesLinksAndContinuousRangesThatWouldSilentlyChangeTheRobotAreRef
   // A continuous range at or below the minimum width, or beyond 720°.
   const std::string text = Urdf(std::string(kTwoLinks) + R"(
   <joint name="j1" type="continuous"><parent link="a"/><child link="b"/></joint>)");
-  for (const auto& [lower, upper] : std::vector<std::pair<double, double>>{{0.0, 1e-10}, {1.0, 1.0}, {0.0, 4 * M_PI + 0.1}}) {
+  for (const auto& [lower, upper] :
+       std::vector<std::pair<double, double>>{{0.0, 1e-10}, {1.0, 1.0}, {0.0, 4 * M_PI + 0.1}}) {
     UrdfOptions options;
     options.continuous_lower = lower;
     options.continuous_upper = upper;
     ExpectBadUrdf("continuous_range.urdf", text, {"continuous_limits"}, options);
   }
-  const std::string tiny = WriteTemp("tiny_range.yaml", "urdf: " + WriteTemp("c.urdf", text) + "\ncontinuous_limits: [0, 1e-9]\n");
+  const std::string tiny =
+      WriteTemp("tiny_range.yaml", "urdf: " + WriteTemp("c.urdf", text) + "\ncontinuous_limits: [0, 1e-9]\n");
   EXPECT_THROW(LoadRobotFile(tiny), InputError);
 }
 

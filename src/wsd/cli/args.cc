@@ -182,7 +182,8 @@ std::string ArgParser::Help() const {
     left.resize(std::max<size_t>(left.size(), 26), ' ');
     text += left + rest_help_ + "\n";
   }
-  return text + "  --help                  this text\n  --                      every argument after it is a positional one\n";
+  return text +
+         "  --help                  this text\n  --                      every argument after it is a positional one\n";
 }
 
 void AddRegistryOptions(const RegistryBase& registry, ArgParser* parser) {

@@ -67,8 +67,7 @@ void CheckOutputFile(const std::string& path, const std::string& key) {
   if (S_ISLNK(info.st_mode))
     throw InputError(path, key, "", "is a symlink; refusing to write through it (name the file itself)");
   if (!S_ISREG(info.st_mode))
-    throw InputError(path, key, "",
-                     "is " + ModeKind(info.st_mode) + " (a special file); refusing to replace it");
+    throw InputError(path, key, "", "is " + ModeKind(info.st_mode) + " (a special file); refusing to replace it");
 }
 
 // Reads the whole of an open regular file of `size` bytes (read until EOF, at most max_bytes + 1).
@@ -131,8 +130,7 @@ void MakeDirectories(const std::string& path, const std::string& key) {
     if (S_ISDIR(info.st_mode)) return;
     if (S_ISLNK(info.st_mode))
       throw InputError(path, key, "", "is a symlink; refusing to use it as a folder (name the folder itself)");
-    throw InputError(path, key, "",
-                     "exists and is not a folder (" + ModeKind(info.st_mode) + "); refusing to use it");
+    throw InputError(path, key, "", "exists and is not a folder (" + ModeKind(info.st_mode) + "); refusing to use it");
   }
   std::error_code error;
   fs::create_directories(path, error);
@@ -184,8 +182,7 @@ void CheckRegularOrAbsent(const std::string& path, const std::string& key) {
 
 std::string ShownPath(const std::string& path) { return OneLine(path, 4 * kMaxMessageField); }
 
-void RefuseOutputOverInputs(const std::string& output, const std::vector<std::string>& inputs,
-                            const std::string& key) {
+void RefuseOutputOverInputs(const std::string& output, const std::vector<std::string>& inputs, const std::string& key) {
   std::error_code error;
   const fs::path out = fs::weakly_canonical(fs::absolute(output, error), error);
   if (error) return;
@@ -204,7 +201,7 @@ void RefuseOutputOverInputs(const std::string& output, const std::vector<std::st
     if (input_error) continue;
     if (inside(out, in) || inside(in, out))
       throw InputError("command line", key, output,
-                       out == in ? "is also an input (" + input + "); an output must not be one of the inputs"
+                       out == in         ? "is also an input (" + input + "); an output must not be one of the inputs"
                        : inside(in, out) ? "holds the input " + input + "; choose an output outside the inputs"
                                          : "lies inside the input " + input + "; choose an output outside the inputs");
   }
@@ -250,12 +247,14 @@ FolderLock::FolderLock(const std::string& dir, const std::string& key, Mode mode
     const long pid = ::fstat(fd_, &info) == 0 ? HolderPid(info.st_dev, info.st_ino) : 0;
     ::close(fd_);
     fd_ = -1;
-    if (code != EWOULDBLOCK) throw InputError(dir, key, "", "cannot lock the results folder: " + std::string(std::strerror(code)));
+    if (code != EWOULDBLOCK)
+      throw InputError(dir, key, "", "cannot lock the results folder: " + std::string(std::strerror(code)));
     const std::string holder = pid > 0 ? "process " + std::to_string(pid) : "another process";
-    throw InputError(dir, key, "",
-                     "the results folder is in use by " + holder +
-                         (mode == Mode::kExclusive ? " (another wsd writing or reading it)" : " (another wsd writing it)") +
-                         "; wait for it to finish");
+    throw InputError(
+        dir, key, "",
+        "the results folder is in use by " + holder +
+            (mode == Mode::kExclusive ? " (another wsd writing or reading it)" : " (another wsd writing it)") +
+            "; wait for it to finish");
   }
 }
 
@@ -354,8 +353,8 @@ std::string SafeFileName(const std::string& name, const std::string& source, con
 
 AppendFile::AppendFile(const std::string& path, bool create) : path_(path) {
   CheckRegularOrAbsent(path, "");
-  fd_ = ::open(path.c_str(), O_WRONLY | O_APPEND | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (create ? O_CREAT | O_EXCL : 0),
-               0644);
+  fd_ = ::open(path.c_str(),
+               O_WRONLY | O_APPEND | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC | (create ? O_CREAT | O_EXCL : 0), 0644);
   if (fd_ < 0) throw IoError(path, "cannot open for appending: " + ErrnoText());
   struct stat info;
   if (::fstat(fd_, &info) != 0) throw IoError(path, "cannot read its size: " + ErrnoText());

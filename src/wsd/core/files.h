@@ -82,8 +82,7 @@ std::string ShownPath(const std::string& path);
 // of them (a folder that --force would empty) or lies inside one (an input folder that would be
 // modified); paths are compared after resolving symlinks and `..`, so two spellings of one file
 // are one file. Inputs that do not exist are ignored.
-void RefuseOutputOverInputs(const std::string& output, const std::vector<std::string>& inputs,
-                            const std::string& key);
+void RefuseOutputOverInputs(const std::string& output, const std::vector<std::string>& inputs, const std::string& key);
 
 // An advisory lock on a results folder (flock(2) on the folder itself, so no lock file is left
 // behind and a killed holder's lock is released by the kernel). Every writer of a folder — wsd run

@@ -309,8 +309,8 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
 GaussianMixture GaussianMixture::ReadJsonFile(const std::string& path) {
   // 64 MiB: a mixture of 10^5 components in 3-D is about 20 MB of JSON.
   constexpr size_t kMaxMixtureBytes = size_t{64} << 20;
-  return FromJson(ReadFileAtMost(path, kMaxMixtureBytes, "is a folder, not a mixture file", "cannot open the mixture file",
-                                 "a mixture file may hold at most 64 MiB"),
+  return FromJson(ReadFileAtMost(path, kMaxMixtureBytes, "is a folder, not a mixture file",
+                                 "cannot open the mixture file", "a mixture file may hold at most 64 MiB"),
                   path);
 }
 

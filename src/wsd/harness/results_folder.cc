@@ -82,8 +82,9 @@ void CheckResultsFolderEntries(const std::string& dir, const std::string& key) {
     const std::string kind = FileKind(it->path().string());
     if (kind != "a regular file" && kind != "a folder")
       throw InputError(it->path().string(), key, "",
-                       "is " + kind + " inside a results folder; wsd reads and writes only regular files there "
-                       "(remove it or copy the file itself)");
+                       "is " + kind +
+                           " inside a results folder; wsd reads and writes only regular files there "
+                           "(remove it or copy the file itself)");
   }
   if (error) throw InputError(dir, key, "", "cannot list the folder: " + error.message());
 }
@@ -94,17 +95,15 @@ namespace {
   throw InputError(path, key, value.substr(0, 40), problem);
 }
 
-long long MetaInteger(const nlohmann::json& object, const std::string& name, const std::string& path,
-                      long long low, long long high) {
+long long MetaInteger(const nlohmann::json& object, const std::string& name, const std::string& path, long long low,
+                      long long high) {
   const nlohmann::json& value = object.at(name);
   if (!value.is_number_integer())
     BadMeta(path, name, value.dump(), "expected an integer (" + std::string(value.type_name()) + " given)");
-  const long long number = value.is_number_unsigned() && value.get<unsigned long long>() > (1ULL << 62)
-                               ? high + 1
-                               : value.get<long long>();
+  const long long number =
+      value.is_number_unsigned() && value.get<unsigned long long>() > (1ULL << 62) ? high + 1 : value.get<long long>();
   if (number < low || number > high)
-    BadMeta(path, name, value.dump(),
-            "out of range (" + std::to_string(low) + " ... " + std::to_string(high) + ")");
+    BadMeta(path, name, value.dump(), "out of range (" + std::to_string(low) + " ... " + std::to_string(high) + ")");
   return number;
 }
 }  // namespace
@@ -140,7 +139,8 @@ ResultsMeta ParseMetaJson(const std::string& text, const std::string& path, cons
     meta.shard_index = static_cast<int>(MetaInteger(shard, "index", path + ": shard", 0, meta.shard_count - 1));
   }
   if (json.contains("complete")) {
-    if (!json.at("complete").is_boolean()) BadMeta(path, "complete", json.at("complete").dump(), "expected true or false");
+    if (!json.at("complete").is_boolean())
+      BadMeta(path, "complete", json.at("complete").dump(), "expected true or false");
     meta.complete = json.at("complete").get<bool>();
   }
   if (json.contains("date_utc")) {
@@ -176,9 +176,9 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
   for (size_t i = 1; i < metas.size(); ++i) {
     const std::string path = shard_dirs[i] + "/meta.json";
     if (metas[i].config_hash != first.config_hash)
-      throw InputError(path, "config_hash", metas[i].config_hash,
-                       "differs from " + shard_dirs[0] + " (" + first.config_hash +
-                           "): the shards come from different configs");
+      throw InputError(
+          path, "config_hash", metas[i].config_hash,
+          "differs from " + shard_dirs[0] + " (" + first.config_hash + "): the shards come from different configs");
     if (metas[i].build != first.build)
       throw InputError(path, "build", metas[i].build.dump(),
                        "differs from " + shard_dirs[0] + ": the shards were run by different builds");

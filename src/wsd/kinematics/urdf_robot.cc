@@ -65,7 +65,7 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& 
                      "not a valid URDF: a URDF is UTF-8 text without NUL bytes");
   }
   CheckXmlDepth(text, path);  // before TinyXML, which recurses once per level
-  static std::mutex mutex;  // console_bridge's output handler is process-wide
+  static std::mutex mutex;    // console_bridge's output handler is process-wide
   std::lock_guard<std::mutex> lock(mutex);
   CaptureErrors capture;
   console_bridge::useOutputHandler(&capture);
@@ -78,7 +78,8 @@ urdf::ModelInterfaceSharedPtr Parse(const std::string& text, const std::string& 
   console_bridge::restorePreviousOutputHandler();
   if (!model) {
     const std::string why = capture.first_error.empty() ? "malformed file" : OneLine(capture.first_error);
-    throw InputError(path, "robot", why, "not a valid URDF (urdfdom)");
+    // urdfdom's own words (which may name elements of the file), cut short.
+    throw InputError(path, "robot", "", "not a valid URDF (urdfdom: " + wsd::OneLine(why, 120) + ")");
   }
   return model;
 }
