@@ -132,7 +132,7 @@ std::string Edit(std::string text, const std::string& from, const std::string& t
 
 TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 1e9"),
-                 {"rrtstar.iterations", "1e9", "estimated", "limit", "limits.memory_gb"});
+                 {"rrtstar.iterations", "1e9", "estimated", "limit", "--max-memory or limits.memory"});
   ExpectBadInput(Edit(Config(), "range: 0.1", "range: 1e-300"), {"rrtstar.range", "1e-300", "estimated", "limit"});
   ExpectBadInput(Edit(Config(), "radius: 0.1}}", "radius: 0.1}, resolution: 1e-9}"),
                  {"task.resolution", "1e-9", "estimated", "limit"});
@@ -217,12 +217,17 @@ TEST_F(PlanCommandTest, GeneratedScenesAreDrawnOnThePlaneAndBadOnesRefused) {
 }
 
 TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
-  // 2e6 iterations need ~4 GB by the estimate: refused by default, admitted with limits.memory_gb
-  // (and then stopped by the time budget long before the iteration count).
-  const std::string big = Edit(Config(), "iterations: 300", "iterations: 2000000, max_time_s: 0.2");
-  ExpectBadInput(big, {"rrtstar.iterations", "2000000"});
+  // 3e6 iterations need ~6.1 GB by the estimate: refused by the default limit (4 GiB), admitted with
+  // the config's limits.memory or --max-memory (and then stopped by the time budget long before the
+  // iteration count).
+  const std::string big = Edit(Config(), "iterations: 300", "iterations: 3000000, max_time_s: 0.2");
+  ExpectBadInput(big, {"rrtstar.iterations", "3000000"});
+  ExpectBadInput(big + "limits: {memory: 5G}\n", {"rrtstar.iterations", "3000000"});
+  ExpectBadInput(big + "limits: {memory_gb: 8}\n", {"limits.memory_gb", "unknown key"});
+  const std::string flagged = (dir_ / "flagged").string();
+  ASSERT_EQ(RunWsd("plan --config " + WriteConfig(big) + " --max-memory 8G --out " + flagged).exit_code, 0);
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd("plan --config " + WriteConfig(big + "limits: {memory_gb: 8}\n") + " --out " + out);
+  const Outcome outcome = RunWsd("plan --config " + WriteConfig(big + "limits: {memory: 8G}\n") + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   std::ifstream rows(out + "/rows.csv");
   std::string header, row;

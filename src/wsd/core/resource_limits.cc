@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 
 namespace wsd {
@@ -21,7 +22,7 @@ std::string Significant(double value) {
 }
 
 // "16G", "512M", "2.5e9", "4GiB": a positive finite size in bytes (K/M/G/T are powers of 1024).
-double ParseSize(const std::string& flag, const std::string& text) {
+double ParseSize(const std::string& flag, const std::string& text, const std::string& source = "command line") {
   char* end = nullptr;
   const double number = text.empty() ? NAN : std::strtod(text.c_str(), &end);
   double scale = 1.0;
@@ -38,15 +39,15 @@ double ParseSize(const std::string& flag, const std::string& text) {
     scale = NAN;
   const double bytes = number * scale;
   if (!(std::isfinite(bytes) && bytes >= 1.0 && text.find_first_of(" \t") == std::string::npos))
-    throw InputError("command line", flag, text, "expected a positive size in bytes, e.g. 512M, 16G or 2.5e9");
+    throw InputError(source, flag, text, "expected a positive size in bytes, e.g. 512M, 16G or 2.5e9");
   return bytes;
 }
 
-double ParseOperations(const std::string& flag, const std::string& text) {
+double ParseOperations(const std::string& flag, const std::string& text, const std::string& source = "command line") {
   char* end = nullptr;
   const double value = text.empty() ? NAN : std::strtod(text.c_str(), &end);
   if (!(std::isfinite(value) && value >= 1.0 && *end == '\0' && text.find_first_of(" \t") == std::string::npos))
-    throw InputError("command line", flag, text, "expected a positive operation count, e.g. 1e15");
+    throw InputError(source, flag, text, "expected a positive operation count, e.g. 1e15");
   return value;
 }
 
@@ -76,13 +77,27 @@ std::vector<std::string> ParseLimitFlags(const std::vector<std::string>& args) {
     bool& seen = name == "--max-memory" ? memory_seen : work_seen;
     if (seen) throw InputError("command line", name, value, "given twice");
     seen = true;
-    if (name == "--max-memory")
+    if (name == "--max-memory") {
       limits.memory_bytes = ParseSize(name, value);
-    else
+      limits.memory_from_command_line = true;
+    } else {
       limits.work_operations = ParseOperations(name, value);
+      limits.work_from_command_line = true;
+    }
   }
   SetLimits(limits);
   return rest;
+}
+
+void ApplyConfigLimits(const ConfigNode& node) {
+  if (node.IsNull()) return;
+  node.RequireOnlyKeys({"memory", "work"});
+  ResourceLimits limits = CurrentLimits();
+  if (node.Has("memory") && !limits.memory_from_command_line)
+    limits.memory_bytes = ParseSize(node["memory"].path(), node["memory"].AsString(), node.source());
+  if (node.Has("work") && !limits.work_from_command_line)
+    limits.work_operations = ParseOperations(node["work"].path(), node["work"].AsString(), node.source());
+  SetLimits(limits);
 }
 
 std::string FormatBytes(double bytes) {
@@ -100,12 +115,13 @@ void CheckResources(const ResourceEstimate& estimate, const std::string& source,
   if (!(estimate.bytes <= limits.memory_bytes)) {
     throw InputError(source, key, value,
                      "needs about " + FormatBytes(estimate.bytes) + " of memory (" + what + "), over the limit of " +
-                         FormatBytes(limits.memory_bytes) + " (raise it with --max-memory)");
+                         FormatBytes(limits.memory_bytes) + " (raise it with --max-memory or limits.memory)");
   }
   if (!(estimate.operations <= limits.work_operations)) {
     throw InputError(source, key, value,
                      "needs about " + Significant(estimate.operations) + " operations (" + what +
-                         "), over the limit of " + Significant(limits.work_operations) + " (raise it with --max-work)");
+                         "), over the limit of " + Significant(limits.work_operations) +
+                         " (raise it with --max-work or limits.work)");
   }
 }
 

@@ -20,6 +20,7 @@ namespace wsd {
 struct ResourceLimits {
   double memory_bytes = 4.0 * 1024 * 1024 * 1024;
   double work_operations = 1e13;
+  bool memory_from_command_line = false, work_from_command_line = false;
 };
 
 // The limits in force (the defaults until ParseLimitFlags changes them).
@@ -30,6 +31,12 @@ void SetLimits(const ResourceLimits& limits);
 // limits and returns the other arguments in order. A bad or repeated value is an InputError
 // naming the flag.
 std::vector<std::string> ParseLimitFlags(const std::vector<std::string>& args);
+
+class ConfigNode;
+// An experiment config's `limits: {memory: SIZE, work: OPS}` (any kind; the same values as the
+// flags): sets each limit the command line did not set (a flag wins). A bad value or key is an
+// InputError naming the config and the key.
+void ApplyConfigLimits(const ConfigNode& limits);
 
 // What one run is estimated to need: bytes held at once and operations done.
 struct ResourceEstimate {

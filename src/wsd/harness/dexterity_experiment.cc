@@ -13,6 +13,7 @@
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity.h"
+#include "wsd/kinematics/dexterity_cost.h"
 #include "wsd/planning/path_metrics.h"
 #include "wsd/planning/scene.h"
 #include "wsd/planning/scene_generator.h"
@@ -125,6 +126,23 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
       if (plans[j].scene_name == plans[i].scene_name) scenes[i - 1]["name"].Fail("scene names must be unique");
     }
     SafeFileName(plans[i].scene_name, config.source(), i == 0 ? "plan" : scenes[i - 1]["name"].path());
+  }
+  // Every path is scored every `spacing` metres at `orientations` rotations: at most the longest path
+  // the plane allows (as plan_experiment.cc bounds its waypoints) per planner, seed and scene.
+  {
+    const TaskPlaneModel& plane = *plans[0].plane;
+    const double longest = plane.rho_max() * (plane.psi_max() - plane.psi_min()) + (plane.rho_max() - plane.rho_min());
+    const double paths = static_cast<double>(plans.size() * plans[0].planners.size() * plans[0].seeds.size());
+    const double waypoints = longest / spacing + 1.0;
+    const std::string value = ToText(spacing) + " m, " + ToText(orientations) + " orientations";
+    ResourceEstimate per_waypoint = ReachabilityCost(1.0, orientations);
+    per_waypoint.operations *= paths;
+    CheckResources(per_waypoint, config.source(), "scoring.orientations", value, "the orientation set");
+    ResourceEstimate cost = ReachabilityCost(waypoints, orientations);
+    cost.bytes += 64.0 * waypoints;  // the resampled path held while it is scored
+    cost.operations *= paths;
+    CheckResources(cost, config.source(), "scoring.spacing", value,
+                   "scoring " + ToText(paths) + " paths of up to " + ToText(waypoints) + " waypoints");
   }
   if (!PrepareOutput(context, config)) return 0;
 

@@ -16,6 +16,7 @@
 #include "wsd/density/density_method.h"
 #include "wsd/dexterity/plane_maps.h"
 #include "wsd/harness/records.h"
+#include "wsd/kinematics/dexterity_cost.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/ur_ik.h"
 #include "wsd/planning/scene.h"
@@ -126,6 +127,17 @@ DexterityMapsExperiment FromConfig(const ConfigNode& config) {
   if (seed < 0) monte_carlo["seed"].Fail("must be non-negative");
   experiment.mc_seed = static_cast<std::uint64_t>(seed);
   experiment.scene = SceneFromConfig(config["scene"]);
+  // Work and memory of the whole experiment, stated before anything runs (kinematics/dexterity_cost.h).
+  const double points = GridPoints(experiment.grid.half_width, experiment.grid.step);
+  if (Wanted(experiment, "reachability"))
+    CheckResources(ReachabilityCost(points, experiment.orientations), config.source(),
+                   config.Has("orientations") ? "orientations" : "grid.step",
+                   ToText(experiment.orientations) + " orientations on " + ToText(points) + " points",
+                   "the reachability map");
+  if (Wanted(experiment, "density_mc"))
+    CheckResources(MonteCarloMapCost(static_cast<double>(experiment.mc_samples), experiment.chain.dof(), points),
+                   config.source(), "monte_carlo.samples", ToText(experiment.mc_samples),
+                   "the Monte Carlo density map");
   return experiment;
 }
 

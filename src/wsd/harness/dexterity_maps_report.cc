@@ -109,7 +109,7 @@ void ReadRunMap(const std::string& path, long long offset, size_t points, Maps* 
 
 void FinishDexterityMaps(const std::string& out_dir) {
   const Json plan = Json::parse(ReadFile(out_dir + "/maps_plan.json", "DIR"));
-  const Json meta = ReadMetaJson(out_dir, "DIR");
+  const Json meta = ReadMetaJson(out_dir, "DIR").json;
   PlaneGrid grid;
   grid.z = plan["grid"]["plane_z"].get<double>();
   grid.step = plan["grid"]["step"].get<double>();

@@ -10,11 +10,13 @@
 #include "wsd/core/angles.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
-#include "wsd/core/interrupt.h"
 #include "wsd/core/files.h"
+#include "wsd/core/interrupt.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/density_method.h"
 #include "wsd/harness/records.h"
+#include "wsd/kinematics/dexterity_cost.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/planning/path_metrics.h"
 #include "wsd/planning/scene_generator.h"
@@ -208,7 +210,7 @@ void RequireWithin(const ConfigNode& node, double estimate, double limit, const 
 void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
   const ConfigNode rrtstar = config["rrtstar"], task = config["task"], trajectory = config["trajectory"];
   const double memory = experiment.memory_gb * 1e9;
-  const std::string memory_hint = " (raise limits.memory_gb to allow it)";
+  const std::string memory_hint = " (raise it with --max-memory or limits.memory)";
   RequireWithin(rrtstar["iterations"], experiment.rrtstar.iterations * kBytesPerIteration, memory,
                 "bytes of tree memory", memory_hint);
   // The longest path the region allows, and the motion check step, in the range's unit.
@@ -238,6 +240,16 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
     }
     RequireWithin(task["resample_spacing"], reach * extent / experiment.spacing, kMaxWaypoints,
                   "resampled waypoints (reach x joint travel / task.resample_spacing)");
+  }
+  // The jr measure's reachability grid over the annulus (dexterity/measure_fields.h).
+  bool uses_reachability = false;
+  for (const ObjectiveSpec& spec : experiment.planners) uses_reachability |= spec.kind == CostKind::kJr;
+  if (uses_reachability && experiment.task_plane) {
+    const PlaneMeasureOptions& measure = experiment.measure_options;
+    const double points = GridPoints(experiment.plane->rho_max(), measure.step);
+    CheckResources(ReachabilityCost(points, measure.orientations), config.source(), "reachability.step",
+                   ToText(measure.step) + " m, " + ToText(measure.orientations) + " orientations",
+                   "the jr measure's reachability grid");
   }
   if (experiment.simulate) {
     const double steps = experiment.leader.rate_hz * experiment.leader.max_time_s;
@@ -665,10 +677,9 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   if (experiment.chain.dof() != 6)
     experiment.leader.speed_limits = Eigen::VectorXd::Constant(experiment.chain.dof(), M_PI);
 
-  const ConfigNode limits = config["limits"];
-  if (!limits.IsNull()) limits.RequireOnlyKeys({"memory_gb"});
-  experiment.memory_gb = limits.Get("memory_gb", experiment.memory_gb);
-  if (!(experiment.memory_gb > 0.0)) limits["memory_gb"].Fail("must be positive (gigabytes)");
+  // The one resource model (core/resource_limits.h): --max-memory, or the config's limits.memory.
+  ApplyConfigLimits(config["limits"]);
+  experiment.memory_gb = CurrentLimits().memory_bytes / 1e9;
 
   ReadTask(config, &experiment);
   CheckBudget(config, experiment);

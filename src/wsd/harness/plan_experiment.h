@@ -23,7 +23,7 @@
 //   artifacts: true                                # false: rows.csv and meta.json only (benchmarks)
 //   seeds: [1, 2, 3]
 //   trajectory: {simulate: true, rate_hz: 500, lag_s: 0.02, max_time_s: 300, log_every: 10}
-//   limits: {memory_gb: 2}                         # raises the resource bound below
+//   limits: {memory: 8G, work: 1e14}               # the resource limits of every kind (docs/limits.md)
 //
 // The whole config is validated before the first run (PlanExperiment::Parse, no fit): a start in
 // collision or out of limits, a start off the plane, a goal disc with no reachable point, γ outside
@@ -31,11 +31,11 @@
 // measures are fields of the task plane), reachability.orientations < 1 or step ≤ 0, a planner name that is not
 // a safe file name (core/files.h SafeFileName) is an InputError naming the file, key and value.
 // Resource bounds, estimated up front from the inputs and refused with the key, the value, the
-// estimate and the limit: tree memory (iterations × kBytesPerIteration ≤ limits.memory_gb), motion
+// estimate and the limit: tree memory (iterations × kBytesPerIteration ≤ --max-memory / limits.memory), motion
 // check samples per motion (range / resolution ≤ kMaxSamplesPerMotion), resampled waypoints (the
 // longest path the planning region allows / spacing ≤ kMaxWaypoints), simulation steps
 // (rate_hz × max_time_s ≤ kMaxSimulationSteps) and the trajectory log (steps / log_every rows ≤
-// limits.memory_gb). A goal not reached within the budget is the status `unreached`, not an error;
+// --max-memory). A goal not reached within the budget is the status `unreached`, not an error;
 // a planner that cannot serve the space or the cost is the status `unsupported` (its reason in
 // `error`). Result columns after the path measures: algorithm (planner and given params), scene
 // (scene.name), first_solution_time_s, memory_mb, anytime ("t:cost;…", docs/planning.md) and one
@@ -106,7 +106,7 @@ struct PlanExperiment {
   std::vector<std::uint64_t> seeds;
   bool simulate = true;
   LeaderOptions leader;
-  double memory_gb = 2.0;  // limits.memory_gb
+  double memory_gb = 2.0;  // the memory limit in force (core/resource_limits.h), in GB
 
   // Parses and validates everything without fitting; throws InputError on bad input.
   static PlanExperiment Parse(const ConfigNode& config);

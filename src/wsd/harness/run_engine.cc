@@ -15,6 +15,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/interrupt.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/harness/progress.h"
 #include "wsd/harness/records.h"
 #include "wsd/harness/results_folder.h"
@@ -160,6 +161,30 @@ int RunWholeExperiment(const ConfigNode& config, const ExperimentKind& kind, con
   return kind.run_whole(config, ExperimentContext{name, options.file, out_dir});
 }
 
+// Restores the resource limits when a command (or a validation) ends, so a config's `limits:`
+// governs only its own command, also in a process that runs several (Python, the fuzz targets).
+class LimitsScope {
+ public:
+  LimitsScope() : saved_(CurrentLimits()) {}
+  ~LimitsScope() { SetLimits(saved_); }
+  LimitsScope(const LimitsScope&) = delete;
+  LimitsScope& operator=(const LimitsScope&) = delete;
+
+ private:
+  ResourceLimits saved_;
+};
+
+// Applies the config's `limits:` (core/resource_limits.h, every kind) and returns the config
+// without it: limits govern the command, not its results, so they are no part of the config hash
+// and a resume may raise them.
+ConfigNode TakeLimits(const ConfigNode& config) {
+  if (!config.IsMap() || !config.Has("limits")) return config;
+  ApplyConfigLimits(config["limits"]);
+  nlohmann::json json = config.ToJson();
+  json.erase("limits");
+  return ConfigNode::Parse(json.dump(), config.source());
+}
+
 }  // namespace
 
 void ParseShard(const std::string& text, RunOptions* options) {
@@ -189,7 +214,9 @@ long long ValidateExperimentFile(const std::string& path) {
   return ValidateExperiment(ConfigNode::LoadFile(path), path);
 }
 
-long long ValidateExperiment(const ConfigNode& config, const std::string& path) {
+long long ValidateExperiment(const ConfigNode& original, const std::string& path) {
+  const LimitsScope scope;
+  const ConfigNode config = TakeLimits(original);
   const ExperimentKind& kind = FindExperimentKind(config);
   if (!kind.make_plan) {
     try {
@@ -209,8 +236,9 @@ long long ValidateExperiment(const ConfigNode& config, const std::string& path) 
 
 int RunExperimentFile(const RunOptions& options) {
   if (!options.out_dir.empty()) RefuseOutputOverInputs(options.out_dir, {options.file}, "--out");
+  const LimitsScope scope;
   const ConfigNode config =
-      options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file);
+      TakeLimits(options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file));
   const ExperimentKind& kind = FindExperimentKind(config);
   const std::string name = ExperimentName(config, options.file);
   if (!kind.make_plan) return RunWholeExperiment(config, kind, name, options);
@@ -220,6 +248,8 @@ int RunExperimentFile(const RunOptions& options) {
   if (resuming && !options.out_dir.empty())
     throw InputError("command line", "--out", options.out_dir, "give --out or --resume DIR, not both");
   if (options.retry_failed && !resuming) throw InputError("command line", "--retry-failed", "", "needs --resume DIR");
+  if (options.force && resuming)
+    throw InputError("command line", "--force", "", "cannot be combined with --resume (it keeps the recorded runs)");
   if (list.sweep().points() > RunCountProduct(options.max_runs, options.shard_count))
     throw InputError(options.file, "sweep", std::to_string(list.sweep().points()) + " points",
                      "more runs than the limit of " + std::to_string(options.max_runs) + " (raise it with --max-runs)");
@@ -309,8 +339,8 @@ int RunExperimentFile(const RunOptions& options) {
     throw IoError(out_dir, std::string(error.what()) + " (the results folder is incomplete)");
   }
   const std::string resumed = resuming ? ", " + std::to_string(done) + " run now" : "";
-  std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", ShownPath(rows_path).c_str(), in_shard,
-               resumed.c_str(), failed, unsupported);
+  std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", ShownPath(rows_path).c_str(),
+               in_shard, resumed.c_str(), failed, unsupported);
   return failed ? 1 : 0;
 }
 
