@@ -27,7 +27,7 @@ esac
 [[ $2 =~ ^[1-9][0-9]{0,5}$ ]] || fail "N: '$2' is not an integer in 1 ... 999999"
 [ -n "$1" ] && [ -n "$3" ] || fail "FILE and OUT must not be empty"
 [ -f "$1" ] || fail "FILE: '$1' is not a regular file"
-file=$(realpath -- "$1") shards=$2 out=$(realpath -m -- "$3")
+file=$(realpath -- "$1") shards=$2 out=$(realpath -m -s -- "$3")  # OUT's own name: a symlink stays visible
 shift 3
 time_limit=01:00:00 cpus=1 mem=2G options=()
 while [ $# -gt 0 ]; do
@@ -65,7 +65,10 @@ listing=$("$wsd" run --list --shard 0/"$shards" -- "$file" | tail -n 1) || exit 
 total=$(sed -n 's/^# [0-9]* of \([0-9]*\) runs.*$/\1/p; s/^# \([0-9]*\) runs$/\1/p' <<<"$listing")
 [ -n "$total" ] || fail "cannot read the run count of $file from wsd run --list ('$listing')"
 [ "$shards" -le "$total" ] || fail "N: $shards shards for $total runs; give N <= $total"
-max_array=$(scontrol show config 2>/dev/null | sed -n 's/^MaxArraySize *= *\([0-9]*\).*/\1/p')
+max_array=""
+if command -v scontrol >/dev/null; then
+  max_array=$(scontrol show config 2>/dev/null | sed -n 's/^MaxArraySize *= *\([0-9]*\).*/\1/p') || true
+fi
 max_array=${max_array:-1001}
 [ "$shards" -lt "$max_array" ] || fail "N: $shards shards, but the cluster's MaxArraySize is $max_array (task ids 0 ... $((max_array - 1)))"
 command -v sbatch >/dev/null || fail "sbatch not found (not on a Slurm login node?)"

@@ -59,9 +59,10 @@ class ResourceModelTest : public CliFixture {
 };
 
 TEST_F(ResourceModelTest, ListingIsBoundedLikeARun) {
+  // 10^12 runs of one sweep point: listing them would print for ever.
   const std::string huge = Write("huge.yaml",
                                  "kind: moments\nname: huge\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n"
-                                 "sweep: {repetitions: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]}\nrepetitions: 1000000000000\n");
+                                 "repetitions: 1000000000000\n");
   ExpectRefused("run " + huge + " --list", {huge});
   ExpectRefused("run " + huge + " --list --shard 3/7", {huge});
   ExpectRefused("run " + huge + " --list --max-runs 10", {huge});
@@ -93,7 +94,7 @@ TEST_F(ResourceModelTest, DexterityPathsAndPlansStateTheirWorkAndMemory) {
                 {"scoring.spacing", "memory"});
   ExpectRefused("run " + Write("o.yaml", Edit(paths_, "orientations: 512", "orientations: 2000000000")),
                 {"scoring.orientations"});
-  const std::string fine = Edit(plan_, "planners:", "reachability: {step: 1e-9}\nplanners:");
+  const std::string fine = Edit(plan_, "step: 0.02}", "step: 1e-9}");
   ExpectRefused("run " + Write("fine.yaml", fine), {"reachability.step", "memory"});
   ExpectRefused("plan --config " + Write("fine_plan.yaml", fine), {"reachability.step"});
   // A plan's tree memory is governed by the same limit as every other kind.
