@@ -1,0 +1,71 @@
+// The maximum-entropy density: fit time on ur10e (exact moments, Newton, automatic grid) at orders
+// 4, 6 and 8, the dual's quadrature alone, and log-density throughput at order 8, one thread.
+#include <benchmark/benchmark.h>
+
+#include "wsd/density/maxent_density.h"
+#include "wsd/kinematics/robot_file.h"
+#include "wsd/moments/monte_carlo_backend.h"
+
+namespace wsd {
+namespace {
+
+MaxEntOptions Order(int order) {
+  MaxEntOptions options;
+  options.order = order;
+  return options;
+}
+
+// The whole fit: exact moments, the reach box, Newton with grid refinement and validation.
+void BM_MaxEntFit(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  const MaxEntOptions options = Order(static_cast<int>(state.range(0)));
+  int nodes = 0;
+  for (auto _ : state) {
+    const MaxEntFit fit = FitMaxEntDensity(chain, options);
+    if (!fit.solution.ok()) state.SkipWithError(fit.solution.message.c_str());
+    nodes = fit.solution.nodes;
+  }
+  state.counters["nodes"] = nodes;
+}
+BENCHMARK(BM_MaxEntFit)->Arg(4)->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// log p (and its gradient) of the order-8 ur10e density at 2^20 workspace points.
+void BM_MaxEntLogDensity(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  const MaxEntFit fit = FitMaxEntDensity(chain, Order(8));
+  if (!fit.density) {
+    state.SkipWithError(fit.solution.message.c_str());
+    return;
+  }
+  const Eigen::MatrixXd points = SampleWorkspace(chain, 1 << 20, 5);
+  Eigen::MatrixXd gradient;
+  const bool with_gradient = state.range(0) != 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(fit.density->LogDensities(points, with_gradient ? &gradient : nullptr).data());
+  }
+  state.SetItemsProcessed(state.iterations() * points.rows());
+}
+BENCHMARK(BM_MaxEntLogDensity)->ArgName("gradient")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// One log p call at a time (the planners' J2 cost).
+void BM_MaxEntDensityPoint(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  const MaxEntFit fit = FitMaxEntDensity(chain, Order(8));
+  if (!fit.density) {
+    state.SkipWithError(fit.solution.message.c_str());
+    return;
+  }
+  const Eigen::MatrixXd points = SampleWorkspace(chain, 1024, 6);
+  long long i = 0;
+  for (auto _ : state) {
+    const double point[3] = {points(i & 1023, 0), points(i & 1023, 1), points(i & 1023, 2)};
+    benchmark::DoNotOptimize(fit.density->LogDensity(point));
+    ++i;
+  }
+}
+BENCHMARK(BM_MaxEntDensityPoint);
+
+}  // namespace
+}  // namespace wsd
+
+BENCHMARK_MAIN();

@@ -1,0 +1,88 @@
+// The maximum-entropy workspace density (docs/mathematics.md, "Maximum-entropy density"; its file:
+// docs/formats.md, "Max-entropy density").
+//
+// On the support box S = [lower, upper] (a box in x, base frame, metres) with standardised
+// coordinates z = T (x − center) ∈ [−1, 1]^r (T = diag(2 / (upper − lower)), center the box's centre):
+//     log p(x) = Σ_{|k| <= D} c_k z^k − log_normalizer  for x ∈ S,   p(x) = 0 outside,
+// so that ∫_S p dx = 1. FitMaxEntDensity gets it from a chain: raw moments of x to order D from a
+// moment back end, mapped exactly to z (AffineMoments) and to the Legendre basis (LegendreBasis),
+// the dual solved (maxent_solver.h), and λ written back as monomial coefficients of z.
+//
+// Sampling is exact: the box is cut into cells, the polynomial bounded above on each cell by
+// interval arithmetic (U_c), a cell drawn with probability ∝ vol_c e^{U_c}, a point uniform in it,
+// and the point accepted with probability e^{f(z) − U_c}.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "wsd/density/maxent_solver.h"
+#include "wsd/kinematics/chain.h"
+
+namespace wsd {
+
+class MaxEntDensity {
+ public:
+  // Validates the fields (dimensions, finiteness, lower < upper, order 0 … 2·kMaxMomentOrder,
+  // monomial count); an InputError naming `source` and the key otherwise.
+  MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::MatrixXd transform, Eigen::VectorXd lower,
+                Eigen::VectorXd upper, Eigen::VectorXd coefficients, double log_normalizer,
+                const std::string& source = "");
+
+  int dim() const { return dim_; }
+  int order() const { return order_; }
+  const Eigen::VectorXd& center() const { return center_; }
+  const Eigen::MatrixXd& transform() const { return transform_; }
+  const Eigen::VectorXd& lower() const { return lower_; }
+  const Eigen::VectorXd& upper() const { return upper_; }
+  // c_k, indexed as MonomialBasis(dim, order) indexes z^k.
+  const Eigen::VectorXd& coefficients() const { return coefficients_; }
+  double log_normalizer() const { return log_normalizer_; }
+
+  // log p at each row of `points` (N × dim); −∞ outside the support. With gradient != null also
+  // ∂ log p / ∂x (N × dim; 0 outside).
+  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* gradient = nullptr) const;
+  // log p at one point (the first dim entries of `point`).
+  double LogDensity(const double* point) const;
+  // `count` exact samples (count × dim), the same for the same seed.
+  Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
+
+  // The file of docs/formats.md, "Max-entropy density", with `solver_json` (an object text) as
+  // its "solver" member; shortest round-trip numbers.
+  std::string ToJson(const std::string& solver_json = "{}") const;
+  static MaxEntDensity FromJson(const std::string& text, const std::string& source);
+
+ private:
+  int dim_, order_;
+  Eigen::VectorXd center_;
+  Eigen::MatrixXd transform_;
+  Eigen::VectorXd lower_, upper_, coefficients_;
+  double log_normalizer_;
+  std::vector<double> horner_;                   // the coefficients in the kernel's Horner order
+  std::vector<std::vector<double>> derivative_;  // ∂/∂z_a, Horner order
+  std::vector<double> transform_rows_;           // T row-major
+};
+
+struct MaxEntOptions {
+  int order = 8;                  // moment order D, 2 … kMaxMomentOrder
+  std::string moments = "exact";  // a moment back end name (MomentBackends())
+  long long samples = 1000000;    // monte-carlo back end: samples
+  std::uint64_t seed = 1;         // monte-carlo back end: seed
+  MaxEntSolverOptions solver;
+};
+
+struct MaxEntFit {
+  MaxEntSolution solution;               // diagnostics
+  std::optional<MaxEntDensity> density;  // absent when the fit failed
+  double moment_seconds = 0.0, solve_seconds = 0.0;
+  // The "solver" member of the density's file.
+  std::string SolverJson(const MaxEntOptions& options) const;
+};
+
+// Options are valid (checked by the density registry); a fit that fails is a status in `solution`.
+MaxEntFit FitMaxEntDensity(const Chain& chain, const MaxEntOptions& options);
+
+}  // namespace wsd
