@@ -6,6 +6,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -19,6 +20,17 @@ namespace {
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxHalvings = 40;
 constexpr double kRefinement = 1.5;
+// Near the optimum the mismatch stops at the rounding floor of the quadrature sums: a mismatch within
+// kFloorFactor of the tolerance that has not halved over kStallIterations steps is converged.
+constexpr double kFloorFactor = 100.0;
+constexpr int kStallIterations = 5;
+
+// A number in a message, %.3g.
+std::string Short(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g", value);
+  return text;
+}
 
 struct NloptAlgorithmName {
   const char* name;
@@ -168,7 +180,7 @@ bool Realisable(const LegendreBasis& basis, const Eigen::VectorXd& m, std::strin
   const double smallest = eigen.eigenvalues().minCoeff(), largest = eigen.eigenvalues().maxCoeff();
   if (std::isfinite(smallest) && smallest > 1e-13 * largest) return true;
   *message = "the moment matrix of order " + std::to_string(half) + " is not positive definite (smallest eigenvalue " +
-             std::to_string(smallest) + "): no density has these moments";
+             Short(smallest) + "): no density has these moments";
   return false;
 }
 
@@ -185,6 +197,7 @@ RuleFit NewtonOnRule(DualGrid& grid, const LegendreBasis& basis, const Products&
   const int size = basis.size(), free = size - 1, degree = 2 * basis.order();
   std::vector<double> cube;
   double value = Dual(grid, *lambda, m);
+  std::vector<double> mismatches;
   for (;;) {
     if (!std::isfinite(value)) {
       fit.termination = MaxEntTermination::kNotFinite;
@@ -196,11 +209,15 @@ RuleFit NewtonOnRule(DualGrid& grid, const LegendreBasis& basis, const Products&
     const Eigen::VectorXd gradient = (mean - m).tail(free);
     const double mismatch = gradient.cwiseAbs().maxCoeff();
     fit.dual = value;
-    if (mismatch <= options.gradient_tolerance) break;
+    mismatches.push_back(mismatch);
+    const bool stalled = mismatches.size() > kStallIterations &&
+                         mismatch <= kFloorFactor * options.gradient_tolerance &&
+                         mismatch > 0.5 * mismatches[mismatches.size() - 1 - kStallIterations];
+    if (mismatch <= options.gradient_tolerance || stalled) break;
     if (fit.iterations >= options.max_iterations) {
       fit.termination = MaxEntTermination::kIterationLimit;
       fit.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations (moment mismatch " +
-                    std::to_string(mismatch) + ")";
+                    Short(mismatch) + ")";
       return fit;
     }
     const Eigen::MatrixXd second = SecondMoments(products, cube, size);
@@ -230,8 +247,7 @@ RuleFit NewtonOnRule(DualGrid& grid, const LegendreBasis& basis, const Products&
     ++fit.iterations;
     if (!accepted) {
       fit.termination = MaxEntTermination::kNoDecrease;
-      fit.message =
-          "no decrease of the dual along the Newton direction (moment mismatch " + std::to_string(mismatch) + ")";
+      fit.message = "no decrease of the dual along the Newton direction (moment mismatch " + Short(mismatch) + ")";
       Dual(grid, *lambda, m);
       return fit;
     }
@@ -295,8 +311,8 @@ RuleFit NloptOnRule(DualGrid& grid, const LegendreBasis& basis, const Eigen::Vec
   } else if (mismatch > options.gradient_tolerance) {
     fit.termination =
         result == NLOPT_MAXEVAL_REACHED ? MaxEntTermination::kIterationLimit : MaxEntTermination::kNoDecrease;
-    fit.message = std::string("nlopt stopped (") + nlopt_result_to_string(result) + ") at moment mismatch " +
-                  std::to_string(mismatch);
+    fit.message =
+        std::string("nlopt stopped (") + nlopt_result_to_string(result) + ") at moment mismatch " + Short(mismatch);
   }
   return fit;
 }
@@ -394,8 +410,8 @@ MaxEntSolution SolveMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& ba
     if (!automatic || finer <= nodes || finer >= max_nodes) {
       solution.termination = MaxEntTermination::kUnderResolved;
       solution.message = "the fit on " + std::to_string(nodes) + " nodes per axis changes on " + std::to_string(finer) +
-                         " (log Z by " + std::to_string(check.log_partition - fit.log_partition) + ", moments by " +
-                         std::to_string(solution.moment_mismatch) + ")";
+                         " (log Z by " + Short(check.log_partition - fit.log_partition) + ", moments by " +
+                         Short(solution.moment_mismatch) + ")";
       return solution;
     }
     nodes = finer;

@@ -9,83 +9,80 @@
 namespace wsd {
 namespace {
 
-constexpr int kLanes = 16;  // points per vectorised block
+constexpr int kVectors = 4;  // vectors of points per block: independent Horner chains
 
-// Σ c_k z^k for Lanes points (z[a][lane]), coefficients in Horner order, into out.
-template <int Dim, int Lanes>
-inline void HornerLanes(int order, const double* horner, const double (*z)[Lanes], double* out) {
-  double ax[Lanes] = {};
+// Eight doubles in one vector register (an AVX-512 register; two or four narrower ones elsewhere), so
+// that the Horner accumulators stay in registers: a chain through memory would add a store-to-load
+// forwarding delay to every multiply-add.
+typedef double Vec __attribute__((vector_size(64)));
+constexpr int kVecLanes = 8;
+
+// Σ c_k z^k for V vectors of points (z[a][v]), coefficients in Horner order, into out[v].
+template <int Dim, int V>
+inline void HornerVectors(int order, const double* horner, const Vec (*z)[V], Vec* out) {
+  Vec ax[V] = {};
   int position = 0;
   for (int i = order; i >= 0; --i) {
-    double ay[Lanes] = {};
+    Vec ay[V] = {};
     for (int j = order - i; j >= 0; --j) {
       if constexpr (Dim == 2) {
         const double c = horner[position++];
-#pragma omp simd
-        for (int lane = 0; lane < Lanes; ++lane) ay[lane] = MulAdd(ay[lane], z[1][lane], c);
+        for (int v = 0; v < V; ++v) ay[v] = ay[v] * z[1][v] + c;
       } else {
-        double az[Lanes];
+        Vec az[V];
         const double top = horner[position++];
-        for (int lane = 0; lane < Lanes; ++lane) az[lane] = top;
+        for (int v = 0; v < V; ++v) az[v] = Vec{} + top;
         for (int l = order - i - j - 1; l >= 0; --l) {
           const double c = horner[position++];
-#pragma omp simd
-          for (int lane = 0; lane < Lanes; ++lane) az[lane] = MulAdd(az[lane], z[2][lane], c);
+          for (int v = 0; v < V; ++v) az[v] = az[v] * z[2][v] + c;
         }
-#pragma omp simd
-        for (int lane = 0; lane < Lanes; ++lane) ay[lane] = MulAdd(ay[lane], z[1][lane], az[lane]);
+        for (int v = 0; v < V; ++v) ay[v] = ay[v] * z[1][v] + az[v];
       }
     }
-#pragma omp simd
-    for (int lane = 0; lane < Lanes; ++lane) ax[lane] = MulAdd(ax[lane], z[0][lane], ay[lane]);
+    for (int v = 0; v < V; ++v) ax[v] = ax[v] * z[0][v] + ay[v];
   }
-  for (int lane = 0; lane < Lanes; ++lane) out[lane] = ax[lane];
+  for (int v = 0; v < V; ++v) out[v] = ax[v];
 }
 
 template <int Dim>
 void LogDensityBlocks(const PolynomialDensityView& d, const double* const* columns, long long count, double* out,
                       double* const* gradient) {
   constexpr double kMinusInfinity = -std::numeric_limits<double>::infinity();
-  double x[Dim][kLanes], z[Dim][kLanes], value[kLanes];
-  bool inside[kLanes];
-  double partial[Dim][kLanes];
-  for (long long start = 0; start < count; start += kLanes) {
-    const int lanes = static_cast<int>(std::min<long long>(kLanes, count - start));
-    for (int a = 0; a < Dim; ++a) {
-      for (int lane = 0; lane < kLanes; ++lane) x[a][lane] = lane < lanes ? columns[a][start + lane] : d.center[a];
-    }
-    for (int lane = 0; lane < kLanes; ++lane) {
-      bool in = true;
-      for (int a = 0; a < Dim; ++a) in = in && x[a][lane] >= d.lower[a] && x[a][lane] <= d.upper[a];
+  constexpr int kBlock = kVectors * kVecLanes;
+  for (long long start = 0; start < count; start += kBlock) {
+    const int lanes = static_cast<int>(std::min<long long>(kBlock, count - start));
+    // z = T (x − center) per lane; a lane outside the support (or past the end) evaluates z = 0.
+    Vec z[Dim][kVectors];
+    bool inside[kBlock];
+    for (int lane = 0; lane < kBlock; ++lane) {
+      double offset[Dim];
+      bool in = lane < lanes;
+      for (int a = 0; a < Dim; ++a) {
+        const double x = in ? columns[a][start + lane] : d.center[a];
+        in = in && x >= d.lower[a] && x <= d.upper[a];
+        offset[a] = x - d.center[a];
+      }
       inside[lane] = in;
-    }
-    for (int a = 0; a < Dim; ++a) {
-#pragma omp simd
-      for (int lane = 0; lane < kLanes; ++lane) {
+      for (int a = 0; a < Dim; ++a) {
         double sum = 0.0;
-        for (int b = 0; b < Dim; ++b) {
-          const double offset = inside[lane] ? x[b][lane] - d.center[b] : 0.0;
-          sum = MulAdd(d.transform[a * Dim + b], offset, sum);
-        }
-        z[a][lane] = sum;
+        for (int b = 0; b < Dim; ++b) sum = MulAdd(d.transform[a * Dim + b], in ? offset[b] : 0.0, sum);
+        z[a][lane / kVecLanes][lane % kVecLanes] = sum;
       }
     }
-    HornerLanes<Dim, kLanes>(d.order, d.horner, z, value);
-    for (int lane = 0; lane < lanes; ++lane)
-      out[start + lane] = inside[lane] ? value[lane] - d.log_normalizer : kMinusInfinity;
+    Vec value[kVectors];
+    HornerVectors<Dim, kVectors>(d.order, d.horner, z, value);
+    for (int lane = 0; lane < lanes; ++lane) {
+      out[start + lane] = inside[lane] ? value[lane / kVecLanes][lane % kVecLanes] - d.log_normalizer : kMinusInfinity;
+    }
     if (gradient == nullptr) continue;
-    for (int a = 0; a < Dim; ++a) {
-      if (d.order == 0) {
-        for (int lane = 0; lane < kLanes; ++lane) partial[a][lane] = 0.0;
-      } else {
-        HornerLanes<Dim, kLanes>(d.order - 1, d.derivative_horner[a], z, partial[a]);
-      }
-    }
+    Vec partial[Dim][kVectors] = {};
+    for (int a = 0; a < Dim && d.order >= 1; ++a)
+      HornerVectors<Dim, kVectors>(d.order - 1, d.derivative_horner[a], z, partial[a]);
     // ∂/∂x_b = Σ_a T_ab ∂/∂z_a.
     for (int b = 0; b < Dim; ++b) {
       for (int lane = 0; lane < lanes; ++lane) {
         double sum = 0.0;
-        for (int a = 0; a < Dim; ++a) sum += d.transform[a * Dim + b] * partial[a][lane];
+        for (int a = 0; a < Dim; ++a) sum += d.transform[a * Dim + b] * partial[a][lane / kVecLanes][lane % kVecLanes];
         gradient[b][start + lane] = inside[lane] ? sum : 0.0;
       }
     }
@@ -103,7 +100,7 @@ inline Interval Times(const Interval& u, const Interval& v) {
 
 inline Interval Plus(const Interval& u, const Interval& v) { return {u.lo + v.lo, u.hi + v.hi}; }
 
-// The interval Horner scheme of HornerLanes over one box.
+// The interval Horner scheme of HornerVectors over one box.
 Interval HornerInterval(int dim, int order, const double* horner, const Interval* z) {
   Interval ax{0.0, 0.0};
   int position = 0;
@@ -157,14 +154,16 @@ void PolynomialLogDensities(const PolynomialDensityView& density, const double* 
 }
 
 double PolynomialAt(int dim, int order, const double* horner, const double* z) {
-  const double lanes[3][1] = {{z[0]}, {z[1]}, {dim == 3 ? z[2] : 0.0}};
-  double value[1];
+  // The block evaluation's arithmetic in lane 0, so that one point and a batch agree to the bit.
+  Vec lanes[3][1] = {};
+  for (int a = 0; a < dim; ++a) lanes[a][0][0] = z[a];
+  Vec value[1];
   if (dim == 2) {
-    HornerLanes<2, 1>(order, horner, lanes, value);
+    HornerVectors<2, 1>(order, horner, lanes, value);
   } else {
-    HornerLanes<3, 1>(order, horner, lanes, value);
+    HornerVectors<3, 1>(order, horner, lanes, value);
   }
-  return value[0];
+  return value[0][0];
 }
 
 double PolynomialUpperBound(int dim, int order, const double* horner, const double* lo, const double* hi) {
