@@ -187,7 +187,7 @@ TEST(MaxEntDensity, FileRoundTripGivesTheSameLogDensities) {
   options.order = 4;
   const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("ur10e"), options);
   ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
-  const MaxEntDensity read = MaxEntDensity::FromJson(fit.density->ToJson(fit.SolverJson(options)), "test");
+  const MaxEntDensity read = MaxEntDensity::FromJson(fit.density->ToJson(), "test");
   const Eigen::MatrixXd points = SampleWorkspace(ResolveRobot("ur10e"), 1000, 5);
   const Eigen::VectorXd a = fit.density->LogDensities(points), b = read.LogDensities(points);
   for (int n = 0; n < points.rows(); ++n) EXPECT_EQ(a[n], b[n]);

@@ -158,7 +158,7 @@ Eigen::MatrixXd MaxEntDensity::Sample(long long count, std::uint64_t seed) const
   return samples;
 }
 
-std::string MaxEntDensity::ToJson(const std::string& solver_json) const {
+std::string MaxEntDensity::ToJson(const std::string& meta_json) const {
   nlohmann::ordered_json root;
   root["method"] = "maxent";
   root["dimension"] = dim_;
@@ -178,7 +178,8 @@ std::string MaxEntDensity::ToJson(const std::string& solver_json) const {
   root["exponents"] = exponents;
   root["coefficients"] = std::vector<double>(coefficients_.data(), coefficients_.data() + coefficients_.size());
   root["log_normalizer"] = log_normalizer_;
-  root["solver"] = nlohmann::ordered_json::parse(solver_json);
+  root["solver"] = nlohmann::ordered_json::parse(solver_json_);
+  root["meta"] = nlohmann::ordered_json::parse(meta_json);
   return root.dump(2) + "\n";
 }
 
@@ -252,9 +253,11 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
   const nlohmann::json& normalizer = member("log_normalizer");
   if (!normalizer.is_number())
     throw InputError(source, "log_normalizer", normalizer.dump().substr(0, 40), "expected a number");
-  return MaxEntDensity(static_cast<int>(dim), static_cast<int>(order), numbers(member("center"), "center", dim),
-                       transform, numbers(support["lower"], "support.lower", dim),
-                       numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(), source);
+  MaxEntDensity density(static_cast<int>(dim), static_cast<int>(order), numbers(member("center"), "center", dim),
+                        transform, numbers(support["lower"], "support.lower", dim),
+                        numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(), source);
+  if (root.contains("solver") && root["solver"].is_object()) density.set_solver_json(root["solver"].dump());
+  return density;
 }
 
 std::string MaxEntFit::SolverJson(const MaxEntOptions& options) const {
@@ -300,6 +303,7 @@ MaxEntFit FitMaxEntDensity(const Chain& chain, const MaxEntOptions& options) {
   const double log_det = scale.array().log().sum();
   fit.density.emplace(dim, options.order, center, transform, box.lower, box.upper, std::move(coefficients),
                       fit.solution.log_partition - log_det);
+  fit.density->set_solver_json(fit.SolverJson(options));
   return fit;
 }
 

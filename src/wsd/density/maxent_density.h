@@ -50,9 +50,13 @@ class MaxEntDensity {
   // `count` exact samples (count × dim), the same for the same seed.
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
 
-  // The file of docs/formats.md, "Max-entropy density", with `solver_json` (an object text) as
-  // its "solver" member; shortest round-trip numbers.
-  std::string ToJson(const std::string& solver_json = "{}") const;
+  // How the density was fitted (MaxEntFit::SolverJson, a JSON object text): its file's "solver".
+  const std::string& solver_json() const { return solver_json_; }
+  void set_solver_json(std::string json) { solver_json_ = std::move(json); }
+
+  // The file of docs/formats.md, "Max-entropy density", with `meta_json` (an object text) as its
+  // "meta" member; shortest round-trip numbers.
+  std::string ToJson(const std::string& meta_json = "{}") const;
   static MaxEntDensity FromJson(const std::string& text, const std::string& source);
 
  private:
@@ -78,7 +82,7 @@ struct MaxEntFit {
   MaxEntSolution solution;               // diagnostics
   std::optional<MaxEntDensity> density;  // absent when the fit failed
   double moment_seconds = 0.0, solve_seconds = 0.0;
-  // The "solver" member of the density's file.
+  // The "solver" member of the density's file: options, termination, iterations, rules, mismatch, times.
   std::string SolverJson(const MaxEntOptions& options) const;
 };
 
