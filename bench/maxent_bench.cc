@@ -41,7 +41,9 @@ void BM_MaxEntLogDensity(benchmark::State& state) {
   Eigen::MatrixXd gradient;
   const bool with_gradient = state.range(0) != 0;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(fit.density->LogDensities(points, with_gradient ? &gradient : nullptr).data());
+    benchmark::DoNotOptimize(
+        (with_gradient ? fit.density->LogDensitiesAndGradients(points, &gradient) : fit.density->LogDensities(points))
+            .data());
   }
   state.SetItemsProcessed(state.iterations() * points.rows());
 }
@@ -58,8 +60,7 @@ void BM_MaxEntDensityPoint(benchmark::State& state) {
   const Eigen::MatrixXd points = SampleWorkspace(chain, 1024, 6);
   long long i = 0;
   for (auto _ : state) {
-    const double point[3] = {points(i & 1023, 0), points(i & 1023, 1), points(i & 1023, 2)};
-    benchmark::DoNotOptimize(fit.density->LogDensity(point));
+    benchmark::DoNotOptimize(fit.density->LogDensity(points.row(i & 1023).transpose()));
     ++i;
   }
 }

@@ -19,12 +19,14 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <type_traits>
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/interrupt.h"
 #include "wsd/density/density_method.h"
+#include "wsd/density/maxent_density.h"
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/harness/run_engine.h"
 #include "wsd/kinematics/robot_file.h"
@@ -104,8 +106,9 @@ py::dict Moments(const Chain& chain, long long order, const std::string& backend
   return out;
 }
 
-// wsd.fit_density: method and keywords form a config's `density` map, parsed by DensityMethodFromConfig.
-GaussianMixture FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
+// wsd.fit_density: method and keywords form a config's `density` map, parsed by DensityMethodFromConfig;
+// a wsd.Mixture for the mixture methods, a wsd.MaxEntDensity for maxent.
+py::object FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
   py::dict density;
   density["method"] = method;
   for (const auto& item : kwargs) density[item.first] = item.second;
@@ -117,21 +120,35 @@ GaussianMixture FitDensity(const Chain& chain, const std::string& method, const 
     py::gil_scoped_release release;
     estimate = spec->Estimate(chain, nullptr);
   }
-  if (estimate.density->mixture() == nullptr)
-    throw InputError("wsd.fit_density", "method", method, "gives no Gaussian mixture (fit_density returns one)");
-  return *estimate.density->mixture();
+  if (const GaussianMixture* mixture = estimate.density->mixture()) return py::cast(*mixture);
+  if (const auto* maxent = dynamic_cast<const MaxEntDensity*>(estimate.density.get())) return py::cast(*maxent);
+  throw InputError("wsd.fit_density", "method", method, "gives no density object (a grid: use a density experiment)");
+}
+
+// wsd.read_density: a mixture JSON or a max-entropy density file, told apart by its "method" member.
+py::object ReadDensity(const std::string& path) {
+  const std::string text = ReadFile(path, "path");
+  bool maxent = false;
+  try {
+    const py::object root = py::module_::import("json").attr("loads")(text);
+    maxent = py::isinstance<py::dict>(root) && root.attr("get")("method").equal(py::str("maxent"));
+  } catch (const py::error_already_set&) {  // not JSON: the mixture reader names the file and the fault
+  }
+  if (maxent) return py::cast(MaxEntDensity::FromJson(text, path));
+  return py::cast(GaussianMixture::FromJson(text, path));
 }
 
 using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted
 
 // log p at each row of X (N × r), by the batched kernel on a column-major copy made without the GIL
 // (from any strides: numpy's C order, the Fortran order of wsd's own arrays, views).
-py::array_t<double> LogPdf(const GaussianMixture& mixture, Points points) {
+template <typename Model>
+py::array_t<double> LogPdf(const Model& mixture, Points points) {
   if (points.ndim() != 2 || points.shape(1) != mixture.dim()) {
     std::string shape;
     for (py::ssize_t axis = 0; axis < points.ndim(); ++axis) shape += (axis ? ", " : "") + ToText(points.shape(axis));
-    Fail("wsd.Mixture.logpdf", "X", "array of shape (" + shape + ")",
-         "points must be rows of " + ToText(mixture.dim()) + " coordinates");
+    Fail(std::is_same_v<Model, GaussianMixture> ? "wsd.Mixture.logpdf" : "wsd.MaxEntDensity.logpdf", "X",
+         "array of shape (" + shape + ")", "points must be rows of " + ToText(mixture.dim()) + " coordinates");
   }
   constexpr py::ssize_t kBytes = sizeof(double);
   const auto whole = [&](int axis) { return points.strides(axis) > 0 && points.strides(axis) % kBytes == 0; };
@@ -274,7 +291,8 @@ PYBIND11_MODULE(wsd, m) {
                                    for (int b = 0; b < r; ++b) c(i, a, b) = mixture.component(i).covariance(a, b);
                                return out;
                              })
-      .def("logpdf", &LogPdf, py::arg("X"), "Log density at each row of X (N × r), vectorised; releases the GIL.")
+      .def("logpdf", &LogPdf<GaussianMixture>, py::arg("X"),
+           "Log density at each row of X (N × r), vectorised; releases the GIL.")
       .def(
           "sample",
           [](const GaussianMixture& mixture, long long n, long long seed) {
@@ -292,10 +310,56 @@ PYBIND11_MODULE(wsd, m) {
           py::arg("text"), "A mixture from mixture JSON text, validated.")
       .def("__len__", &GaussianMixture::size);
 
+  py::class_<MaxEntDensity>(m, "MaxEntDensity",
+                            "A maximum-entropy density: log p(x) = sum_k c_k z^k - log_normalizer on the support box, "
+                            "z = transform (x - center) (docs/formats.md, \"Max-entropy density\").")
+      .def_property_readonly("dim", &MaxEntDensity::dim)
+      .def_property_readonly("order", &MaxEntDensity::order)
+      .def_property_readonly("center", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.center()); })
+      .def_property_readonly("transform", [](const MaxEntDensity& d) { return Eigen::MatrixXd(d.transform()); })
+      .def_property_readonly("lower", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.lower()); })
+      .def_property_readonly("upper", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.upper()); })
+      .def_property_readonly(
+          "coefficients", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.coefficients()); },
+          "c_k in the order of `exponents`.")
+      .def_property_readonly(
+          "exponents",
+          [](const MaxEntDensity& d) {
+            const MonomialBasis basis(d.dim(), d.order());
+            py::array_t<int> out({basis.size(), d.dim()});
+            auto e = out.mutable_unchecked<2>();
+            for (int k = 0; k < basis.size(); ++k)
+              for (int a = 0; a < d.dim(); ++a) e(k, a) = basis.exponent(k)[a];
+            return out;
+          },
+          "Monomial exponents of z, one row per coefficient.")
+      .def_property_readonly("log_normalizer", &MaxEntDensity::log_normalizer)
+      .def("logpdf", &LogPdf<MaxEntDensity>, py::arg("X"),
+           "Log density at each row of X (N × r), -inf outside the support; vectorised, releases the GIL.")
+      .def(
+          "sample",
+          [](const MaxEntDensity& density, long long n, long long seed) {
+            RequireCount(n, "wsd.MaxEntDensity.sample");
+            const std::uint64_t s = Seed(seed, "wsd.MaxEntDensity.sample");
+            py::gil_scoped_release release;
+            return density.Sample(n, s);
+          },
+          py::arg("n"), py::arg("seed") = 1, "n exact draws (n × r), deterministic in seed.")
+      .def(
+          "to_json", [](const MaxEntDensity& density) { return density.ToJson(); },
+          "The max-entropy density file, as `wsd density --method maxent` writes it.")
+      .def_static(
+          "from_json",
+          [](const std::string& text) { return MaxEntDensity::FromJson(text, "wsd.MaxEntDensity.from_json"); },
+          py::arg("text"), "A max-entropy density from its file's text, validated.");
+
   m.def("fit_density", &FitDensity, py::arg("robot"), py::arg("method") = "agm-hom",
-        "The workspace density as a Gaussian mixture (methods: agm-hom, gaussian, batch, em). Keyword options "
-        "are those of `wsd density` and of a config's density map: order, depth, fitter, beta (agm-hom), "
-        "batches (batch), components, samples, seed (em).");
+        "The workspace density: a wsd.Mixture (agm-hom, gaussian, batch, em) or a wsd.MaxEntDensity (maxent). "
+        "Keyword options are those of `wsd density` and of a config's density map: order, depth, fitter, beta "
+        "(agm-hom), batches (batch), components, samples, seed (em), order, moments, samples, seed, solver, "
+        "cells (maxent).");
+  m.def("read_density", &ReadDensity, py::arg("path"),
+        "A density file written by `wsd density --out`: a wsd.Mixture or a wsd.MaxEntDensity, validated.");
   m.def("read_mixture", &GaussianMixture::ReadJsonFile, py::arg("path"),
         "A mixture JSON file (`wsd density --out`), validated; errors name the file.");
   m.def("run", &Run, py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("force") = false,

@@ -25,8 +25,9 @@ OptionValues SmallOptions(const std::string& method) {
   return {};
 }
 
-TEST(DensityMethods, NamesAreTheFiveMethods) {
-  EXPECT_EQ(DensityMethods().Names(), (std::vector<std::string>{"agm-hom", "gaussian", "batch", "em", "histogram"}));
+TEST(DensityMethods, NamesAreTheSixMethods) {
+  EXPECT_EQ(DensityMethods().Names(),
+            (std::vector<std::string>{"agm-hom", "gaussian", "batch", "em", "histogram", "maxent"}));
 }
 
 TEST(DensityMethods, EveryMethodIsANormalisedDensityThatBeatsTheUniformBox) {
@@ -78,6 +79,10 @@ TEST(DensityMethods, RejectBadOptions) {
   EXPECT_THROW(CreateDensityMethod(chain, "batch", {{"batches", 0LL}}), InputError);
   EXPECT_THROW(CreateDensityMethod(chain, "em", {{"components", 10LL}, {"samples", 9LL}}), InputError);
   EXPECT_NO_THROW(CreateDensityMethod(chain, "em", {{"components", 10LL}, {"samples", 10LL}}));
+  EXPECT_THROW(CreateDensityMethod(chain, "maxent", {{"moments", std::string("kde")}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "maxent", {{"solver", std::string("bfgs")}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "maxent", {{"order", 13LL}}), InputError);
+  EXPECT_THROW(CreateDensityMethod(chain, "maxent", {{"cells", 900LL}}), InputError);
 }
 
 TEST(DensityMethods, ErrorsNameTheKey) {

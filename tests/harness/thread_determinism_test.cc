@@ -123,6 +123,8 @@ TEST(ThreadDeterminismTest, EveryDensityMethodGivesTheSameBitsOnAnyThreadCount) 
     // em: 3 sampler chunks, 18 E-step chunks; histogram: 3 sampler chunks.
     if (name == "em") options = {{"components", 4LL}, {"samples", 140000LL}, {"seed", 3LL}};
     if (name == "histogram") options = {{"cells", 8LL}, {"samples", 140000LL}, {"seed", 5LL}};
+    // maxent from Monte Carlo moments: 3 sampler chunks feed the dual.
+    if (name == "maxent") options = {{"order", 6LL}, {"moments", std::string("monte-carlo")}, {"samples", 140000LL}};
     const auto method = DensityMethods().Create(DensityMethods().Select(name, options));
     std::vector<double> reference;
     for (int threads : kThreadCounts) {

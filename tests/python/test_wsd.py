@@ -144,6 +144,49 @@ def test_other_density_methods_equal_the_cli(tmp_path, method, options, flags):
         assert np.allclose(getattr(mixture, field), getattr(expected, field), rtol=0, atol=1e-12), field
 
 
+def maxent_formula(document, points):
+    """log p from the file's fields alone: sum_k c_k z^k - log_normalizer inside the support, -inf outside."""
+    z = (points - np.array(document["center"])) @ np.array(document["transform"]).T
+    terms = np.ones((len(points), len(document["exponents"])))
+    for k, exponent in enumerate(document["exponents"]):
+        for axis, power in enumerate(exponent):
+            terms[:, k] *= z[:, axis] ** power
+    log_p = terms @ np.array(document["coefficients"]) - document["log_normalizer"]
+    lower, upper = np.array(document["support"]["lower"]), np.array(document["support"]["upper"])
+    inside = np.all((points >= lower) & (points <= upper), axis=1)
+    return np.where(inside, log_p, -np.inf)
+
+
+def test_maxent_file_of_the_cli_is_read_back_and_logpdf_equals_its_formula(tmp_path):
+    path = tmp_path / "maxent.json"
+    result = cli("density", "--robot", "ur10e", "--method", "maxent", "--order", "6", "--out", str(path))
+    assert result.returncode == 0, result.stderr
+    document = json.loads(path.read_text())
+    assert document["method"] == "maxent" and document["order"] == 6
+    points = np.vstack([wsd.sample_workspace(wsd.robot("ur10e"), 2000, seed=4), [[5.0, 0.0, 0.0]]])
+    expected = maxent_formula(document, points)
+    read = wsd.read_density(str(path))
+    assert isinstance(read, wsd.MaxEntDensity)
+    np.testing.assert_allclose(read.logpdf(points)[:-1], expected[:-1], rtol=0, atol=1e-9)
+    assert read.logpdf(points)[-1] == -np.inf and expected[-1] == -np.inf
+    fitted = wsd.fit_density(wsd.robot("ur10e"), method="maxent", order=6)
+    np.testing.assert_array_equal(fitted.logpdf(points), read.logpdf(points))
+    assert fitted.exponents.shape == (84, 3) and fitted.sample(500, seed=3).shape == (500, 3)
+    # The density integrates to 1 over its support: Monte Carlo over the box, within 5 standard errors.
+    rng = np.random.default_rng(8)
+    box = rng.uniform(read.lower, read.upper, size=(400000, 3))
+    volume = np.prod(read.upper - read.lower)
+    values = volume * np.exp(read.logpdf(box))
+    assert abs(values.mean() - 1.0) < 5 * values.std() / np.sqrt(len(values))
+
+
+def test_maxent_failure_is_a_value_error_free_run_failure():
+    with pytest.raises(ValueError, match="moments"):
+        wsd.fit_density(wsd.robot("ur10e"), method="maxent", moments="kde")
+    with pytest.raises(RuntimeError, match="not-realisable"):
+        wsd.fit_density(wsd.robot("ur10e"), method="maxent", order=12, moments="monte-carlo", samples=40)
+
+
 def test_bad_robot_file_raises_value_error_with_the_cli_message(tmp_path):
     bad = tmp_path / "arm.yaml"
     bad.write_text("name: arm\nconvention: dh\njoints:\n  - {d: 0.1, limits: [0, 5e-324]}\n")

@@ -1,6 +1,6 @@
 // wsd density --robot ROBOT [--method NAME] [method options] [--out FILE] [--metrics]
 //             [--reference-samples N] [--grid-cells C]
-// The methods and their options are the mixture methods of the density family (DensityMethods()).
+// The methods and their options are those of the density family (DensityMethods()); every one but histogram writes a file.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -20,15 +20,17 @@ namespace wsd {
 
 int DensityCommand(const Args& args) {
   const Registry<DensityMethod>& methods = DensityMethods();
-  ArgParser parser("wsd density --robot ROBOT [--method NAME] [options]",
-                   "A Gaussian-mixture workspace density as mixture JSON (base frame, metres). Example:\n"
-                   "  wsd density --robot ur10e --order 4 --depth 2 --fitter ceres --out ur10e.json --metrics\n\n"
-                   "density methods and their options (every one but histogram gives a mixture):\n" +
-                       methods.Help());
+  ArgParser parser(
+      "wsd density --robot ROBOT [--method NAME] [options]",
+      "A workspace density as mixture JSON, or the max-entropy density file (base frame, metres). Examples:\n"
+      "  wsd density --robot ur10e --order 4 --depth 2 --fitter ceres --out ur10e.json --metrics\n"
+      "  wsd density --robot ur10e --method maxent --order 8 --out ur10e_maxent.json --metrics\n\n"
+      "density methods and their options (every one but histogram writes a file):\n" +
+          methods.Help());
   parser.Option("--robot", "ROBOT", "preset (ur10e, planar-N) or robot YAML file")
       .Option("--method", "NAME", "density method (see above)", "agm-hom");
   AddRegistryOptions(methods, &parser);
-  parser.Option("--out", "FILE", "write the mixture JSON here instead of stdout", "", true)
+  parser.Option("--out", "FILE", "write the density file here instead of stdout", "", true)
       .Flag("--metrics", "print metrics as `name value` lines (stdout with --out, else stderr)")
       .Option("--reference-samples", "N",
               "metrics: Monte Carlo reference size (seed = the method's seed, else 1, + 1000003)", "1000000")
@@ -52,19 +54,19 @@ int DensityCommand(const Args& args) {
   } catch (const InputError& error) {
     RethrowLocated(error, origin);
   }
+  if (selection.entry->name == "histogram") {
+    throw InputError("command line", "--method", selection.name,
+                     "gives no density file to write; use it in a density experiment (kind: density)");
+  }
   const DensityEstimate density = method->Estimate(chain, nullptr);
   const GaussianMixture* mixture = density.density->mixture();
-  if (mixture == nullptr) {
-    throw InputError("command line", "--method", selection.name,
-                     "gives no Gaussian mixture to write; use it in a density experiment (kind: density)");
-  }
   const std::string meta = nlohmann::ordered_json{
       {"robot", chain.name()},
       {"method", selection.entry->name},
       {"seconds", density.seconds},
       {"termination",
        density.termination}}.dump();
-  const std::string json = mixture->ToJson(meta);
+  const std::string json = density.density->ToJson(meta);
   if (parser.FlagSet("--out"))
     WriteFileAtomically(parser.String("--out"), json, "--out");
   else
@@ -75,19 +77,24 @@ int DensityCommand(const Args& args) {
         selection.options.Has("seed") ? static_cast<std::uint64_t>(selection.options.Int("seed")) : 1;
     const Eigen::MatrixXd reference = SampleWorkspace(chain, reference_samples, seed + 1000003);
     const DensityAccuracy accuracy =
-        MeasureAccuracy([&](const Eigen::MatrixXd& points) { return mixture->LogDensities(points); }, reference,
+        MeasureAccuracy([&](const Eigen::MatrixXd& points) { return density.density->LogDensities(points); }, reference,
                         static_cast<int>(grid_cells));
-    // Moment errors to the method's `order` option (4 for methods without one).
-    const int order = static_cast<int>(selection.options.Has("order") ? selection.options.Int("order") : 4);
-    const MomentSet exact = ChainMoments(chain, order, UniformCharacteristics(chain, order));
-    const std::vector<double> moment_errors = MaxRelativeErrorPerOrder(MixtureMoments(*mixture, order), exact);
     std::FILE* stream = parser.FlagSet("--out") ? stdout : stderr;
-    std::fprintf(stream, "components %d\nseconds %.6g\niterations %d\nconverged %d\n", mixture->size(), density.seconds,
-                 density.iterations, density.converged ? 1 : 0);
+    std::fprintf(stream, "components %lld\nseconds %.6g\niterations %d\nconverged %d\n", density.density->components(),
+                 density.seconds, density.iterations, density.converged ? 1 : 0);
     std::fprintf(stream, "log_likelihood %.6f\nhellinger %.6f\ntotal_variation %.6f\nkl %.6f\nise %.6g\n",
                  accuracy.log_likelihood, accuracy.hellinger, accuracy.total_variation, accuracy.kl, accuracy.ise);
-    for (size_t d = 0; d < moment_errors.size(); ++d)
-      std::fprintf(stream, "moment_error_%zu %.3g\n", d + 1, moment_errors[d]);
+    // A mixture's moment errors to the method's `order` option (4 for methods without one); maxent
+    // matches its moments by construction and reports its basis-moment mismatch on the validation rule.
+    if (mixture != nullptr) {
+      const int order = static_cast<int>(selection.options.Has("order") ? selection.options.Int("order") : 4);
+      const MomentSet exact = ChainMoments(chain, order, UniformCharacteristics(chain, order));
+      const std::vector<double> moment_errors = MaxRelativeErrorPerOrder(MixtureMoments(*mixture, order), exact);
+      for (size_t d = 0; d < moment_errors.size(); ++d)
+        std::fprintf(stream, "moment_error_%zu %.3g\n", d + 1, moment_errors[d]);
+    } else if (density.final_residual) {
+      std::fprintf(stream, "moment_mismatch %.3g\n", *density.final_residual);
+    }
   }
   return 0;
 }

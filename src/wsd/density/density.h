@@ -25,6 +25,9 @@ class Density {
   virtual double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const = 0;
   // The Gaussian mixture a mixture method's density is (mixture JSON files), else nullptr.
   virtual const GaussianMixture* mixture() const { return nullptr; }
+  // The density's file with `meta_json` (a JSON object text) as its "meta" member: mixture JSON or
+  // the max-entropy density's file (docs/formats.md); empty for a density with no file format.
+  virtual std::string ToJson(const std::string& meta_json) const { return ""; }
 };
 
 // A Gaussian mixture as a Density (agm-hom, gaussian, batch, em, a mixture JSON file).
@@ -36,6 +39,7 @@ class MixtureDensity : public Density {
   Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const override { return mixture_.LogDensities(points); }
   double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const override { return mixture_.LogDensity(point); }
   const GaussianMixture* mixture() const override { return &mixture_; }
+  std::string ToJson(const std::string& meta_json) const override { return mixture_.ToJson(meta_json); }
 
  private:
   GaussianMixture mixture_;

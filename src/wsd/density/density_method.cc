@@ -9,6 +9,7 @@
 #include "wsd/density/em_method.h"
 #include "wsd/density/gaussian_method.h"
 #include "wsd/density/histogram_method.h"
+#include "wsd/density/maxent_method.h"
 #include "wsd/moments/moment_recursion.h"
 
 namespace wsd {
@@ -21,8 +22,8 @@ OptionSpec SeedOption(const std::string& help) { return {"seed", OptionType::kIn
 
 const Registry<DensityMethod>& DensityMethods() {
   // The registration list: one line per method.
-  static const Registry<DensityMethod> registry(
-      "density method", {AgmHomMethod(), GaussianMethod(), BatchMethod(), EmMethod(), HistogramMethod()});
+  static const Registry<DensityMethod> registry("density method", {AgmHomMethod(), GaussianMethod(), BatchMethod(),
+                                                                   EmMethod(), HistogramMethod(), MaxEntMethod()});
   return registry;
 }
 

@@ -7,6 +7,8 @@
 //   em         components, samples, seed    EM on `samples` Monte Carlo points of the workspace
 //   histogram  cells, samples, seed         a grid histogram of `samples` Monte Carlo points,
 //                                           `cells` per axis, pseudocount ½ per cell (grid_density.h)
+//   maxent     order, moments, samples,     the maximum-entropy density of the moments to `order` from the
+//              seed, solver, cells          moment back end `moments` (maxent_method.h)
 //
 // A method's factory builds it from its validated options; its Estimate is a Density (density.h),
 // which every consumer (the density experiment, a `density:` map, the mixture files) takes as is.

@@ -82,16 +82,24 @@ MaxEntDensity::MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::
   }
 }
 
-Eigen::VectorXd MaxEntDensity::LogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* gradient) const {
+PolynomialDensityView MaxEntDensity::View(const double** rows) const {
+  for (std::size_t a = 0; a < 3; ++a) rows[a] = a < derivative_.size() ? derivative_[a].data() : nullptr;
+  return {dim_,          order_,        horner_.data(), rows, center_.data(), transform_rows_.data(),
+          lower_.data(), upper_.data(), log_normalizer_};
+}
+
+Eigen::VectorXd MaxEntDensity::LogDensities(const Eigen::MatrixXd& points) const {
+  return LogDensitiesAndGradients(points, nullptr);
+}
+
+Eigen::VectorXd MaxEntDensity::LogDensitiesAndGradients(const Eigen::MatrixXd& points,
+                                                        Eigen::MatrixXd* gradient) const {
   WSD_CHECK(points.cols() == dim_, "points must be N x dim");
   Eigen::VectorXd out(points.rows());
   const double* columns[3] = {};
   for (int a = 0; a < dim_; ++a) columns[a] = points.col(a).data();
-  const double* derivative[3] = {};
-  for (std::size_t a = 0; a < derivative_.size(); ++a) derivative[a] = derivative_[a].data();
-  const PolynomialDensityView view{dim_,          order_,         horner_.data(),
-                                   derivative,    center_.data(), transform_rows_.data(),
-                                   lower_.data(), upper_.data(),  log_normalizer_};
+  const double* rows[3];
+  const PolynomialDensityView view = View(rows);
   double* gradient_columns[3] = {};
   if (gradient != nullptr) {
     gradient->resize(points.rows(), dim_);
@@ -101,15 +109,11 @@ Eigen::VectorXd MaxEntDensity::LogDensities(const Eigen::MatrixXd& points, Eigen
   return out;
 }
 
-double MaxEntDensity::LogDensity(const double* point) const {
-  double z[3] = {0.0, 0.0, 0.0};
-  for (int a = 0; a < dim_; ++a) {
-    if (!(point[a] >= lower_[a] && point[a] <= upper_[a])) return -std::numeric_limits<double>::infinity();
-  }
-  for (int a = 0; a < dim_; ++a) {
-    for (int b = 0; b < dim_; ++b) z[a] += transform_rows_[a * dim_ + b] * (point[b] - center_[b]);
-  }
-  return PolynomialAt(dim_, order_, horner_.data(), z) - log_normalizer_;
+double MaxEntDensity::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const {
+  WSD_CHECK(point.size() >= dim_, "a point of dim coordinates");
+  double x[3] = {point[0], point[1], dim_ == 3 ? point[2] : 0.0};
+  const double* rows[3];
+  return PolynomialLogDensityAt(View(rows), x);
 }
 
 Eigen::MatrixXd MaxEntDensity::Sample(long long count, std::uint64_t seed) const {
@@ -255,7 +259,8 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
     throw InputError(source, "log_normalizer", normalizer.dump().substr(0, 40), "expected a number");
   MaxEntDensity density(static_cast<int>(dim), static_cast<int>(order), numbers(member("center"), "center", dim),
                         transform, numbers(support["lower"], "support.lower", dim),
-                        numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(), source);
+                        numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(),
+                        source);
   if (root.contains("solver") && root["solver"].is_object()) density.set_solver_json(root["solver"].dump());
   return density;
 }

@@ -19,12 +19,14 @@
 #include <string>
 #include <vector>
 
+#include "wsd/density/density.h"
 #include "wsd/density/maxent_solver.h"
+#include "wsd/kernels/polynomial_log_density.h"
 #include "wsd/kinematics/chain.h"
 
 namespace wsd {
 
-class MaxEntDensity {
+class MaxEntDensity : public Density {
  public:
   // Validates the fields (dimensions, finiteness, lower < upper, order 0 … 2·kMaxMomentOrder,
   // monomial count); an InputError naming `source` and the key otherwise.
@@ -32,7 +34,8 @@ class MaxEntDensity {
                 Eigen::VectorXd upper, Eigen::VectorXd coefficients, double log_normalizer,
                 const std::string& source = "");
 
-  int dim() const { return dim_; }
+  int dim() const override { return dim_; }
+  long long components() const override { return coefficients_.size(); }  // monomial terms
   int order() const { return order_; }
   const Eigen::VectorXd& center() const { return center_; }
   const Eigen::MatrixXd& transform() const { return transform_; }
@@ -42,11 +45,13 @@ class MaxEntDensity {
   const Eigen::VectorXd& coefficients() const { return coefficients_; }
   double log_normalizer() const { return log_normalizer_; }
 
-  // log p at each row of `points` (N × dim); −∞ outside the support. With gradient != null also
-  // ∂ log p / ∂x (N × dim; 0 outside).
-  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points, Eigen::MatrixXd* gradient = nullptr) const;
-  // log p at one point (the first dim entries of `point`).
-  double LogDensity(const double* point) const;
+  // log p at each row of `points` (N × dim); −∞ outside the support (and at a coordinate that is
+  // not finite).
+  Eigen::VectorXd LogDensities(const Eigen::MatrixXd& points) const override;
+  // The same, and ∂ log p / ∂x into *gradient (N × dim; 0 outside the support).
+  Eigen::VectorXd LogDensitiesAndGradients(const Eigen::MatrixXd& points, Eigen::MatrixXd* gradient) const;
+  // log p at one point (dim entries), to the bit as LogDensities.
+  double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const override;
   // `count` exact samples (count × dim), the same for the same seed.
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
 
@@ -56,10 +61,13 @@ class MaxEntDensity {
 
   // The file of docs/formats.md, "Max-entropy density", with `meta_json` (an object text) as its
   // "meta" member; shortest round-trip numbers.
-  std::string ToJson(const std::string& meta_json = "{}") const;
+  std::string ToJson(const std::string& meta_json = "{}") const override;
   static MaxEntDensity FromJson(const std::string& text, const std::string& source);
 
  private:
+  // The kernel's view of this density; `rows` (3 entries) receives the derivative row pointers.
+  PolynomialDensityView View(const double** rows) const;
+
   int dim_, order_;
   Eigen::VectorXd center_;
   Eigen::MatrixXd transform_;
@@ -68,6 +76,7 @@ class MaxEntDensity {
   std::vector<double> horner_;                   // the coefficients in the kernel's Horner order
   std::vector<std::vector<double>> derivative_;  // ∂/∂z_a, Horner order
   std::vector<double> transform_rows_;           // T row-major
+  std::string solver_json_ = "{}";
 };
 
 struct MaxEntOptions {

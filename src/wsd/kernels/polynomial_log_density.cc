@@ -44,6 +44,30 @@ inline void HornerVectors(int order, const double* horner, const Vec (*z)[V], Ve
   for (int v = 0; v < V; ++v) out[v] = ax[v];
 }
 
+// z = T (x − center) when x is inside the support (true), else z = 0 (false).
+template <int Dim>
+inline bool Standardise(const PolynomialDensityView& d, const double* x, double* z) {
+  bool inside = true;
+  for (int a = 0; a < Dim; ++a) inside = inside && x[a] >= d.lower[a] && x[a] <= d.upper[a];
+  for (int a = 0; a < Dim; ++a) {
+    double sum = 0.0;
+    for (int b = 0; b < Dim; ++b) sum = MulAdd(d.transform[a * Dim + b], inside ? x[b] - d.center[b] : 0.0, sum);
+    z[a] = sum;
+  }
+  return inside;
+}
+
+template <int Dim>
+double LogDensityAt(const PolynomialDensityView& d, const double* point) {
+  double z[Dim];
+  if (!Standardise<Dim>(d, point, z)) return -std::numeric_limits<double>::infinity();
+  Vec lanes[Dim][1] = {};
+  for (int a = 0; a < Dim; ++a) lanes[a][0][0] = z[a];
+  Vec value[1];
+  HornerVectors<Dim, 1>(d.order, d.horner, lanes, value);
+  return value[0][0] - d.log_normalizer;
+}
+
 template <int Dim>
 void LogDensityBlocks(const PolynomialDensityView& d, const double* const* columns, long long count, double* out,
                       double* const* gradient) {
@@ -51,23 +75,13 @@ void LogDensityBlocks(const PolynomialDensityView& d, const double* const* colum
   constexpr int kBlock = kVectors * kVecLanes;
   for (long long start = 0; start < count; start += kBlock) {
     const int lanes = static_cast<int>(std::min<long long>(kBlock, count - start));
-    // z = T (x − center) per lane; a lane outside the support (or past the end) evaluates z = 0.
     Vec z[Dim][kVectors];
     bool inside[kBlock];
     for (int lane = 0; lane < kBlock; ++lane) {
-      double offset[Dim];
-      bool in = lane < lanes;
-      for (int a = 0; a < Dim; ++a) {
-        const double x = in ? columns[a][start + lane] : d.center[a];
-        in = in && x >= d.lower[a] && x <= d.upper[a];
-        offset[a] = x - d.center[a];
-      }
-      inside[lane] = in;
-      for (int a = 0; a < Dim; ++a) {
-        double sum = 0.0;
-        for (int b = 0; b < Dim; ++b) sum = MulAdd(d.transform[a * Dim + b], in ? offset[b] : 0.0, sum);
-        z[a][lane / kVecLanes][lane % kVecLanes] = sum;
-      }
+      double x[Dim], lane_z[Dim];
+      for (int a = 0; a < Dim; ++a) x[a] = lane < lanes ? columns[a][start + lane] : d.center[a];
+      inside[lane] = Standardise<Dim>(d, x, lane_z);
+      for (int a = 0; a < Dim; ++a) z[a][lane / kVecLanes][lane % kVecLanes] = lane_z[a];
     }
     Vec value[kVectors];
     HornerVectors<Dim, kVectors>(d.order, d.horner, z, value);
@@ -151,6 +165,10 @@ void PolynomialLogDensities(const PolynomialDensityView& density, const double* 
   } else {
     LogDensityBlocks<3>(density, columns, count, out, gradient);
   }
+}
+
+double PolynomialLogDensityAt(const PolynomialDensityView& density, const double* point) {
+  return density.dim == 2 ? LogDensityAt<2>(density, point) : LogDensityAt<3>(density, point);
 }
 
 double PolynomialAt(int dim, int order, const double* horner, const double* z) {

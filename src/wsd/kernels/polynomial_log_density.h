@@ -36,6 +36,9 @@ struct PolynomialDensityView {
 void PolynomialLogDensities(const PolynomialDensityView& density, const double* const* columns, long long count,
                             double* out, double* const* gradient);
 
+// log p at one point (dim values): the arithmetic of PolynomialLogDensities, to the bit.
+double PolynomialLogDensityAt(const PolynomialDensityView& density, const double* point);
+
 // Σ c_k z^k at one point z (dim values), coefficients in Horner order.
 double PolynomialAt(int dim, int order, const double* horner, const double* z);
 
