@@ -1,6 +1,7 @@
 // wsd density --robot ROBOT [--method NAME] [method options] [--out FILE] [--metrics]
 //             [--reference-samples N] [--grid-cells C]
-// The methods and their options are those of the density family (DensityMethods()); every one but histogram writes a file.
+// The methods and their options are those of the density family (DensityMethods()); every one but histogram writes a
+// file.
 #include <cstdio>
 #include <iostream>
 #include <nlohmann/json.hpp>
