@@ -1,7 +1,7 @@
 """Dexterity maps of the PASS task plane side by side, one panel per measure (maps.csv of a
 `wsd run experiments/dexterity_maps/experiment.yaml` folder), with the scene and the start from its
 summary.json and, optionally, the planned paths of a pass_ur10e (or dexterity_paths) results folder:
-every path_<planner>_<seed>.csv of its summary's planners (dexterity_paths: path_<scene>_<planner>_<seed>.csv of
+every path_<objective>_<seed>.csv of its summary's objectives (dexterity_paths: path_<scene>_<objective>_<seed>.csv of
 its first scene, the plan's own), for one seed.
 Usage: /usr/bin/python3 plotting/dexterity_maps.py MAPS_DIR [PATHS_DIR [SEED]] [--out DIR]  -> DIR/dexterity_maps.png"""
 import os
@@ -40,7 +40,7 @@ def read_paths(folder, seed):
     summary = read_json(folder)
     paths = []
     prefix = summary["scenes"][0]["name"] + "_" if "scenes" in summary else ""
-    for name in summary["planners"]:
+    for name in summary["objectives"]:
         file = f"path_{prefix}{name}_{seed}.csv"
         if os.path.exists(os.path.join(folder, file)):
             rows = read_rows(folder, file)

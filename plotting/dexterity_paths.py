@@ -1,7 +1,7 @@
 """The dexterity study's figure (a `wsd run experiments/dexterity_paths/experiment.yaml` folder).
 Top row: every scene with the paths of every objective and seed. Bottom row: for each measure, the
 median over every path of each objective (bar) and each scene's median (dots, one marker per
-scene), from rows.csv, path_<scene>_<planner>_<seed>.csv and summary.json.
+scene), from rows.csv, path_<scene>_<objective>_<seed>.csv and summary.json.
 Usage: /usr/bin/python3 plotting/dexterity_paths.py RESULTS_DIR [--out DIR]   -> DIR/dexterity_paths.png"""
 
 import matplotlib
@@ -25,7 +25,7 @@ def main():
     folder = args.results
     summary = read_json(folder)
     rows = [r for r in read_rows(folder) if r["reached"] == "1"]
-    planners = list(summary["planners"])
+    objectives = list(summary["objectives"])
     scenes = summary["scenes"]
     columns = max(len(scenes), len(MEASURES))
     fig, axes = plt.subplots(2, columns, figsize=(2.6 * columns, 6.2), squeeze=False)
@@ -34,15 +34,15 @@ def main():
         draw_obstacles(ax, scene, facecolor="0.6", alpha=1.0, zorder=1)
         ax.add_patch(patches.Circle(goal["center"], goal["radius"], fill=False, edgecolor="r", lw=1.2))
         ax.plot(summary["start_flange"][0], summary["start_flange"][1], "r*", ms=8)
-        for k, planner in enumerate(planners):
+        for k, objective in enumerate(objectives):
             for seed in summary["seeds"]:
-                if not any(r["scene"] == scene["name"] and r["planner"] == planner and r["seed"] == str(seed)
+                if not any(r["scene"] == scene["name"] and r["objective"] == objective and r["seed"] == str(seed)
                            for r in rows):
                     continue
-                points = read_rows(folder, f"path_{scene['name']}_{planner}_{seed}.csv")
+                points = read_rows(folder, f"path_{scene['name']}_{objective}_{seed}.csv")
                 ax.plot([float(p["x"]) for p in points], [float(p["y"]) for p in points], "-", lw=0.6,
                         color=COLOURS[k % len(COLOURS)], alpha=0.5,
-                        label=planner if seed == summary["seeds"][0] else None)
+                        label=objective if seed == summary["seeds"][0] else None)
         ax.set_aspect("equal")
         ax.set_xlim(-1.5, 1.5)
         ax.set_ylim(-1.5, 1.5)
@@ -52,19 +52,19 @@ def main():
     for ax in axes[0][len(scenes):]:
         ax.axis("off")
     for ax, (column, label) in zip(axes[1], MEASURES):
-        for k, planner in enumerate(planners):
-            values = [float(r[column]) for r in rows if r["planner"] == planner]
+        for k, objective in enumerate(objectives):
+            values = [float(r[column]) for r in rows if r["objective"] == objective]
             if not values:
                 continue
             ax.bar(k, np.median(values), color=COLOURS[k % len(COLOURS)], alpha=0.35)
             for s, scene in enumerate(scenes):
-                per_scene = [float(r[column]) for r in rows if r["planner"] == planner and r["scene"] == scene["name"]]
+                per_scene = [float(r[column]) for r in rows if r["objective"] == objective and r["scene"] == scene["name"]]
                 if per_scene:
                     ax.plot(k - 0.3 + 0.6 * s / max(1, len(scenes) - 1), np.median(per_scene),
                             MARKERS[s % len(MARKERS)], ms=3.5, color=COLOURS[k % len(COLOURS)],
                             label=scene["name"] if k == 0 else None)
-        ax.set_xticks(range(len(planners)))
-        ax.set_xticklabels(planners, fontsize=8)
+        ax.set_xticks(range(len(objectives)))
+        ax.set_xticklabels(objectives, fontsize=8)
         ax.tick_params(axis="y", labelsize=7)
         ax.set_title(label, fontsize=9)
     axes[1][0].legend(fontsize=5, loc="best")

@@ -11,7 +11,7 @@ from results_folder import arguments, read_json, read_rows, save
 args = arguments(__doc__, ("seed", "1", "the seed to draw (default 1)"))
 folder, seed = args.results, args.seed
 summary = read_json(folder)
-names = list(summary["planners"])
+names = list(summary["objectives"])
 fig, axes = plt.subplots(2, len(names), figsize=(6.5 * len(names), 8), squeeze=False)
 for column, name in enumerate(names):
     ax = axes[0][column]

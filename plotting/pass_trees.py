@@ -14,7 +14,7 @@ from results_folder import arguments, read_json, read_rows, save
 args = arguments(__doc__, ("seed", "1", "the seed to draw (default 1)"))
 folder, seed = args.results, args.seed
 summary = read_json(folder)
-names = list(summary["planners"])
+names = list(summary["objectives"])
 runs = read_rows(folder)
 rows = read_rows(folder, "density_plane.csv")
 xs = np.unique([float(r["x"]) for r in rows])
@@ -30,7 +30,7 @@ for ax, name in zip(axes[0], names):
     ax.plot([float(p["x"]) for p in path], [float(p["y"]) for p in path], "-o", color="tab:orange", ms=2.5, lw=2,
             zorder=6)
     draw_scene(ax, summary)
-    run = next(r for r in runs if r["planner"] == name and r["seed"] == seed)
+    run = next(r for r in runs if r["objective"] == name and r["seed"] == seed)
     ax.set_title(f"{name}: J1 = {float(run['J1']):.2f}, J2 = {float(run['J2']):.2f}, "
                  f"mean p~ = {float(run['mean_density']):.2f}")
     ax.set_xlim(xs[0], xs[-1])

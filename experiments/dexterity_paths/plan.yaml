@@ -13,12 +13,13 @@ scene:
     - {type: box, center: [0.0, -0.95], size: [0.6, 0.5]}
     - {type: box, center: [0.0, 1.05], size: [0.5, 0.4]}
     - {type: box, center: [-0.75, 0.75], size: [0.35, 0.35]}
-planners:
-  - {name: j1, cost: j1}
-  - {name: j2, cost: j2, gamma: 0.3, form: node}
-  - {name: jm, cost: jm, gamma: 0.3, form: node}
-  - {name: jr, cost: jr, gamma: 0.3, form: node}
+objectives:
+  - {name: j1}
+  - {name: j2, gamma: 0.3, form: node}
+  - {name: jm, gamma: 0.3, form: node}
+  - {name: jr, gamma: 0.3, form: node}
 reachability: {orientations: 512, step: 0.02}
-rrtstar: {iterations: 5000, range: 0.1, goal_bias: 0.05}
+budget: {iterations: 5000}
+steering: {range: 0.1, goal_bias: 0.05}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]
 trajectory: {simulate: false}

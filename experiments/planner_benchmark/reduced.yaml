@@ -8,13 +8,12 @@ density: {method: agm-hom, order: 4, depth: 2, fitter: ceres}
 task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],
        goal: {center: [1.28, 0.17], radius: 0.1}}
 scene: {name: pass}
-planners:
-  - {name: j1, cost: j1}
-  - {name: j2-node, cost: j2, gamma: 0.3, form: node}
-  - {name: j2-integral, cost: j2, gamma: 0.3, form: integral}
-planner: rrt-star
-rrtstar: {iterations: 400000, max_time_s: 5, range: 0.1, goal_bias: 0.05, record_every: 400000,
-          anytime_s: [0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20]}
+objectives:
+  - {name: j1}
+  - {name: j2, gamma: 0.3, form: [node, integral]}
+planners: rrt-star
+budget: {iterations: 400000, time_s: 5, record_every: 400000, anytime_s: [0.05, 0.1, 0.2, 0.5, 1, 2, 5, 10, 20]}
+steering: {range: 0.1, goal_bias: 0.05}
 seeds: [1]
 artifacts: false
 trajectory: {simulate: false}
@@ -32,6 +31,6 @@ sweep:
     - {name: random-4, generate: {seed: 4, boxes: 4, discs: 4}}
     - {name: random-5, generate: {seed: 5, boxes: 4, discs: 4}}
   zip:
-    planner: [rrt-star, informed-rrt-star, rrt-sharp, lbt-rrt, {name: fmt-star, params: {num_samples: 100}},
-              prm-star, lazy-prm-star, bit-star, abit-star, ait-star, rrt-star, bit-star]
-    rrtstar.max_time_s: [5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 10, 10]
+    planners: [rrt-star, informed-rrt-star, rrt-sharp, lbt-rrt, {name: fmt-star, num_samples: 100},
+               prm-star, lazy-prm-star, bit-star, abit-star, ait-star, rrt-star, bit-star]
+    budget.time_s: [5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 10, 10]

@@ -251,11 +251,12 @@ std::string PlanConfig() {
          "task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], "
          "goal: {center: [1.28, 0.17], radius: 0.1}}\n"
          "scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}\n"
-         "planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]\n"
-         "rrtstar: {iterations: 400, range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: false}\n";
+         "objectives: [{name: j1}, {name: j2, gamma: 0.3}]\n"
+         "budget: {iterations: 400}\nsteering: {range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: "
+         "false}\n";
 }
 
-// The dexterity objectives of a plan config: an unknown cost, γ outside [0, 1], an empty orientation
+// The dexterity objectives of a plan config: an unknown objective, γ outside [0, 1], an empty orientation
 // set or a grid step <= 0 of the jr field, and jm in joint space are refused before anything runs.
 TEST_F(DexterityCliTest, DexterityObjectivesRefuseBadInput) {
   auto with = [](const std::string& from, const std::string& to) {
@@ -263,19 +264,18 @@ TEST_F(DexterityCliTest, DexterityObjectivesRefuseBadInput) {
     text.replace(text.find(from), from.size(), to);
     return text;
   };
-  const std::string j2 = "{name: j2, cost: j2, gamma: 0.3}";
-  ExpectBadInput(with(j2, "{name: jd, cost: jdex, gamma: 0.3}"), {"planners[1].cost", "jdex"});
-  ExpectBadInput(with(j2, "{name: jm, cost: jm, gamma: 1.5}"), {"planners[1].gamma", "1.5"});
-  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: -0.2}"), {"planners[1].gamma", "-0.2"});
-  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: 0.3}]\nreachability: {orientations: 0}\n#"),
+  const std::string j2 = "{name: j2, gamma: 0.3}";
+  ExpectBadInput(with(j2, "{name: jdex, gamma: 0.3}"), {"objectives[1].name", "jdex"});
+  ExpectBadInput(with(j2, "{name: jm, gamma: 1.5}"), {"objectives[1].gamma", "1.5"});
+  ExpectBadInput(with(j2, "{name: jr, gamma: -0.2}"), {"objectives[1].gamma", "-0.2"});
+  ExpectBadInput(with(j2, "{name: jr, gamma: 0.3}]\nreachability: {orientations: 0}\n#"),
                  {"reachability.orientations", "0"});
-  ExpectBadInput(with(j2, "{name: jr, cost: jr, gamma: 0.3}]\nreachability: {step: -0.02}\n#"),
-                 {"reachability.step", "-0.02"});
+  ExpectBadInput(with(j2, "{name: jr, gamma: 0.3}]\nreachability: {step: -0.02}\n#"), {"reachability.step", "-0.02"});
   const std::string joint_space =
       "kind: plan\nrobot: planar-3\ndensity: {method: uniform}\n"
       "task: {space: joint, start_joints_deg: [90, 20, 20], goal: {center: [0.7, 0.2], radius: 0.1}}\n"
-      "scene: {obstacles: []}\nplanners: [{name: jm, cost: jm, gamma: 0.3}]\nseeds: [1]\n";
-  ExpectBadInput(joint_space, {"planners[0].cost", "jm"});
+      "scene: {obstacles: []}\nobjectives: [{name: jm, gamma: 0.3}]\nseeds: [1]\n";
+  ExpectBadInput(joint_space, {"objectives[0].name", "jm"});
 }
 
 TEST_F(DexterityCliTest, PathsWithAnEmptyOrientationSet) {
@@ -302,12 +302,12 @@ TEST_F(DexterityCliTest, PathsScoreEveryPlannedPath) {
   EXPECT_EQ(count, 3);  // header + j1 + j2
 }
 
-// The plan's scene and a generated one, with a jm planner: one row per scene x planner x seed, and
+// The plan's scene and a generated one, with a jm objective: one row per scene x objective x seed, and
 // every path's mean R and mean w within [0, 1] and [0, max w].
 TEST_F(DexterityCliTest, PathsOnGeneratedScenesWithADexterityObjective) {
   std::string plan = PlanConfig();
-  const std::string j2 = "{name: j2, cost: j2, gamma: 0.3}";
-  plan.replace(plan.find(j2), j2.size(), "{name: jm, cost: jm, gamma: 0.3, form: integral}");
+  const std::string j2 = "{name: j2, gamma: 0.3}";
+  plan.replace(plan.find(j2), j2.size(), "{name: jm, gamma: 0.3, form: integral}");
   Write("plan.yaml", plan);
   const std::string out = (dir_ / "out").string();
   const Outcome outcome = RunWsd("run " +
@@ -317,11 +317,11 @@ TEST_F(DexterityCliTest, PathsOnGeneratedScenesWithADexterityObjective) {
                                      " --out " + out,
                                  false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  EXPECT_TRUE(std::filesystem::exists(out + "/path_random-1_jm_1.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/path_random-1_jm-integral_1.csv"));
   std::ifstream rows(out + "/rows.csv");
   std::string line;
   std::getline(rows, line);
-  EXPECT_EQ(line.rfind("scene,planner,seed,status,reached", 0), 0u) << line;
+  EXPECT_EQ(line.rfind("scene,objective,planner,seed,status,reached", 0), 0u) << line;
   int count = 0;
   while (std::getline(rows, line)) ++count;
   EXPECT_EQ(count, 4);  // 2 scenes x (j1, jm) x 1 seed

@@ -54,13 +54,13 @@ class HardeningTest : public CliFixture {
   }
 
   // A plan config on the PASS task with `extra` appended (YAML keys) and a cheap density.
-  static std::string PlanConfig(const std::string& density, const std::string& rrtstar, const std::string& extra = "",
-                                const std::string& planners = "[{name: j1, cost: j1}]") {
+  static std::string PlanConfig(const std::string& density, const std::string& budget, const std::string& extra = "",
+                                const std::string& objectives = "[{name: j1}]") {
     return "kind: plan\nrobot: ur10e\ndensity: " + density +
            "\ntask: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],"
            " goal: {center: [1.28, 0.17], radius: 0.1}}\n"
-           "scene: {obstacles: [{type: disc, center: [0, 0], radius: 0.3}]}\nplanners: " +
-           planners + "\nrrtstar: " + rrtstar + "\nseeds: [1]\n" + extra;
+           "scene: {obstacles: [{type: disc, center: [0, 0], radius: 0.3}]}\nobjectives: " +
+           objectives + "\nbudget: " + budget + "\nseeds: [1]\n" + extra;
   }
 };
 

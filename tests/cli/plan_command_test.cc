@@ -58,18 +58,17 @@ using wsd::cli_test::RunWsd;
 // A small PASS-like task: uniform density (no fit), few iterations.
 std::string Config(const std::string& obstacles = "[{type: disc, center: [0.0, 0.0], radius: 0.30}]",
                    const std::string& goal = "{center: [1.28, 0.17], radius: 0.1}",
-                   const std::string& planners = "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
-                   int iterations = 300) {
+                   const std::string& objectives = "[{name: j1}, {name: j2, gamma: 0.3}]", int iterations = 300) {
   return "kind: plan\nrobot: ur10e\ndensity: {method: uniform}\n"
          "task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], goal: " +
          goal +
          "}\n"
          "scene: {obstacles: " +
-         obstacles + "}\nplanners: " + planners +
+         obstacles + "}\nobjectives: " + objectives +
          "\n"
-         "rrtstar: {iterations: " +
+         "budget: {iterations: " +
          std::to_string(iterations) +
-         ", range: 0.1, goal_bias: 0.05}\nseeds: [1]\n"
+         "}\nsteering: {range: 0.1, goal_bias: 0.05}\nseeds: [1]\n"
          "trajectory: {simulate: false}\n";
 }
 
@@ -96,13 +95,13 @@ TEST_F(PlanCommandTest, GoalWithNoReachablePoint) {
 }
 
 TEST_F(PlanCommandTest, GammaOutsideTheUnitInterval) {
-  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j2, cost: j2, gamma: 1.5}]"),
-                 {"gamma", "1.5", "0 to 1"});
+  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j2, gamma: 1.5}]"),
+                 {"objectives[0].gamma", "1.5", "0 to 1"});
 }
 
-TEST_F(PlanCommandTest, UnknownCost) {
-  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: x, cost: j3}]"),
-                 {"cost", "j3", "j1, j2"});
+TEST_F(PlanCommandTest, UnknownObjective) {
+  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j3}]"),
+                 {"objectives[0].name", "j3", "j1, j2, jm, jr"});
 }
 
 TEST_F(PlanCommandTest, UnknownObstacleType) {
@@ -111,9 +110,9 @@ TEST_F(PlanCommandTest, UnknownObstacleType) {
 
 TEST_F(PlanCommandTest, UnreachedGoalIsAStatusNotAnError) {
   const std::string out = (dir_ / "out").string();
-  const Outcome outcome = RunWsd(
-      "plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1, cost: j1}]", 5)) +
-      " --out " + out);
+  const Outcome outcome =
+      RunWsd("plan --config " + WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1}]", 5)) +
+             " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const std::vector<Row> rows = ReadRows(out + "/rows.csv");
   ASSERT_EQ(rows.size(), 1u);
@@ -132,47 +131,69 @@ std::string Edit(std::string text, const std::string& from, const std::string& t
 
 TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 1e9"),
-                 {"rrtstar.iterations", "1e9", "estimated", "limit", "--max-memory or limits.memory"});
-  ExpectBadInput(Edit(Config(), "range: 0.1", "range: 1e-300"), {"rrtstar.range", "1e-300", "estimated", "limit"});
+                 {"budget.iterations", "1e9", "estimated", "limit", "--max-memory or limits.memory"});
+  ExpectBadInput(Edit(Config(), "range: 0.1", "range: 1e-300"), {"steering.range", "1e-300", "estimated", "limit"});
   ExpectBadInput(Edit(Config(), "radius: 0.1}}", "radius: 0.1}, resolution: 1e-9}"),
                  {"task.resolution", "1e-9", "estimated", "limit"});
   ExpectBadInput(Edit(Config(), "simulate: false", "rate_hz: 1e9"),
                  {"trajectory.rate_hz", "1e9", "estimated", "limit"});
-  ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, max_time_s: -1"), {"rrtstar.max_time_s", "-1"});
+  ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, time_s: -1"), {"budget.time_s", "-1"});
+}
+
+// The old dialect: one line naming the new key, exit 2.
+TEST_F(PlanCommandTest, OldKeysNameTheirNewOnes) {
+  const std::string objectives = "objectives: [{name: j1}, {name: j2, gamma: 0.3}]";
+  ExpectBadInput(Edit(Config(), objectives, "planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]"),
+                 {"planners[0].cost", "is an objective; use objectives:"});
+  ExpectBadInput(Edit(Config(), "budget: {iterations: 300}", "rrtstar: {iterations: 300}"),
+                 {"rrtstar", "budget:", "steering:"});
+  ExpectBadInput(Edit(Config(), "seeds: [1]", "seeds: [1]\nplanner: rrt-star"), {"planner", "use planners:"});
+  ExpectBadInput(
+      Edit(Config(), "seeds: [1]", "seeds: [1]\nplanners: [{name: bit-star, params: {samples_per_batch: 5}}]"),
+      {"planners[0].params", "the entry's own keys"});
+  ExpectBadInput(Edit(Config(), "{name: j2, gamma: 0.3}", "{name: j2-node, cost: j2, gamma: 0.3}"),
+                 {"objectives[1].cost", "{name: j2"});
 }
 
 TEST_F(PlanCommandTest, UnknownPlannersAndParametersAreRefusedListingTheValidOnes) {
-  ExpectBadInput(Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: rrt-starr"),
-                 {"planners[0].planner", "rrt-starr", "unknown planner", "bit-star", "ait-star"});
-  ExpectBadInput(
-      Edit(Config(), "name: j1, cost: j1", "name: j1, cost: j1, planner: {name: bit-star, params: {batch: 5}}"),
-      {"planners[0].planner.params.batch", "samples_per_batch", "rewire_factor"});
-  ExpectBadInput(Edit(Config(), "seeds: [1]", "seeds: [1]\nplanner: {name: rrt-star, params: {range: fast}}"),
-                 {"planner.params.range", "fast", "refuses"});
+  auto with_planners = [](const std::string& planners) {
+    return Edit(Config(), "seeds: [1]", "seeds: [1]\nplanners: " + planners);
+  };
+  ExpectBadInput(with_planners("[rrt-star, rrt-starr]"),
+                 {"planners[1]", "rrt-starr", "unknown planner", "bit-star", "ait-star"});
+  ExpectBadInput(with_planners("[{name: bit-star, batch: 5}]"),
+                 {"planners[0].batch", "samples_per_batch", "rewire_factor"});
+  ExpectBadInput(with_planners("[{name: rrt-star, range: fast}]"), {"planners[0].range", "fast", "refuses"});
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, anytime_s: [1, 0.5]"),
-                 {"rrtstar.anytime_s[1]", "increasing"});
+                 {"budget.anytime_s[1]", "increasing"});
 }
 
 TEST_F(PlanCommandTest, PlannersByNameWriteAnytimeColumnsAndUnsupportedRows) {
   const std::string out = (dir_ / "out").string();
+  // Objectives x planners: j1 and j2 (node form), each with BIT* and Lazy PRM*, in that order.
   const std::string config =
-      Edit(Edit(Config(), "[{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3}]",
-                "[{name: j1, cost: j1, planner: {name: bit-star, params: {stop_on_each_solution_improvement: 1}}},"
-                " {name: j2, cost: j2, gamma: 0.3, planner: lazy-prm-star}]"),
+      Edit(Edit(Config(), "seeds: [1]",
+                "seeds: [1]\nplanners: [{name: bit-star, stop_on_each_solution_improvement: 1}, lazy-prm-star]"),
            "iterations: 300", "iterations: 300, anytime_s: [0.001, 30]");
   const Outcome outcome = RunWsd("run " + WriteConfig(config) + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   const std::vector<Row> rows = ReadRows(out + "/rows.csv");
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[0].at("algorithm"), "bit-star stop_on_each_solution_improvement=1");
+  ASSERT_EQ(rows.size(), 4u);
+  std::vector<std::string> cases;
+  for (const Row& row : rows) cases.push_back(row.at("objective") + " / " + row.at("planner"));
+  EXPECT_EQ(cases,
+            (std::vector<std::string>{"j1 / bit-star stop_on_each_solution_improvement=1", "j1 / lazy-prm-star",
+                                      "j2 / bit-star stop_on_each_solution_improvement=1", "j2 / lazy-prm-star"}));
   EXPECT_EQ(rows[0].at("status"), "ok");
   // The curve ends at the cost of the returned path.
-  EXPECT_NEAR(std::stod(rows[0].at("cost_at_30s")), std::stod(rows[0].at("objective")),
-              1e-9 * std::stod(rows[0].at("objective")));
+  EXPECT_NEAR(std::stod(rows[0].at("cost_at_30s")), std::stod(rows[0].at("cost")),
+              1e-9 * std::stod(rows[0].at("cost")));
   EXPECT_FALSE(rows[0].at("first_solution_time_s").empty());
-  EXPECT_EQ(rows[1].at("status"), "unsupported");  // a roadmap cannot serve the directed j2 node form
-  EXPECT_NE(rows[1].at("error").find("undirected"), std::string::npos) << rows[1].at("error");
-  EXPECT_EQ(rows[1].at("algorithm"), "lazy-prm-star");
+  // With several planners the files name the planner too.
+  EXPECT_TRUE(std::filesystem::exists(out + "/path_j1_bit-star_1.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/costs_j2_bit-star_1.csv"));
+  EXPECT_EQ(rows[3].at("status"), "unsupported");  // a roadmap cannot serve the directed j2 node form
+  EXPECT_NE(rows[3].at("error").find("undirected"), std::string::npos) << rows[3].at("error");
 }
 
 TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
@@ -184,7 +205,7 @@ TEST_F(PlanCommandTest, PlannerFromTheCommandLine) {
                                  out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   for (const Row& row : ReadRows(out + "/rows.csv")) {
-    EXPECT_EQ(row.at("algorithm"), "bit-star samples_per_batch=50 stop_on_each_solution_improvement=1");
+    EXPECT_EQ(row.at("planner"), "bit-star samples_per_batch=50 stop_on_each_solution_improvement=1");
     EXPECT_EQ(row.at("status"), "ok");
   }
   for (const auto& [flags, fragments] : std::vector<std::pair<std::string, std::vector<std::string>>>{
@@ -220,9 +241,9 @@ TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   // 3e6 iterations need ~6.1 GB by the estimate: refused by the default limit (4 GiB), admitted with
   // the config's limits.memory or --max-memory (and then stopped by the time budget long before the
   // iteration count).
-  const std::string big = Edit(Config(), "iterations: 300", "iterations: 3000000, max_time_s: 0.2");
-  ExpectBadInput(big, {"rrtstar.iterations", "3000000"});
-  ExpectBadInput(big + "limits: {memory: 5G}\n", {"rrtstar.iterations", "3000000"});
+  const std::string big = Edit(Config(), "iterations: 300", "iterations: 3000000, time_s: 0.2");
+  ExpectBadInput(big, {"budget.iterations", "3000000"});
+  ExpectBadInput(big + "limits: {memory: 5G}\n", {"budget.iterations", "3000000"});
   ExpectBadInput(big + "limits: {memory_gb: 8}\n", {"limits.memory_gb", "unknown key"});
   const std::string flagged = (dir_ / "flagged").string();
   ASSERT_EQ(RunWsd("plan --config " + WriteConfig(big) + " --max-memory 8G --out " + flagged).exit_code, 0);
@@ -235,10 +256,10 @@ TEST_F(PlanCommandTest, RaisedMemoryLimitAdmitsTheTree) {
   while (std::getline(rows, row)) EXPECT_NE(row.find(",time_s,"), std::string::npos) << row;
 }
 
-TEST_F(PlanCommandTest, PlannerNamesMustBeSafeFileNameParts) {
-  for (const std::string name : {"a/b", "../x", "..", "x y"}) {
-    ExpectBadInput(Edit(Config(), "name: j1,", "name: '" + name + "',"), {"planners[0].name", name});
-  }
+// An objective's label names its files, so two cases may not share one.
+TEST_F(PlanCommandTest, ObjectiveLabelsAreUnique) {
+  ExpectBadInput(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j2}, {name: j2, gamma: [0.5, 0.3]}]"),
+                 {"objectives[1].name", "j2", "already in the list"});
 }
 
 TEST_F(PlanCommandTest, RowsHoldOnePlannerAndSeedEach) {
@@ -249,13 +270,14 @@ TEST_F(PlanCommandTest, RowsHoldOnePlannerAndSeedEach) {
   std::ifstream file(out + "/rows.csv");
   std::string header;
   std::getline(file, header);
-  EXPECT_EQ(header.rfind("run,run_key,planner,cost,gamma,form,seed,reached,stopped_by,J1,", 0), 0u) << header;
+  EXPECT_EQ(header.rfind("run,run_key,objective,gamma,form,planner,seed,reached,stopped_by,J1,", 0), 0u) << header;
   std::vector<std::string> keys;
   for (const Row& row : ReadRows(out + "/rows.csv")) {
-    keys.push_back(row.at("planner") + "/" + row.at("seed"));
+    keys.push_back(row.at("objective") + "/" + row.at("seed"));
+    EXPECT_EQ(row.at("planner"), "rrt-star");
     EXPECT_EQ(row.at("status") + " " + row.at("reached") + " " + row.at("stopped_by"), "ok 1 iterations");
     EXPECT_EQ(row.at("iterations"), "300");
-    EXPECT_TRUE(std::filesystem::exists(out + "/path_" + row.at("planner") + "_" + row.at("seed") + ".csv"));
+    EXPECT_TRUE(std::filesystem::exists(out + "/path_" + row.at("objective") + "_" + row.at("seed") + ".csv"));
   }
   EXPECT_EQ(keys, (std::vector<std::string>{"j1/4", "j1/9", "j2/4", "j2/9"}));
 }

@@ -99,7 +99,7 @@ TEST_F(ResourceModelTest, DexterityPathsAndPlansStateTheirWorkAndMemory) {
   ExpectRefused("plan --config " + Write("fine_plan.yaml", fine), {"reachability.step"});
   // A plan's tree memory is governed by the same limit as every other kind.
   ExpectRefused("plan --config " + Write("plan.yaml", plan_) + " --max-memory 1M",
-                {"rrtstar.iterations", "--max-memory"});
+                {"budget.iterations", "--max-memory"});
 }
 
 TEST_F(ResourceModelTest, TheCommandLineWinsOverTheConfigsLimitsAndBadLimitsAreOneLine) {

@@ -20,14 +20,15 @@ density: {method: uniform}
 task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],
        goal: {center: [1.28, 0.17], radius: 0.1}}
 scene: {name: column, obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.3}]}
-planners: [{name: j1, cost: j1}, {name: j2-node, cost: j2, gamma: 0.3}]
-planner: rrt-star
-rrtstar: {iterations: 400, record_every: 100, range: 0.1}
+objectives: [{name: j1}, {name: j2, gamma: 0.3}]
+planners: rrt-star
+budget: {iterations: 400, record_every: 100}
+steering: {range: 0.1}
 seeds: [1, 2]
 artifacts: false
 trajectory: {simulate: false}
 sweep:
-  planner: [rrt-star, lazy-prm-star]
+  planners: [rrt-star, lazy-prm-star]
 """)
 results, logs = os.path.join(scratch, "results"), os.path.join(scratch, "logs")
 subprocess.run([wsd, "run", config, "--out", results], check=True, capture_output=True)
@@ -44,19 +45,19 @@ assert len(rows) == 8 and len(supported) == 6, [r["status"] for r in rows]  # la
 
 db = sqlite3.connect(database).cursor()
 experiments = dict(db.execute("SELECT id, name FROM experiments"))
-assert sorted(experiments.values()) == ["column_j1", "column_j2-node"], experiments
+assert sorted(experiments.values()) == ["column"], experiments
 planners = dict(db.execute("SELECT id, name FROM plannerConfigs"))
 found = db.execute("SELECT runs.id, experimentid, plannerid, time, best_cost, solved, status FROM runs").fetchall()
 assert len(found) == len(supported), (found, len(supported))
 exact = db.execute("SELECT value FROM enums WHERE name = 'status' AND description = 'Exact solution'").fetchone()[0]
 for row in supported:
-    experiment = "column_" + row["planner"]
-    matches = [run for run in found if experiments[run[1]] == experiment and planners[run[2]] == row["algorithm"]
+    planner = f"{row['planner']} ({row['objective']})"  # the OMPL planner plus the objective
+    matches = [run for run in found if experiments[run[1]] == "column" and planners[run[2]] == planner
                and abs(run[3] - float(row["planning_time_s"])) < 1e-9]
-    assert len(matches) == 1, (row["algorithm"], experiment, matches)
+    assert len(matches) == 1, (planner, matches)
     run_id, _, _, _, cost, solved, status = matches[0]
     assert solved == 1 and status == exact, matches[0]
-    assert abs(cost - float(row["objective"])) <= 1e-12 * float(row["objective"]), (cost, row["objective"])
+    assert abs(cost - float(row["cost"])) <= 1e-12 * float(row["cost"]), (cost, row["cost"])
     curve = [tuple(map(float, point.split(":"))) for point in row["anytime"].split(";")]
     stored = db.execute("SELECT time, best_cost FROM progress WHERE runid = ? ORDER BY time", (run_id,)).fetchall()
     assert len(stored) == len(curve) and all(abs(a[0] - b[0]) < 1e-12 and abs(a[1] - b[1]) < 1e-12

@@ -3,6 +3,7 @@
 #include "wsd/planning/plan.h"
 
 #include <gtest/gtest.h>
+#include <ompl/base/PlannerStatus.h>
 
 #include <memory>
 
@@ -11,6 +12,20 @@
 
 namespace wsd {
 namespace {
+
+// The outcome is OMPL's status enum in its order (planner_run.cc casts one to the other), with OMPL's
+// own text (OMPL 1.5 has none for ABORT: "Abort"); kUnsupported comes after it.
+TEST(PlanOutcomeTest, NamesAreOmplsStatusTexts) {
+  for (int type = 0; type < ompl::base::PlannerStatus::TYPE_COUNT; ++type) {
+    if (type == ompl::base::PlannerStatus::ABORT) continue;
+    const ompl::base::PlannerStatus status(static_cast<ompl::base::PlannerStatus::StatusType>(type));
+    EXPECT_EQ(OutcomeName(static_cast<PlanOutcome>(type)), status.asString()) << type;
+  }
+  EXPECT_STREQ(OutcomeName(PlanOutcome::kAbort), "Abort");
+  EXPECT_EQ(static_cast<int>(PlanOutcome::kUnsupported), ompl::base::PlannerStatus::TYPE_COUNT);
+  EXPECT_STREQ(OutcomeName(PlanOutcome::kUnsupported), "unsupported");
+  EXPECT_STREQ(StopName(PlanStop::kTime), "time_s");
+}
 
 TaskPlaneModel Plane(const std::vector<Obstacle>& obstacles, const Vector6d& start = Ur10eStartJoints()) {
   return PassPlane(start, Scene(obstacles));

@@ -1,13 +1,14 @@
 """Writes the runs of a `kind: plan` results folder in OMPL's benchmark log format (the text that
-ompl::tools::Benchmark::saveResultsToStream writes), one log per scene x cost, so that Debian's
+ompl::tools::Benchmark::saveResultsToStream writes), one log per scene, so that Debian's
 `ompl_benchmark_statistics` (package ompl-demos) builds the SQLite database Planner Arena
 (ompl-plannerarena) reads (docs/planning.md, "Planner Arena"):
 
   /usr/bin/python3 tools/planner_arena/ompl_log.py RESULTS_DIR --out DIR
   ompl_benchmark_statistics DIR/*.log -d DIR/benchmark.db
 
-A log's experiment is "<scene>_<cost>" (one word: the reader keeps a line's last word); its planners are the runs' algorithms (with " [T s]" for
-runs of another budget than the shortest); each planner's runs are its seeds, with the properties
+A log's experiment is the scene (one word: the reader keeps a line's last word); its planners are
+the runs' OMPL planners plus their objectives, "<planner> (<objective>)" (with " [T s]" for runs of
+another budget than the shortest); each planner's runs are its seeds, with the properties
 time, memory, solved, approximate solution, status, best cost, iterations and time to first
 solution, and the anytime curve as the progress properties time and best cost. Unsupported runs are
 left out (the log has no such status) and listed in the experiment's setup text. Reads rows.csv and
@@ -45,7 +46,7 @@ def read(folder):
 
 
 def budget_of(row):
-    return float(row.get("sweep.rrtstar.max_time_s") or "nan")
+    return float(row.get("sweep.budget.time_s") or "nan")
 
 
 def values(row):
@@ -53,7 +54,7 @@ def values(row):
     solved = row["reached"] == "1"
     return [row["planning_time_s"], row["memory_mb"], "1" if solved else "0",
             "1" if status == "Approximate solution" else "0", str(STATUS.index(status)),
-            row["objective"] if solved else "", row["iterations"], row["first_solution_time_s"]]
+            row["cost"] if solved else "", row["iterations"], row["first_solution_time_s"]]
 
 
 def progress(row):
@@ -68,9 +69,9 @@ def write_log(path, experiment, runs, meta, config_budget):
     shortest = min(budgets) if budgets else config_budget
     for row in runs:
         if row["status"] == "unsupported":
-            skipped.append(f"{row['algorithm']} seed {row['seed']}: {row['error']}")
+            skipped.append(f"{row['planner']} ({row['objective']}) seed {row['seed']}: {row['error']}")
             continue
-        name = row["algorithm"]
+        name = f"{row['planner']} ({row['objective']})"
         if budget_of(row) == budget_of(row) and budget_of(row) != shortest:
             name += f" [{budget_of(row):g} s]"
         planners.setdefault(name, []).append(row)
@@ -104,12 +105,12 @@ def main():
     rows, meta = read(args.results)
     out = args.out or os.path.join(args.results, "ompl_logs")
     os.makedirs(out, exist_ok=True)
-    config_budget = float(meta.get("config", {}).get("rrtstar", {}).get("max_time_s", 300))
+    config_budget = float(meta.get("config", {}).get("budget", {}).get("time_s", 300))
     groups = {}
     for row in rows:
-        groups.setdefault((row["scene"] or "scene", row["planner"]), []).append(row)
-    for (scene, cost), runs in groups.items():
-        stem = re.sub(r"[^A-Za-z0-9_.-]", "_", f"{scene}_{cost}")
+        groups.setdefault(row["scene"] or "scene", []).append(row)
+    for scene, runs in groups.items():
+        stem = re.sub(r"[^A-Za-z0-9_.-]", "_", scene)
         write_log(os.path.join(out, stem + ".log"), stem, runs, meta, config_budget)
 
 

@@ -15,9 +15,9 @@ scene:
     - {type: box, center: [0.0, -0.95], size: [0.6, 0.5]} # truss stand (assumed geometry)
     - {type: box, center: [0.0, 1.05], size: [0.5, 0.4]}  # truss stand (assumed geometry)
     - {type: box, center: [-0.75, 0.75], size: [0.35, 0.35]} # truss module (assumed geometry)
-planners:
-  - {name: j1, cost: j1}
-  - {name: j2, cost: j2, gamma: 0.3, form: node}
-  - {name: j2-integral, cost: j2, gamma: 0.3, form: integral}
-rrtstar: {iterations: 5000, range: 0.1, goal_bias: 0.05}
+objectives:
+  - {name: j1}
+  - {name: j2, gamma: 0.3, form: [node, integral]}
+budget: {iterations: 5000}
+steering: {range: 0.1, goal_bias: 0.05}
 seeds: [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]

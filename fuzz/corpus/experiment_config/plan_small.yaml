@@ -5,7 +5,9 @@ density: {method: gaussian}
 task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225],
        goal: {center: [1.28, 0.17], radius: 0.1}}
 scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}
-planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node}]
-rrtstar: {iterations: 100, range: 0.1, goal_bias: 0.05}
+objectives: [{name: j1}, {name: j2, gamma: 0.3, form: node}]
+planners: [rrt-star]
+budget: {iterations: 100}
+steering: {range: 0.1, goal_bias: 0.05}
 trajectory: {simulate: false}
 seeds: [1]

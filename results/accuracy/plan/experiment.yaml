@@ -14,9 +14,10 @@ scene:
     - {type: box, center: [0.0, -0.95], size: [0.6, 0.5]}
     - {type: box, center: [0.0, 1.05], size: [0.5, 0.4]}
     - {type: box, center: [-0.75, 0.75], size: [0.35, 0.35]}
-planners:
-  - {name: j1, cost: j1}
-  - {name: j2, cost: j2, gamma: 0.3, form: node}
-rrtstar: {iterations: 2000, range: 0.1, goal_bias: 0.05}
+objectives:
+  - {name: j1}
+  - {name: j2, gamma: 0.3, form: node}
+budget: {iterations: 2000}
+steering: {range: 0.1, goal_bias: 0.05}
 trajectory: {simulate: false}
 seeds: [1, 2, 3]

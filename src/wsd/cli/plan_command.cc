@@ -15,16 +15,18 @@ namespace wsd {
 
 int PlanCommand(const Args& args) {
   ArgParser parser("wsd plan --config FILE [--planner NAME [--params K=V,...]] [--out DIR]",
-                   "Plans with each planner entry's OMPL planner (rrt-star by default, --planner for all; every\n"
-                   "name in docs/planning.md) and J1 or J2 cost in FILE (a `kind: plan` experiment), seed by\n"
-                   "seed — one run per planner and seed, as `wsd run FILE` does — and writes\n"
+                   "Plans every objective of FILE (a `kind: plan` experiment: j1, j2, jm, jr) with every OMPL\n"
+                   "planner of its `planners` list (rrt-star by default; --planner replaces the list; every name\n"
+                   "in docs/planning.md), seed by seed — one run per objective, planner and seed, as\n"
+                   "`wsd run FILE` does — and writes\n"
                    "rows.csv, meta.json, summary.json and the path/tree/costs/trajectory CSVs to DIR, by default\n"
                    "results/<experiment>/<UTC stamp>/. Example:\n"
                    "  wsd plan --config experiments/pass_ur10e/experiment.yaml --out /tmp/pass\n"
                    "  wsd plan --config experiments/pass_ur10e/experiment.yaml --planner bit-star \\\n"
                    "      --params samples_per_batch=200 --out /tmp/pass-bit");
   parser.Option("--config", "FILE", "plan experiment YAML")
-      .Option("--planner", "NAME", "the OMPL planner of every planner entry (rrt-star, bit-star, ...)", "", true)
+      .Option("--planner", "NAME",
+              "the one OMPL planner of every run, instead of FILE's planners (rrt-star, bit-star, ...)", "", true)
       .Option("--params", "K=V,...", "its OMPL parameters (with --planner)", "", true)
       .Option("--out", "DIR", "output folder", "", true);
   if (!parser.Parse(args)) return 0;
@@ -50,14 +52,12 @@ int PlanCommand(const Args& args) {
     }
     const PlannerChoice planner =
         CheckedPlanner(parser.String("--planner"), params, OptionOrigin{"command line", "--planner", "--params "});
-    // Every planner entry takes the command line's planner: the top-level `planner` and no entry's own.
+    // The command line's planner replaces the config's `planners`.
     options.edit = [planner](const ConfigNode& config) {
       nlohmann::json json = config.ToJson();
-      json["planner"] = {{"name", planner.name}, {"params", nlohmann::json::object()}};
-      for (const auto& [key, value] : planner.params) json["planner"]["params"][key] = value;
-      if (json.contains("planners") && json["planners"].is_array())
-        for (nlohmann::json& entry : json["planners"])
-          if (entry.is_object()) entry.erase("planner");
+      nlohmann::json entry = {{"name", planner.name}};
+      for (const auto& [key, value] : planner.params) entry[key] = value;
+      json["planners"] = nlohmann::json::array({entry});
       return ConfigNode::Parse(json.dump(), config.source());
     };
   }

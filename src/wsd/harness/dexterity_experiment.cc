@@ -159,8 +159,8 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
   const PlanExperiment& first = plans[0];
 
   const std::vector<std::string>& measures = PathMeasureNames();
-  std::vector<std::string> columns = {"scene", "planner", "seed",     "status",   "reached",
-                                      "J1",    "J2",      "length_m", "waypoints"};
+  std::vector<std::string> columns = {"scene",   "objective", "planner", "seed",     "status",
+                                      "reached", "J1",        "J2",      "length_m", "waypoints"};
   for (const std::string& m : measures) {
     columns.push_back("mean_" + m);
     columns.push_back("min_" + m);
@@ -168,97 +168,110 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
   columns.push_back("planning_seconds");
   const std::vector<std::string> summarised = [&] {
     std::vector<std::string> names = {"J1", "J2"};
-    names.insert(names.end(), columns.begin() + 9, columns.end() - 1);
+    names.insert(names.end(), columns.begin() + 10, columns.end() - 1);
     return names;
   }();
   CsvWriter rows(context.out_dir + "/rows.csv", columns);
   std::string joint_header;
   for (int i = 1; i <= first.chain.dof(); ++i) joint_header += ",q" + std::to_string(i);
 
-  // Per (scene, planner) and per planner over every scene ("all"): each column's values over the
-  // paths that reached the goal.
+  // Per (scene, case) and per case over every scene ("all"), a case an objective (with its planner's
+  // stem when there are several planners): each column's values over the paths that reached the goal.
   struct Cell {
     std::map<std::string, std::vector<double>> values;
     int reached = 0, runs = 0;
   };
   std::map<std::string, std::map<std::string, Cell>> cells;
-  const long long total = static_cast<long long>(plans.size() * first.planners.size() * first.seeds.size());
+  std::vector<std::string> cases;
+  for (const ObjectiveSpec& spec : first.objectives)
+    for (const std::string& stem : first.planner_stems) cases.push_back(spec.name + (stem.empty() ? "" : "_" + stem));
+  const long long total = static_cast<long long>(plans.size() * cases.size() * first.seeds.size());
   long long done = 0;
   Json scene_list = Json::array();
   for (const PlanExperiment& plan : plans) {
     const PathScorer scorer(plan, orientations);
-    for (const ObjectiveSpec& spec : plan.planners) {
-      for (const std::uint64_t seed : plan.seeds) {
-        const PlanResult result = PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2,
-                                                  plan.normalised.get(), plan.rrtstar, seed);
-        const std::string stem = plan.scene_name + "_" + spec.name + "_" + std::to_string(seed);
-        std::string path_csv = "x,y,z" + joint_header + "\n";
-        for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
-        WriteFileAtomically(context.out_dir + "/path_" + stem + ".csv", path_csv);
-        std::vector<std::string> row = {plan.scene_name, spec.name, std::to_string(seed), OutcomeName(result.outcome),
-                                        result.reached() ? "1" : "0"};
-        Cell* cell[2] = {&cells[plan.scene_name][spec.name], &cells["all"][spec.name]};
-        for (Cell* c : cell) ++c->runs;
-        if (result.reached()) {
-          const PathMetrics metrics =
-              EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2, plan.normalised.get(), spacing);
-          const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, spacing);
-          std::string text = "x,y,z" + joint_header;
-          for (const std::string& m : measures) text += "," + m;
-          text += "\n";
-          std::vector<double> sum(measures.size(), 0.0), least(measures.size(), INFINITY);
-          for (const MotionSample& waypoint : waypoints) {
-            const std::vector<double> score = scorer.Score(waypoint);
-            text += SampleText(waypoint);
-            for (size_t m = 0; m < measures.size(); ++m) {
-              text += "," + FormatNumber(score[m]);
-              sum[m] += score[m];
-              least[m] = std::min(least[m], score[m]);
-            }
+    for (size_t o = 0; o < plan.objectives.size(); ++o) {
+      const ObjectiveSpec& spec = plan.objectives[o];
+      for (size_t p = 0; p < plan.planners.size(); ++p) {
+        const std::string& name = cases[o * plan.planners.size() + p];
+        for (const std::uint64_t seed : plan.seeds) {
+          PlanOptions options = plan.options;
+          options.planner = plan.planners[p];
+          const PlanResult result =
+              PlanOnTaskPlane(*plan.plane, plan.goal, spec, plan.evaluation_j2, plan.normalised.get(), options, seed);
+          const std::string stem = plan.scene_name + "_" + plan.RunStem(spec, p, seed);
+          std::string path_csv = "x,y,z" + joint_header + "\n";
+          for (const MotionSample& node : result.nodes) path_csv += SampleText(node) + "\n";
+          WriteFileAtomically(context.out_dir + "/path_" + stem + ".csv", path_csv);
+          std::vector<std::string> row = {plan.scene_name,
+                                          spec.name,
+                                          CsvField(PlannerText(options.planner)),
+                                          std::to_string(seed),
+                                          OutcomeName(result.outcome),
+                                          result.reached() ? "1" : "0"};
+          Cell* cell[2] = {&cells[plan.scene_name][name], &cells["all"][name]};
+          for (Cell* c : cell) ++c->runs;
+          if (result.reached()) {
+            const PathMetrics metrics = EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2,
+                                                     plan.normalised.get(), spacing);
+            const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, spacing);
+            std::string text = "x,y,z" + joint_header;
+            for (const std::string& m : measures) text += "," + m;
             text += "\n";
-          }
-          WriteFileAtomically(context.out_dir + "/waypoints_" + stem + ".csv", text);
-          row.insert(row.end(), {FormatNumber(metrics.j1), FormatNumber(metrics.j2), FormatNumber(metrics.length),
-                                 std::to_string(waypoints.size())});
-          for (Cell* c : cell) {
-            ++c->reached;
-            c->values["J1"].push_back(metrics.j1);
-            c->values["J2"].push_back(metrics.j2);
-          }
-          for (size_t m = 0; m < measures.size(); ++m) {
-            const double mean = sum[m] / waypoints.size();
-            row.push_back(FormatNumber(mean));
-            row.push_back(FormatNumber(least[m]));
-            for (Cell* c : cell) {
-              c->values["mean_" + measures[m]].push_back(mean);
-              c->values["min_" + measures[m]].push_back(least[m]);
+            std::vector<double> sum(measures.size(), 0.0), least(measures.size(), INFINITY);
+            for (const MotionSample& waypoint : waypoints) {
+              const std::vector<double> score = scorer.Score(waypoint);
+              text += SampleText(waypoint);
+              for (size_t m = 0; m < measures.size(); ++m) {
+                text += "," + FormatNumber(score[m]);
+                sum[m] += score[m];
+                least[m] = std::min(least[m], score[m]);
+              }
+              text += "\n";
             }
+            WriteFileAtomically(context.out_dir + "/waypoints_" + stem + ".csv", text);
+            row.insert(row.end(), {FormatNumber(metrics.j1), FormatNumber(metrics.j2), FormatNumber(metrics.length),
+                                   std::to_string(waypoints.size())});
+            for (Cell* c : cell) {
+              ++c->reached;
+              c->values["J1"].push_back(metrics.j1);
+              c->values["J2"].push_back(metrics.j2);
+            }
+            for (size_t m = 0; m < measures.size(); ++m) {
+              const double mean = sum[m] / waypoints.size();
+              row.push_back(FormatNumber(mean));
+              row.push_back(FormatNumber(least[m]));
+              for (Cell* c : cell) {
+                c->values["mean_" + measures[m]].push_back(mean);
+                c->values["min_" + measures[m]].push_back(least[m]);
+              }
+            }
+          } else {
+            row.resize(columns.size() - 1);
           }
-        } else {
-          row.resize(columns.size() - 1);
+          row.push_back(FormatNumber(result.seconds));
+          rows.Row(row);
+          std::fprintf(stderr, "[%lld/%lld] %s %s seed %llu: %s\n", ++done, total, plan.scene_name.c_str(),
+                       name.c_str(), static_cast<unsigned long long>(seed),
+                       result.reached() ? "reached" : OutcomeName(result.outcome));
         }
-        row.push_back(FormatNumber(result.seconds));
-        rows.Row(row);
-        std::fprintf(stderr, "[%lld/%lld] %s %s seed %llu: %s\n", ++done, total, plan.scene_name.c_str(),
-                     spec.name.c_str(), static_cast<unsigned long long>(seed),
-                     result.reached() ? "reached" : OutcomeName(result.outcome));
       }
     }
     scene_list.push_back({{"name", plan.scene_name}, {"obstacles", SceneJson(plan.scene)}});
   }
 
   // table.csv and table.md: medians over the paths that reached the goal, per scene and over all.
-  std::string table_csv = "scene,planner,reached,runs";
+  std::string table_csv = "scene,objective,reached,runs";
   for (const std::string& column : summarised) table_csv += "," + column;
   table_csv += "\n";
-  Json table = Json::object(), planners = Json::object();
+  Json table = Json::object(), planners = Json::array();
   std::vector<std::string> scene_order = {"all"};
   for (const PlanExperiment& plan : plans) scene_order.push_back(plan.scene_name);
   for (const std::string& scene : scene_order) {
-    for (const ObjectiveSpec& spec : first.planners) {
-      Cell& cell = cells[scene][spec.name];
+    for (const std::string& name : cases) {
+      Cell& cell = cells[scene][name];
       Json medians = Json::object();
-      table_csv += scene + "," + spec.name + "," + std::to_string(cell.reached) + "," + std::to_string(cell.runs);
+      table_csv += scene + "," + name + "," + std::to_string(cell.reached) + "," + std::to_string(cell.runs);
       for (const std::string& column : summarised) {
         const double median = Median(cell.values[column]);
         medians[column] = Number(median);
@@ -267,13 +280,10 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
       table_csv += "\n";
       medians["reached"] = cell.reached;
       medians["runs"] = cell.runs;
-      table[scene][spec.name] = medians;
+      table[scene][name] = medians;
     }
   }
-  for (const ObjectiveSpec& spec : first.planners)
-    planners[spec.name] = {{"cost", CostKindName(spec.kind)},
-                           {"gamma", spec.gamma},
-                           {"form", spec.form == J2Form::kNode ? "node" : "integral"}};
+  for (const PlannerChoice& planner : first.planners) planners.push_back(PlannerText(planner));
   WriteFileAtomically(context.out_dir + "/table.csv", table_csv);
 
   auto fixed = [](double value, int digits) {
@@ -288,24 +298,24 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
                          " m; R over " + std::to_string(orientations) + " orientations).\n\n" +
                          "| objective | reached | J1 [rad] | mean p~ | mean R | min R | mean w | min w | mean 1/k |\n"
                          "|---|---|---|---|---|---|---|---|---|\n";
-  for (const ObjectiveSpec& spec : first.planners) {
-    Cell& cell = cells["all"][spec.name];
+  for (const std::string& name : cases) {
+    Cell& cell = cells["all"][name];
     auto median = [&](const char* column) { return Median(cell.values[column]); };
-    markdown += "| " + spec.name + " | " + std::to_string(cell.reached) + "/" + std::to_string(cell.runs) + " | " +
+    markdown += "| " + name + " | " + std::to_string(cell.reached) + "/" + std::to_string(cell.runs) + " | " +
                 fixed(median("J1"), 2) + " | " + fixed(median("mean_density"), 3) + " | " +
                 fixed(median("mean_reachability"), 3) + " | " + fixed(median("min_reachability"), 3) + " | " +
                 fixed(median("mean_manipulability"), 3) + " | " + fixed(median("min_manipulability"), 3) + " | " +
                 fixed(median("mean_inverse_condition"), 3) + " |\n";
   }
   markdown += "\nPer scene: mean p~ / mean R / mean w (medians over the seeds).\n\n| scene |";
-  for (const ObjectiveSpec& spec : first.planners) markdown += " " + spec.name + " |";
+  for (const std::string& name : cases) markdown += " " + name + " |";
   markdown += "\n|---|";
-  for (size_t k = 0; k < first.planners.size(); ++k) markdown += "---|";
+  for (size_t k = 0; k < cases.size(); ++k) markdown += "---|";
   markdown += "\n";
   for (const PlanExperiment& plan : plans) {
     markdown += "| " + plan.scene_name + " |";
-    for (const ObjectiveSpec& spec : first.planners) {
-      Cell& cell = cells[plan.scene_name][spec.name];
+    for (const std::string& name : cases) {
+      Cell& cell = cells[plan.scene_name][name];
       markdown += " " + fixed(Median(cell.values["mean_density"]), 3) + " / " +
                   fixed(Median(cell.values["mean_reachability"]), 3) + " / " +
                   fixed(Median(cell.values["mean_manipulability"]), 3) + " |";
@@ -320,6 +330,7 @@ int RunDexterityPathsKind(const ConfigNode& config, const ExperimentContext& con
       {"config", config.source()},
       {"plan", plan_path},
       {"scoring", {{"spacing_m", spacing}, {"orientations", orientations}}},
+      {"objectives", Json::parse(ObjectivesJson(first.objectives))},
       {"planners", planners},
       {"seeds", first.seeds},
       {"scenes", scene_list},

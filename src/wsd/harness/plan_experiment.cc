@@ -11,10 +11,13 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/format.h"
 #include "wsd/core/interrupt.h"
 #include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/density_method.h"
+#include "wsd/harness/plan_artifacts.h"
+#include "wsd/harness/plan_choices.h"
 #include "wsd/harness/records.h"
 #include "wsd/kinematics/dexterity_cost.h"
 #include "wsd/kinematics/robot_file.h"
@@ -27,8 +30,8 @@ namespace {
 
 using Json = nlohmann::json;
 
-// The last columns of PlanResultColumns: algorithm, scene, first_solution_time_s, memory_mb, anytime.
-constexpr size_t kAnytimeColumns = 5;
+// The last columns of PlanResultColumns: scene, first_solution_time_s, memory_mb, anytime.
+constexpr size_t kAnytimeColumns = 4;
 
 Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
   const std::vector<double> degrees = node.AsDoubles();
@@ -165,32 +168,6 @@ void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
   }
 }
 
-std::string SampleRow(const MotionSample& sample) {
-  std::string row =
-      FormatNumber(sample.point.x()) + "," + FormatNumber(sample.point.y()) + "," + FormatNumber(sample.point.z());
-  for (int i = 0; i < sample.joints.size(); ++i) row += "," + FormatNumber(sample.joints[i]);
-  return row;
-}
-
-std::string JointHeader(const std::string& prefix, int dof) {
-  std::string header;
-  for (int i = 1; i <= dof; ++i) header += "," + prefix + std::to_string(i);
-  return header;
-}
-
-void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir) {
-  const double extent = experiment.plane->rho_max() + 0.1, step = 0.02;
-  std::string text = "x,y,density\n";
-  for (double y = -extent; y <= extent + 1e-9; y += step) {
-    for (double x = -extent; x <= extent + 1e-9; x += step) {
-      const Eigen::Vector3d point(x, y, experiment.plane->options().plane_z);
-      text += FormatNumber(x) + "," + FormatNumber(y) + "," +
-              FormatNumber(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
-    }
-  }
-  WriteFileAtomically(out_dir + "/density_plane.csv", text);
-}
-
 // "1.2e+09" style for estimates in messages.
 std::string Estimate(double value) {
   std::ostringstream out;
@@ -208,10 +185,11 @@ void RequireWithin(const ConfigNode& node, double estimate, double limit, const 
 
 // The resource bounds of plan_experiment.h, from the inputs alone (before any fit or plan).
 void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
-  const ConfigNode rrtstar = config["rrtstar"], task = config["task"], trajectory = config["trajectory"];
+  const ConfigNode budget = config["budget"], steering = config["steering"], task = config["task"],
+                   trajectory = config["trajectory"];
   const double memory = experiment.memory_gb * 1e9;
   const std::string memory_hint = " (raise it with --max-memory or limits.memory)";
-  RequireWithin(rrtstar["iterations"], experiment.rrtstar.iterations * kBytesPerIteration, memory,
+  RequireWithin(budget["iterations"], experiment.options.iterations * kBytesPerIteration, memory,
                 "bytes of tree memory", memory_hint);
   // The longest path the region allows, and the motion check step, in the range's unit.
   double extent = 0.0, step = 0.0;
@@ -226,11 +204,11 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
     step = experiment.joint_problem->resolution;
     resolution_key = "resolution_deg";
   }
-  RequireWithin(task[resolution_key], experiment.rrtstar.range / step, kMaxSamplesPerMotion,
-                "motion check samples per motion (rrtstar.range / task." + std::string(resolution_key) + ")");
+  RequireWithin(task[resolution_key], experiment.options.range / step, kMaxSamplesPerMotion,
+                "motion check samples per motion (steering.range / task." + std::string(resolution_key) + ")");
   if (experiment.task_plane) {
-    RequireWithin(rrtstar["range"], extent / experiment.spacing, kMaxWaypoints,
-                  "resampled waypoints (the longest path, " + Estimate(extent) + " m, / rrtstar.range)");
+    RequireWithin(steering["range"], extent / experiment.spacing, kMaxWaypoints,
+                  "resampled waypoints (the longest path, " + Estimate(extent) + " m, / steering.range)");
   } else {
     // Joint space: the path's task-space length is at most the reach times the joint travel.
     double reach = experiment.chain.tool().norm();
@@ -243,7 +221,7 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
   }
   // The jr measure's reachability grid over the annulus (dexterity/measure_fields.h).
   bool uses_reachability = false;
-  for (const ObjectiveSpec& spec : experiment.planners) uses_reachability |= spec.kind == CostKind::kJr;
+  for (const ObjectiveSpec& spec : experiment.objectives) uses_reachability |= spec.kind == CostKind::kJr;
   if (uses_reachability && experiment.task_plane) {
     const PlaneMeasureOptions& measure = experiment.measure_options;
     const double points = GridPoints(experiment.plane->rho_max(), measure.step);
@@ -259,95 +237,13 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
   }
 }
 
-std::string Value(double value) { return std::isfinite(value) ? FormatNumber(value) : ""; }
-
-const char* CostName(const ObjectiveSpec& spec) { return CostKindName(spec.kind); }
-const char* FormName(const ObjectiveSpec& spec) { return spec.form == J2Form::kNode ? "node" : "integral"; }
-
-// The static description of summary.json (no timings, so every shard writes the same file).
-Json SummaryJson(const PlanExperiment& experiment) {
-  Json summary;
-  summary["config"] = experiment.source;
-  summary["density"] = Json::parse(experiment.density_description);
-  summary["evaluation"] = {{"gamma", experiment.evaluation_j2.gamma},
-                           {"resample_spacing_m", experiment.spacing},
-                           {"j2_planner", experiment.evaluation_j2.name}};
-  if (experiment.task_plane) {
-    const TaskPlaneModel& plane = *experiment.plane;
-    summary["task_plane"] = {{"plane_z", plane.options().plane_z}, {"rho_min", plane.rho_min()},
-                             {"rho_max", plane.rho_max()},         {"psi_start", plane.start().psi},
-                             {"psi_min", plane.psi_min()},         {"psi_max", plane.psi_max()},
-                             {"rho_start", plane.start().rho}};
-  }
-  summary["scene"] = {{"obstacles", SceneJson(experiment.scene)}};
-  summary["goal"] = {{"center", {experiment.goal.center.x(), experiment.goal.center.y()}},
-                     {"radius", experiment.goal.radius}};
-  Json planners = Json::object();
-  for (const ObjectiveSpec& spec : experiment.planners) {
-    planners[spec.name] = {{"cost", CostName(spec)},
-                           {"gamma", spec.gamma},
-                           {"form", FormName(spec)},
-                           {"algorithm", PlannerText(experiment.algorithms[&spec - experiment.planners.data()])}};
-  }
-  summary["planners"] = planners;
-  summary["measures"] = Json::parse(experiment.measures_description);
-  summary["seeds"] = experiment.seeds;
-  return summary;
-}
-
-void WritePathArtifacts(const PlanExperiment& experiment, const PlanResult& result, const std::string& stem,
-                        const std::string& out_dir) {
-  const Chain& chain = experiment.chain;
-  std::string path_csv = "x,y,z" + JointHeader("q", chain.dof()) + ",density,manipulability,inverse_condition\n";
-  for (const MotionSample& node : result.nodes) {
-    const WaypointDexterity dexterity = DexterityAt(chain, experiment.normalised.get(), node);
-    path_csv += SampleRow(node) + "," + FormatNumber(dexterity.density) + "," + FormatNumber(dexterity.manipulability) +
-                "," + FormatNumber(dexterity.inverse_condition) + "\n";
-  }
-  WriteFileAtomically(out_dir + "/path_" + stem + ".csv", path_csv);
-  std::string tree_csv = "x1,y1,z1,x2,y2,z2\n";
-  for (const TreeEdge& edge : result.tree) {
-    tree_csv += FormatNumber(edge.from.x()) + "," + FormatNumber(edge.from.y()) + "," + FormatNumber(edge.from.z()) +
-                "," + FormatNumber(edge.to.x()) + "," + FormatNumber(edge.to.y()) + "," + FormatNumber(edge.to.z()) +
-                "\n";
-  }
-  WriteFileAtomically(out_dir + "/tree_" + stem + ".csv", tree_csv);
-  std::string costs_csv = "iteration,J1,J2,cost\n";
-  for (const CostRecord& record : result.costs) {
-    costs_csv += std::to_string(record.iteration) + "," + FormatNumber(record.j1) + "," + FormatNumber(record.j2) +
-                 "," + FormatNumber(record.cost) + "\n";
-  }
-  WriteFileAtomically(out_dir + "/costs_" + stem + ".csv", costs_csv);
-}
-
-// The virtual-leader simulation of a reached path: writes trajectory_<stem>.csv and returns the
-// finished, duration and maximum tracking error values (empty when there is no trajectory).
-std::vector<std::string> SimulatePath(const PlanExperiment& experiment, const PlanResult& result,
-                                      const std::string& stem, const std::string& out_dir) {
-  if (!experiment.simulate || !result.reached()) return {"", "", ""};
-  std::vector<Eigen::VectorXd> waypoints;
-  for (const MotionSample& w : ResampleByArcLength(result.dense, experiment.spacing)) waypoints.push_back(w.joints);
-  if (waypoints.size() < 2) return {"", "", ""};
-  const int dof = experiment.chain.dof();
-  const JointSpline spline(waypoints);
-  const TrajectoryLog log = SimulateVirtualLeader(spline, waypoints.front(), experiment.leader);
-  std::string text = "t,s" + JointHeader("leader_q", dof) + JointHeader("robot_q", dof) + "\n";
-  for (size_t k = 0; k < log.time.size(); ++k) {
-    text += FormatNumber(log.time[k]) + "," + FormatNumber(log.s[k]);
-    for (int i = 0; i < dof; ++i) text += "," + FormatNumber(log.leader[k][i]);
-    for (int i = 0; i < dof; ++i) text += "," + FormatNumber(log.robot[k][i]);
-    text += "\n";
-  }
-  WriteFileAtomically(out_dir + "/trajectory_" + stem + ".csv", text);
-  return {log.finished ? "1" : "0", Value(log.duration), Value(log.max_tracking_error)};
-}
-
 class PlanKindPlan : public RunPlan {
  public:
   explicit PlanKindPlan(const ConfigNode& config) : experiment_(PlanExperiment::Parse(config)) {}
 
   long long size() const override {
-    return RunCountProduct(static_cast<long long>(experiment_.planners.size()),
+    return RunCountProduct(RunCountProduct(static_cast<long long>(experiment_.objectives.size()),
+                                           static_cast<long long>(experiment_.planners.size())),
                            static_cast<long long>(experiment_.seeds.size()));
   }
   std::vector<std::string> ParameterColumns() const override { return PlanParameterColumns(); }
@@ -358,7 +254,8 @@ class PlanKindPlan : public RunPlan {
   }
   std::vector<std::string> Describe(long long index) const override {
     const ObjectiveSpec& spec = Spec(index);
-    return {spec.name, CostName(spec), FormatNumber(spec.gamma), FormName(spec), std::to_string(Seed(index))};
+    return {spec.name, FormatNumber(spec.gamma), FormName(spec.form), PlannerText(Planner(index)),
+            std::to_string(Seed(index))};
   }
 
   RunResult Run(long long index, const ExperimentContext& context) override {
@@ -369,7 +266,7 @@ class PlanKindPlan : public RunPlan {
       // Without artifacts (benchmarks, whose sweep points differ in their scene) rows.csv is all.
       if (experiment_.artifacts) {
         if (experiment_.task_plane) WriteDensityPlane(experiment_, context.out_dir);
-        WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_).dump(2) + "\n");
+        WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_));
       }
       prepared_ = true;
       setup_seconds = watch.Seconds();
@@ -377,8 +274,8 @@ class PlanKindPlan : public RunPlan {
     const ObjectiveSpec& spec = Spec(index);
     const std::uint64_t seed = Seed(index);
     const NormalisedDensity* density = experiment_.normalised.get();
-    PlanOptions options = experiment_.rrtstar;
-    options.planner = Algorithm(index);
+    PlanOptions options = experiment_.options;
+    options.planner = Planner(index);
     RunResult run;
     PlanResult result;
     try {
@@ -394,19 +291,20 @@ class PlanKindPlan : public RunPlan {
       run.status = "failed";
       run.error = error.what();
       run.values.assign(PlanResultColumns().size() - kAnytimeColumns, "");
-      AppendAnytime(options.planner, result, &run.values);
+      AppendAnytime(result, &run.values);
       return run;
     }
     if (result.outcome == PlanOutcome::kUnsupported) {
       run.status = "unsupported";
       run.error = result.message;
       run.values.assign(PlanResultColumns().size() - kAnytimeColumns, "");  // no metrics
-      AppendAnytime(options.planner, result, &run.values);
+      AppendAnytime(result, &run.values);
       return run;
     }
     const PathMetrics metrics = EvaluatePath(experiment_.chain, result.dense, result.nodes, experiment_.evaluation_j2,
                                              density, experiment_.spacing);
-    const std::string stem = spec.name + "_" + std::to_string(seed);
+    const std::string stem = experiment_.RunStem(
+        spec, static_cast<size_t>(index / experiment_.seeds.size()) % experiment_.planners.size(), seed);
     std::vector<std::string> trajectory = {"", "", ""};
     if (experiment_.artifacts) {
       WritePathArtifacts(experiment_, result, stem, context.out_dir);
@@ -437,19 +335,19 @@ class PlanKindPlan : public RunPlan {
                   trajectory[2],
                   OutcomeName(result.outcome),
                   FormatNumber(setup_seconds)};
-    AppendAnytime(options.planner, result, &run.values);
+    AppendAnytime(result, &run.values);
     return run;
   }
 
  private:
-  // The columns after PlanResultColumns' first ones: algorithm, scene, first solution, memory, the
-  // anytime curve ("t:cost;…") and the best cost at each of experiment.anytime_s.
-  void AppendAnytime(const PlannerChoice& planner, const PlanResult& result, std::vector<std::string>* values) const {
+  // The columns after PlanResultColumns' first ones: scene, first solution, memory, the anytime
+  // curve ("t:cost;…") and the best cost at each of experiment.anytime_s.
+  void AppendAnytime(const PlanResult& result, std::vector<std::string>* values) const {
     std::string curve;
     for (const AnytimePoint& point : result.anytime)
       curve += (curve.empty() ? "" : ";") + FormatNumber(point.seconds) + ":" + FormatNumber(point.cost);
-    values->insert(values->end(), {PlannerText(planner), experiment_.scene_name, Value(result.first_solution_s),
-                                   Value(result.memory_mb), curve});
+    values->insert(values->end(),
+                   {experiment_.scene_name, Value(result.first_solution_s), Value(result.memory_mb), curve});
     for (const double time : experiment_.anytime_s) {
       double best = NAN;
       for (const AnytimePoint& point : result.anytime)
@@ -457,11 +355,12 @@ class PlanKindPlan : public RunPlan {
       values->push_back(Value(best));
     }
   }
-  const PlannerChoice& Algorithm(long long index) const {
-    return experiment_.algorithms[static_cast<size_t>(index) / experiment_.seeds.size()];
+  // Objectives outermost, then planners, then seeds.
+  const PlannerChoice& Planner(long long index) const {
+    return experiment_.planners[static_cast<size_t>(index) / experiment_.seeds.size() % experiment_.planners.size()];
   }
   const ObjectiveSpec& Spec(long long index) const {
-    return experiment_.planners[static_cast<size_t>(index) / experiment_.seeds.size()];
+    return experiment_.objectives[static_cast<size_t>(index) / experiment_.seeds.size() / experiment_.planners.size()];
   }
   std::uint64_t Seed(long long index) const {
     return experiment_.seeds[static_cast<size_t>(index) % experiment_.seeds.size()];
@@ -470,33 +369,6 @@ class PlanKindPlan : public RunPlan {
   PlanExperiment experiment_;
   bool prepared_ = false;
 };
-
-ObjectiveSpec LegacyObjective(const ConfigNode& node, double spacing) {
-  node.RequireOnlyKeys({"name", "cost", "gamma", "form", "length_scale", "planner"});
-  std::map<std::string, std::string> given;
-  for (const char* key : {"gamma", "form", "length_scale"})
-    if (node.Has(key)) given[key] = node[key].AsString();
-  OptionOrigin origin = OptionOrigin::Config(node);
-  origin.name_key = node["cost"].path();
-  ObjectiveSpec spec = MakeObjective(Objectives().Select(node["cost"].AsString(), given, origin), spacing);
-  spec.name = node.Get("name", node["cost"].AsString());
-  return spec;
-}
-
-PlannerChoice LegacyPlanner(const ConfigNode& node) {
-  OptionOrigin origin = OptionOrigin::Config(node);
-  if (node.IsScalar()) {
-    origin.name_key = node.path();
-    return CheckedPlanner(node.AsString(), {}, origin);
-  }
-  node.RequireOnlyKeys({"name", "params"});
-  origin.name_key = node["name"].path();
-  origin.option_prefix = node.path() + ".params.";
-  std::vector<std::pair<std::string, std::string>> params;
-  if (node.Has("params"))
-    for (const std::string& key : node["params"].Keys()) params.emplace_back(key, node["params"][key].AsString());
-  return CheckedPlanner(node["name"].AsString(), params, origin);
-}
 
 // The fit (fitted methods) and p_max of PrepareDensity.
 void FitAndNormalise(PlanExperiment* experiment) {
@@ -521,7 +393,7 @@ void FitAndNormalise(PlanExperiment* experiment) {
 
 }  // namespace
 
-std::vector<std::string> PlanParameterColumns() { return {"planner", "cost", "gamma", "form", "seed"}; }
+std::vector<std::string> PlanParameterColumns() { return {"objective", "gamma", "form", "planner", "seed"}; }
 
 std::vector<std::string> PlanResultColumns() {
   return {"reached",
@@ -530,7 +402,7 @@ std::vector<std::string> PlanResultColumns() {
           "J2",
           "J2_nodes",
           "J2_integral",
-          "objective",
+          "cost",
           "waypoints",
           "nodes",
           "length_m",
@@ -548,22 +420,21 @@ std::vector<std::string> PlanResultColumns() {
           "max_tracking_error_rad",
           "ompl_status",
           "setup_time_s",
-          "algorithm",
           "scene",
           "first_solution_time_s",
           "memory_mb",
           "anytime"};
 }
 
-std::string PlannerText(const PlannerChoice& planner) {
-  std::string text = planner.name;
-  for (const auto& [key, value] : planner.params) text += " " + key + "=" + value;
-  return text;
+std::string PlanExperiment::RunStem(const ObjectiveSpec& objective, size_t planner, std::uint64_t seed) const {
+  const std::string& planner_stem = planner_stems[planner];
+  return objective.name + (planner_stem.empty() ? "" : "_" + planner_stem) + "_" + std::to_string(seed);
 }
 
 PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
-  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "planners", "planner",
-                          "rrtstar", "seeds", "trajectory", "artifacts", "limits", "reachability"});
+  RejectOldPlanKeys(config);
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "scene", "objectives", "planners",
+                          "budget", "steering", "seeds", "trajectory", "artifacts", "limits", "reachability"});
   PlanExperiment experiment;
   experiment.source = config.source();
   const ConfigNode robot = config["robot"];
@@ -577,37 +448,11 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   }
   if (scene.IsMap()) experiment.scene_name = scene.Get("name", "");
 
-  const ConfigNode rrtstar = config["rrtstar"];
-  if (!rrtstar.IsNull())
-    rrtstar.RequireOnlyKeys(
-        {"iterations", "max_time_s", "range", "goal_bias", "record_every", "anytime_s", "anytime_step_s"});
-  experiment.rrtstar.iterations = rrtstar.Get("iterations", 5000LL);
-  experiment.rrtstar.time_s = rrtstar.Get("max_time_s", experiment.rrtstar.time_s);
-  experiment.rrtstar.range = rrtstar.Get("range", 0.1);
-  experiment.rrtstar.goal_bias = rrtstar.Get("goal_bias", 0.05);
-  experiment.rrtstar.record_every = rrtstar.Get("record_every", 100LL);
-  if (experiment.rrtstar.iterations < 1) rrtstar["iterations"].Fail("must be at least 1");
-  if (!(experiment.rrtstar.time_s > 0.0)) rrtstar["max_time_s"].Fail("must be positive (seconds)");
-  if (!(experiment.rrtstar.range > 0.0)) rrtstar["range"].Fail("must be positive");
-  if (!(experiment.rrtstar.goal_bias >= 0.0 && experiment.rrtstar.goal_bias <= 1.0)) {
-    rrtstar["goal_bias"].Fail("must lie in [0, 1]");
-  }
-  if (experiment.rrtstar.record_every < 1) rrtstar["record_every"].Fail("must be at least 1");
-  experiment.rrtstar.anytime_step_s = rrtstar.Get("anytime_step_s", experiment.rrtstar.anytime_step_s);
-  if (!(experiment.rrtstar.anytime_step_s >= 1e-3)) rrtstar["anytime_step_s"].Fail("must be at least 0.001 (seconds)");
-  if (rrtstar.Has("anytime_s")) {
-    const ConfigNode times = rrtstar["anytime_s"];
-    experiment.anytime_s = times.AsDoubles();
-    for (size_t i = 0; i < experiment.anytime_s.size(); ++i) {
-      if (!(experiment.anytime_s[i] > 0.0) || (i > 0 && !(experiment.anytime_s[i] > experiment.anytime_s[i - 1])))
-        times[i].Fail("anytime times must be positive and increasing (seconds)");
-    }
-  }
+  ReadBudget(config, &experiment.options, &experiment.anytime_s);
   experiment.artifacts = config.Get("artifacts", true);
-  const PlannerChoice default_planner = config.Has("planner") ? LegacyPlanner(config["planner"]) : PlannerChoice{};
 
   const ConfigNode task = config["task"];
-  experiment.spacing = experiment.rrtstar.range;
+  experiment.spacing = experiment.options.range;
   if (task.IsMap() && task.Get("space", "task-plane") == "joint") {
     experiment.spacing = task.Get("resample_spacing", 0.05);
     if (!(experiment.spacing > 0.0)) task["resample_spacing"].Fail("must be positive (metres)");
@@ -623,25 +468,14 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   if (!(experiment.measure_options.step > 0.0)) reachability["step"].Fail("must be positive (metres)");
   const bool joint_space = task.IsMap() && task.Get("space", "task-plane") == "joint";
 
-  const ConfigNode planners = config["planners"];
-  if (!planners.IsSequence() || planners.size() == 0) planners.Fail("expected a non-empty list of planners");
-  bool have_j2 = false;
-  for (size_t i = 0; i < planners.size(); ++i) {
-    const ObjectiveSpec spec = LegacyObjective(planners[i], experiment.spacing);
-    if (joint_space && (spec.kind == CostKind::kJm || spec.kind == CostKind::kJr))
-      planners[i]["cost"].Fail("jm and jr weigh dexterity fields of the task plane (task.space: task-plane)");
-    experiment.algorithms.push_back(planners[i].Has("planner") ? LegacyPlanner(planners[i]["planner"])
-                                                               : default_planner);
-    SafeFileName(spec.name, experiment.source, planners[i]["name"].path());
-    for (const ObjectiveSpec& other : experiment.planners) {
-      if (other.name == spec.name) planners[i]["name"].Fail("planner names must be unique");
-    }
-    if (spec.kind == CostKind::kJ2 && !have_j2) {
-      experiment.evaluation_j2 = spec;
-      have_j2 = true;
-    }
-    experiment.planners.push_back(spec);
-  }
+  experiment.planners = ReadPlanners(config);  // first: an old objective entry under planners: names objectives:
+  experiment.objectives = ReadObjectives(config, experiment.spacing, joint_space);
+  experiment.planner_stems = PlannerStems(experiment.planners);
+  // J2 of every path is evaluated under the first j2 objective (γ = 0.3 node form if there is none).
+  const auto j2 = std::find_if(experiment.objectives.begin(), experiment.objectives.end(),
+                               [](const ObjectiveSpec& spec) { return spec.kind == CostKind::kJ2; });
+  const bool have_j2 = j2 != experiment.objectives.end();
+  if (have_j2) experiment.evaluation_j2 = *j2;
   if (!have_j2) {
     experiment.evaluation_j2.kind = CostKind::kJ2;
     experiment.evaluation_j2.gamma = 0.3;
@@ -690,7 +524,7 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
 void PlanExperiment::PrepareDensity() {
   if (!normalised) FitAndNormalise(this);
   Json measures = Json::object();
-  for (ObjectiveSpec& spec : planners) {
+  for (ObjectiveSpec& spec : objectives) {
     if (spec.kind != CostKind::kJm && spec.kind != CostKind::kJr) continue;
     std::shared_ptr<const PlaneMeasure>& measure = spec.kind == CostKind::kJm ? manipulability : reachability;
     if (!measure) measure = std::make_shared<const PlaneMeasure>(BuildPlaneMeasure(spec.kind, *plane, measure_options));

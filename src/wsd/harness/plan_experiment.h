@@ -1,5 +1,5 @@
 // Experiment kind `plan` (docs/mathematics.md, "Planning" and "The UR10e / PASS experiment"):
-// every planner of the config on every seed, on the task plane (UR family) or in joint space (any
+// every objective × planner × seed of the config, on the task plane (UR family) or in joint space (any
 // chain), with the path measures of planning/path_metrics.h, the joint spline and the
 // virtual-leader simulation of each path.
 //
@@ -13,13 +13,11 @@
 //         # or {space: joint, start_joints_deg: [...], goal: {...}, resolution_deg: 0.5, resample_spacing: 0.05}
 //   scene: {name: pass, obstacles: [...]}          # planning/scene.h, or {name, generate: {...}}:
 //                                                  # planning/scene_generator.h (task plane only)
-//   planners: [{name: j1, cost: j1}, {name: j2, cost: j2, gamma: 0.3, form: node, planner: bit-star},
-//              {name: jm, cost: jm, gamma: 0.3}, {name: jr, cost: jr, gamma: 0.3, form: integral}]
+//   objectives: [{name: j1}, {name: j2, gamma: 0.3, form: [node, integral]}, {name: jm}, {name: jr}]
+//   planners: [rrt-star, {name: bit-star, samples_per_batch: 100}]  # planning/planners.h; default [rrt-star]
+//   budget: {iterations: 5000, time_s: 300, record_every: 100, anytime_s: [0.1, 1, 5], anytime_step_s: 0.05}
+//   steering: {range: 0.1, goal_bias: 0.05}        # every planner's (harness/plan_choices.h)
 //   reachability: {orientations: 512, step: 0.02}  # the jr field (dexterity/measure_fields.h)
-//   planner: rrt-star                              # or {name: bit-star, params: {...}}: planning/planners.h,
-//                                                  # for every entry without its own `planner`
-//   rrtstar: {iterations: 5000, max_time_s: 300, range: 0.1, goal_bias: 0.05, record_every: 100,
-//             anytime_s: [0.1, 1, 5], anytime_step_s: 0.05}   # every planner's budget (docs/planning.md)
 //   artifacts: true                                # false: rows.csv and meta.json only (benchmarks)
 //   seeds: [1, 2, 3]
 //   trajectory: {simulate: true, rate_hz: 500, lag_s: 0.02, max_time_s: 300, log_every: 10}
@@ -27,9 +25,10 @@
 //
 // The whole config is validated before the first run (PlanExperiment::Parse, no fit): a start in
 // collision or out of limits, a start off the plane, a goal disc with no reachable point, γ outside
-// [0, 1], an unknown cost, form, obstacle type, density method or key, jm or jr in joint space (their
-// measures are fields of the task plane), reachability.orientations < 1 or step ≤ 0, a planner name that is not
-// a safe file name (core/files.h SafeFileName) is an InputError naming the file, key and value.
+// [0, 1], an unknown objective, option, planner, OMPL parameter, obstacle type, density method or key, jm or
+// jr in joint space (their measures are fields of the task plane), reachability.orientations < 1 or step ≤ 0,
+// an objective label that is not a safe file name (core/files.h SafeFileName), an old key (rrtstar:,
+// planner:, an objective with cost:) is an InputError naming the file, key and value.
 // Resource bounds, estimated up front from the inputs and refused with the key, the value, the
 // estimate and the limit: tree memory (iterations × kBytesPerIteration ≤ --max-memory / limits.memory), motion
 // check samples per motion (range / resolution ≤ kMaxSamplesPerMotion), resampled waypoints (the
@@ -37,20 +36,23 @@
 // (rate_hz × max_time_s ≤ kMaxSimulationSteps) and the trajectory log (steps / log_every rows ≤
 // --max-memory). A goal not reached within the budget is the status `unreached`, not an error;
 // a planner that cannot serve the space or the cost is the status `unsupported` (its reason in
-// `error`). Result columns after the path measures: algorithm (planner and given params), scene
-// (scene.name), first_solution_time_s, memory_mb, anytime ("t:cost;…", docs/planning.md) and one
-// cost_at_<t>s per rrtstar.anytime_s (the best cost after t seconds of planning, empty before).
+// `error`). Parameter columns: objective (its label), gamma, form, planner (the OMPL planner and its
+// given parameters), seed. Result columns after the path measures: scene (scene.name),
+// first_solution_time_s, memory_mb, anytime ("t:cost;…", docs/planning.md) and one cost_at_<t>s per
+// budget.anytime_s (the best cost after t seconds of planning, empty before); `cost` is the
+// objective's value of the returned path.
 //
-// Runs (docs/formats.md, "Runs and sweeps"): one per planner × seed, planner outermost, in config
-// order; rows.csv holds the parameters (PlanParameterColumns) and results (PlanResultColumns) of
-// each. The density is fitted and normalised once per process, by the first run that needs it
-// (its time is that run's setup_time_s), and so are the jm and jr measures the planners weigh
+// Runs (docs/formats.md, "Runs and sweeps"): one per objective × planner × seed, objectives
+// outermost, in config order; rows.csv holds the parameters (PlanParameterColumns) and results
+// (PlanResultColumns) of each. The density is fitted and normalised once per process, by the first run that needs it
+// (its time is that run's setup_time_s), and so are the jm and jr measures the objectives weigh
 // (every planner records J2 of the density whatever its own cost). Files in the results folder, the same in every
-// shard: summary.json (density, evaluation, task plane, scene, goal, planners and seeds — the static description the
-// figures draw; the per-run numbers are in rows.csv) and density_plane.csv (x, y, density p̃ on the task plane,
-// task-plane runs only); per run path_<planner>_<seed>.csv (the planner's nodes: x, y, z, q1…qn, density,
-// manipulability, inverse_condition), tree_<planner>_<seed>.csv (x1, y1, z1, x2, y2, z2), costs_<planner>_<seed>.csv
-// (iteration, J1, J2, cost), trajectory_<planner>_<seed>.csv (t, s, leader joints, robot joints).
+// shard: summary.json (density, evaluation, task plane, scene, goal, objectives, planners and seeds — the static
+// description the figures draw; the per-run numbers are in rows.csv) and density_plane.csv (x, y, density p̃ on the task
+// plane, task-plane runs only); per run, with <run> = <objective>_<seed> (<objective>_<planner>_<seed> when there are
+// several planners: PlannerStems), path_<run>.csv (the planner's nodes: x, y, z, q1…qn, density,
+// manipulability, inverse_condition), tree_<run>.csv (x1, y1, z1, x2, y2, z2), costs_<run>.csv
+// (iteration, J1, J2, cost), trajectory_<run>.csv (t, s, leader joints, robot joints).
 #pragma once
 
 #include <cstdint>
@@ -61,6 +63,7 @@
 #include "wsd/density/density_method.h"
 #include "wsd/dexterity/measure_fields.h"
 #include "wsd/harness/experiment.h"
+#include "wsd/harness/plan_choices.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/planning/density_field.h"
 #include "wsd/planning/objectives.h"
@@ -87,16 +90,17 @@ struct PlanExperiment {
   std::unique_ptr<JointSpaceProblem> joint_problem;  // joint-space runs
   GoalDisc goal;
   Scene scene;
-  std::vector<ObjectiveSpec> planners;
-  std::vector<PlannerChoice> algorithms;  // each planner's OMPL planner (planning/planners.h)
-  ObjectiveSpec evaluation_j2;            // the first j2 planner's spec (γ = 0.3 node form if there is none)
-  PlaneMeasureOptions measure_options;    // reachability: {orientations, step}
+  std::vector<ObjectiveSpec> objectives;
+  std::vector<PlannerChoice> planners;     // the OMPL planners (planning/planners.h)
+  std::vector<std::string> planner_stems;  // PlannerStems(planners)
+  ObjectiveSpec evaluation_j2;             // the first j2 objective (γ = 0.3 node form if there is none)
+  PlaneMeasureOptions measure_options;     // reachability: {orientations, step}
   // The jm and jr measures (built by PrepareDensity for the planners that weigh them; shared with
   // their specs) and their description for summary.json.
   std::shared_ptr<const PlaneMeasure> manipulability, reachability;
   std::string measures_description = "{}";
-  PlanOptions rrtstar;
-  std::vector<double> anytime_s;                    // rrtstar.anytime_s: the times of the cost_at_<t>s columns
+  PlanOptions options;                              // budget and steering (each run sets its planner)
+  std::vector<double> anytime_s;                    // budget.anytime_s: the times of the cost_at_<t>s columns
   bool artifacts = true;                            // summary.json, density_plane.csv and the per-run files
   std::string scene_name;                           // scene.name
   std::unique_ptr<SceneGeneratorOptions> generate;  // scene.generate: drawn once the plane is known
@@ -111,10 +115,12 @@ struct PlanExperiment {
   // Parses and validates everything without fitting; throws InputError on bad input.
   static PlanExperiment Parse(const ConfigNode& config);
   // Fits the density (fitted methods), finds p_max over the planning region and builds the jm and jr
-  // measures the planners need (attached to their specs); idempotent.
+  // measures the objectives need (attached to their specs); idempotent.
   void PrepareDensity();
   // Parse, then PrepareDensity.
   static PlanExperiment FromConfig(const ConfigNode& config);
+  // The part of a run's file names: <objective>_<seed>, or <objective>_<planner stem>_<seed>.
+  std::string RunStem(const ObjectiveSpec& objective, size_t planner, std::uint64_t seed) const;
 };
 
 // Resource bounds of Parse (see above).
@@ -128,8 +134,8 @@ constexpr double kBytesPerLogRow = 256.0;
 std::vector<std::string> PlanParameterColumns();
 std::vector<std::string> PlanResultColumns();
 
-// "bit-star samples_per_batch=200": the planner and its given OMPL parameters (the `algorithm` column).
-std::string PlannerText(const PlannerChoice& planner);
+// The objectives of summary.json, {label: {name, gamma, form}}, as JSON text.
+std::string ObjectivesJson(const std::vector<ObjectiveSpec>& objectives);
 
 // The `plan` kind of `wsd run` and `wsd plan`.
 std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context);

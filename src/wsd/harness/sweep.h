@@ -5,7 +5,7 @@
 //   sweep:
 //     robots[0]: [planar-2, planar-3, planar-4]   # replaces the node at that key path
 //     orders: [[2], [4], [8]]
-//     zip: {rrtstar.iterations: [1000, 5000], seeds: [[1, 2], [1]]}   # or a list of such groups
+//     zip: {budget.iterations: [1000, 5000], seeds: [[1, 2], [1]]}   # or a list of such groups
 //
 // Every path must name a node that exists in the config (the value replaces it), every list must
 // be non-empty, and the lists of a zip group must have one length; otherwise an InputError naming

@@ -1,43 +1,22 @@
 #include "wsd/planning/plan.h"
 
+#include <cstddef>
+
 namespace wsd {
 
 const char* OutcomeName(PlanOutcome outcome) {
-  switch (outcome) {
-    case PlanOutcome::kUnknown:
-      return "Unknown status";
-    case PlanOutcome::kInvalidStart:
-      return "Invalid start";
-    case PlanOutcome::kInvalidGoal:
-      return "Invalid goal";
-    case PlanOutcome::kUnrecognizedGoalType:
-      return "Unrecognized goal type";
-    case PlanOutcome::kTimeout:
-      return "Timeout";
-    case PlanOutcome::kApproximateSolution:
-      return "Approximate solution";
-    case PlanOutcome::kExactSolution:
-      return "Exact solution";
-    case PlanOutcome::kCrash:
-      return "Crash";
-    case PlanOutcome::kAbort:
-      return "Abort";
-    case PlanOutcome::kUnsupported:
-      return "unsupported";
-  }
-  return "Unknown status";
+  // In the order of PlanOutcome (OMPL's PlannerStatus::asString text, then wsd's own).
+  static const char* const kNames[] = {
+      "Unknown status", "Invalid start",        "Invalid goal",   "Unrecognized goal type",
+      "Timeout",        "Approximate solution", "Exact solution", "Crash",
+      "Abort",          "unsupported"};
+  static_assert(sizeof(kNames) / sizeof(kNames[0]) == static_cast<size_t>(PlanOutcome::kUnsupported) + 1);
+  return kNames[static_cast<size_t>(outcome)];
 }
 
 const char* StopName(PlanStop stop) {
-  switch (stop) {
-    case PlanStop::kIterations:
-      return "iterations";
-    case PlanStop::kTime:
-      return "time_s";
-    case PlanStop::kPlanner:
-      return "planner";
-  }
-  return "planner";
+  static const char* const kNames[] = {"iterations", "time_s", "planner"};
+  return kNames[static_cast<size_t>(stop)];
 }
 
 }  // namespace wsd

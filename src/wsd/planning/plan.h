@@ -100,7 +100,8 @@ enum class PlanOutcome {
   kUnsupported,
 };
 
-// OMPL's PlannerStatus::asString text ("Exact solution", "Timeout", …); "unsupported".
+// OMPL's PlannerStatus::asString text ("Exact solution", "Timeout", …; "Abort", for which OMPL 1.5
+// has none); "unsupported".
 const char* OutcomeName(PlanOutcome outcome);
 
 // What ended the run's last solve() call.
