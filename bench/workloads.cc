@@ -9,7 +9,8 @@
 //
 // Cases: exact-moments (ur10e, order 8), monte-carlo (ur10e, 1e5 pseudo-random samples, order 8),
 // convolution (ur10e, 32³ grid, order 4), agm-hom (ur10e, D = 4, s = 2, ceres), em (36 components
-// on 20000 fixed ur10e samples), rrt-star (1000 J2 iterations on the PASS task).
+// on 20000 fixed ur10e samples), maxent (ur10e, D = 6, then log p at 1e5 points), rrt-star (1000 J2
+// iterations on the PASS task).
 #include <valgrind/callgrind.h>
 
 #include <cstdio>
@@ -46,6 +47,19 @@ Workload AgmHom() {
     return CreateDensityMethod(chain, "agm-hom", options)
         ->Estimate(chain, nullptr)
         .density->LogDensities(Eigen::MatrixXd::Zero(1, 3))
+        .sum();
+  };
+}
+
+// The maximum-entropy density of ur10e's exact moments to order 6 (Newton, automatic rule), then
+// log p at 100000 fixed workspace points.
+Workload MaxEnt() {
+  const Chain chain = ResolveRobot("ur10e");
+  const Eigen::MatrixXd points = SampleWorkspace(chain, 100000, 2);
+  return [chain, points] {
+    return CreateDensityMethod(chain, "maxent", {{"order", 6LL}})
+        ->Estimate(chain, nullptr)
+        .density->LogDensities(points)
         .sum();
   };
 }
@@ -93,6 +107,7 @@ const std::map<std::string, Case>& Cases() {
        }},
       {"agm-hom", AgmHom},
       {"em", Em},
+      {"maxent", MaxEnt},
       {"rrt-star", RrtStar},
   };
   return cases;

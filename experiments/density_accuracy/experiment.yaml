@@ -5,12 +5,15 @@
 # ≤ 6 s); SLSQP keeps a dense n × n quasi-Newton matrix and solves an n-variable QP per step (≈ 10 s
 # at depth 2 already), so it runs depths 1–2. BOBYQA (derivative-free) runs depth 1 only: with
 # (2r)^2·P = 360 parameters it needs > 700 evaluations just to build its first model.
+# maxent: the maximum-entropy density of the moments to order D, from exact moments (no sampling),
+# from two quadrature back ends (cut:6, convolution) and from Monte Carlo moments of 1e4–1e6
+# samples, to show what inexact moments do to it.
 # Robots: the ur10e preset, planar-3, the UR10e URDF and the redundant 7-joint Franka Panda.
 # Reproduce: build/bin/wsd run experiments/density_accuracy/experiment.yaml   (≈ 80 s on 2 cores)
 #            /usr/bin/python3 plotting/density_accuracy.py results/density_accuracy/<stamp>
 kind: density
 name: density_accuracy
-description: AGM-HOM vs single Gaussian, batch mixture, EM and histogram densities
+description: AGM-HOM and the maximum-entropy density vs single Gaussian, batch mixture, EM and histogram densities
 robots: [ur10e, planar-3, ../../configs/robots/ur10e.urdf, ../../configs/robots/panda.yaml]
 reference_samples: 1000000
 reference_seed: 987654321
@@ -24,3 +27,5 @@ methods:
   - {name: batch, batches: [2, 3]}
   - {name: em, components: [6, 36], samples: [1e4, 1e5, 1e6]}
   - {name: histogram, cells: [16, 32], samples: [1e4, 1e5, 1e6]}
+  - {name: maxent, order: [2, 4, 6, 8], moments: [exact, cut:6, convolution]}
+  - {name: maxent, order: [2, 4, 6, 8], moments: monte-carlo, samples: [1e4, 1e5, 1e6]}

@@ -38,6 +38,9 @@ class DensityMethod {
   const Selection& selection() const { return selection_; }
   // The highest moment order the estimate matches exactly (the `order` column), 0 for none.
   virtual int matched_order() const { return 0; }
+  // The text of option `name` in a density row's column of that name: the option's value, "" for an
+  // option the method lacks or that the chosen configuration does not use.
+  virtual std::string OptionColumn(const std::string& name) const { return selection_.options.Format(name); }
   // The checks that depend on the chain (a degenerate workspace, batches per joint, the memory an
   // estimate needs): InputErrors with an empty source keyed by the option's name ("robot" for the
   // chain), for RethrowLocated.

@@ -23,12 +23,17 @@ class MaxEnt : public DensityMethod {
   }
 
   int matched_order() const override { return options_.order; }
+  // samples and seed are the Monte Carlo back end's: blank for any other.
+  std::string OptionColumn(const std::string& name) const override {
+    if ((name == "samples" || name == "seed") && !MonteCarlo()) return "";
+    return DensityMethod::OptionColumn(name);
+  }
 
   void Validate(const Chain& chain) const override {
     ValidateMomentOrder(options_.order, "", "order");
     RequireSpatialWorkspace(chain, "", "robot");
     OptionValues backend_options;
-    if (options_.moments == "monte-carlo") {
+    if (MonteCarlo()) {
       backend_options.Set("samples", options_.samples);
       backend_options.Set("seed", static_cast<long long>(options_.seed));
     }
@@ -61,6 +66,7 @@ class MaxEnt : public DensityMethod {
   }
 
  private:
+  bool MonteCarlo() const { return options_.moments == "monte-carlo"; }
   MaxEntOptions options_;
 };
 
@@ -74,7 +80,7 @@ DensityMethodEntry MaxEntMethod() {
            "the maximum-entropy density of the moments to `order` on the reach box (no sampling with exact moments)",
            {{"order", OptionType::kInteger, "8", 2, kMaxMomentOrder, {}, "moment order D"},
             {"moments", OptionType::kText, "exact", 0, 0, {}, "moment back end (wsd moments --help lists them)"},
-            SamplesOption(1e12, "monte-carlo moments: samples"),
+            SamplesOption(kMaxHeldSamples, "monte-carlo moments: samples"),
             SeedOption("monte-carlo moments: seed"),
             {"solver", OptionType::kText, "newton", 0, 0, MaxEntSolverNames(), "dual solver: " + solvers},
             {"cells",

@@ -97,7 +97,8 @@ class DensityPlan : public RunPlan {
   long long size() const override { return static_cast<long long>(runs_.size()); }
 
   std::vector<std::string> ParameterColumns() const override {
-    return {"experiment", "robot", "method", "fitter", "order", "depth", "beta", "batches", "samples", "cells"};
+    return {"experiment", "robot",   "method",  "fitter", "order",   "depth",
+            "beta",       "batches", "samples", "cells",  "moments", "solver"};
   }
 
   std::vector<std::string> ResultColumns() const override {
@@ -107,18 +108,13 @@ class DensityPlan : public RunPlan {
 
   std::vector<std::string> Describe(long long index) const override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
-    const OptionValues& o = run.selection.options;
-    const int order = DensityMethods().Create(run.selection)->matched_order();
-    return {experiment_,
-            chains_[robot].name(),
-            run.selection.entry->name,
-            o.Format("fitter"),
-            order > 0 ? ToText(order) : "",
-            o.Format("depth"),
-            o.Format("beta"),
-            o.Format("batches"),
-            o.Format("samples"),
-            o.Format("cells")};
+    const std::unique_ptr<DensityMethod> method = DensityMethods().Create(run.selection);
+    const int order = method->matched_order();
+    std::vector<std::string> columns = {experiment_, chains_[robot].name(), run.selection.entry->name};
+    for (const char* option : {"fitter", "order", "depth", "beta", "batches", "samples", "cells", "moments", "solver"})
+      columns.push_back(std::string(option) == "order" ? (order > 0 ? ToText(order) : "")
+                                                       : method->OptionColumn(option));
+    return columns;
   }
 
   RunResult Run(long long index, const ExperimentContext& context) override {
@@ -157,10 +153,11 @@ class DensityPlan : public RunPlan {
   void WriteArtifacts(const ExperimentContext& context, const Chain& chain, const DensityEstimate& estimate) const {
     const std::string stem = context.out_dir + "/";
     const std::string run = ToText(context.run);
-    const GaussianMixture* mixture = estimate.density->mixture();
-    if (write_mixtures_ && mixture != nullptr) {
-      const std::string meta = nlohmann::json{{"run", context.run}, {"robot", chain.name()}}.dump();
-      WriteFileAtomically(stem + "mixture_" + run + ".json", mixture->ToJson(meta));
+    const std::string meta = nlohmann::json{{"run", context.run}, {"robot", chain.name()}}.dump();
+    const std::string file = write_mixtures_ ? estimate.density->ToJson(meta) : "";
+    if (!file.empty()) {
+      const bool mixture = estimate.density->mixture() != nullptr;
+      WriteFileAtomically(stem + (mixture ? "mixture_" : "density_") + run + ".json", file);
       if (estimate.initial_split)
         WriteFileAtomically(stem + "split_" + run + ".json", estimate.initial_split->ToJson(meta));
     }

@@ -21,11 +21,15 @@
 // list order. The old per-method blocks (agm_hom:, em:, …) fail naming `methods:`.
 //
 // rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
-// order, depth, beta, batches, samples, cells, components, time_s, iterations, converged, termination,
-// initial_residual, final_residual, log_likelihood, hellinger, total_variation, kl, ise, status, error. artifacts,
-// named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json (Mixture JSON, docs/formats.md) of every
-// mixture method and, for agm-hom, split_<i>.json (the last level's split before its fit); samples: N → samples_<i>.csv
-// (x, y[, z]) with the first N points of the robot's Monte Carlo reference set.
+// order, depth, beta, batches, samples, cells, moments, solver (each blank where the method has no
+// such option, or does not use it), components, time_s, iterations, converged, termination,
+// initial_residual, final_residual (maxent: the basis-moment mismatch), log_likelihood, hellinger,
+// total_variation, kl, ise, status, error. A maxent fit that fails is status `failed` with the
+// solver's reason. artifacts, named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json
+// (Mixture JSON, docs/formats.md) of every mixture method, density_<i>.json (docs/formats.md,
+// "Max-entropy density") of maxent and, for agm-hom, split_<i>.json (the last level's split before
+// its fit); samples: N → samples_<i>.csv (x, y[, z]) with the first N points of the robot's Monte
+// Carlo reference set.
 #pragma once
 
 #include "wsd/harness/experiment.h"
