@@ -37,7 +37,8 @@ std::string PlanWithMixture(const std::string& file) {
   return "kind: plan\nrobot: ur10e\ndensity: {method: mixture-file, file: " + file +
          "}\ntask: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], goal: "
          "{center: [1.28, 0.17], radius: 0.1}}\nscene: {obstacles: []}\nobjectives: [{name: j1}]\n"
-         "budget: {iterations: 10}\nsteering: {range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: false}\n";
+         "budget: {iterations: 10}\nsteering: {range: 0.1, goal_bias: 0.05}\nseeds: [1]\ntrajectory: {simulate: "
+         "false}\n";
 }
 
 class ResultsFolderRuleTest : public CliFixture {
