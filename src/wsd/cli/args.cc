@@ -64,6 +64,15 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
   for (const Spec& spec : specs_)
     if (spec.positional) positionals.push_back(&spec);
   bool only_positionals = false;  // after "--"
+  // The next positional argument, or the rest list, or an error.
+  const auto take_positional = [&](const std::string& arg) {
+    if (next_positional < positionals.size())
+      values_[positionals[next_positional++]->name] = arg;
+    else if (!rest_name_.empty())
+      rest_values_.push_back(arg);
+    else
+      Bad("argument", arg, "unexpected argument (see --help)");
+  };
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (!only_positionals && arg == "--") {
@@ -71,12 +80,7 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
       continue;
     }
     if (only_positionals) {
-      if (next_positional < positionals.size())
-        values_[positionals[next_positional++]->name] = arg;
-      else if (!rest_name_.empty())
-        rest_values_.push_back(arg);
-      else
-        Bad("argument", arg, "unexpected argument (see --help)");
+      take_positional(arg);
       continue;
     }
     if (arg == "--help" || arg == "-h") {
@@ -106,12 +110,7 @@ bool ArgParser::Parse(const std::vector<std::string>& args) {
     if (arg.size() > 1 && arg[0] == '-')
       Bad("argument", arg, "unknown option (see --help; put -- before an argument that starts with -)");
     if (arg.empty()) Bad("argument", "", "an empty argument (see --help)");
-    if (next_positional < positionals.size())
-      values_[positionals[next_positional++]->name] = arg;
-    else if (!rest_name_.empty())
-      rest_values_.push_back(arg);
-    else
-      Bad("argument", arg, "unexpected argument (see --help)");
+    take_positional(arg);
   }
   if (!rest_name_.empty() && rest_values_.empty())
     Bad(rest_name_, "", "missing argument " + rest_name_ + " (give at least one; see --help)");

@@ -56,7 +56,6 @@ class MaxEntDensity : public Density {
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
 
   // How the density was fitted (MaxEntFit::SolverJson, a JSON object text): its file's "solver".
-  const std::string& solver_json() const { return solver_json_; }
   void set_solver_json(std::string json) { solver_json_ = std::move(json); }
 
   // The file of docs/formats.md, "Max-entropy density", with `meta_json` (an object text) as its
