@@ -19,18 +19,12 @@ namespace {
 using wsd::cli_test::CliFixture;
 using wsd::cli_test::Outcome;
 
-// A safety net, not a timing assertion: a regressed guard must fail the test, not hang the suite
-// or exhaust the machine. Address space is capped too, except under AddressSanitizer (whose
-// shadow memory needs terabytes of it).
-#if defined(WSD_ADDRESS_SANITIZER)
-constexpr const char* kBound = "timeout -s KILL 60 ";
-#else
-constexpr const char* kBound = "ulimit -v 4000000; timeout -s KILL 60 ";
-#endif
+// A safety net, not a timing assertion (wsd::MemoryAndTimeCap).
+const std::string kBound = wsd::MemoryAndTimeCap(4000, 60);
 
 // `wsd ARGUMENTS REDIRECT` (by default stderr joins the captured stdout).
 Outcome RunBounded(const std::string& arguments, const std::string& redirect = " 2>&1") {
-  return wsd::cli_test::RunShell(std::string(kBound) + WSD_BINARY + " " + arguments + redirect);
+  return wsd::cli_test::RunShell(kBound + WSD_BINARY + " " + arguments + redirect);
 }
 
 class HardeningTest : public CliFixture {

@@ -21,11 +21,7 @@ using wsd::cli_test::RunShell;
 
 namespace fs = std::filesystem;
 
-#if defined(WSD_ADDRESS_SANITIZER)
-constexpr const char* kBound = "timeout -s KILL 120 ";
-#else
-constexpr const char* kBound = "ulimit -v 4000000; timeout -s KILL 120 ";
-#endif
+const std::string kBound = wsd::MemoryAndTimeCap(4000, 120);
 
 std::string Read(const std::string& path) {
   std::stringstream text;
@@ -53,7 +49,7 @@ class ResourceModelTest : public CliFixture {
   }
   // `wsd ARGUMENTS` under the bound: exit 2, one line, every fragment.
   void ExpectRefused(const std::string& arguments, const std::vector<std::string>& fragments) const {
-    ExpectOneLineError(RunShell(std::string(kBound) + WSD_BINARY + " " + arguments + " 2>&1"), fragments);
+    ExpectOneLineError(RunShell(kBound + WSD_BINARY + " " + arguments + " 2>&1"), fragments);
   }
   std::string maps_, paths_, plan_;
 };

@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "../address_sanitizer.h"
 #include "cli_harness.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -246,7 +247,7 @@ TEST_F(ResultsFolderRuleTest, MergeNeverAllocatesPerRunIndexOfAClaimedRunCount) 
   nlohmann::json meta = nlohmann::json::parse(Read(out + "/meta.json"));
   meta["runs_total"] = 400000000;
   std::ofstream(out + "/meta.json") << meta.dump();
-  const Outcome outcome = RunShell("ulimit -v 1000000; timeout -s KILL 60 " + std::string(WSD_BINARY) + " merge " +
+  const Outcome outcome = RunShell(wsd::MemoryAndTimeCap(1000, 60) + WSD_BINARY + " merge " +
                                    Path("m") + " " + out + " 2>&1");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_NE(outcome.output.find("missing runs 6, 7, 8"), std::string::npos) << outcome.output;
