@@ -5,7 +5,6 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
-#include "wsd/core/timing.h"
 
 namespace wsd {
 
@@ -116,10 +115,7 @@ PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasure
 
 PlaneMeasure BuildPlaneMeasure(CostKind kind, const TaskPlaneModel& plane, const PlaneMeasureOptions& options) {
   WSD_CHECK(kind == CostKind::kJm || kind == CostKind::kJr, "a dexterity objective (jm or jr)");
-  const Stopwatch watch;
-  PlaneMeasure measure = kind == CostKind::kJm ? ManipulabilityMeasure(plane) : ReachabilityMeasure(plane, options);
-  measure.seconds = watch.Seconds();
-  return measure;
+  return kind == CostKind::kJm ? ManipulabilityMeasure(plane) : ReachabilityMeasure(plane, options);
 }
 
 }  // namespace wsd

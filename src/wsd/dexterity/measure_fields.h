@@ -74,7 +74,6 @@ struct PlaneMeasureOptions {
 struct PlaneMeasure {
   std::shared_ptr<const NormalisedDensity> field;
   double max = 0.0;  // max m over the plane
-  double seconds = 0.0;
   // jr only: the interpolation check described above.
   int check_points = 0;
   double max_error = 0.0, mean_error = 0.0;

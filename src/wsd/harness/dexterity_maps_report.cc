@@ -61,27 +61,6 @@ Agreement Compare(const Maps& maps, const std::string& a, const std::string& b) 
   return agreement;
 }
 
-// The records of rows.csv by column name.
-std::vector<std::map<std::string, std::string>> ReadRows(const std::string& path) {
-  const std::string text = ReadFile(path, "DIR");
-  std::vector<std::map<std::string, std::string>> rows;
-  std::vector<std::string> header;
-  for (size_t start = 0; start < text.size();) {
-    const size_t stop = text.find('\n', start);
-    if (stop == std::string::npos) break;
-    const std::vector<std::string> fields = ParseCsvLine(text.substr(start, stop - start));
-    start = stop + 1;
-    if (header.empty()) {
-      header = fields;
-      continue;
-    }
-    std::map<std::string, std::string> row;
-    for (size_t c = 0; c < header.size() && c < fields.size(); ++c) row[header[c]] = fields[c];
-    rows.push_back(std::move(row));
-  }
-  return rows;
-}
-
 // Fills maps->values from map_<run>.csv: `rows` grid rows from `first_row` on.
 void ReadRunMap(const std::string& path, long long offset, size_t points, Maps* maps, long long grid_points) {
   const std::string text = ReadFile(path, "DIR");
@@ -118,7 +97,7 @@ void FinishDexterityMaps(const std::string& out_dir) {
   Maps maps;
   std::map<std::string, double> group_seconds;
   std::string threads = "1";
-  for (const auto& row : ReadRows(out_dir + "/rows.csv")) {
+  for (const auto& row : ReadCsvRecords(out_dir + "/rows.csv", "DIR")) {
     const long long first_row = std::atoll(row.at("first_row").c_str()), rows = std::atoll(row.at("rows").c_str());
     ReadRunMap(out_dir + "/map_" + row.at("run") + ".csv", first_row * grid.nx(), static_cast<size_t>(rows * grid.nx()),
                &maps, grid.size());

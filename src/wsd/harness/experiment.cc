@@ -6,8 +6,8 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
-#include "wsd/harness/dexterity_experiment.h"
 #include "wsd/harness/dexterity_maps.h"
+#include "wsd/harness/dexterity_paths.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
 #include "wsd/harness/records.h"
@@ -16,11 +16,11 @@ namespace wsd {
 
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {
-      {"moments", MakeMomentsPlan, nullptr, nullptr},
-      {"density", MakeDensityPlan, nullptr, nullptr},
-      {"plan", MakePlanKindPlan, nullptr, nullptr},
-      {"dexterity-maps", MakeDexterityMapsPlan, nullptr, FinishDexterityMaps},
-      {"dexterity-paths", nullptr, RunDexterityPathsKind, nullptr},
+      {"moments", MakeMomentsPlan, nullptr},
+      {"density", MakeDensityPlan, nullptr},
+      {"plan", MakePlanKindPlan, nullptr},
+      {"dexterity-maps", MakeDexterityMapsPlan, FinishDexterityMaps},
+      {"dexterity-paths", MakeDexterityPathsPlan, FinishDexterityPaths},
   };
   return kinds;
 }
@@ -48,17 +48,6 @@ std::string ExperimentName(const ConfigNode& config, const std::string& path) {
   if (name.empty()) name = std::filesystem::path(path).parent_path().filename().string();
   if (name.empty() || name == "." || name == "..") name = std::filesystem::path(path).stem().string();
   return name;
-}
-
-bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config, const nlohmann::json& extra) {
-  if (context.validate_only) throw ValidationDone();
-  MakeDirectories(context.out_dir, "--out");
-  nlohmann::json meta = MetaJson(config);
-  meta["experiment"] = context.name;
-  meta["extra"] = extra;
-  meta["complete"] = true;
-  WriteFileAtomically(context.out_dir + "/meta.json", meta.dump(2) + "\n");
-  return true;
 }
 
 long long RunCountProduct(long long a, long long b) {

@@ -37,7 +37,6 @@ struct ExperimentContext {
   std::string name;            // the config's `name`, else its folder's name
   std::string config_path;     // the YAML file
   std::string out_dir;         // the results folder (empty while only planning or listing)
-  bool validate_only = false;  // whole-experiment kinds: validate, then stop in PrepareOutput
   long long run = -1;          // in Run: the run's index in the whole run list (rows.csv `run`)
 };
 
@@ -59,12 +58,7 @@ class RunPlan {
 
 using PlanFactory = std::unique_ptr<RunPlan> (*)(const ConfigNode& config, const ExperimentContext& context);
 
-// A kind not (yet) on the run-list engine runs its whole experiment in one call: it validates the
-// whole config, calls PrepareOutput, writes its own rows.csv (CsvWriter) and returns the exit code.
-// --list, --shard and --resume are refused for such kinds.
-using WholeExperimentRunner = int (*)(const ConfigNode& config, const ExperimentContext& context);
-
-// A run-list kind whose outputs span its runs (the maps of dexterity-maps) writes them once the
+// A kind whose outputs span its runs (the maps of dexterity-maps, the tables of dexterity-paths) writes them once the
 // folder holds every run of the list, none failed: at the end of `wsd run` without --shard, of the
 // --resume that completes the folder, and of `wsd merge`. Such a kind takes no `sweep:` (one
 // experiment per folder).
@@ -72,17 +66,9 @@ using FolderFinisher = void (*)(const std::string& out_dir);
 
 struct ExperimentKind {
   const char* kind;
-  PlanFactory make_plan;            // run-list kinds
-  WholeExperimentRunner run_whole;  // else: whole-experiment kinds
-  FolderFinisher finish;            // run-list kinds with outputs over all runs, else nullptr
+  PlanFactory make_plan;
+  FolderFinisher finish;  // kinds with outputs over all runs, else nullptr
 };
-
-// For whole-experiment kinds, once the whole config is validated: creates context.out_dir and
-// writes meta.json (with `extra`, a JSON object). With context.validate_only it throws ValidationDone
-// instead, so validation stops before anything is written.
-struct ValidationDone {};
-[[nodiscard]] bool PrepareOutput(const ExperimentContext& context, const ConfigNode& config,
-                                 const nlohmann::json& extra = nlohmann::json::object());
 
 // The table `wsd run` dispatches on.
 const std::vector<ExperimentKind>& ExperimentKinds();

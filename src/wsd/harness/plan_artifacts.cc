@@ -12,10 +12,10 @@
 
 namespace wsd {
 namespace {
-
 using Json = nlohmann::json;
+}  // namespace
 
-std::string SampleRow(const MotionSample& sample) {
+std::string SampleCsv(const MotionSample& sample) {
   std::string row =
       FormatNumber(sample.point.x()) + "," + FormatNumber(sample.point.y()) + "," + FormatNumber(sample.point.z());
   for (int i = 0; i < sample.joints.size(); ++i) row += "," + FormatNumber(sample.joints[i]);
@@ -27,8 +27,6 @@ std::string JointHeader(const std::string& prefix, int dof) {
   for (int i = 1; i <= dof; ++i) header += "," + prefix + std::to_string(i);
   return header;
 }
-
-}  // namespace
 
 std::string Value(double value) { return std::isfinite(value) ? FormatNumber(value) : ""; }
 
@@ -85,7 +83,7 @@ void WritePathArtifacts(const PlanExperiment& experiment, const PlanResult& resu
   std::string path_csv = "x,y,z" + JointHeader("q", chain.dof()) + ",density,manipulability,inverse_condition\n";
   for (const MotionSample& node : result.nodes) {
     const WaypointDexterity dexterity = DexterityAt(chain, experiment.normalised.get(), node);
-    path_csv += SampleRow(node) + "," + FormatNumber(dexterity.density) + "," + FormatNumber(dexterity.manipulability) +
+    path_csv += SampleCsv(node) + "," + FormatNumber(dexterity.density) + "," + FormatNumber(dexterity.manipulability) +
                 "," + FormatNumber(dexterity.inverse_condition) + "\n";
   }
   WriteFileAtomically(out_dir + "/path_" + stem + ".csv", path_csv);

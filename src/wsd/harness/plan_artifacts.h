@@ -1,5 +1,5 @@
 // The files of a `plan` results folder (plan_experiment.h): summary.json, density_plane.csv and
-// each run's path_, tree_, costs_ and trajectory_<run>.csv.
+// each run's path_, tree_, costs_ and trajectory_<run>.csv; the path CSV fields dexterity-paths shares.
 #pragma once
 
 #include <string>
@@ -12,6 +12,10 @@ namespace wsd {
 
 // A number of rows.csv: shortest round-trip text, empty when not finite.
 std::string Value(double value);
+// A path sample as CSV fields: x, y, z, then its joints (no line break).
+std::string SampleCsv(const MotionSample& sample);
+// The joint columns of a header: ",<prefix>1" … ",<prefix>dof".
+std::string JointHeader(const std::string& prefix, int dof);
 
 // density_plane.csv: x, y and p̃ on a 2 cm grid of the task plane.
 void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir);

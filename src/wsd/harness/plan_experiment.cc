@@ -534,8 +534,7 @@ void PlanExperiment::PrepareDensity() {
     measures["jm"] = {{"measure", "manipulability sqrt(det(J J^T)) on the start branch, exact per point"},
                       {"max", manipulability->max},
                       {"floor", kMeasureFloor},
-                      {"max_search", "grid 360 x 120 over (psi, rho) of the annulus + compass search"},
-                      {"seconds", manipulability->seconds}};
+                      {"max_search", "grid 360 x 120 over (psi, rho) of the annulus + compass search"}};
   }
   if (reachability) {
     measures["jr"] = {{"measure", "reachability index, bilinear on a grid"},
@@ -545,8 +544,7 @@ void PlanExperiment::PrepareDensity() {
                       {"floor", 0.5 / measure_options.orientations},
                       {"check_points", reachability->check_points},
                       {"max_interpolation_error", reachability->max_error},
-                      {"mean_interpolation_error", reachability->mean_error},
-                      {"seconds", reachability->seconds}};
+                      {"mean_interpolation_error", reachability->mean_error}};
   }
   measures_description = measures.dump();
 }

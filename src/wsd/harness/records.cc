@@ -8,16 +8,6 @@
 
 namespace wsd {
 
-CsvWriter::CsvWriter(const std::string& path, std::vector<std::string> columns)
-    : file_(path, true), columns_(columns.size()) {
-  file_.Append(CsvLine(columns));
-}
-
-void CsvWriter::Row(std::vector<std::string> values) {
-  values.resize(columns_);
-  file_.Append(CsvLine(values));
-}
-
 std::string CsvField(const std::string& text) {
   bool quote = false;
   std::string field;
@@ -65,6 +55,26 @@ std::vector<std::string> ParseCsvLine(const std::string& line) {
     }
   }
   return fields;
+}
+
+std::vector<std::map<std::string, std::string>> ReadCsvRecords(const std::string& path, const std::string& key) {
+  const std::string text = ReadFile(path, key);
+  std::vector<std::map<std::string, std::string>> records;
+  std::vector<std::string> header;
+  for (size_t start = 0; start < text.size();) {
+    const size_t stop = text.find('\n', start);
+    if (stop == std::string::npos) break;
+    const std::vector<std::string> fields = ParseCsvLine(text.substr(start, stop - start));
+    start = stop + 1;
+    if (header.empty()) {
+      header = fields;
+      continue;
+    }
+    std::map<std::string, std::string> record;
+    for (size_t c = 0; c < header.size() && c < fields.size(); ++c) record[header[c]] = fields[c];
+    records.push_back(std::move(record));
+  }
+  return records;
 }
 
 nlohmann::json BuildJson() {

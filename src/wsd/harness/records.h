@@ -6,6 +6,7 @@
 // detectable). Numbers are written to round-trip.
 #pragma once
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -17,24 +18,15 @@ namespace wsd {
 
 class ConfigNode;
 
-// rows.csv of a whole-experiment kind: the header, then one whole line per Row (files.h AppendFile).
-class CsvWriter {
- public:
-  CsvWriter(const std::string& path, std::vector<std::string> columns);
-  // One row; values in column order (fewer values leave the rest empty).
-  void Row(std::vector<std::string> values);
-
- private:
-  AppendFile file_;
-  size_t columns_;
-};
-
 // Quotes a CSV field when it holds a comma or quote; control characters become spaces.
 std::string CsvField(const std::string& text);
 // One record: the fields joined by commas, ending in '\n'.
 std::string CsvLine(const std::vector<std::string>& fields);
 // Splits one record (without its '\n') into fields, undoing the quoting of CsvField.
 std::vector<std::string> ParseCsvLine(const std::string& line);
+// The whole records of the CSV file `path` (its first line the header) by column name; a torn last
+// line is left out. `key` names the file in an InputError (files.h ReadFile).
+std::vector<std::map<std::string, std::string>> ReadCsvRecords(const std::string& path, const std::string& key);
 
 // The build and machine description of meta.json: git commit, build type, compiler, CPU, threads,
 // date, the config file and the resolved config.

@@ -138,29 +138,6 @@ void RefuseSweepOfFinishingKind(const ConfigNode& config, const ExperimentKind& 
                          " (its files span every run: one experiment per folder)");
 }
 
-// A kind that runs its whole experiment in one call (experiment.h, WholeExperimentRunner).
-int RunWholeExperiment(const ConfigNode& config, const ExperimentKind& kind, const std::string& name,
-                       const RunOptions& options) {
-  const std::string why = std::string("is not available for kind ") + kind.kind + " (it runs as one whole experiment)";
-  if (options.list) throw InputError("command line", "--list", "", why);
-  if (options.shard_count != 1) throw InputError("command line", "--shard", "", why);
-  if (!options.resume_dir.empty()) throw InputError("command line", "--resume", options.resume_dir, why);
-  if (config.Has("sweep")) config["sweep"].Fail("sweep axes are not available for kind " + std::string(kind.kind));
-  try {  // the whole config is checked before a folder is made
-    kind.run_whole(config, ExperimentContext{name, options.file, "", true});
-  } catch (const ValidationDone&) {
-  }
-  std::string out_dir = options.out_dir;
-  std::optional<FolderLock> lock;
-  if (!out_dir.empty()) {
-    lock = PrepareResultsFolder(out_dir, "--out", options.force);
-  } else {
-    out_dir = MakeUniqueFolder("results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp());
-    lock.emplace(out_dir, "--out");
-  }
-  return kind.run_whole(config, ExperimentContext{name, options.file, out_dir});
-}
-
 // Restores the resource limits when a command (or a validation) ends, so a config's `limits:`
 // governs only its own command, also in a process that runs several (Python, the fuzz targets).
 class LimitsScope {
@@ -218,13 +195,6 @@ long long ValidateExperiment(const ConfigNode& original, const std::string& path
   const LimitsScope scope;
   const ConfigNode config = TakeLimits(original);
   const ExperimentKind& kind = FindExperimentKind(config);
-  if (!kind.make_plan) {
-    try {
-      kind.run_whole(config, ExperimentContext{ExperimentName(config, path), path, "", true});
-    } catch (const ValidationDone&) {
-    }
-    return 1;
-  }
   RefuseSweepOfFinishingKind(config, kind);
   RunList list(config, kind, ExperimentContext{ExperimentName(config, path), path, ""});
   if (list.sweep().points() > RunOptions::kDefaultMaxRuns)
@@ -241,7 +211,6 @@ int RunExperimentFile(const RunOptions& options) {
       TakeLimits(options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file));
   const ExperimentKind& kind = FindExperimentKind(config);
   const std::string name = ExperimentName(config, options.file);
-  if (!kind.make_plan) return RunWholeExperiment(config, kind, name, options);
   RefuseSweepOfFinishingKind(config, kind);
   RunList list(config, kind, ExperimentContext{name, options.file, ""});
   const bool resuming = !options.resume_dir.empty();
