@@ -25,11 +25,11 @@ const TaskPlaneModel& PassPlane() {
   return plane;
 }
 
-const NormalisedDensity& PassDensity() {
+const NormalisedField& PassDensity() {
   static const Chain ur10e = ResolveRobot("ur10e");
   static const auto field =
       std::make_shared<WorkspaceDensityField>(CreateDensityMethod(ur10e)->Estimate(ur10e, nullptr).density);
-  static const NormalisedDensity density(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, 0.4452)));
+  static const NormalisedField density(field, field->LogValue(Eigen::Vector3d(0.0, 0.0, 0.4452)));
   return density;
 }
 
@@ -53,7 +53,7 @@ void BM_MotionCheck10cm(benchmark::State& state) {
 BENCHMARK(BM_MotionCheck10cm);
 
 void BM_DensityPoint(benchmark::State& state) {
-  const NormalisedDensity& density = PassDensity();
+  const NormalisedField& density = PassDensity();
   Eigen::Vector3d point(0.6, -0.2, 0.4452);
   for (auto _ : state) {
     point.x() += 1e-7;
@@ -81,7 +81,7 @@ void BM_PassRrtStar(benchmark::State& state) {
   const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};
   // Built before the timed loop, so that the first case measured does not include the density fit.
   const TaskPlaneModel& plane = PassPlane();
-  const NormalisedDensity& density = PassDensity();
+  const NormalisedField& density = PassDensity();
   for (auto _ : state) {
     const PlanResult result = PlanOnTaskPlane(plane, goal, objective, record, &density, options, 1);
     state.counters["reached"] = result.reached();

@@ -82,7 +82,7 @@ Workload RrtStar() {
   const auto field =
       std::make_shared<WorkspaceDensityField>(CreateDensityMethod(ur10e)->Estimate(ur10e, nullptr).density);
   auto density =
-      std::make_shared<NormalisedDensity>(field, field->LogDensity(Eigen::Vector3d(0.0, 0.0, plane_options.plane_z)));
+      std::make_shared<NormalisedField>(field, field->LogValue(Eigen::Vector3d(0.0, 0.0, plane_options.plane_z)));
   return [plane, density] {
     ObjectiveSpec objective;
     objective.kind = CostKind::kJ2;

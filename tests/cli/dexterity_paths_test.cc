@@ -120,7 +120,6 @@ TEST_F(DexterityPathsTest, PathsRefuseABadScene) {
                  {"scenes[0].generate.seed", "-1"});
 }
 
-
 // The engine's view of the kind: 2 scenes x 2 objectives x 2 seeds = 8 runs.
 class DexterityPathsEngineTest : public DexterityPathsTest {
  protected:

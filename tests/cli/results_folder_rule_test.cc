@@ -247,8 +247,8 @@ TEST_F(ResultsFolderRuleTest, MergeNeverAllocatesPerRunIndexOfAClaimedRunCount) 
   nlohmann::json meta = nlohmann::json::parse(Read(out + "/meta.json"));
   meta["runs_total"] = 400000000;
   std::ofstream(out + "/meta.json") << meta.dump();
-  const Outcome outcome = RunShell(wsd::MemoryAndTimeCap(1000, 60) + WSD_BINARY + " merge " +
-                                   Path("m") + " " + out + " 2>&1");
+  const Outcome outcome =
+      RunShell(wsd::MemoryAndTimeCap(1000, 60) + WSD_BINARY + " merge " + Path("m") + " " + out + " 2>&1");
   EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
   EXPECT_NE(outcome.output.find("missing runs 6, 7, 8"), std::string::npos) << outcome.output;
   EXPECT_NE(outcome.output.find("(399999994 in all)"), std::string::npos) << outcome.output;

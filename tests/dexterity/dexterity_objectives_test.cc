@@ -94,8 +94,8 @@ double NodeFormCost(const PlanResult& result, double gamma, const std::function<
 TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
   const TaskPlaneModel plane = PassPlane();
   auto density_field =
-      std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
-  const NormalisedDensity density(density_field, 0.0);
+      std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
+  const NormalisedField density(density_field, 0.0);
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
   j2.gamma = 0.3;

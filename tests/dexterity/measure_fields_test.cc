@@ -22,9 +22,9 @@ TEST(GridFieldTest, InterpolatesABilinearFunctionExactly) {
   Xoshiro256 rng(2);
   for (int trial = 0; trial < 50; ++trial) {
     const double x = rng.Uniform() - 0.5, y = rng.Uniform() - 0.5;
-    EXPECT_NEAR(field.LogDensity(Eigen::Vector3d(x, y, 0.3)), std::log(f(x, y)), 1e-12);
+    EXPECT_NEAR(field.LogValue(Eigen::Vector3d(x, y, 0.3)), std::log(f(x, y)), 1e-12);
   }
-  EXPECT_EQ(field.LogDensity(Eigen::Vector3d(0.7, 0.0, 0.3)), std::log(1e-3));
+  EXPECT_EQ(field.LogValue(Eigen::Vector3d(0.7, 0.0, 0.3)), std::log(1e-3));
 }
 
 TEST(ManipulabilityFieldTest, IsTheManipulabilityOfTheReachingConfiguration) {
@@ -40,9 +40,9 @@ TEST(ManipulabilityFieldTest, IsTheManipulabilityOfTheReachingConfiguration) {
     q[5] -= turn;
     const Eigen::Isometry3d pose = chain.Pose(q);
     ASSERT_LT((pose.linear() - start_pose.linear()).norm(), 1e-9);
-    EXPECT_NEAR(field.LogDensity(pose.translation()), std::log(Manipulability(chain.Jacobian(q))), 1e-9);
+    EXPECT_NEAR(field.LogValue(pose.translation()), std::log(Manipulability(chain.Jacobian(q))), 1e-9);
   }
-  EXPECT_EQ(field.LogDensity(Eigen::Vector3d(2.0, 0.0, 0.4452)), std::log(1e-6));
+  EXPECT_EQ(field.LogValue(Eigen::Vector3d(2.0, 0.0, 0.4452)), std::log(1e-6));
 }
 
 }  // namespace

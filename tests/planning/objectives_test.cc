@@ -17,15 +17,15 @@ namespace wsd {
 namespace {
 
 // A Gaussian bump in the plane, log p̃ ≤ 0 with its maximum 0 at (0.6, 0).
-NormalisedDensity Bump() {
-  auto field = std::make_shared<FunctionDensity>(
+NormalisedField Bump() {
+  auto field = std::make_shared<FunctionField>(
       [](const Eigen::Vector3d& x) { return -0.5 * ((x.head<2>() - Eigen::Vector2d(0.6, 0.0)) / 0.3).squaredNorm(); });
-  return NormalisedDensity(field, 0.0);
+  return NormalisedField(field, 0.0);
 }
 
 TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {
-  auto constant = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return -2.0; });
-  const NormalisedDensity density(constant, -2.0);  // p̃ = 1 everywhere
+  auto constant = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return -2.0; });
+  const NormalisedField density(constant, -2.0);  // p̃ = 1 everywhere
   const TaskPlaneModel plane = PassPlane();
   std::vector<MotionSample> samples;
   ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
@@ -43,7 +43,7 @@ TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {
 // jm and jr weigh their own measure field the way j2 weighs p̃: with m̃ = 1 everywhere both forms
 // are γ·J1 exactly (the measure term vanishes), whatever density is passed beside them.
 TEST(ObjectivesTest, DexterityCostsWithAConstantMeasureAreGammaTimesJ1) {
-  const NormalisedDensity bump = Bump();
+  const NormalisedField bump = Bump();
   const TaskPlaneModel plane = PassPlane();
   std::vector<MotionSample> samples;
   ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
@@ -51,8 +51,8 @@ TEST(ObjectivesTest, DexterityCostsWithAConstantMeasureAreGammaTimesJ1) {
   for (CostKind kind : {CostKind::kJm, CostKind::kJr}) {
     ObjectiveSpec spec;
     spec.kind = kind;
-    spec.measure = std::make_shared<NormalisedDensity>(
-        std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return std::log(0.37); }), std::log(0.37));
+    spec.measure = std::make_shared<NormalisedField>(
+        std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return std::log(0.37); }), std::log(0.37));
     for (double gamma : {0.0, 0.3, 1.0}) {
       spec.gamma = gamma;
       for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
@@ -74,8 +74,8 @@ TEST(ObjectivesTest, DexterityCostsWeighTheirMeasureNotTheDensity) {
   spec.kind = CostKind::kJr;
   spec.gamma = 0.4;
   spec.length_scale = 0.1;
-  spec.measure = std::make_shared<NormalisedDensity>(
-      std::make_shared<FunctionDensity>([&](const Eigen::Vector3d& x) { return std::log(m(x)); }), std::log(2.0));
+  spec.measure = std::make_shared<NormalisedField>(
+      std::make_shared<FunctionField>([&](const Eigen::Vector3d& x) { return std::log(m(x)); }), std::log(2.0));
   const double j1 = JointDistance(samples);
   const double node = -std::log(m(samples.back().point) / 2.0);
   double integral = 0.0;
@@ -83,7 +83,7 @@ TEST(ObjectivesTest, DexterityCostsWeighTheirMeasureNotTheDensity) {
     integral += 0.5 * (-std::log(m(samples[k - 1].point) / 2.0) - std::log(m(samples[k].point) / 2.0)) *
                 (samples[k].point - samples[k - 1].point).norm();
   }
-  const NormalisedDensity bump = Bump();
+  const NormalisedField bump = Bump();
   EXPECT_NEAR(MotionCost(spec, &bump, samples), 0.4 * j1 + 0.6 * node, 1e-12);
   spec.form = J2Form::kIntegral;
   EXPECT_NEAR(MotionCost(spec, &bump, samples), 0.4 * j1 + 0.6 * integral / 0.1, 1e-12);
@@ -98,7 +98,7 @@ TEST(ObjectivesTest, JointDistanceIsTheSumOfJointSteps) {
 }
 
 TEST(ObjectivesTest, CostsAreNonNegative) {
-  const NormalisedDensity density = Bump();
+  const NormalisedField density = Bump();
   const TaskPlaneModel plane = PassPlane();
   Xoshiro256 rng(3);
   std::vector<MotionSample> samples;
@@ -121,8 +121,8 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
       // keeps −log m̃ ≥ 0.
       ObjectiveSpec dexterity = j2;
       dexterity.kind = kind;
-      dexterity.measure = std::make_shared<NormalisedDensity>(
-          std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return 2.0 * x.x(); }), 0.0);
+      dexterity.measure = std::make_shared<NormalisedField>(
+          std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return 2.0 * x.x(); }), 0.0);
       for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
         dexterity.form = form;
         EXPECT_GE(MotionCost(dexterity, nullptr, samples), 0.0);
@@ -133,7 +133,7 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
 }
 
 TEST(ObjectivesTest, IntegralFormDoesNotChangeWhenAMotionIsSplit) {
-  const NormalisedDensity density = Bump();
+  const NormalisedField density = Bump();
   const TaskPlaneModel plane = PassPlane();
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
@@ -219,8 +219,8 @@ class ObjectiveConformance : public ::testing::TestWithParam<std::string> {};
 TEST_P(ObjectiveConformance, CostMatchesItsFormulaAndItsDeclaredProperties) {
   const Eigen::Vector2d centre(0.6, 0.2);
   auto minus_log = [&](const Eigen::Vector3d& x) { return (x.head<2>() - centre).squaredNorm() / 0.5; };
-  auto field = std::make_shared<NormalisedDensity>(
-      std::make_shared<FunctionDensity>([&](const Eigen::Vector3d& x) { return -minus_log(x); }), 0.0);
+  auto field = std::make_shared<NormalisedField>(
+      std::make_shared<FunctionField>([&](const Eigen::Vector3d& x) { return -minus_log(x); }), 0.0);
   const TaskPlaneModel plane = PassPlane();
   const EntrySpec* entry = Objectives().Select(GetParam()).entry;
   std::vector<std::string> forms = {"node"};

@@ -37,8 +37,8 @@ TEST(PathMetricsTest, ResamplingKeepsUniformSpacingAndTheEnds) {
 TEST(PathMetricsTest, CostsAndDexterityMatchClosedForms) {
   const Chain chain = ResolveRobot("planar-2");
   const auto dense = QuarterTurn(chain, 2000);
-  auto field = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return -1.0; });
-  const NormalisedDensity density(field, 0.0);  // log p̃ = −1 everywhere
+  auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return -1.0; });
+  const NormalisedField density(field, 0.0);  // log p̃ = −1 everywhere
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
   j2.gamma = 0.25;

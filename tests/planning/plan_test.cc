@@ -89,8 +89,8 @@ TEST(RrtStarTest, RecordingDoesNotChangeThePlan) {
 TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
   const TaskPlaneModel plane = Plane({Obstacle::Disc(0, 0, 0.3), Obstacle::Box(0, -0.95, 0.6, 0.5),
                                       Obstacle::Box(0, 1.05, 0.5, 0.4), Obstacle::Box(-0.75, 0.75, 0.35, 0.35)});
-  auto field = std::make_shared<FunctionDensity>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
-  const NormalisedDensity density(field, 0.0);
+  auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
+  const NormalisedField density(field, 0.0);
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
   j2.gamma = 0.3;

@@ -234,8 +234,8 @@ TEST(PlannerServesTest, TheJ2NodeFormRunIsUnsupportedForPrmStar) {
   plane_options.start_joints = Ur10eStartJoints();
   plane_options.plane_z = chain.Position(plane_options.start_joints).z();
   const TaskPlaneModel plane(chain, plane_options, Scene());
-  auto field = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
-  const NormalisedDensity density(field, 0.0);
+  auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return 0.0; });
+  const NormalisedField density(field, 0.0);
   ObjectiveSpec j2;
   j2.kind = CostKind::kJ2;
   j2.gamma = 0.3;

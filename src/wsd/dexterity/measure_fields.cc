@@ -15,7 +15,7 @@ ManipulabilityField::ManipulabilityField(const Chain& chain, const Eigen::Matrix
   pose_.linear() = task_rotation;
 }
 
-double ManipulabilityField::LogDensity(const Eigen::Vector3d& point) const {
+double ManipulabilityField::LogValue(const Eigen::Vector3d& point) const {
   Eigen::Isometry3d pose = pose_;
   pose.translation() = point;
   Vector6d joints;
@@ -31,7 +31,7 @@ GridField::GridField(PlaneGrid grid, std::vector<double> values, double floor)
   WSD_CHECK(floor > 0.0, "a positive floor");
 }
 
-double GridField::LogDensity(const Eigen::Vector3d& point) const {
+double GridField::LogValue(const Eigen::Vector3d& point) const {
   const int nx = grid_.nx();
   const double u = (point.x() + grid_.half_width) / grid_.step, v = (point.y() + grid_.half_width) / grid_.step;
   if (!(u >= 0.0 && v >= 0.0 && u <= nx - 1 && v <= nx - 1)) return std::log(floor_);
@@ -43,8 +43,8 @@ double GridField::LogDensity(const Eigen::Vector3d& point) const {
   return std::log(std::max(floor_, value));
 }
 
-std::shared_ptr<const DensityField> ReachabilityField(const Chain& chain, double joint_limit, double plane_z,
-                                                      double half_width, double step, int orientations) {
+std::shared_ptr<const ScalarField> ReachabilityField(const Chain& chain, double joint_limit, double plane_z,
+                                                     double half_width, double step, int orientations) {
   const PlaneGrid grid{plane_z, step, half_width};
   const UrDexterity dexterity(chain, JointLimits(6, {-joint_limit, joint_limit}));
   return std::make_shared<GridField>(grid, ReachabilityMap(dexterity, grid, SuperFibonacciRotations(orientations)),
@@ -60,14 +60,14 @@ PlaneMeasure ManipulabilityMeasure(const TaskPlaneModel& plane) {
   const int branch = UrIk(chain).BranchOf(start);
   const ManipulabilityField search(chain, rotation, branch, 1e-300);
   const Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
-  const double log_max = MaximiseLogDensity(
+  const double log_max = MaximiseLogField(
       [&](const Eigen::VectorXd& u) {
-        return search.LogDensity(plane.Point({u[0], u[1]}));
+        return search.LogValue(plane.Point({u[0], u[1]}));
       },
       lo, hi, 360 * 120, 1);
   PlaneMeasure measure;
   measure.max = std::exp(log_max);
-  measure.field = std::make_shared<NormalisedDensity>(
+  measure.field = std::make_shared<NormalisedField>(
       std::make_shared<ManipulabilityField>(chain, rotation, branch, kMeasureFloor * measure.max), log_max);
   return measure;
 }
@@ -85,7 +85,7 @@ PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasure
   measure.max = *std::max_element(values.begin(), values.end());
   WSD_CHECK(measure.max > 0.0, "some grid point of the task plane reaches an orientation");
   const auto field = std::make_shared<GridField>(grid, std::move(values), 0.5 / options.orientations);
-  measure.field = std::make_shared<NormalisedDensity>(field, std::log(measure.max));
+  measure.field = std::make_shared<NormalisedField>(field, std::log(measure.max));
   // The interpolation check: cell centres every `stride` cells in both directions, inside the annulus.
   const int cells = grid.nx() - 1, stride = std::max(1, cells / 24);
   std::vector<Eigen::Vector3d> centres;
@@ -99,7 +99,7 @@ PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasure
   }
   std::vector<double> errors(centres.size());
   ParallelFor(static_cast<long long>(centres.size()), [&](long long k, int) {
-    const double interpolated = std::exp(field->LogDensity(centres[k]));
+    const double interpolated = std::exp(field->LogValue(centres[k]));
     const double exact = std::max(dexterity.ReachabilityIndex(centres[k], rotations), 0.5 / options.orientations);
     errors[k] = std::abs(interpolated - exact);
   });

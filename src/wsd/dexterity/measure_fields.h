@@ -1,5 +1,5 @@
 // Dexterity measures as fields of the end-effector point, for the planners' jm and jr costs
-// (planning/objectives.h) and for scoring paths: each is a DensityField (planning/density_field.h)
+// (planning/objectives.h) and for scoring paths: each is a ScalarField (planning/scalar_field.h)
 // whose "log density" is the log of the measure, floored so that −log stays finite:
 //
 //   ManipulabilityField   log max(w(x), floor), w = √det(JJᵀ) on `branch` at the task pose (x, R_task)
@@ -12,8 +12,8 @@
 // PlaneMeasure builds the normalised field m̃ = m / max m of a jm or jr objective on a task plane
 // (docs/mathematics.md, "Dexterity objectives"):
 //   jm  ManipulabilityField on the plane's start branch at the start's tool orientation — exact at
-//       every point (one analytic IK and one Jacobian per sample); max m by MaximiseLogDensity over
-//       the plane's annulus (the search of density_field.h, as for p̃); floored at
+//       every point (one analytic IK and one Jacobian per sample); max m by MaximiseLogField over
+//       the plane's annulus (the search of scalar_field.h, as for p̃); floored at
 //       kMeasureFloor · max m, so −log m̃ ≤ −log kMeasureFloor ≈ 6.9 (w vanishes at singularities).
 //   jr  GridField of R on the grid of side `step` covering the annulus (half-width step·⌈ρ_max/step⌉;
 //       R costs milliseconds a point at 512 orientations, too much per motion sample), floored at
@@ -28,16 +28,16 @@
 
 #include "wsd/dexterity/plane_maps.h"
 #include "wsd/kinematics/dexterity.h"
-#include "wsd/planning/density_field.h"
 #include "wsd/planning/objectives.h"
+#include "wsd/planning/scalar_field.h"
 #include "wsd/planning/task_plane.h"
 
 namespace wsd {
 
-class ManipulabilityField : public DensityField {
+class ManipulabilityField : public ScalarField {
  public:
   ManipulabilityField(const Chain& chain, const Eigen::Matrix3d& task_rotation, int branch, double floor);
-  double LogDensity(const Eigen::Vector3d& point) const override;
+  double LogValue(const Eigen::Vector3d& point) const override;
 
  private:
   Chain chain_;
@@ -47,11 +47,11 @@ class ManipulabilityField : public DensityField {
   double log_floor_;
 };
 
-class GridField : public DensityField {
+class GridField : public ScalarField {
  public:
   // values: one per grid point (PlaneGrid order); the plane's z is not checked.
   GridField(PlaneGrid grid, std::vector<double> values, double floor);
-  double LogDensity(const Eigen::Vector3d& point) const override;
+  double LogValue(const Eigen::Vector3d& point) const override;
 
  private:
   PlaneGrid grid_;
@@ -61,8 +61,8 @@ class GridField : public DensityField {
 
 // The reachability-index field of a task plane: R on a grid of half-width `half_width` (joint limits
 // ±joint_limit), floored at half of one orientation (1 / (2 · orientations)).
-std::shared_ptr<const DensityField> ReachabilityField(const Chain& chain, double joint_limit, double plane_z,
-                                                      double half_width, double step, int orientations);
+std::shared_ptr<const ScalarField> ReachabilityField(const Chain& chain, double joint_limit, double plane_z,
+                                                     double half_width, double step, int orientations);
 
 constexpr double kMeasureFloor = 1e-3;
 
@@ -72,7 +72,7 @@ struct PlaneMeasureOptions {
 };
 
 struct PlaneMeasure {
-  std::shared_ptr<const NormalisedDensity> field;
+  std::shared_ptr<const NormalisedField> field;
   double max = 0.0;  // max m over the plane
   // jr only: the interpolation check described above.
   int check_points = 0;

@@ -123,8 +123,8 @@ DexterityPathsExperiment FromConfig(const ConfigNode& config) {
   // the plane allows (as plan_experiment.cc bounds its waypoints) per planner, seed and scene.
   const TaskPlaneModel& plane = *plans[0].plane;
   const double longest = plane.rho_max() * (plane.psi_max() - plane.psi_min()) + (plane.rho_max() - plane.rho_min());
-  const double paths = static_cast<double>(plans.size() * plans[0].objectives.size() * plans[0].planners.size() *
-                                           plans[0].seeds.size());
+  const double paths =
+      static_cast<double>(plans.size() * plans[0].objectives.size() * plans[0].planners.size() * plans[0].seeds.size());
   const double waypoints = longest / spacing + 1.0;
   const std::string value = ToText(spacing) + " m, " + ToText(orientations) + " orientations";
   ResourceEstimate per_waypoint = ReachabilityCost(1.0, orientations);
@@ -188,9 +188,8 @@ class DexterityPathsPlan : public RunPlan {
     run.status = result.reached() ? "ok" : "unreached";
     run.values = {result.reached() ? "1" : "0"};
     if (result.reached()) {
-      const PathMetrics metrics =
-          EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2, plan.normalised.get(),
-                       experiment_.spacing);
+      const PathMetrics metrics = EvaluatePath(plan.chain, result.dense, result.nodes, plan.evaluation_j2,
+                                               plan.normalised.get(), experiment_.spacing);
       const std::vector<MotionSample> waypoints = ResampleByArcLength(result.dense, experiment_.spacing);
       const std::vector<std::string>& measures = PathMeasureNames();
       std::string text = "x,y,z" + joints;
@@ -248,7 +247,7 @@ class DexterityPathsPlan : public RunPlan {
     plans[0].PrepareDensity();
     for (size_t i = 1; i < plans.size(); ++i) {
       plans[i].density = plans[0].density;
-      plans[i].normalised = std::make_unique<NormalisedDensity>(*plans[0].normalised);
+      plans[i].normalised = std::make_unique<NormalisedField>(*plans[0].normalised);
       plans[i].density_description = plans[0].density_description;
       plans[i].manipulability = plans[0].manipulability;
       plans[i].reachability = plans[0].reachability;

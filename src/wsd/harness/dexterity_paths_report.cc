@@ -5,8 +5,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <stdexcept>
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -71,7 +71,8 @@ void Finish(const std::string& out_dir) {
       ++c->runs;
       c->reached += reached;
       if (!reached) continue;
-      for (const std::string& column : summarised) c->values[column].push_back(std::strtod(row.at(column).c_str(), nullptr));
+      for (const std::string& column : summarised)
+        c->values[column].push_back(std::strtod(row.at(column).c_str(), nullptr));
     }
   }
 
@@ -136,9 +137,8 @@ void Finish(const std::string& out_dir) {
   Json summary = plan;
   summary.erase("cases");
   summary["config"] = config;
-  summary["plan"] = (std::filesystem::path(config).parent_path() / plan.at("plan").get<std::string>())
-                        .lexically_normal()
-                        .string();
+  summary["plan"] =
+      (std::filesystem::path(config).parent_path() / plan.at("plan").get<std::string>()).lexically_normal().string();
   summary["table"] = table;
   WriteFileAtomically(out_dir + "/summary.json", summary.dump(2) + "\n");
 }

@@ -34,10 +34,10 @@ namespace wsd {
 class ConfigNode;
 
 struct ExperimentContext {
-  std::string name;            // the config's `name`, else its folder's name
-  std::string config_path;     // the YAML file
-  std::string out_dir;         // the results folder (empty while only planning or listing)
-  long long run = -1;          // in Run: the run's index in the whole run list (rows.csv `run`)
+  std::string name;         // the config's `name`, else its folder's name
+  std::string config_path;  // the YAML file
+  std::string out_dir;      // the results folder (empty while only planning or listing)
+  long long run = -1;       // in Run: the run's index in the whole run list (rows.csv `run`)
 };
 
 struct RunResult {

@@ -42,22 +42,42 @@ Eigen::VectorXd ReadJoints(const ConfigNode& node, int dof) {
   return joints;
 }
 
-// Validates the density block; mixture files and the uniform density are read at once, the methods
-// of the density family keep their validated method for PrepareDensity.
+// The densities of a plan that are given, not fitted: a registry beside density/density_method.h's
+// (whose methods fit), each entry reading its block at once. Any other `method` is a density method.
+struct GivenDensity {
+  const char* method;
+  std::vector<std::string> keys;  // the block's keys
+  std::shared_ptr<const ScalarField> (*read)(const ConfigNode& node, Json* description);
+};
+
+std::shared_ptr<const ScalarField> ReadMixtureFile(const ConfigNode& node, Json* description) {
+  const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
+  if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
+  (*description)["file"] = node["file"].AsString();
+  return std::make_shared<WorkspaceDensityField>(std::make_shared<MixtureDensity>(mixture));
+}
+
+std::shared_ptr<const ScalarField> UniformDensity(const ConfigNode&, Json*) {
+  return std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return 0.0; });
+}
+
+const std::vector<GivenDensity>& GivenDensities() {
+  static const std::vector<GivenDensity> entries = {{"mixture-file", {"method", "file"}, ReadMixtureFile},
+                                                    {"uniform", {"method"}, UniformDensity}};
+  return entries;
+}
+
+// Validates the density block; a given density is read at once, a density method is validated and
+// kept for PrepareDensity.
 void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
   if (!node.IsMap()) node.Fail("density is a map {method: a density method | mixture-file | uniform, ...}");
   const std::string method = node["method"].AsString();
-  experiment->density_method = method;
   Json description = {{"method", method}};
-  if (method == "mixture-file") {
-    node.RequireOnlyKeys({"method", "file"});
-    const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
-    if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
-    experiment->density = std::make_shared<WorkspaceDensityField>(std::make_shared<MixtureDensity>(mixture));
-    description["file"] = node["file"].AsString();
-  } else if (method == "uniform") {
-    node.RequireOnlyKeys({"method"});
-    experiment->density = std::make_shared<FunctionDensity>([](const Eigen::Vector3d&) { return 0.0; });
+  const auto given = std::find_if(GivenDensities().begin(), GivenDensities().end(),
+                                  [&](const GivenDensity& entry) { return method == entry.method; });
+  if (given != GivenDensities().end()) {
+    node.RequireOnlyKeys(given->keys);
+    experiment->density = given->read(node, &description);
   } else {
     if (experiment->chain.task_dim() != 3)
       node["method"].Fail("a workspace density for planning needs a spatial (dh) chain");
@@ -68,16 +88,16 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
   experiment->density_description = description.dump();
 }
 
-// p_max over the planning region (density_field.h): the task-plane annulus, one full turn, or the
+// p_max over the planning region (scalar_field.h): the task-plane annulus, one full turn, or the
 // joint box through forward kinematics.
 double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
-  const DensityField& density = *experiment.density;
+  const ScalarField& density = *experiment.density;
   if (experiment.task_plane) {
     const TaskPlaneModel& plane = *experiment.plane;
     Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
-    return MaximiseLogDensity(
+    return MaximiseLogField(
         [&](const Eigen::VectorXd& u) {
-          return density.LogDensity(plane.Point({u[0], u[1]}));
+          return density.LogValue(plane.Point({u[0], u[1]}));
         },
         lo, hi, 360 * 120, 1, argmax);
   }
@@ -85,8 +105,8 @@ double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
   Eigen::VectorXd lo(chain.dof()), hi(chain.dof());
   for (int i = 0; i < chain.dof(); ++i)
     std::tie(lo[i], hi[i]) = std::make_pair(chain.joint(i).lower, chain.joint(i).upper);
-  return MaximiseLogDensity([&](const Eigen::VectorXd& q) { return density.LogDensity(chain.Position(q)); }, lo, hi,
-                            20000, 1, argmax);
+  return MaximiseLogField([&](const Eigen::VectorXd& q) { return density.LogValue(chain.Position(q)); }, lo, hi, 20000,
+                          1, argmax);
 }
 
 void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
@@ -273,7 +293,7 @@ class PlanKindPlan : public RunPlan {
     }
     const ObjectiveSpec& spec = Spec(index);
     const std::uint64_t seed = Seed(index);
-    const NormalisedDensity* density = experiment_.normalised.get();
+    const NormalisedField* density = experiment_.normalised.get();
     PlanOptions options = experiment_.options;
     options.planner = Planner(index);
     RunResult run;
@@ -383,7 +403,7 @@ void FitAndNormalise(PlanExperiment* experiment) {
   }
   Eigen::VectorXd argmax;
   const double log_max = FindLogMax(e, &argmax);
-  e.normalised = std::make_unique<NormalisedDensity>(e.density, log_max);
+  e.normalised = std::make_unique<NormalisedField>(e.density, log_max);
   description["log_max"] = log_max;
   description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
   description["max_search"] = e.task_plane ? "grid 360 x 120 over (psi, rho) of the annulus + compass search"

@@ -65,9 +65,9 @@
 #include "wsd/harness/experiment.h"
 #include "wsd/harness/plan_choices.h"
 #include "wsd/kinematics/chain.h"
-#include "wsd/planning/density_field.h"
 #include "wsd/planning/objectives.h"
 #include "wsd/planning/plan.h"
+#include "wsd/planning/scalar_field.h"
 #include "wsd/planning/scene.h"
 #include "wsd/planning/scene_generator.h"
 #include "wsd/planning/task_plane.h"
@@ -80,10 +80,9 @@ class ConfigNode;
 struct PlanExperiment {
   std::string source;  // the config file
   Chain chain = Chain::Planar("none", {Joint{}});
-  std::string density_method;
   std::unique_ptr<DensityMethod> pending_density;  // density-family methods, until PrepareDensity
-  std::shared_ptr<const DensityField> density;     // mixture-file and uniform at once, fitted ones later
-  std::unique_ptr<NormalisedDensity> normalised;   // p̃, normalised over the planning region
+  std::shared_ptr<const ScalarField> density;      // mixture-file and uniform at once, fitted ones later
+  std::unique_ptr<NormalisedField> normalised;     // p̃, normalised over the planning region
   std::string density_description;                 // JSON object text for summary.json
   bool task_plane = true;
   std::unique_ptr<TaskPlaneModel> plane;             // task-plane runs

@@ -15,8 +15,8 @@ namespace wsd {
 namespace ob = ompl::base;
 
 PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpec& objective,
-                            const ObjectiveSpec& record_j2, const NormalisedDensity* density,
-                            const PlanOptions& options, std::uint64_t seed) {
+                            const ObjectiveSpec& record_j2, const NormalisedField* density, const PlanOptions& options,
+                            std::uint64_t seed) {
   const Chain& chain = problem.chain;
   const int dof = chain.dof();
   auto space = std::make_shared<JointBoxSpace>(dof, seed);

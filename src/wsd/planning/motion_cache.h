@@ -41,7 +41,7 @@ inline const double* Values(const ompl::base::State* state) {
 // of more than kMaxDimension coordinates are not cached.
 class MotionCache {
  public:
-  MotionCache(MotionSampler sampler, int dimension, ObjectiveSpec spec, const NormalisedDensity* density)
+  MotionCache(MotionSampler sampler, int dimension, ObjectiveSpec spec, const NormalisedField* density)
       : sampler_(std::move(sampler)), dimension_(dimension), spec_(std::move(spec)), density_(density) {
     entries_.reserve(kCapacity);
   }
@@ -84,7 +84,7 @@ class MotionCache {
   MotionSampler sampler_;
   int dimension_;
   ObjectiveSpec spec_;
-  const NormalisedDensity* density_;
+  const NormalisedField* density_;
   std::vector<MotionSample> samples_, back_;
   std::unordered_map<Key, Entry, KeyHash> entries_;
   Entry scratch_;

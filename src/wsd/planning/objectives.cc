@@ -28,8 +28,7 @@ const char* CostKindName(CostKind kind) {
   return "j1";
 }
 
-double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
-                  const std::vector<MotionSample>& samples) {
+double MotionCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<MotionSample>& samples) {
   const double joint_distance = JointDistance(samples);
   if (spec.kind == CostKind::kJ1) return joint_distance;
   if (spec.kind != CostKind::kJ2) density = spec.measure.get();

@@ -11,7 +11,7 @@
 //                   reachability index (jr) — docs/mathematics.md, "Dexterity objectives"; the field
 //                   is the spec's `measure` (dexterity/measure_fields.h builds them), floored there
 //                   so that −log m̃ stays finite.
-// All are ≥ 0 because p̃, m̃ ≤ 1 (NormalisedDensity clamps log ≤ 0). A path's cost is the sum over its
+// All are ≥ 0 because p̃, m̃ ≤ 1 (NormalisedField clamps log ≤ 0). A path's cost is the sum over its
 // motions. The OMPL OptimizationObjective wrapping these lives in ompl_objective.h, private to this
 // family.
 //
@@ -38,7 +38,7 @@
 #include <vector>
 
 #include "wsd/core/registry.h"
-#include "wsd/planning/density_field.h"
+#include "wsd/planning/scalar_field.h"
 
 namespace wsd {
 
@@ -54,7 +54,7 @@ struct ObjectiveSpec {
   J2Form form = J2Form::kNode;
   double length_scale = 0.1;  // integral form: ℓ [m]
   // jm, jr: m̃, attached by the caller once the plane is known (the config names only the kind).
-  std::shared_ptr<const NormalisedDensity> measure;
+  std::shared_ptr<const NormalisedField> measure;
 
   // The motion cost does not depend on the direction (j1 and the integral forms; the node form
   // charges the motion's end).
@@ -83,8 +83,7 @@ struct MotionSample {
 
 double JointDistance(const std::vector<MotionSample>& samples);
 // The cost of one motion; `density` (p̃) is required for j2 only, `spec.measure` for jm and jr.
-double MotionCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
-                  const std::vector<MotionSample>& samples);
+double MotionCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<MotionSample>& samples);
 
 // One entry of `objectives:`: a name ("j1") or {name, option: value | [values], …}; one objective per
 // combination. An unknown name, option or value (γ outside [0, 1], a form that is not node or

@@ -6,7 +6,7 @@
 namespace wsd {
 namespace {
 
-double NodeSum(const std::vector<MotionSample>& waypoints, const ObjectiveSpec& j2, const NormalisedDensity* density) {
+double NodeSum(const std::vector<MotionSample>& waypoints, const ObjectiveSpec& j2, const NormalisedField* density) {
   ObjectiveSpec node = j2;
   node.kind = CostKind::kJ2;
   node.form = J2Form::kNode;
@@ -38,7 +38,7 @@ std::vector<MotionSample> ResampleByArcLength(const std::vector<MotionSample>& d
   return waypoints;
 }
 
-WaypointDexterity DexterityAt(const Chain& chain, const NormalisedDensity* density, const MotionSample& sample) {
+WaypointDexterity DexterityAt(const Chain& chain, const NormalisedField* density, const MotionSample& sample) {
   WaypointDexterity dexterity;
   dexterity.radius = sample.point.head<2>().norm();
   dexterity.density = density ? std::exp(density->LogNormalised(sample.point)) : NAN;
@@ -50,7 +50,7 @@ WaypointDexterity DexterityAt(const Chain& chain, const NormalisedDensity* densi
 
 PathMetrics EvaluatePath(const Chain& chain, const std::vector<MotionSample>& dense,
                          const std::vector<MotionSample>& nodes, const ObjectiveSpec& j2,
-                         const NormalisedDensity* density, double spacing) {
+                         const NormalisedField* density, double spacing) {
   PathMetrics metrics;
   if (dense.empty()) return metrics;
   const std::vector<MotionSample> waypoints = ResampleByArcLength(dense, spacing);

@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "wsd/kinematics/chain.h"
-#include "wsd/planning/density_field.h"
 #include "wsd/planning/objectives.h"
+#include "wsd/planning/scalar_field.h"
 
 namespace wsd {
 
@@ -36,11 +36,11 @@ struct PathMetrics {
 
 std::vector<MotionSample> ResampleByArcLength(const std::vector<MotionSample>& dense, double spacing);
 
-WaypointDexterity DexterityAt(const Chain& chain, const NormalisedDensity* density, const MotionSample& sample);
+WaypointDexterity DexterityAt(const Chain& chain, const NormalisedField* density, const MotionSample& sample);
 
 // `j2` is the j2 planner's spec (γ, ℓ); `density` may be null (J2 terms stay NaN).
 PathMetrics EvaluatePath(const Chain& chain, const std::vector<MotionSample>& dense,
                          const std::vector<MotionSample>& nodes, const ObjectiveSpec& j2,
-                         const NormalisedDensity* density, double spacing);
+                         const NormalisedField* density, double spacing);
 
 }  // namespace wsd

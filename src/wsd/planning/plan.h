@@ -129,7 +129,7 @@ struct PlanResult {
 
 // `density` may be null when neither `objective` nor `record_j2` is a j2 (J2 is then NaN).
 PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, const ObjectiveSpec& objective,
-                           const ObjectiveSpec& record_j2, const NormalisedDensity* density, const PlanOptions& options,
+                           const ObjectiveSpec& record_j2, const NormalisedField* density, const PlanOptions& options,
                            std::uint64_t seed);
 
 // Joint space: state θ within the chain's limits, motions linear in θ checked every `resolution`
@@ -144,7 +144,7 @@ struct JointSpaceProblem {
 };
 
 PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpec& objective,
-                            const ObjectiveSpec& record_j2, const NormalisedDensity* density,
-                            const PlanOptions& options, std::uint64_t seed);
+                            const ObjectiveSpec& record_j2, const NormalisedField* density, const PlanOptions& options,
+                            std::uint64_t seed);
 
 }  // namespace wsd

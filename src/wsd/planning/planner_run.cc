@@ -24,8 +24,8 @@ namespace og = ompl::geometric;
 
 namespace {
 
-double PathCost(const ObjectiveSpec& spec, const NormalisedDensity* density,
-                const std::vector<const ob::State*>& states, const MotionSampler& sampler) {
+double PathCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<const ob::State*>& states,
+                const MotionSampler& sampler) {
   if (spec.kind == CostKind::kJ2 && density == nullptr) return NAN;
   double cost = 0.0;
   std::vector<MotionSample> samples;
@@ -69,7 +69,7 @@ std::vector<const ob::State*> States(const og::PathGeometric& path) {
 PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<ob::Goal>& goal,
                       const std::vector<double>& start, MotionCache* motions, const MotionSampler& sampler,
                       const StateSampler& state_sample, const ObjectiveSpec& objective, const ObjectiveSpec& record_j2,
-                      const NormalisedDensity* density, const PlanOptions& options, std::uint64_t seed,
+                      const NormalisedField* density, const PlanOptions& options, std::uint64_t seed,
                       const JointHeuristic* heuristic, const MotionBound& bound) {
   PlanResult result;
   const OmplPlannerFactory& factory = *options.planner.factory;

@@ -24,7 +24,7 @@ namespace wsd {
 PlanResult RunPlanner(const ompl::base::SpaceInformationPtr& si, const std::shared_ptr<ompl::base::Goal>& goal,
                       const std::vector<double>& start, MotionCache* motions, const MotionSampler& sampler,
                       const StateSampler& state_sample, const ObjectiveSpec& objective, const ObjectiveSpec& record_j2,
-                      const NormalisedDensity* density, const PlanOptions& options, std::uint64_t seed,
+                      const NormalisedField* density, const PlanOptions& options, std::uint64_t seed,
                       const JointHeuristic* heuristic, const MotionBound& bound);
 
 }  // namespace wsd

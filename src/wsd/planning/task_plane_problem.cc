@@ -14,7 +14,7 @@ namespace wsd {
 namespace ob = ompl::base;
 
 PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, const ObjectiveSpec& objective,
-                           const ObjectiveSpec& record_j2, const NormalisedDensity* density, const PlanOptions& options,
+                           const ObjectiveSpec& record_j2, const NormalisedField* density, const PlanOptions& options,
                            std::uint64_t seed) {
   const bool node_form = objective.kind == CostKind::kJ2 && objective.form == J2Form::kNode;
   auto space = std::make_shared<PolarPlaneSpace>(&model, node_form ? density : nullptr, seed);

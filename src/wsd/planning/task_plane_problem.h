@@ -16,9 +16,9 @@
 #include <memory>
 
 #include "wsd/core/rng.h"
-#include "wsd/planning/density_field.h"
 #include "wsd/planning/motion_cache.h"
 #include "wsd/planning/ompl_planners.h"
+#include "wsd/planning/scalar_field.h"
 #include "wsd/planning/scene.h"
 #include "wsd/planning/task_plane.h"
 
@@ -77,7 +77,7 @@ class PolarPlaneSpace : public ompl::base::RealVectorStateSpace, public PlaneBou
     mutable Known known;
   };
 
-  PolarPlaneSpace(const TaskPlaneModel* model, const NormalisedDensity* node_density, std::uint64_t seed)
+  PolarPlaneSpace(const TaskPlaneModel* model, const NormalisedField* node_density, std::uint64_t seed)
       : ompl::base::RealVectorStateSpace(2), model_(model), node_density_(node_density), seed_(seed) {
     ompl::base::RealVectorBounds bounds(2);
     bounds.setLow(0, model->psi_min());
@@ -129,7 +129,7 @@ class PolarPlaneSpace : public ompl::base::RealVectorStateSpace, public PlaneBou
 
  private:
   const TaskPlaneModel* model_;
-  const NormalisedDensity* node_density_;
+  const NormalisedField* node_density_;
   std::uint64_t seed_;
   mutable std::uint64_t samplers_ = 0;
 };

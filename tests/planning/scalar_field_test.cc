@@ -1,8 +1,8 @@
-// density_field.h against the mixture density from its definition,
+// scalar_field.h against the mixture density from its definition,
 //     p(x) = Σ_i w_i (2π)^{-3/2} |Σ_i|^{-1/2} exp(−½ (x − μ_i)ᵀ Σ_i⁻¹ (x − μ_i)),
 // evaluated directly in long double (inverse and determinant by LU, no Cholesky factor, no
-// log-sum-exp), and MaximiseLogDensity against the closed-form maximum of one Gaussian.
-#include "wsd/planning/density_field.h"
+// log-sum-exp), and MaximiseLogField against the closed-form maximum of one Gaussian.
+#include "wsd/planning/scalar_field.h"
 
 #include <gtest/gtest.h>
 
@@ -34,7 +34,7 @@ long double DirectLogDensity(const GaussianMixture& mixture, const Eigen::Vector
   return std::log(sum);
 }
 
-TEST(DensityFieldTest, AMixtureFieldIsTheMixtureFromItsDefinition) {
+TEST(ScalarFieldTest, AMixtureFieldIsTheMixtureFromItsDefinition) {
   Xoshiro256 random(23);
   std::vector<GaussianComponent> components;
   for (int i = 0; i < 7; ++i) {
@@ -53,13 +53,13 @@ TEST(DensityFieldTest, AMixtureFieldIsTheMixtureFromItsDefinition) {
                             spread * (random.Uniform() - 0.5));
     const long double expected = DirectLogDensity(mixture, x);
     ASSERT_TRUE(std::isfinite(static_cast<double>(expected))) << trial;
-    EXPECT_NEAR(density.LogDensity(x), static_cast<double>(expected),
+    EXPECT_NEAR(density.LogValue(x), static_cast<double>(expected),
                 1e-11 * (1.0 + std::fabs(static_cast<double>(expected))))
         << trial;
   }
 }
 
-TEST(DensityFieldTest, MaximumOfOneGaussianIsItsPeak) {
+TEST(ScalarFieldTest, MaximumOfOneGaussianIsItsPeak) {
   Xoshiro256 random(4);
   const Eigen::Vector3d mean(0.1, -0.2, 0.3);
   const Eigen::Matrix3d covariance = RandomCovariance(&random);
@@ -69,15 +69,15 @@ TEST(DensityFieldTest, MaximumOfOneGaussianIsItsPeak) {
   const Eigen::VectorXd lo = Eigen::Vector3d(-1.0, -1.0, -1.0), hi = Eigen::Vector3d(1.0, 1.0, 1.0);
   Eigen::VectorXd argmax;
   const double found =
-      MaximiseLogDensity([&](const Eigen::VectorXd& u) { return density->LogDensity(u); }, lo, hi, 4000, 9, &argmax);
+      MaximiseLogField([&](const Eigen::VectorXd& u) { return density->LogValue(u); }, lo, hi, 4000, 9, &argmax);
   EXPECT_LE(found, peak + 1e-12);
   EXPECT_NEAR(found, peak, 1e-6);
   EXPECT_LT((argmax - mean).norm(), 1e-3);
-  const NormalisedDensity normalised(density, found);
+  const NormalisedField normalised(density, found);
   EXPECT_NEAR(normalised.LogNormalised(mean), 0.0, 1e-6);
   EXPECT_LE(normalised.LogNormalised(mean), 0.0);  // clamped: never above the found maximum
   const Eigen::Vector3d away = mean + Eigen::Vector3d(0.3, 0.0, 0.0);
-  EXPECT_NEAR(normalised.LogNormalised(away), density->LogDensity(away) - found, 1e-15);
+  EXPECT_NEAR(normalised.LogNormalised(away), density->LogValue(away) - found, 1e-15);
 }
 
 }  // namespace

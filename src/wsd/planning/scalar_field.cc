@@ -1,4 +1,4 @@
-#include "wsd/planning/density_field.h"
+#include "wsd/planning/scalar_field.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,8 +14,8 @@ WorkspaceDensityField::WorkspaceDensityField(std::shared_ptr<const Density> dens
   WSD_CHECK(density_->dim() == 3, "a workspace density on the task plane needs a 3-D density");
 }
 
-double MaximiseLogDensity(const std::function<double(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& lo,
-                          const Eigen::VectorXd& hi, int samples, std::uint64_t seed, Eigen::VectorXd* argmax) {
+double MaximiseLogField(const std::function<double(const Eigen::VectorXd&)>& f, const Eigen::VectorXd& lo,
+                        const Eigen::VectorXd& hi, int samples, std::uint64_t seed, Eigen::VectorXd* argmax) {
   const int dim = static_cast<int>(lo.size());
   std::vector<std::pair<double, Eigen::VectorXd>> candidates;
   if (dim <= 2) {
