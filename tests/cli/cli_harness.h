@@ -76,6 +76,17 @@ class CliFixture : public ::testing::Test {
     return outcome;
   }
 
+  // Writes `config` to dir_/name and expects `wsd run` of it to give the one-line bad-input error,
+  // naming the file and every fragment, and to leave no results folder.
+  void ExpectBadRunConfig(const std::string& name, const std::string& config,
+                          const std::vector<std::string>& fragments) const {
+    const std::string path = Write(name, config);
+    const std::string out = (dir_ / "out").string();
+    const Outcome outcome = ExpectBadInput("run " + path + " --out " + out, fragments);
+    EXPECT_NE(outcome.output.find(path), std::string::npos) << outcome.output;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+
   std::filesystem::path dir_;
 
  private:

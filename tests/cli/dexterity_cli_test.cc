@@ -37,11 +37,7 @@ class DexterityCliTest : public CliFixture {
  protected:
   DexterityCliTest() : CliFixture("wsd_dexterity_") {}
   void ExpectBadInput(const std::string& config, const std::vector<std::string>& fragments) const {
-    const std::string path = Write("maps.yaml", config);
-    const std::string out = (dir_ / "out").string();
-    const Outcome outcome = CliFixture::ExpectBadInput("run " + path + " --out " + out, fragments);
-    EXPECT_NE(outcome.output.find(path), std::string::npos) << outcome.output;
-    EXPECT_FALSE(std::filesystem::exists(out));
+    ExpectBadRunConfig("maps.yaml", config, fragments);
   }
 };
 

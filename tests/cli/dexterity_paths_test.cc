@@ -25,11 +25,7 @@ class DexterityPathsTest : public CliFixture {
  protected:
   DexterityPathsTest() : CliFixture("wsd_dexterity_paths_") {}
   void ExpectBadInput(const std::string& config, const std::vector<std::string>& fragments) const {
-    const std::string path = Write("paths.yaml", config);
-    const std::string out = (dir_ / "out").string();
-    const Outcome outcome = CliFixture::ExpectBadInput("run " + path + " --out " + out, fragments);
-    EXPECT_NE(outcome.output.find(path), std::string::npos) << outcome.output;
-    EXPECT_FALSE(fs::exists(out));
+    ExpectBadRunConfig("paths.yaml", config, fragments);
   }
 };
 

@@ -55,7 +55,7 @@ int DensityCommand(const Args& args) {
   } catch (const InputError& error) {
     RethrowLocated(error, origin);
   }
-  if (selection.entry->name == "histogram") {
+  if (!method->WritesFile()) {
     throw InputError("command line", "--method", selection.name,
                      "gives no density file to write; use it in a density experiment (kind: density)");
   }

@@ -41,6 +41,9 @@ class DensityMethod {
   // The text of option `name` in a density row's column of that name: the option's value, "" for an
   // option the method lacks or that the chosen configuration does not use.
   virtual std::string OptionColumn(const std::string& name) const { return selection_.options.Format(name); }
+  // Whether the estimate can be written as a file (Density::ToJson): `wsd density` refuses the
+  // others before fitting.
+  virtual bool WritesFile() const { return true; }
   // The checks that depend on the chain (a degenerate workspace, batches per joint, the memory an
   // estimate needs): InputErrors with an empty source keyed by the option's name ("robot" for the
   // chain), for RethrowLocated.

@@ -21,6 +21,8 @@ class Histogram : public DensityMethod {
         samples_(selection.options.Int("samples")),
         seed_(static_cast<std::uint64_t>(selection.options.Int("seed"))) {}
 
+  bool WritesFile() const override { return false; }  // a grid has no density file format
+
   void Validate(const Chain& chain) const override {
     RequireSpatialWorkspace(chain, "", "robot");
     CheckResources(SampleWorkspaceCost(chain, static_cast<double>(samples_)), "", "samples", ToText(samples_),

@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "wsd/core/errors.h"
+#include "wsd/gmm/nlopt_algorithms.h"
 #include "wsd/kernels/tensor_grid.h"
 #include "wsd/moments/quadrature_rules.h"
 
@@ -31,20 +32,6 @@ std::string Short(double value) {
   std::snprintf(text, sizeof text, "%.3g", value);
   return text;
 }
-
-struct NloptAlgorithmName {
-  const char* name;
-  nlopt_algorithm id;
-};
-constexpr NloptAlgorithmName kNloptAlgorithms[] = {
-    {"LD_LBFGS", NLOPT_LD_LBFGS},
-    {"LD_TNEWTON", NLOPT_LD_TNEWTON},
-    {"LD_TNEWTON_PRECOND_RESTART", NLOPT_LD_TNEWTON_PRECOND_RESTART},
-    {"LD_VAR2", NLOPT_LD_VAR2},
-    {"LD_MMA", NLOPT_LD_MMA},
-    {"LD_CCSAQ", NLOPT_LD_CCSAQ},
-    {"LD_SLSQP", NLOPT_LD_SLSQP},
-};
 
 int CubeSide(int degree) { return degree + 1; }
 
@@ -341,7 +328,8 @@ const char* TerminationName(MaxEntTermination termination) {
 
 std::vector<std::string> MaxEntSolverNames() {
   std::vector<std::string> names{"newton"};
-  for (const NloptAlgorithmName& algorithm : kNloptAlgorithms) names.push_back(std::string("nlopt:") + algorithm.name);
+  for (const NloptAlgorithm& algorithm : NloptAlgorithms())
+    if (algorithm.gradient_based()) names.push_back(std::string("nlopt:") + algorithm.name);
   return names;
 }
 
@@ -372,12 +360,9 @@ MaxEntSolution SolveMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& ba
     return solution;
   }
   const bool newton = options.solver == "newton";
-  nlopt_algorithm algorithm = NLOPT_LD_LBFGS;
-  bool known = newton;
-  for (const NloptAlgorithmName& entry : kNloptAlgorithms) {
-    if (options.solver == std::string("nlopt:") + entry.name) algorithm = entry.id, known = true;
-  }
-  WSD_CHECK(known, "a solver of MaxEntSolverNames()");
+  const NloptAlgorithm* nlopt =
+      options.solver.rfind("nlopt:", 0) == 0 ? FindNloptAlgorithm(options.solver.substr(6)) : nullptr;
+  WSD_CHECK(newton || (nlopt != nullptr && nlopt->gradient_based()), "a solver of MaxEntSolverNames()");
   const Products products = newton ? BuildProducts(basis, basis.order()) : Products{};
   const int max_nodes = MaxEntMaxNodes(basis.dim());
   const bool automatic = options.nodes == 0;
@@ -387,7 +372,8 @@ MaxEntSolution SolveMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& ba
     DualGrid grid(basis, nodes);
     std::vector<double> duals;
     const RuleFit fit = newton ? NewtonOnRule(grid, basis, products, basis_moments, options, &solution.lambda, &duals)
-                               : NloptOnRule(grid, basis, basis_moments, options, algorithm, &solution.lambda);
+                               : NloptOnRule(grid, basis, basis_moments, options,
+                                             static_cast<nlopt_algorithm>(nlopt->id), &solution.lambda);
     solution.iterations += fit.iterations;
     solution.nodes = nodes;
     solution.dual = duals;

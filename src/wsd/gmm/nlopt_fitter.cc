@@ -9,29 +9,10 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/timing.h"
 #include "wsd/gmm/moment_residual.h"
+#include "wsd/gmm/nlopt_algorithms.h"
 
 namespace wsd {
 namespace {
-
-struct Algorithm {
-  const char* name;
-  nlopt_algorithm id;
-};
-
-constexpr Algorithm kAlgorithms[] = {
-    {"LD_SLSQP", NLOPT_LD_SLSQP},
-    {"LD_LBFGS", NLOPT_LD_LBFGS},
-    {"LD_MMA", NLOPT_LD_MMA},
-    {"LD_CCSAQ", NLOPT_LD_CCSAQ},
-    {"LD_TNEWTON_PRECOND_RESTART", NLOPT_LD_TNEWTON_PRECOND_RESTART},
-    {"LD_VAR2", NLOPT_LD_VAR2},
-    {"LN_BOBYQA", NLOPT_LN_BOBYQA},
-    {"LN_NEWUOA", NLOPT_LN_NEWUOA},
-    {"LN_COBYLA", NLOPT_LN_COBYLA},
-    {"LN_SBPLX", NLOPT_LN_SBPLX},
-    {"LN_NELDERMEAD", NLOPT_LN_NELDERMEAD},
-    {"LN_PRAXIS", NLOPT_LN_PRAXIS},
-};
 
 struct Objective {
   const MomentResidual* residual;
@@ -53,7 +34,7 @@ double Evaluate(unsigned n, const double* x, double* gradient, void* data) {
 
 std::vector<std::string> NloptAlgorithmNames() {
   std::vector<std::string> names;
-  for (const Algorithm& algorithm : kAlgorithms) names.push_back(algorithm.name);
+  for (const NloptAlgorithm& algorithm : NloptAlgorithms()) names.push_back(algorithm.name);
   return names;
 }
 
@@ -61,11 +42,10 @@ GaussianMixture NloptFitter::Fit(const MomentSet& target, const GaussianMixture&
   const Stopwatch watch;
   const MomentResidual residual(target, initial.size(), DefaultOrderWeights(target.order()));
   Eigen::VectorXd params = residual.Encode(initial);
-  nlopt_algorithm id = NLOPT_LD_SLSQP;
-  for (const Algorithm& algorithm : kAlgorithms) {
-    if (algorithm_ == algorithm.name) id = algorithm.id;
-  }
-  const bool gradient_based = algorithm_.rfind("LD_", 0) == 0;
+  const NloptAlgorithm* algorithm = FindNloptAlgorithm(algorithm_);
+  WSD_CHECK(algorithm != nullptr, "an algorithm of NloptAlgorithmNames()");
+  const nlopt_algorithm id = static_cast<nlopt_algorithm>(algorithm->id);
+  const bool gradient_based = algorithm->gradient_based();
   const unsigned n = static_cast<unsigned>(residual.parameter_count());
   nlopt_opt opt = nlopt_create(id, n);
   WSD_CHECK(opt != nullptr, "nlopt_create");

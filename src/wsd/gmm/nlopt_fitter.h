@@ -11,8 +11,7 @@
 
 namespace wsd {
 
-// The supported algorithm names: LD_SLSQP, LD_LBFGS, LD_MMA, LD_CCSAQ, LD_TNEWTON_PRECOND_RESTART,
-// LD_VAR2, LN_BOBYQA, LN_NEWUOA, LN_COBYLA, LN_SBPLX, LN_NELDERMEAD, LN_PRAXIS.
+// The supported algorithm names: every entry of nlopt_algorithms.h.
 std::vector<std::string> NloptAlgorithmNames();
 
 class NloptFitter : public MixtureFitter {
