@@ -67,4 +67,18 @@ TEST_F(ThreadCountCliTest, DensityRowsDoNotDependOnTheThreadCount) {
 }
 
 }  // namespace
+// A bad WSD_THREADS is refused by every command before it starts, even one that runs no parallel
+// loop (the exact moments of a planar arm): one line naming the variable and its value, exit 2.
+TEST_F(ThreadCountCliTest, ABadThreadCountIsOneLineBeforeAnyCommandRuns) {
+  const std::string config = Write("m.yaml", "kind: moments\nrobot: planar-3\norder: 2\nbackends: [{name: exact}]\n");
+  for (const std::string value : {"abc", "0", "-2", "4x", "99999999999"}) {
+    for (const std::string& command :
+         std::vector<std::string>{"moments --robot planar-3 --order 2", "run " + config + " --list"}) {
+      const Outcome outcome =
+          RunShell("WSD_THREADS='" + value + "' " + std::string(WSD_BINARY) + " " + command + " 2>&1");
+      ExpectOneLineError(outcome, {"WSD_THREADS", value});
+    }
+  }
+}
+
 }  // namespace wsd::cli_test

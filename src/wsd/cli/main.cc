@@ -7,6 +7,7 @@
 #include "wsd/cli/commands.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/core/parallel.h"
 #include "wsd/core/resource_limits.h"
 
 namespace {
@@ -39,6 +40,7 @@ int main(int argc, char** argv) {
     return 0;
   }
   try {
+    wsd::WorkerCount();  // a bad WSD_THREADS is refused before any command starts, not at its first parallel loop
     for (const wsd::CommandEntry& command : wsd::Commands()) {
       if (name != command.name) continue;
       const int code = command.run(wsd::ParseLimitFlags(wsd::Args(argv + 2, argv + argc)));
