@@ -4,13 +4,11 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
-#include "wsd/core/files.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/dexterity_maps.h"
 #include "wsd/harness/dexterity_paths.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
-#include "wsd/harness/records.h"
 
 namespace wsd {
 
