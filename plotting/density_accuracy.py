@@ -43,7 +43,7 @@ def maxent_colour(r, sources):
 
 def label(r):
     if r["method"] == "batch":
-        return f"batch b={r['batches']} (K={r['components']})"
+        return f"batch b={r['batches']} (K={r['mixture_components']})"
     if r["method"] == "em":
         return f"EM K={r['components']}, N={int(float(r['samples'])):.0e}"
     if r["method"] == "histogram":
@@ -70,7 +70,7 @@ for index, robot in enumerate(robots):
     for fitter in fitters:
         for depth in sorted({r["depth"] for r in agm if r["fitter"] == fitter}):
             pts = sorted((int(r["order"]), r["ll"]) for r in agm if r["fitter"] == fitter and r["depth"] == depth)
-            k = next(r["components"] for r in agm if r["fitter"] == fitter and r["depth"] == depth)
+            k = next(r["mixture_components"] for r in agm if r["fitter"] == fitter and r["depth"] == depth)
             left.plot([p[0] for p in pts], [max(p[1], floor) for p in pts], marker=fitter_style[fitter],
                       color=depth_colour.get(depth, "k"), linestyle="-" if fitter == "ceres" else "--",
                       label=f"{fitter}, s={depth} (K={k})", markersize=5)

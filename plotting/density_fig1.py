@@ -1,6 +1,6 @@
 """The paper's Fig. 1: the component count of the batch mixture (b^n) against batches per joint b,
 versus AGM-HOM's (2r)^s against depth s, as the density experiment recorded them (the
-`components` column of rows.csv; the single Gaussian is b = 1 and s = 0).
+`mixture_components` column of rows.csv; the single Gaussian is b = 1 and s = 0).
 Usage: /usr/bin/python3 plotting/density_fig1.py RESULTS_DIR [ROBOT] [--out DIR]   -> DIR/fig1_components.png
 (RESULTS_DIR: a `wsd run experiments/density_accuracy/experiment.yaml` folder; ROBOT: default ur10e)"""
 import matplotlib
@@ -11,10 +11,10 @@ from results_folder import arguments, fail, read_rows, save
 
 args = arguments(__doc__, ("robot", "ur10e", "the robot whose counts to draw (default ur10e)"))
 rows = [r for r in read_rows(args.results) if r["robot"] == args.robot and r["status"] == "ok"]
-single = {int(r["components"]) for r in rows if r["method"] == "gaussian"}
-batch = sorted({(int(r["batches"]), int(r["components"])) for r in rows if r["method"] == "batch"} |
+single = {int(r["mixture_components"]) for r in rows if r["method"] == "gaussian"}
+batch = sorted({(int(r["batches"]), int(r["mixture_components"])) for r in rows if r["method"] == "batch"} |
                {(1, k) for k in single})
-agm = sorted({(int(r["depth"]), int(r["components"])) for r in rows if r["method"] == "agm-hom"} |
+agm = sorted({(int(r["depth"]), int(r["mixture_components"])) for r in rows if r["method"] == "agm-hom"} |
              {(0, k) for k in single})
 if not batch and not agm:
     fail(args.results + "/rows.csv", f"has no successful batch or agm-hom rows of robot {args.robot}")

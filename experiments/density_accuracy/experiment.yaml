@@ -14,7 +14,7 @@
 kind: density
 name: density_accuracy
 description: AGM-HOM and the maximum-entropy density vs single Gaussian, batch mixture, EM and histogram densities
-robots: [ur10e, planar-3, ../../configs/robots/ur10e.urdf, ../../configs/robots/panda.yaml]
+robots: [ur10e, planar-3, {robot: ../../configs/robots/ur10e.urdf, label: ur10e-urdf}, ../../configs/robots/panda.yaml]
 reference_samples: 1000000
 reference_seed: 987654321
 grid_cells: 32

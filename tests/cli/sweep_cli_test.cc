@@ -176,6 +176,40 @@ TEST_F(SweepCliTest, BadAxesAreOneLineErrorsNamingTheKeyAndLeaveNoFolder) {
   }
 }
 
+// A run's key is its identity (resume, merge and the gates match runs by it): two runs of one key —
+// two robots of one name, a sweep axis listing one value twice — are refused before anything runs;
+// a label tells the robots apart.
+TEST_F(SweepCliTest, TwoRunsOfOneKeyAreRefusedUntilALabelTellsThemApart) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"kind: moments\nrobots: [planar-2, {robot: planar-2, limits_deg: [-10, 10]}]\norders: [2]\nbackends: [exact]\n",
+       "runs 0 and 1"},
+      {"kind: density\nrobots: [planar-2, {robot: planar-2, limits_deg: [-10, 10]}]\nreference_samples: 1000\n"
+       "methods: [gaussian]\n",
+       "runs 0 and 1"},
+      {"kind: density\nrobots: [planar-2]\nreference_samples: 1000\nmethods: [{name: em, components: [2, 2]}]\n",
+       "runs 0 and 1"},
+      {"kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\nsweep: {orders: [[2], [2]]}\n",
+       "runs 0 and 1"},
+  };
+  for (const auto& [config, fragment] : cases) {
+    const std::string path = Write("twice.yaml", config);
+    for (const std::string& flags : std::vector<std::string>{"--out " + Out("twice"), "--list"}) {
+      ExpectBadInput("run " + path + " " + flags, {path, "run_key", fragment, "same parameters"});
+      EXPECT_FALSE(fs::exists(Out("twice"))) << config;
+    }
+  }
+  // Labelled, the robots are two runs; em's K is a parameter, so K = 2 and K = 3 are two runs too.
+  const std::string labelled =
+      Write("labelled.yaml",
+            "kind: density\nrobots: [planar-2, {robot: planar-2, label: narrow, limits_deg: [-10, 10]}]\n"
+            "reference_samples: 1000\nmethods: [gaussian, {name: em, components: [2, 3], samples: 1000}]\n");
+  const Outcome listed = Shell(Wsd() + " run " + labelled + " --list");
+  ASSERT_EQ(listed.exit_code, 0) << listed.output;
+  EXPECT_NE(listed.output.find("# 6 runs"), std::string::npos) << listed.output;
+  EXPECT_NE(listed.output.find("\"robot\":\"narrow\""), std::string::npos) << listed.output;
+  EXPECT_NE(listed.output.find("\"components\":\"3\""), std::string::npos) << listed.output;
+}
+
 TEST_F(SweepCliTest, RunCountLimitRefusedBeforeRunningUnlessRaised) {
   ExpectBadInput("run " + config_ + " --max-runs 23 --out " + Out("limited"), {"24", "--max-runs", "23"});
   EXPECT_FALSE(fs::exists(Out("limited")));

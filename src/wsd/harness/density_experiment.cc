@@ -13,7 +13,7 @@
 #include "wsd/density/accuracy.h"
 #include "wsd/density/density_method.h"
 #include "wsd/harness/records.h"
-#include "wsd/kinematics/robot_file.h"
+#include "wsd/harness/robot_entry.h"
 #include "wsd/moments/moment_cost.h"
 #include "wsd/moments/monte_carlo_backend.h"
 
@@ -88,30 +88,31 @@ class DensityPlan : public RunPlan {
     const ConfigNode robots = config["robots"];
     if (!robots.IsSequence() || robots.size() == 0) robots.Fail("robots must be a non-empty list");
     for (size_t i = 0; i < robots.size(); ++i) {
-      Chain chain = ResolveConfigRobot(robots[i]);
-      for (DensityRun& run : PlanRuns(config, chain, seed)) runs_.push_back({chains_.size(), std::move(run)});
-      chains_.push_back(std::move(chain));
+      RobotEntry robot = RobotEntryFromConfig(robots[i]);
+      for (DensityRun& run : PlanRuns(config, robot.chain, seed)) runs_.push_back({robots_.size(), std::move(run)});
+      robots_.push_back(std::move(robot));
     }
   }
 
   long long size() const override { return static_cast<long long>(runs_.size()); }
 
   std::vector<std::string> ParameterColumns() const override {
-    return {"experiment", "robot",   "method",  "fitter", "order",   "depth",
-            "beta",       "batches", "samples", "cells",  "moments", "solver"};
+    return {"experiment", "robot",   "method", "fitter",  "order",  "depth",     "beta",
+            "batches",    "samples", "cells",  "moments", "solver", "components"};
   }
 
   std::vector<std::string> ResultColumns() const override {
-    return {"components",     "time_s",         "iterations", "converged",       "termination", "initial_residual",
-            "final_residual", "log_likelihood", "hellinger",  "total_variation", "kl",          "ise"};
+    return {"mixture_components", "time_s",         "iterations", "converged",       "termination", "initial_residual",
+            "final_residual",     "log_likelihood", "hellinger",  "total_variation", "kl",          "ise"};
   }
 
   std::vector<std::string> Describe(long long index) const override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
     const std::unique_ptr<DensityMethod> method = DensityMethods().Create(run.selection);
     const int order = method->matched_order();
-    std::vector<std::string> columns = {experiment_, chains_[robot].name(), run.selection.entry->name};
-    for (const char* option : {"fitter", "order", "depth", "beta", "batches", "samples", "cells", "moments", "solver"})
+    std::vector<std::string> columns = {experiment_, robots_[robot].label, run.selection.entry->name};
+    for (const char* option :
+         {"fitter", "order", "depth", "beta", "batches", "samples", "cells", "moments", "solver", "components"})
       columns.push_back(std::string(option) == "order" ? (order > 0 ? ToText(order) : "")
                                                        : method->OptionColumn(option));
     return columns;
@@ -119,7 +120,7 @@ class DensityPlan : public RunPlan {
 
   RunResult Run(long long index, const ExperimentContext& context) override {
     const auto& [robot, run] = runs_[static_cast<size_t>(index)];
-    const Chain& chain = chains_[robot];
+    const Chain& chain = robots_[robot].chain;
     if (reference_robot_ != robot) {
       reference_ = SampleWorkspace(chain, reference_samples_, reference_seed_);
       reference_grid_.emplace(GridDensity::FromSamples(reference_, grid_cells_, 0.0));
@@ -130,7 +131,7 @@ class DensityPlan : public RunPlan {
     const LogDensityFunction model = [&](const Eigen::MatrixXd& x) { return density.LogDensities(x); };
     DensityAccuracy accuracy = GridMetrics(model, *reference_grid_);
     accuracy.log_likelihood = HeldOutLogLikelihood(model, reference_);
-    WriteArtifacts(context, chains_[robot], estimate);
+    WriteArtifacts(context, chain, estimate);
     const auto optional = [](const std::optional<double>& value) { return value ? FormatNumber(*value) : ""; };
     RunResult result;
     result.values = {ToText(density.components()),
@@ -180,7 +181,7 @@ class DensityPlan : public RunPlan {
   int grid_cells_ = 32;
   bool write_mixtures_ = false;
   long long written_samples_ = 0;
-  std::vector<Chain> chains_;
+  std::vector<RobotEntry> robots_;
   std::vector<std::pair<size_t, DensityRun>> runs_;  // robot index, run
   size_t reference_robot_ = static_cast<size_t>(-1);
   Eigen::MatrixXd reference_;

@@ -3,7 +3,7 @@
 //
 //   kind: density
 //   name: density_accuracy
-//   robots: [ur10e, planar-3]              # presets or robot files (relative to this file)
+//   robots: [ur10e, {robot: ur10e.urdf, label: ur10e-urdf}]   # harness/robot_entry.h (relative to this file)
 //   reference_samples: 1000000             # reference set, drawn with reference_seed
 //   reference_seed: 987654321              # must differ from `seed`
 //   grid_cells: 32                         # grid metrics: cells per axis over the reference box
@@ -20,9 +20,10 @@
 // One run per entry and combination of its list values (fitter × order × depth for agm-hom), in
 // list order. The old per-method blocks (agm_hom:, em:, …) fail naming `methods:`.
 //
-// rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot, method, fitter,
-// order, depth, beta, batches, samples, cells, moments, solver (each blank where the method has no
-// such option, or does not use it), components, time_s, iterations, converged, termination,
+// rows.csv (after the engine's run, run_key, sweep.<path>): experiment, robot (the entry's label),
+// method, fitter, order, depth, beta, batches, samples, cells, moments, solver, components (each
+// blank where the method has no such option, or does not use it; components is em's K), then
+// mixture_components (the estimate's component count), time_s, iterations, converged, termination,
 // initial_residual, final_residual (maxent: the basis-moment mismatch), log_likelihood, hellinger,
 // total_variation, kl, ise, status, error. A maxent fit that fails is status `failed` with the
 // solver's reason. artifacts, named by the run index i (rows.csv `run`): mixtures → mixture_<i>.json

@@ -11,17 +11,12 @@
 #include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
 #include "wsd/harness/records.h"
-#include "wsd/kinematics/robot_file.h"
+#include "wsd/harness/robot_entry.h"
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/moment_cost.h"
 
 namespace wsd {
 namespace {
-
-struct RobotCase {
-  std::string label;
-  Chain chain;
-};
 
 struct BackendCase {
   Selection selection;      // name and options, validated by the registry
@@ -29,28 +24,6 @@ struct BackendCase {
   std::vector<int> orders;  // empty: all orders of the experiment
   bool random = false;
 };
-
-RobotCase ParseRobot(const ConfigNode& node) {
-  if (node.IsScalar()) {
-    Chain chain = ResolveConfigRobot(node);
-    return {chain.name(), chain};
-  }
-  node.RequireOnlyKeys({"robot", "label", "limits_deg"});
-  Chain chain = ResolveConfigRobot(node["robot"]);
-  const ConfigNode limits = node["limits_deg"];
-  if (!limits.IsNull()) {
-    std::vector<std::pair<double, double>> ranges;
-    const bool one_for_all = limits.IsSequence() && limits.size() == 2 && limits[0].IsScalar();
-    if (!one_for_all && limits.size() != static_cast<size_t>(chain.dof()))
-      limits.Fail("give one [lower, upper] for all joints or one per joint (" + std::to_string(chain.dof()) + ")");
-    for (int i = 0; i < chain.dof(); ++i) {
-      const ConfigNode entry = one_for_all ? limits : limits[i];
-      ranges.push_back(JointLimitsFromConfig(entry));
-    }
-    chain = chain.WithLimits(ranges);
-  }
-  return {node.Get("label", chain.name()), chain};
-}
 
 std::vector<ConfigNode> Values(const ConfigNode& node) {
   std::vector<ConfigNode> values;
@@ -93,7 +66,7 @@ class MomentsPlan : public RunPlan {
     config.RequireOnlyKeys({"kind", "name", "description", "robots", "orders", "backends", "repetitions", "seed"});
     const ConfigNode robots_node = config["robots"];
     if (!robots_node.IsSequence() || robots_node.size() == 0) robots_node.Fail("robots must be a non-empty list");
-    for (size_t i = 0; i < robots_node.size(); ++i) robots_.push_back(ParseRobot(robots_node[i]));
+    for (size_t i = 0; i < robots_node.size(); ++i) robots_.push_back(RobotEntryFromConfig(robots_node[i]));
     if (!config["orders"].IsSequence() || config["orders"].size() == 0)
       config["orders"].Fail("orders must be a non-empty list (write [4] for one order)");
     const std::vector<int> orders = ParseOrders(config["orders"]);
@@ -166,7 +139,7 @@ class MomentsPlan : public RunPlan {
   RunResult Run(long long index, const ExperimentContext&) override {
     const Case& run = cases_[static_cast<size_t>(index / repetitions_)];
     const BackendCase& item = backends_[run.backend];
-    const RobotCase& robot = robots_[run.robot];
+    const RobotEntry& robot = robots_[run.robot];
     if (reference_robot_ != run.robot || reference_order_ != run.order) {  // runs come robot-, then order-major
       Stopwatch exact_clock;
       reference_.emplace(exact_->Compute(robot.chain, run.order).moments);
@@ -213,7 +186,7 @@ class MomentsPlan : public RunPlan {
     return selection;
   }
   std::string experiment_;
-  std::vector<RobotCase> robots_;
+  std::vector<RobotEntry> robots_;
   std::vector<BackendCase> backends_;
   std::vector<Case> cases_;
   std::vector<std::string> option_columns_;

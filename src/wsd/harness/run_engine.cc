@@ -201,6 +201,7 @@ long long ValidateExperiment(const ConfigNode& original, const std::string& path
     throw InputError(path, "sweep", std::to_string(list.sweep().points()) + " points",
                      "more runs than the limit of " + std::to_string(RunOptions::kDefaultMaxRuns));
   list.PlanAll();
+  if (list.size() <= RunOptions::kDefaultMaxRuns) list.RequireDistinctKeys();
   return list.size();
 }
 
@@ -228,6 +229,7 @@ int RunExperimentFile(const RunOptions& options) {
   if (in_shard > options.max_runs)
     throw InputError(options.file, "runs", std::to_string(in_shard),
                      "more runs than the limit of " + std::to_string(options.max_runs) + " (raise it with --max-runs)");
+  list.RequireDistinctKeys();
   // --list is bounded like a run: the same limits, checked before a line is printed.
   if (options.list) {
     const long long total = list.List(options.shard_index, options.shard_count, stdout);

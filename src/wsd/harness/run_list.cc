@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <exception>
 #include <numeric>
+#include <unordered_map>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/interrupt.h"
@@ -109,6 +110,19 @@ void RunList::PlanAll() {
     MergeColumns(loaded.plan->ResultColumns(), &result_columns_);
     const long long runs = std::min(loaded.plan->size(), kRunCountCap);
     offsets_.push_back(runs > kRunCountCap - offsets_.back() ? kRunCountCap : offsets_.back() + runs);
+  }
+  current_ = Point();
+}
+
+void RunList::RequireDistinctKeys() {
+  std::unordered_map<std::string, long long> first_with_key;
+  for (long long index = 0; index < size(); ++index) {
+    const auto [found, inserted] = first_with_key.emplace(Key(index), index);
+    if (!inserted)
+      throw InputError(context_.config_path, "run_key", found->first,
+                       "runs " + std::to_string(found->second) + " and " + std::to_string(index) +
+                           " have the same parameters; the runs of one experiment must differ in one (two robots "
+                           "of one name need labels)");
   }
   current_ = Point();
 }

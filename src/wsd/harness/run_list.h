@@ -25,6 +25,9 @@ class RunList {
   // its sweep point) and fixes the columns: the union of every point's columns.
   void PlanAll();
   long long size() const { return offsets_.back(); }  // after PlanAll
+  // After PlanAll, once the run count is known to be within its limit: an InputError naming the
+  // first two runs with one key (the key is a run's identity: resume, merge and the gates match by it).
+  void RequireDistinctKeys();
   const Sweep& sweep() const { return sweep_; }
 
   // The rows.csv header: run, run_key, sweep.<path>…, parameters, results, status, error.
