@@ -57,10 +57,10 @@ class RunPlan {
 
 using PlanFactory = std::unique_ptr<RunPlan> (*)(const ConfigNode& config, const ExperimentContext& context);
 
-// A kind whose outputs span its runs (the maps of dexterity-maps, the tables of dexterity-paths) writes them once the
-// folder holds every run of the list, none failed: at the end of `wsd run` without --shard, of the
-// --resume that completes the folder, and of `wsd merge`. Such a kind takes no `sweep:` (one
-// experiment per folder).
+// A kind whose outputs span its runs (the maps of dexterity-maps, the tables of dexterity-paths)
+// writes them once the folder holds every run of the list, none failed: at the end of `wsd run`
+// without --shard, of the --resume that completes the folder, and of `wsd merge`. Such a kind takes
+// no `sweep:` (one experiment per folder).
 using FolderFinisher = void (*)(const std::string& out_dir);
 
 struct ExperimentKind {
