@@ -66,14 +66,8 @@ BENCHMARK(BM_DensityPoint);
 // repetition; counters: the planner's best cost and whether the goal was reached. The ratio of the
 // 40000- and 10000-iteration times shows how the cost per iteration grows with the tree.
 void BM_PassRrtStar(benchmark::State& state) {
-  ObjectiveSpec objective;
-  if (state.range(0) == 1) {
-    objective.kind = CostKind::kJ2;
-    objective.gamma = 0.3;
-  }
-  ObjectiveSpec record = objective;
-  record.kind = CostKind::kJ2;
-  record.gamma = 0.3;
+  const ObjectiveSpec record = DensityObjective(0.3, J2Form::kNode, 0.1);
+  const ObjectiveSpec objective = state.range(0) == 1 ? record : ObjectiveSpec();
   PlanOptions options;
   options.iterations = state.range(1);
   options.record_every = options.iterations;

@@ -84,9 +84,7 @@ Workload RrtStar() {
   auto density =
       std::make_shared<NormalisedField>(field, field->LogValue(Eigen::Vector3d(0.0, 0.0, plane_options.plane_z)));
   return [plane, density] {
-    ObjectiveSpec objective;
-    objective.kind = CostKind::kJ2;
-    objective.gamma = 0.3;
+    const ObjectiveSpec objective = DensityObjective(0.3, J2Form::kNode, 0.1);
     PlanOptions options;
     options.iterations = 1000;
     const GoalDisc goal{Eigen::Vector2d(1.28, 0.17), 0.1};

@@ -18,6 +18,17 @@
 namespace wsd {
 namespace {
 
+// A field objective weighing its own field (jm, jr): what their registry entries make, with the
+// measure attached as a plan attaches it.
+ObjectiveSpec OwnFieldObjective(const std::string& name, double gamma, J2Form form,
+                                std::shared_ptr<const NormalisedField> measure) {
+  ObjectiveSpec spec = DensityObjective(gamma, form, 0.1);
+  spec.name = spec.objective = name;
+  spec.weighs_density = false;
+  spec.measure = std::move(measure);
+  return spec;
+}
+
 TaskPlaneModel PassPlane() {
   const Chain chain = ResolveRobot("ur10e");
   TaskPlaneOptions options;
@@ -33,7 +44,7 @@ GoalDisc PassGoal() { return GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}; }
 // m̃ of jm at a valid state is w(θ) / max w of the state's own joints, and never above 1.
 TEST(DexterityObjectivesTest, ManipulabilityMeasureIsTheNormalisedManipulabilityOfThePlanesJoints) {
   const TaskPlaneModel plane = PassPlane();
-  const PlaneMeasure measure = BuildPlaneMeasure(CostKind::kJm, plane, PlaneMeasureOptions());
+  const PlaneMeasure measure = ManipulabilityMeasure(plane);
   Xoshiro256 rng(4);
   int checked = 0;
   double largest = 0.0;
@@ -57,10 +68,10 @@ TEST(DexterityObjectivesTest, ManipulabilityMeasureIsTheNormalisedManipulability
 // m̃ of jr at a grid point is the count of reached orientations there, over the grid's largest.
 TEST(DexterityObjectivesTest, ReachabilityMeasureCountsReachedOrientationsAtGridPoints) {
   const TaskPlaneModel plane = PassPlane();
-  PlaneMeasureOptions options;
+  PlaneFieldOptions options;
   options.orientations = 24;
   options.step = 0.1;
-  const PlaneMeasure measure = BuildPlaneMeasure(CostKind::kJr, plane, options);
+  const PlaneMeasure measure = ReachabilityMeasure(plane, options);
   EXPECT_GT(measure.check_points, 20);
   EXPECT_LE(measure.mean_error, measure.max_error);
   const UrDexterity dexterity(plane.chain(), JointLimits(6, {-2.0 * M_PI, 2.0 * M_PI}));
@@ -96,24 +107,18 @@ TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
   auto density_field =
       std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
   const NormalisedField density(density_field, 0.0);
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
-  j2.gamma = 0.3;
-  PlaneMeasureOptions options;
+  const ObjectiveSpec j2 = DensityObjective(0.3, J2Form::kNode, 0.1);
+  PlaneFieldOptions options;
   options.orientations = 24;
   options.step = 0.1;
-  const PlaneMeasure jm = BuildPlaneMeasure(CostKind::kJm, plane, options);
-  const PlaneMeasure jr = BuildPlaneMeasure(CostKind::kJr, plane, options);
+  const PlaneMeasure jm = ManipulabilityMeasure(plane);
+  const PlaneMeasure jr = ReachabilityMeasure(plane, options);
   PlanOptions budget;
   budget.iterations = 1500;
-  for (const CostKind kind : {CostKind::kJm, CostKind::kJr}) {
+  for (const std::string kind : {"jm", "jr"}) {
     for (const J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
-      ObjectiveSpec spec;
-      spec.kind = kind;
-      spec.gamma = 0.3;
-      spec.form = form;
-      spec.measure = (kind == CostKind::kJm ? jm : jr).field;
-      SCOPED_TRACE(std::string(CostKindName(kind)) + (form == J2Form::kNode ? " node" : " integral"));
+      ObjectiveSpec spec = OwnFieldObjective(kind, 0.3, form, (kind == "jm" ? jm : jr).field);
+      SCOPED_TRACE(kind + (form == J2Form::kNode ? " node" : " integral"));
       const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), spec, j2, &density, budget, 2);
       ASSERT_TRUE(result.reached()) << OutcomeName(result.outcome);
       EXPECT_TRUE(PassGoal().Contains(result.nodes.back().point.head<2>()));
@@ -132,7 +137,7 @@ TEST(DexterityObjectivesTest, PlannersOnJmAndJrKeepTheJ2Invariants) {
       const double j2_expected =
           NodeFormCost(result, 0.3, [](const MotionSample& s) { return -s.point.head<2>().squaredNorm(); });
       EXPECT_NEAR(result.costs.back().j2, j2_expected, 1e-9 * j2_expected);
-      if (kind == CostKind::kJm && form == J2Form::kNode) {
+      if (kind == "jm" && form == J2Form::kNode) {
         // The objective from the nodes' own joints: w = √det(JJᵀ), normalised and floored.
         const double expected = NodeFormCost(result, 0.3, [&](const MotionSample& s) {
           const double w = Manipulability(plane.chain().Jacobian(s.joints));
@@ -153,16 +158,11 @@ class DexterityPlannerTest : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(DexterityPlannerTest, EveryPlannerServesJrAndItsCostIsTheObjectiveOfItsPath) {
   const TaskPlaneModel plane = PassPlane();
-  PlaneMeasureOptions options;
+  PlaneFieldOptions options;
   options.orientations = 24;
   options.step = 0.1;
-  const PlaneMeasure jr = BuildPlaneMeasure(CostKind::kJr, plane, options);
-  ObjectiveSpec spec;
-  spec.kind = CostKind::kJr;
-  spec.gamma = 0.5;
-  spec.form = J2Form::kIntegral;
-  spec.length_scale = 0.1;
-  spec.measure = jr.field;
+  const PlaneMeasure jr = ReachabilityMeasure(plane, options);
+  const ObjectiveSpec spec = OwnFieldObjective("jr", 0.5, J2Form::kIntegral, jr.field);
   PlanOptions budget;
   budget.planner = CheckedPlanner(GetParam(), {});
   budget.iterations = 1500;

@@ -23,14 +23,21 @@ NormalisedField Bump() {
   return NormalisedField(field, 0.0);
 }
 
+// A field objective that weighs its own `measure` (as jm and jr do), γ = 0.3, node form.
+ObjectiveSpec OwnFieldObjective(const std::string& name) {
+  ObjectiveSpec spec = DensityObjective(0.3, J2Form::kNode, 0.1);
+  spec.name = spec.objective = name;
+  spec.weighs_density = false;
+  return spec;
+}
+
 TEST(ObjectivesTest, J2WithAConstantDensityIsGammaTimesJ1) {
   auto constant = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return -2.0; });
   const NormalisedField density(constant, -2.0);  // p̃ = 1 everywhere
   const TaskPlaneModel plane = PassPlane();
   std::vector<MotionSample> samples;
   ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
-  ObjectiveSpec j1, j2;
-  j2.kind = CostKind::kJ2;
+  ObjectiveSpec j1, j2 = DensityObjective(0.3, J2Form::kNode, 0.1);
   for (double gamma : {0.0, 0.3, 1.0}) {
     j2.gamma = gamma;
     for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
@@ -48,16 +55,15 @@ TEST(ObjectivesTest, DexterityCostsWithAConstantMeasureAreGammaTimesJ1) {
   std::vector<MotionSample> samples;
   ASSERT_TRUE(plane.SampleMotion(plane.start(), {plane.start().psi + 0.08, plane.start().rho - 0.05}, &samples));
   const double j1 = JointDistance(samples);
-  for (CostKind kind : {CostKind::kJm, CostKind::kJr}) {
-    ObjectiveSpec spec;
-    spec.kind = kind;
+  for (const char* name : {"jm", "jr"}) {
+    ObjectiveSpec spec = OwnFieldObjective(name);
     spec.measure = std::make_shared<NormalisedField>(
         std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return std::log(0.37); }), std::log(0.37));
     for (double gamma : {0.0, 0.3, 1.0}) {
       spec.gamma = gamma;
       for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
         spec.form = form;
-        EXPECT_EQ(MotionCost(spec, &bump, samples), gamma * j1) << CostKindName(kind);
+        EXPECT_EQ(MotionCost(spec, &bump, samples), gamma * j1) << name;
       }
     }
   }
@@ -70,8 +76,7 @@ TEST(ObjectivesTest, DexterityCostsWeighTheirMeasureNotTheDensity) {
   std::vector<MotionSample> samples;
   ASSERT_TRUE(plane.SampleMotion({plane.start().psi + 1.0, 1.0}, {plane.start().psi + 1.12, 0.93}, &samples));
   auto m = [](const Eigen::Vector3d& x) { return 0.2 + 0.5 * x.head<2>().norm(); };  // max 2 (the given log max)
-  ObjectiveSpec spec;
-  spec.kind = CostKind::kJr;
+  ObjectiveSpec spec = OwnFieldObjective("jr");
   spec.gamma = 0.4;
   spec.length_scale = 0.1;
   spec.measure = std::make_shared<NormalisedField>(
@@ -102,8 +107,7 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
   const TaskPlaneModel plane = PassPlane();
   Xoshiro256 rng(3);
   std::vector<MotionSample> samples;
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
+  ObjectiveSpec j2 = DensityObjective(0.3, J2Form::kNode, 0.1);
   int checked = 0;
   for (int trial = 0; trial < 200; ++trial) {
     const PolarState a{plane.start().psi + 6.0 * rng.Uniform(), 0.4 + 0.8 * rng.Uniform()};
@@ -116,11 +120,12 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
       EXPECT_GE(MotionCost(j2, &density, samples), 0.0);
     }
     EXPECT_GE(MotionCost(ObjectiveSpec(), nullptr, samples), 0.0);
-    for (CostKind kind : {CostKind::kJm, CostKind::kJr}) {
+    for (const char* name : {"jm", "jr"}) {
       // A measure whose maximum the normalisation underestimates (log max 0 < log m here): the clamp
       // keeps −log m̃ ≥ 0.
       ObjectiveSpec dexterity = j2;
-      dexterity.kind = kind;
+      dexterity.objective = name;
+      dexterity.weighs_density = false;
       dexterity.measure = std::make_shared<NormalisedField>(
           std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return 2.0 * x.x(); }), 0.0);
       for (J2Form form : {J2Form::kNode, J2Form::kIntegral}) {
@@ -135,10 +140,7 @@ TEST(ObjectivesTest, CostsAreNonNegative) {
 TEST(ObjectivesTest, IntegralFormDoesNotChangeWhenAMotionIsSplit) {
   const NormalisedField density = Bump();
   const TaskPlaneModel plane = PassPlane();
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
-  j2.gamma = 0.3;
-  j2.form = J2Form::kIntegral;
+  ObjectiveSpec j2 = DensityObjective(0.3, J2Form::kIntegral, 0.1);
   const PolarState a{plane.start().psi + 1.0, 1.0}, b{plane.start().psi + 1.16, 0.9};
   for (double split : {0.5, 0.37}) {
     const PolarState m{a.psi + split * (b.psi - a.psi), a.rho + split * (b.rho - a.rho)};
@@ -158,122 +160,6 @@ TEST(ObjectivesTest, IntegralFormDoesNotChangeWhenAMotionIsSplit) {
   plane.SampleMotion(a, m, &first);
   plane.SampleMotion(m, b, &second);
   EXPECT_GT(MotionCost(j2, &density, first) + MotionCost(j2, &density, second), MotionCost(j2, &density, whole) + 1e-3);
-}
-
-std::vector<ObjectiveSpec> Parse(const std::string& text) {
-  return ObjectivesFromConfig(ConfigNode::Parse(text, "plan.yaml"), 0.1);
-}
-
-TEST(ObjectivesConfigTest, ListValuesExpandAndEachCaseHasItsLabel) {
-  const std::vector<ObjectiveSpec> j2 = Parse("{name: j2, gamma: 0.3, form: [node, integral]}");
-  ASSERT_EQ(j2.size(), 2u);
-  EXPECT_EQ(j2[0].name, "j2");  // γ = 0.3 and the node form are the defaults
-  EXPECT_EQ(j2[0].form, J2Form::kNode);
-  EXPECT_EQ(j2[1].name, "j2-integral");
-  EXPECT_EQ(j2[1].form, J2Form::kIntegral);
-  EXPECT_EQ(j2[1].length_scale, 0.1);  // length_scale 0 (the default): the range
-  const std::vector<ObjectiveSpec> gammas = Parse("{name: jm, gamma: [0.5, 1], form: integral, length_scale: 0.2}");
-  ASSERT_EQ(gammas.size(), 2u);
-  EXPECT_EQ(gammas[0].name, "jm-gamma0.5-integral-length_scale0.2");
-  EXPECT_EQ(gammas[0].kind, CostKind::kJm);
-  EXPECT_EQ(gammas[0].length_scale, 0.2);
-  EXPECT_EQ(gammas[1].gamma, 1.0);
-  const std::vector<ObjectiveSpec> j1 = Parse("j1");
-  ASSERT_EQ(j1.size(), 1u);
-  EXPECT_EQ(j1[0].name, "j1");
-  EXPECT_EQ(j1[0].kind, CostKind::kJ1);
-  EXPECT_EQ(Parse("{name: jr}")[0].gamma, 0.3);
-}
-
-TEST(ObjectivesConfigTest, BadValuesAndTheOldFormAreOneLineNamingTheKey) {
-  EXPECT_THROW(Parse("{name: j2, gamma: 1.5}"), InputError);
-  EXPECT_THROW(Parse("{name: jm, gamma: -0.1}"), InputError);
-  EXPECT_THROW(Parse("{name: j3}"), InputError);
-  EXPECT_THROW(Parse("{name: jr, form: edge}"), InputError);
-  EXPECT_THROW(Parse("{name: j1, gamma: 0.3}"), InputError);  // j1 has no options
-  EXPECT_THROW(Parse("{name: j2, length_scale: -1}"), InputError);
-  try {
-    Parse("{name: j2, gamma: 2}");
-    ADD_FAILURE() << "gamma = 2 must be rejected";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.source(), "plan.yaml");
-    EXPECT_EQ(error.value(), "2");
-    EXPECT_NE(std::string(error.what()).find("gamma"), std::string::npos);
-  }
-  try {
-    Parse("{name: j2-node, cost: j2, gamma: 0.3}");
-    ADD_FAILURE() << "the old form must be rejected";
-  } catch (const InputError& error) {
-    EXPECT_EQ(error.key(), "cost");
-    EXPECT_NE(std::string(error.what()).find("{name: j2"), std::string::npos) << error.what();
-  }
-}
-
-// The conformance suite of the objective registry: every entry, in each form it has, on motions of
-// the PASS plane, against an independent evaluation of its formula (objectives.h) with a field f of
-// closed form (−log f = ‖x − c‖² / 0.5, floored at 0 by f ≤ 1) standing for p̃ or m̃; the cost is ≥ 0
-// and at least HeuristicWeight() × J1 (the admissible heuristics), and it is the same both ways
-// exactly when Symmetric() says so.
-class ObjectiveConformance : public ::testing::TestWithParam<std::string> {};
-
-TEST_P(ObjectiveConformance, CostMatchesItsFormulaAndItsDeclaredProperties) {
-  const Eigen::Vector2d centre(0.6, 0.2);
-  auto minus_log = [&](const Eigen::Vector3d& x) { return (x.head<2>() - centre).squaredNorm() / 0.5; };
-  auto field = std::make_shared<NormalisedField>(
-      std::make_shared<FunctionField>([&](const Eigen::Vector3d& x) { return -minus_log(x); }), 0.0);
-  const TaskPlaneModel plane = PassPlane();
-  const EntrySpec* entry = Objectives().Select(GetParam()).entry;
-  std::vector<std::string> forms = {"node"};
-  for (const OptionSpec& option : entry->options)
-    if (option.name == "form") forms = option.choices;
-  Xoshiro256 rng(11);
-  int checked = 0;
-  for (const std::string& form : forms) {
-    OptionValues given;
-    if (!entry->options.empty()) {
-      given.Set("form", form);
-      given.Set("gamma", 0.4);
-    }
-    ObjectiveSpec spec = MakeObjective(Objectives().Select(GetParam(), given), 0.1);
-    EXPECT_EQ(spec.name.rfind(GetParam(), 0), 0u) << spec.name;
-    if (spec.kind == CostKind::kJm || spec.kind == CostKind::kJr) spec.measure = field;
-    for (int trial = 0; trial < 40; ++trial) {
-      const PolarState a{plane.start().psi + 6.0 * rng.Uniform(), 0.5 + 0.7 * rng.Uniform()};
-      const PolarState b{a.psi + 0.2 * (rng.Uniform() - 0.5), a.rho + 0.1 * (rng.Uniform() - 0.5)};
-      std::vector<MotionSample> samples;
-      if (!plane.SampleMotion(a, b, &samples)) continue;
-      ++checked;
-      double joints = 0.0, integral = 0.0;
-      for (size_t k = 1; k < samples.size(); ++k) {
-        joints += (samples[k].joints - samples[k - 1].joints).norm();
-        integral += 0.5 * (minus_log(samples[k - 1].point) + minus_log(samples[k].point)) *
-                    (samples[k].point - samples[k - 1].point).norm();
-      }
-      double expected = joints;
-      if (spec.kind != CostKind::kJ1) {
-        const double term = form == "node" ? minus_log(samples.back().point) : integral / 0.1;
-        expected = 0.4 * joints + 0.6 * term;
-      }
-      const double cost = MotionCost(spec, field.get(), samples);
-      EXPECT_NEAR(cost, expected, 1e-12 * std::max(1.0, expected)) << spec.name;
-      EXPECT_GE(cost, 0.0);
-      EXPECT_GE(cost, spec.HeuristicWeight() * joints * (1.0 - 1e-12)) << spec.name;
-      const std::vector<MotionSample> back(samples.rbegin(), samples.rend());
-      const double reversed = MotionCost(spec, field.get(), back);
-      if (spec.Symmetric()) {
-        EXPECT_NEAR(reversed, cost, 1e-12 * std::max(1.0, cost)) << spec.name;
-      } else if (std::abs(minus_log(samples.front().point) - minus_log(samples.back().point)) > 1e-6) {
-        EXPECT_GT(std::abs(reversed - cost), 1e-9) << spec.name << " claims a direction";
-      }
-    }
-  }
-  EXPECT_GT(checked, 20);
-}
-
-INSTANTIATE_TEST_SUITE_P(EveryObjective, ObjectiveConformance, ::testing::ValuesIn(Objectives().Names()));
-
-TEST(ObjectiveRegistryTest, HoldsTheFourObjectives) {
-  EXPECT_EQ(Objectives().Names(), (std::vector<std::string>{"j1", "j2", "jm", "jr"}));
 }
 
 }  // namespace

@@ -39,10 +39,7 @@ TEST(PathMetricsTest, CostsAndDexterityMatchClosedForms) {
   const auto dense = QuarterTurn(chain, 2000);
   auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return -1.0; });
   const NormalisedField density(field, 0.0);  // log p̃ = −1 everywhere
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
-  j2.gamma = 0.25;
-  j2.length_scale = 0.1;
+  const ObjectiveSpec j2 = DensityObjective(0.25, J2Form::kNode, 0.1);
   const PathMetrics metrics = EvaluatePath(chain, dense, {dense.front(), dense.back()}, j2, &density, 0.1);
   EXPECT_NEAR(metrics.j1, M_PI / 2, 1e-9);
   EXPECT_NEAR(metrics.j2, 0.25 * M_PI / 2 + 0.75 * 16, 1e-9);       // 16 resampled motions

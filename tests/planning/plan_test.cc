@@ -91,9 +91,7 @@ TEST(RrtStarTest, TaskPlaneReachesTheGoalInTheClutteredPassScene) {
                                       Obstacle::Box(0, 1.05, 0.5, 0.4), Obstacle::Box(-0.75, 0.75, 0.35, 0.35)});
   auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d& x) { return -x.head<2>().squaredNorm(); });
   const NormalisedField density(field, 0.0);
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
-  j2.gamma = 0.3;
+  const ObjectiveSpec j2 = DensityObjective(0.3, J2Form::kNode, 0.1);
   PlanOptions options;
   options.iterations = 2000;
   const PlanResult result = PlanOnTaskPlane(plane, PassGoal(), j2, j2, &density, options, 2);

@@ -236,9 +236,7 @@ TEST(PlannerServesTest, TheJ2NodeFormRunIsUnsupportedForPrmStar) {
   const TaskPlaneModel plane(chain, plane_options, Scene());
   auto field = std::make_shared<FunctionField>([](const Eigen::Vector3d&) { return 0.0; });
   const NormalisedField density(field, 0.0);
-  ObjectiveSpec j2;
-  j2.kind = CostKind::kJ2;
-  j2.gamma = 0.3;
+  const ObjectiveSpec j2 = DensityObjective(0.3, J2Form::kNode, 0.1);
   const PlanResult result = PlanOnTaskPlane(plane, GoalDisc{Eigen::Vector2d(1.28, 0.17), 0.1}, j2, j2, &density,
                                             Budget("prm-star", false), 1);
   EXPECT_EQ(result.outcome, PlanOutcome::kUnsupported);

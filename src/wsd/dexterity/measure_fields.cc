@@ -51,8 +51,6 @@ std::shared_ptr<const ScalarField> ReachabilityField(const Chain& chain, double 
                                      0.5 / orientations);
 }
 
-namespace {
-
 PlaneMeasure ManipulabilityMeasure(const TaskPlaneModel& plane) {
   const Chain& chain = plane.chain();
   const Vector6d start = plane.options().start_joints;
@@ -72,7 +70,7 @@ PlaneMeasure ManipulabilityMeasure(const TaskPlaneModel& plane) {
   return measure;
 }
 
-PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasureOptions& options) {
+PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneFieldOptions& options) {
   WSD_CHECK(options.orientations >= 1 && options.step > 0.0, "a non-empty orientation set and a positive step");
   const Chain& chain = plane.chain();
   const JointLimits limits =
@@ -109,13 +107,6 @@ PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneMeasure
     measure.mean_error += error / std::max<size_t>(1, errors.size());
   }
   return measure;
-}
-
-}  // namespace
-
-PlaneMeasure BuildPlaneMeasure(CostKind kind, const TaskPlaneModel& plane, const PlaneMeasureOptions& options) {
-  WSD_CHECK(kind == CostKind::kJm || kind == CostKind::kJr, "a dexterity objective (jm or jr)");
-  return kind == CostKind::kJm ? ManipulabilityMeasure(plane) : ReachabilityMeasure(plane, options);
 }
 
 }  // namespace wsd

@@ -9,7 +9,8 @@
 //                         reachability index, too costly to evaluate per motion sample, is planned on
 //                         ReachabilityMap at `step` with `orientations` rotations; outside the grid: floor.
 //
-// PlaneMeasure builds the normalised field m̃ = m / max m of a jm or jr objective on a task plane
+// ManipulabilityMeasure and ReachabilityMeasure build the normalised field m̃ = m / max m of the jm and
+// jr objectives (dexterity_objectives.h) on a task plane
 // (docs/mathematics.md, "Dexterity objectives"):
 //   jm  ManipulabilityField on the plane's start branch at the start's tool orientation — exact at
 //       every point (one analytic IK and one Jacobian per sample); max m by MaximiseLogField over
@@ -66,11 +67,6 @@ std::shared_ptr<const ScalarField> ReachabilityField(const Chain& chain, double 
 
 constexpr double kMeasureFloor = 1e-3;
 
-struct PlaneMeasureOptions {
-  int orientations = 512;  // jr: the super-Fibonacci orientation set's size
-  double step = 0.02;      // jr: grid side [m]
-};
-
 struct PlaneMeasure {
   std::shared_ptr<const NormalisedField> field;
   double max = 0.0;  // max m over the plane
@@ -79,7 +75,9 @@ struct PlaneMeasure {
   double max_error = 0.0, mean_error = 0.0;
 };
 
-// `kind` is jm or jr (R within the plane's joint limits).
-PlaneMeasure BuildPlaneMeasure(CostKind kind, const TaskPlaneModel& plane, const PlaneMeasureOptions& options);
+// jm's field: manipulability on the plane's start branch (see above).
+PlaneMeasure ManipulabilityMeasure(const TaskPlaneModel& plane);
+// jr's field: R within the plane's joint limits on the grid of `options` (see above).
+PlaneMeasure ReachabilityMeasure(const TaskPlaneModel& plane, const PlaneFieldOptions& options);
 
 }  // namespace wsd

@@ -249,8 +249,7 @@ class DexterityPathsPlan : public RunPlan {
       plans[i].density = plans[0].density;
       plans[i].normalised = std::make_unique<NormalisedField>(*plans[0].normalised);
       plans[i].density_description = plans[0].density_description;
-      plans[i].manipulability = plans[0].manipulability;
-      plans[i].reachability = plans[0].reachability;
+      plans[i].fields = plans[0].fields;
       plans[i].PrepareDensity();
     }
     for (const PlanExperiment& plan : plans)

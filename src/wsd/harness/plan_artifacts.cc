@@ -46,7 +46,7 @@ void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_
 std::string ObjectivesJson(const std::vector<ObjectiveSpec>& objectives) {
   Json json = Json::object();
   for (const ObjectiveSpec& spec : objectives)
-    json[spec.name] = {{"name", CostKindName(spec.kind)}, {"gamma", spec.gamma}, {"form", FormName(spec.form)}};
+    json[spec.name] = {{"name", spec.objective}, {"gamma", spec.gamma}, {"form", FormName(spec.form)}};
   return json.dump();
 }
 

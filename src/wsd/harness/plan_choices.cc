@@ -5,6 +5,7 @@
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/dexterity/objective_registry.h"
 
 namespace wsd {
 
@@ -52,9 +53,9 @@ std::vector<ObjectiveSpec> ReadObjectives(const ConfigNode& config, double defau
   std::vector<ObjectiveSpec> objectives;
   for (size_t i = 0; i < list.size(); ++i) {
     const ConfigNode name = list[i].IsMap() ? list[i]["name"] : list[i];
-    for (const ObjectiveSpec& spec : ObjectivesFromConfig(list[i], default_length_scale)) {
-      if (joint_space && (spec.kind == CostKind::kJm || spec.kind == CostKind::kJr))
-        name.Fail("jm and jr weigh dexterity fields of the task plane (task.space: task-plane)");
+    for (const ObjectiveSpec& spec : ObjectivesFromConfig(Objectives(), list[i], default_length_scale)) {
+      if (joint_space && spec.field_maker)
+        name.Fail(spec.objective + " weighs a field of the task plane (task.space: task-plane)");
       SafeFileName(spec.name, config.source(), name.path());
       for (const ObjectiveSpec& other : objectives)
         if (other.name == spec.name) name.Fail("the objective " + spec.name + " is already in the list");

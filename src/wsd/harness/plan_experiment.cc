@@ -239,15 +239,13 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
     RequireWithin(task["resample_spacing"], reach * extent / experiment.spacing, kMaxWaypoints,
                   "resampled waypoints (reach x joint travel / task.resample_spacing)");
   }
-  // The jr measure's reachability grid over the annulus (dexterity/measure_fields.h).
-  bool uses_reachability = false;
-  for (const ObjectiveSpec& spec : experiment.objectives) uses_reachability |= spec.kind == CostKind::kJr;
-  if (uses_reachability && experiment.task_plane) {
-    const PlaneMeasureOptions& measure = experiment.measure_options;
-    const double points = GridPoints(experiment.plane->rho_max(), measure.step);
-    CheckResources(ReachabilityCost(points, measure.orientations), config.source(), "reachability.step",
-                   ToText(measure.step) + " m, " + ToText(measure.orientations) + " orientations",
-                   "the jr measure's reachability grid");
+  // The objectives' own fields (jr's reachability grid over the annulus: dexterity/measure_fields.h).
+  for (const ObjectiveSpec& spec : experiment.objectives) {
+    if (!spec.field_maker || !experiment.task_plane) continue;
+    const PlaneFieldOptions& options = experiment.measure_options;
+    CheckResources(spec.field_maker->Cost(*experiment.plane, options), config.source(), "reachability.step",
+                   ToText(options.step) + " m, " + ToText(options.orientations) + " orientations",
+                   "the " + spec.objective + " objective's field");
   }
   if (experiment.simulate) {
     const double steps = experiment.leader.rate_hz * experiment.leader.max_time_s;
@@ -493,14 +491,9 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
   experiment.planner_stems = PlannerStems(experiment.planners);
   // J2 of every path is evaluated under the first j2 objective (γ = 0.3 node form if there is none).
   const auto j2 = std::find_if(experiment.objectives.begin(), experiment.objectives.end(),
-                               [](const ObjectiveSpec& spec) { return spec.kind == CostKind::kJ2; });
-  const bool have_j2 = j2 != experiment.objectives.end();
-  if (have_j2) experiment.evaluation_j2 = *j2;
-  if (!have_j2) {
-    experiment.evaluation_j2.kind = CostKind::kJ2;
-    experiment.evaluation_j2.gamma = 0.3;
-    experiment.evaluation_j2.length_scale = experiment.spacing;
-  }
+                               [](const ObjectiveSpec& spec) { return spec.weighs_density; });
+  experiment.evaluation_j2 =
+      j2 != experiment.objectives.end() ? *j2 : DensityObjective(0.3, J2Form::kNode, experiment.spacing);
 
   const ConfigNode seeds = config["seeds"];
   if (seeds.IsNull()) {
@@ -543,29 +536,15 @@ PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {
 
 void PlanExperiment::PrepareDensity() {
   if (!normalised) FitAndNormalise(this);
-  Json measures = Json::object();
   for (ObjectiveSpec& spec : objectives) {
-    if (spec.kind != CostKind::kJm && spec.kind != CostKind::kJr) continue;
-    std::shared_ptr<const PlaneMeasure>& measure = spec.kind == CostKind::kJm ? manipulability : reachability;
-    if (!measure) measure = std::make_shared<const PlaneMeasure>(BuildPlaneMeasure(spec.kind, *plane, measure_options));
-    spec.measure = measure->field;
+    if (!spec.field_maker) continue;
+    auto made = fields.find(spec.objective);
+    if (made == fields.end())
+      made = fields.emplace(spec.objective, spec.field_maker->Make(*plane, measure_options)).first;
+    spec.measure = made->second.field;
   }
-  if (manipulability) {
-    measures["jm"] = {{"measure", "manipulability sqrt(det(J J^T)) on the start branch, exact per point"},
-                      {"max", manipulability->max},
-                      {"floor", kMeasureFloor},
-                      {"max_search", "grid 360 x 120 over (psi, rho) of the annulus + compass search"}};
-  }
-  if (reachability) {
-    measures["jr"] = {{"measure", "reachability index, bilinear on a grid"},
-                      {"orientations", measure_options.orientations},
-                      {"step", measure_options.step},
-                      {"max", reachability->max},
-                      {"floor", 0.5 / measure_options.orientations},
-                      {"check_points", reachability->check_points},
-                      {"max_interpolation_error", reachability->max_error},
-                      {"mean_interpolation_error", reachability->mean_error}};
-  }
+  Json measures = Json::object();
+  for (const auto& [name, field] : fields) measures[name] = Json::parse(field.description);
   measures_description = measures.dump();
 }
 

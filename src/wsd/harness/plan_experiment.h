@@ -56,6 +56,7 @@
 #pragma once
 
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -93,10 +94,10 @@ struct PlanExperiment {
   std::vector<PlannerChoice> planners;     // the OMPL planners (planning/planners.h)
   std::vector<std::string> planner_stems;  // PlannerStems(planners)
   ObjectiveSpec evaluation_j2;             // the first j2 objective (γ = 0.3 node form if there is none)
-  PlaneMeasureOptions measure_options;     // reachability: {orientations, step}
-  // The jm and jr measures (built by PrepareDensity for the planners that weigh them; shared with
-  // their specs) and their description for summary.json.
-  std::shared_ptr<const PlaneMeasure> manipulability, reachability;
+  PlaneFieldOptions measure_options;       // reachability: {orientations, step}
+  // The own fields of the objectives that weigh one (jm, jr), by objective name: made by
+  // PrepareDensity, shared by the objective's cases; their descriptions make summary.json's measures.
+  std::map<std::string, PlaneField> fields;
   std::string measures_description = "{}";
   PlanOptions options;                              // budget and steering (each run sets its planner)
   std::vector<double> anytime_s;                    // budget.anytime_s: the times of the cost_at_<t>s columns

@@ -46,14 +46,14 @@ PlanResult PlanInJointSpace(const JointSpaceProblem& problem, const ObjectiveSpe
   // The bound of MotionCostBound: J1 of a linear motion is its chord ‖θ_b − θ_a‖ (shrunk by 1e-9 of
   // itself against rounding), a j2 density term is ≥ 0.
   MotionBound bound;
-  if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
+  if (objective.WeighsOnlyDensity()) {
     bound = [&objective, dof](const std::vector<const ob::State*>& others, const ob::State* x, bool,
                               std::vector<double>* bounds) {
       const Eigen::Map<const Eigen::VectorXd> at_x(Values(x), dof);
       bounds->resize(others.size());
       for (size_t i = 0; i < others.size(); ++i) {
         const double chord = (1.0 - 1e-9) * (at_x - Eigen::Map<const Eigen::VectorXd>(Values(others[i]), dof)).norm();
-        (*bounds)[i] = objective.kind == CostKind::kJ1 ? chord : objective.gamma * chord;
+        (*bounds)[i] = objective.weighted ? objective.gamma * chord : chord;
       }
     };
   }

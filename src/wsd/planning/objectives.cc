@@ -14,25 +14,11 @@ double JointDistance(const std::vector<MotionSample>& samples) {
   return distance;
 }
 
-const char* CostKindName(CostKind kind) {
-  switch (kind) {
-    case CostKind::kJ1:
-      return "j1";
-    case CostKind::kJ2:
-      return "j2";
-    case CostKind::kJm:
-      return "jm";
-    case CostKind::kJr:
-      return "jr";
-  }
-  return "j1";
-}
-
 double MotionCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<MotionSample>& samples) {
   const double joint_distance = JointDistance(samples);
-  if (spec.kind == CostKind::kJ1) return joint_distance;
-  if (spec.kind != CostKind::kJ2) density = spec.measure.get();
-  WSD_CHECK(density != nullptr, std::string(CostKindName(spec.kind)) + " needs its measure field");
+  if (!spec.weighted) return joint_distance;
+  if (!spec.weighs_density) density = spec.measure.get();
+  WSD_CHECK(density != nullptr, spec.objective + " needs its field");
   WSD_CHECK(!samples.empty(), "a motion has at least one sample");
   double density_term = 0.0;
   if (spec.form == J2Form::kNode) {
@@ -73,22 +59,6 @@ std::vector<OptionSpec> FieldOptions(const std::string& field) {
   return {gamma, form, length_scale};
 }
 
-struct ObjectiveKind {
-  CostKind kind;
-  const char* help;
-  const char* field;  // what the options weigh; empty: no options
-};
-
-const std::vector<ObjectiveKind>& Kinds() {
-  static const std::vector<ObjectiveKind> kinds = {
-      {CostKind::kJ1, "J1: joint distance travelled", ""},
-      {CostKind::kJ2, "J2: joint distance and the workspace density p~ (the paper's eq. 21)", "p~"},
-      {CostKind::kJm, "Jm: joint distance and Yoshikawa's manipulability m~", "m~"},
-      {CostKind::kJr, "Jr: joint distance and the reachability index m~", "m~"},
-  };
-  return kinds;
-}
-
 // The label of a case: the name, then each option that differs from its default (objectives.h).
 std::string Label(const Selection& selection) {
   std::string label = selection.entry->name;
@@ -104,47 +74,65 @@ std::string Label(const Selection& selection) {
 
 }  // namespace
 
-const Registry<ObjectiveSpec>& Objectives() {
-  static const Registry<ObjectiveSpec> registry = [] {
-    std::vector<Registry<ObjectiveSpec>::Entry> entries;
-    for (const ObjectiveKind& kind : Kinds()) {
-      EntrySpec spec;
-      spec.name = CostKindName(kind.kind);
-      spec.help = kind.help;
-      if (*kind.field != '\0') spec.options = FieldOptions(kind.field);
-      const CostKind cost = kind.kind;
-      entries.push_back({spec, [cost](const Selection& selection) {
-                           auto objective = std::make_unique<ObjectiveSpec>();
-                           objective->kind = cost;
-                           objective->name = Label(selection);
-                           if (cost == CostKind::kJ1) return objective;
-                           objective->gamma = selection.options.Number("gamma");
-                           objective->form =
-                               selection.options.Text("form") == "node" ? J2Form::kNode : J2Form::kIntegral;
-                           objective->length_scale = selection.options.Number("length_scale");
-                           return objective;
-                         }});
-    }
-    return Registry<ObjectiveSpec>("objective", std::move(entries));
-  }();
-  return registry;
+ObjectiveEntry FieldObjective(const std::string& name, const std::string& help, const std::string& symbol,
+                              std::shared_ptr<const PlaneFieldMaker> maker) {
+  EntrySpec spec;
+  spec.name = name;
+  spec.help = help;
+  spec.options = FieldOptions(symbol);
+  const bool density = maker == nullptr;
+  return {spec, [name, density, maker](const Selection& selection) {
+            auto objective = std::make_unique<ObjectiveSpec>();
+            objective->name = Label(selection);
+            objective->objective = name;
+            objective->weighted = true;
+            objective->weighs_density = density;
+            objective->field_maker = maker;
+            objective->gamma = selection.options.Number("gamma");
+            objective->form = selection.options.Text("form") == "node" ? J2Form::kNode : J2Form::kIntegral;
+            objective->length_scale = selection.options.Number("length_scale");
+            return objective;
+          }};
 }
 
-ObjectiveSpec MakeObjective(const Selection& selection, double default_length_scale) {
-  ObjectiveSpec objective = *Objectives().Create(selection);
-  if (objective.kind == CostKind::kJ1 || objective.length_scale == 0.0) objective.length_scale = default_length_scale;
+ObjectiveEntry J1Objective() {
+  EntrySpec spec;
+  spec.name = "j1";
+  spec.help = "J1: joint distance travelled";
+  return {spec, [](const Selection&) { return std::make_unique<ObjectiveSpec>(); }};
+}
+
+ObjectiveEntry J2Objective() {
+  return FieldObjective("j2", "J2: joint distance and the workspace density p~ (the paper's eq. 21)", "p~", nullptr);
+}
+
+ObjectiveSpec DensityObjective(double gamma, J2Form form, double length_scale) {
+  ObjectiveSpec spec;
+  spec.name = spec.objective = "j2";
+  spec.weighted = spec.weighs_density = true;
+  spec.gamma = gamma;
+  spec.form = form;
+  spec.length_scale = length_scale;
+  return spec;
+}
+
+ObjectiveSpec MakeObjective(const Registry<ObjectiveSpec>& objectives, const Selection& selection,
+                            double default_length_scale) {
+  ObjectiveSpec objective = *objectives.Create(selection);
+  if (!objective.weighted || objective.length_scale == 0.0) objective.length_scale = default_length_scale;
   return objective;
 }
 
-std::vector<ObjectiveSpec> ObjectivesFromConfig(const ConfigNode& node, double default_length_scale) {
+std::vector<ObjectiveSpec> ObjectivesFromConfig(const Registry<ObjectiveSpec>& objectives, const ConfigNode& node,
+                                                double default_length_scale) {
   if (node.IsMap() && node.Has("cost")) {
     node["cost"].Fail("the objective is the entry's name: {name: " + node["cost"].AsString() +
                       ", gamma: ..., form: ...} (objectives:)");
   }
-  std::vector<ObjectiveSpec> objectives;
-  for (const Selection& selection : Objectives().Expand(node))
-    objectives.push_back(MakeObjective(selection, default_length_scale));
-  return objectives;
+  std::vector<ObjectiveSpec> specs;
+  for (const Selection& selection : objectives.Expand(node))
+    specs.push_back(MakeObjective(objectives, selection, default_length_scale));
+  return specs;
 }
 
 }  // namespace wsd

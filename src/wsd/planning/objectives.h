@@ -15,8 +15,10 @@
 // motions. The OMPL OptimizationObjective wrapping these lives in ompl_objective.h, private to this
 // family.
 //
-// The objectives are one registry of core/registry.h (Objectives()), chosen in a config's list
-// `objectives:` with the entries' options, list values expanding:
+// The objectives are one registry of core/registry.h, chosen in a config's list `objectives:` with
+// the entries' options, list values expanding. Each objective is one entry function: j1 and j2 here,
+// jm and jr in dexterity/dexterity_objectives.h (their fields are dexterity measures); the
+// registration list, Objectives(), is dexterity/objective_registry.cc:
 //
 //   objectives: [{name: j1}, {name: j2, gamma: 0.3, form: [node, integral]}, {name: jm}, {name: jr}]
 //
@@ -38,42 +40,80 @@
 #include <vector>
 
 #include "wsd/core/registry.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/planning/scalar_field.h"
 
 namespace wsd {
 
 class ConfigNode;
+class TaskPlaneModel;
 
-enum class CostKind { kJ1, kJ2, kJm, kJr };
 enum class J2Form { kNode, kIntegral };  // the form of j2, jm and jr
 
+// The grid and orientation set of the task-plane fields that are sampled, not evaluated per point
+// (jr's reachability index): a plan's `reachability:` block.
+struct PlaneFieldOptions {
+  int orientations = 512;  // the super-Fibonacci orientation set's size
+  double step = 0.02;      // grid side [m]
+};
+
+// A field objective's own field on a task plane, normalised to (0, 1] over it, and its description
+// for summary.json's `measures` (a JSON object's text).
+struct PlaneField {
+  std::shared_ptr<const NormalisedField> field;
+  std::string description = "{}";
+};
+
+// How an objective's own field is made (jm's and jr's: dexterity/dexterity_objectives.h). A plan makes
+// it once, for every case of the objective; Cost is checked against the limits before anything runs.
+class PlaneFieldMaker {
+ public:
+  virtual ~PlaneFieldMaker() = default;
+  virtual ResourceEstimate Cost(const TaskPlaneModel& plane, const PlaneFieldOptions& options) const = 0;
+  virtual PlaneField Make(const TaskPlaneModel& plane, const PlaneFieldOptions& options) const = 0;
+};
+
 struct ObjectiveSpec {
-  std::string name = "j1";  // the label: the objective's name in the results and its files' names
-  CostKind kind = CostKind::kJ1;
-  double gamma = 1.0;  // j2, jm, jr: weight of the joint distance, in [0, 1]
+  std::string name = "j1";       // the label: the objective's name in the results and its files' names
+  std::string objective = "j1";  // its registry entry's name
+  bool weighted = false;         // false: J1 = L; true: γ L + (1−γ) · the field term of `form`
+  bool weighs_density = false;   // the field is the plan's density p̃ (j2), else `measure`
+  double gamma = 1.0;            // weighted: weight of the joint distance, in [0, 1]
   J2Form form = J2Form::kNode;
   double length_scale = 0.1;  // integral form: ℓ [m]
-  // jm, jr: m̃, attached by the caller once the plane is known (the config names only the kind).
+  // The own field's maker (jm, jr; null for j1 and j2), and the field, attached by the plan once the
+  // plane is known.
+  std::shared_ptr<const PlaneFieldMaker> field_maker;
   std::shared_ptr<const NormalisedField> measure;
 
   // The motion cost does not depend on the direction (j1 and the integral forms; the node form
   // charges the motion's end).
-  bool Symmetric() const { return kind == CostKind::kJ1 || form == J2Form::kIntegral; }
+  bool Symmetric() const { return !weighted || form == J2Form::kIntegral; }
   // w of the admissible heuristics: every cost is at least w·J1 (1 for j1, γ for the others, whose
   // field terms are ≥ 0).
-  double HeuristicWeight() const { return kind == CostKind::kJ1 ? 1.0 : gamma; }
+  double HeuristicWeight() const { return weighted ? gamma : 1.0; }
+  // The cost depends on the joints and the plan's density only (j1, j2): the planners get its
+  // motion-cost bounds and, in the node form, the density cached on each state.
+  bool WeighsOnlyDensity() const { return !weighted || weighs_density; }
 };
 
-// The registry name of each kind ("j1", "j2", "jm", "jr").
-const char* CostKindName(CostKind kind);
 // "node" or "integral".
 const char* FormName(J2Form form);
 
-// Every objective, its options and help (the table above).
-const Registry<ObjectiveSpec>& Objectives();
-// The objective of a selection from Objectives(), its label set; length_scale 0 becomes
-// `default_length_scale`.
-ObjectiveSpec MakeObjective(const Selection& selection, double default_length_scale);
+using ObjectiveEntry = Registry<ObjectiveSpec>::Entry;
+// The entries of j1 and j2 (the table above).
+ObjectiveEntry J1Objective();
+ObjectiveEntry J2Objective();
+// The entry of a field objective: `name`, `help`, the options gamma, form and length_scale (their
+// help names the field as `symbol`), and the field's maker (null: the plan's density, as j2).
+ObjectiveEntry FieldObjective(const std::string& name, const std::string& help, const std::string& symbol,
+                              std::shared_ptr<const PlaneFieldMaker> maker);
+// A j2 spec (code and tests; configs go through the registry).
+ObjectiveSpec DensityObjective(double gamma, J2Form form, double length_scale);
+// The objective of a selection from `objectives` (dexterity/objective_registry.h Objectives()), its
+// label set; length_scale 0 becomes `default_length_scale`.
+ObjectiveSpec MakeObjective(const Registry<ObjectiveSpec>& objectives, const Selection& selection,
+                            double default_length_scale);
 
 // One sample of a motion or path: the joints and the end-effector point (base frame, metres).
 struct MotionSample {
@@ -82,13 +122,15 @@ struct MotionSample {
 };
 
 double JointDistance(const std::vector<MotionSample>& samples);
-// The cost of one motion; `density` (p̃) is required for j2 only, `spec.measure` for jm and jr.
+// The cost of one motion; `density` (p̃) is required when the spec weighs it, `spec.measure` for the
+// other field objectives.
 double MotionCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<MotionSample>& samples);
 
 // One entry of `objectives:`: a name ("j1") or {name, option: value | [values], …}; one objective per
 // combination. An unknown name, option or value (γ outside [0, 1], a form that is not node or
 // integral) is an InputError naming the key and the value; so is the old form {name, cost: …} (one
 // line naming the new one). `default_length_scale` is the range. The measure of jm and jr is left null.
-std::vector<ObjectiveSpec> ObjectivesFromConfig(const ConfigNode& node, double default_length_scale);
+std::vector<ObjectiveSpec> ObjectivesFromConfig(const Registry<ObjectiveSpec>& objectives, const ConfigNode& node,
+                                                double default_length_scale);
 
 }  // namespace wsd

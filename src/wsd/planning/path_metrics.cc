@@ -8,7 +8,7 @@ namespace {
 
 double NodeSum(const std::vector<MotionSample>& waypoints, const ObjectiveSpec& j2, const NormalisedField* density) {
   ObjectiveSpec node = j2;
-  node.kind = CostKind::kJ2;
+  node.weighted = node.weighs_density = true;
   node.form = J2Form::kNode;
   double sum = 0.0;
   for (size_t k = 1; k < waypoints.size(); ++k) sum += MotionCost(node, density, {waypoints[k - 1], waypoints[k]});
@@ -61,7 +61,7 @@ PathMetrics EvaluatePath(const Chain& chain, const std::vector<MotionSample>& de
     metrics.j2 = NodeSum(waypoints, j2, density);
     metrics.j2_nodes = NodeSum(nodes, j2, density);
     ObjectiveSpec integral = j2;
-    integral.kind = CostKind::kJ2;
+    integral.weighted = integral.weighs_density = true;
     integral.form = J2Form::kIntegral;
     metrics.j2_integral = MotionCost(integral, density, dense);
   }

@@ -26,7 +26,7 @@ namespace {
 
 double PathCost(const ObjectiveSpec& spec, const NormalisedField* density, const std::vector<const ob::State*>& states,
                 const MotionSampler& sampler) {
-  if (spec.kind == CostKind::kJ2 && density == nullptr) return NAN;
+  if (spec.weighs_density && density == nullptr) return NAN;
   double cost = 0.0;
   std::vector<MotionSample> samples;
   for (size_t k = 1; k < states.size(); ++k) {

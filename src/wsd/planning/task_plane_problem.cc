@@ -16,7 +16,7 @@ namespace ob = ompl::base;
 PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, const ObjectiveSpec& objective,
                            const ObjectiveSpec& record_j2, const NormalisedField* density, const PlanOptions& options,
                            std::uint64_t seed) {
-  const bool node_form = objective.kind == CostKind::kJ2 && objective.form == J2Form::kNode;
+  const bool node_form = objective.weighs_density && objective.form == J2Form::kNode;
   auto space = std::make_shared<PolarPlaneSpace>(&model, node_form ? density : nullptr, seed);
   auto si = std::make_shared<ob::SpaceInformation>(space);
   const MotionSampler sampler = [&model, space](const ob::State* a, const ob::State* b,
@@ -30,7 +30,7 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
   // chord ‖θ_b − θ_a‖ (shrunk by 1e-9 of itself against rounding), the node form's density term is
   // the end's, the integral form's is ≥ 0 (objectives.h).
   MotionBound bound;
-  if (objective.kind == CostKind::kJ1 || objective.kind == CostKind::kJ2) {
+  if (objective.WeighsOnlyDensity()) {
     bound = [&objective, space](const std::vector<const ob::State*>& others, const ob::State* x, bool from_x,
                                 std::vector<double>* bounds) {
       const PolarPlaneSpace::Known& at_x = space->Facts(x);
@@ -43,7 +43,7 @@ PlanResult PlanOnTaskPlane(const TaskPlaneModel& model, const GoalDisc& goal, co
           continue;
         }
         b = (1.0 - 1e-9) * (at_x.joints - other.joints).norm();
-        if (objective.kind == CostKind::kJ2)
+        if (objective.weighs_density)
           b = objective.gamma * b + (1.0 - objective.gamma) * (from_x ? other : at_x).density_term;
       }
     };
