@@ -140,6 +140,12 @@ py::object ReadDensity(const std::string& path) {
 
 using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted
 
+// The Python class of a model, for error messages: "wsd.Mixture" or "wsd.MaxEntDensity".
+template <typename Model>
+std::string ClassName() {
+  return std::is_same_v<Model, GaussianMixture> ? "wsd.Mixture" : "wsd.MaxEntDensity";
+}
+
 // log p at each row of X (N × r), by the batched kernel on a column-major copy made without the GIL
 // (from any strides: numpy's C order, the Fortran order of wsd's own arrays, views).
 template <typename Model>
@@ -147,8 +153,8 @@ py::array_t<double> LogPdf(const Model& mixture, Points points) {
   if (points.ndim() != 2 || points.shape(1) != mixture.dim()) {
     std::string shape;
     for (py::ssize_t axis = 0; axis < points.ndim(); ++axis) shape += (axis ? ", " : "") + ToText(points.shape(axis));
-    Fail(std::is_same_v<Model, GaussianMixture> ? "wsd.Mixture.logpdf" : "wsd.MaxEntDensity.logpdf", "X",
-         "array of shape (" + shape + ")", "points must be rows of " + ToText(mixture.dim()) + " coordinates");
+    Fail(ClassName<Model>() + ".logpdf", "X", "array of shape (" + shape + ")",
+         "points must be rows of " + ToText(mixture.dim()) + " coordinates");
   }
   constexpr py::ssize_t kBytes = sizeof(double);
   const auto whole = [&](int axis) { return points.strides(axis) > 0 && points.strides(axis) % kBytes == 0; };
@@ -166,6 +172,15 @@ py::array_t<double> LogPdf(const Model& mixture, Points points) {
     Eigen::Map<Eigen::VectorXd>(result, rows) = mixture.LogDensities(columns);
   }
   return out;
+}
+
+// n draws of the model (n × r), deterministic in seed; without the GIL.
+template <typename Model>
+Eigen::MatrixXd Sample(const Model& model, long long n, long long seed) {
+  RequireCount(n, ClassName<Model>() + ".sample");
+  const std::uint64_t s = Seed(seed, ClassName<Model>() + ".sample");
+  py::gil_scoped_release release;
+  return model.Sample(n, s);
 }
 
 // The exception Python's signal handler raised (KeyboardInterrupt for Ctrl-C), kept from the
@@ -293,15 +308,8 @@ PYBIND11_MODULE(wsd, m) {
                              })
       .def("logpdf", &LogPdf<GaussianMixture>, py::arg("X"),
            "Log density at each row of X (N × r), vectorised; releases the GIL.")
-      .def(
-          "sample",
-          [](const GaussianMixture& mixture, long long n, long long seed) {
-            RequireCount(n, "wsd.Mixture.sample");
-            const std::uint64_t s = Seed(seed, "wsd.Mixture.sample");
-            py::gil_scoped_release release;
-            return mixture.Sample(n, s);
-          },
-          py::arg("n"), py::arg("seed") = 1, "n independent draws (n × r), deterministic in seed.")
+      .def("sample", &Sample<GaussianMixture>, py::arg("n"), py::arg("seed") = 1,
+           "n independent draws (n × r), deterministic in seed.")
       .def(
           "to_json", [](const GaussianMixture& mixture) { return mixture.ToJson(); },
           "Mixture JSON (docs/formats.md, \"Mixture JSON\"), as `wsd density` writes it.")
@@ -336,15 +344,8 @@ PYBIND11_MODULE(wsd, m) {
       .def_property_readonly("log_normalizer", &MaxEntDensity::log_normalizer)
       .def("logpdf", &LogPdf<MaxEntDensity>, py::arg("X"),
            "Log density at each row of X (N × r), -inf outside the support; vectorised, releases the GIL.")
-      .def(
-          "sample",
-          [](const MaxEntDensity& density, long long n, long long seed) {
-            RequireCount(n, "wsd.MaxEntDensity.sample");
-            const std::uint64_t s = Seed(seed, "wsd.MaxEntDensity.sample");
-            py::gil_scoped_release release;
-            return density.Sample(n, s);
-          },
-          py::arg("n"), py::arg("seed") = 1, "n exact draws (n × r), deterministic in seed.")
+      .def("sample", &Sample<MaxEntDensity>, py::arg("n"), py::arg("seed") = 1,
+           "n exact draws (n × r), deterministic in seed.")
       .def(
           "to_json", [](const MaxEntDensity& density) { return density.ToJson(); },
           "The max-entropy density file, as `wsd density --method maxent` writes it.")

@@ -30,28 +30,13 @@ esac
 file=$1 shards=$2 out=$3
 [[ $shards =~ ^[1-9][0-9]{0,5}$ ]] && [ "$shards" -le 10000 ] || fail "N: '$shards' is not an integer in 1 ... 10000"
 [ -n "$out" ] || fail "OUT: an empty path"
-here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-if [ -n "${WSD:-}" ]; then
-  wsd=$WSD
-elif [ -x "$here/../build/bin/wsd" ]; then
-  wsd=$here/../build/bin/wsd
-else
-  wsd=$(command -v wsd) || fail "no wsd binary: build it (scripts/setup.sh) or set WSD"
-fi
-[ -x "$wsd" ] && [ -f "$wsd" ] || fail "$wsd is not an executable (set WSD)"
+source "$(dirname "${BASH_SOURCE[0]}")/shard-common.sh"
+resolve_wsd
 command -v parallel >/dev/null || fail "GNU parallel is missing (apt-get install parallel)"
 [ -f "$file" ] || fail "FILE: '$file' is not a regular file"
-parts=$out.shards
-for path in "$out" "$parts"; do
-  if [ -L "$path" ] || { [ -e "$path" ] && [ ! -d "$path" ]; }; then
-    fail "'$path' is a symlink or not a folder; refusing to use it"
-  fi
-done
+refuse_shard_folders
 # The whole config, bounded like a run: bad input fails here, before any shard starts.
-listing=$("$wsd" run --list --shard 0/"$shards" -- "$file" | tail -n 1) || exit 2
-total=$(sed -n 's/^# [0-9]* of \([0-9]*\) runs.*$/\1/p; s/^# \([0-9]*\) runs$/\1/p' <<<"$listing")
-[ -n "$total" ] || fail "cannot read the run count of $file from wsd run --list ('$listing')"
-[ "$shards" -le "$total" ] || fail "N: $shards shards for $total runs; give N <= $total"
+read_run_count
 cores=$(nproc)
 threads=${WSD_THREADS:-$(( cores / shards > 0 ? cores / shards : 1 ))}
 jobs=$(( shards < cores ? shards : cores ))

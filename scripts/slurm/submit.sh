@@ -46,25 +46,11 @@ while [ $# -gt 0 ]; do
     *) fail "unknown argument '$1' (see --help)" ;;
   esac
 done
-if [ -n "${WSD:-}" ]; then
-  wsd=$(realpath -- "$WSD")
-elif [ -x "$here/../../build/bin/wsd" ]; then
-  wsd=$(realpath -- "$here/../../build/bin/wsd")
-else
-  wsd=$(command -v wsd) || fail "no wsd binary: build it (scripts/setup.sh) or set WSD"
-fi
-[ -x "$wsd" ] && [ -f "$wsd" ] || fail "$wsd is not an executable (set WSD)"
-parts=$out.shards
-for path in "$out" "$parts"; do
-  if [ -L "$path" ] || { [ -e "$path" ] && [ ! -d "$path" ]; }; then
-    fail "'$path' is a symlink or not a folder; refusing to use it"
-  fi
-done
+source "$here/../shard-common.sh"
+resolve_wsd
+refuse_shard_folders
 # The whole config, bounded like a run: bad input fails here, before anything is queued.
-listing=$("$wsd" run --list --shard 0/"$shards" -- "$file" | tail -n 1) || exit 2
-total=$(sed -n 's/^# [0-9]* of \([0-9]*\) runs.*$/\1/p; s/^# \([0-9]*\) runs$/\1/p' <<<"$listing")
-[ -n "$total" ] || fail "cannot read the run count of $file from wsd run --list ('$listing')"
-[ "$shards" -le "$total" ] || fail "N: $shards shards for $total runs; give N <= $total"
+read_run_count
 max_array=""
 if command -v scontrol >/dev/null; then
   max_array=$(scontrol show config 2>/dev/null | sed -n 's/^MaxArraySize *= *\([0-9]*\).*/\1/p') || true

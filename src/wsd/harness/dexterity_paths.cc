@@ -23,17 +23,6 @@ namespace {
 
 using Json = nlohmann::json;
 
-const std::vector<std::string>& PathMeasureNames() {
-  static const std::vector<std::string> names = {"density",
-                                                 "reachability",
-                                                 "branches",
-                                                 "manipulability",
-                                                 "inverse_condition",
-                                                 "manipulability_best",
-                                                 "inverse_condition_best"};
-  return names;
-}
-
 // Every path measure at one waypoint, in PathMeasureNames() order.
 class PathScorer {
  public:
@@ -290,6 +279,17 @@ class DexterityPathsPlan : public RunPlan {
 };
 
 }  // namespace
+
+const std::vector<std::string>& PathMeasureNames() {
+  static const std::vector<std::string> names = {"density",
+                                                 "reachability",
+                                                 "branches",
+                                                 "manipulability",
+                                                 "inverse_condition",
+                                                 "manipulability_best",
+                                                 "inverse_condition_best"};
+  return names;
+}
 
 std::unique_ptr<RunPlan> MakeDexterityPathsPlan(const ConfigNode& config, const ExperimentContext&) {
   return std::make_unique<DexterityPathsPlan>(config);

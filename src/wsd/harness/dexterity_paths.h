@@ -38,10 +38,14 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "wsd/harness/experiment.h"
 
 namespace wsd {
+
+// The measures scored at every waypoint, in column order (mean_<m>, min_<m>).
+const std::vector<std::string>& PathMeasureNames();
 
 std::unique_ptr<RunPlan> MakeDexterityPathsPlan(const ConfigNode& config, const ExperimentContext& context);
 

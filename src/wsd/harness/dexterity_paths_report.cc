@@ -46,10 +46,9 @@ void Finish(const std::string& out_dir) {
   const Json meta = ReadMetaJson(out_dir, "DIR").json;
   const std::vector<std::map<std::string, std::string>> rows = ReadCsvRecords(out_dir + "/rows.csv", "DIR");
   std::vector<std::string> summarised = {"J1", "J2"};
-  for (const char* measure : {"density", "reachability", "branches", "manipulability", "inverse_condition",
-                              "manipulability_best", "inverse_condition_best"}) {
-    summarised.push_back(std::string("mean_") + measure);
-    summarised.push_back(std::string("min_") + measure);
+  for (const std::string& measure : PathMeasureNames()) {
+    summarised.push_back("mean_" + measure);
+    summarised.push_back("min_" + measure);
   }
 
   // Cells per (scene, case) and per case over every scene ("all").
