@@ -34,6 +34,8 @@ find_package(Ceres 2 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(ompl REQUIRED)
 find_package(urdfdom REQUIRED)
+enable_language(C)  # FindHDF5 probes the C library with a C compiler
+find_package(HDF5 REQUIRED COMPONENTS C)  # the capability maps' files (src/wsd/reach)
 if(WSD_BUILD_TESTS OR WSD_BUILD_BENCH)
   # orocos-KDL and kdl_parser: the independent FK peer of the tests and benchmarks (kdl_parser's
   # own CMake config needs ROS's ament tooling, so its library is found directly).

@@ -8,7 +8,7 @@ set(WSD_TEST_TMPDIR ${CMAKE_BINARY_DIR}/test-tmp)
 file(MAKE_DIRECTORY ${WSD_TEST_TMPDIR})
 set(WSD_TEST_ENVIRONMENT "TMPDIR=${WSD_TEST_TMPDIR};TEST_TMPDIR=${WSD_TEST_TMPDIR}")
 # One test executable per family, from every .cc in tests/<family>; it links that family's library.
-foreach(family kernels core kinematics moments gmm density planning dexterity harness cli)
+foreach(family kernels core kinematics moments gmm density reach planning dexterity harness cli)
   file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${family}/*.cc)
   if(sources AND TARGET wsd_${family})
     add_executable(wsd_${family}_tests ${sources})

@@ -6,6 +6,7 @@
 #include "wsd/cli/commands.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
+#include "wsd/kinematics/pose_weight.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/moment_cost.h"
@@ -17,7 +18,9 @@ int MomentsCommand(const Args& args) {
   ArgParser parser("wsd moments --robot ROBOT --order D --backend NAME [options]",
                    "Raw moments E[x^k], |k| <= D, of the end-effector position, as the CSV\n"
                    "kx,ky,kz,value,stderr (planar: kx,ky,value,stderr). Example:\n"
-                   "  wsd moments --robot ur10e --order 4 --backend exact --out ur10e_d4.csv\n\n"
+                   "  wsd moments --robot ur10e --order 4 --backend exact --out ur10e_d4.csv\n"
+                   "With --weight manipulability the moments are those of the manipulability-weighted\n"
+                   "measure, E[w x^k] / E[w], and the total E[w] goes to stderr (docs/mathematics.md).\n\n"
                    "moment back ends and their options:\n" +
                        backends.Help());
   parser.Option("--robot", "ROBOT", "preset (ur10e, planar-N) or robot YAML file")
@@ -38,9 +41,14 @@ int MomentsCommand(const Args& args) {
 
   std::string csv;
   try {
-    const MomentSet moments = backend->Compute(chain, static_cast<int>(order)).moments;
+    const MomentResult result = backend->Compute(chain, static_cast<int>(order));
+    const MomentSet& moments = result.moments;
     if (!moments.values().allFinite()) throw std::runtime_error("the moments of " + chain.name() + " are not finite");
     csv = moments.ToCsv();
+    if (selection.options.Has("weight") && selection.options.Text("weight") != "none") {
+      std::fprintf(stderr, "wsd moments: total weight E[w] = %.10g (stderr %.3g); |Q| E[w] = %.10g\n",
+                   result.total_weight, result.total_weight_stderr, JointBoxVolume(chain) * result.total_weight);
+    }
   } catch (const InputError& error) {
     RethrowLocated(error, origin);
   }

@@ -10,6 +10,7 @@
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
 #include "wsd/kernels/polynomial_log_density.h"
+#include "wsd/kinematics/pose_weight.h"
 #include "wsd/kinematics/reach_box.h"
 #include "wsd/moments/affine_moments.h"
 #include "wsd/moments/moment_backend.h"
@@ -277,9 +278,31 @@ std::string MaxEntFit::SolverJson(const MaxEntOptions& options) const {
   solver["moment_mismatch"] = solution.moment_mismatch;
   solver["mass_change"] = solution.mass_change;
   solver["entropy"] = solution.entropy;
+  if (options.weighted()) {
+    solver["weight"] = {{"name", options.weight},
+                        {"total_weight", total_weight},
+                        {"total_weight_stderr", total_weight_stderr},
+                        {"joint_box_volume", joint_box_volume},
+                        {"rotation_group_volume", rotation_group_volume},
+                        {"solution_count_scale", SolutionCountScale()}};
+  }
   solver["moment_seconds"] = moment_seconds;
   solver["solve_seconds"] = solve_seconds;
   return solver.dump();
+}
+
+std::string MaxEntOptions::MomentBackendName() const {
+  return weighted() && moments == "exact" ? "monte-carlo" : moments;
+}
+
+OptionValues MaxEntOptions::MomentBackendOptions() const {
+  OptionValues values;
+  if (MomentBackendName() == "monte-carlo") {
+    values.Set("samples", samples);
+    values.Set("seed", static_cast<long long>(seed));
+  }
+  if (weighted()) values.Set("weight", weight);
+  return values;
 }
 
 MaxEntFit FitMaxEntDensity(const Chain& chain, const MaxEntOptions& options) {
@@ -290,13 +313,15 @@ MaxEntFit FitMaxEntDensity(const Chain& chain, const MaxEntOptions& options) {
   const Eigen::VectorXd scale = (2.0 / (box.upper - box.lower).array()).matrix();
   const Eigen::MatrixXd transform = scale.asDiagonal();
   Stopwatch watch;
-  OptionValues backend_options;
-  if (options.moments == "monte-carlo") {
-    backend_options.Set("samples", options.samples);
-    backend_options.Set("seed", static_cast<long long>(options.seed));
+  const MomentResult moment_result =
+      MomentBackend::Create(options.MomentBackendName(), options.MomentBackendOptions())->Compute(chain, options.order);
+  const MomentSet& x_moments = moment_result.moments;
+  if (options.weighted()) {
+    fit.total_weight = moment_result.total_weight;
+    fit.total_weight_stderr = moment_result.total_weight_stderr;
+    fit.joint_box_volume = JointBoxVolume(chain);
+    fit.rotation_group_volume = RotationGroupVolume(chain);
   }
-  const MomentSet x_moments =
-      MomentBackend::Create(options.moments, backend_options)->Compute(chain, options.order).moments;
   const MomentSet z_moments = AffineMoments(x_moments, transform, -(transform * center));
   fit.moment_seconds = watch.Seconds();
   const LegendreBasis basis(dim, options.order);

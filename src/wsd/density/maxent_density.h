@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "wsd/core/registry.h"
 #include "wsd/density/density.h"
 #include "wsd/density/maxent_solver.h"
 #include "wsd/kernels/polynomial_log_density.h"
@@ -83,13 +84,27 @@ struct MaxEntOptions {
   std::string moments = "exact";  // a moment back end name (MomentBackends())
   long long samples = 1000000;    // monte-carlo back end: samples
   std::uint64_t seed = 1;         // monte-carlo back end: seed
+  // "manipulability": fit the moments of the weighted measure μ_w (kinematics/pose_weight.h), whose
+  // density times MaxEntFit::SolutionCountScale() is the mean IK solution count S(x).
+  std::string weight = "none";
   MaxEntSolverOptions solver;
+
+  bool weighted() const { return weight != "none"; }
+  // The moment back end of the fit: `moments`, except that a weighted fit takes monte-carlo in place
+  // of exact (the recursion cannot carry the weight).
+  std::string MomentBackendName() const;
+  // Its options: samples and seed for monte-carlo, the weight for a weighted fit.
+  OptionValues MomentBackendOptions() const;
 };
 
 struct MaxEntFit {
   MaxEntSolution solution;               // diagnostics
   std::optional<MaxEntDensity> density;  // absent when the fit failed
   double moment_seconds = 0.0, solve_seconds = 0.0;
+  // A weighted fit: E[w] and its standard error, and |Q| / Vol SO(d) of the chain, so that
+  // S(x) = SolutionCountScale() · p(x) (docs/mathematics.md, "Reachability without inverse kinematics").
+  double total_weight = 1.0, total_weight_stderr = 0.0, joint_box_volume = 1.0, rotation_group_volume = 1.0;
+  double SolutionCountScale() const { return joint_box_volume * total_weight / rotation_group_volume; }
   // The "solver" member of the density's file: options, termination, iterations, rules, mismatch, times.
   std::string SolverJson(const MaxEntOptions& options) const;
 };

@@ -5,6 +5,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/timing.h"
 #include "wsd/density/maxent_density.h"
+#include "wsd/kinematics/pose_weight.h"
 #include "wsd/moments/moment_backend.h"
 
 namespace wsd {
@@ -18,29 +19,33 @@ class MaxEnt : public DensityMethod {
     options_.moments = o.Text("moments");
     options_.samples = o.Int("samples");
     options_.seed = static_cast<std::uint64_t>(o.Int("seed"));
+    options_.weight = o.Text("weight");
     options_.solver.solver = o.Text("solver");
     options_.solver.nodes = static_cast<int>(o.Int("cells"));
   }
 
   int matched_order() const override { return options_.order; }
-  // samples and seed are the Monte Carlo back end's: blank for any other.
+  // samples and seed are the Monte Carlo back end's: blank for any other; moments is the back end
+  // the fit uses (a weighted fit of exact moments takes monte-carlo).
   std::string OptionColumn(const std::string& name) const override {
     if ((name == "samples" || name == "seed") && !MonteCarlo()) return "";
+    if (name == "moments") return options_.MomentBackendName();
     return DensityMethod::OptionColumn(name);
   }
 
   void Validate(const Chain& chain) const override {
     ValidateMomentOrder(options_.order, "", "order");
     RequireSpatialWorkspace(chain, "", "robot");
-    OptionValues backend_options;
-    if (MonteCarlo()) {
-      backend_options.Set("samples", options_.samples);
-      backend_options.Set("seed", static_cast<long long>(options_.seed));
-    }
+    if (options_.weighted()) RequireWeightableChain(chain, "", "weight");
     try {
-      MomentBackend::Create(options_.moments, backend_options);
+      MomentBackend::Create(options_.MomentBackendName(), options_.MomentBackendOptions());
     } catch (const InputError& error) {
-      throw InputError("", error.key() == "name" ? "moments" : error.key(), error.value(), error.problem());
+      // A back end without a weight option (convolution, cut:K) is named by the moments key.
+      const std::string key = error.key() == "name" || error.key() == "weight" ? "moments" : error.key();
+      throw InputError("", key, key == "moments" ? options_.moments : error.value(),
+                       error.key() == "weight" ? "the moment back end cannot weigh its samples (weighted maxent takes "
+                                                 "monte-carlo, gauss-legendre:m or cut-joint:K)"
+                                               : error.problem());
     }
     if (options_.solver.nodes > MaxEntMaxNodes(chain.task_dim())) {
       throw InputError("", "cells", ToText(options_.solver.nodes),
@@ -66,7 +71,7 @@ class MaxEnt : public DensityMethod {
   }
 
  private:
-  bool MonteCarlo() const { return options_.moments == "monte-carlo"; }
+  bool MonteCarlo() const { return options_.MomentBackendName() == "monte-carlo"; }
   MaxEntOptions options_;
 };
 
@@ -82,6 +87,8 @@ DensityMethodEntry MaxEntMethod() {
             {"moments", OptionType::kText, "exact", 0, 0, {}, "moment back end (wsd moments --help lists them)"},
             SamplesOption(kMaxHeldSamples, "monte-carlo moments: samples"),
             SeedOption("monte-carlo moments: seed"),
+            {"weight", OptionType::kText, "none", 0, 0, SampleWeightNames(),
+             "manipulability: the reachability density (mean IK solution count; exact moments become monte-carlo)"},
             {"solver", OptionType::kText, "newton", 0, 0, MaxEntSolverNames(), "dual solver: " + solvers},
             {"cells",
              OptionType::kInteger,

@@ -50,6 +50,12 @@ std::vector<BackendCase> ParseBackend(const ConfigNode& node, std::uint64_t seed
   const std::vector<int> orders = node.IsMap() ? ParseOrders(node["orders"]) : std::vector<int>{};
   std::vector<BackendCase> cases;
   for (Selection& selection : MomentBackends().Expand(node, {"orders"})) {
+    // The kind scores back ends against the exact recursion of the plain measure.
+    if (selection.options.Has("weight") && selection.options.Text("weight") != "none") {
+      throw InputError(node.source(), node.path() + ".weight", selection.options.Text("weight"),
+                       "the moments kind measures back ends against the exact recursion, which has no weight "
+                       "(weighted moments: wsd moments --weight, or kind: reach-maps)");
+    }
     if (selection.options.Has("seed") && !node.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
     cases.push_back({selection, OptionOrigin::Config(node), orders, false});
   }
@@ -84,9 +90,10 @@ class MomentsPlan : public RunPlan {
         backends_.push_back(item);
       }
     }
-    // The option columns are the registry's options (the seed has its own column, after repetition).
+    // The option columns are the registry's options (the seed has its own column, after repetition;
+    // the weight is refused above).
     for (const OptionSpec& spec : MomentBackends().AllOptions())
-      if (spec.name != "seed") option_columns_.push_back(spec.name);
+      if (spec.name != "seed" && spec.name != "weight") option_columns_.push_back(spec.name);
     max_order_ = *std::max_element(orders.begin(), orders.end());
     for (size_t r = 0; r < robots_.size(); ++r)
       for (int order : orders)

@@ -4,7 +4,7 @@ namespace wsd {
 
 void AccumulateMonomialSums(const double* x, const double* y, const double* z, const double* weights, int count,
                             int dim, int order, const std::array<int, 3>* exponents, int size, int stride,
-                            double* powers, double* sums, double* squares) {
+                            double* powers, double* sums, double* squares, double* cross) {
   // powers[(axis (order + 1) + e) stride + s] = w_s^[axis = 0] coordinate_axis(x_s)^e; a missing
   // axis keeps its row e = 0 of ones.
   const double* coordinate[3] = {x, y, z};
@@ -27,6 +27,17 @@ void AccumulateMonomialSums(const double* x, const double* y, const double* z, c
     if (squares == nullptr) {
 #pragma omp simd reduction(+ : sum)
       for (int s = 0; s < count; ++s) sum += px[s] * py[s] * pz[s];
+    } else if (cross != nullptr) {
+      double weighted = 0.0;
+#pragma omp simd reduction(+ : sum, square, weighted)
+      for (int s = 0; s < count; ++s) {
+        const double value = px[s] * py[s] * pz[s];
+        sum += value;
+        square += value * value;
+        weighted += value * weights[s];
+      }
+      squares[index] += square;
+      cross[index] += weighted;
     } else {
 #pragma omp simd reduction(+ : sum, square)
       for (int s = 0; s < count; ++s) {

@@ -6,6 +6,7 @@
 #include "wsd/kernels/monomial_sums.h"
 #include "wsd/kinematics/batch_fk.h"
 #include "wsd/moments/cut_rules.h"
+#include "wsd/moments/weighted_rule.h"
 
 namespace wsd {
 
@@ -19,6 +20,8 @@ MomentResult CutJointBackend::Compute(const Chain& chain, int order) const {
                                std::to_string(kMaxCutDim) + " joints; see cut_rules.h)");
   }
   const QuadratureRule& rule = cut->rule;
+  if (weight_ == SampleWeight::kManipulability)
+    return WeightedRuleMoments(chain, order, rule.size(), RuleNodesOf(rule));
   const int count = rule.size();
   std::vector<double> theta(static_cast<size_t>(dof) * count), x(count), y(count), z(count);
   for (int i = 0; i < dof; ++i) {

@@ -7,20 +7,23 @@
 // dimensions — small for narrow joint ranges, large for full ±180° joints.
 // A chain with more joints than the rule table covers, or one for which no positive-weight rule
 // exists, is an UnsupportedError (an InputError) naming the back end. Work: the rule's point count (FK evaluations).
+// With the manipulability weight the same points weigh ρ_j w(θ_j) (weighted_rule.h).
 #pragma once
 
+#include "wsd/kinematics/pose_weight.h"
 #include "wsd/moments/moment_backend.h"
 
 namespace wsd {
 
 class CutJointBackend : public MomentBackend {
  public:
-  explicit CutJointBackend(int order) : order_(order) {}
+  explicit CutJointBackend(int order, SampleWeight weight = SampleWeight::kNone) : order_(order), weight_(weight) {}
   std::string name() const override { return "cut-joint:" + std::to_string(order_); }
   MomentResult Compute(const Chain& chain, int order) const override;
 
  private:
   int order_;
+  SampleWeight weight_;
 };
 
 }  // namespace wsd

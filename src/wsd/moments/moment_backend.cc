@@ -12,6 +12,21 @@
 namespace wsd {
 namespace {
 
+// The `weight` option of the back ends that can weigh their samples or nodes (pose_weight.h).
+OptionSpec WeightOption() {
+  return {"weight",
+          OptionType::kText,
+          "none",
+          0,
+          0,
+          SampleWeightNames(),
+          "weigh each configuration by its manipulability sqrt(det(J J^T)) (reachability, docs/mathematics.md)"};
+}
+
+SampleWeight WeightOf(const Selection& selection) {
+  return ParseSampleWeight(selection.options.Text("weight"), "", "weight");
+}
+
 // K of cut:K and cut-joint:K: one of the CUT orders of the rule table.
 OptionSpec CutOrderParameter() {
   OptionSpec spec{"K", OptionType::kInteger, "", 1, 1000, {}, "CUT rule order"};
@@ -31,28 +46,32 @@ Registry<MomentBackend> Build() {
         "sample moments of N joint samples, with standard errors",
         {{"samples", OptionType::kInteger, "100000", 1, 1e11, {}, "number of samples N"},
          {"seed", OptionType::kInteger, "1", 0, 9.2e18, {}, "seed of the generator (sobol: of its random shift)"},
-         {"sampler", OptionType::kText, "pseudo", 0, 0, {"pseudo", "sobol"}, "pseudo-random or Sobol points"}}},
+         {"sampler", OptionType::kText, "pseudo", 0, 0, {"pseudo", "sobol"}, "pseudo-random or Sobol points"},
+         WeightOption()}},
        [](const Selection& selection) {
          const OptionValues& o = selection.options;
          return std::make_unique<MonteCarloBackend>(o.Int("samples"), static_cast<std::uint64_t>(o.Int("seed")),
-                                                    o.Text("sampler") == "sobol" ? Sampler::kSobol : Sampler::kPseudo);
+                                                    o.Text("sampler") == "sobol" ? Sampler::kSobol : Sampler::kPseudo,
+                                                    WeightOf(selection));
        }});
   entries.push_back({{"gauss-legendre",
                       {"m", OptionType::kInteger, "", 1, 1000, {}, "nodes per joint"},
-                      "the recursion with an m-node Gauss-Legendre rule per joint",
-                      {}},
+                      "the recursion with an m-node Gauss-Legendre rule per joint (weighted: the m^n tensor rule)",
+                      {WeightOption()}},
                      [](const Selection& selection) {
-                       return std::make_unique<GaussLegendreBackend>(static_cast<int>(selection.options.Int("m")));
+                       return std::make_unique<GaussLegendreBackend>(static_cast<int>(selection.options.Int("m")),
+                                                                     WeightOf(selection));
                      }});
   entries.push_back({{"cut", CutOrderParameter(), "the recursion with a 1-D CUT rule of order K per joint", {}},
                      [](const Selection& selection) {
                        const int order = static_cast<int>(selection.options.Int("K"));
                        return std::make_unique<CutBackend>(order, FindCutRule(order, 1));
                      }});
-  entries.push_back({{"cut-joint", CutOrderParameter(), "one n-D CUT rule of order K over the joint box", {}},
-                     [](const Selection& selection) {
-                       return std::make_unique<CutJointBackend>(static_cast<int>(selection.options.Int("K")));
-                     }});
+  entries.push_back(
+      {{"cut-joint", CutOrderParameter(), "one n-D CUT rule of order K over the joint box", {WeightOption()}},
+       [](const Selection& selection) {
+         return std::make_unique<CutJointBackend>(static_cast<int>(selection.options.Int("K")), WeightOf(selection));
+       }});
   entries.push_back(
       {{"convolution",
         none,

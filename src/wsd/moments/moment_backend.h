@@ -25,6 +25,9 @@ namespace wsd {
 struct MomentResult {
   MomentSet moments;
   long long evaluations = 0;  // forward-kinematics evaluations, quadrature points or grid cells
+  // The total weight E_q[w] of a weighted measure (kinematics/pose_weight.h) and its standard error
+  // (0 for deterministic rules); 1 and 0 without a weight.
+  double total_weight = 1.0, total_weight_stderr = 0.0;
 };
 
 class MomentBackend {

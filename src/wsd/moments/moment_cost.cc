@@ -34,6 +34,10 @@ ResourceEstimate EstimateMomentCost(const Selection& selection, const Chain& cha
     const double chunks = std::ceil(samples / kChunk);
     return {16.0 * chunks * basis, samples * (40.0 * n + 4.0 * basis)};
   }
+  if (selection.entry->name == "gauss-legendre" && options.Text("weight") != "none") {
+    const double nodes = std::pow(static_cast<double>(options.Int("m")), n);  // the tensor rule
+    return {8.0 * basis * 64.0, nodes * (60.0 * n + 4.0 * basis)};
+  }
   if (selection.entry->name == "convolution") {
     const double cells_per_axis = static_cast<double>(options.Int("cells"));
     const double cells = std::pow(cells_per_axis, r);

@@ -1,91 +1,62 @@
 #include "wsd/moments/monte_carlo_backend.h"
 
-#include <boost/random/sobol.hpp>
 #include <cmath>
-#include <optional>
 #include <vector>
 
-#include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
-#include "wsd/core/rng.h"
 #include "wsd/kernels/monomial_sums.h"
 #include "wsd/kinematics/batch_fk.h"
 
 namespace wsd {
 namespace {
 
-constexpr long long kChunk = 1 << 16;  // samples per independently seeded chunk
-constexpr int kBatch = 256;            // samples per structure-of-arrays batch
-
-// Fills unit[i * kBatch + s] in [0, 1) for joint i and sample s of samples [first, first + count).
-class UnitSource {
- public:
-  UnitSource(Sampler sampler, int dof, std::uint64_t seed, long long chunk, long long first)
-      : sampler_(sampler), dof_(dof), random_(seed, static_cast<std::uint64_t>(chunk)) {
-    if (sampler_ == Sampler::kSobol) {
-      sobol_.emplace(dof);
-      sobol_->seed(static_cast<boost::uintmax_t>(first));
-      Xoshiro256 shift_source(seed, ~0ULL);  // one random shift per joint, the same for all chunks
-      for (int i = 0; i < dof; ++i) shift_.push_back(shift_source.Uniform());
-    }
-  }
-  void Fill(int count, double* unit) {
-    if (sampler_ == Sampler::kPseudo) {
-      Xoshiro256 random = random_;  // a local copy stays in registers (unit cannot alias it)
-      for (int i = 0; i < dof_; ++i)
-        for (int s = 0; s < count; ++s) unit[i * kBatch + s] = random.Uniform();
-      random_ = random;
-      return;
-    }
-    for (int s = 0; s < count; ++s) {
-      for (int i = 0; i < dof_; ++i) {
-        double u = static_cast<double>((*sobol_)() >> 11) * 0x1.0p-53 + shift_[i];
-        unit[i * kBatch + s] = u >= 1.0 ? u - 1.0 : u;
-      }
-    }
-  }
-
- private:
-  Sampler sampler_;
-  int dof_;
-  Xoshiro256 random_;
-  std::optional<boost::random::sobol> sobol_;  // only for Sobol: its tables are costly to build
-  std::vector<double> shift_;
-};
-
-// One batch of samples: joint angles theta (joint-major, stride kBatch) and their points x, y, z.
+// One batch of samples: joint angles theta (joint-major, stride kSampleBatch), their points x, y, z
+// and, when weighted, their weights.
 struct Batch {
-  explicit Batch(int dof) : theta(dof * kBatch), x(kBatch), y(kBatch), z(kBatch) {}
-  std::vector<double> theta, x, y, z;
+  explicit Batch(int dof) : theta(dof * kSampleBatch), x(kSampleBatch), y(kSampleBatch), z(kSampleBatch) {}
+  std::vector<double> theta, x, y, z, weight;
 };
 
-void DrawBatch(const Chain& chain, UnitSource* source, int n, Batch* batch) {
-  source->Fill(n, batch->theta.data());
-  for (int i = 0; i < chain.dof(); ++i) {
-    const double lower = chain.joint(i).lower, width = chain.joint(i).upper - lower;
-    double* angle = batch->theta.data() + i * kBatch;
-    for (int s = 0; s < n; ++s) angle[s] = lower + width * angle[s];
-  }
-  BatchPositions(chain, batch->theta.data(), kBatch, n, batch->x.data(), batch->y.data(), batch->z.data());
-}
+// Per chunk: Σ v, Σ v², Σ w v for v = w x^k and every monomial, and Σ w, Σ w² (w = 1 unweighted).
+struct ChunkSums {
+  std::vector<double> sums, squares, cross;
+  double weight = 0.0, weight_square = 0.0;
+};
 
-// Sums of x^k and (x^k)² over one chunk, for every monomial of `basis`.
-void AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sampler, std::uint64_t seed,
-                     long long chunk, long long first, long long count, double* sums, double* squares) {
-  const int dof = chain.dof(), order = basis.order();
-  UnitSource source(sampler, dof, seed, chunk, first);
-  Batch batch(dof);
-  std::vector<double> powers(3 * (order + 1) * kBatch);  // powers[(axis * (order+1) + e) * kBatch + s]
-  for (long long done = 0; done < count; done += kBatch) {
-    const int n = static_cast<int>(std::min<long long>(kBatch, count - done));
-    DrawBatch(chain, &source, n, &batch);
-    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), nullptr, n, basis.dim(), order,
-                           basis.exponents().data(), basis.size(), kBatch, powers.data(), sums, squares);
+ChunkSums AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sampler, SampleWeight weight,
+                          std::uint64_t seed, long long chunk, long long count) {
+  const int order = basis.order(), size = basis.size();
+  const bool weighted = weight == SampleWeight::kManipulability;
+  JointSampleSource source(chain, sampler, seed, chunk);
+  Batch batch(chain.dof());
+  std::optional<BatchPoseWeights> pose_weights;
+  if (weighted) {
+    pose_weights.emplace(chain, kSampleBatch);
+    batch.weight.resize(kSampleBatch);
   }
+  ChunkSums out{std::vector<double>(size, 0.0), std::vector<double>(size, 0.0),
+                std::vector<double>(weighted ? size : 0, 0.0)};
+  std::vector<double> powers(3 * (order + 1) * kSampleBatch);  // powers[(axis * (order+1) + e) * kSampleBatch + s]
+  for (long long done = 0; done < count; done += kSampleBatch) {
+    const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
+    source.Next(n, batch.theta.data());
+    if (weighted) {
+      pose_weights->Compute(batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data(),
+                            batch.weight.data());
+      for (int s = 0; s < n; ++s) {
+        out.weight += batch.weight[s];
+        out.weight_square += batch.weight[s] * batch.weight[s];
+      }
+    } else {
+      BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
+    }
+    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), weighted ? batch.weight.data() : nullptr, n,
+                           basis.dim(), order, basis.exponents().data(), size, kSampleBatch, powers.data(),
+                           out.sums.data(), out.squares.data(), weighted ? out.cross.data() : nullptr);
+  }
+  if (!weighted) out.weight = out.weight_square = static_cast<double>(count);
+  return out;
 }
-
-// ⌈samples / kChunk⌉ without the overflow of samples + kChunk − 1 near LLONG_MAX.
-long long ChunkCount(long long samples) { return samples / kChunk + (samples % kChunk != 0 ? 1 : 0); }
 
 }  // namespace
 
@@ -93,41 +64,62 @@ MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
   MomentSet moments(chain.task_dim(), order);
   const MonomialBasis& basis = moments.basis();
   const int size = basis.size();
-  const long long chunks = ChunkCount(samples_);
-  std::vector<double> sums(chunks * size, 0.0), squares(chunks * size, 0.0);
+  const bool weighted = weight_ == SampleWeight::kManipulability;
+  if (weighted) RequireWeightableChain(chain, "", "weight");
+  const long long chunks = SampleChunkCount(samples_);
+  std::vector<ChunkSums> parts(chunks);
   ParallelFor(chunks, [&](long long chunk, int) {
-    const long long first = chunk * kChunk;
-    AccumulateChunk(chain, basis, sampler_, seed_, chunk, first, std::min(kChunk, samples_ - first),
-                    &sums[chunk * size], &squares[chunk * size]);
+    parts[chunk] = AccumulateChunk(chain, basis, sampler_, weight_, seed_, chunk, SamplesInChunk(samples_, chunk));
   });
   const double n = static_cast<double>(samples_);
+  double weight = 0.0, weight_square = 0.0;
+  for (const ChunkSums& part : parts) {  // fixed order: reproducible totals
+    weight += part.weight;
+    weight_square += part.weight_square;
+  }
   for (int index = 0; index < size; ++index) {
-    double sum = 0.0, square = 0.0;
-    for (long long chunk = 0; chunk < chunks; ++chunk) {  // fixed order: reproducible totals
-      sum += sums[chunk * size + index];
-      square += squares[chunk * size + index];
+    double sum = 0.0, square = 0.0, cross = 0.0;
+    for (const ChunkSums& part : parts) {
+      sum += part.sums[index];
+      square += part.squares[index];
+      if (weighted) cross += part.cross[index];
     }
-    const double mean = sum / n;
+    double mean, variance;
+    if (weighted) {
+      // Σ w² (x^k − m)² = Σ v² − 2 m Σ w v + m² Σ w²,  v = w x^k.
+      mean = weight > 0.0 ? sum / weight : 0.0;
+      const double spread = std::max(0.0, square - 2.0 * mean * cross + mean * mean * weight_square);
+      variance = weight > 0.0 ? spread / (weight * weight) * n : 0.0;
+    } else {
+      mean = sum / n;
+      variance = samples_ > 1 ? std::max(0.0, square / n - mean * mean) * n / (n - 1.0) : 0.0;
+    }
     moments.values()[index] = mean;
-    const double variance = samples_ > 1 ? std::max(0.0, square / n - mean * mean) * n / (n - 1.0) : 0.0;
     moments.standard_errors()[index] = std::sqrt(variance / n);
   }
   moments.values()[0] = 1.0;
   moments.standard_errors()[0] = 0.0;
-  return {moments, samples_};
+  MomentResult result{moments, samples_};
+  if (weighted) {
+    result.total_weight = weight / n;
+    const double spread =
+        samples_ > 1 ? std::max(0.0, weight_square / n - result.total_weight * result.total_weight) : 0.0;
+    result.total_weight_stderr = samples_ > 1 ? std::sqrt(spread / (n - 1.0)) : 0.0;
+  }
+  return result;
 }
 
 Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed) {
-  const int dof = chain.dof();
   Eigen::MatrixXd points(samples, chain.task_dim());
-  const long long chunks = ChunkCount(samples);
+  const long long chunks = SampleChunkCount(samples);
   ParallelFor(chunks, [&](long long chunk, int) {
-    const long long first = chunk * kChunk, count = std::min(kChunk, samples - first);
-    UnitSource source(Sampler::kPseudo, dof, seed, chunk, first);
-    Batch batch(dof);
-    for (long long done = 0; done < count; done += kBatch) {
-      const int n = static_cast<int>(std::min<long long>(kBatch, count - done));
-      DrawBatch(chain, &source, n, &batch);
+    const long long first = chunk * kSampleChunk, count = SamplesInChunk(samples, chunk);
+    JointSampleSource source(chain, Sampler::kPseudo, seed, chunk);
+    Batch batch(chain.dof());
+    for (long long done = 0; done < count; done += kSampleBatch) {
+      const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
+      source.Next(n, batch.theta.data());
+      BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
       for (int s = 0; s < n; ++s) {
         const long long row = first + done + s;
         points(row, 0) = batch.x[s];

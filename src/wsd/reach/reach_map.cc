@@ -1,0 +1,206 @@
+#include "wsd/reach/reach_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+
+#include "wsd/core/errors.h"
+#include "wsd/core/parallel.h"
+#include "wsd/kinematics/reach_box.h"
+
+namespace wsd {
+namespace {
+
+constexpr double kMaxCells = 2e9;  // position cells (and position × orientation cells) of one map
+
+// An upper bound on w over the joint box: det(J Jᵀ) <= (tr(J Jᵀ) / d)^d (the eigenvalues' AM–GM),
+// tr(J Jᵀ) = Σ_i |c_i|² <= n (ρ² + 1) with ρ >= every joint origin's distance from the base origin.
+double WeightBound(const Chain& chain) {
+  double reach = chain.base().translation.norm();
+  for (const Joint& joint : chain.joints()) {
+    reach += joint.link.translation.norm();
+    if (joint.type == JointType::kPrismatic)
+      reach += std::max(std::abs(joint.lower + joint.offset), std::abs(joint.upper + joint.offset));
+  }
+  const int d = PoseDimension(chain);
+  return std::pow(chain.dof() * (reach * reach + 1.0) / d, 0.5 * d);
+}
+
+// The fixed-point exponent: N · (bound · 2^bits)² stays below 2^62, so no weight sum or square
+// sum can overflow; unweighted maps count hits (bits = 0).
+int ScaleBits(const Chain& chain, const ReachMapOptions& options) {
+  if (options.weight == SampleWeight::kNone) return 0;
+  const double budget = std::ldexp(1.0, 62) / static_cast<double>(options.samples);
+  const double bound = WeightBound(chain);
+  return std::max(0, static_cast<int>(std::floor(0.5 * std::log2(budget) - std::log2(bound))));
+}
+
+// One chunk's samples, binned: what the shared map adds under its lock.
+struct ChunkBins {
+  std::vector<long long> cell;
+  std::vector<int> orientation;
+  std::vector<std::int64_t> weight, square;
+};
+
+}  // namespace
+
+PositionGrid PositionGrid::ForChain(const Chain& chain, double cell) {
+  const ReachBox box = ChainReachBox(chain);
+  PositionGrid grid;
+  grid.dim = chain.task_dim();
+  grid.cell = cell;
+  for (int a = 0; a < grid.dim; ++a) {
+    grid.lower[a] = box.lower[a];
+    grid.shape[a] = std::max(1LL, static_cast<long long>(std::ceil((box.upper[a] - box.lower[a]) / cell)));
+  }
+  return grid;
+}
+
+long long PositionGrid::IndexOf(double x, double y, double z) const {
+  const double point[3] = {x, y, z};
+  long long index = 0;
+  for (int a = 0; a < 3; ++a) {
+    long long i = 0;
+    if (a < dim) {
+      const double u = (point[a] - lower[a]) / cell;
+      if (!(u >= 0.0)) return -1;
+      i = static_cast<long long>(u);
+      if (i >= shape[a]) return -1;
+    }
+    index = index * shape[a] + i;
+  }
+  return index;
+}
+
+Eigen::Vector3d PositionGrid::Centre(long long index) const {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  for (int a = 2; a >= 0; --a) {
+    const long long i = index % shape[a];
+    index /= shape[a];
+    if (a < dim) centre[a] = lower[a] + (i + 0.5) * cell;
+  }
+  return centre;
+}
+
+double PositionGrid::CellVolume() const { return std::pow(cell, dim); }
+
+double ReachMap::Weight(std::int64_t fixed) const { return std::ldexp(static_cast<double>(fixed), -scale_bits); }
+
+double ReachMap::SolutionCount(long long cell) const {
+  const double n = static_cast<double>(options.samples);
+  return joint_box_volume * (Weight(weight_sum[cell]) / n) / (grid.CellVolume() * rotation_group_volume);
+}
+
+double ReachMap::SolutionCountStderr(long long cell) const {
+  const double n = static_cast<double>(options.samples);
+  if (n < 2) return 0.0;
+  const double mean = Weight(weight_sum[cell]) / n;
+  const double square = std::ldexp(static_cast<double>(weight_square_sum[cell]), -2 * scale_bits) / n;
+  const double spread = std::sqrt(std::max(0.0, square - mean * mean) / (n - 1.0));
+  return joint_box_volume * spread / (grid.CellVolume() * rotation_group_volume);
+}
+
+double ReachMap::OrientationCoverage(long long cell) const {
+  if (orientation_cells == 0) return 0.0;
+  const std::int64_t* row = pose_weight_sum.data() + cell * orientation_cells;
+  const long covered = std::count_if(row, row + orientation_cells, [](std::int64_t value) { return value > 0; });
+  return static_cast<double>(covered) / orientation_cells;
+}
+
+double ReachMap::PoseSolutionCount(long long cell, int orientation) const {
+  const double n = static_cast<double>(options.samples);
+  const double weight = Weight(pose_weight_sum[cell * orientation_cells + orientation]);
+  return joint_box_volume * (weight / n) / (grid.CellVolume() * rotation_group_volume / orientation_cells);
+}
+
+ResourceEstimate ReachMapCost(const Chain& chain, const ReachMapOptions& options) {
+  const PositionGrid grid = PositionGrid::ForChain(chain, options.cell);
+  const double cells = static_cast<double>(grid.size());
+  const double bytes = cells * (24.0 + 8.0 * static_cast<double>(options.orientation_cells));
+  const double per_sample = 60.0 * chain.dof() + (options.orientation_cells > 0 ? 200.0 : 20.0);
+  return {bytes, static_cast<double>(options.samples) * per_sample};
+}
+
+void ValidateReachMapOptions(const Chain& chain, const ReachMapOptions& options) {
+  if (!(options.cell > 0.0) || !std::isfinite(options.cell))
+    throw InputError("", "cell", ToText(options.cell), "the position cell edge must be a positive length in metres");
+  if (options.samples < 1) throw InputError("", "samples", ToText(options.samples), "must be at least 1");
+  if (options.orientation_cells != 0)
+    OrientationGrid::Make(chain.planar(), options.orientation_cells, "", "orientation_cells");
+  if (options.weight == SampleWeight::kManipulability) RequireWeightableChain(chain, "", "weight");
+  const PositionGrid grid = PositionGrid::ForChain(chain, options.cell);
+  const double cells = static_cast<double>(grid.shape[0]) * grid.shape[1] * grid.shape[2];
+  if (cells * std::max(1LL, options.orientation_cells) > kMaxCells) {
+    throw InputError("", "cell", ToText(options.cell),
+                     "gives " + ToText(cells) + " position cells (x " + ToText(options.orientation_cells) +
+                         " orientation cells), over the 2e9 a map may hold: take a coarser cell");
+  }
+}
+
+ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
+  ReachMap map;
+  map.grid = PositionGrid::ForChain(chain, options.cell);
+  map.options = options;
+  map.orientation_cells = static_cast<int>(options.orientation_cells);
+  map.joint_box_volume = JointBoxVolume(chain);
+  map.rotation_group_volume = RotationGroupVolume(chain);
+  map.scale_bits = ScaleBits(chain, options);
+  const long long cells = map.grid.size();
+  map.hits.assign(cells, 0);
+  map.weight_sum.assign(cells, 0);
+  map.weight_square_sum.assign(cells, 0);
+  map.pose_weight_sum.assign(cells * map.orientation_cells, 0);
+  const bool weighted = options.weight == SampleWeight::kManipulability;
+  const bool capability = map.orientation_cells > 0;
+  const OrientationGrid orientations =
+      capability ? OrientationGrid::Make(chain.planar(), map.orientation_cells, "", "orientation_cells")
+                 : OrientationGrid::Make(chain.planar(), chain.planar() ? 1 : 72, "", "orientation_cells");
+  const double scale = std::ldexp(1.0, map.scale_bits);
+  std::mutex lock;
+  ParallelFor(SampleChunkCount(options.samples), [&](long long chunk, int) {
+    const long long count = SamplesInChunk(options.samples, chunk);
+    JointSampleSource source(chain, options.sampler, options.seed, chunk);
+    BatchPoseWeights pose_weights(chain, kSampleBatch);
+    std::vector<double> theta(chain.dof() * kSampleBatch), x(kSampleBatch), y(kSampleBatch), z(kSampleBatch),
+        w(kSampleBatch);
+    std::vector<std::vector<double>> rotation(9, std::vector<double>(kSampleBatch));
+    double* rotation_rows[9];
+    for (int e = 0; e < 9; ++e) rotation_rows[e] = rotation[e].data();
+    ChunkBins bins;
+    bins.cell.reserve(count);
+    bins.orientation.reserve(count);
+    bins.weight.reserve(count);
+    bins.square.reserve(count);
+    for (long long done = 0; done < count; done += kSampleBatch) {
+      const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
+      source.Next(n, theta.data());
+      pose_weights.Compute(theta.data(), kSampleBatch, n, x.data(), y.data(), z.data(), w.data(),
+                           capability ? rotation_rows : nullptr);
+      for (int s = 0; s < n; ++s) {
+        const long long cell = map.grid.IndexOf(x[s], y[s], z[s]);
+        if (cell < 0) continue;  // only rounding at the reach box's faces
+        double r[9];
+        if (capability)
+          for (int e = 0; e < 9; ++e) r[e] = rotation[e][s];
+        const double weight = weighted ? w[s] : 1.0;
+        const std::int64_t fixed = static_cast<std::int64_t>(std::llround(weight * scale));
+        const std::int64_t square = static_cast<std::int64_t>(std::llround(weight * weight * scale * scale));
+        bins.cell.push_back(cell);
+        bins.orientation.push_back(capability ? orientations.CellOf(r) : 0);
+        bins.weight.push_back(fixed);
+        bins.square.push_back(square);
+      }
+    }
+    const std::lock_guard<std::mutex> guard(lock);
+    for (size_t i = 0; i < bins.cell.size(); ++i) {
+      const long long cell = bins.cell[i];
+      ++map.hits[cell];
+      map.weight_sum[cell] += bins.weight[i];
+      map.weight_square_sum[cell] += bins.square[i];
+      if (capability) map.pose_weight_sum[cell * map.orientation_cells + bins.orientation[i]] += bins.weight[i];
+    }
+  });
+  return map;
+}
+
+}  // namespace wsd
