@@ -14,6 +14,7 @@ int RunCommand(const Args& args);      // wsd run
 int PlanCommand(const Args& args);     // wsd plan
 int DensityCommand(const Args& args);  // wsd density
 int MergeCommand(const Args& args);    // wsd merge
+int ReachCommand(const Args& args);    // wsd reach
 
 struct CommandEntry {
   const char* name;

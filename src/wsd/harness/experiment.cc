@@ -9,6 +9,7 @@
 #include "wsd/harness/dexterity_paths.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
+#include "wsd/harness/reach_maps.h"
 
 namespace wsd {
 
@@ -19,6 +20,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
       {"plan", MakePlanKindPlan, nullptr},
       {"dexterity-maps", MakeDexterityMapsPlan, FinishDexterityMaps},
       {"dexterity-paths", MakeDexterityPathsPlan, FinishDexterityPaths},
+      {"reach-maps", MakeReachMapsPlan, nullptr},
   };
   return kinds;
 }

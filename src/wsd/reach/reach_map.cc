@@ -49,9 +49,10 @@ PositionGrid PositionGrid::ForChain(const Chain& chain, double cell) {
   PositionGrid grid;
   grid.dim = chain.task_dim();
   grid.cell = cell;
-  for (int a = 0; a < grid.dim; ++a) {
-    grid.lower[a] = box.lower[a];
-    grid.shape[a] = std::max(1LL, static_cast<long long>(std::ceil((box.upper[a] - box.lower[a]) / cell)));
+  for (int a = 0; a < grid.dim; ++a) {  // cells at multiples of h, so maps of one h align
+    const double first = std::floor(box.lower[a] / cell), last = std::ceil(box.upper[a] / cell);
+    grid.lower[a] = first * cell;
+    grid.shape[a] = std::max(1LL, static_cast<long long>(last - first));
   }
   return grid;
 }

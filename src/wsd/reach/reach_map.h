@@ -40,8 +40,8 @@ struct ReachMapOptions {
   SampleWeight weight = SampleWeight::kManipulability;
 };
 
-// Cubic cells of edge `cell` over the chain's reach box (kinematics/reach_box.h); planar chains
-// have one layer (shape[2] = 1).
+// Cubic cells of edge `cell` over the chain's reach box (kinematics/reach_box.h), their faces at
+// multiples of the edge; planar chains have one layer (shape[2] = 1).
 struct PositionGrid {
   int dim = 3;
   Eigen::Vector3d lower = Eigen::Vector3d::Zero();

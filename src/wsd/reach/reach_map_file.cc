@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -55,10 +56,13 @@ void WriteNumber(hid_t target, const char* name, double value, const std::string
 void WriteInteger(hid_t target, const char* name, long long value, const std::string& path) {
   WriteAttribute(target, name, H5T_NATIVE_LLONG, &value, 1, path);
 }
+// Variable-length UTF-8 text (h5py reads it as str).
 void WriteText(hid_t target, const char* name, const std::string& value, const std::string& path) {
   Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), std::max<size_t>(1, value.size()));
-  WriteAttribute(target, name, type.get(), value.c_str(), 1, path);
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  const char* text = value.c_str();
+  WriteAttribute(target, name, type.get(), &text, 1, path);
 }
 
 // A compressed, chunked dataset of `rank` dims.
@@ -142,7 +146,7 @@ void WriteCapability(const ReachMap& map, const std::string& robot, const std::s
 void Publish(const std::string& dir, const std::string& name, const std::function<void(const std::string&)>& write) {
   const std::string final_path = dir + "/" + name;
   CheckRegularOrAbsent(final_path, "--out");
-  const std::string temporary = dir + "/." + name + "." + std::to_string(getpid()) + ".tmp";
+  const std::string temporary = dir + "/" + name + ".tmp." + std::to_string(getpid());  // merge skips ".tmp."
   std::remove(temporary.c_str());
   try {
     write(temporary);
@@ -165,14 +169,17 @@ std::string ReadText(hid_t target, const char* name, const std::string& path) {
   if (H5Aexists(target, name) <= 0) NotOurs(path, std::string("not a wsd reach map (no attribute ") + name + ")");
   Handle attribute(H5Aopen(target, name, H5P_DEFAULT), H5Aclose);
   Handle type(H5Aget_type(attribute.get()), H5Tclose);
-  if (H5Tget_class(type.get()) != H5T_STRING) NotOurs(path, std::string("attribute ") + name + " is not text");
-  const size_t size = H5Tget_size(type.get());
-  if (size == 0 || size > 4096) NotOurs(path, std::string("attribute ") + name + " has a bad size");
-  std::string value(size, '\0');
+  Handle space(H5Aget_space(attribute.get()), H5Sclose);
+  if (H5Tget_class(type.get()) != H5T_STRING || H5Tis_variable_str(type.get()) <= 0 ||
+      H5Sget_simple_extent_npoints(space.get()) != 1)
+    NotOurs(path, std::string("attribute ") + name + " is not one variable-length text");
   Handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(memory.get(), size);
-  if (H5Aread(attribute.get(), memory.get(), value.data()) < 0) NotOurs(path, std::string("unreadable ") + name);
-  value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
+  H5Tset_size(memory.get(), H5T_VARIABLE);
+  char* text = nullptr;
+  if (H5Aread(attribute.get(), memory.get(), &text) < 0 || text == nullptr)
+    NotOurs(path, std::string("unreadable attribute ") + name);
+  std::string value(text, strnlen(text, 4096));
+  H5free_memory(text);
   return value;
 }
 
@@ -205,9 +212,10 @@ std::string PositionsCsv(const ReachMap& map) {
   return csv;
 }
 
-void WriteReachMap(const ReachMap& map, const std::string& robot, const std::string& dir) {
-  Publish(dir, "capability.h5", [&](const std::string& path) { WriteCapability(map, robot, path); });
-  WriteFileAtomically(dir + "/positions.csv", PositionsCsv(map), "--out");
+void WriteReachMap(const ReachMap& map, const std::string& robot, const std::string& dir, const std::string& positions,
+                   const std::string& capability) {
+  Publish(dir, capability, [&](const std::string& path) { WriteCapability(map, robot, path); });
+  WriteFileAtomically(dir + "/" + positions, PositionsCsv(map), "--out");
 }
 
 CapabilityFile CapabilityFile::Read(const std::string& path) {

@@ -18,8 +18,10 @@ namespace wsd {
 
 std::string PositionsCsv(const ReachMap& map);
 
-// Writes dir/positions.csv and dir/capability.h5 (dir exists); `robot` names the chain in the file.
-void WriteReachMap(const ReachMap& map, const std::string& robot, const std::string& dir);
+// Writes dir/<positions> and dir/<capability> (dir exists; file names, by default positions.csv and
+// capability.h5); `robot` names the chain in the file.
+void WriteReachMap(const ReachMap& map, const std::string& robot, const std::string& dir,
+                   const std::string& positions = "positions.csv", const std::string& capability = "capability.h5");
 
 // A capability file read back for pose queries. Reading refuses (InputError naming the path) a file
 // that is not HDF5, is truncated, or is not a wsd reach map of a known format version.
