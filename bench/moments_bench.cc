@@ -19,11 +19,14 @@ void BM_Exact(benchmark::State& state, const std::string& robot) {
 BENCHMARK_CAPTURE(BM_Exact, ur10e, std::string("ur10e"))->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_Exact, planar8, std::string("planar-8"))->Arg(8)->Unit(benchmark::kMicrosecond);
 
-// FK plus accumulation of every moment to `order` (and its square, for the standard errors).
-void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std::string& sampler) {
+// FK plus accumulation of every moment to `order` (and its square, for the standard errors); with
+// the manipulability weight also the pose Jacobian's sqrt(det(J J^T)) of every sample.
+void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std::string& sampler,
+                   const std::string& weight = "none") {
   const Chain chain = Robot(robot);
   const long long samples = state.range(1);
-  const auto backend = MomentBackend::Create("monte-carlo", {{"samples", samples}, {"sampler", sampler}});
+  const auto backend =
+      MomentBackend::Create("monte-carlo", {{"samples", samples}, {"sampler", sampler}, {"weight", weight}});
   const int order = static_cast<int>(state.range(0));
   for (auto _ : state) benchmark::DoNotOptimize(backend->Compute(chain, order));
   state.SetItemsProcessed(state.iterations() * samples);
@@ -31,6 +34,11 @@ void BM_MonteCarlo(benchmark::State& state, const std::string& robot, const std:
 BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_pseudo, std::string("ur10e"), std::string("pseudo"))
     ->Args({4, 4000000})
     ->Args({8, 1000000})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_pseudo_weighted, std::string("ur10e"), std::string("pseudo"),
+                  std::string("manipulability"))
+    ->Args({4, 4000000})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK_CAPTURE(BM_MonteCarlo, ur10e_sobol, std::string("ur10e"), std::string("sobol"))

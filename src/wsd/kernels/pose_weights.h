@@ -7,9 +7,13 @@
 // and the base origin as reference: column i is the joint axis in Plücker coordinates,
 //     revolute   [o_i × z_i; z_i],     prismatic   [z_i; 0],
 // with z_i, o_i the axis and origin of the frame before joint i's motion (planar chains: the rows
-// v_x, v_y, ω_z). It walks the chain base to tip carrying that frame, F ← F · M_i(q_i) · L_i,
-// accumulates the Gram matrix G = Σ_i c_i c_iᵀ and takes det G from its LDLᵀ factorisation
-// (a pivot <= 0, which only round-off at a singularity gives, makes w = 0).
+// v_x, v_y, ω_z). w does not depend on q_1 (its motion moves every later column by one rigid
+// motion of the first axis), so the kernel expresses the columns in the frame after joint 1's
+// motion, where column 1 is constant, and walks joints 2 … n carrying that frame,
+// F ← F · M_i(q_i) · L_i (a link that only twists about x, as DH links do, takes 12 products, not 27);
+// it accumulates the Gram matrix G = Σ_i c_i c_iᵀ and takes det G from its LDLᵀ factorisation (a
+// pivot <= 0, which only round-off at a singularity gives, makes w = 0). The tool point and frame
+// are mapped to the base frame at the end, through B · M_1(q_1).
 // A native kernel (docs/architecture.md, "Build"): plain arrays in and out, no Eigen.
 #pragma once
 
@@ -22,6 +26,7 @@ struct FrameChainView {
   const double* revolute = nullptr;          // per joint: 1 revolute, 0 prismatic
   const double* offset = nullptr;            // per joint: added to q_i
   const double* link_rotation = nullptr;     // per joint: 9 values, row-major
+  const double* twist_only = nullptr;        // per joint: 1 when the link rotation is Rx(β) (only columns 1, 2 mix)
   const double* link_translation = nullptr;  // per joint: 3 values
   const double* base_rotation = nullptr;     // 9 values, row-major
   const double* base_translation = nullptr;  // 3 values

@@ -66,6 +66,7 @@ BatchPoseWeights::BatchPoseWeights(const Chain& chain, int capacity) : capacity_
   for (const Joint& joint : chain.joints()) {
     revolute_.push_back(joint.type == JointType::kRevolute ? 1.0 : 0.0);
     offset_.push_back(joint.offset);
+    twist_only_.push_back(joint.link.gamma == 0.0 && joint.link.delta == 0.0 ? 1.0 : 0.0);
     AppendRowMajor(joint.link.Isometry().linear(), &link_rotation_);
     for (int a = 0; a < 3; ++a) link_translation_.push_back(joint.link.translation[a]);
   }
@@ -77,6 +78,7 @@ BatchPoseWeights::BatchPoseWeights(const Chain& chain, int capacity) : capacity_
   view_.revolute = revolute_.data();
   view_.offset = offset_.data();
   view_.link_rotation = link_rotation_.data();
+  view_.twist_only = twist_only_.data();
   view_.link_translation = link_translation_.data();
   view_.base_rotation = base_rotation_.data();
   view_.base_translation = base_translation_.data();

@@ -63,7 +63,8 @@ class BatchPoseWeights {
  private:
   FrameChainView view_;
   int capacity_;
-  std::vector<double> revolute_, offset_, link_rotation_, link_translation_, base_rotation_, base_translation_, tool_;
+  std::vector<double> revolute_, offset_, twist_only_, link_rotation_, link_translation_, base_rotation_,
+      base_translation_, tool_;
   std::vector<double> scratch_;
 };
 
