@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <optional>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
@@ -37,9 +38,36 @@ int ScaleBits(const Chain& chain, const ReachMapOptions& options) {
 
 // One chunk's samples, binned: what the shared map adds under its lock.
 struct ChunkBins {
+  explicit ChunkBins(long long capacity) : cell(capacity), orientation(capacity), weight(capacity), square(capacity) {}
   std::vector<long long> cell;
   std::vector<int> orientation;
   std::vector<std::int64_t> weight, square;
+  long long size = 0;
+};
+
+// The cells of `count` points (−1 outside the grid) and their weights in fixed point, in loops the
+// compiler vectorises.
+void BinPositions(const PositionGrid& grid, const double* x, const double* y, const double* z, const double* w,
+                  int count, double scale, long long* cell, std::int64_t* fixed, std::int64_t* square) {
+  const double inverse = 1.0 / grid.cell;
+  const double lx = grid.lower[0], ly = grid.lower[1], lz = grid.lower[2];
+  const long long nx = grid.shape[0], ny = grid.shape[1], nz = grid.shape[2];
+  const bool planar = grid.dim == 2;
+#pragma omp simd
+  for (int s = 0; s < count; ++s) {
+    const double u = (x[s] - lx) * inverse, v = (y[s] - ly) * inverse, t = planar ? 0.0 : (z[s] - lz) * inverse;
+    const long long ix = static_cast<long long>(u), iy = static_cast<long long>(v), iz = static_cast<long long>(t);
+    const bool inside = u >= 0.0 && v >= 0.0 && t >= 0.0 && ix < nx && iy < ny && iz < nz;
+    cell[s] = inside ? (ix * ny + iy) * nz + iz : -1;
+    const double weight = w == nullptr ? 1.0 : w[s];
+    fixed[s] = static_cast<std::int64_t>(weight * scale + 0.5);
+    square[s] = static_cast<std::int64_t>(weight * weight * scale * scale + 0.5);
+  }
+}
+
+// The position cell's three sums side by side, so one sample touches one cache line.
+struct CellSums {
+  std::int64_t hits = 0, weight = 0, square = 0;
 };
 
 }  // namespace
@@ -157,8 +185,10 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
       capability ? OrientationGrid::Make(chain.planar(), map.orientation_cells, "", "orientation_cells")
                  : OrientationGrid::Make(chain.planar(), chain.planar() ? 1 : 72, "", "orientation_cells");
   const double scale = std::ldexp(1.0, map.scale_bits);
+  std::vector<CellSums> sums(cells);
   std::mutex lock;
-  ParallelFor(SampleChunkCount(options.samples), [&](long long chunk, int) {
+  std::vector<std::optional<ChunkBins>> worker_bins(WorkerCount());  // reused chunk after chunk
+  ParallelFor(SampleChunkCount(options.samples), [&](long long chunk, int worker) {
     const long long count = SamplesInChunk(options.samples, chunk);
     JointSampleSource source(chain, options.sampler, options.seed, chunk);
     BatchPoseWeights pose_weights(chain, kSampleBatch);
@@ -167,40 +197,47 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
     std::vector<std::vector<double>> rotation(9, std::vector<double>(kSampleBatch));
     double* rotation_rows[9];
     for (int e = 0; e < 9; ++e) rotation_rows[e] = rotation[e].data();
-    ChunkBins bins;
-    bins.cell.reserve(count);
-    bins.orientation.reserve(count);
-    bins.weight.reserve(count);
-    bins.square.reserve(count);
+    std::vector<long long> cell(kSampleBatch);
+    std::vector<std::int64_t> fixed(kSampleBatch), square(kSampleBatch);
+    if (!worker_bins[worker]) worker_bins[worker].emplace(kSampleChunk);
+    ChunkBins& bins = *worker_bins[worker];
+    bins.size = 0;
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
       source.Next(n, theta.data());
       pose_weights.Compute(theta.data(), kSampleBatch, n, x.data(), y.data(), z.data(), w.data(),
                            capability ? rotation_rows : nullptr);
+      BinPositions(map.grid, x.data(), y.data(), z.data(), weighted ? w.data() : nullptr, n, scale, cell.data(),
+                   fixed.data(), square.data());
       for (int s = 0; s < n; ++s) {
-        const long long cell = map.grid.IndexOf(x[s], y[s], z[s]);
-        if (cell < 0) continue;  // only rounding at the reach box's faces
-        double r[9];
-        if (capability)
+        if (cell[s] < 0) continue;  // only rounding at the reach box's faces
+        const long long at = bins.size++;
+        bins.cell[at] = cell[s];
+        bins.weight[at] = fixed[s];
+        bins.square[at] = square[s];
+        if (capability) {
+          double r[9];
           for (int e = 0; e < 9; ++e) r[e] = rotation[e][s];
-        const double weight = weighted ? w[s] : 1.0;
-        const std::int64_t fixed = static_cast<std::int64_t>(std::llround(weight * scale));
-        const std::int64_t square = static_cast<std::int64_t>(std::llround(weight * weight * scale * scale));
-        bins.cell.push_back(cell);
-        bins.orientation.push_back(capability ? orientations.CellOf(r) : 0);
-        bins.weight.push_back(fixed);
-        bins.square.push_back(square);
+          bins.orientation[at] = orientations.CellOf(r);
+        }
       }
     }
     const std::lock_guard<std::mutex> guard(lock);
-    for (size_t i = 0; i < bins.cell.size(); ++i) {
-      const long long cell = bins.cell[i];
-      ++map.hits[cell];
-      map.weight_sum[cell] += bins.weight[i];
-      map.weight_square_sum[cell] += bins.square[i];
-      if (capability) map.pose_weight_sum[cell * map.orientation_cells + bins.orientation[i]] += bins.weight[i];
+    for (long long i = 0; i < bins.size; ++i) {
+      CellSums& target = sums[bins.cell[i]];
+      ++target.hits;
+      target.weight += bins.weight[i];
+      target.square += bins.square[i];
     }
+    if (capability)
+      for (long long i = 0; i < bins.size; ++i)
+        map.pose_weight_sum[bins.cell[i] * map.orientation_cells + bins.orientation[i]] += bins.weight[i];
   });
+  for (long long c = 0; c < cells; ++c) {
+    map.hits[c] = sums[c].hits;
+    map.weight_sum[c] = sums[c].weight;
+    map.weight_square_sum[c] = sums[c].square;
+  }
   return map;
 }
 
