@@ -61,6 +61,10 @@ add_test(NAME planner_arena.ompl_log
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/planner_arena/test_ompl_log.py $<TARGET_FILE:wsd>
                  ${WSD_TEST_TMPDIR}/planner_arena ${PROJECT_SOURCE_DIR})
 set_tests_properties(planner_arena.ompl_log PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT})
+# The reach map's HDF5 layout, read back with h5py (Debian python3-h5py).
+add_test(NAME reach.hdf5_layout COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reach/test_capability_h5.py
+                                        $<TARGET_FILE:wsd> ${WSD_TEST_TMPDIR}/reach_hdf5)
+set_tests_properties(reach.hdf5_layout PROPERTIES TIMEOUT ${WSD_TEST_TIMEOUT})
 # Repository structure: one definition per type name across src/ headers, no pointers outside.
 add_test(NAME structure.unit COMMAND /usr/bin/python3 -m unittest discover -s ${CMAKE_CURRENT_SOURCE_DIR}/structure)
 # -march=native only on the Eigen-free kernels (docs/architecture.md, "Build").

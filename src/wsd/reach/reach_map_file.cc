@@ -80,9 +80,19 @@ void WriteDataset(hid_t group, const char* name, hid_t type, const std::vector<h
   }
   Check(H5Pset_chunk(properties.get(), static_cast<int>(chunk.size()), chunk.data()), path, "chunking");
   Check(H5Pset_deflate(properties.get(), 4), path, "compression");
+  Check(H5Pset_obj_track_times(properties.get(), false), path, "times");  // same map, same bytes
   Handle dataset(H5Dcreate2(group, name, type, space.get(), H5P_DEFAULT, properties.get(), H5P_DEFAULT), H5Dclose);
   if (!dataset.ok()) throw IoError(path, std::string("HDF5: dataset ") + name);
   Check(H5Dwrite(dataset.get(), type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path, std::string("writing ") + name);
+}
+
+// A group without modification times, so that one map always gives the same file.
+hid_t CreateGroup(hid_t parent, const char* name, const std::string& path) {
+  Handle properties(H5Pcreate(H5P_GROUP_CREATE), H5Pclose);
+  Check(H5Pset_obj_track_times(properties.get(), false), path, "times");
+  const hid_t group = H5Gcreate2(parent, name, H5P_DEFAULT, properties.get(), H5P_DEFAULT);
+  if (group < 0) throw IoError(path, std::string("HDF5: group ") + name);
+  return group;
 }
 
 void WriteCapability(const ReachMap& map, const std::string& robot, const std::string& path) {
@@ -117,14 +127,14 @@ void WriteCapability(const ReachMap& map, const std::string& robot, const std::s
     coverage[c] = map.OrientationCoverage(c);
   }
   {
-    Handle positions(H5Gcreate2(root, "positions", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle positions(CreateGroup(root, "positions", path), H5Gclose);
     WriteDataset(positions.get(), "S", H5T_NATIVE_DOUBLE, dims, s.data(), path);
     WriteDataset(positions.get(), "S_stderr", H5T_NATIVE_DOUBLE, dims, stderr_.data(), path);
     WriteDataset(positions.get(), "R_bins", H5T_NATIVE_DOUBLE, dims, coverage.data(), path);
     WriteDataset(positions.get(), "hits", H5T_NATIVE_LLONG, dims, map.hits.data(), path);
   }
   if (map.orientation_cells > 0) {
-    Handle capability(H5Gcreate2(root, "capability", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+    Handle capability(CreateGroup(root, "capability", path), H5Gclose);
     const OrientationGrid orientations = OrientationGrid::Make(grid.dim == 2, map.orientation_cells, "", "");
     WriteText(capability.get(), "orientation_grid", grid.dim == 2 ? "so2-uniform" : "hopf-healpix-zyz", path);
     WriteInteger(capability.get(), "orientation_cells", map.orientation_cells, path);
@@ -175,6 +185,7 @@ std::string ReadText(hid_t target, const char* name, const std::string& path) {
     NotOurs(path, std::string("attribute ") + name + " is not one variable-length text");
   Handle memory(H5Tcopy(H5T_C_S1), H5Tclose);
   H5Tset_size(memory.get(), H5T_VARIABLE);
+  H5Tset_cset(memory.get(), H5Tget_cset(type.get()));
   char* text = nullptr;
   if (H5Aread(attribute.get(), memory.get(), &text) < 0 || text == nullptr)
     NotOurs(path, std::string("unreadable attribute ") + name);
