@@ -22,6 +22,7 @@ figure_test(dexterity_maps dexterity_maps dexterity_maps dexterity_maps.png)
 figure_test(dexterity_maps_paths dexterity_maps dexterity_maps dexterity_maps.png
             ${PROJECT_SOURCE_DIR}/results/pass_ur10e/reference 1)
 figure_test(dexterity_paths dexterity_paths dexterity_paths dexterity_paths.png)
+figure_test(reach_maps reach_maps reach_maps reach_maps.png)
 figure_test(planner_benchmark planner_benchmark planner_benchmark planner_cost.png,planner_success.png)
 add_test(NAME figures.missing_files
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/missing_files.py ${figures_out}/missing_files

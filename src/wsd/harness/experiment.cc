@@ -9,6 +9,7 @@
 #include "wsd/harness/dexterity_paths.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
+#include "wsd/harness/reach_accuracy.h"
 #include "wsd/harness/reach_maps.h"
 
 namespace wsd {
@@ -21,6 +22,7 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
       {"dexterity-maps", MakeDexterityMapsPlan, FinishDexterityMaps},
       {"dexterity-paths", MakeDexterityPathsPlan, FinishDexterityPaths},
       {"reach-maps", MakeReachMapsPlan, nullptr},
+      {"reach-accuracy", MakeReachAccuracyPlan, nullptr},
   };
   return kinds;
 }

@@ -1,0 +1,229 @@
+#include "wsd/harness/reach_accuracy.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "wsd/core/config_node.h"
+#include "wsd/core/errors.h"
+#include "wsd/core/format.h"
+#include "wsd/core/parallel.h"
+#include "wsd/core/rng.h"
+#include "wsd/core/timing.h"
+#include "wsd/harness/robot_entry.h"
+#include "wsd/kinematics/reach_box.h"
+#include "wsd/reach/ik_count.h"
+#include "wsd/reach/reach_methods.h"
+
+namespace wsd {
+namespace {
+
+// A Haar-uniform rotation (a normalised Gaussian quaternion); planar: a uniform angle about z.
+Eigen::Matrix3d RandomRotation(bool planar, Xoshiro256* random) {
+  if (planar) return Eigen::AngleAxisd(2 * M_PI * random->Uniform(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const double w = random->Normal(), x = random->Normal(), y = random->Normal(), z = random->Normal();
+  return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+}
+
+Eigen::Vector3d RandomPoint(const ReachBox& box, Xoshiro256* random) {
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();
+  for (int a = 0; a < box.lower.size(); ++a)
+    point[a] = box.lower[a] + (box.upper[a] - box.lower[a]) * random->Uniform();
+  return point;
+}
+
+struct ReferenceOptions {
+  int points = 100, rotations = 1000;
+  long long poses = 100000;
+  std::uint64_t seed = 7;
+};
+
+struct Reference {
+  std::vector<Eigen::Vector3d> points;
+  std::vector<double> solution_count, coverage;  // S_IK, R_IK per point
+  std::vector<Eigen::Vector3d> pose_points;
+  std::vector<Eigen::Matrix3d> pose_rotations;
+  std::vector<char> reachable;
+};
+
+Reference MakeReference(const Chain& chain, const ReferenceOptions& options) {
+  const IkCounter ik(chain);
+  const ReachBox box = ChainReachBox(chain);
+  const int candidates = 4 * options.points;
+  std::vector<Eigen::Vector3d> points(candidates);
+  std::vector<double> s(candidates), r(candidates);
+  Xoshiro256 draw(options.seed, 0);
+  for (Eigen::Vector3d& point : points) point = RandomPoint(box, &draw);
+  ParallelFor(candidates, [&](long long i, int) {
+    Xoshiro256 random(options.seed, 1 + static_cast<std::uint64_t>(i));
+    double sum = 0.0, reached = 0.0;
+    for (int j = 0; j < options.rotations; ++j) {
+      const double n = ik.Count(points[i], RandomRotation(chain.planar(), &random));
+      sum += n;
+      reached += n > 0.5;
+    }
+    s[i] = sum / options.rotations;
+    r[i] = reached / options.rotations;
+  });
+  const double largest = *std::max_element(s.begin(), s.end());
+  Reference reference;
+  for (int i = 0; i < candidates && static_cast<int>(reference.points.size()) < options.points; ++i) {
+    if (s[i] < 0.1 * largest || s[i] <= 0.0) continue;
+    reference.points.push_back(points[i]);
+    reference.solution_count.push_back(s[i]);
+    reference.coverage.push_back(r[i]);
+  }
+  reference.pose_points.resize(options.poses);
+  reference.pose_rotations.resize(options.poses);
+  reference.reachable.resize(options.poses);
+  const long long blocks = (options.poses + 4095) / 4096;
+  ParallelFor(blocks, [&](long long block, int) {
+    Xoshiro256 random(options.seed, 1000000007ULL + static_cast<std::uint64_t>(block));
+    for (long long i = block * 4096; i < std::min(options.poses, (block + 1) * 4096); ++i) {
+      reference.pose_points[i] = RandomPoint(box, &random);
+      reference.pose_rotations[i] = RandomRotation(chain.planar(), &random);
+      reference.reachable[i] = ik.Count(reference.pose_points[i], reference.pose_rotations[i]) > 0.5;
+    }
+  });
+  return reference;
+}
+
+double Quantile(std::vector<double> values, double q) {
+  if (values.empty()) return std::nan("");
+  const size_t at = std::min(values.size() - 1, static_cast<size_t>(q * values.size()));
+  std::nth_element(values.begin(), values.begin() + at, values.end());
+  return values[at];
+}
+
+class ReachAccuracyPlan : public RunPlan {
+ public:
+  ReachAccuracyPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
+    config.RequireOnlyKeys({"kind", "name", "description", "robots", "reference", "methods"});
+    const ConfigNode robots = config["robots"];
+    if (!robots.IsSequence() || robots.size() == 0) robots.Fail("expected a non-empty list of robots");
+    for (size_t i = 0; i < robots.size(); ++i) {
+      robots_.push_back(RobotEntryFromConfig(robots[i]));
+      std::string why;
+      if (!IkCounter::Supports(robots_.back().chain, &why)) robots[i].Fail("no analytic IK reference: " + why);
+    }
+    const ConfigNode reference = config["reference"];
+    if (!reference.IsNull()) reference.RequireOnlyKeys({"points", "rotations", "poses", "seed"});
+    reference_.points = static_cast<int>(reference.Get("points", 100LL));
+    reference_.rotations = static_cast<int>(reference.Get("rotations", 1000LL));
+    reference_.poses = reference.Get("poses", 100000LL);
+    const long long seed = reference.Get("seed", 7LL);
+    if (reference_.points < 1 || reference_.points > 100000) reference["points"].Fail("must be from 1 to 100000");
+    if (reference_.rotations < 1 || reference_.rotations > 1000000)
+      reference["rotations"].Fail("must be from 1 to 1000000");
+    if (reference_.poses < 1 || reference_.poses > 100000000) reference["poses"].Fail("must be from 1 to 1e8");
+    if (seed < 0) reference["seed"].Fail("must be non-negative");
+    reference_.seed = static_cast<std::uint64_t>(seed);
+    const ConfigNode methods = config["methods"];
+    if (!methods.IsSequence() || methods.size() == 0) methods.Fail("expected a non-empty list of methods");
+    std::vector<Selection> selections;
+    for (size_t i = 0; i < methods.size(); ++i)
+      for (Selection& selection : ReachMethods().Expand(methods[i])) selections.push_back(selection);
+    for (size_t r = 0; r < robots_.size(); ++r)
+      for (const Selection& selection : selections) runs_.push_back({r, selection});
+  }
+
+  long long size() const override { return static_cast<long long>(runs_.size()); }
+  std::vector<std::string> ParameterColumns() const override {
+    return {"experiment",        "robot",        "method", "cell",     "samples",
+            "orientation_cells", "orientations", "order",  "threshold"};
+  }
+  std::vector<std::string> ResultColumns() const override {
+    return {"time_s",
+            "bytes",
+            "points",
+            "S_median_error",
+            "S_p90_error",
+            "S_median_error_core",
+            "R_mean_error",
+            "balanced_accuracy",
+            "true_positive_rate",
+            "false_positive_rate"};
+  }
+  std::vector<std::string> Describe(long long index) const override {
+    const MapRun& run = runs_[static_cast<size_t>(index)];
+    std::vector<std::string> row = {experiment_, robots_[run.robot].label, run.selection.entry->name};
+    for (const char* option : {"cell", "samples", "orientation_cells", "orientations", "order", "threshold"})
+      row.push_back(run.selection.options.Format(option));
+    return row;
+  }
+
+  RunResult Run(long long index, const ExperimentContext&) override {
+    const MapRun& run = runs_[static_cast<size_t>(index)];
+    const Chain& chain = robots_[run.robot].chain;
+    if (reference_robot_ != run.robot) {  // runs come robot-major
+      reference_data_.emplace(MakeReference(chain, reference_));
+      reference_robot_ = run.robot;
+    }
+    const Reference& reference = *reference_data_;
+    const std::unique_ptr<ReachMethod> method = ReachMethods().Create(run.selection);
+    const Stopwatch clock;
+    method->Build(chain);
+    const double seconds = clock.Seconds();
+    std::vector<double> s_errors, core_errors, r_errors;
+    const double largest = *std::max_element(reference.solution_count.begin(), reference.solution_count.end());
+    for (size_t i = 0; i < reference.points.size(); ++i) {
+      if (const std::optional<double> s = method->SolutionCount(reference.points[i])) {
+        s_errors.push_back(std::abs(*s / reference.solution_count[i] - 1.0));
+        if (reference.solution_count[i] >= 0.5 * largest) core_errors.push_back(s_errors.back());
+      }
+      if (const std::optional<double> r = method->Coverage(reference.points[i]))
+        r_errors.push_back(std::abs(*r - reference.coverage[i]));
+    }
+    long long tp = 0, fp = 0, tn = 0, fn = 0;
+    bool classifies = true;
+    for (size_t i = 0; i < reference.reachable.size() && classifies; ++i) {
+      const std::optional<bool> said = method->Reachable(reference.pose_points[i], reference.pose_rotations[i]);
+      if (!said) {
+        classifies = false;
+        break;
+      }
+      (reference.reachable[i] ? (*said ? tp : fn) : (*said ? fp : tn)) += 1;
+    }
+    const auto number = [](double value) { return std::isnan(value) ? std::string() : FormatNumber(value); };
+    double r_mean = std::nan("");
+    if (!r_errors.empty()) {
+      r_mean = 0.0;
+      for (double e : r_errors) r_mean += e / r_errors.size();
+    }
+    RunResult result;
+    result.values = {FormatNumber(seconds),
+                     FormatNumber(method->bytes()),
+                     std::to_string(reference.points.size()),
+                     number(Quantile(s_errors, 0.5)),
+                     number(Quantile(s_errors, 0.9)),
+                     number(Quantile(core_errors, 0.5)),
+                     number(r_mean)};
+    if (classifies) {
+      const double tpr = tp + fn > 0 ? static_cast<double>(tp) / (tp + fn) : std::nan("");
+      const double tnr = tn + fp > 0 ? static_cast<double>(tn) / (tn + fp) : std::nan("");
+      result.values.insert(result.values.end(), {number(0.5 * (tpr + tnr)), number(tpr), number(1.0 - tnr)});
+    }
+    return result;
+  }
+
+ private:
+  struct MapRun {
+    size_t robot;
+    Selection selection;
+  };
+  std::string experiment_;
+  std::vector<RobotEntry> robots_;
+  ReferenceOptions reference_;
+  std::vector<MapRun> runs_;
+  size_t reference_robot_ = static_cast<size_t>(-1);
+  std::optional<Reference> reference_data_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunPlan> MakeReachAccuracyPlan(const ConfigNode& config, const ExperimentContext& context) {
+  return std::make_unique<ReachAccuracyPlan>(config, context);
+}
+
+}  // namespace wsd

@@ -1,0 +1,76 @@
+#include "wsd/reach/ik_count.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "wsd/core/errors.h"
+
+namespace wsd {
+namespace {
+
+bool IsPlanar3R(const Chain& chain, std::string* why) {
+  const auto fail = [&](const std::string& reason) {
+    if (why != nullptr) *why = reason;
+    return false;
+  };
+  if (!chain.planar() || chain.dof() != 3) return fail("not a UR-family or planar 3R chain");
+  if (!chain.tool().isZero() || !chain.base().IsIdentity()) return fail("a planar 3R chain with a tool or base offset");
+  for (const Joint& joint : chain.joints()) {
+    if (joint.offset != 0.0 || joint.link.HasRotation() || joint.link.translation.x() != 0.0)
+      return fail("a planar 3R chain whose links are not along local +y");
+  }
+  return true;
+}
+
+}  // namespace
+
+bool IkCounter::Supports(const Chain& chain, std::string* why) {
+  if (!chain.planar()) return UrIk::IsUrFamily(chain, why);
+  return IsPlanar3R(chain, why);
+}
+
+IkCounter::IkCounter(const Chain& chain) : chain_(chain) {
+  WSD_CHECK(Supports(chain), "an analytic IK for the chain");
+  if (!chain.planar()) ur_ = std::make_shared<UrIk>(chain);
+}
+
+double IkCounter::Representatives(int joint, double angle) const {
+  const Joint& j = chain_.joint(joint);
+  const double count = std::floor((j.upper - angle) / (2 * M_PI)) - std::ceil((j.lower - angle) / (2 * M_PI)) + 1;
+  return count > 0 ? count : 0.0;
+}
+
+double IkCounter::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const {
+  double count = 0.0;
+  if (ur_) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = rotation;
+    pose.translation() = position;
+    for (int branch = 0; branch < UrIk::kBranches; ++branch) {
+      Vector6d joints;
+      if (!ur_->Solve(pose, branch, Vector6d::Zero(), &joints)) continue;
+      double product = 1.0;
+      for (int i = 0; i < 6 && product > 0; ++i) product *= Representatives(i, joints[i]);
+      count += product;
+    }
+    return count;
+  }
+  // Links along +y: a point ℓ (−sin θ, cos θ) is the standard 2R form rotated by 90°, so the wrist
+  // in standard coordinates is (w_y, −w_x).
+  const double l1 = chain_.joint(0).link.translation.y(), l2 = chain_.joint(1).link.translation.y();
+  const double l3 = chain_.joint(2).link.translation.y();
+  const double phi = std::atan2(rotation(1, 0), rotation(0, 0));
+  const double wx = position.x() + l3 * std::sin(phi), wy = position.y() - l3 * std::cos(phi);
+  const double sx = wy, sy = -wx;
+  const double c2 = (sx * sx + sy * sy - l1 * l1 - l2 * l2) / (2 * l1 * l2);
+  if (c2 < -1.0 || c2 > 1.0) return 0.0;
+  for (double sign : {1.0, -1.0}) {
+    const double t2 = sign * std::acos(c2);
+    const double t1 = std::atan2(sy, sx) - std::atan2(l2 * std::sin(t2), l1 + l2 * std::cos(t2));
+    const double t3 = phi - t1 - t2;
+    count += Representatives(0, t1) * Representatives(1, t2) * Representatives(2, t3);
+  }
+  return count;
+}
+
+}  // namespace wsd

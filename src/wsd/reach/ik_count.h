@@ -1,0 +1,34 @@
+// The IK reference of the reach maps (docs/mathematics.md, "Reachability without inverse
+// kinematics"): N(x, R), the number of joint configurations inside the limits that reach the pose,
+// by analytic inverse kinematics. A solution's angles each count once per representative
+// θ_i + 2πk inside [lower_i, upper_i] (so ±360° joints count each branch up to 2^6 times).
+//  - UR family (ur_ik.h): the 8 branches;
+//  - planar 3R with links along local +y and no offsets or tool (the planar-3 preset, a planar robot
+//    file): the wrist point x − ℓ3 e(φ) by the two elbow branches of the 2R arm, θ3 = φ − θ1 − θ2.
+#pragma once
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+
+#include "wsd/kinematics/chain.h"
+#include "wsd/kinematics/ur_ik.h"
+
+namespace wsd {
+
+class IkCounter {
+ public:
+  // Whether the chain has an analytic IK here; the reason in *why otherwise.
+  static bool Supports(const Chain& chain, std::string* why = nullptr);
+  explicit IkCounter(const Chain& chain);  // requires Supports(chain)
+
+  // N at the tool pose (position, rotation); planar chains read x, y and the angle about z.
+  double Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const;
+
+ private:
+  double Representatives(int joint, double angle) const;
+  Chain chain_;
+  std::shared_ptr<const UrIk> ur_;
+};
+
+}  // namespace wsd
