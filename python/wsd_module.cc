@@ -25,6 +25,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/interrupt.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/density/density_method.h"
 #include "wsd/density/maxent_density.h"
 #include "wsd/gmm/gaussian_mixture.h"
@@ -33,6 +34,8 @@
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/moment_cost.h"
 #include "wsd/moments/monte_carlo_backend.h"
+#include "wsd/reach/reach_map.h"
+#include "wsd/reach/reach_map_file.h"
 
 namespace py = pybind11;
 
@@ -103,6 +106,59 @@ py::dict Moments(const Chain& chain, long long order, const std::string& backend
   out["values"] = Eigen::VectorXd(m.values());
   out["stderr"] = Eigen::VectorXd(m.standard_errors());
   out["evaluations"] = result->evaluations;
+  out["total_weight"] = result->total_weight;
+  out["total_weight_stderr"] = result->total_weight_stderr;
+  return out;
+}
+
+// wsd.reach_map: a solution-count and capability map (reach/reach_map.h) as numpy arrays.
+py::dict ReachMapArrays(const Chain& chain, double cell, long long samples, long long seed, const std::string& sampler,
+                        long long orientation_cells, const std::string& weight) {
+  ReachMapOptions options;
+  options.cell = cell;
+  options.samples = samples;
+  options.seed = Seed(seed, "wsd.reach_map");
+  if (sampler != "pseudo" && sampler != "sobol")
+    throw InputError("wsd.reach_map", "sampler", sampler, "expected pseudo or sobol");
+  options.sampler = sampler == "sobol" ? Sampler::kSobol : Sampler::kPseudo;
+  options.orientation_cells = orientation_cells;
+  options.weight = ParseSampleWeight(weight, "wsd.reach_map", "weight");
+  try {
+    ValidateReachMapOptions(chain, options);
+  } catch (const InputError& error) {
+    throw InputError("wsd.reach_map", error.key(), error.value(), error.problem());
+  }
+  CheckResources(ReachMapCost(chain, options), "wsd.reach_map", "cell", ToText(cell),
+                 "the reach map of " + chain.name());
+  std::optional<ReachMap> map;
+  {
+    py::gil_scoped_release release;
+    map.emplace(BuildReachMap(chain, options));
+  }
+  const auto& shape = map->grid.shape;
+  py::array_t<double> s({shape[0], shape[1], shape[2]}), s_err({shape[0], shape[1], shape[2]}),
+      coverage({shape[0], shape[1], shape[2]});
+  py::array_t<long long> hits({shape[0], shape[1], shape[2]});
+  for (long long c = 0; c < map->grid.size(); ++c) {
+    s.mutable_data()[c] = map->SolutionCount(c);
+    s_err.mutable_data()[c] = map->SolutionCountStderr(c);
+    coverage.mutable_data()[c] = map->OrientationCoverage(c);
+    hits.mutable_data()[c] = map->hits[c];
+  }
+  py::dict out;
+  out["lower"] = Eigen::VectorXd(map->grid.lower.head(map->grid.dim));
+  out["cell"] = cell;
+  out["S"] = s;
+  out["S_stderr"] = s_err;
+  out["R_bins"] = coverage;
+  out["hits"] = hits;
+  if (map->orientation_cells > 0) {
+    const int k = map->orientation_cells;
+    py::array_t<double> n({shape[0], shape[1], shape[2], static_cast<long long>(k)});
+    for (long long c = 0; c < map->grid.size(); ++c)
+      for (int j = 0; j < k; ++j) n.mutable_data()[c * k + j] = map->PoseSolutionCount(c, j);
+    out["N"] = n;
+  }
   return out;
 }
 
@@ -342,6 +398,10 @@ PYBIND11_MODULE(wsd, m) {
           },
           "Monomial exponents of z, one row per coefficient.")
       .def_property_readonly("log_normalizer", &MaxEntDensity::log_normalizer)
+      .def_property_readonly(
+          "solver", [](const MaxEntDensity& d) { return d.solver_json(); },
+          "The fit's diagnostics as JSON text (the file's solver member); a weighted fit's `weight` member holds "
+          "solution_count_scale, with which S(x) = solution_count_scale * exp(logpdf(x)).")
       .def("logpdf", &LogPdf<MaxEntDensity>, py::arg("X"),
            "Log density at each row of X (N × r), -inf outside the support; vectorised, releases the GIL.")
       .def("sample", &Sample<MaxEntDensity>, py::arg("n"), py::arg("seed") = 1,
@@ -363,6 +423,23 @@ PYBIND11_MODULE(wsd, m) {
         "A density file written by `wsd density --out`: a wsd.Mixture or a wsd.MaxEntDensity, validated.");
   m.def("read_mixture", &GaussianMixture::ReadJsonFile, py::arg("path"),
         "A mixture JSON file (`wsd density --out`), validated; errors name the file.");
+  m.def("reach_map", &ReachMapArrays, py::arg("robot"), py::arg("cell"), py::arg("samples") = 10000000LL,
+        py::arg("seed") = 1, py::arg("sampler") = "pseudo", py::arg("orientation_cells") = 72LL,
+        py::arg("weight") = "manipulability",
+        "A solution-count and capability map without IK, as `wsd reach` builds it (docs/formats.md, \"Reach maps\"): "
+        "a dict of numpy arrays S, S_stderr, R_bins, hits ([nx, ny, nz]), N ([nx, ny, nz, K], the solution count per "
+        "pose cell) and the grid's lower corner and cell [m]. Cell (i, j, k) spans lower + [i, i + 1) * cell. "
+        "Releases the GIL. The HDF5 file of `wsd reach` reads back with h5py.");
+  m.def(
+      "reach_query",
+      [](const std::string& path, const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) {
+        const CapabilityFile map = CapabilityFile::Read(path);
+        const double n = map.SolutionCount(position, rotation);
+        return py::make_tuple(n, n > 0.0);
+      },
+      py::arg("path"), py::arg("position"), py::arg("rotation") = Eigen::Matrix3d::Identity(),
+      "(N, reachable) at the pose (position [m, 3 values; planar z ignored], rotation 3 x 3) from a capability.h5 "
+      "written by `wsd reach`, as `wsd reach --map` answers it.");
   m.def("run", &Run, py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("force") = false,
         py::arg("retry_failed") = false,
         "Runs an experiment or sweep file as `wsd run` does, into `out` (default results/<name>/<stamp>); "

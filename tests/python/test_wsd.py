@@ -344,3 +344,50 @@ def test_run_takes_the_results_folders_lock(tmp_path):
     finally:
         os.close(descriptor)
     assert wsd.run(str(config), out=str(out)) == 0
+
+
+def test_weighted_moments_equal_the_cli_and_the_total_weight_its_closed_form():
+    # planar-3 (links of 1/3 m, ±180°): w = l1 l2 |sin q2|, so E[w] = l1 l2 · 2/π.
+    m = wsd.moments(wsd.robot("planar-3"), 3, backend="monte-carlo", samples=200000, seed=5, weight="manipulability")
+    exponents, values, errors = cli_moments("--robot", "planar-3", "--order", "3", "--backend", "monte-carlo",
+                                            "--samples", "200000", "--seed", "5", "--weight", "manipulability")
+    assert np.array_equal(m["exponents"], exponents) and np.array_equal(m["values"], values)
+    assert np.array_equal(m["stderr"], errors)
+    expected = (1 / 3) ** 2 * 2 / np.pi
+    assert abs(m["total_weight"] - expected) < 5 * m["total_weight_stderr"], (m["total_weight"], expected)
+    assert "weight" in cli_error("moments", "--robot", "planar-2", "--order", "2", "--backend", "monte-carlo",
+                                 "--weight", "manipulability")
+
+
+def test_weighted_maxent_records_the_solution_count_scale():
+    density = wsd.fit_density(wsd.robot("planar-3"), method="maxent", order=4, weight="manipulability",
+                              samples=200000)
+    weight = json.loads(density.solver)["weight"]
+    assert weight["name"] == "manipulability"
+    assert abs(weight["solution_count_scale"] - (2 * np.pi) ** 3 * weight["total_weight"] / (2 * np.pi)) < 1e-9
+
+
+def test_reach_map_equals_the_cli_files_and_queries(tmp_path):
+    out = tmp_path / "map"
+    result = cli("reach", "--robot", "planar-3", "--cell", "0.1", "--samples", "300000", "--seed", "3",
+                 "--orientation-cells", "24", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    m = wsd.reach_map(wsd.robot("planar-3"), cell=0.1, samples=300000, seed=3, orientation_cells=24)
+    assert m["N"].shape == m["S"].shape + (24,)
+    assert np.allclose(m["N"].mean(axis=3), m["S"], rtol=1e-12, atol=0)
+    with open(out / "positions.csv") as rows:
+        for row in csv.DictReader(rows):
+            i = int(np.floor((float(row["x"]) - m["lower"][0]) / m["cell"]))
+            j = int(np.floor((float(row["y"]) - m["lower"][1]) / m["cell"]))
+            assert float(row["S"]) == m["S"][i, j, 0] and int(row["samples"]) == m["hits"][i, j, 0]
+    angle = np.radians(40)
+    rotation = np.array([[np.cos(angle), -np.sin(angle), 0], [np.sin(angle), np.cos(angle), 0], [0, 0, 1]])
+    count, reachable = wsd.reach_query(str(out / "capability.h5"), np.array([0.4, 0.3, 0.0]), rotation)
+    answer = cli("reach", "--map", str(out / "capability.h5"), "--position", "0.4,0.3", "--angle", "40")
+    assert answer.returncode == 0, answer.stderr
+    cli_count, cli_reachable = answer.stdout.splitlines()[1].split(",")
+    assert float(cli_count) == count and cli_reachable == ("yes" if reachable else "no") and reachable
+    with pytest.raises(ValueError, match="weight"):
+        wsd.reach_map(wsd.robot("planar-2"), cell=0.1)
+    with pytest.raises(ValueError, match="cell"):
+        wsd.reach_map(wsd.robot("planar-3"), cell=0.0)

@@ -58,6 +58,7 @@ class MaxEntDensity : public Density {
 
   // How the density was fitted (MaxEntFit::SolverJson, a JSON object text): its file's "solver".
   void set_solver_json(std::string json) { solver_json_ = std::move(json); }
+  const std::string& solver_json() const { return solver_json_; }
 
   // The file of docs/formats.md, "Max-entropy density", with `meta_json` (an object text) as its
   // "meta" member; shortest round-trip numbers.
