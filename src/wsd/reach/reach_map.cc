@@ -36,12 +36,14 @@ int ScaleBits(const Chain& chain, const ReachMapOptions& options) {
   return std::max(0, static_cast<int>(std::floor(0.5 * std::log2(budget) - std::log2(bound))));
 }
 
-// One chunk's samples, binned: what the shared map adds under its lock.
+constexpr int kPartialMaps = 4;  // the most partial position grids of one build
+
+// One chunk's pose cells and weights: what the capability array adds under its lock.
 struct ChunkBins {
-  explicit ChunkBins(long long capacity) : cell(capacity), orientation(capacity), weight(capacity), square(capacity) {}
+  explicit ChunkBins(long long capacity) : cell(capacity), orientation(capacity), weight(capacity) {}
   std::vector<long long> cell;
   std::vector<int> orientation;
-  std::vector<std::int64_t> weight, square;
+  std::vector<std::int64_t> weight;
   long long size = 0;
 };
 
@@ -145,7 +147,8 @@ double ReachMap::PoseSolutionCount(long long cell, int orientation) const {
 ResourceEstimate ReachMapCost(const Chain& chain, const ReachMapOptions& options) {
   const PositionGrid grid = PositionGrid::ForChain(chain, options.cell);
   const double cells = static_cast<double>(grid.size());
-  const double bytes = cells * (24.0 + 8.0 * static_cast<double>(options.orientation_cells));
+  // The map, up to kPartialMaps partial position grids, and the capability array.
+  const double bytes = cells * (24.0 * (1 + kPartialMaps) + 8.0 * static_cast<double>(options.orientation_cells));
   const double per_sample = 60.0 * chain.dof() + (options.orientation_cells > 0 ? 200.0 : 20.0);
   return {bytes, static_cast<double>(options.samples) * per_sample};
 }
@@ -185,8 +188,13 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
       capability ? OrientationGrid::Make(chain.planar(), map.orientation_cells, "", "orientation_cells")
                  : OrientationGrid::Make(chain.planar(), chain.planar() ? 1 : 72, "", "orientation_cells");
   const double scale = std::ldexp(1.0, map.scale_bits);
-  std::vector<CellSums> sums(cells);
-  std::mutex lock;
+  // Position sums go straight into one of at most kPartialMaps partial grids (a worker keeps to
+  // its own while there are no more workers than grids); pose sums, cells × K, are buffered per
+  // chunk and added to the one capability array under its lock. Integer sums: any order, same map.
+  const int partial_count = std::min(WorkerCount(), kPartialMaps);
+  std::vector<std::vector<CellSums>> partials(partial_count);
+  std::vector<std::mutex> partial_locks(partial_count);
+  std::mutex capability_lock;
   std::vector<std::optional<ChunkBins>> worker_bins(WorkerCount());  // reused chunk after chunk
   ParallelFor(SampleChunkCount(options.samples), [&](long long chunk, int worker) {
     const long long count = SamplesInChunk(options.samples, chunk);
@@ -199,9 +207,13 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
     for (int e = 0; e < 9; ++e) rotation_rows[e] = rotation[e].data();
     std::vector<long long> cell(kSampleBatch);
     std::vector<std::int64_t> fixed(kSampleBatch), square(kSampleBatch);
-    if (!worker_bins[worker]) worker_bins[worker].emplace(kSampleChunk);
-    ChunkBins& bins = *worker_bins[worker];
-    bins.size = 0;
+    if (capability && !worker_bins[worker]) worker_bins[worker].emplace(kSampleChunk);
+    ChunkBins* bins = capability ? &*worker_bins[worker] : nullptr;
+    if (bins != nullptr) bins->size = 0;
+    const int partial = worker % partial_count;
+    const std::lock_guard<std::mutex> partial_guard(partial_locks[partial]);
+    if (partials[partial].empty()) partials[partial].resize(cells);
+    CellSums* sums = partials[partial].data();
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
       source.Next(n, theta.data());
@@ -211,32 +223,32 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
                    fixed.data(), square.data());
       for (int s = 0; s < n; ++s) {
         if (cell[s] < 0) continue;  // only rounding at the reach box's faces
-        const long long at = bins.size++;
-        bins.cell[at] = cell[s];
-        bins.weight[at] = fixed[s];
-        bins.square[at] = square[s];
-        if (capability) {
+        CellSums& target = sums[cell[s]];
+        ++target.hits;
+        target.weight += fixed[s];
+        target.square += square[s];
+        if (bins != nullptr) {
           double r[9];
           for (int e = 0; e < 9; ++e) r[e] = rotation[e][s];
-          bins.orientation[at] = orientations.CellOf(r);
+          const long long at = bins->size++;
+          bins->cell[at] = cell[s];
+          bins->orientation[at] = orientations.CellOf(r);
+          bins->weight[at] = fixed[s];
         }
       }
     }
-    const std::lock_guard<std::mutex> guard(lock);
-    for (long long i = 0; i < bins.size; ++i) {
-      CellSums& target = sums[bins.cell[i]];
-      ++target.hits;
-      target.weight += bins.weight[i];
-      target.square += bins.square[i];
-    }
-    if (capability)
-      for (long long i = 0; i < bins.size; ++i)
-        map.pose_weight_sum[bins.cell[i] * map.orientation_cells + bins.orientation[i]] += bins.weight[i];
+    if (bins == nullptr) return;
+    const std::lock_guard<std::mutex> guard(capability_lock);
+    for (long long i = 0; i < bins->size; ++i)
+      map.pose_weight_sum[bins->cell[i] * map.orientation_cells + bins->orientation[i]] += bins->weight[i];
   });
-  for (long long c = 0; c < cells; ++c) {
-    map.hits[c] = sums[c].hits;
-    map.weight_sum[c] = sums[c].weight;
-    map.weight_square_sum[c] = sums[c].square;
+  for (const std::vector<CellSums>& sums : partials) {
+    if (sums.empty()) continue;
+    for (long long c = 0; c < cells; ++c) {
+      map.hits[c] += sums[c].hits;
+      map.weight_sum[c] += sums[c].weight;
+      map.weight_square_sum[c] += sums[c].square;
+    }
   }
   return map;
 }
