@@ -25,3 +25,23 @@ TEST(FastMathTest, SinCosAgreesWithLibmToAFewUlp) {
 
 }  // namespace
 }  // namespace wsd
+
+namespace wsd {
+namespace {
+
+TEST(FastAtan2Test, MatchesTheLibraryInEveryOctantAndOnTheAxes) {
+  Xoshiro256 random(17);
+  double worst = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const double y = 2 * random.Uniform() - 1, x = 2 * random.Uniform() - 1;
+    worst = std::max(worst, std::abs(FastAtan2(y, x) - std::atan2(y, x)));
+  }
+  EXPECT_LT(worst, 1e-15);  // a few ulp of values up to π
+  for (const auto& [y, x] : std::vector<std::pair<double, double>>{
+           {0, 1}, {1, 0}, {0, -1}, {-1, 0}, {1, 1}, {-1, -1}, {1e-300, 1}, {1, 1e-300}, {0.4142135623730950, 1}})
+    EXPECT_NEAR(FastAtan2(y, x), std::atan2(y, x), 1e-15) << y << ", " << x;
+  EXPECT_EQ(FastAtan2(0.0, 0.0), 0.0);
+}
+
+}  // namespace
+}  // namespace wsd

@@ -4,5 +4,6 @@
 # keeps baseline x86-64 code and one Eigen memory layout (docs/architecture.md, "Build").
 wsd_add_family(kernels)
 target_compile_options(wsd_kernels PRIVATE ${WSD_KERNEL_FLAGS})
-# w = √det: no errno for sqrt (its argument is never negative), so the loop takes vector square roots.
-set_source_files_properties(pose_weights.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# No errno for sqrt (its arguments are never negative: w = √det, HEALPix's √(3(1 − |z|))), so
+# these loops take vector square roots.
+set_source_files_properties(pose_weights.cc rotation_cells.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)

@@ -1,4 +1,4 @@
-// Branch-free sin, cos and exp for the array loops of the native kernels (kernels/, which the
+// Branch-free sin, cos, exp and atan2 for the array loops of the native kernels (kernels/, which the
 // compiler vectorises; glibc's scalar sincos and exp do not vectorise).
 //
 // The definitions differ with the target (fused multiply-adds where it has FMA), so they live in
@@ -127,6 +127,44 @@ inline double FastExp(double x) {
   double scale;
   std::memcpy(&scale, &bits, sizeof scale);
   return p * scale;
+}
+
+// atan2(y, x) ∈ [−π, π], to ~1e-15 absolute of std::atan2 (atan2(0, 0) = 0), branch-free: with
+// a = min(|x|, |y|) / max(|x|, |y|) ∈ [0, 1], atan a = π/4 + atan((a − 1)/(a + 1)) when a > tan(π/8),
+// so the Taylor series Σ (−1)^k u^{2k+1} / (2k + 1) runs on |u| <= tan(π/8) = 0.4142, where 20 terms
+// leave a truncation below 1e-17 (u^41 / 41); then the octant's reflections.
+inline double FastAtan2(double y, double x) {
+  constexpr double kTanPiOver8 = 0.41421356237309504880;
+  const double ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+  const double big = ax > ay ? ax : ay, small = ax > ay ? ay : ax;
+  const double a = big > 0.0 ? small / big : 0.0;
+  const bool shifted = a > kTanPiOver8;
+  const double u = shifted ? (a - 1.0) / (a + 1.0) : a;
+  const double u2 = u * u;
+  double p = -1.0 / 39.0;
+  p = MulAdd(p, u2, 1.0 / 37.0);
+  p = MulAdd(p, u2, -1.0 / 35.0);
+  p = MulAdd(p, u2, 1.0 / 33.0);
+  p = MulAdd(p, u2, -1.0 / 31.0);
+  p = MulAdd(p, u2, 1.0 / 29.0);
+  p = MulAdd(p, u2, -1.0 / 27.0);
+  p = MulAdd(p, u2, 1.0 / 25.0);
+  p = MulAdd(p, u2, -1.0 / 23.0);
+  p = MulAdd(p, u2, 1.0 / 21.0);
+  p = MulAdd(p, u2, -1.0 / 19.0);
+  p = MulAdd(p, u2, 1.0 / 17.0);
+  p = MulAdd(p, u2, -1.0 / 15.0);
+  p = MulAdd(p, u2, 1.0 / 13.0);
+  p = MulAdd(p, u2, -1.0 / 11.0);
+  p = MulAdd(p, u2, 1.0 / 9.0);
+  p = MulAdd(p, u2, -1.0 / 7.0);
+  p = MulAdd(p, u2, 1.0 / 5.0);
+  p = MulAdd(p, u2, -1.0 / 3.0);
+  double angle = MulAdd(p * u2, u, u);  // atan u
+  angle = shifted ? angle + 0.78539816339744830962 : angle;
+  angle = ay > ax ? 1.57079632679489661923 - angle : angle;
+  angle = x < 0 ? 3.14159265358979323846 - angle : angle;
+  return y < 0 ? -angle : angle;
 }
 
 }  // namespace WSD_FAST_MATH_VARIANT

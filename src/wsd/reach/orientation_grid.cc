@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "wsd/core/errors.h"
+#include "wsd/kernels/rotation_cells.h"
 
 namespace wsd {
 
@@ -23,49 +24,23 @@ OrientationGrid OrientationGrid::Make(bool planar, long long cells, const std::s
 double OrientationGrid::CellVolume() const { return (planar_ ? 2.0 * M_PI : 8.0 * M_PI * M_PI) / size_; }
 
 int OrientationGrid::CellOf(const double* r) const {
+  int cell = 0;
   if (planar_) {
-    const double angle = std::atan2(r[3], r[0]) + M_PI;  // [0, 2π]
-    const int cell = static_cast<int>(angle / (2.0 * M_PI) * size_);
-    return cell < size_ ? cell : size_ - 1;
+    AngleCells(size_, &r[0], &r[3], 1, &cell);
+  } else {
+    HopfCells(nside_, &r[2], &r[5], &r[8], &r[6], &r[7], 1, &cell);
   }
-  // R = Rz(φ) Ry(θ) Rz(ψ): third column (sin θ cos φ, sin θ sin φ, cos θ), third row
-  // (−sin θ cos ψ, sin θ sin ψ, cos θ).
-  const double z = std::min(1.0, std::max(-1.0, r[8]));
-  const double phi = std::atan2(r[5], r[2]);
-  const double psi = std::atan2(r[7], -r[6]) + M_PI;  // [0, 2π]
-  const int bins = 6 * nside_;
-  int bin = static_cast<int>(psi / (2.0 * M_PI) * bins);
-  if (bin >= bins) bin = bins - 1;
-  return HealpixPixel(nside_, z, phi) * bins + bin;
+  return cell;
 }
 
-int HealpixPixel(int nside, double z, double phi) {
-  // Górski et al. (2005), the RING scheme: t = φ / (π/2) ∈ [0, 4).
-  double t = phi / (0.5 * M_PI);
-  if (t < 0.0) t += 4.0;
-  if (t >= 4.0) t -= 4.0;
-  const double za = std::abs(z);
-  const long n = nside, npix = 12 * n * n, ncap = 2 * n * (n - 1);
-  if (za <= 2.0 / 3.0) {  // equatorial belt: the pixel between two families of edge lines
-    const double a = n * (0.5 + t), b = n * z * 0.75;
-    const long ascending = static_cast<long>(a - b), descending = static_cast<long>(a + b);
-    const long ring = n + 1 + ascending - descending;  // 1 … 2n + 1, counted from z = 2/3
-    const long shifted = 1 - (ring & 1);
-    long in_ring = (ascending + descending - n + shifted + 1) / 2;
-    in_ring %= 4 * n;
-    if (in_ring < 0) in_ring += 4 * n;
-    return static_cast<int>(ncap + (ring - 1) * 4 * n + in_ring);
+void OrientationGrid::CellsOf(const double* const* rotation, int count, int* cells) const {
+  if (planar_) {
+    AngleCells(size_, rotation[0], rotation[3], count, cells);
+  } else {
+    HopfCells(nside_, rotation[2], rotation[5], rotation[8], rotation[6], rotation[7], count, cells);
   }
-  // polar caps: ring i from the pole has 4i pixels
-  const double fraction = t - std::floor(t);
-  const double scale = n * std::sqrt(3.0 * (1.0 - za));
-  const long ascending = static_cast<long>(fraction * scale), descending = static_cast<long>((1.0 - fraction) * scale);
-  long ring = ascending + descending + 1;
-  if (ring > n) ring = n;  // za just above 2/3 by rounding
-  long in_ring = static_cast<long>(t * ring);
-  if (in_ring >= 4 * ring) in_ring = 4 * ring - 1;
-  if (z > 0.0) return static_cast<int>(2 * ring * (ring - 1) + in_ring);
-  return static_cast<int>(npix - 2 * ring * (ring + 1) + in_ring);
 }
+
+int HealpixPixel(int nside, double z, double phi) { return HealpixRingPixel(nside, z, phi); }
 
 }  // namespace wsd

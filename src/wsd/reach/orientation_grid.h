@@ -31,6 +31,8 @@ class OrientationGrid {
   double CellVolume() const;            // Vol SO(d) / K
   // The cell of a rotation given by its 9 row-major entries (planar: its angle about z, from r00, r10).
   int CellOf(const double* rotation) const;
+  // The cells of `count` rotations, rotation[e][s] the entry e of rotation s (kernels/rotation_cells.h).
+  void CellsOf(const double* const* rotation, int count, int* cells) const;
 
  private:
   OrientationGrid(bool planar, int size, int nside) : planar_(planar), size_(size), nside_(nside) {}

@@ -206,6 +206,7 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
     double* rotation_rows[9];
     for (int e = 0; e < 9; ++e) rotation_rows[e] = rotation[e].data();
     std::vector<long long> cell(kSampleBatch);
+    std::vector<int> orientation(kSampleBatch);
     std::vector<std::int64_t> fixed(kSampleBatch), square(kSampleBatch);
     if (capability && !worker_bins[worker]) worker_bins[worker].emplace(kSampleChunk);
     ChunkBins* bins = capability ? &*worker_bins[worker] : nullptr;
@@ -221,6 +222,7 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
                            capability ? rotation_rows : nullptr);
       BinPositions(map.grid, x.data(), y.data(), z.data(), weighted ? w.data() : nullptr, n, scale, cell.data(),
                    fixed.data(), square.data());
+      if (bins != nullptr) orientations.CellsOf(rotation_rows, n, orientation.data());
       for (int s = 0; s < n; ++s) {
         if (cell[s] < 0) continue;  // only rounding at the reach box's faces
         CellSums& target = sums[cell[s]];
@@ -228,11 +230,9 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
         target.weight += fixed[s];
         target.square += square[s];
         if (bins != nullptr) {
-          double r[9];
-          for (int e = 0; e < 9; ++e) r[e] = rotation[e][s];
           const long long at = bins->size++;
           bins->cell[at] = cell[s];
-          bins->orientation[at] = orientations.CellOf(r);
+          bins->orientation[at] = orientation[s];
           bins->weight[at] = fixed[s];
         }
       }
