@@ -24,6 +24,8 @@ LABELS = {
     "inverse_condition": "inverse condition 1/k (best branch)",
     "manipulability_branch": "manipulability w (planner's branch)",
     "inverse_condition_branch": "inverse condition 1/k (planner's branch)",
+    "solution_count_mc": "mean IK solution count S (weighted slab)",
+    "reach_density": "reachability density (weighted maxent)",
 }
 PATH_COLOURS = ["w", "m", "c", "orange", "lime", "r"]
 

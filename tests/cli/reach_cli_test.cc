@@ -58,10 +58,15 @@ TEST_F(ReachCliTest, AMapIsWrittenAndAnsweredPoseByPose) {
   Outcome outcome = RunWsd("reach --robot planar-3 --cell 0.05 --samples 1e6 --orientation-cells 36 --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_EQ(Text(out + "/positions.csv").rfind("x,y,S,S_stderr,R_bins,samples\n", 0), 0u);
-  // Planar 3R of 1/3 m links: N = 2 at a point of the workspace's interior for most tool angles.
-  outcome = RunWsd("reach --map " + out + "/capability.h5 --position 0.5,0.1 --angle 30", false);
+  // Planar 3R of 1/3 m links at (0.5, 0.1): the wrist point x − ℓ3 (−sin φ, cos φ) is inside the
+  // annulus [0, 2/3] for φ = −30° (|wrist| = 0.38: two solutions) and outside for φ = 60° (0.80).
+  outcome = RunWsd("reach --map " + out + "/capability.h5 --position 0.5,0.1 --angle -30", false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  EXPECT_NE(outcome.output.find("yes"), std::string::npos) << outcome.output;
+  EXPECT_NE(outcome.output.find(",yes\n"), std::string::npos) << outcome.output;
+  const double count = std::stod(outcome.output.substr(outcome.output.find('\n') + 1));
+  EXPECT_NEAR(count, 2.0, 0.6) << outcome.output;  // N of a cell of ~40 samples
+  outcome = RunWsd("reach --map " + out + "/capability.h5 --position 0.5,0.1 --angle 60", false);
+  EXPECT_EQ(outcome.output, "solution_count,reachable\n0,no\n");
   outcome = RunWsd("reach --map " + out + "/capability.h5 --position 0.99,0.99 --angle 0", false);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_EQ(outcome.output, "solution_count,reachable\n0,no\n");

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "wsd/core/errors.h"
 #include "wsd/core/parallel.h"
@@ -25,8 +26,9 @@ void NormaliseByMaximum(std::vector<double>* values) {
 
 const std::vector<std::string>& DexterityMeasureNames() {
   static const std::vector<std::string> names = {
-      "density",        "density_mc",        "reachability",          "branches",
-      "manipulability", "inverse_condition", "manipulability_branch", "inverse_condition_branch"};
+      "density",           "density_mc",        "reachability",          "branches",
+      "manipulability",    "inverse_condition", "manipulability_branch", "inverse_condition_branch",
+      "solution_count_mc", "reach_density"};
   return names;
 }
 
@@ -41,14 +43,19 @@ std::vector<double> DensityMap(const Density& density, const PlaneGrid& grid) {
 }
 
 std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& grid, double slab, long long samples,
-                                         std::uint64_t seed) {
+                                         std::uint64_t seed, SampleWeight weight) {
   WSD_CHECK(slab > 0.0 && samples >= 1, "a positive slab and sample count");
   const int nx = grid.nx(), dof = chain.dof();
   const long long chunks = (samples + kChunk - 1) / kChunk;
+  const bool weighted = weight == SampleWeight::kManipulability;
+  if (weighted) RequireWeightableChain(chain, "", "weight");
+  const double scale = weighted ? std::ldexp(1.0, WeightScaleBits(chain, samples)) : 1.0;
   std::vector<std::vector<long long>> counts(WorkerCount(), std::vector<long long>(grid.size(), 0));
   ParallelFor(chunks, [&](long long chunk, int worker) {
     Xoshiro256 random(seed, static_cast<std::uint64_t>(chunk));
-    std::vector<double> theta(dof * kBatch), x(kBatch), y(kBatch), z(kBatch);
+    std::vector<double> theta(dof * kBatch), x(kBatch), y(kBatch), z(kBatch), w(weighted ? kBatch : 0);
+    std::optional<BatchPoseWeights> pose_weights;
+    if (weighted) pose_weights.emplace(chain, kBatch);
     const long long end = std::min(samples, (chunk + 1) * kChunk);
     for (long long first = chunk * kChunk; first < end; first += kBatch) {
       const int count = static_cast<int>(std::min<long long>(kBatch, end - first));
@@ -56,12 +63,17 @@ std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& gr
         const double lower = chain.joint(i).lower, width = chain.joint(i).upper - lower;
         for (int s = 0; s < count; ++s) theta[i * kBatch + s] = lower + width * random.Uniform();
       }
-      BatchPositions(chain, theta.data(), kBatch, count, x.data(), y.data(), z.data());
+      if (weighted) {
+        pose_weights->Compute(theta.data(), kBatch, count, x.data(), y.data(), z.data(), w.data());
+      } else {
+        BatchPositions(chain, theta.data(), kBatch, count, x.data(), y.data(), z.data());
+      }
       for (int s = 0; s < count; ++s) {
         if (std::abs(z[s] - grid.z) > 0.5 * slab) continue;
         const long long i = std::lround((x[s] + grid.half_width) / grid.step);
         const long long j = std::lround((y[s] + grid.half_width) / grid.step);
-        if (i >= 0 && i < nx && j >= 0 && j < nx) ++counts[worker][j * nx + i];
+        if (i >= 0 && i < nx && j >= 0 && j < nx)
+          counts[worker][j * nx + i] += weighted ? static_cast<long long>(w[s] * scale + 0.5) : 1;
       }
     }
   });

@@ -7,6 +7,10 @@
 //   density_mc       its Monte Carlo reference: N configurations θ ~ U(limits) of the chain, c_ij of
 //                    whose points fall in the box step × step × slab around grid point ij, so that
 //                    p̂_ij = c_ij / (N · step² · slab), normalised by its grid maximum;
+//   solution_count_mc the same slabs summing the manipulability w of their samples: the mean IK
+//                    solution count S, normalised by its grid maximum;
+//   reach_density    the reachability density (a density method with weight: manipulability, e.g.
+//                    maxent), normalised as `density`;
 //   reachability     R(x) over an orientation set;  branches, manipulability, inverse_condition (best
 //                    over the branches) and manipulability_branch, inverse_condition_branch (on the
 //                    planner's branch) at the task orientation.
@@ -22,6 +26,7 @@
 
 #include "wsd/density/density.h"
 #include "wsd/kinematics/dexterity.h"
+#include "wsd/kinematics/pose_weight.h"
 
 namespace wsd {
 
@@ -39,9 +44,12 @@ const std::vector<std::string>& DexterityMeasureNames();
 
 // p / max p on the grid.
 std::vector<double> DensityMap(const Density& density, const PlaneGrid& grid);
-// The Monte Carlo slab reference above; samples ≥ 1, slab > 0.
+// The Monte Carlo slab reference above; samples ≥ 1, slab > 0. With the manipulability weight the
+// slab sums w instead of counting (fixed point, kinematics/pose_weight.h), which gives the mean IK
+// solution count S normalised by its grid maximum (docs/mathematics.md, "Reachability without
+// inverse kinematics"): the measure solution_count_mc.
 std::vector<double> MonteCarloDensityMap(const Chain& chain, const PlaneGrid& grid, double slab, long long samples,
-                                         std::uint64_t seed);
+                                         std::uint64_t seed, SampleWeight weight = SampleWeight::kNone);
 // These two on the grid rows first_row … first_row + rows − 1 (rows < 0: to the last row), their
 // points in grid order: the values do not depend on how the grid is cut into row blocks.
 std::vector<double> ReachabilityMap(const UrDexterity& dexterity, const PlaneGrid& grid,

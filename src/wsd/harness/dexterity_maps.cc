@@ -28,7 +28,8 @@ using Json = nlohmann::json;
 
 struct DexterityMapsExperiment {
   Chain chain = Chain::Planar("none", {Joint{}});
-  std::shared_ptr<const DensityMethod> density;  // the `density` measure's method (validated)
+  std::shared_ptr<const DensityMethod> density;        // the `density` measure's method (validated)
+  std::shared_ptr<const DensityMethod> reach_density;  // the `reach_density` measure's (weight: manipulability)
   Vector6d start_joints = Vector6d::Zero();
   double joint_limit = 2.0 * M_PI;  // R and branches: |θ_i| ≤ joint_limit
   PlaneGrid grid;
@@ -47,8 +48,8 @@ bool Wanted(const DexterityMapsExperiment& experiment, const std::string& measur
 
 // Parses and validates everything; throws InputError on bad input.
 DexterityMapsExperiment FromConfig(const ConfigNode& config) {
-  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "task", "grid", "row_blocks",
-                          "orientations", "monte_carlo", "measures", "scene"});
+  config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "reach_density", "task", "grid",
+                          "row_blocks", "orientations", "monte_carlo", "measures", "scene"});
   DexterityMapsExperiment experiment;
   const ConfigNode robot = config["robot"];
   experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
@@ -75,6 +76,18 @@ DexterityMapsExperiment FromConfig(const ConfigNode& config) {
     }
   }
   if (Wanted(experiment, "density")) experiment.density = DensityMethodFromConfig(config["density"], experiment.chain);
+  if (Wanted(experiment, "reach_density")) {
+    // Default: maxent of order 6 from weighted Monte Carlo moments (docs/mathematics.md, "Reachability
+    // without inverse kinematics").
+    const ConfigNode given = config["reach_density"];
+    const ConfigNode node =
+        given.IsNull()
+            ? ConfigNode::Parse("{method: maxent, order: 6, weight: manipulability, samples: 4000000}", config.source())
+            : given;
+    experiment.reach_density = DensityMethodFromConfig(node, experiment.chain);
+    if (experiment.reach_density->selection().options.Format("weight") != "manipulability")
+      node.Fail("the reachability density needs a method with weight: manipulability (e.g. maxent)");
+  }
 
   const ConfigNode task = config["task"];
   if (!task.IsMap()) task.Fail("task is a map {plane_z, start_joints_deg, joint_limits_deg}");
@@ -134,6 +147,10 @@ DexterityMapsExperiment FromConfig(const ConfigNode& config) {
                    config.Has("orientations") ? "orientations" : "grid.step",
                    ToText(experiment.orientations) + " orientations on " + ToText(points) + " points",
                    "the reachability map");
+  if (Wanted(experiment, "solution_count_mc"))
+    CheckResources(MonteCarloMapCost(static_cast<double>(experiment.mc_samples), experiment.chain.dof(), points),
+                   config.source(), "monte_carlo.samples", ToText(experiment.mc_samples),
+                   "the Monte Carlo solution-count map");
   if (Wanted(experiment, "density_mc"))
     CheckResources(MonteCarloMapCost(static_cast<double>(experiment.mc_samples), experiment.chain.dof(), points),
                    config.source(), "monte_carlo.samples", ToText(experiment.mc_samples),
@@ -147,7 +164,7 @@ const std::vector<std::string> kTaskMeasures = {"manipulability", "inverse_condi
                                                 "inverse_condition_branch"};
 
 struct MapRun {
-  std::string group;  // kTaskGroup, reachability, density or density_mc
+  std::string group;  // kTaskGroup, reachability, density, density_mc, solution_count_mc or reach_density
   int first_row = 0, rows = 0;
 };
 
@@ -163,7 +180,7 @@ class DexterityMapsPlan : public RunPlan {
         runs_.push_back({group, first, static_cast<int>(static_cast<long long>(nx) * (b + 1) / blocks) - first});
       }
     }
-    for (const char* group : {"density", "density_mc"})
+    for (const char* group : {"density", "density_mc", "solution_count_mc", "reach_density"})
       if (Wanted(experiment_, group)) runs_.push_back({group, 0, nx});
   }
 
@@ -215,6 +232,15 @@ class DexterityMapsPlan : public RunPlan {
     }
     if (run.group == "density_mc") {
       values["density_mc"] = MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed);
+      return values;
+    }
+    if (run.group == "solution_count_mc") {
+      values["solution_count_mc"] =
+          MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed, SampleWeight::kManipulability);
+      return values;
+    }
+    if (run.group == "reach_density") {
+      values["reach_density"] = DensityMap(*e.reach_density->Estimate(e.chain, nullptr).density, grid);
       return values;
     }
     const UrDexterity dexterity(e.chain, JointLimits(6, {-e.joint_limit, e.joint_limit}));

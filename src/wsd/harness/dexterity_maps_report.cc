@@ -105,7 +105,8 @@ void FinishDexterityMaps(const std::string& out_dir) {
     threads = row.at("threads");
   }
   for (const std::string& name : measures) {
-    const bool task = name != "reachability" && name != "density" && name != "density_mc";
+    const bool task = name != "reachability" && name != "density" && name != "density_mc" &&
+                      name != "solution_count_mc" && name != "reach_density";
     maps.seconds[name] = group_seconds[task ? "task-orientation" : name];
   }
   const std::vector<double>& branches = maps.values.at("branches");

@@ -54,6 +54,22 @@ void RequireWeightableChain(const Chain& chain, const std::string& source, const
   }
 }
 
+double ManipulabilityBound(const Chain& chain) {
+  double reach = chain.base().translation.norm();
+  for (const Joint& joint : chain.joints()) {
+    reach += joint.link.translation.norm();
+    if (joint.type == JointType::kPrismatic)
+      reach += std::max(std::abs(joint.lower + joint.offset), std::abs(joint.upper + joint.offset));
+  }
+  const int d = PoseDimension(chain);
+  return std::pow(chain.dof() * (reach * reach + 1.0) / d, 0.5 * d);
+}
+
+int WeightScaleBits(const Chain& chain, long long samples) {
+  const double budget = std::ldexp(1.0, 62) / static_cast<double>(samples);
+  return std::max(0, static_cast<int>(std::floor(0.5 * std::log2(budget) - std::log2(ManipulabilityBound(chain)))));
+}
+
 double RotationGroupVolume(const Chain& chain) { return chain.planar() ? 2.0 * M_PI : 8.0 * M_PI * M_PI; }
 
 double JointBoxVolume(const Chain& chain) {

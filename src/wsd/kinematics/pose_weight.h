@@ -42,6 +42,14 @@ double PoseManipulability(const Chain& chain, const Eigen::VectorXd& q);
 // InputError(source, key, "manipulability") naming the chain for such a chain.
 void RequireWeightableChain(const Chain& chain, const std::string& source, const std::string& key);
 
+// An upper bound on w over the joint box: det(J Jᵀ) <= (tr(J Jᵀ) / d)^d (the eigenvalues' AM–GM)
+// and tr(J Jᵀ) = Σ_i |c_i|² <= n (ρ² + 1), ρ >= every joint origin's distance from the base origin
+// (the Plücker columns of kernels/pose_weights.h). For fixed-point sums of w.
+double ManipulabilityBound(const Chain& chain);
+// The fixed-point exponent b for sums of w · 2^b over `samples` samples (and of w² · 2^2b) that
+// cannot overflow 2^62: N (bound · 2^b)² <= 2^62.
+int WeightScaleBits(const Chain& chain, long long samples);
+
 // Vol SO(d) in ω coordinates: 2π (planar), 8π² (spatial).
 double RotationGroupVolume(const Chain& chain);
 // |Q| = Π (upper_i − lower_i) (radians, metres for prismatic joints).

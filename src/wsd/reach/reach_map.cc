@@ -14,26 +14,9 @@ namespace {
 
 constexpr double kMaxCells = 2e9;  // position cells (and position × orientation cells) of one map
 
-// An upper bound on w over the joint box: det(J Jᵀ) <= (tr(J Jᵀ) / d)^d (the eigenvalues' AM–GM),
-// tr(J Jᵀ) = Σ_i |c_i|² <= n (ρ² + 1) with ρ >= every joint origin's distance from the base origin.
-double WeightBound(const Chain& chain) {
-  double reach = chain.base().translation.norm();
-  for (const Joint& joint : chain.joints()) {
-    reach += joint.link.translation.norm();
-    if (joint.type == JointType::kPrismatic)
-      reach += std::max(std::abs(joint.lower + joint.offset), std::abs(joint.upper + joint.offset));
-  }
-  const int d = PoseDimension(chain);
-  return std::pow(chain.dof() * (reach * reach + 1.0) / d, 0.5 * d);
-}
-
-// The fixed-point exponent: N · (bound · 2^bits)² stays below 2^62, so no weight sum or square
-// sum can overflow; unweighted maps count hits (bits = 0).
+// The fixed-point exponent: hits for unweighted maps (0), else WeightScaleBits.
 int ScaleBits(const Chain& chain, const ReachMapOptions& options) {
-  if (options.weight == SampleWeight::kNone) return 0;
-  const double budget = std::ldexp(1.0, 62) / static_cast<double>(options.samples);
-  const double bound = WeightBound(chain);
-  return std::max(0, static_cast<int>(std::floor(0.5 * std::log2(budget) - std::log2(bound))));
+  return options.weight == SampleWeight::kNone ? 0 : WeightScaleBits(chain, options.samples);
 }
 
 constexpr int kPartialMaps = 4;  // the most partial position grids of one build
