@@ -15,6 +15,7 @@
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/ur_ik.h"
 #include "wsd/moments/quadrature_rules.h"
+#include "wsd/reach/ik_count.h"
 
 namespace wsd {
 namespace {
@@ -66,14 +67,14 @@ double InverseWeightSum(double r) {
   return OrientationMean(r, [](double sine) { return 1.0 / (kL1 * kL2 * sine); });
 }
 
-// The average of f over the square cell around `centre` (16 × 16 midpoints).
+// The average of f over the square cell around `centre` (8 × 8 midpoints).
 template <typename F>
 double CellAverage(const Eigen::Vector3d& centre, double h, F f) {
   double sum = 0.0;
-  for (int i = 0; i < 16; ++i)
-    for (int j = 0; j < 16; ++j)
-      sum += f(std::hypot(centre.x() + ((i + 0.5) / 16 - 0.5) * h, centre.y() + ((j + 0.5) / 16 - 0.5) * h));
-  return sum / 256;
+  for (int i = 0; i < 8; ++i)
+    for (int j = 0; j < 8; ++j)
+      sum += f(std::hypot(centre.x() + ((i + 0.5) / 8 - 0.5) * h, centre.y() + ((j + 0.5) / 8 - 0.5) * h));
+  return sum / 64;
 }
 
 ReachMapOptions Options(double cell, long long samples, SampleWeight weight = SampleWeight::kManipulability) {
@@ -177,10 +178,11 @@ std::vector<long long> InteriorCells(const ReachMap& map, size_t count) {
   return chosen;
 }
 
-// The map's S of each cell against the mean IK count over 1000 uniform (x in the cell, R Haar)
-// draws: the cell average of S(x) = E_R[N(x, R)], unbiased; z-scores of both standard errors.
-void ExpectMatchesIk(const Chain& chain, const ReachMap& map, size_t cells, double* median_ratio_error) {
-  const UrIk ik(chain);
+// The map's S of each cell against the mean over 1000 uniform (x in the cell, R Haar) draws of
+// per_pose(pose) — the IK count N for the weighted map, Σ 1/w for the plain one — which is the cell
+// average of S(x) = E_R[per_pose], unbiased; z-scores of both standard errors.
+template <typename PerPose>
+void ExpectMatchesIk(const ReachMap& map, size_t cells, PerPose per_pose, double* median_ratio_error) {
   Xoshiro256 random(77);
   std::vector<double> errors;
   double worst = 0.0;
@@ -194,7 +196,7 @@ void ExpectMatchesIk(const Chain& chain, const ReachMap& map, size_t cells, doub
       Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
       pose.linear() = HaarRotation(&random);
       for (int a = 0; a < 3; ++a) pose.translation()[a] = centre[a] + (random.Uniform() - 0.5) * map.grid.cell;
-      const double n = IkSolutionCount(chain, ik, pose);
+      const double n = per_pose(pose);
       sum += n;
       square += n * n;
     }
@@ -211,8 +213,10 @@ void ExpectMatchesIk(const Chain& chain, const ReachMap& map, size_t cells, doub
 TEST(ReachMapTest, Ur10eSolutionCountsMatchTheAnalyticInverseKinematics) {
   const Chain chain = ResolveRobot("ur10e");
   const ReachMap map = BuildReachMap(chain, Options(0.1, 20000000));
+  const UrIk ik(chain);
   double median = 0.0;
-  ExpectMatchesIk(chain, map, 100, &median);
+  ExpectMatchesIk(
+      map, 100, [&](const Eigen::Isometry3d& pose) { return IkSolutionCount(chain, ik, pose); }, &median);
   EXPECT_LT(median, 0.06);
   std::printf("ur10e, 0.1 m cells, 2e7 samples: median |S / S_IK - 1| = %.4f over 100 interior cells\n", median);
 }
@@ -226,9 +230,38 @@ TEST(ReachMapTest, Ur10eWithNarrowedLimitsMatchesTheInverseKinematics) {
                                                         {-M_PI, M_PI},
                                                         {-M_PI, M_PI}});
   const ReachMap map = BuildReachMap(chain, Options(0.1, 20000000));
+  const UrIk ik(chain);
   double median = 0.0;
-  ExpectMatchesIk(chain, map, 100, &median);
+  ExpectMatchesIk(
+      map, 100, [&](const Eigen::Isometry3d& pose) { return IkSolutionCount(chain, ik, pose); }, &median);
   EXPECT_LT(median, 0.1);
+}
+
+TEST(ReachMapTest, Ur10ePlainCountsAreTheOrientationMeanOfInverseManipulability) {
+  // The plain identity at interior UR10e cells: unweighted, S = E_R[Σ_solutions 1/w] (heavy-tailed:
+  // 1/w is unbounded near singularities, so the IK side has a wide standard error).
+  const Chain chain = ResolveRobot("ur10e");
+  const ReachMap map = BuildReachMap(chain, Options(0.1, 20000000, SampleWeight::kNone));
+  const IkCounter ik(chain);
+  double median = 0.0;
+  ExpectMatchesIk(
+      map, 50, [&](const Eigen::Isometry3d& pose) { return ik.InverseWeightSum(pose.translation(), pose.linear()); },
+      &median);
+  EXPECT_LT(median, 0.15);
+}
+
+TEST(ReachMapTest, TheIkReferenceCountsAsTheBranchesDo) {
+  // reach/ik_count.h against this file's own count over the 8 branches, at random poses.
+  const Chain chain = ResolveRobot("ur10e");
+  const UrIk ur(chain);
+  const IkCounter ik(chain);
+  Xoshiro256 random(5);
+  for (int i = 0; i < 2000; ++i) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = HaarRotation(&random);
+    for (int a = 0; a < 3; ++a) pose.translation()[a] = 2.6 * random.Uniform() - 1.3;
+    EXPECT_EQ(ik.Count(pose.translation(), pose.linear()), IkSolutionCount(chain, ur, pose));
+  }
 }
 
 TEST(ReachMapTest, MapsDoNotDependOnTheThreadCount) {

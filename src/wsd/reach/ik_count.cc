@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "wsd/core/errors.h"
+#include "wsd/kinematics/pose_weight.h"
 
 namespace wsd {
 namespace {
@@ -40,8 +41,8 @@ double IkCounter::Representatives(int joint, double angle) const {
   return count > 0 ? count : 0.0;
 }
 
-double IkCounter::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const {
-  double count = 0.0;
+template <typename Visit>
+void IkCounter::ForEachSolution(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation, Visit visit) const {
   if (ur_) {
     Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
     pose.linear() = rotation;
@@ -51,9 +52,9 @@ double IkCounter::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& 
       if (!ur_->Solve(pose, branch, Vector6d::Zero(), &joints)) continue;
       double product = 1.0;
       for (int i = 0; i < 6 && product > 0; ++i) product *= Representatives(i, joints[i]);
-      count += product;
+      if (product > 0) visit(Eigen::VectorXd(joints), product);
     }
-    return count;
+    return;
   }
   // Links along +y: a point ℓ (−sin θ, cos θ) is the standard 2R form rotated by 90°, so the wrist
   // in standard coordinates is (w_y, −w_x).
@@ -63,14 +64,28 @@ double IkCounter::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& 
   const double wx = position.x() + l3 * std::sin(phi), wy = position.y() - l3 * std::cos(phi);
   const double sx = wy, sy = -wx;
   const double c2 = (sx * sx + sy * sy - l1 * l1 - l2 * l2) / (2 * l1 * l2);
-  if (c2 < -1.0 || c2 > 1.0) return 0.0;
+  if (c2 < -1.0 || c2 > 1.0) return;
   for (double sign : {1.0, -1.0}) {
     const double t2 = sign * std::acos(c2);
     const double t1 = std::atan2(sy, sx) - std::atan2(l2 * std::sin(t2), l1 + l2 * std::cos(t2));
     const double t3 = phi - t1 - t2;
-    count += Representatives(0, t1) * Representatives(1, t2) * Representatives(2, t3);
+    const double product = Representatives(0, t1) * Representatives(1, t2) * Representatives(2, t3);
+    if (product > 0) visit(Eigen::Vector3d(t1, t2, t3), product);
   }
+}
+
+double IkCounter::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const {
+  double count = 0.0;
+  ForEachSolution(position, rotation, [&](const Eigen::VectorXd&, double copies) { count += copies; });
   return count;
+}
+
+double IkCounter::InverseWeightSum(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const {
+  double sum = 0.0;
+  ForEachSolution(position, rotation, [&](const Eigen::VectorXd& joints, double copies) {
+    sum += copies / PoseManipulability(chain_, joints);
+  });
+  return sum;
 }
 
 }  // namespace wsd

@@ -24,9 +24,16 @@ class IkCounter {
 
   // N at the tool pose (position, rotation); planar chains read x, y and the angle about z.
   double Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const;
+  // Σ 1/w over the same solutions (each representative counted), w = PoseManipulability: the
+  // integrand of the plain workspace density's identity, p(x) = (1/|Q|) ∫ Σ 1/w dR.
+  double InverseWeightSum(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const;
 
  private:
   double Representatives(int joint, double angle) const;
+  // visit(joints, copies) for every solution at the pose within the limits (copies: its
+  // representatives); joints of a UR branch or of the planar 3R.
+  template <typename Visit>
+  void ForEachSolution(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation, Visit visit) const;
   Chain chain_;
   std::shared_ptr<const UrIk> ur_;
 };
