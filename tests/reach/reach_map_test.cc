@@ -12,6 +12,7 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/rng.h"
+#include "wsd/kinematics/dls_ik.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/ur_ik.h"
 #include "wsd/moments/quadrature_rules.h"
@@ -296,6 +297,79 @@ TEST(ReachMapTest, BadOptionsAreRefusedByName) {
   EXPECT_EQ(key_of(bad_grid, chain), "orientation_cells");
   EXPECT_EQ(key_of(Options(0.1, 1000), ResolveRobot("planar-2")), "weight");
   EXPECT_EQ(key_of(Options(0.1, 1000, SampleWeight::kNone), ResolveRobot("planar-2")), "accepted");
+}
+
+}  // namespace
+}  // namespace wsd
+
+namespace wsd {
+namespace {
+
+// Whether damped least squares reaches `pose` with every joint inside its limits (a revolute joint
+// through some representative θ + 2πk), from up to `starts` random starts.
+bool DlsReaches(const Chain& chain, const Eigen::Isometry3d& pose, int starts, Xoshiro256* random) {
+  DlsOptions options;
+  options.tolerance = 1e-8;
+  options.max_iterations = 200;
+  options.damping = 1e-2;
+  for (int start = 0; start < starts; ++start) {
+    Eigen::VectorXd guess(chain.dof());
+    for (int i = 0; i < chain.dof(); ++i)
+      guess[i] = chain.joint(i).lower + (chain.joint(i).upper - chain.joint(i).lower) * random->Uniform();
+    const DlsResult result = SolveDls(chain, pose, guess, options);
+    if (!result.converged) continue;
+    bool inside = true;
+    for (int i = 0; i < chain.dof() && inside; ++i) {
+      const Joint& joint = chain.joint(i);
+      const double q = result.joints[i];
+      inside = std::floor((joint.upper - q) / (2 * M_PI)) - std::ceil((joint.lower - q) / (2 * M_PI)) + 1 > 0;
+    }
+    if (inside) return true;
+  }
+  return false;
+}
+
+TEST(ReachMapTest, PandaOrientationCoverageHoldsWhatDampedLeastSquaresReaches) {
+  // A redundant arm (7 joints, its real limits): N is the self-motion volume, with no closed form.
+  // At 50 interior cells, one random pose in each of 24 of the 72 orientation cells is tried by DLS;
+  // a pose DLS reaches must lie in a pose cell the map holds weight in (a false negative of the map),
+  // and R_bins must not fall short of the fraction DLS reaches.
+  const Chain chain = ResolveRobot(std::string(WSD_SOURCE_DIR) + "/configs/robots/panda.urdf");
+  ReachMapOptions options = Options(0.15, 20000000);
+  const ReachMap map = BuildReachMap(chain, options);
+  const OrientationGrid grid = OrientationGrid::Make(false, 72, "", "");
+  Xoshiro256 random(31);
+  long long reached = 0, missed = 0;
+  double coverage = 0.0, dls_coverage = 0.0;
+  const std::vector<long long> cells = InteriorCells(map, 50);
+  ASSERT_EQ(cells.size(), 50u);
+  for (long long c : cells) {
+    const Eigen::Vector3d centre = map.grid.Centre(c);
+    int tried = 0, hits = 0;
+    for (int k = 0; k < 72; k += 3) {
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      double r[9];
+      do {  // a Haar rotation of orientation cell k, by rejection
+        pose.linear() = HaarRotation(&random);
+        for (int e = 0; e < 9; ++e) r[e] = pose.linear()(e / 3, e % 3);
+      } while (grid.CellOf(r) != k);
+      for (int a = 0; a < 3; ++a) pose.translation()[a] = centre[a] + (random.Uniform() - 0.5) * map.grid.cell;
+      ++tried;
+      if (!DlsReaches(chain, pose, 4, &random)) continue;
+      ++hits;
+      ++reached;
+      if (map.pose_weight_sum[c * 72 + k] == 0) ++missed;
+    }
+    coverage += map.OrientationCoverage(c) / cells.size();
+    dls_coverage += static_cast<double>(hits) / tried / cells.size();
+  }
+  EXPECT_GT(reached, 200);
+  EXPECT_LE(missed, reached / 50) << missed << " of " << reached << " DLS-reached poses in empty pose cells";
+  EXPECT_GE(coverage, dls_coverage - 0.02) << "R_bins " << coverage << ", DLS " << dls_coverage;
+  std::printf(
+      "panda, 50 interior cells: mean R_bins %.3f, DLS-reached fraction %.3f, %lld of %lld reached poses "
+      "in empty pose cells\n",
+      coverage, dls_coverage, missed, reached);
 }
 
 }  // namespace
