@@ -94,6 +94,18 @@ TEST_F(ReachCliTest, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(Text(file), "x");
 }
 
+TEST_F(ReachCliTest, KindsThatScoreThePlainMeasureRefuseAWeight) {
+  // The moments kind scores against the exact recursion, the density kind against plain samples.
+  ExpectBadRunConfig("moments.yaml",
+                     "kind: moments\nrobots: [planar-3]\norders: [2]\n"
+                     "backends: [exact, {name: monte-carlo, weight: manipulability}]\n",
+                     {"backends[1].weight", "manipulability", "exact recursion"});
+  ExpectBadRunConfig("density.yaml",
+                     "kind: density\nrobots: [planar-3]\nreference_samples: 1000\n"
+                     "methods: [{name: maxent, order: 4, weight: [none, manipulability]}]\n",
+                     {"methods[0].weight", "manipulability", "reach-accuracy"});
+}
+
 TEST_F(ReachCliTest, AMapFileThatIsTruncatedOrNotHdf5IsRefused) {
   const std::string out = (dir_ / "map").string();
   ASSERT_EQ(RunWsd("reach --robot planar-3 --cell 0.1 --samples 1e5 --out " + out).exit_code, 0);

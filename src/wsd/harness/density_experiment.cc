@@ -37,6 +37,12 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
     if (entry.Has("seed")) entry["seed"].Fail("the samples' seed is the experiment's `seed`");
     const OptionOrigin origin = OptionOrigin::Config(entry);
     for (Selection& selection : methods.Expand(entry)) {
+      // The kind scores densities against samples of the plain workspace measure.
+      if (selection.options.Has("weight") && selection.options.Text("weight") != "none") {
+        throw InputError(entry.source(), entry.path() + ".weight", selection.options.Text("weight"),
+                         "the density kind scores against samples of the unweighted workspace; the reachability "
+                         "density is measured by kind: reach-accuracy (experiments/reach_maps)");
+      }
       if (selection.options.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
       try {
         methods.Create(selection)->Validate(chain);
