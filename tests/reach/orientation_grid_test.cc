@@ -8,21 +8,10 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/rng.h"
+#include "wsd/kinematics/dexterity.h"
 
 namespace wsd {
 namespace {
-
-// A Haar-uniform rotation: a normalised Gaussian quaternion (Box–Muller from uniforms).
-Eigen::Matrix3d HaarRotation(Xoshiro256* random) {
-  double g[4];
-  for (int i = 0; i < 4; i += 2) {
-    const double u = 1.0 - random->Uniform(), v = random->Uniform();
-    const double radius = std::sqrt(-2.0 * std::log(u));
-    g[i] = radius * std::cos(2 * M_PI * v);
-    g[i + 1] = radius * std::sin(2 * M_PI * v);
-  }
-  return Eigen::Quaterniond(g[0], g[1], g[2], g[3]).normalized().toRotationMatrix();
-}
 
 // Cell counts of `draws` Haar rotations: every cell within 5 sigma of draws / K (equal volumes),
 // by a binomial z-score.

@@ -12,6 +12,7 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/rng.h"
+#include "wsd/kinematics/dexterity.h"
 #include "wsd/kinematics/dls_ik.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/kinematics/ur_ik.h"
@@ -141,17 +142,6 @@ double IkSolutionCount(const Chain& chain, const UrIk& ik, const Eigen::Isometry
     count += representatives;
   }
   return count;
-}
-
-Eigen::Matrix3d HaarRotation(Xoshiro256* random) {
-  double g[4];
-  for (int i = 0; i < 4; i += 2) {
-    const double u = 1.0 - random->Uniform(), v = random->Uniform();
-    const double radius = std::sqrt(-2.0 * std::log(u));
-    g[i] = radius * std::cos(2 * M_PI * v);
-    g[i + 1] = radius * std::sin(2 * M_PI * v);
-  }
-  return Eigen::Quaterniond(g[0], g[1], g[2], g[3]).normalized().toRotationMatrix();
 }
 
 // Interior cells (S >= 10 % of the largest, every cell within 2 cells holding samples), up to

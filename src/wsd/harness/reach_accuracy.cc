@@ -12,6 +12,7 @@
 #include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
 #include "wsd/harness/robot_entry.h"
+#include "wsd/kinematics/dexterity.h"
 #include "wsd/kinematics/reach_box.h"
 #include "wsd/reach/ik_count.h"
 #include "wsd/reach/reach_methods.h"
@@ -22,8 +23,7 @@ namespace {
 // A Haar-uniform rotation (a normalised Gaussian quaternion); planar: a uniform angle about z.
 Eigen::Matrix3d RandomRotation(bool planar, Xoshiro256* random) {
   if (planar) return Eigen::AngleAxisd(2 * M_PI * random->Uniform(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const double w = random->Normal(), x = random->Normal(), y = random->Normal(), z = random->Normal();
-  return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+  return HaarRotation(random);
 }
 
 Eigen::Vector3d RandomPoint(const ReachBox& box, Xoshiro256* random) {

@@ -22,6 +22,11 @@ std::vector<Eigen::Matrix3d> SuperFibonacciRotations(int count) {
   return rotations;
 }
 
+Eigen::Matrix3d HaarRotation(Xoshiro256* random) {
+  const double w = random->Normal(), x = random->Normal(), y = random->Normal(), z = random->Normal();
+  return Eigen::Quaterniond(w, x, y, z).normalized().toRotationMatrix();
+}
+
 bool WrapIntoLimits(const Vector6d& joints, const JointLimits& limits, Vector6d* wrapped) {
   for (int i = 0; i < 6; ++i) {
     double angle = NearestRepresentative(joints[i], limits[i].first);

@@ -19,6 +19,7 @@
 #include <utility>
 #include <vector>
 
+#include "wsd/core/rng.h"
 #include "wsd/kinematics/chain.h"
 #include "wsd/kinematics/ur_ik.h"
 
@@ -29,6 +30,10 @@ namespace wsd {
 // φ = √2, ψ the real root of ψ⁴ = ψ + 4 (1.5337511687…); the quaternions (x, y, z, w) are close to
 // uniform on S³ and hence their rotations close to Haar-uniform on SO(3). count ≥ 1.
 std::vector<Eigen::Matrix3d> SuperFibonacciRotations(int count);
+
+// A Haar-uniform rotation: the rotation of a normalised Gaussian quaternion (four Box–Muller
+// normals of `random`).
+Eigen::Matrix3d HaarRotation(Xoshiro256* random);
 
 using JointLimits = std::vector<std::pair<double, double>>;
 
