@@ -11,6 +11,7 @@ namespace wsd {
 namespace {
 
 constexpr double kChunk = 65536.0;  // samples per Monte Carlo chunk (monte_carlo_backend.cc)
+constexpr double kWeightedRulePart = 16384.0;  // nodes per independently summed part (weighted_rule.cc)
 
 // The option that drives a back end's cost, if any.
 std::string CostOption(const Selection& selection) {
@@ -36,7 +37,7 @@ ResourceEstimate EstimateMomentCost(const Selection& selection, const Chain& cha
   }
   if (selection.entry->name == "gauss-legendre" && options.Text("weight") != "none") {
     const double nodes = std::pow(static_cast<double>(options.Int("m")), n);  // the tensor rule
-    return {8.0 * basis * 64.0, nodes * (60.0 * n + 4.0 * basis)};
+    return {8.0 * basis * std::ceil(nodes / kWeightedRulePart), nodes * (60.0 * n + 4.0 * basis)};
   }
   if (selection.entry->name == "convolution") {
     const double cells_per_axis = static_cast<double>(options.Int("cells"));

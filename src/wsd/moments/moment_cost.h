@@ -6,7 +6,8 @@
 //                 operations ≈ N (40 n + 4 B)   (n joints: FK, powers and sums per sample)
 //   convolution   C^r cells per grid, two grids per worker, A angular nodes per joint:
 //                 bytes ≈ 16 C^r · workers, operations ≈ n A C^r
-//   gauss-legendre weighted: the m^n tensor rule, operations ≈ m^n (60 n + 4 B)
+//   gauss-legendre weighted: the m^n tensor rule in parts of 16384 nodes, each holding its B sums:
+//                 bytes ≈ 8 B · ⌈m^n / 16384⌉, operations ≈ m^n (60 n + 4 B)
 //   the others    deterministic rules with at most a few thousand nodes: n B² operations.
 #pragma once
 
