@@ -225,8 +225,11 @@ std::string PositionsCsv(const ReachMap& map) {
 
 void WriteReachMap(const ReachMap& map, const std::string& robot, const std::string& dir, const std::string& positions,
                    const std::string& capability) {
+  // Both files are formed before either is renamed into place, so a kill leaves at most a moment
+  // with the capability file and no positions.csv (the file a finished map is recognised by).
+  const std::string csv = PositionsCsv(map);
   Publish(dir, capability, [&](const std::string& path) { WriteCapability(map, robot, path); });
-  WriteFileAtomically(dir + "/" + positions, PositionsCsv(map), "--out");
+  WriteFileAtomically(dir + "/" + positions, csv, "--out");
 }
 
 CapabilityFile CapabilityFile::Read(const std::string& path) {
