@@ -10,7 +10,7 @@
 namespace wsd {
 namespace {
 
-constexpr double kChunk = 65536.0;  // samples per Monte Carlo chunk (monte_carlo_backend.cc)
+constexpr double kChunk = 65536.0;             // samples per Monte Carlo chunk (monte_carlo_backend.cc)
 constexpr double kWeightedRulePart = 16384.0;  // nodes per independently summed part (weighted_rule.cc)
 
 // The option that drives a back end's cost, if any.
