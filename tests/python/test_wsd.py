@@ -391,3 +391,20 @@ def test_reach_map_equals_the_cli_files_and_queries(tmp_path):
         wsd.reach_map(wsd.robot("planar-2"), cell=0.1)
     with pytest.raises(ValueError, match="cell"):
         wsd.reach_map(wsd.robot("planar-3"), cell=0.0)
+
+
+def test_weighted_em_keeps_the_weighted_sample_mean_and_records_its_scale(tmp_path):
+    # Every M-step leaves the mixture's mean at the weighted mean of its samples (sum_i pi_i mu_i =
+    # sum w x / sum w), and EM draws the samples the weighted Monte Carlo moments of the same seed do.
+    robot = wsd.robot("ur10e")
+    mixture = wsd.fit_density(robot, method="em", weight="manipulability", samples=20000, components=4, seed=3)
+    mean = (mixture.weights[:, None] * mixture.means).sum(axis=0)
+    m = wsd.moments(robot, 1, backend="monte-carlo", samples=20000, seed=3, weight="manipulability")
+    assert np.allclose(mean, m["values"][1:4], rtol=0, atol=1e-9), (mean, m["values"][1:4])
+    out = tmp_path / "em.json"
+    result = cli("density", "--robot", "ur10e", "--method", "em", "--weight", "manipulability", "--samples", "20000",
+                 "--components", "4", "--seed", "3", "--out", str(out))
+    assert result.returncode == 0, result.stderr
+    scale = json.loads(out.read_text())["meta"]["solution_count_scale"]
+    assert abs(scale - (2 * np.pi) ** 6 * m["total_weight"] / (8 * np.pi ** 2)) < 1e-9 * scale
+    assert "weight" in cli_error("density", "--robot", "planar-2", "--method", "em", "--weight", "manipulability")

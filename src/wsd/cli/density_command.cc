@@ -61,12 +61,12 @@ int DensityCommand(const Args& args) {
   }
   const DensityEstimate density = method->Estimate(chain, nullptr);
   const GaussianMixture* mixture = density.density->mixture();
-  const std::string meta = nlohmann::ordered_json{
-      {"robot", chain.name()},
-      {"method", selection.entry->name},
-      {"seconds", density.seconds},
-      {"termination",
-       density.termination}}.dump();
+  nlohmann::ordered_json meta_json{{"robot", chain.name()},
+                                   {"method", selection.entry->name},
+                                   {"seconds", density.seconds},
+                                   {"termination", density.termination}};
+  if (density.solution_count_scale) meta_json["solution_count_scale"] = *density.solution_count_scale;
+  const std::string meta = meta_json.dump();
   const std::string json = density.density->ToJson(meta);
   if (parser.FlagSet("--out"))
     WriteFileAtomically(parser.String("--out"), json, "--out");

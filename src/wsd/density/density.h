@@ -56,6 +56,10 @@ struct DensityEstimate {
   std::optional<double> initial_residual, final_residual;
   // agm-hom: the last level's split before its fit (the `split_<run>.json` artifact).
   std::optional<GaussianMixture> initial_split;
+  // A density of the manipulability-weighted measure (weight: manipulability): |Q| E[w] / Vol SO(d),
+  // with which S(x) = solution_count_scale · p(x) is the mean IK solution count (docs/mathematics.md,
+  // "Reachability without inverse kinematics"); written into the density file's meta.
+  std::optional<double> solution_count_scale;
 };
 
 }  // namespace wsd

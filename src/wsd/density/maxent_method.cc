@@ -65,6 +65,7 @@ class MaxEnt : public DensityMethod {
     estimate.iterations = fit.solution.iterations;
     estimate.termination = TerminationName(fit.solution.termination);
     estimate.final_residual = fit.solution.moment_mismatch;
+    if (options_.weighted()) estimate.solution_count_scale = fit.SolutionCountScale();
     estimate.density = std::make_shared<MaxEntDensity>(std::move(*fit.density));
     estimate.seconds = watch.Seconds();
     return estimate;

@@ -168,21 +168,27 @@ ResourceEstimate EmCost(double samples, double components, int dim, int max_iter
           samples * components * (dim * dim + 10.0) * (max_iterations + 10.0)};
 }
 
-EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
+EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options, const Eigen::VectorXd* weights) {
   const Stopwatch watch;
   const long long n = samples.rows();
   const int r = static_cast<int>(samples.cols()), k = options.components;
   WSD_CHECK(k >= 1 && n >= k, "EM needs at least as many samples as components");
   WSD_CHECK(options.max_iterations >= 1 && options.tolerance > 0.0 && options.covariance_floor >= 0.0, "EM options");
-  const Eigen::MatrixXd features = Features(samples);
-  GaussianMixture mixture =
-      MixtureFromSums(LabelSums(KMeansLabels(samples, k, options.seed), k, features), r, n, options.covariance_floor);
+  WSD_CHECK(weights == nullptr || weights->size() == n, "one weight per sample");
+  Eigen::MatrixXd features = Features(samples);
+  double total = static_cast<double>(n);
+  if (weights != nullptr) {  // every feature row times its sample's weight: weighted component sums
+    features.array().colwise() *= weights->array();
+    total = weights->sum();
+  }
+  GaussianMixture mixture = MixtureFromSums(LabelSums(KMeansLabels(samples, k, options.seed), k, features), r, total,
+                                            options.covariance_floor);
   EmResult result{mixture, {}, 0, false, 0.0};
   Eigen::MatrixXd gamma;  // N × K, reused by every E-step
   Eigen::VectorXd log_densities;
   for (int iteration = 0; iteration < options.max_iterations; ++iteration) {
     mixture.Responsibilities(samples, &gamma, &log_densities);
-    const double log_likelihood = log_densities.mean();
+    const double log_likelihood = weights == nullptr ? log_densities.mean() : weights->dot(log_densities) / total;
     result.log_likelihood.push_back(log_likelihood);
     result.iterations = iteration + 1;
     result.mixture = mixture;
@@ -190,7 +196,7 @@ EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options) {
       result.converged = true;
       break;
     }
-    mixture = MixtureFromSums(WeightedSums(gamma, features), r, n, options.covariance_floor);
+    mixture = MixtureFromSums(WeightedSums(gamma, features), r, total, options.covariance_floor);
   }
   result.seconds = watch.Seconds();
   return result;

@@ -47,6 +47,9 @@ struct EmResult {
 ResourceEstimate EmCost(double samples, double components, int dim, int max_iterations = EmOptions{}.max_iterations);
 
 // samples: N × r (N >= components). Bad options are WSD_CHECKs: callers validate user input.
-EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options);
+// weights: null, or one positive weight per sample (a weighted sample of a measure, e.g. the
+// manipulability-weighted workspace): the M-step's sums weigh each sample, and the log-likelihood is
+// the weighted mean; k-means++ seeds on the unweighted points.
+EmResult FitEm(const Eigen::MatrixXd& samples, const EmOptions& options, const Eigen::VectorXd* weights = nullptr);
 
 }  // namespace wsd

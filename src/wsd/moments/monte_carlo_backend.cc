@@ -1,6 +1,7 @@
 #include "wsd/moments/monte_carlo_backend.h"
 
 #include <cmath>
+#include <optional>
 #include <vector>
 
 #include "wsd/core/parallel.h"
@@ -109,22 +110,37 @@ MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
   return result;
 }
 
-Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed) {
+Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed, Eigen::VectorXd* weights) {
   Eigen::MatrixXd points(samples, chain.task_dim());
+  if (weights != nullptr) {
+    RequireWeightableChain(chain, "", "weight");
+    weights->resize(samples);
+  }
   const long long chunks = SampleChunkCount(samples);
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kSampleChunk, count = SamplesInChunk(samples, chunk);
     JointSampleSource source(chain, Sampler::kPseudo, seed, chunk);
     Batch batch(chain.dof());
+    std::optional<BatchPoseWeights> pose_weights;
+    if (weights != nullptr) {
+      pose_weights.emplace(chain, kSampleBatch);
+      batch.weight.resize(kSampleBatch);
+    }
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
       source.Next(n, batch.theta.data());
-      BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
+      if (pose_weights) {
+        pose_weights->Compute(batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data(),
+                              batch.weight.data());
+      } else {
+        BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
+      }
       for (int s = 0; s < n; ++s) {
         const long long row = first + done + s;
         points(row, 0) = batch.x[s];
         points(row, 1) = batch.y[s];
         if (chain.task_dim() == 3) points(row, 2) = batch.z[s];
+        if (weights != nullptr) (*weights)[row] = batch.weight[s];
       }
     }
   });

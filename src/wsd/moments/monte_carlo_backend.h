@@ -34,7 +34,10 @@ class MonteCarloBackend : public MomentBackend {
 };
 
 // Joint samples θ ~ U(limits) (pseudo-random), one row per sample, and their end-effector points
-// (task_dim columns), for the density family (EM, histograms, reference sets).
-Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed);
+// (task_dim columns), for the density family (EM, histograms, reference sets). With `weights`, the
+// same samples' manipulability weights too (kinematics/pose_weight.h; the points then come from the
+// pose-weight kernel, equal to the others but for rounding).
+Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint64_t seed,
+                                Eigen::VectorXd* weights = nullptr);
 
 }  // namespace wsd
