@@ -29,8 +29,11 @@
 #               the profiles, CASE.K.callgrind.gz (the gate attributes a change to functions).
 # All write DIR/meta.json (in paired mode one per run): mode, commit and dirty flag, compiler,
 # flags, toolchain id, CPU model, cores, date, load average (at the end and sampled during the
-# run). DIR is written whole or not at all; an existing DIR must be an earlier bench run (it is
-# replaced). Progress goes to stderr. Exit 0 done, 2 bad usage.
+# run). DIR is written whole or not at all (through a fresh staging folder DIR.tmp.XXXXXX, removed on
+# every exit path, Ctrl-C and SIGTERM included); an existing DIR must be empty or an earlier bench
+# run, which holds the marker DIR/.wsd-owned "wsd-owned: bench" (docs/limits.md, "Folders wsd
+# owns"); only then is it replaced. Each option is given at most once. Progress goes to stderr.
+# Exit 0 done, 2 bad usage.
 set -euo pipefail
 caller=$PWD  # relative --out and --baseline-build paths are the caller's, not the repository's
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
@@ -41,11 +44,13 @@ fail() {
 }
 
 usage="scripts/bench.sh --out DIR [--filter REGEX] [--repetitions N] [--sessions S | --baseline-build BUILD [--pairs P]] [--mode time|instructions]"
-out="" filter="" repetitions="" sessions="" mode=time baseline_build="" pairs=""
+out="" filter="" repetitions="" sessions="" mode=time baseline_build="" pairs="" given=" "
 while [ $# -gt 0 ]; do
   case "$1" in
     --out | --filter | --repetitions | --sessions | --mode | --baseline-build | --pairs)
       [ $# -ge 2 ] || fail "$1: missing value"
+      case "$given" in *" $1 "*) fail "$1: given twice (each option at most once)" ;; esac
+      given="$given$1 "
       case "$1" in
         --out) out=$2 ;;
         --filter) filter=$2 ;;
@@ -58,7 +63,7 @@ while [ $# -gt 0 ]; do
       shift 2
       ;;
     -h | --help)
-      sed -n '2,33p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
+      sed -n '2,36p' "${BASH_SOURCE[0]}" | sed 's/^# \{0,1\}//'
       exit 0
       ;;
     *) fail "unknown argument '$1' (usage: $usage)" ;;
@@ -92,8 +97,10 @@ sessions=${sessions:-5}
 if [ -n "$filter" ]; then
   { echo | grep -E -- "$filter" >/dev/null; [ $? -le 1 ]; } 2>/dev/null || fail "--filter: '$filter' is not a valid regular expression"
 fi
-if [ -e "$out" ] && [ ! -f "$out/meta.json" ] && [ ! -f "$out/current/meta.json" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ]; then
-  fail "--out: '$out' exists and is not a bench run (no meta.json); refusing to replace it"
+marker_line="wsd-owned: bench"
+if [ -e "$out" ] && [ -n "$(ls -A "$out" 2>/dev/null)" ] &&
+  { [ -L "$out/.wsd-owned" ] || [ ! -f "$out/.wsd-owned" ] || [ "$(head -n 1 "$out/.wsd-owned")" != "$marker_line" ]; }; then
+  fail "--out: '$out' is not empty and is not a bench run (no .wsd-owned marker \"$marker_line\"); refusing to replace it"
 fi
 
 # "COMMIT DIRTY" of the source tree of build folder $1 (this tree while it is not configured), taken
@@ -127,6 +134,8 @@ fi
 mkdir -p "$(dirname "$out")"
 staging=$(mktemp -d "${out%/}.tmp.XXXXXX")
 trap 'rm -rf "$staging"' EXIT
+trap 'exit 130' INT
+trap 'exit 143' TERM HUP
 
 # Suite SUITE's cases (not the calibration kernels) matching the filter, one per line; nothing for a
 # binary that is not a suite of a tree with calibration kernels (a stale binary).
@@ -255,9 +264,10 @@ else
   /usr/bin/python3 tools/gate/record_meta.py --mode "$mode" --build "$build" --commit "$commit" --dirty "$dirty" \
     --repetitions "$repetitions" --sessions "$sessions" --filter "$filter" --staging "$staging"
 fi
+printf '%s\n%s\n' "$marker_line" "This folder was written by scripts/bench.sh; a later bench run may replace it." >"$staging/.wsd-owned"
 rm -rf "$out"
 mv "$staging" "$out"
-trap - EXIT
+trap - EXIT INT TERM HUP
 if [ -n "$baseline_build" ]; then
   echo "bench.sh: wrote $out/baseline and $out/current (one paired run; gate: scripts/gate.sh $out/baseline $out/current)" >&2
 else

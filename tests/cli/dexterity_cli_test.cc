@@ -236,6 +236,36 @@ TEST_F(DexterityMapsEngineTest, KilledInsideARowWriteThenResumedGivesTheMapsOfOn
   }
 }
 
+// A complete folder that lost a run's map: resume redoes that run (and the first run, when
+// maps_plan.json is lost) and the maps are those of the whole run again; every later resume is a
+// no-op. Merge of such a folder fails and writes nothing: no OUT, no `complete: true`.
+TEST_F(DexterityMapsEngineTest, ResumeRedoesARunWhoseMapIsLostAndMergeOfItWritesNothing) {
+  const std::string whole = (dir_ / "whole").string(), damaged = (dir_ / "damaged").string();
+  Run("whole.yaml", 3, whole);
+  const std::string config = Run("damaged.yaml", 3, damaged);
+  std::filesystem::remove(damaged + "/map_4.csv");
+  std::filesystem::remove(damaged + "/maps.csv");
+  const std::string merged = (dir_ / "merged").string();
+  const Outcome merge = RunWsd("merge " + merged + " " + damaged);
+  EXPECT_EQ(merge.exit_code, 2) << merge.output;
+  EXPECT_NE(merge.output.find("map_4.csv"), std::string::npos) << merge.output;
+  EXPECT_FALSE(std::filesystem::exists(merged));
+  const Outcome resumed = RunWsd("run " + config + " --resume " + damaged);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("run 4: its file"), std::string::npos) << resumed.output;
+  ExpectSameMaps(whole, damaged);
+  std::istringstream rows(Text(damaged + "/rows.csv"));
+  std::string line;
+  std::getline(rows, line);
+  for (int run = 0; std::getline(rows, line); ++run) EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(run));
+  std::filesystem::remove(damaged + "/maps_plan.json");
+  ASSERT_EQ(RunWsd("run " + config + " --resume " + damaged, false).exit_code, 0);
+  ExpectSameMaps(whole, damaged);
+  const Outcome again = RunWsd("run " + config + " --resume " + damaged);
+  ASSERT_EQ(again.exit_code, 0) << again.output;
+  EXPECT_EQ(again.output.find("is missing"), std::string::npos) << again.output;
+}
+
 TEST_F(DexterityMapsEngineTest, SweepAxesAndBadRowBlocksAreRefused) {
   ExpectBadInput(MapsConfig(1) + "sweep: {orientations: [8, 16]}\n", {"sweep", "one experiment per folder"});
   ExpectBadInput(MapsConfig(0), {"row_blocks", "0"});

@@ -88,8 +88,38 @@ TEST_F(OutputSafetyTest, AnExistingResultsFolderIsRefusedUnlessForced) {
   const std::string mine = Out("mine");
   fs::create_directories(mine);
   std::ofstream(mine + "/thesis.tex") << "precious\n";
-  ExpectBadInput("run " + config + " --out " + mine + " --force", {mine, "no meta.json"});
+  ExpectBadInput("run " + config + " --out " + mine + " --force", {mine, "no .wsd-owned marker"});
   EXPECT_EQ(Read(mine + "/thesis.tex"), "precious\n");
+}
+
+// --force empties only a folder wsd marked as its own: a folder with a meta.json that wsd did not
+// write (another tool's, or a results folder copied without its marker) is left alone, and so is
+// one whose marker is a symlink or names another kind of folder.
+TEST_F(OutputSafetyTest, ForceEmptiesOnlyAFolderHoldingTheResultsMarker) {
+  const std::string config = Write("s.yaml", kSweep);
+  const std::string out = Out("r");
+  ASSERT_EQ(RunWsd("run " + config + " --out " + out).exit_code, 0);
+  EXPECT_EQ(Read(out + "/.wsd-owned").substr(0, 19), "wsd-owned: results\n");
+  const std::string foreign = Out("foreign");
+  fs::create_directories(foreign + "/sub");
+  std::ofstream(foreign + "/meta.json") << "{\"config_hash\": \"x\", \"runs_total\": 1}\n";
+  std::ofstream(foreign + "/thesis.tex") << "precious\n";
+  std::ofstream(foreign + "/sub/figure.pdf") << "figure\n";
+  ExpectBadInput("run " + config + " --out " + foreign + " --force", {foreign, "--out", "no .wsd-owned marker"});
+  std::ofstream(foreign + "/.wsd-owned") << "wsd-owned: bench\n";
+  ExpectBadInput("run " + config + " --out " + foreign + " --force", {foreign, "no .wsd-owned marker"});
+  fs::remove(foreign + "/.wsd-owned");
+  fs::create_symlink(out + "/.wsd-owned", foreign + "/.wsd-owned");
+  ExpectBadInput("run " + config + " --out " + foreign + " --force", {foreign, "no .wsd-owned marker"});
+  EXPECT_EQ(Read(foreign + "/thesis.tex"), "precious\n");
+  EXPECT_EQ(Read(foreign + "/sub/figure.pdf"), "figure\n");
+  // merge's OUT follows the same rule, and a merged folder is marked.
+  ExpectBadInput("merge " + foreign + " " + out + " --force", {foreign, "OUT", "no .wsd-owned marker"});
+  EXPECT_EQ(Read(foreign + "/thesis.tex"), "precious\n");
+  const std::string merged = Out("merged");
+  ASSERT_EQ(RunWsd("merge " + merged + " " + out).exit_code, 0);
+  EXPECT_EQ(Read(merged + "/.wsd-owned").substr(0, 19), "wsd-owned: results\n");
+  ASSERT_EQ(RunWsd("merge " + merged + " " + out + " --force").exit_code, 0);
 }
 
 TEST_F(OutputSafetyTest, DefaultFoldersOfRunsStartedInOneSecondDiffer) {

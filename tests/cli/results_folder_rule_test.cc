@@ -298,3 +298,69 @@ TEST_F(ResultsFolderRuleTest, AMessageNeverEchoesMoreThanAShortTokenOfAFile) {
 }
 
 }  // namespace
+
+namespace {
+
+// rows.csv as lines (header first).
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+// A file's size is checked before a byte of it is read: a sparse rows.csv of 5 GB (4 GiB is the
+// bound) and a meta.json of 1 GB (16 MiB) are refused at once under a 1 GB address-space cap, and
+// left as they were.
+TEST_F(ResultsFolderRuleTest, FilesOverTheirBoundAreRefusedBeforeAByteIsRead) {
+  for (const char* file : {"rows.csv", "meta.json"}) {
+    const std::string out = Complete(std::string("big_") + file);
+    const std::uintmax_t size = std::string(file) == "rows.csv" ? 5000000000ULL : 1000000000ULL;
+    fs::resize_file(out + "/" + file, size);
+    for (const std::string& command : {" run " + config_ + " --resume " + out, " merge " + Path("m") + " " + out}) {
+      const Outcome outcome = RunShell(wsd::MemoryAndTimeCap(1000, 60) + WSD_BINARY + command + " 2>&1");
+      ExpectOneLineError(outcome, {out + "/" + file, "holds more than"});
+      EXPECT_EQ(fs::file_size(out + "/" + file), size);
+      EXPECT_FALSE(fs::exists(Path("m")));
+    }
+  }
+}
+
+// A row's status is one of the statuses wsd writes: `OKAY`, `Failed` or an empty status is a
+// damaged row for resume and merge (before, `OKAY` counted as done and never re-ran).
+TEST_F(ResultsFolderRuleTest, ARowStatusThatWsdNeverWritesIsRefused) {
+  for (const char* status : {"OKAY", "Failed", ""}) {
+    const std::string out = Complete(std::string("status_") + status);
+    const std::vector<std::string> lines = Lines(Read(out + "/rows.csv"));
+    std::string text;
+    for (size_t i = 0; i < lines.size(); ++i) {
+      std::string line = lines[i];
+      if (i == 3) line.replace(line.rfind(",ok,"), 4, std::string(",") + status + ",");
+      text += line + "\n";
+    }
+    std::ofstream(out + "/rows.csv") << text;
+    const auto before = Snapshot(out);
+    ExpectBadInput("run " + config_ + " --resume " + out, {out + "/rows.csv", "line 4", "status", "not a run status"});
+    ExpectBadInput("merge " + Path("m") + " " + out, {out + "/rows.csv", "line 4", "not a run status"});
+    EXPECT_EQ(Snapshot(out), before);
+    EXPECT_FALSE(fs::exists(Path("m")));
+  }
+}
+
+// A middle row removed from a complete folder is re-run by resume and lands in its place: the rows
+// are in run order, as those of an uninterrupted run.
+TEST_F(ResultsFolderRuleTest, ResumeAfterAMiddleRowWasRemovedKeepsRunOrder) {
+  const std::string out = Complete("middle");
+  const std::vector<std::string> lines = Lines(Read(out + "/rows.csv"));
+  ASSERT_EQ(lines.size(), 7u);
+  std::string text;
+  for (size_t i = 0; i < lines.size(); ++i)
+    if (i != 3) text += lines[i] + "\n";
+  std::ofstream(out + "/rows.csv") << text;
+  ASSERT_EQ(wsd::cli_test::RunWsd("run " + config_ + " --resume " + out).exit_code, 0);
+  const std::vector<std::string> resumed = Lines(Read(out + "/rows.csv"));
+  ASSERT_EQ(resumed.size(), lines.size());
+  for (size_t i = 1; i < resumed.size(); ++i) EXPECT_EQ(resumed[i].substr(0, 2), std::to_string(i - 1) + ",");
+}
+
+}  // namespace

@@ -6,6 +6,7 @@
 #include <sys/sysmacros.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -70,9 +71,12 @@ void CheckOutputFile(const std::string& path, const std::string& key) {
     throw InputError(path, key, "", "is " + ModeKind(info.st_mode) + " (a special file); refusing to replace it");
 }
 
-// Reads the whole of an open regular file of `size` bytes (read until EOF, at most max_bytes + 1).
-bool ReadAll(int fd, size_t max_bytes, std::string* text) {
+// Reads an open regular file of `size` bytes (fstat) to its end, at most max_bytes + 1 bytes: the
+// size is checked against the bound by the caller before this is called, and the buffer reserved
+// once, so a file that grows while it is read costs at most the bound, never a doubled buffer.
+bool ReadAll(int fd, size_t size, size_t max_bytes, std::string* text) {
   text->clear();
+  text->reserve(std::min(size, max_bytes) + 1);
   char buffer[65536];
   while (text->size() <= max_bytes) {
     const ssize_t got = ::read(fd, buffer, sizeof buffer);
@@ -135,6 +139,25 @@ void MakeDirectories(const std::string& path, const std::string& key) {
   std::error_code error;
   fs::create_directories(path, error);
   if (error) throw InputError(path, key, "", "cannot create folder: " + error.message());
+}
+
+static std::string OwnedMarkerLine(const std::string& kind) { return std::string("wsd-owned: ") + kind + "\n"; }
+
+void MarkFolderOwned(const std::string& dir, const std::string& kind) {
+  WriteFileAtomically(dir + "/" + kOwnedMarker,
+                      OwnedMarkerLine(kind) + "This folder was written by wsd; wsd may empty or replace it.\n");
+}
+
+bool FolderOwnedAs(const std::string& dir, const std::string& kind) {
+  const std::string line = OwnedMarkerLine(kind);
+  const int fd = ::open((dir + "/" + kOwnedMarker).c_str(), O_RDONLY | O_NONBLOCK | O_NOFOLLOW | O_CLOEXEC);
+  if (fd < 0) return false;
+  struct stat info;
+  std::string head(line.size(), '\0');
+  const bool ok = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) &&
+                  ::read(fd, head.data(), head.size()) == static_cast<ssize_t>(head.size());
+  ::close(fd);
+  return ok && head == line;
 }
 
 bool FolderHasEntries(const std::string& path) {
@@ -288,8 +311,13 @@ std::string ReadFileAtMost(const std::string& path, size_t max_bytes, const std:
     if (is_folder) throw InputError(path, "", "", folder);
     throw InputError(path, "", "", "is " + kind + ", not a regular file; refusing to read it");
   }
+  const size_t size = static_cast<size_t>(info.st_size);
+  if (size > max_bytes) {
+    ::close(fd);
+    throw InputError(path, "", "", too_large);
+  }
   std::string text;
-  const bool ok = ReadAll(fd, max_bytes, &text);
+  const bool ok = ReadAll(fd, size, max_bytes, &text);
   const std::string reason = ok ? "" : ErrnoText();
   ::close(fd);
   if (!ok) throw InputError(path, "", "", unreadable + " (" + reason + ")");
@@ -312,13 +340,18 @@ std::string ReadFile(const std::string& path, const std::string& key, size_t max
     ::close(fd);
     throw InputError(path, key, "", "is " + kind + ", not a regular file; refusing to read it");
   }
+  const std::string too_large = "holds more than " + std::to_string(max_bytes) + " bytes; refusing to read it";
+  const size_t size = static_cast<size_t>(info.st_size);
+  if (size > max_bytes) {
+    ::close(fd);
+    throw InputError(path, key, "", too_large);
+  }
   std::string text;
-  const bool ok = ReadAll(fd, max_bytes, &text);
+  const bool ok = ReadAll(fd, size, max_bytes, &text);
   const std::string reason = ok ? "" : ErrnoText();
   ::close(fd);
   if (!ok) throw InputError(path, key, "", "cannot read file (" + reason + ")");
-  if (text.size() > max_bytes)
-    throw InputError(path, key, "", "holds more than " + std::to_string(max_bytes) + " bytes; refusing to read it");
+  if (text.size() > max_bytes) throw InputError(path, key, "", too_large);
   return text;
 }
 

@@ -41,6 +41,17 @@ void WriteFileAtomically(const std::string& path, const std::string& content, co
 // `path` exists and is not a directory (a symlink, even to a folder, is refused).
 void MakeDirectories(const std::string& path, const std::string& key = "");
 
+// The marker of a folder wsd owns (docs/limits.md, "Folders wsd owns"): a regular file
+// `.wsd-owned` whose first line is "wsd-owned: KIND" (KIND results, bench, ...), written into every
+// folder wsd or its scripts create for their output. Nothing is ever emptied or replaced (`--force`,
+// scripts/bench.sh --out) unless it holds the marker of its kind: a folder with a meta.json that
+// wsd did not write, or a folder of another kind, is left alone.
+constexpr char kOwnedMarker[] = ".wsd-owned";
+// Writes dir/.wsd-owned for `kind` (atomically; IoError on failure).
+void MarkFolderOwned(const std::string& dir, const std::string& kind);
+// Whether dir/.wsd-owned is a regular file (not a symlink) whose first line names `kind`.
+bool FolderOwnedAs(const std::string& dir, const std::string& kind);
+
 // Whether `path` names an existing folder that holds anything.
 bool FolderHasEntries(const std::string& path);
 

@@ -151,6 +151,9 @@ struct MapRun {
   int first_row = 0, rows = 0;
 };
 
+// The values of run `run` (its index in the whole run list), read by FinishDexterityMaps.
+std::string MapFile(long long run) { return "map_" + std::to_string(run) + ".csv"; }
+
 class DexterityMapsPlan : public RunPlan {
  public:
   DexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context)
@@ -175,6 +178,12 @@ class DexterityMapsPlan : public RunPlan {
     return {name_, run.group, std::to_string(run.first_row), std::to_string(run.rows)};
   }
 
+  // A run's map; the first run's also maps_plan.json, which every run of a process writes first.
+  std::vector<std::string> Artifacts(long long index, long long run) const override {
+    if (index == 0) return {MapFile(run), "maps_plan.json"};
+    return {MapFile(run)};
+  }
+
   RunResult Run(long long index, const ExperimentContext& context) override {
     if (!plan_written_) WritePlan(context.out_dir);
     plan_written_ = true;
@@ -195,7 +204,7 @@ class DexterityMapsPlan : public RunPlan {
       }
       text += "\n";
     }
-    WriteFileAtomically(context.out_dir + "/map_" + std::to_string(context.run) + ".csv", text);
+    WriteFileAtomically(context.out_dir + "/" + MapFile(context.run), text);
     std::fprintf(stderr, "dexterity-maps: %s, rows %d-%d (%zu points): %.2f s\n", run.group.c_str(), run.first_row,
                  run.first_row + run.rows - 1, points, seconds);
     RunResult result;

@@ -1,5 +1,6 @@
 #include "wsd/harness/experiment.h"
 
+#include <algorithm>
 #include <filesystem>
 
 #include "wsd/core/config_node.h"
@@ -11,6 +12,13 @@
 #include "wsd/harness/plan_experiment.h"
 
 namespace wsd {
+
+std::vector<std::string> RunStatusNames() { return {"ok", "failed", "unsupported", "unreached"}; }
+
+bool IsRunStatus(const std::string& text) {
+  const std::vector<std::string> names = RunStatusNames();
+  return std::find(names.begin(), names.end(), text) != names.end();
+}
 
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {

@@ -41,9 +41,14 @@ struct ExperimentContext {
 
 struct RunResult {
   std::vector<std::string> values;  // in ResultColumns() order; missing trailing values stay empty
-  std::string status = "ok";        // ok | failed | unsupported | a kind's own outcome
+  std::string status = "ok";        // a RunStatusNames() entry
   std::string error;
 };
+
+// The statuses a rows.csv record may hold: "ok", "failed", "unsupported", "unreached" (a planner
+// that did not reach its goal). A reader takes nothing else (not "OKAY", not "Failed").
+std::vector<std::string> RunStatusNames();
+bool IsRunStatus(const std::string& text);
 
 class RunPlan {
  public:
@@ -53,6 +58,10 @@ class RunPlan {
   virtual std::vector<std::string> ResultColumns() const = 0;
   virtual std::vector<std::string> Describe(long long index) const = 0;
   virtual RunResult Run(long long index, const ExperimentContext& context) = 0;
+  // The files (names inside the results folder) that run `index` writes and a later step reads —
+  // `run` is its index in the whole run list (context.run). A resume redoes a recorded run one of
+  // whose artifacts is missing. None by default.
+  virtual std::vector<std::string> Artifacts(long long /*index*/, long long /*run*/) const { return {}; }
 };
 
 using PlanFactory = std::unique_ptr<RunPlan> (*)(const ConfigNode& config, const ExperimentContext& context);

@@ -48,6 +48,10 @@ ShardRows ReadRows(const std::string& dir) {
     const long long index = std::strtoll(line.c_str(), &end, 10);
     if (end == line.c_str() || *end != ',' || errno == ERANGE)
       throw InputError(path, "line " + std::to_string(line_number), "", "a row without a run index");
+    const std::vector<std::string> fields = ParseCsvLine(line.substr(0, line.size() - 1));
+    if (fields.size() < 2 || !IsRunStatus(fields[fields.size() - 2]))
+      throw InputError(path, "line " + std::to_string(line_number) + ": status",
+                       fields.size() < 2 ? "" : fields[fields.size() - 2], "not a run status; a damaged row");
     rows.records.emplace_back(index, line);
     start = stop + 1;
   }
@@ -59,20 +63,23 @@ ShardRows ReadRows(const std::string& dir) {
 FolderLock PrepareResultsFolder(const std::string& dir, const std::string& key, bool force) {
   MakeDirectories(dir, key);  // refuses symlinks, files and special files
   FolderLock lock(dir, key);
-  if (!FolderHasEntries(dir)) return lock;
-  if (!force)
-    throw InputError(dir, key, "",
-                     "the folder is not empty; continue it with --resume DIR, replace it with --force, "
-                     "or choose a new folder");
-  if (FileKind((fs::path(dir) / "meta.json").string()) != "a regular file")
-    throw InputError(dir, key, "",
-                     "the folder is not empty and holds no meta.json (not a wsd results folder); "
-                     "refusing to empty it, even with --force");
-  std::error_code error;
-  for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
-    fs::remove_all(entry.path(), error);  // a symlink is removed, never its target
-    if (error) throw InputError(entry.path().string(), key, "", "cannot remove: " + error.message());
+  if (FolderHasEntries(dir)) {
+    if (!force)
+      throw InputError(dir, key, "",
+                       "the folder is not empty; continue it with --resume DIR, replace it with --force, "
+                       "or choose a new folder");
+    if (!FolderOwnedAs(dir, kResultsMarkerKind))
+      throw InputError(dir, key, "",
+                       std::string("the folder is not empty and holds no ") + kOwnedMarker +
+                           " marker of a wsd results folder (wsd did not write it, or wrote it before folders "
+                           "were marked); refusing to empty it, even with --force");
+    std::error_code error;
+    for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
+      fs::remove_all(entry.path(), error);  // a symlink is removed, never its target
+      if (error) throw InputError(entry.path().string(), key, "", "cannot remove: " + error.message());
+    }
   }
+  MarkFolderOwned(dir, kResultsMarkerKind);
   return lock;
 }
 
@@ -237,7 +244,8 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
     for (const fs::directory_entry& entry : fs::directory_iterator(dir)) {
       const std::string file = entry.path().filename().string();
       const bool leftover = file.find(".tmp.") != std::string::npos;  // of an atomic write killed midway
-      if (file == "rows.csv" || file == "meta.json" || leftover || FileKind(entry.path().string()) != "a regular file")
+      if (file == "rows.csv" || file == "meta.json" || file == kOwnedMarker || leftover ||
+          FileKind(entry.path().string()) != "a regular file")
         continue;
       const std::string content = ReadFile(entry.path().string(), "DIR");
       const auto [found, inserted] = artifacts.emplace(file, content);
@@ -246,6 +254,7 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
     }
   }
 
+  const bool out_existed = PathExists(out_dir);
   const FolderLock out_lock = PrepareResultsFolder(out_dir, "OUT", force);
   std::string rows = shards[0].header;
   long long failed = 0;
@@ -265,22 +274,20 @@ int MergeResults(const std::string& out_dir, const std::vector<std::string>& sha
                                    {"shard", ShardText(metas[i])},
                                    {"date_utc", metas[i].date_utc},
                                    {"complete", metas[i].complete}});
-  std::vector<std::string> written;  // removed again if a later write fails (a full disk)
+  // A failure from here on (a full disk, a finisher that finds an artifact missing) leaves OUT as
+  // it was before the merge: emptied by PrepareResultsFolder, so everything in it is this merge's.
   try {
-    for (const auto& [file, content] : artifacts) {
-      written.push_back(out_dir + "/" + file);
-      WriteFileAtomically(written.back(), content);
-    }
-    written.push_back(out_dir + "/rows.csv");
-    WriteFileAtomically(written.back(), rows);
-    written.push_back(out_dir + "/meta.json");
-    WriteFileAtomically(written.back(), meta.dump(2) + "\n");
+    for (const auto& [file, content] : artifacts) WriteFileAtomically(out_dir + "/" + file, content);
+    WriteFileAtomically(out_dir + "/rows.csv", rows);
+    WriteFileAtomically(out_dir + "/meta.json", meta.dump(2) + "\n");
+    const ExperimentKind* kind = FindExperimentKind(meta.value("kind", ""));
+    if (kind != nullptr && kind->finish != nullptr && failed == 0) kind->finish(out_dir);
   } catch (...) {
-    for (const std::string& path : written) std::remove(path.c_str());
+    std::error_code error;
+    for (const fs::directory_entry& entry : fs::directory_iterator(out_dir, error)) fs::remove_all(entry.path(), error);
+    if (!out_existed) fs::remove(out_dir, error);
     throw;
   }
-  const ExperimentKind* kind = FindExperimentKind(meta.value("kind", ""));
-  if (kind != nullptr && kind->finish != nullptr && failed == 0) kind->finish(out_dir);
   std::fprintf(stderr, "merged %zu folders into %s (%lld runs, %lld failed)\n", shard_dirs.size(),
                ShownPath(out_dir + "/rows.csv").c_str(), total, failed);
   return failed ? 1 : 0;

@@ -11,10 +11,12 @@
 namespace wsd {
 
 // Makes `dir` a fresh output folder and locks it (files.h FolderLock) for the caller's whole
-// command: created when missing; an existing empty folder is used; a folder with a meta.json is
-// emptied only when `force`; anything else — a non-empty folder that is not a results folder, a
-// symlink, a file, a FIFO, a device — is an InputError naming `key` (the flag) and nothing is
-// touched. The lock is taken before the folder is looked into, so two writers never share it.
+// command: created when missing; an existing empty folder is used; a folder holding the results
+// marker (files.h kOwnedMarker, kind "results") is emptied only when `force`; anything else — a
+// non-empty folder wsd did not write (even one with a meta.json), a symlink, a file, a FIFO, a
+// device — is an InputError naming `key` (the flag) and nothing is touched. The prepared folder
+// gets the marker. The lock is taken before the folder is looked into, so two writers never share it.
+constexpr char kResultsMarkerKind[] = "results";
 FolderLock PrepareResultsFolder(const std::string& dir, const std::string& key, bool force);
 
 // Refuses (InputError naming the entry and `key`) a results folder holding anything but regular

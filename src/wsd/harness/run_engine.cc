@@ -40,11 +40,13 @@ std::string MakeUniqueFolder(const std::string& base) {
   }
 }
 
-// State of a results folder being resumed: the runs it holds and whether they stay in order.
+// State of a results folder being resumed: the runs it holds, the largest of their indices (a
+// run redone below it is sorted back into place) and whether rows were dropped (failed runs
+// retried, runs whose artifacts are missing).
 struct Recorded {
   std::unordered_set<long long> done;
-  long long failed = 0, unsupported = 0;
-  bool retried = false;
+  long long failed = 0, unsupported = 0, last = -1;
+  bool rewrite = false;
 };
 
 Recorded ReadForResume(const std::string& dir, const std::string& hash, const RunOptions& options, RunList* list,
@@ -98,16 +100,32 @@ Recorded ReadForResume(const std::string& dir, const std::string& hash, const Ru
     if (!recorded.done.insert(index).second)
       throw InputError(rows_path, where, fields[0], "run recorded twice; start a new folder");
     const std::string& status = fields[fields.size() - 2];
+    if (!IsRunStatus(status)) {
+      std::string names;
+      for (const std::string& name : RunStatusNames()) names += (names.empty() ? "" : ", ") + name;
+      throw InputError(rows_path, where + ": status", status, "not a run status (" + names + "); a damaged row");
+    }
     if (status == "failed" && options.retry_failed) {
       recorded.done.erase(index);
-      recorded.retried = true;
+      recorded.rewrite = true;
       continue;
     }
+    const std::vector<std::string> artifacts = list->Artifacts(index);
+    const auto lost = std::find_if(artifacts.begin(), artifacts.end(),
+                                   [&](const std::string& file) { return FileKind(dir + "/" + file).empty(); });
+    if (lost != artifacts.end()) {
+      std::fprintf(stderr, "run %lld: its file %s is missing; the run is redone\n", index,
+                   ShownPath(dir + "/" + *lost).c_str());
+      recorded.done.erase(index);
+      recorded.rewrite = true;
+      continue;
+    }
+    recorded.last = std::max(recorded.last, index);
     recorded.failed += status == "failed";
     recorded.unsupported += status == "unsupported";
     rewritten += line + "\n";
   }
-  if (recorded.retried)
+  if (recorded.rewrite)
     WriteFileAtomically(rows_path, rewritten);
   else if (torn)
     TruncateRegularFile(rows_path, kept);
@@ -257,6 +275,7 @@ int RunExperimentFile(const RunOptions& options) {
   } else {
     out_dir = MakeUniqueFolder("results/" + SafeFileName(name, options.file, "name") + "/" + UtcStamp());
     lock.emplace(out_dir, "--out");
+    MarkFolderOwned(out_dir, kResultsMarkerKind);
   }
   list.set_out_dir(out_dir);
   nlohmann::json meta = MetaJson(config);
@@ -275,8 +294,10 @@ int RunExperimentFile(const RunOptions& options) {
     if (!resuming) rows.Append(CsvLine(header));
     const long long todo = in_shard - static_cast<long long>(recorded.done.size());
     Progress progress(todo, name);
+    bool out_of_order = false;  // a run redone below a recorded one
     for (long long index = options.shard_index; index < total; index += options.shard_count) {
       if (recorded.done.count(index)) continue;
+      out_of_order = out_of_order || index < recorded.last;
       CheckInterrupt();  // between runs: the Python host's Ctrl-C
       std::string status;
       const std::string record = list.RunRecord(index, list.context(), &status);
@@ -292,7 +313,7 @@ int RunExperimentFile(const RunOptions& options) {
     }
     rows.Close();
     progress.Finish(done, failed);
-    if (recorded.retried) SortRows(rows_path);
+    if (out_of_order) SortRows(rows_path);
     failed += recorded.failed;
     unsupported += recorded.unsupported;
     meta["complete"] = true;

@@ -162,6 +162,11 @@ std::string RunList::Key(long long index) {
   return KeyOf(point, point.plan->Describe(index - offsets_[static_cast<size_t>(point.index)]));
 }
 
+std::vector<std::string> RunList::Artifacts(long long index) {
+  Point& point = Load(PointOf(index));
+  return point.plan->Artifacts(index - offsets_[static_cast<size_t>(point.index)], index);
+}
+
 std::string RunList::RunRecord(long long index, const ExperimentContext& context, std::string* status) {
   Point& point = Load(PointOf(index));
   const long long local = index - offsets_[static_cast<size_t>(point.index)];
