@@ -1,5 +1,7 @@
 // The maximum-entropy density: fit time on ur10e (exact moments, Newton, automatic grid) at orders
-// 4, 6 and 8, the dual's quadrature alone, and log-density throughput at order 8, one thread.
+// 4, 6 and 8, the dual's quadrature alone, log-density throughput at order 8, and exact draws per
+// second at orders 6 and 8 (the sampler's envelope built once, then 10^5 draws per iteration), one
+// thread.
 #include <benchmark/benchmark.h>
 
 #include "wsd/density/maxent_density.h"
@@ -65,6 +67,24 @@ void BM_MaxEntDensityPoint(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_MaxEntDensityPoint);
+
+// Exact draws of the ur10e density (maxent_sampler.h): the envelope is built by the first Sample
+// call, outside the timing; each iteration then draws 10^5 points. Items per second are draws per
+// second; `cells` is the envelope's size.
+void BM_MaxEntSample(benchmark::State& state) {
+  const Chain chain = ResolveRobot("ur10e");
+  const MaxEntFit fit = FitMaxEntDensity(chain, Order(static_cast<int>(state.range(0))));
+  if (!fit.density) {
+    state.SkipWithError(fit.solution.message.c_str());
+    return;
+  }
+  fit.density->Sample(1, 1);
+  constexpr long long kDraws = 100000;
+  std::uint64_t seed = 2;
+  for (auto _ : state) benchmark::DoNotOptimize(fit.density->Sample(kDraws, seed++).data());
+  state.SetItemsProcessed(state.iterations() * kDraws);
+}
+BENCHMARK(BM_MaxEntSample)->ArgName("order")->Arg(6)->Arg(8)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace wsd

@@ -11,6 +11,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/density/density_file.h"
 #include "wsd/gmm/gaussian_mixture.h"
 #include "wsd/harness/results_folder.h"
 #include "wsd/harness/run_engine.h"
@@ -65,6 +66,12 @@ inline std::string CheckScene(const std::string& text) {
 // A mixture JSON file (GaussianMixture::FromJson).
 inline std::string CheckMixtureJson(const std::string& text) {
   return Check([&] { GaussianMixture::FromJson(text, "mixture.json"); });
+}
+
+// A density file (density/density_file.h): a mixture or a maximum-entropy density, the latter
+// through its normalisation check.
+inline std::string CheckDensityFile(const std::string& text) {
+  return Check([&] { DensityFromJson(text, "density.json"); });
 }
 
 // An experiment config of any kind, through its runner's whole validation but not run

@@ -24,9 +24,11 @@ std::string CheckInput(const std::string& text) {
   return wsd::fuzz::CheckUrdf(text);
 #elif WSD_FUZZ_READER == 6
   return wsd::fuzz::CheckMetaJson(text);
+#elif WSD_FUZZ_READER == 7
+  return wsd::fuzz::CheckDensityFile(text);
 #else
 #error \
-    "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON), 5 (URDF) or 6 (meta.json)"
+    "WSD_FUZZ_READER must be 1 (robot file), 2 (experiment config), 3 (scene), 4 (mixture JSON), 5 (URDF), 6 (meta.json) or 7 (density file)"
 #endif
 }
 

@@ -25,6 +25,7 @@
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
 #include "wsd/core/interrupt.h"
+#include "wsd/density/density_file.h"
 #include "wsd/density/density_method.h"
 #include "wsd/density/maxent_density.h"
 #include "wsd/gmm/gaussian_mixture.h"
@@ -125,17 +126,11 @@ py::object FitDensity(const Chain& chain, const std::string& method, const py::k
   throw InputError("wsd.fit_density", "method", method, "gives no density object (a grid: use a density experiment)");
 }
 
-// wsd.read_density: a mixture JSON or a max-entropy density file, told apart by its "method" member.
+// wsd.read_density: a mixture JSON or a max-entropy density file (density/density_file.h).
 py::object ReadDensity(const std::string& path) {
-  const std::string text = ReadFile(path, "path");
-  bool maxent = false;
-  try {
-    const py::object root = py::module_::import("json").attr("loads")(text);
-    maxent = py::isinstance<py::dict>(root) && root.attr("get")("method").equal(py::str("maxent"));
-  } catch (const py::error_already_set&) {  // not JSON: the mixture reader names the file and the fault
-  }
-  if (maxent) return py::cast(MaxEntDensity::FromJson(text, path));
-  return py::cast(GaussianMixture::FromJson(text, path));
+  const std::unique_ptr<Density> density = ReadDensityFile(path);
+  if (const GaussianMixture* mixture = density->mixture()) return py::cast(*mixture);
+  return py::cast(dynamic_cast<const MaxEntDensity&>(*density));
 }
 
 using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted

@@ -5,11 +5,11 @@
 # for ${WSD_FUZZ_SECONDS:-40} seconds, or for exactly ${WSD_FUZZ_RUNS} inputs when that is set.
 # A crash, sanitizer report, hang or oracle failure fails the script (exit 1) and leaves the input
 # in <build>/findings/<target>/: fix the reader and commit the input to fuzz/regressions/<target>/
-# (ctest replays it). Usage: scripts/fuzz.sh [TARGET...]  (robot_file urdf experiment_config scene mixture_json meta_json)
+# (ctest replays it). Usage: scripts/fuzz.sh [TARGET...]  (robot_file urdf experiment_config scene mixture_json meta_json density_file)
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 targets=("$@")
-[ ${#targets[@]} -gt 0 ] || targets=(robot_file urdf experiment_config scene mixture_json meta_json)
+[ ${#targets[@]} -gt 0 ] || targets=(robot_file urdf experiment_config scene mixture_json meta_json density_file)
 source scripts/asan-configure.sh
 build_dir=$asan_build_dir
 cmake --build "$build_dir" --target "${targets[@]/#/wsd_fuzz_}" -- -j"$(nproc)"

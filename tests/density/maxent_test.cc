@@ -3,9 +3,15 @@
 // non-realisable moments, exact sampling against quadrature moments, the file round trip.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
 
 #include "wsd/density/maxent_density.h"
+#include "wsd/density/maxent_sampler.h"
+#include "wsd/kernels/polynomial_log_density.h"
 #include "wsd/kinematics/reach_box.h"
 #include "wsd/kinematics/robot_file.h"
 #include "wsd/moments/exact_backend.h"
@@ -169,17 +175,48 @@ TEST(MaxEntDensity, NonRealisableMomentsFailWithoutANumberThatIsNotFinite) {
   EXPECT_FALSE(fit.solution.message.empty());
 }
 
-TEST(MaxEntDensity, NloptSolvesTheSameDual) {
-  const Chain chain = ResolveRobot("planar-3");
+// Every NLopt solver offered converges with the default tolerances (one stall rule for every
+// solver: before, 1 of 27 NLopt fits succeeded) to Newton's density: the same λ, and log-densities
+// at workspace points that agree far below the grid's tolerance.
+TEST(MaxEntDensity, EveryNloptSolverSolvesTheSameDualWithTheDefaultTolerances) {
+  for (const char* robot : {"planar-3", "ur10e"}) {
+    const Chain chain = ResolveRobot(robot);
+    MaxEntOptions options;
+    options.order = 6;
+    const MaxEntFit newton = FitMaxEntDensity(chain, options);
+    ASSERT_TRUE(newton.density.has_value()) << newton.solution.message;
+    const Eigen::MatrixXd points = SampleWorkspace(chain, 2000, 9);
+    const double newton_mean = newton.density->LogDensities(points).mean();
+    for (const std::string& solver : MaxEntSolverNames()) {
+      if (solver == "newton") continue;
+      options.solver.solver = solver;
+      const MaxEntFit fit = FitMaxEntDensity(chain, options);
+      ASSERT_TRUE(fit.density.has_value()) << robot << " " << solver << ": " << fit.solution.message;
+      EXPECT_LT((newton.solution.lambda - fit.solution.lambda).cwiseAbs().maxCoeff(), 1e-3) << robot << " " << solver;
+      EXPECT_NEAR(fit.density->LogDensities(points).mean(), newton_mean, 1e-6) << robot << " " << solver;
+    }
+  }
+  const std::vector<std::string> names = MaxEntSolverNames();
+  EXPECT_EQ(std::count(names.begin(), names.end(), "nlopt:LD_MMA"), 0);
+}
+
+// The automatic rule moves to a finer rule when the Hessian is not positive definite on a coarse
+// one (planar-64 at order 4 failed on the 12-node rule), and a fixed rule at the largest allowed
+// size is checked on a finer rule (before, --cells 800 was checked on 800 nodes and always failed).
+TEST(MaxEntDensity, TheRulesWorkWhereTheyAreDocumented) {
   MaxEntOptions options;
   options.order = 4;
-  const MaxEntFit newton = FitMaxEntDensity(chain, options);
-  options.solver.solver = "nlopt:LD_LBFGS";
-  options.solver.gradient_tolerance = 1e-8;
-  const MaxEntFit lbfgs = FitMaxEntDensity(chain, options);
-  ASSERT_TRUE(newton.solution.ok()) << newton.solution.message;
-  ASSERT_TRUE(lbfgs.solution.ok()) << lbfgs.solution.message;
-  EXPECT_LT((newton.solution.lambda - lbfgs.solution.lambda).cwiseAbs().maxCoeff(), 1e-5);
+  const MaxEntFit fine = FitMaxEntDensity(ResolveRobot("planar-64"), options);
+  EXPECT_TRUE(fine.solution.ok()) << fine.solution.message;
+  EXPECT_GT(fine.solution.nodes, 2 * options.order + 4);
+  for (const char* robot : {"planar-3", "ur10e"}) {
+    const Chain chain = ResolveRobot(robot);
+    options.solver.nodes = MaxEntMaxNodes(chain.task_dim());
+    const MaxEntFit largest = FitMaxEntDensity(chain, options);
+    EXPECT_TRUE(largest.solution.ok()) << robot << ": " << largest.solution.message;
+    EXPECT_GT(largest.solution.validation_nodes, largest.solution.nodes);
+    EXPECT_LE(largest.solution.validation_nodes, MaxEntMaxCheckNodes(chain.task_dim()));
+  }
 }
 
 TEST(MaxEntDensity, FileRoundTripGivesTheSameLogDensities) {
@@ -194,24 +231,132 @@ TEST(MaxEntDensity, FileRoundTripGivesTheSameLogDensities) {
   EXPECT_THROW(MaxEntDensity::FromJson("{\"method\": \"maxent\", \"dimension\": 4}", "bad.json"), InputError);
 }
 
-TEST(MaxEntDensity, SamplesHaveTheDensitysMoments) {
-  MaxEntOptions options;
-  options.order = 4;
-  const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("ur10e"), options);
-  ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
-  const long long count = 100000;
-  const Eigen::MatrixXd samples = fit.density->Sample(count, 3);
-  const MomentSet expected = QuadratureMoments(*fit.density, 2, 64);
-  // Each moment of order <= 2 of the sample within 5 standard errors of the density's.
+// Each moment of order <= 2 of `count` draws within 5 standard errors of the density's own moments
+// (an independent tensor rule in x).
+void ExpectSampleMoments(const MaxEntDensity& density, long long count, const std::string& label) {
+  const Eigen::MatrixXd samples = density.Sample(count, 3);
+  const MomentSet expected = QuadratureMoments(density, 2, density.dim() == 2 ? 200 : 64);
   for (int k = 1; k < expected.size(); ++k) {
     const Exponent& e = expected.basis().exponent(k);
     Eigen::VectorXd values = Eigen::VectorXd::Ones(count);
-    for (int a = 0; a < 3; ++a) values.array() *= samples.col(a).array().pow(e[a]);
+    for (int a = 0; a < density.dim(); ++a) values.array() *= samples.col(a).array().pow(e[a]);
     const double mean = values.mean();
     const double error = std::sqrt((values.array() - mean).square().sum() / (count - 1) / count);
-    EXPECT_LT(std::abs(mean - expected.values()[k]), 5.0 * error) << e[0] << e[1] << e[2];
+    EXPECT_LT(std::abs(mean - expected.values()[k]), 5.0 * error) << label << ": " << e[0] << e[1] << e[2];
   }
-  EXPECT_EQ(samples, fit.density->Sample(count, 3));
+  EXPECT_EQ(samples, density.Sample(count, 3)) << label;
+}
+
+TEST(MaxEntDensity, SamplesHaveTheDensitysMoments) {
+  for (const int order : {4, 8}) {
+    MaxEntOptions options;
+    options.order = order;
+    const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("ur10e"), options);
+    ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
+    ExpectSampleMoments(*fit.density, 100000, "ur10e order " + std::to_string(order));
+  }
+}
+
+// A transform that is not diagonal maps the support box onto a parallelogram in z: the sampler
+// draws from the box around it and refuses the points outside the support. The density here is
+// planar-3's polynomial in rotated coordinates, normalised by quadrature.
+TEST(MaxEntDensity, SamplesOfARotatedTransformHaveTheDensitysMoments) {
+  MaxEntOptions options;
+  options.order = 4;
+  const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("planar-3"), options);
+  ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
+  const MaxEntDensity& d = *fit.density;
+  Eigen::Matrix2d rotation;
+  rotation << std::cos(0.5), -std::sin(0.5), std::sin(0.5), std::cos(0.5);
+  const Eigen::MatrixXd transform = rotation * d.transform();
+  const MaxEntDensity unnormalised(2, 4, d.center(), transform, d.lower(), d.upper(), d.coefficients(),
+                                   d.log_normalizer());
+  const double mass = QuadratureMoments(unnormalised, 0, 400).values()[0];
+  const MaxEntDensity rotated(2, 4, d.center(), transform, d.lower(), d.upper(), d.coefficients(),
+                              d.log_normalizer() + std::log(mass));
+  ExpectSampleMoments(rotated, 100000, "rotated");
+  EXPECT_NO_THROW(MaxEntDensity::FromJson(rotated.ToJson(), "rotated.json"));
+}
+
+// f = −10⁶ (z_0² + z_1²), a Gaussian of standard deviation 7·10⁻⁴ in z: the refined envelope draws
+// it (the sample variance within 5 standard errors of 1 / (2·10⁶)), and an envelope held to its
+// first 64 cells accepts about 1 proposal in 10⁵, so sampling gives up, naming the density, after
+// at most 1000 proposals per draw instead of running for ever.
+TEST(MaxEntEnvelope, RefinesForANarrowDensityAndGivesUpNamingItWhenItCannot) {
+  const int dim = 2, order = 2;
+  std::vector<double> horner(PolynomialTermCount(dim, order), 0.0);
+  for (int position = 0; position < static_cast<int>(horner.size()); ++position) {
+    int k[3] = {0, 0, 0};
+    HornerExponent(dim, order, position, k);
+    if ((k[0] == 2 && k[1] == 0) || (k[0] == 0 && k[1] == 2)) horner[position] = -1e6;
+  }
+  std::vector<std::vector<double>> derivatives(2, std::vector<double>(PolynomialTermCount(dim, 1), 0.0));
+  for (int position = 0; position < PolynomialTermCount(dim, 1); ++position) {
+    int k[3] = {0, 0, 0};
+    HornerExponent(dim, 1, position, k);
+    if (k[0] == 1) derivatives[0][position] = -2e6;
+    if (k[1] == 1) derivatives[1][position] = -2e6;
+  }
+  const Eigen::Vector2d lo(-1.0, -1.0), hi(1.0, 1.0);
+  const auto anywhere = [](const double*) { return true; };
+  const MaxEntEnvelope refined(dim, order, horner, derivatives, lo, hi);
+  const long long count = 20000;
+  const Eigen::MatrixXd z = refined.Sample(count, 4, "narrow.json", anywhere);
+  const double variance = 1.0 / (2e6);
+  for (int a = 0; a < dim; ++a) {
+    const double sample_variance = z.col(a).squaredNorm() / count;
+    EXPECT_LT(std::abs(sample_variance - variance), 5.0 * variance * std::sqrt(2.0 / count)) << a;
+  }
+  const MaxEntEnvelope coarse(dim, order, horner, derivatives, lo, hi, 64);
+  try {
+    coarse.Sample(100, 4, "narrow.json", anywhere);
+    ADD_FAILURE() << "sampling a coarse envelope of a narrow density did not give up";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("narrow.json"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("sampling gave up"), std::string::npos) << error.what();
+  }
+}
+
+// The reader refuses a density that is not one: a transform that cannot be inverted (sample()
+// returned NaN), a centre of 1e308 (NaN log-densities), a coefficient of 1e308 (log p = +∞) and a
+// log_normalizer off by 10⁻³ — each checked by one quadrature pass — while a change within the
+// normalisation tolerance (10⁻⁸) is read.
+TEST(MaxEntDensity, TheReaderRefusesDensitiesThatAreInconsistent) {
+  MaxEntOptions options;
+  options.order = 6;
+  const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("ur10e"), options);
+  ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
+  const nlohmann::json file = nlohmann::json::parse(fit.density->ToJson());
+  auto expect_refused = [&](const std::function<void(nlohmann::json&)>& change, const std::string& key,
+                            const std::string& fragment) {
+    nlohmann::json changed = file;
+    change(changed);
+    try {
+      MaxEntDensity::FromJson(changed.dump(), "hostile.json");
+      ADD_FAILURE() << key << ": accepted";
+    } catch (const InputError& error) {
+      const std::string message = error.what();
+      EXPECT_NE(message.find("hostile.json: " + key), std::string::npos) << message;
+      EXPECT_NE(message.find(fragment), std::string::npos) << message;
+    }
+  };
+  expect_refused(
+      [](nlohmann::json& f) {
+        f["transform"] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+      },
+      "transform", "invertible");
+  expect_refused(
+      [](nlohmann::json& f) {
+        f["transform"] = {{1, 0, 0}, {1, 0, 0}, {0, 0, 1}};
+      },
+      "transform", "invertible");
+  expect_refused([](nlohmann::json& f) { f["center"][0] = 1e308; }, "log_normalizer", "integrates to");
+  expect_refused([](nlohmann::json& f) { f["coefficients"][5] = 1e308; }, "coefficients", "not finite");
+  expect_refused([](nlohmann::json& f) { f["log_normalizer"] = f["log_normalizer"].get<double>() + 1e-3; },
+                 "log_normalizer", "integrates to 0.999");
+  nlohmann::json close = file;
+  close["log_normalizer"] = close["log_normalizer"].get<double>() + 1e-8;
+  EXPECT_NO_THROW(MaxEntDensity::FromJson(close.dump(), "close.json"));
 }
 
 TEST(ReachBox, HoldsEverySampledPointAndIsTightForAPlanarArm) {

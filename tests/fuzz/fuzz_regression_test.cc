@@ -51,6 +51,7 @@ TEST(FuzzRegression, Scene) { ReplayAll("scene", CheckScene); }
 TEST(FuzzRegression, MixtureJson) { ReplayAll("mixture_json", CheckMixtureJson); }
 TEST(FuzzRegression, Urdf) { ReplayAll("urdf", CheckUrdf); }
 TEST(FuzzRegression, MetaJson) { ReplayAll("meta_json", CheckMetaJson); }
+TEST(FuzzRegression, DensityFile) { ReplayAll("density_file", CheckDensityFile); }
 TEST(FuzzRegression, ExperimentConfig) {
   const std::string experiments = (std::filesystem::path(WSD_SOURCE_DIR) / "experiments").string();
   ReplayAll("experiment_config", [&](const std::string& text) { return CheckExperimentConfig(text, experiments); });

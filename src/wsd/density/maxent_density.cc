@@ -1,5 +1,7 @@
 #include "wsd/density/maxent_density.h"
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,15 +9,77 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/monomials.h"
-#include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
 #include "wsd/kernels/polynomial_log_density.h"
 #include "wsd/kinematics/reach_box.h"
 #include "wsd/moments/affine_moments.h"
 #include "wsd/moments/moment_backend.h"
+#include "wsd/moments/quadrature_rules.h"
 
 namespace wsd {
 namespace {
+
+// A transform whose singular values are further apart is refused: its inverse (the sampler's map
+// back to x) would lose every digit.
+constexpr double kMaxConditionNumber = 1e12;
+
+// The reader's normalisation check: ∫_S p dx = 1 within kMassTolerance on a Gauss–Legendre rule
+// that is refined (×1.5) until two rules agree within kQuadratureAgreement, on at most
+// kMaxCheckTerms polynomial terms evaluated per rule (a few tenths of a second).
+constexpr double kMassTolerance = 1e-6;
+constexpr double kQuadratureAgreement = 1e-7;
+constexpr double kMaxCheckTerms = 2e8;
+
+// ∫_S p dx on the `nodes`-node Gauss–Legendre tensor rule of the support box S, one slab of the
+// first axis at a time.
+double SupportMass(const MaxEntDensity& density, int nodes) {
+  const int dim = density.dim();
+  const QuadratureRule rule = GaussLegendreRule(nodes);
+  const Eigen::VectorXd half = 0.5 * (density.upper() - density.lower());
+  const Eigen::VectorXd middle = 0.5 * (density.upper() + density.lower());
+  const long long slab = dim == 2 ? nodes : static_cast<long long>(nodes) * nodes;
+  Eigen::MatrixXd points(slab, dim);
+  Eigen::VectorXd weights(slab);
+  double mass = 0.0;
+  for (int i = 0; i < nodes; ++i) {
+    for (long long j = 0; j < slab; ++j) {
+      const int node[3] = {i, static_cast<int>(dim == 2 ? j : j / nodes), static_cast<int>(j % nodes)};
+      double weight = 1.0;
+      for (int a = 0; a < dim; ++a) {
+        points(j, a) = middle[a] + half[a] * rule.points(0, node[a]);
+        weight *= 2.0 * half[a] * rule.weights[node[a]];
+      }
+      weights[j] = weight;
+    }
+    mass += weights.dot(density.LogDensities(points).array().exp().matrix());
+  }
+  return mass;
+}
+
+// An InputError naming `source` unless the density integrates to 1 over its support.
+void CheckNormalised(const MaxEntDensity& density, const std::string& source) {
+  const double points = kMaxCheckTerms / PolynomialTermCount(density.dim(), density.order());
+  const int max_nodes =
+      std::min(MaxEntMaxNodes(density.dim()), static_cast<int>(std::pow(points, 1.0 / density.dim())));
+  double previous = std::numeric_limits<double>::quiet_NaN();
+  for (int nodes = std::min(max_nodes, std::max(12, density.order() + 8));;
+       nodes = std::min(max_nodes, 3 * nodes / 2 + 1)) {
+    const double mass = SupportMass(density, nodes);
+    if (!std::isfinite(mass))
+      throw InputError(source, "coefficients", "",
+                       "the density is not finite on its support (its integral is " + ToText(mass) + ")");
+    if (std::abs(mass - 1.0) <= kMassTolerance) return;
+    if (std::abs(mass - previous) <= kQuadratureAgreement * mass)
+      throw InputError(source, "log_normalizer", ToText(density.log_normalizer()),
+                       "the density integrates to " + ToText(mass) + " over its support, not 1");
+    if (nodes == max_nodes)
+      throw InputError(source, "coefficients", "",
+                       "the density's integral over its support does not settle on " + ToText(max_nodes) +
+                           " nodes per axis (" + ToText(previous) + ", then " + ToText(mass) +
+                           "): too concentrated to check");
+    previous = mass;
+  }
+}
 
 // Horner-ordered coefficients (kernels/polynomial_log_density.h) of Σ c_k z^k.
 std::vector<double> HornerCoefficients(int dim, int order, const MonomialBasis& basis, const Eigen::VectorXd& c) {
@@ -27,9 +91,6 @@ std::vector<double> HornerCoefficients(int dim, int order, const MonomialBasis& 
   }
   return horner;
 }
-
-// Cells per axis of the sampler's proposal.
-int SamplerCells(int dim) { return dim == 2 ? 64 : 16; }
 
 }  // namespace
 
@@ -43,7 +104,8 @@ MaxEntDensity::MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::
       lower_(std::move(lower)),
       upper_(std::move(upper)),
       coefficients_(std::move(coefficients)),
-      log_normalizer_(log_normalizer) {
+      log_normalizer_(log_normalizer),
+      source_(source) {
   if (dim_ != 2 && dim_ != 3) throw InputError(source, "dimension", ToText(dim_), "expected 2 or 3");
   if (order_ < 0 || order_ > 2 * kMaxMomentOrder) {
     throw InputError(source, "order", ToText(order_), "expected 0 … " + ToText(2 * kMaxMomentOrder));
@@ -54,6 +116,12 @@ MaxEntDensity::MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::
   require(center_.size() == dim_ && center_.allFinite(), "center", "expected dimension finite numbers");
   require(transform_.rows() == dim_ && transform_.cols() == dim_ && transform_.allFinite(), "transform",
           "expected a finite dimension × dimension matrix");
+  const Eigen::JacobiSVD<Eigen::MatrixXd> singular(transform_);
+  const double smallest = singular.singularValues().minCoeff(), largest = singular.singularValues().maxCoeff();
+  require(smallest > 0.0 && largest <= kMaxConditionNumber * smallest, "transform",
+          "expected an invertible matrix (singular values " + ToText(smallest) + " … " + ToText(largest) +
+              ", condition number at most " + ToText(kMaxConditionNumber) + ")");
+  inverse_transform_ = transform_.inverse();
   require(lower_.size() == dim_ && upper_.size() == dim_ && lower_.allFinite() && upper_.allFinite() &&
               (lower_.array() < upper_.array()).all(),
           "support", "expected finite lower < upper, dimension numbers each");
@@ -117,47 +185,34 @@ double MaxEntDensity::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const 
 }
 
 Eigen::MatrixXd MaxEntDensity::Sample(long long count, std::uint64_t seed) const {
-  // The cells of the box in z: the support maps onto T(lower − center) … T(upper − center).
-  const Eigen::VectorXd z_lower = transform_ * (lower_ - center_), z_upper = transform_ * (upper_ - center_);
-  const Eigen::VectorXd z_min = z_lower.cwiseMin(z_upper), z_max = z_lower.cwiseMax(z_upper);
-  const int cells = SamplerCells(dim_);
-  const long long cell_count = dim_ == 2 ? cells * cells : cells * cells * cells;
-  const Eigen::VectorXd width = (z_max - z_min) / cells;
-  std::vector<double> bound(cell_count);
-  auto cell_box = [&](long long cell, double* lo, double* hi) {
-    long long rest = cell;
-    for (int a = dim_ - 1; a >= 0; --a) {
-      const int i = static_cast<int>(rest % cells);
-      rest /= cells;
-      lo[a] = z_min[a] + i * width[a];
-      hi[a] = z_min[a] + (i + 1) * width[a];
+  std::call_once(envelope_->built, [&] {
+    // The box around the image of the support in z: z_a = Σ_b T_ab (x_b − center_b).
+    Eigen::VectorXd z_min = Eigen::VectorXd::Zero(dim_), z_max = Eigen::VectorXd::Zero(dim_);
+    for (int a = 0; a < dim_; ++a) {
+      for (int b = 0; b < dim_; ++b) {
+        const double low = transform_(a, b) * (lower_[b] - center_[b]),
+                     high = transform_(a, b) * (upper_[b] - center_[b]);
+        z_min[a] += std::min(low, high);
+        z_max[a] += std::max(low, high);
+      }
     }
+    envelope_->envelope = std::make_unique<MaxEntEnvelope>(dim_, order_, horner_, derivative_, z_min, z_max);
+  });
+  // x = center + T⁻¹ z; a point outside the support (beyond rounding) is refused.
+  const Eigen::VectorXd slack = 1e-12 * (upper_ - lower_);
+  auto to_x = [&](const double* z) {
+    return Eigen::VectorXd(center_ + inverse_transform_ * Eigen::Map<const Eigen::VectorXd>(z, dim_));
   };
-  double top = -std::numeric_limits<double>::infinity();
-  for (long long cell = 0; cell < cell_count; ++cell) {
-    double lo[3], hi[3];
-    cell_box(cell, lo, hi);
-    bound[cell] = PolynomialUpperBound(dim_, order_, horner_.data(), lo, hi);
-    top = std::max(top, bound[cell]);
-  }
-  std::vector<double> cumulative(cell_count);
-  double total = 0.0;
-  for (long long cell = 0; cell < cell_count; ++cell) cumulative[cell] = total += std::exp(bound[cell] - top);
-  // x = center + T⁻¹ z for the accepted points.
-  const Eigen::MatrixXd inverse = transform_.inverse();
-  Xoshiro256 rng(seed);
+  const auto inside = [&](const double* z) {
+    const Eigen::VectorXd x = to_x(z);
+    return ((x - lower_).array() >= -slack.array()).all() && ((upper_ - x).array() >= -slack.array()).all();
+  };
+  const Eigen::MatrixXd z = envelope_->envelope->Sample(
+      count, seed, source_.empty() ? "the maximum-entropy density of order " + ToText(order_) : source_, inside);
   Eigen::MatrixXd samples(count, dim_);
-  for (long long n = 0; n < count;) {
-    const double pick = rng.Uniform() * total;
-    const long long cell = std::min<long long>(
-        cell_count - 1, std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
-    double lo[3], hi[3], z[3] = {0.0, 0.0, 0.0};
-    cell_box(cell, lo, hi);
-    for (int a = 0; a < dim_; ++a) z[a] = lo[a] + rng.Uniform() * (hi[a] - lo[a]);
-    const double accept = std::exp(PolynomialAt(dim_, order_, horner_.data(), z) - bound[cell]);
-    if (rng.Uniform() >= accept) continue;
-    const Eigen::VectorXd x = center_ + inverse * Eigen::Map<const Eigen::VectorXd>(z, dim_);
-    samples.row(n++) = x.transpose().cwiseMax(lower_.transpose()).cwiseMin(upper_.transpose());
+  for (long long n = 0; n < count; ++n) {
+    const Eigen::VectorXd zn = z.row(n).transpose();
+    samples.row(n) = to_x(zn.data()).cwiseMax(lower_).cwiseMin(upper_).transpose();
   }
   return samples;
 }
@@ -262,6 +317,7 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
                         numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(),
                         source);
   if (root.contains("solver") && root["solver"].is_object()) density.set_solver_json(root["solver"].dump());
+  CheckNormalised(density, source);
   return density;
 }
 

@@ -8,18 +8,20 @@
 // moment back end, mapped exactly to z (AffineMoments) and to the Legendre basis (LegendreBasis),
 // the dual solved (maxent_solver.h), and λ written back as monomial coefficients of z.
 //
-// Sampling is exact: the box is cut into cells, the polynomial bounded above on each cell by
-// interval arithmetic (U_c), a cell drawn with probability ∝ vol_c e^{U_c}, a point uniform in it,
-// and the point accepted with probability e^{f(z) − U_c}.
+// Sampling is exact: rejection from a refined piecewise-constant envelope of e^f on the box
+// (density/maxent_sampler.h), built on the first Sample call and shared by copies.
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <memory>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "wsd/density/density.h"
+#include "wsd/density/maxent_sampler.h"
 #include "wsd/density/maxent_solver.h"
 #include "wsd/kernels/polynomial_log_density.h"
 #include "wsd/kinematics/chain.h"
@@ -52,7 +54,8 @@ class MaxEntDensity : public Density {
   Eigen::VectorXd LogDensitiesAndGradients(const Eigen::MatrixXd& points, Eigen::MatrixXd* gradient) const;
   // log p at one point (dim entries), to the bit as LogDensities.
   double LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const override;
-  // `count` exact samples (count × dim), the same for the same seed.
+  // `count` exact samples (count × dim), the same for the same seed; an InputError naming the
+  // density when its envelope accepts too few proposals (maxent_sampler.h), Interrupted on Ctrl-C.
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed) const;
 
   // How the density was fitted (MaxEntFit::SolverJson, a JSON object text): its file's "solver".
@@ -69,13 +72,19 @@ class MaxEntDensity : public Density {
 
   int dim_, order_;
   Eigen::VectorXd center_;
-  Eigen::MatrixXd transform_;
+  Eigen::MatrixXd transform_, inverse_transform_;
   Eigen::VectorXd lower_, upper_, coefficients_;
   double log_normalizer_;
   std::vector<double> horner_;                   // the coefficients in the kernel's Horner order
   std::vector<std::vector<double>> derivative_;  // ∂/∂z_a, Horner order
   std::vector<double> transform_rows_;           // T row-major
   std::string solver_json_ = "{}";
+  std::string source_;  // names the density in messages
+  struct LazyEnvelope {
+    std::once_flag built;
+    std::unique_ptr<MaxEntEnvelope> envelope;
+  };
+  std::shared_ptr<LazyEnvelope> envelope_ = std::make_shared<LazyEnvelope>();
 };
 
 struct MaxEntOptions {

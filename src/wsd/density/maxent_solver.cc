@@ -21,10 +21,21 @@ namespace {
 constexpr double kArmijo = 1e-4;
 constexpr int kMaxHalvings = 40;
 constexpr double kRefinement = 1.5;
-// Near the optimum the mismatch stops at the rounding floor of the quadrature sums: a mismatch within
-// kFloorFactor of the tolerance that has not halved over kStallIterations steps is converged.
-constexpr double kFloorFactor = 100.0;
+// Near the optimum the mismatch stops at a rounding floor: Newton's at that of the quadrature sums
+// (1e-12 … 1e-9), NLopt's at that of F, whose relative precision ε leaves a gradient of about √ε
+// (1e-8 … 6e-8 on planar-3, ur10e and panda at orders 4-8). A mismatch within kFloorFactor of the
+// tolerance at which the solver stalled is converged: its effect on any log-likelihood,
+// ½ Δmᵀ H⁻¹ Δm, is far below the grid's tolerance.
+constexpr double kFloorFactor = 1000.0;
 constexpr int kStallIterations = 5;
+
+// Whether a solver's final moment mismatch is converged: within the gradient tolerance, or — when
+// the solver stopped because its steps no longer decrease the dual (Newton: the mismatch has not
+// halved over kStallIterations steps; NLopt: a success code on its step or value tolerance) — within
+// kFloorFactor of it, the rounding floor of the quadrature sums. One rule for both solvers.
+bool MismatchAccepted(double mismatch, const MaxEntSolverOptions& options, bool stalled) {
+  return mismatch <= options.gradient_tolerance || (stalled && mismatch <= kFloorFactor * options.gradient_tolerance);
+}
 
 // A number in a message, %.3g.
 std::string Short(double value) {
@@ -197,10 +208,9 @@ RuleFit NewtonOnRule(DualGrid& grid, const LegendreBasis& basis, const Products&
     const double mismatch = gradient.cwiseAbs().maxCoeff();
     fit.dual = value;
     mismatches.push_back(mismatch);
-    const bool stalled = mismatches.size() > kStallIterations &&
-                         mismatch <= kFloorFactor * options.gradient_tolerance &&
-                         mismatch > 0.5 * mismatches[mismatches.size() - 1 - kStallIterations];
-    if (mismatch <= options.gradient_tolerance || stalled) break;
+    const bool stalled =
+        mismatches.size() > kStallIterations && mismatch > 0.5 * mismatches[mismatches.size() - 1 - kStallIterations];
+    if (MismatchAccepted(mismatch, options, stalled)) break;
     if (fit.iterations >= options.max_iterations) {
       fit.termination = MaxEntTermination::kIterationLimit;
       fit.message = "no convergence in " + std::to_string(options.max_iterations) + " iterations (moment mismatch " +
@@ -295,11 +305,15 @@ RuleFit NloptOnRule(DualGrid& grid, const LegendreBasis& basis, const Eigen::Vec
   if (!std::isfinite(fit.dual)) {
     fit.termination = MaxEntTermination::kNotFinite;
     fit.message = "the dual is not finite";
-  } else if (mismatch > options.gradient_tolerance) {
-    fit.termination =
-        result == NLOPT_MAXEVAL_REACHED ? MaxEntTermination::kIterationLimit : MaxEntTermination::kNoDecrease;
-    fit.message =
-        std::string("nlopt stopped (") + nlopt_result_to_string(result) + ") at moment mismatch " + Short(mismatch);
+  } else {
+    // Any stop but the evaluation cap means NLopt can make no more progress: it stalled.
+    const bool stalled = result != NLOPT_MAXEVAL_REACHED && result != NLOPT_MAXTIME_REACHED;
+    if (!MismatchAccepted(mismatch, options, stalled)) {
+      fit.termination = stalled ? MaxEntTermination::kNoDecrease : MaxEntTermination::kIterationLimit;
+      fit.message = std::string("nlopt stopped (") + nlopt_result_to_string(result) + ") at moment mismatch " +
+                    Short(mismatch) + ", above " +
+                    Short(stalled ? kFloorFactor * options.gradient_tolerance : options.gradient_tolerance);
+    }
   }
   return fit;
 }
@@ -327,13 +341,20 @@ const char* TerminationName(MaxEntTermination termination) {
 }
 
 std::vector<std::string> MaxEntSolverNames() {
+  // MMA and CCSAQ (conservative approximations for constrained problems) were left 10⁻⁴ … 10⁻²
+  // from the optimum by the evaluation cap at orders 6 and 8 on planar-3, ur10e and panda: not
+  // offered.
+  const std::vector<std::string> too_slow = {"LD_MMA", "LD_CCSAQ"};
   std::vector<std::string> names{"newton"};
   for (const NloptAlgorithm& algorithm : NloptAlgorithms())
-    if (algorithm.gradient_based()) names.push_back(std::string("nlopt:") + algorithm.name);
+    if (algorithm.gradient_based() && std::find(too_slow.begin(), too_slow.end(), algorithm.name) == too_slow.end())
+      names.push_back(std::string("nlopt:") + algorithm.name);
   return names;
 }
 
-int MaxEntMaxNodes(int dim) { return dim == 2 ? 800 : 160; }
+int MaxEntMaxCheckNodes(int dim) { return dim == 2 ? 800 : 160; }
+
+int MaxEntMaxNodes(int dim) { return static_cast<int>((MaxEntMaxCheckNodes(dim) - 1) / kRefinement); }
 
 MaxEntQuadrature EvaluateMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& lambda, int nodes) {
   DualGrid grid(basis, nodes);
@@ -366,11 +387,12 @@ MaxEntSolution SolveMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& ba
   const Products products = newton ? BuildProducts(basis, basis.order()) : Products{};
   const int max_nodes = MaxEntMaxNodes(basis.dim());
   const bool automatic = options.nodes == 0;
-  int nodes = automatic ? 2 * basis.order() + 4 : options.nodes;
+  int nodes = automatic ? std::min(max_nodes, 2 * basis.order() + 4) : options.nodes;
   const int free = basis.size() - 1;
   for (;;) {
     DualGrid grid(basis, nodes);
     std::vector<double> duals;
+    const Eigen::VectorXd start = solution.lambda;
     const RuleFit fit = newton ? NewtonOnRule(grid, basis, products, basis_moments, options, &solution.lambda, &duals)
                                : NloptOnRule(grid, basis, basis_moments, options,
                                              static_cast<nlopt_algorithm>(nlopt->id), &solution.lambda);
@@ -379,28 +401,45 @@ MaxEntSolution SolveMaxEnt(const LegendreBasis& basis, const Eigen::VectorXd& ba
     solution.dual = duals;
     solution.log_partition = fit.log_partition;
     solution.entropy = fit.dual;
+    // The next rule of the automatic refinement: 1.5× the nodes, at most max_nodes.
+    const int next = std::min(max_nodes, static_cast<int>(std::ceil(kRefinement * nodes)) + 1);
     if (fit.termination != MaxEntTermination::kConverged) {
+      // A rule too coarse for p's exponent aliases it: its Cov_p[φ] can lose definiteness. The
+      // automatic rule retries on the finer rule from where this one started.
+      if (automatic && fit.termination == MaxEntTermination::kHessianNotPositive && next > nodes) {
+        solution.lambda = start;
+        nodes = next;
+        continue;
+      }
       solution.termination = fit.termination;
       solution.message = fit.message;
       return solution;
     }
-    const int finer = std::min(max_nodes, static_cast<int>(std::ceil(kRefinement * nodes)) + 1);
+    // The check rule is finer than any fitting rule may be (MaxEntMaxNodes).
+    const int finer = static_cast<int>(std::ceil(kRefinement * nodes)) + 1;
     const MaxEntQuadrature check = EvaluateMaxEnt(basis, solution.lambda, finer);
+    const double log_partition_change = check.log_partition - fit.log_partition;
     solution.validation_nodes = finer;
-    solution.mass_change = std::abs(std::expm1(check.log_partition - fit.log_partition));
+    solution.mass_change = std::abs(std::expm1(log_partition_change));
     solution.moment_mismatch = (check.moments - basis_moments).tail(free).cwiseAbs().maxCoeff();
-    const bool stable = std::isfinite(check.log_partition) &&
-                        std::abs(check.log_partition - fit.log_partition) <= options.grid_tolerance &&
-                        solution.moment_mismatch <= options.grid_tolerance + options.gradient_tolerance;
-    if (stable && finer > nodes) return solution;
-    if (!automatic || finer <= nodes || finer >= max_nodes) {
-      solution.termination = MaxEntTermination::kUnderResolved;
-      solution.message = "the fit on " + std::to_string(nodes) + " nodes per axis changes on " + std::to_string(finer) +
-                         " (log Z by " + Short(check.log_partition - fit.log_partition) + ", moments by " +
-                         Short(solution.moment_mismatch) + ")";
-      return solution;
+    const auto stable = [&](double tolerance) {
+      return std::isfinite(check.log_partition) && std::abs(log_partition_change) <= tolerance &&
+             solution.moment_mismatch <= tolerance + options.gradient_tolerance;
+    };
+    if (stable(options.grid_tolerance)) return solution;
+    if (automatic && next > nodes) {
+      nodes = next;
+      continue;
     }
-    nodes = finer;
+    // No finer fitting rule: the fit stands if it is resolved to the accuracy that matters.
+    if (stable(options.likelihood_tolerance)) return solution;
+    solution.termination = MaxEntTermination::kUnderResolved;
+    solution.message = "the fit on " + std::to_string(nodes) + " nodes per axis changes on " + std::to_string(finer) +
+                       " (log Z, and so every log-likelihood, by " + Short(log_partition_change) + "; moments by " +
+                       Short(solution.moment_mismatch) + "), beyond the tolerance " +
+                       Short(options.likelihood_tolerance) +
+                       (automatic ? " on the finest fitting rule" : "; choose more cells, or 0 (automatic)");
+    return solution;
   }
 }
 

@@ -264,12 +264,20 @@ GaussianMixture GaussianMixture::FromJson(const std::string& text, const std::st
     if (!node.is_number()) throw InputError(source, key, node.dump(), "expected a number");
     return node.get<double>();
   };
+  if (root.is_object() && root.contains("method") && root["method"] == "maxent")
+    throw InputError(source, "method", "\"maxent\"",
+                     "this is a maximum-entropy density file, not a Gaussian mixture (a mixture file has dim and "
+                     "components; wsd.read_density reads either)");
   if (!root.is_object() || !root.contains("dim") || !root["dim"].is_number_integer()) {
     throw InputError(source, "dim", root.is_object() && root.contains("dim") ? root["dim"].dump() : "(missing)",
                      "expected an integer 1, 2 or 3");
   }
-  const int dim = root["dim"].get<int>();
-  if (dim < 1 || dim > 3) throw InputError(source, "dim", ToText(dim), "expected 1, 2 or 3");
+  const nlohmann::json& dim_node = root["dim"];
+  const bool in_range = dim_node.is_number_unsigned()
+                            ? dim_node.get<unsigned long long>() >= 1 && dim_node.get<unsigned long long>() <= 3
+                            : dim_node.get<long long>() >= 1 && dim_node.get<long long>() <= 3;
+  if (!in_range) throw InputError(source, "dim", dim_node.dump(), "expected 1, 2 or 3");
+  const int dim = dim_node.get<int>();
   if (!root.contains("components") || !root["components"].is_array()) {
     throw InputError(source, "components", root.contains("components") ? root["components"].dump() : "(missing)",
                      "expected a list of components");
