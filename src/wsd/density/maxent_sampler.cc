@@ -14,7 +14,8 @@ namespace {
 
 constexpr int kInitialCellsPerAxis = 8;
 constexpr double kTargetAcceptance = 0.5;
-constexpr double kSplitFraction = 1e-5;  // a cell is bisected when its waste is this share of the largest
+constexpr double kWindow = 30.0;  // nats below the best centre's value: cells there are not refined
+constexpr double kGap = 0.5;      // nats of bound above a cell's centre value worth a bisection
 constexpr int kMaxPasses = 60;
 constexpr long long kChunk = 1 << 16;  // proposals between interrupt checks
 
@@ -47,7 +48,6 @@ MaxEntEnvelope::MaxEntEnvelope(int dim, int order, std::vector<double> horner,
   for (int pass = 0;; ++pass) {
     double top = -std::numeric_limits<double>::infinity();
     for (const Cell& cell : cells) top = std::max(top, cell.bound);
-    std::vector<double> waste(cells.size());
     double proposal = 0.0, useful = 0.0;
     for (size_t c = 0; c < cells.size(); ++c) {
       double volume = 1.0;
@@ -56,16 +56,20 @@ MaxEntEnvelope::MaxEntEnvelope(int dim, int order, std::vector<double> horner,
       const double accepted = mass * std::exp(std::min(0.0, cells[c].centre_value - cells[c].bound));
       proposal += mass;
       useful += accepted;
-      waste[c] = mass - accepted;
     }
     estimated_acceptance_ = proposal > 0.0 ? useful / proposal : 0.0;
     if (estimated_acceptance_ >= kTargetAcceptance || pass == kMaxPasses) break;
-    const double split_waste = kSplitFraction * *std::max_element(waste.begin(), waste.end());
+    // A lower bound of max f: the best centre. Cells whose bound is kWindow below it carry no
+    // proposals worth having; the others are bisected while their bound exceeds their centre's
+    // value by more than kGap.
+    double best = -std::numeric_limits<double>::infinity();
+    for (const Cell& cell : cells) best = std::max(best, cell.centre_value);
     std::vector<Cell> refined;
     bool split = false;
     for (size_t c = 0; c < cells.size(); ++c) {
       const long long room = max_cells - static_cast<long long>(refined.size() + cells.size() - c);
-      if (waste[c] < split_waste || room < children - 1) {
+      const bool wasteful = cells[c].bound >= best - kWindow && cells[c].bound - cells[c].centre_value > kGap;
+      if (!wasteful || room < children - 1) {
         refined.push_back(cells[c]);
         continue;
       }

@@ -12,10 +12,12 @@
 // the support are refused by the caller's test.)
 //
 // The cells are refined where they waste proposals: starting from a uniform grid (8 per axis),
-// every cell whose estimated waste vol_C e^{U_C} (1 − e^{f(m_C) − U_C}) is at least 10⁻⁵ of the
-// largest is bisected on every axis, until the estimated acceptance Σ vol e^{f(m)} / Σ vol e^{U}
-// reaches one half, after 60 passes, or at kMaxCells. The bounds' excess over max_C f shrinks
-// linearly with the cell width.
+// every cell whose bound is within 30 nats of the best centre value max_C f(m_C) (a lower bound of
+// max f; a cell further below carries no proposals worth having) and exceeds its own centre value by
+// more than 0.5 is bisected on every axis, pass after pass, until the estimated acceptance
+// Σ vol e^{f(m)} / Σ vol e^{U} reaches one half, after 60 passes, or at kMaxCells. The bounds'
+// excess over max_C f shrinks linearly with the cell width. On ur10e the envelope takes about half
+// a second to build at orders 6-10 (once per density) and then draws millions of points a second.
 //
 // Sampling checks core/interrupt.h between chunks of proposals and gives up (an InputError naming
 // the density) once more than kMinAttempts proposals were made and fewer than one in
