@@ -129,6 +129,46 @@ std::string Edit(std::string text, const std::string& from, const std::string& t
   return text.replace(at, from.size(), to);
 }
 
+// A density field the objectives cannot weigh is a failed run that says so, not "ok" with a
+// density plane of ones or a J2 of 1e301: a mixture whose mean is 1e308 (log p = -inf on the whole
+// plane) and one whose covariance is 1e-300 (p / p_max underflows off one point).
+TEST_F(PlanCommandTest, ADegenerateDensityFieldFailsTheRunSayingSo) {
+  const std::map<std::string, std::string> mixtures = {
+      {"far.json", R"({"dim": 3, "components": [{"weight": 1, "mean": [1e308, 0, 0.4452],
+        "covariance": [[0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]}]})"},
+      {"narrow.json", R"({"dim": 3, "components": [{"weight": 1, "mean": [1.0, 0.5, 0.4452],
+        "covariance": [[1e-300, 0, 0], [0, 1e-300, 0], [0, 0, 1e-300]]}]})"}};
+  for (const auto& [file, text] : mixtures) {
+    const std::string mixture = Write(file, text);
+    const std::string config =
+        WriteConfig(Edit(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j2, gamma: 0.5}]", 20),
+                         "{method: uniform}", "{method: mixture-file, file: " + mixture + "}"));
+    const std::string out = (dir_ / ("out_" + file)).string();
+    const Outcome outcome = RunWsd("plan --config " + config + " --out " + out);
+    EXPECT_EQ(outcome.exit_code, 1) << outcome.output;
+    const std::vector<Row> rows = ReadRows(out + "/rows.csv");
+    ASSERT_EQ(rows.size(), 1u) << file;
+    EXPECT_EQ(rows[0].at("status"), "failed") << file;
+    EXPECT_NE(rows[0].at("error").find("degenerate density"), std::string::npos) << rows[0].at("error");
+  }
+}
+
+// A plan's relative density.file is found beside its config, as a relative robot file is, from
+// any working folder.
+TEST_F(PlanCommandTest, ARelativeDensityFileResolvesAgainstTheConfigsFolder) {
+  std::filesystem::create_directories(dir_ / "experiment");
+  std::filesystem::create_directories(dir_ / "elsewhere");
+  Write("experiment/mixture.json", R"({"dim": 3, "components": [{"weight": 1, "mean": [1.0, 0.5, 0.4452],
+        "covariance": [[0.1, 0, 0], [0, 0.1, 0], [0, 0, 0.1]]}]})");
+  const std::string config =
+      Write("experiment/plan.yaml", Edit(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1}]", 20),
+                                         "{method: uniform}", "{method: mixture-file, file: mixture.json}"));
+  const std::string out = (dir_ / "out").string();
+  const Outcome outcome = wsd::cli_test::RunShell("cd " + (dir_ / "elsewhere").string() + " && " + WSD_BINARY +
+                                                  " plan --config " + config + " --out " + out + " 2>&1");
+  EXPECT_EQ(outcome.exit_code, 0) << outcome.output;
+}
+
 TEST_F(PlanCommandTest, ResourceBoundsAreRefusedUpFront) {
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 1e9"),
                  {"budget.iterations", "1e9", "estimated", "limit", "--max-memory or limits.memory"});

@@ -2,9 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <stdexcept>
 #include <variant>
 
 #include "wsd/core/angles.h"
@@ -50,8 +52,13 @@ struct GivenDensity {
   std::shared_ptr<const ScalarField> (*read)(const ConfigNode& node, Json* description);
 };
 
+// The mixture file named by `file`: relative to the config file's folder, then to the working
+// folder, as a robot file is (kinematics/robot_file.h ResolveConfigRobot).
 std::shared_ptr<const ScalarField> ReadMixtureFile(const ConfigNode& node, Json* description) {
-  const GaussianMixture mixture = GaussianMixture::ReadJsonFile(node["file"].AsString());
+  const std::string name = node["file"].AsString();
+  const std::filesystem::path beside_config = std::filesystem::path(node.source()).parent_path() / name;
+  const GaussianMixture mixture =
+      GaussianMixture::ReadJsonFile(PathExists(beside_config.string()) ? beside_config.string() : name);
   if (mixture.dim() != 3) node["file"].Fail("the mixture must be 3-D (the end-effector point)");
   (*description)["file"] = node["file"].AsString();
   return std::make_shared<WorkspaceDensityField>(std::make_shared<MixtureDensity>(mixture));
@@ -89,15 +96,16 @@ void ReadDensity(const ConfigNode& node, PlanExperiment* experiment) {
 }
 
 // p_max over the planning region (scalar_field.h): the task-plane annulus, one full turn, or the
-// joint box through forward kinematics.
-double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
+// joint box through forward kinematics. *values receives log p at every point the search evaluated.
+double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax, std::vector<double>* values) {
   const ScalarField& density = *experiment.density;
+  auto logged = [&](const Eigen::Vector3d& point) { return values->emplace_back(density.LogValue(point)); };
   if (experiment.task_plane) {
     const TaskPlaneModel& plane = *experiment.plane;
     Eigen::Vector2d lo(plane.start().psi - M_PI, plane.rho_min()), hi(plane.start().psi + M_PI, plane.rho_max());
     return MaximiseLogField(
         [&](const Eigen::VectorXd& u) {
-          return density.LogValue(plane.Point({u[0], u[1]}));
+          return logged(plane.Point({u[0], u[1]}));
         },
         lo, hi, 360 * 120, 1, argmax);
   }
@@ -105,8 +113,28 @@ double FindLogMax(const PlanExperiment& experiment, Eigen::VectorXd* argmax) {
   Eigen::VectorXd lo(chain.dof()), hi(chain.dof());
   for (int i = 0; i < chain.dof(); ++i)
     std::tie(lo[i], hi[i]) = std::make_pair(chain.joint(i).lower, chain.joint(i).upper);
-  return MaximiseLogField([&](const Eigen::VectorXd& q) { return density.LogValue(chain.Position(q)); }, lo, hi, 20000,
-                          1, argmax);
+  return MaximiseLogField([&](const Eigen::VectorXd& q) { return logged(chain.Position(q)); }, lo, hi, 20000, 1,
+                          argmax);
+}
+
+// A density field the objectives cannot weigh: p_max not finite (p zero, or NaN, on the whole
+// region), or p̃ = p / p_max below e^kUnderflowLog — a double's exp underflows — at all but a
+// fraction kMinResolvedFraction of the search points, so J2 is dominated by a density too narrow
+// for the region (a covariance of 1e-300 gave J2 = 1e301). A std::runtime_error naming the cause:
+// every run of the plan fails with it.
+constexpr double kUnderflowLog = -708.0;
+constexpr double kMinResolvedFraction = 1e-3;
+void RefuseDegenerateField(double log_max, const std::vector<double>& values) {
+  if (!std::isfinite(log_max))
+    throw std::runtime_error("degenerate density: log p is " + FormatNumber(log_max) +
+                             " at every point of the planning region (the density is zero or not a number there)");
+  const long long resolved =
+      std::count_if(values.begin(), values.end(), [&](double value) { return value - log_max >= kUnderflowLog; });
+  if (resolved < kMinResolvedFraction * static_cast<double>(values.size()))
+    throw std::runtime_error("degenerate density: p / p_max underflows (below e^-708) at " +
+                             std::to_string(values.size() - resolved) + " of " + std::to_string(values.size()) +
+                             " search points of the planning region (p_max = e^" + FormatNumber(log_max) +
+                             "): the density is too narrow for the region");
 }
 
 void ReadTask(const ConfigNode& config, PlanExperiment* experiment) {
@@ -400,7 +428,9 @@ void FitAndNormalise(PlanExperiment* experiment) {
     description["termination"] = fit.termination;
   }
   Eigen::VectorXd argmax;
-  const double log_max = FindLogMax(e, &argmax);
+  std::vector<double> values;
+  const double log_max = FindLogMax(e, &argmax, &values);
+  RefuseDegenerateField(log_max, values);
   e.normalised = std::make_unique<NormalisedField>(e.density, log_max);
   description["log_max"] = log_max;
   description["argmax_parameters"] = std::vector<double>(argmax.data(), argmax.data() + argmax.size());
