@@ -2,7 +2,8 @@
 # stderr, exit 2). The checks both make before any shard is started or queued:
 #   resolve_wsd            sets `wsd` to the absolute path of the binary: $WSD, else this
 #                          repository's build/bin/wsd, else `wsd` on PATH
-#   refuse_shard_folders   OUT and OUT.shards must be folders or absent, never symlinks (sets `parts`)
+#   refuse_shard_folders   OUT and OUT.shards must be folders or absent, never symlinks, and OUT
+#                          empty (merge would refuse it after every shard ran) (sets `parts`)
 #   read_run_count         validates FILE by a bounded `wsd run --list` (exit 2 on bad input), sets
 #                          `total` to its run count and refuses N > total
 # They read and set the callers' variables wsd, file, shards, out, parts, total.
@@ -27,6 +28,9 @@ refuse_shard_folders() {
       fail "'$path' is a symlink or not a folder; refusing to use it"
     fi
   done
+  if [ -d "$out" ] && [ -n "$(ls -A -- "$out")" ]; then
+    fail "OUT: '$out' is not empty (wsd merge would refuse it once every shard had run); choose a new folder"
+  fi
 }
 
 read_run_count() {

@@ -81,6 +81,63 @@ class Scripts(unittest.TestCase):
                                     capture_output=True, text=True, cwd=self.dir, timeout=120, env=env)
             self.assertEqual(result.returncode, 0, result.stderr)
 
+    def test_a_sweep_onto_a_folder_that_is_not_empty_starts_nothing(self):
+        out = os.path.join(self.dir, "target")
+        os.makedirs(out)
+        self.write("target/thesis.tex", "precious\n")
+        for script in (SWEEP, SUBMIT):
+            self.assert_refused(script, self.config, "2", out, mentions="not empty")
+        self.assertEqual(self.leftovers(), [])
+        self.assertEqual(os.listdir(out), ["thesis.tex"])
+
+
+BENCH = os.path.join(ROOT, "scripts", "bench.sh")
+
+
+class Bench(unittest.TestCase):
+    """scripts/bench.sh --out replaces only an earlier bench run (the .wsd-owned marker
+    "wsd-owned: bench", docs/limits.md): a folder with a meta.json of any other origin — every wsd
+    results folder has one — is refused before anything is built or run, and left as it was."""
+
+    def setUp(self):
+        self.tmp = tempfile.TemporaryDirectory()
+        self.dir = self.tmp.name
+
+    def tearDown(self):
+        self.tmp.cleanup()
+
+    def refused(self, *args, mentions):
+        result = subprocess.run(["bash", BENCH, *args], capture_output=True, text=True, cwd=self.dir, timeout=60)
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn(mentions, result.stderr)
+
+    def test_out_is_replaced_only_when_it_is_a_marked_bench_run(self):
+        results = os.path.join(self.dir, "results")
+        os.makedirs(os.path.join(results, "sub"))
+        files = {"meta.json": "{}\n", "thesis.tex": "precious\n", "sub/figure.pdf": "figure\n"}
+        for name, text in files.items():
+            with open(os.path.join(results, name), "w") as stream:
+                stream.write(text)
+        self.refused("--out", results, mentions="not a bench run")
+        with open(os.path.join(results, ".wsd-owned"), "w") as stream:
+            stream.write("wsd-owned: results\n")
+        self.refused("--out", results, mentions="not a bench run")
+        os.remove(os.path.join(results, ".wsd-owned"))
+        os.symlink(os.path.join(self.dir, "elsewhere"), os.path.join(results, ".wsd-owned"))
+        with open(os.path.join(self.dir, "elsewhere"), "w") as stream:
+            stream.write("wsd-owned: bench\n")
+        self.refused("--out", results, mentions="not a bench run")
+        for name, text in files.items():
+            with open(os.path.join(results, name)) as stream:
+                self.assertEqual(stream.read(), text)
+        self.assertEqual(sorted(f for f in os.listdir(self.dir)), ["elsewhere", "results"])
+
+    def test_each_option_is_given_once(self):
+        self.refused("--out", "a", "--out", "b", mentions="--out: given twice")
+        self.refused("--out", "a", "--mode", "time", "--mode", "instructions", mentions="--mode: given twice")
+        self.assertEqual(os.listdir(self.dir), [])
+
 
 if __name__ == "__main__":
     unittest.main()
