@@ -141,6 +141,24 @@ TEST_F(HardeningTest, MonteCarloSampleCountBeyondTheIntegerLimitIsNotClamped) {
 
 TEST_F(HardeningTest, SeedOutOfRangeIsNotClamped) {
   ExpectBadInput("moments --robot ur10e --order 2 --backend monte-carlo --seed 99999999999999999999", {"--seed"});
+  // Compared as integers: 9.2e18 + 1 … + 512 round to the bound as doubles and were accepted.
+  for (const char* seed : {"9200000000000000001", "9200000000000000512"})
+    ExpectBadInput(std::string("moments --robot ur10e --order 2 --backend monte-carlo --samples 100 --seed ") + seed,
+                   {"--seed", seed, "from 0 to 9200000000000000000"});
+  EXPECT_EQ(RunBounded("moments --robot planar-2 --order 2 --backend monte-carlo --samples 100 --seed "
+                       "9200000000000000000",
+                       " >/dev/null 2>&1")
+                .exit_code,
+            0);
+}
+
+// N up to 10⁹, as docs/limits.md and a meta.json's shard allow (10 digits were refused).
+TEST_F(HardeningTest, ShardCountsUpToABillion) {
+  const std::string config =
+      Write("sweep.yaml", "kind: moments\nname: s\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n");
+  EXPECT_EQ(RunBounded("run " + config + " --list --shard 0/1000000000", " >/dev/null 2>&1").exit_code, 0);
+  ExpectBadInput("run " + config + " --list --shard 0/1000000001", {"--shard", "0/1000000001", "1000000000"});
+  ExpectBadInput("run " + config + " --list --shard 0/99999999999", {"--shard", "0/99999999999"});
 }
 
 TEST_F(HardeningTest, RepeatedCommandLineFlags) {

@@ -204,6 +204,12 @@ TEST_F(PlanCommandTest, UnknownPlannersAndParametersAreRefusedListingTheValidOne
   ExpectBadInput(with_planners("[{name: bit-star, batch: 5}]"),
                  {"planners[0].batch", "samples_per_batch", "rewire_factor"});
   ExpectBadInput(with_planners("[{name: rrt-star, range: fast}]"), {"planners[0].range", "fast", "refuses"});
+  // Numbers outside the domain OMPL's range suggestion gives (its lower end; [0, 1] for a fraction).
+  ExpectBadInput(with_planners("[{name: rrt-star, goal_bias: 2}]"), {"planners[0].goal_bias", "2", "[0, 1]"});
+  ExpectBadInput(with_planners("[{name: rrt-star, rewire_factor: -1}]"),
+                 {"planners[0].rewire_factor", "-1", "at least 1"});
+  ExpectBadInput(with_planners("[{name: bit-star, samples_per_batch: 0}]"),
+                 {"planners[0].samples_per_batch", "0", "at least 1"});
   ExpectBadInput(Edit(Config(), "iterations: 300", "iterations: 300, anytime_s: [1, 0.5]"),
                  {"budget.anytime_s[1]", "increasing"});
 }

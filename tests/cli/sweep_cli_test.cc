@@ -188,6 +188,9 @@ TEST_F(SweepCliTest, TwoRunsOfOneKeyAreRefusedUntilALabelTellsThemApart) {
        "runs 0 and 1"},
       {"kind: density\nrobots: [planar-2]\nreference_samples: 1000\nmethods: [{name: em, components: [2, 2]}]\n",
        "runs 0 and 1"},
+      // The hint names lists of entries, not only robots.
+      {"kind: density\nrobots: [planar-2]\nreference_samples: 1000\nmethods: [gaussian, gaussian]\n",
+       "one entry twice"},
       {"kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\nsweep: {orders: [[2], [2]]}\n",
        "runs 0 and 1"},
   };

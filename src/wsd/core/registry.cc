@@ -52,9 +52,19 @@ OptionValue Check(const OptionSpec& spec, OptionValue value, const std::string& 
   if (!spec.choices.empty() && std::find(spec.choices.begin(), spec.choices.end(), shown) == spec.choices.end())
     throw InputError(source, key, shown, "must be one of " + Join(spec.choices));
   if (spec.type == OptionType::kText) return value;
-  const double x =
-      spec.type == OptionType::kInteger ? static_cast<double>(std::get<long long>(value)) : std::get<double>(value);
-  if (!(x >= spec.lowest && x <= spec.highest)) throw InputError(source, key, shown, "must be " + RangeText(spec));
+  bool in_range = false;
+  if (spec.type == OptionType::kInteger) {
+    // In integers: a double holds 9.2e18 + 512 as 9.2e18, so the comparison in doubles let seeds up
+    // to 512 above the stated maximum through. A bound beyond the integers is no bound.
+    const long long x = std::get<long long>(value);
+    constexpr double kIntegerLimit = 9.2233720368547758e18;
+    in_range = (spec.lowest < -kIntegerLimit || x >= static_cast<long long>(spec.lowest)) &&
+               (spec.highest >= kIntegerLimit || x <= static_cast<long long>(spec.highest));
+  } else {
+    const double x = std::get<double>(value);
+    in_range = x >= spec.lowest && x <= spec.highest;
+  }
+  if (!in_range) throw InputError(source, key, shown, "must be " + RangeText(spec));
   return value;
 }
 

@@ -256,22 +256,21 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
   };
   auto integer = [&](const std::string& key) {
     const nlohmann::json& node = member(key);
-    if (!node.is_number_integer()) throw InputError(source, key, node.dump().substr(0, 40), "expected an integer");
+    if (!node.is_number_integer()) throw InputError(source, key, node.dump(), "expected an integer");
     return node.get<long long>();
   };
   auto numbers = [&](const nlohmann::json& node, const std::string& key, long long size) {
     if (!node.is_array() || static_cast<long long>(node.size()) != size) {
-      throw InputError(source, key, node.dump().substr(0, 40), "expected " + ToText(size) + " numbers");
+      throw InputError(source, key, node.dump(), "expected " + ToText(size) + " numbers");
     }
     Eigen::VectorXd values(size);
     for (long long i = 0; i < size; ++i) {
-      if (!node[i].is_number()) throw InputError(source, key, node[i].dump().substr(0, 40), "expected a number");
+      if (!node[i].is_number()) throw InputError(source, key, node[i].dump(), "expected a number");
       values[i] = node[i].get<double>();
     }
     return values;
   };
-  if (member("method") != "maxent")
-    throw InputError(source, "method", member("method").dump().substr(0, 40), "expected \"maxent\"");
+  if (member("method") != "maxent") throw InputError(source, "method", member("method").dump(), "expected \"maxent\"");
   const long long dim = integer("dimension"), order = integer("order");
   if (dim != 2 && dim != 3) throw InputError(source, "dimension", ToText(dim), "expected 2 or 3");
   if (order < 0 || order > 2 * kMaxMomentOrder) {
@@ -279,13 +278,13 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
   }
   const nlohmann::json& transform_node = member("transform");
   if (!transform_node.is_array() || static_cast<long long>(transform_node.size()) != dim) {
-    throw InputError(source, "transform", transform_node.dump().substr(0, 40), "expected dimension rows");
+    throw InputError(source, "transform", transform_node.dump(), "expected dimension rows");
   }
   Eigen::MatrixXd transform(dim, dim);
   for (long long a = 0; a < dim; ++a) transform.row(a) = numbers(transform_node[a], "transform", dim).transpose();
   const nlohmann::json& support = member("support");
   if (!support.is_object() || !support.contains("lower") || !support.contains("upper")) {
-    throw InputError(source, "support", support.dump().substr(0, 40), "expected {lower: [...], upper: [...]}");
+    throw InputError(source, "support", support.dump(), "expected {lower: [...], upper: [...]}");
   }
   const MonomialBasis basis(static_cast<int>(dim), static_cast<int>(order));
   const nlohmann::json& exponents = member("exponents");
@@ -299,19 +298,17 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
     Exponent e{0, 0, 0};
     for (long long a = 0; a < dim; ++a) {
       if (k[a] != std::floor(k[a]) || k[a] < 0 || k[a] > order) {
-        throw InputError(source, key, exponents[i].dump().substr(0, 40), "expected whole numbers 0 … order");
+        throw InputError(source, key, exponents[i].dump(), "expected whole numbers 0 … order");
       }
       e[a] = static_cast<int>(k[a]);
     }
     const int index = basis.Index(e);
-    if (index < 0 || seen[index])
-      throw InputError(source, key, exponents[i].dump().substr(0, 40), "above the order or repeated");
+    if (index < 0 || seen[index]) throw InputError(source, key, exponents[i].dump(), "above the order or repeated");
     seen[index] = true;
     coefficients[index] = listed[i];
   }
   const nlohmann::json& normalizer = member("log_normalizer");
-  if (!normalizer.is_number())
-    throw InputError(source, "log_normalizer", normalizer.dump().substr(0, 40), "expected a number");
+  if (!normalizer.is_number()) throw InputError(source, "log_normalizer", normalizer.dump(), "expected a number");
   MaxEntDensity density(static_cast<int>(dim), static_cast<int>(order), numbers(member("center"), "center", dim),
                         transform, numbers(support["lower"], "support.lower", dim),
                         numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(),

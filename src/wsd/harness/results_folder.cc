@@ -99,7 +99,7 @@ void CheckResultsFolderEntries(const std::string& dir, const std::string& key) {
 namespace {
 [[noreturn]] void BadMeta(const std::string& path, const std::string& key, const std::string& value,
                           const std::string& problem) {
-  throw InputError(path, key, value.substr(0, 40), problem);
+  throw InputError(path, key, value, problem);  // OneLine cuts it and counts what it left out
 }
 
 long long MetaInteger(const nlohmann::json& object, const std::string& name, const std::string& path, long long low,

@@ -184,17 +184,18 @@ ConfigNode TakeLimits(const ConfigNode& config) {
 
 void ParseShard(const std::string& text, RunOptions* options) {
   const size_t slash = text.find('/');
+  constexpr long long kMaxShards = 1000000000;  // as a meta.json's shard (docs/limits.md)
   auto number = [&](const std::string& part) {
-    if (part.empty() || part.size() > 9 || part.find_first_not_of("0123456789") != std::string::npos) return -1;
-    return std::stoi(part);
+    if (part.empty() || part.size() > 10 || part.find_first_not_of("0123456789") != std::string::npos) return -1LL;
+    return std::stoll(part);
   };
-  const int index = slash == std::string::npos ? -1 : number(text.substr(0, slash));
-  const int count = slash == std::string::npos ? -1 : number(text.substr(slash + 1));
-  if (index < 0 || count < 1 || index >= count)
+  const long long index = slash == std::string::npos ? -1 : number(text.substr(0, slash));
+  const long long count = slash == std::string::npos ? -1 : number(text.substr(slash + 1));
+  if (index < 0 || count < 1 || index >= count || count > kMaxShards)
     throw InputError("command line", "--shard", text,
-                     "expected K/N with 0 <= K < N (shard K of N: runs i with i mod N = K)");
-  options->shard_index = index;
-  options->shard_count = count;
+                     "expected K/N with 0 <= K < N <= 1000000000 (shard K of N: runs i with i mod N = K)");
+  options->shard_index = static_cast<int>(index);
+  options->shard_count = static_cast<int>(count);
 }
 
 std::string HashText(const std::string& text) {

@@ -121,8 +121,9 @@ void RunList::RequireDistinctKeys() {
     if (!inserted)
       throw InputError(context_.config_path, "run_key", found->first,
                        "runs " + std::to_string(found->second) + " and " + std::to_string(index) +
-                           " have the same parameters; the runs of one experiment must differ in one (two robots "
-                           "of one name need labels)");
+                           " have the same parameters; the runs of one experiment must differ in one (a list "
+                           "holds one entry twice — two methods, backends, objectives or planners alike — or two "
+                           "robots of one name need labels)");
   }
   current_ = Point();
 }

@@ -17,6 +17,7 @@
 #include <ompl/util/Console.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <initializer_list>
 #include <map>
 #include <memory>
@@ -345,6 +346,32 @@ const Registry<OmplPlannerFactory>& Planners() {
   return registry;
 }
 
+namespace {
+
+// The domain of a numeric OMPL parameter from its range suggestion "low:step:high" or "low:high":
+// at least `low` (OMPL's smallest meaningful value: rewire_factor 1, samples 1 or 10, a bias 0),
+// and at most `high` when that is 1 (a probability or a fraction: goal_bias, prune_threshold);
+// other upper ends are only suggestions. Empty when the value is in its domain (or the parameter
+// has no numeric suggestion), else the problem.
+std::string OutsideSuggestedDomain(const std::string& suggestion, const std::string& value) {
+  const size_t first = suggestion.find(':');
+  if (first == std::string::npos) return "";
+  const size_t last = suggestion.rfind(':');
+  char* end = nullptr;
+  const double low = std::strtod(suggestion.c_str(), &end);
+  if (end != suggestion.c_str() + first) return "";
+  const double high = std::strtod(suggestion.c_str() + last + 1, &end);
+  if (*end != '\0') return "";
+  const double x = std::strtod(value.c_str(), &end);
+  if (end == value.c_str()) return "";
+  if (!(x >= low)) return "must be at least " + FormatOptionValue(low) + " (OMPL suggests " + suggestion + ")";
+  if (high == 1.0 && !(x <= 1.0))
+    return "must lie in [" + FormatOptionValue(low) + ", 1] (OMPL suggests " + suggestion + ")";
+  return "";
+}
+
+}  // namespace
+
 PlannerChoice CheckedPlanner(const std::string& name, const std::vector<std::pair<std::string, std::string>>& params,
                              const OptionOrigin& origin) {
   std::map<std::string, std::string> given;
@@ -368,6 +395,12 @@ PlannerChoice CheckedPlanner(const std::string& name, const std::vector<std::pai
       ompl::msg::setLogLevel(level);
       throw InputError(origin.source, origin.Key(key), value,
                        "the OMPL parameter of " + selection.entry->name + " refuses this value");
+    }
+    const std::string outside = OutsideSuggestedDomain(probe->params().getParam(key)->getRangeSuggestion(), value);
+    if (!outside.empty()) {
+      ompl::msg::setLogLevel(level);
+      throw InputError(origin.source, origin.Key(key), value,
+                       "the OMPL parameter of " + selection.entry->name + " " + outside);
     }
   }
   ompl::msg::setLogLevel(level);
