@@ -112,7 +112,13 @@ py::dict Moments(const Chain& chain, long long order, const std::string& backend
 py::object FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
   py::dict density;
   density["method"] = method;
-  for (const auto& item : kwargs) density[item.first] = item.second;
+  // A NumPy scalar (np.int64(4), np.float64(0.5)) is its Python number: json cannot write it.
+  for (const auto& item : kwargs) {
+    const py::handle value = item.second;
+    const bool numpy_scalar = py::hasattr(value, "dtype") && py::hasattr(value, "item") && py::hasattr(value, "ndim") &&
+                              value.attr("ndim").cast<int>() == 0;
+    density[item.first] = numpy_scalar ? value.attr("item")() : py::reinterpret_borrow<py::object>(value);
+  }
   const std::string text = py::str(py::module_::import("json").attr("dumps")(density));
   const std::unique_ptr<DensityMethod> spec =
       DensityMethodFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);

@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "wsd/core/interrupt.h"
 #include "wsd/density/maxent_density.h"
 #include "wsd/density/maxent_sampler.h"
 #include "wsd/kernels/polynomial_log_density.h"
@@ -315,6 +316,19 @@ TEST(MaxEntEnvelope, RefinesForANarrowDensityAndGivesUpNamingItWhenItCannot) {
     EXPECT_NE(std::string(error.what()).find("narrow.json"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("sampling gave up"), std::string::npos) << error.what();
   }
+}
+
+// Sampling is a long call: it checks the host's interrupt (core/interrupt.h) while it builds its
+// envelope and between chunks of proposals, as Monte Carlo moments do (Python: Ctrl-C).
+TEST(MaxEntDensity, SamplingStopsWhenTheHostInterrupts) {
+  MaxEntOptions options;
+  options.order = 4;
+  const MaxEntFit fit = FitMaxEntDensity(ResolveRobot("planar-3"), options);
+  ASSERT_TRUE(fit.density.has_value()) << fit.solution.message;
+  SetInterruptCheck([] { return true; });
+  EXPECT_THROW(fit.density->Sample(1000000, 1), Interrupted);
+  SetInterruptCheck(nullptr);
+  EXPECT_EQ(fit.density->Sample(10, 1).rows(), 10);
 }
 
 // The reader refuses a density that is not one: a transform that cannot be inverted (sample()

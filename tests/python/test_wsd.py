@@ -180,6 +180,24 @@ def test_maxent_file_of_the_cli_is_read_back_and_logpdf_equals_its_formula(tmp_p
     assert abs(values.mean() - 1.0) < 5 * values.std() / np.sqrt(len(values))
 
 
+def test_read_paths_follow_the_cli(tmp_path):
+    # read_density follows a symlink to a regular file, as the CLI's readers do; a maxent file read
+    # as a mixture says what it is; a NumPy integer is an order; a folder the system will not let
+    # wsd.run create is an OSError (an I/O fault), not a ValueError.
+    path = tmp_path / "maxent.json"
+    assert cli("density", "--robot", "planar-3", "--method", "maxent", "--order", "4", "--out",
+               str(path)).returncode == 0
+    os.symlink(path, tmp_path / "link.json")
+    assert wsd.read_density(str(tmp_path / "link.json")).order == 4
+    with pytest.raises(ValueError, match="maximum-entropy density file, not a Gaussian mixture"):
+        wsd.read_mixture(str(path))
+    assert wsd.fit_density(wsd.robot("planar-3"), method="maxent", order=np.int64(4)).order == 4
+    config = tmp_path / "sweep.yaml"
+    config.write_text("kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n")
+    with pytest.raises(OSError, match="cannot create folder"):
+        wsd.run(str(config), out="/sys/wsd-cannot-write-here")
+
+
 def test_maxent_failure_is_a_value_error_free_run_failure():
     with pytest.raises(ValueError, match="moments"):
         wsd.fit_density(wsd.robot("ur10e"), method="maxent", moments="kde")

@@ -138,6 +138,11 @@ void MakeDirectories(const std::string& path, const std::string& key) {
   }
   std::error_code error;
   fs::create_directories(path, error);
+  // A folder the system will not let us write (permissions, a read-only medium) is an I/O fault of
+  // the environment (exit 1; Python: OSError), not a bad name.
+  if (error == std::errc::permission_denied || error == std::errc::operation_not_permitted ||
+      error == std::errc::read_only_file_system)
+    throw IoError(path, "cannot create folder: " + error.message());
   if (error) throw InputError(path, key, "", "cannot create folder: " + error.message());
 }
 

@@ -37,8 +37,9 @@ class IoError : public std::runtime_error {
 // whole new one.
 void WriteFileAtomically(const std::string& path, const std::string& content, const std::string& key = "");
 
-// Creates `path` and its parents; an InputError naming the path (and `key`) if that fails or if
-// `path` exists and is not a directory (a symlink, even to a folder, is refused).
+// Creates `path` and its parents; an InputError naming the path (and `key`) if `path` exists and
+// is not a directory (a symlink, even to a folder, is refused) or cannot be created, an IoError
+// when the system refuses the write (permission denied, not permitted, a read-only file system).
 void MakeDirectories(const std::string& path, const std::string& key = "");
 
 // The marker of a folder wsd owns (docs/limits.md, "Folders wsd owns"): a regular file
