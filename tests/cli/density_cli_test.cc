@@ -86,6 +86,18 @@ TEST_F(DensityCliTest, RobotNameWithQuotesIsValidJson) {
   EXPECT_NE(text.str().find("my \\\"arm\\\""), std::string::npos) << text.str();
 }
 
+// An option that would be ignored is refused: the metrics' options without --metrics, maxent's
+// --samples and --seed with moments that are not Monte Carlo.
+TEST_F(DensityCliTest, OptionsThatWouldBeIgnoredAreRefused) {
+  ExpectBadInput("--robot planar-3 --method gaussian --grid-cells 16", {"--grid-cells", "16", "--metrics"});
+  ExpectBadInput("--robot planar-3 --method gaussian --reference-samples 10", {"--reference-samples", "--metrics"});
+  ExpectBadInput("--robot planar-3 --method maxent --samples 100", {"--samples", "100", "maxent", "ignored"});
+  ExpectBadInput("--robot planar-3 --method maxent --seed 5", {"--seed", "5", "maxent", "ignored"});
+  EXPECT_EQ(
+      RunWsd("density --robot planar-3 --method maxent --moments monte-carlo --samples 1000 --seed 5", false).exit_code,
+      0);
+}
+
 TEST_F(DensityCliTest, UnknownMethod) {
   ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});
 }

@@ -50,6 +50,15 @@ int DensityCommand(const Args& args) {
   const long long grid_cells = parser.Int("--grid-cells");
   if (grid_cells < 1 || grid_cells > 256)
     throw InputError("command line", "--grid-cells", ToText(grid_cells), "must be 1 ... 256");
+  // Nothing given is silently ignored: the metrics' options without --metrics, and a method option
+  // the chosen configuration does not use (maxent's --samples and --seed without Monte Carlo moments).
+  for (const char* flag : {"--reference-samples", "--grid-cells"})
+    if (parser.FlagSet(flag) && !parser.FlagSet("--metrics"))
+      throw InputError("command line", flag, parser.String(flag), "is an option of --metrics, which is not given");
+  for (const OptionSpec& option : selection.entry->options)
+    if (parser.FlagSet(FlagName(option.name)) && method->OptionColumn(option.name).empty())
+      throw InputError("command line", FlagName(option.name), parser.String(FlagName(option.name)),
+                       "is not used by " + selection.name + " as configured, so it would be ignored");
   try {
     method->Validate(chain);
   } catch (const InputError& error) {
