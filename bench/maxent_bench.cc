@@ -70,7 +70,7 @@ BENCHMARK(BM_MaxEntDensityPoint);
 
 // Exact draws of the ur10e density (maxent_sampler.h): the envelope is built by the first Sample
 // call, outside the timing; each iteration then draws 10^5 points. Items per second are draws per
-// second; `cells` is the envelope's size.
+// second.
 void BM_MaxEntSample(benchmark::State& state) {
   const Chain chain = ResolveRobot("ur10e");
   const MaxEntFit fit = FitMaxEntDensity(chain, Order(static_cast<int>(state.range(0))));

@@ -57,8 +57,8 @@ MaxEntEnvelope::MaxEntEnvelope(int dim, int order, std::vector<double> horner,
       proposal += mass;
       useful += accepted;
     }
-    estimated_acceptance_ = proposal > 0.0 ? useful / proposal : 0.0;
-    if (estimated_acceptance_ >= kTargetAcceptance || pass == kMaxPasses) break;
+    const double estimated_acceptance = proposal > 0.0 ? useful / proposal : 0.0;
+    if (estimated_acceptance >= kTargetAcceptance || pass == kMaxPasses) break;
     // A lower bound of max f: the best centre. Cells whose bound is kWindow below it carry no
     // proposals worth having; the others are bisected while their bound exceeds their centre's
     // value by more than kGap.

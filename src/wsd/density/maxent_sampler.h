@@ -51,10 +51,6 @@ class MaxEntEnvelope {
   Eigen::MatrixXd Sample(long long count, std::uint64_t seed, const std::string& name,
                          const std::function<bool(const double* z)>& inside) const;
 
-  long long cells() const { return static_cast<long long>(bound_.size()); }
-  // The estimated acceptance Σ vol e^{f(m)} / Σ vol e^{U} of the final cells.
-  double estimated_acceptance() const { return estimated_acceptance_; }
-
  private:
   struct Cell {
     double lo[3], hi[3];
@@ -67,7 +63,6 @@ class MaxEntEnvelope {
   std::vector<std::vector<double>> derivatives_, negated_derivatives_;
   std::vector<double> lo_, width_;  // dim per cell
   std::vector<double> bound_, cumulative_;
-  double estimated_acceptance_ = 0.0;
 };
 
 }  // namespace wsd
