@@ -3,9 +3,10 @@
 // 1. The whole run list is planned and validated (run_list.h) before anything is written, so bad
 //    input leaves no folder behind; a list longer than max_runs (this shard's runs) is refused.
 // 2. The results folder: --resume DIR reuses DIR; --out DIR must be new or empty (a folder holding
-//    a previous run's meta.json is replaced only with --force; other non-empty folders, files and
-//    special files are refused); by default results/<name>/<UTC stamp>[-2, -3, …], created with an
-//    exclusive mkdir so two runs started in the same second never share one.
+//    wsd's results marker, core/files.h kOwnedMarker, is replaced only with --force; other non-empty
+//    folders, files and special files are refused); by default results/<name>/<UTC stamp>[-2, -3, …],
+//    created with an exclusive mkdir so two runs started in the same second never share one. Every
+//    new folder gets the marker.
 // 3. meta.json (build, machine, resolved config, config_hash = FNV-1a 64 of the canonical JSON of
 //    the config, runs_total, shard, "complete": false) is written first and rewritten with
 //    "complete": true and the counts when every run of the shard has a row; a folder whose
@@ -13,8 +14,9 @@
 // 4. Runs i with i % shard_count == shard_index, in index order, each appended to rows.csv as one
 //    whole record (files.h AppendFile), progress on stderr.
 // Resume: DIR's meta.json must hold the same config_hash and shard, else exit 2 with one line; a
-// torn last line of rows.csv is dropped; runs with a row are skipped (failed ones re-run with
-// retry_failed, their old rows removed); rows stay in run order.
+// torn last line of rows.csv is dropped; a row whose status is not a run status is exit 2; runs
+// with a row are skipped (failed ones re-run with retry_failed, and runs whose artifacts are
+// missing re-run, their old rows removed); rows stay in run order.
 #pragma once
 
 #include <functional>
