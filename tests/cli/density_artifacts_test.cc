@@ -104,7 +104,7 @@ TEST_F(DensityArtifactsTest, NoArtifactsUnlessAskedAndBadValuesAreOneLineErrors)
   ASSERT_EQ(RunWsd("run " + Write("plain.yaml", kConfig) + " --out " + Out()).exit_code, 0);
   for (const auto& entry : std::filesystem::directory_iterator(Out())) {
     const std::string name = entry.path().filename().string();
-    EXPECT_TRUE(name == "rows.csv" || name == "meta.json") << name;
+    EXPECT_TRUE(name == "rows.csv" || name == "meta.json" || name == ".wsd-owned") << name;
   }
   ExpectBadInput("run " + Write("many.yaml", std::string(kConfig) + "artifacts: {samples: 20001}\n") + " --out " +
                      (dir_ / "many").string(),

@@ -98,6 +98,21 @@ TEST_F(DensityCliTest, OptionsThatWouldBeIgnoredAreRefused) {
       0);
 }
 
+// An option shared by several methods with different defaults names each default (the help
+// gave maxent's --order default as agm-hom's 4 and its --cells as the histogram's 32).
+TEST_F(DensityCliTest, HelpNamesEachMethodsDefaultOfASharedOption) {
+  const Outcome help = RunWsd("density --help", false);
+  ASSERT_EQ(help.exit_code, 0) << help.output;
+  auto line_of = [&](const std::string& flag) {
+    const size_t at = help.output.find("\n  " + flag + " ");
+    return at == std::string::npos ? std::string() : help.output.substr(at, help.output.find('\n', at + 1) - at);
+  };
+  EXPECT_NE(line_of("--order").find("maxent 8"), std::string::npos) << line_of("--order");
+  EXPECT_NE(line_of("--order").find("agm-hom 4"), std::string::npos) << line_of("--order");
+  EXPECT_NE(line_of("--cells").find("maxent 0"), std::string::npos) << line_of("--cells");
+  EXPECT_NE(line_of("--cells").find("histogram 32"), std::string::npos) << line_of("--cells");
+}
+
 TEST_F(DensityCliTest, UnknownMethod) {
   ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});
 }

@@ -187,12 +187,19 @@ std::string ArgParser::Help() const {
 
 void AddRegistryOptions(const RegistryBase& registry, ArgParser* parser) {
   for (const OptionSpec& spec : registry.AllOptions()) {
-    std::string owners;
+    // Entries that share an option may differ in its default (agm-hom's --order 4, maxent's 8):
+    // then each default is named with its entry.
+    std::string owners, defaults;
+    bool one_default = true;
     for (const EntrySpec& entry : registry.specs())
       for (const OptionSpec& option : entry.options)
-        if (option.name == spec.name) owners += (owners.empty() ? "" : ", ") + entry.Placeholder();
-    parser->Option(FlagName(spec.name), "VALUE", owners + ": " + spec.help + " (default " + spec.fallback + ")", "",
-                   true);
+        if (option.name == spec.name) {
+          owners += (owners.empty() ? "" : ", ") + entry.Placeholder();
+          defaults += (defaults.empty() ? "" : ", ") + entry.Placeholder() + " " + option.fallback;
+          one_default = one_default && option.fallback == spec.fallback;
+        }
+    parser->Option(FlagName(spec.name), "VALUE",
+                   owners + ": " + spec.help + " (default " + (one_default ? spec.fallback : defaults) + ")", "", true);
   }
 }
 

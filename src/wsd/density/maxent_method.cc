@@ -87,9 +87,9 @@ DensityMethodEntry MaxEntMethod() {
              OptionType::kInteger,
              "0",
              0,
-             800,
+             532,
              {},
-             "Gauss-Legendre nodes per axis of the fitting rule (0: automatic)"}}},
+             "Gauss-Legendre nodes per axis of the fitting rule (0: automatic; at most 106 in 3-D)"}}},
           [](const Selection& selection) { return std::make_unique<MaxEnt>(selection); }};
 }
 
