@@ -191,6 +191,12 @@ def test_read_paths_follow_the_cli(tmp_path):
     assert wsd.read_density(str(tmp_path / "link.json")).order == 4
     with pytest.raises(ValueError, match="maximum-entropy density file, not a Gaussian mixture"):
         wsd.read_mixture(str(path))
+    # A file over the 64 MiB bound is refused from its size, before a byte is read (a sparse 5 GB file).
+    big = tmp_path / "big.json"
+    with open(big, "wb") as handle:
+        handle.truncate(5 * 10**9)
+    with pytest.raises(ValueError, match="at most 64 MiB"):
+        wsd.read_density(str(big))
     assert wsd.fit_density(wsd.robot("planar-3"), method="maxent", order=np.int64(4)).order == 4
     config = tmp_path / "sweep.yaml"
     config.write_text("kind: moments\nrobots: [planar-2]\norders: [2]\nbackends: [exact]\n")
