@@ -198,21 +198,31 @@ Eigen::MatrixXd MaxEntDensity::Sample(long long count, std::uint64_t seed) const
     }
     envelope_->envelope = std::make_unique<MaxEntEnvelope>(dim_, order_, horner_, derivative_, z_min, z_max);
   });
-  // x = center + T⁻¹ z; a point outside the support (beyond rounding) is refused.
-  const Eigen::VectorXd slack = 1e-12 * (upper_ - lower_);
-  auto to_x = [&](const double* z) {
-    return Eigen::VectorXd(center_ + inverse_transform_ * Eigen::Map<const Eigen::VectorXd>(z, dim_));
+  // x = center + T⁻¹ z (plain arrays: this runs once per proposal); a point outside the support,
+  // beyond rounding, is refused.
+  auto to_x = [&](const double* z, double* x) {
+    for (int a = 0; a < dim_; ++a) {
+      x[a] = center_[a];
+      for (int b = 0; b < dim_; ++b) x[a] += inverse_transform_(a, b) * z[b];
+    }
   };
   const auto inside = [&](const double* z) {
-    const Eigen::VectorXd x = to_x(z);
-    return ((x - lower_).array() >= -slack.array()).all() && ((upper_ - x).array() >= -slack.array()).all();
+    double x[3];
+    to_x(z, x);
+    for (int a = 0; a < dim_; ++a) {
+      const double slack = 1e-12 * (upper_[a] - lower_[a]);
+      if (x[a] < lower_[a] - slack || x[a] > upper_[a] + slack) return false;
+    }
+    return true;
   };
   const Eigen::MatrixXd z = envelope_->envelope->Sample(
       count, seed, source_.empty() ? "the maximum-entropy density of order " + ToText(order_) : source_, inside);
   Eigen::MatrixXd samples(count, dim_);
   for (long long n = 0; n < count; ++n) {
-    const Eigen::VectorXd zn = z.row(n).transpose();
-    samples.row(n) = to_x(zn.data()).cwiseMax(lower_).cwiseMin(upper_).transpose();
+    double zn[3], x[3];
+    for (int a = 0; a < dim_; ++a) zn[a] = z(n, a);
+    to_x(zn, x);
+    for (int a = 0; a < dim_; ++a) samples(n, a) = std::min(std::max(x[a], lower_[a]), upper_[a]);
   }
   return samples;
 }
