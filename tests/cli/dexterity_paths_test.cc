@@ -216,6 +216,21 @@ TEST_F(DexterityPathsEngineTest, KilledInsideARowWriteThenResumedEqualsTheUnshar
   }
 }
 
+// A complete folder that lost paths_plan.json (which the tables are made from): resume redoes the
+// first run, which writes it again, and the folder equals the whole run's.
+TEST_F(DexterityPathsEngineTest, ResumeRepairsALostPlanFile) {
+  const std::string config = WriteConfig();
+  const std::string whole = (dir_ / "whole").string(), damaged = (dir_ / "damaged").string();
+  ASSERT_EQ(RunWsd("run " + config + " --out " + whole, false).exit_code, 0);
+  ASSERT_EQ(RunWsd("run " + config + " --out " + damaged, false).exit_code, 0);
+  fs::remove(damaged + "/paths_plan.json");
+  fs::remove(damaged + "/table.csv");
+  const Outcome resumed = RunWsd("run " + config + " --resume " + damaged);
+  ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("run 0: its file"), std::string::npos) << resumed.output;
+  ExpectSameFolder(whole, damaged);
+}
+
 TEST_F(DexterityPathsEngineTest, SweepAxesAreRefused) {
   WriteConfig();
   ExpectBadInput("kind: dexterity-paths\nplan: plan.yaml\nsweep: {scoring.orientations: [8, 16]}\n",

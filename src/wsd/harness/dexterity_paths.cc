@@ -153,6 +153,13 @@ class DexterityPathsPlan : public RunPlan {
             std::to_string(plan.seeds[at.seed])};
   }
 
+  // paths_plan.json, which FinishDexterityPaths reads and every process writes before its first
+  // run, with the first run.
+  std::vector<std::string> Artifacts(long long index, long long) const override {
+    if (index == 0) return {"paths_plan.json"};
+    return {};
+  }
+
   RunResult Run(long long index, const ExperimentContext& context) override {
     if (scorers_.empty()) Prepare(context.out_dir);
     const Indices at = Decompose(index);
