@@ -113,6 +113,21 @@ TEST_F(DensityCliTest, HelpNamesEachMethodsDefaultOfASharedOption) {
   EXPECT_NE(line_of("--cells").find("histogram 32"), std::string::npos) << line_of("--cells");
 }
 
+// In a density experiment too: an option of a methods entry that none of its runs uses is
+// refused (maxent's samples with exact moments), one that some of its runs use is not.
+TEST_F(DensityCliTest, AConfigOptionNoRunUsesIsRefused) {
+  const std::string head = "kind: density\nrobots: [planar-2]\nreference_samples: 1000\nmethods: ";
+  ExpectBadRunConfig("ignored.yaml", head + "[{name: maxent, order: 2, samples: 1000}]\n",
+                     {"methods[0].samples", "1000", "none of this entry's runs"});
+  const Outcome listed =
+      RunWsd("run " +
+                 Write("some.yaml", head + "[{name: maxent, order: 2, moments: [exact, monte-carlo], "
+                                           "samples: 1000}]\n") +
+                 " --list",
+             false);
+  EXPECT_EQ(listed.exit_code, 0) << listed.output;
+}
+
 TEST_F(DensityCliTest, UnknownMethod) {
   ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});
 }

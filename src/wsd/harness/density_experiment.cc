@@ -1,6 +1,7 @@
 #include "wsd/harness/density_experiment.h"
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -36,15 +37,25 @@ std::vector<DensityRun> PlanRuns(const ConfigNode& config, const Chain& chain, s
   for (const ConfigNode& entry : list.Items()) {
     if (entry.Has("seed")) entry["seed"].Fail("the samples' seed is the experiment's `seed`");
     const OptionOrigin origin = OptionOrigin::Config(entry);
+    // An option the entry gives that none of its runs uses (maxent's samples without Monte Carlo
+    // moments) is refused, not ignored.
+    std::map<std::string, bool> used;
     for (Selection& selection : methods.Expand(entry)) {
       if (selection.options.Has("seed")) selection.options.Set("seed", static_cast<long long>(seed));
+      const std::unique_ptr<DensityMethod> method = methods.Create(selection);
       try {
-        methods.Create(selection)->Validate(chain);
+        method->Validate(chain);
       } catch (const InputError& error) {
         RethrowLocated(error, origin);
       }
+      if (entry.IsMap())
+        for (const OptionSpec& option : selection.entry->options)
+          if (entry.Has(option.name))
+            used[option.name] = used[option.name] || !method->OptionColumn(option.name).empty();
       runs.push_back({std::move(selection), origin});
     }
+    for (const auto& [name, is_used] : used)
+      if (!is_used) entry[name].Fail("is used by none of this entry's runs (maxent: only with moments: monte-carlo)");
   }
   return runs;
 }
