@@ -26,6 +26,7 @@
 #include "wsd/core/files.h"
 #include "wsd/core/interrupt.h"
 #include "wsd/core/resource_limits.h"
+#include "wsd/density/density_file.h"
 #include "wsd/density/density_method.h"
 #include "wsd/density/maxent_density.h"
 #include "wsd/gmm/gaussian_mixture.h"
@@ -167,7 +168,13 @@ py::dict ReachMapArrays(const Chain& chain, double cell, long long samples, long
 py::object FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
   py::dict density;
   density["method"] = method;
-  for (const auto& item : kwargs) density[item.first] = item.second;
+  // A NumPy scalar (np.int64(4), np.float64(0.5)) is its Python number: json cannot write it.
+  for (const auto& item : kwargs) {
+    const py::handle value = item.second;
+    const bool numpy_scalar = py::hasattr(value, "dtype") && py::hasattr(value, "item") && py::hasattr(value, "ndim") &&
+                              value.attr("ndim").cast<int>() == 0;
+    density[item.first] = numpy_scalar ? value.attr("item")() : py::reinterpret_borrow<py::object>(value);
+  }
   const std::string text = py::str(py::module_::import("json").attr("dumps")(density));
   const std::unique_ptr<DensityMethod> spec =
       DensityMethodFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);
@@ -181,17 +188,11 @@ py::object FitDensity(const Chain& chain, const std::string& method, const py::k
   throw InputError("wsd.fit_density", "method", method, "gives no density object (a grid: use a density experiment)");
 }
 
-// wsd.read_density: a mixture JSON or a max-entropy density file, told apart by its "method" member.
+// wsd.read_density: a mixture JSON or a max-entropy density file (density/density_file.h).
 py::object ReadDensity(const std::string& path) {
-  const std::string text = ReadFile(path, "path");
-  bool maxent = false;
-  try {
-    const py::object root = py::module_::import("json").attr("loads")(text);
-    maxent = py::isinstance<py::dict>(root) && root.attr("get")("method").equal(py::str("maxent"));
-  } catch (const py::error_already_set&) {  // not JSON: the mixture reader names the file and the fault
-  }
-  if (maxent) return py::cast(MaxEntDensity::FromJson(text, path));
-  return py::cast(GaussianMixture::FromJson(text, path));
+  const std::unique_ptr<Density> density = ReadDensityFile(path);
+  if (const GaussianMixture* mixture = density->mixture()) return py::cast(*mixture);
+  return py::cast(dynamic_cast<const MaxEntDensity&>(*density));
 }
 
 using Points = py::array_t<double, py::array::forcecast>;  // any layout; other dtypes converted

@@ -86,6 +86,48 @@ TEST_F(DensityCliTest, RobotNameWithQuotesIsValidJson) {
   EXPECT_NE(text.str().find("my \\\"arm\\\""), std::string::npos) << text.str();
 }
 
+// An option that would be ignored is refused: the metrics' options without --metrics, maxent's
+// --samples and --seed with moments that are not Monte Carlo.
+TEST_F(DensityCliTest, OptionsThatWouldBeIgnoredAreRefused) {
+  ExpectBadInput("--robot planar-3 --method gaussian --grid-cells 16", {"--grid-cells", "16", "--metrics"});
+  ExpectBadInput("--robot planar-3 --method gaussian --reference-samples 10", {"--reference-samples", "--metrics"});
+  ExpectBadInput("--robot planar-3 --method maxent --samples 100", {"--samples", "100", "maxent", "ignored"});
+  ExpectBadInput("--robot planar-3 --method maxent --seed 5", {"--seed", "5", "maxent", "ignored"});
+  EXPECT_EQ(
+      RunWsd("density --robot planar-3 --method maxent --moments monte-carlo --samples 1000 --seed 5", false).exit_code,
+      0);
+}
+
+// An option shared by several methods with different defaults names each default (the help
+// gave maxent's --order default as agm-hom's 4 and its --cells as the histogram's 32).
+TEST_F(DensityCliTest, HelpNamesEachMethodsDefaultOfASharedOption) {
+  const Outcome help = RunWsd("density --help", false);
+  ASSERT_EQ(help.exit_code, 0) << help.output;
+  auto line_of = [&](const std::string& flag) {
+    const size_t at = help.output.find("\n  " + flag + " ");
+    return at == std::string::npos ? std::string() : help.output.substr(at, help.output.find('\n', at + 1) - at);
+  };
+  EXPECT_NE(line_of("--order").find("maxent 8"), std::string::npos) << line_of("--order");
+  EXPECT_NE(line_of("--order").find("agm-hom 4"), std::string::npos) << line_of("--order");
+  EXPECT_NE(line_of("--cells").find("maxent 0"), std::string::npos) << line_of("--cells");
+  EXPECT_NE(line_of("--cells").find("histogram 32"), std::string::npos) << line_of("--cells");
+}
+
+// In a density experiment too: an option of a methods entry that none of its runs uses is
+// refused (maxent's samples with exact moments), one that some of its runs use is not.
+TEST_F(DensityCliTest, AConfigOptionNoRunUsesIsRefused) {
+  const std::string head = "kind: density\nrobots: [planar-2]\nreference_samples: 1000\nmethods: ";
+  ExpectBadRunConfig("ignored.yaml", head + "[{name: maxent, order: 2, samples: 1000}]\n",
+                     {"methods[0].samples", "1000", "none of this entry's runs"});
+  const Outcome listed =
+      RunWsd("run " +
+                 Write("some.yaml", head + "[{name: maxent, order: 2, moments: [exact, monte-carlo], "
+                                           "samples: 1000}]\n") +
+                 " --list",
+             false);
+  EXPECT_EQ(listed.exit_code, 0) << listed.output;
+}
+
 TEST_F(DensityCliTest, UnknownMethod) {
   ExpectBadInput("--robot ur10e --method kde", {"--method", "kde", "agm-hom", "gaussian", "batch", "em"});
 }

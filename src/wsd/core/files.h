@@ -37,9 +37,21 @@ class IoError : public std::runtime_error {
 // whole new one.
 void WriteFileAtomically(const std::string& path, const std::string& content, const std::string& key = "");
 
-// Creates `path` and its parents; an InputError naming the path (and `key`) if that fails or if
-// `path` exists and is not a directory (a symlink, even to a folder, is refused).
+// Creates `path` and its parents; an InputError naming the path (and `key`) if `path` exists and
+// is not a directory (a symlink, even to a folder, is refused) or cannot be created, an IoError
+// when the system refuses the write (permission denied, not permitted, a read-only file system).
 void MakeDirectories(const std::string& path, const std::string& key = "");
+
+// The marker of a folder wsd owns (docs/limits.md, "Folders wsd owns"): a regular file
+// `.wsd-owned` whose first line is "wsd-owned: KIND" (KIND results, bench, ...), written into every
+// folder wsd or its scripts create for their output. Nothing is ever emptied or replaced (`--force`,
+// scripts/bench.sh --out) unless it holds the marker of its kind: a folder with a meta.json that
+// wsd did not write, or a folder of another kind, is left alone.
+constexpr char kOwnedMarker[] = ".wsd-owned";
+// Writes dir/.wsd-owned for `kind` (atomically; IoError on failure).
+void MarkFolderOwned(const std::string& dir, const std::string& kind);
+// Whether dir/.wsd-owned is a regular file (not a symlink) whose first line names `kind`.
+bool FolderOwnedAs(const std::string& dir, const std::string& kind);
 
 // Whether `path` names an existing folder that holds anything.
 bool FolderHasEntries(const std::string& path);

@@ -1,5 +1,7 @@
 #include "wsd/density/maxent_density.h"
 
+#include <Eigen/LU>
+#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,16 +9,78 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/monomials.h"
-#include "wsd/core/rng.h"
 #include "wsd/core/timing.h"
 #include "wsd/kernels/polynomial_log_density.h"
 #include "wsd/kinematics/pose_weight.h"
 #include "wsd/kinematics/reach_box.h"
 #include "wsd/moments/affine_moments.h"
 #include "wsd/moments/moment_backend.h"
+#include "wsd/moments/quadrature_rules.h"
 
 namespace wsd {
 namespace {
+
+// A transform whose singular values are further apart is refused: its inverse (the sampler's map
+// back to x) would lose every digit.
+constexpr double kMaxConditionNumber = 1e12;
+
+// The reader's normalisation check: ∫_S p dx = 1 within kMassTolerance on a Gauss–Legendre rule
+// that is refined (×1.5) until two rules agree within kQuadratureAgreement, on at most
+// kMaxCheckTerms polynomial terms evaluated per rule (a few tenths of a second).
+constexpr double kMassTolerance = 1e-6;
+constexpr double kQuadratureAgreement = 1e-7;
+constexpr double kMaxCheckTerms = 2e8;
+
+// ∫_S p dx on the `nodes`-node Gauss–Legendre tensor rule of the support box S, one slab of the
+// first axis at a time.
+double SupportMass(const MaxEntDensity& density, int nodes) {
+  const int dim = density.dim();
+  const QuadratureRule rule = GaussLegendreRule(nodes);
+  const Eigen::VectorXd half = 0.5 * (density.upper() - density.lower());
+  const Eigen::VectorXd middle = 0.5 * (density.upper() + density.lower());
+  const long long slab = dim == 2 ? nodes : static_cast<long long>(nodes) * nodes;
+  Eigen::MatrixXd points(slab, dim);
+  Eigen::VectorXd weights(slab);
+  double mass = 0.0;
+  for (int i = 0; i < nodes; ++i) {
+    for (long long j = 0; j < slab; ++j) {
+      const int node[3] = {i, static_cast<int>(dim == 2 ? j : j / nodes), static_cast<int>(j % nodes)};
+      double weight = 1.0;
+      for (int a = 0; a < dim; ++a) {
+        points(j, a) = middle[a] + half[a] * rule.points(0, node[a]);
+        weight *= 2.0 * half[a] * rule.weights[node[a]];
+      }
+      weights[j] = weight;
+    }
+    mass += weights.dot(density.LogDensities(points).array().exp().matrix());
+  }
+  return mass;
+}
+
+// An InputError naming `source` unless the density integrates to 1 over its support.
+void CheckNormalised(const MaxEntDensity& density, const std::string& source) {
+  const double points = kMaxCheckTerms / PolynomialTermCount(density.dim(), density.order());
+  const int max_nodes =
+      std::min(MaxEntMaxNodes(density.dim()), static_cast<int>(std::pow(points, 1.0 / density.dim())));
+  double previous = std::numeric_limits<double>::quiet_NaN();
+  for (int nodes = std::min(max_nodes, std::max(12, density.order() + 8));;
+       nodes = std::min(max_nodes, 3 * nodes / 2 + 1)) {
+    const double mass = SupportMass(density, nodes);
+    if (!std::isfinite(mass))
+      throw InputError(source, "coefficients", "",
+                       "the density is not finite on its support (its integral is " + ToText(mass) + ")");
+    if (std::abs(mass - 1.0) <= kMassTolerance) return;
+    if (std::abs(mass - previous) <= kQuadratureAgreement * mass)
+      throw InputError(source, "log_normalizer", ToText(density.log_normalizer()),
+                       "the density integrates to " + ToText(mass) + " over its support, not 1");
+    if (nodes == max_nodes)
+      throw InputError(source, "coefficients", "",
+                       "the density's integral over its support does not settle on " + ToText(max_nodes) +
+                           " nodes per axis (" + ToText(previous) + ", then " + ToText(mass) +
+                           "): too concentrated to check");
+    previous = mass;
+  }
+}
 
 // Horner-ordered coefficients (kernels/polynomial_log_density.h) of Σ c_k z^k.
 std::vector<double> HornerCoefficients(int dim, int order, const MonomialBasis& basis, const Eigen::VectorXd& c) {
@@ -28,9 +92,6 @@ std::vector<double> HornerCoefficients(int dim, int order, const MonomialBasis& 
   }
   return horner;
 }
-
-// Cells per axis of the sampler's proposal.
-int SamplerCells(int dim) { return dim == 2 ? 64 : 16; }
 
 }  // namespace
 
@@ -44,7 +105,8 @@ MaxEntDensity::MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::
       lower_(std::move(lower)),
       upper_(std::move(upper)),
       coefficients_(std::move(coefficients)),
-      log_normalizer_(log_normalizer) {
+      log_normalizer_(log_normalizer),
+      source_(source) {
   if (dim_ != 2 && dim_ != 3) throw InputError(source, "dimension", ToText(dim_), "expected 2 or 3");
   if (order_ < 0 || order_ > 2 * kMaxMomentOrder) {
     throw InputError(source, "order", ToText(order_), "expected 0 … " + ToText(2 * kMaxMomentOrder));
@@ -55,6 +117,12 @@ MaxEntDensity::MaxEntDensity(int dim, int order, Eigen::VectorXd center, Eigen::
   require(center_.size() == dim_ && center_.allFinite(), "center", "expected dimension finite numbers");
   require(transform_.rows() == dim_ && transform_.cols() == dim_ && transform_.allFinite(), "transform",
           "expected a finite dimension × dimension matrix");
+  const Eigen::JacobiSVD<Eigen::MatrixXd> singular(transform_);
+  const double smallest = singular.singularValues().minCoeff(), largest = singular.singularValues().maxCoeff();
+  require(smallest > 0.0 && largest <= kMaxConditionNumber * smallest, "transform",
+          "expected an invertible matrix (singular values " + ToText(smallest) + " … " + ToText(largest) +
+              ", condition number at most " + ToText(kMaxConditionNumber) + ")");
+  inverse_transform_ = transform_.inverse();
   require(lower_.size() == dim_ && upper_.size() == dim_ && lower_.allFinite() && upper_.allFinite() &&
               (lower_.array() < upper_.array()).all(),
           "support", "expected finite lower < upper, dimension numbers each");
@@ -118,47 +186,44 @@ double MaxEntDensity::LogDensity(Eigen::Ref<const Eigen::VectorXd> point) const 
 }
 
 Eigen::MatrixXd MaxEntDensity::Sample(long long count, std::uint64_t seed) const {
-  // The cells of the box in z: the support maps onto T(lower − center) … T(upper − center).
-  const Eigen::VectorXd z_lower = transform_ * (lower_ - center_), z_upper = transform_ * (upper_ - center_);
-  const Eigen::VectorXd z_min = z_lower.cwiseMin(z_upper), z_max = z_lower.cwiseMax(z_upper);
-  const int cells = SamplerCells(dim_);
-  const long long cell_count = dim_ == 2 ? cells * cells : cells * cells * cells;
-  const Eigen::VectorXd width = (z_max - z_min) / cells;
-  std::vector<double> bound(cell_count);
-  auto cell_box = [&](long long cell, double* lo, double* hi) {
-    long long rest = cell;
-    for (int a = dim_ - 1; a >= 0; --a) {
-      const int i = static_cast<int>(rest % cells);
-      rest /= cells;
-      lo[a] = z_min[a] + i * width[a];
-      hi[a] = z_min[a] + (i + 1) * width[a];
+  std::call_once(envelope_->built, [&] {
+    // The box around the image of the support in z: z_a = Σ_b T_ab (x_b − center_b).
+    Eigen::VectorXd z_min = Eigen::VectorXd::Zero(dim_), z_max = Eigen::VectorXd::Zero(dim_);
+    for (int a = 0; a < dim_; ++a) {
+      for (int b = 0; b < dim_; ++b) {
+        const double low = transform_(a, b) * (lower_[b] - center_[b]),
+                     high = transform_(a, b) * (upper_[b] - center_[b]);
+        z_min[a] += std::min(low, high);
+        z_max[a] += std::max(low, high);
+      }
+    }
+    envelope_->envelope = std::make_unique<MaxEntEnvelope>(dim_, order_, horner_, derivative_, z_min, z_max);
+  });
+  // x = center + T⁻¹ z (plain arrays: this runs once per proposal); a point outside the support,
+  // beyond rounding, is refused.
+  auto to_x = [&](const double* z, double* x) {
+    for (int a = 0; a < dim_; ++a) {
+      x[a] = center_[a];
+      for (int b = 0; b < dim_; ++b) x[a] += inverse_transform_(a, b) * z[b];
     }
   };
-  double top = -std::numeric_limits<double>::infinity();
-  for (long long cell = 0; cell < cell_count; ++cell) {
-    double lo[3], hi[3];
-    cell_box(cell, lo, hi);
-    bound[cell] = PolynomialUpperBound(dim_, order_, horner_.data(), lo, hi);
-    top = std::max(top, bound[cell]);
-  }
-  std::vector<double> cumulative(cell_count);
-  double total = 0.0;
-  for (long long cell = 0; cell < cell_count; ++cell) cumulative[cell] = total += std::exp(bound[cell] - top);
-  // x = center + T⁻¹ z for the accepted points.
-  const Eigen::MatrixXd inverse = transform_.inverse();
-  Xoshiro256 rng(seed);
+  const auto inside = [&](const double* z) {
+    double x[3];
+    to_x(z, x);
+    for (int a = 0; a < dim_; ++a) {
+      const double slack = 1e-12 * (upper_[a] - lower_[a]);
+      if (x[a] < lower_[a] - slack || x[a] > upper_[a] + slack) return false;
+    }
+    return true;
+  };
+  const Eigen::MatrixXd z = envelope_->envelope->Sample(
+      count, seed, source_.empty() ? "the maximum-entropy density of order " + ToText(order_) : source_, inside);
   Eigen::MatrixXd samples(count, dim_);
-  for (long long n = 0; n < count;) {
-    const double pick = rng.Uniform() * total;
-    const long long cell = std::min<long long>(
-        cell_count - 1, std::upper_bound(cumulative.begin(), cumulative.end(), pick) - cumulative.begin());
-    double lo[3], hi[3], z[3] = {0.0, 0.0, 0.0};
-    cell_box(cell, lo, hi);
-    for (int a = 0; a < dim_; ++a) z[a] = lo[a] + rng.Uniform() * (hi[a] - lo[a]);
-    const double accept = std::exp(PolynomialAt(dim_, order_, horner_.data(), z) - bound[cell]);
-    if (rng.Uniform() >= accept) continue;
-    const Eigen::VectorXd x = center_ + inverse * Eigen::Map<const Eigen::VectorXd>(z, dim_);
-    samples.row(n++) = x.transpose().cwiseMax(lower_.transpose()).cwiseMin(upper_.transpose());
+  for (long long n = 0; n < count; ++n) {
+    double zn[3], x[3];
+    for (int a = 0; a < dim_; ++a) zn[a] = z(n, a);
+    to_x(zn, x);
+    for (int a = 0; a < dim_; ++a) samples(n, a) = std::min(std::max(x[a], lower_[a]), upper_[a]);
   }
   return samples;
 }
@@ -202,22 +267,21 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
   };
   auto integer = [&](const std::string& key) {
     const nlohmann::json& node = member(key);
-    if (!node.is_number_integer()) throw InputError(source, key, node.dump().substr(0, 40), "expected an integer");
+    if (!node.is_number_integer()) throw InputError(source, key, node.dump(), "expected an integer");
     return node.get<long long>();
   };
   auto numbers = [&](const nlohmann::json& node, const std::string& key, long long size) {
     if (!node.is_array() || static_cast<long long>(node.size()) != size) {
-      throw InputError(source, key, node.dump().substr(0, 40), "expected " + ToText(size) + " numbers");
+      throw InputError(source, key, node.dump(), "expected " + ToText(size) + " numbers");
     }
     Eigen::VectorXd values(size);
     for (long long i = 0; i < size; ++i) {
-      if (!node[i].is_number()) throw InputError(source, key, node[i].dump().substr(0, 40), "expected a number");
+      if (!node[i].is_number()) throw InputError(source, key, node[i].dump(), "expected a number");
       values[i] = node[i].get<double>();
     }
     return values;
   };
-  if (member("method") != "maxent")
-    throw InputError(source, "method", member("method").dump().substr(0, 40), "expected \"maxent\"");
+  if (member("method") != "maxent") throw InputError(source, "method", member("method").dump(), "expected \"maxent\"");
   const long long dim = integer("dimension"), order = integer("order");
   if (dim != 2 && dim != 3) throw InputError(source, "dimension", ToText(dim), "expected 2 or 3");
   if (order < 0 || order > 2 * kMaxMomentOrder) {
@@ -225,13 +289,13 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
   }
   const nlohmann::json& transform_node = member("transform");
   if (!transform_node.is_array() || static_cast<long long>(transform_node.size()) != dim) {
-    throw InputError(source, "transform", transform_node.dump().substr(0, 40), "expected dimension rows");
+    throw InputError(source, "transform", transform_node.dump(), "expected dimension rows");
   }
   Eigen::MatrixXd transform(dim, dim);
   for (long long a = 0; a < dim; ++a) transform.row(a) = numbers(transform_node[a], "transform", dim).transpose();
   const nlohmann::json& support = member("support");
   if (!support.is_object() || !support.contains("lower") || !support.contains("upper")) {
-    throw InputError(source, "support", support.dump().substr(0, 40), "expected {lower: [...], upper: [...]}");
+    throw InputError(source, "support", support.dump(), "expected {lower: [...], upper: [...]}");
   }
   const MonomialBasis basis(static_cast<int>(dim), static_cast<int>(order));
   const nlohmann::json& exponents = member("exponents");
@@ -245,24 +309,23 @@ MaxEntDensity MaxEntDensity::FromJson(const std::string& text, const std::string
     Exponent e{0, 0, 0};
     for (long long a = 0; a < dim; ++a) {
       if (k[a] != std::floor(k[a]) || k[a] < 0 || k[a] > order) {
-        throw InputError(source, key, exponents[i].dump().substr(0, 40), "expected whole numbers 0 … order");
+        throw InputError(source, key, exponents[i].dump(), "expected whole numbers 0 … order");
       }
       e[a] = static_cast<int>(k[a]);
     }
     const int index = basis.Index(e);
-    if (index < 0 || seen[index])
-      throw InputError(source, key, exponents[i].dump().substr(0, 40), "above the order or repeated");
+    if (index < 0 || seen[index]) throw InputError(source, key, exponents[i].dump(), "above the order or repeated");
     seen[index] = true;
     coefficients[index] = listed[i];
   }
   const nlohmann::json& normalizer = member("log_normalizer");
-  if (!normalizer.is_number())
-    throw InputError(source, "log_normalizer", normalizer.dump().substr(0, 40), "expected a number");
+  if (!normalizer.is_number()) throw InputError(source, "log_normalizer", normalizer.dump(), "expected a number");
   MaxEntDensity density(static_cast<int>(dim), static_cast<int>(order), numbers(member("center"), "center", dim),
                         transform, numbers(support["lower"], "support.lower", dim),
                         numbers(support["upper"], "support.upper", dim), coefficients, normalizer.get<double>(),
                         source);
   if (root.contains("solver") && root["solver"].is_object()) density.set_solver_json(root["solver"].dump());
+  CheckNormalised(density, source);
   return density;
 }
 

@@ -121,8 +121,9 @@ void RunList::RequireDistinctKeys() {
     if (!inserted)
       throw InputError(context_.config_path, "run_key", found->first,
                        "runs " + std::to_string(found->second) + " and " + std::to_string(index) +
-                           " have the same parameters; the runs of one experiment must differ in one (two robots "
-                           "of one name need labels)");
+                           " have the same parameters; the runs of one experiment must differ in one (a list "
+                           "holds one entry twice — two methods, backends, objectives or planners alike — or two "
+                           "robots of one name need labels)");
   }
   current_ = Point();
 }
@@ -160,6 +161,11 @@ std::string RunList::KeyOf(const Point& point, const std::vector<std::string>& p
 std::string RunList::Key(long long index) {
   Point& point = Load(PointOf(index));
   return KeyOf(point, point.plan->Describe(index - offsets_[static_cast<size_t>(point.index)]));
+}
+
+std::vector<std::string> RunList::Artifacts(long long index) {
+  Point& point = Load(PointOf(index));
+  return point.plan->Artifacts(index - offsets_[static_cast<size_t>(point.index)], index);
 }
 
 std::string RunList::RunRecord(long long index, const ExperimentContext& context, std::string* status) {
