@@ -43,7 +43,7 @@ class ReachCliTest : public cli_test::CliFixture {
     std::set<std::string> files;
     for (const fs::directory_entry& entry : fs::directory_iterator(expected)) {
       const std::string name = entry.path().filename().string();
-      if (name != "rows.csv" && name != "meta.json") files.insert(name);
+      if (name.rfind("positions_", 0) == 0 || name.rfind("capability_", 0) == 0) files.insert(name);
     }
     EXPECT_EQ(files.size(), 8u);  // positions_<i>.csv and capability_<i>.h5 for 4 runs
     for (const std::string& name : files) {
@@ -137,6 +137,11 @@ TEST_F(ReachCliTest, ShardsMergedAndAKilledRunResumedEqualTheUnshardedMaps) {
   EXPECT_EQ(killed.exit_code, 128 + SIGKILL) << killed.output;
   const Outcome resumed = RunWsd("run " + config + " --resume " + torn, false);
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
+  ExpectSameFolder(whole, torn);
+  // A lost map file: the resume redoes its run.
+  fs::remove(torn + "/capability_1.h5");
+  const Outcome repaired = RunWsd("run " + config + " --resume " + torn, false);
+  ASSERT_EQ(repaired.exit_code, 0) << repaired.output;
   ExpectSameFolder(whole, torn);
 }
 

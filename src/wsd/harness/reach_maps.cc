@@ -26,6 +26,9 @@ std::vector<ConfigNode> Values(const ConfigNode& node, const std::string& what) 
   return values;
 }
 
+std::string PositionsFileName(long long run) { return "positions_" + std::to_string(run) + ".csv"; }
+std::string CapabilityFileName(long long run) { return "capability_" + std::to_string(run) + ".h5"; }
+
 class ReachMapsPlan : public RunPlan {
  public:
   ReachMapsPlan(const ConfigNode& config, const ExperimentContext& context) : experiment_(context.name) {
@@ -113,6 +116,11 @@ class ReachMapsPlan : public RunPlan {
             std::to_string(o.seed)};
   }
 
+  // A resume redoes a run whose map files are gone.
+  std::vector<std::string> Artifacts(long long, long long run) const override {
+    return {PositionsFileName(run), CapabilityFileName(run)};
+  }
+
   RunResult Run(long long index, const ExperimentContext& context) override {
     const MapRun& run = runs_[static_cast<size_t>(index)];
     const Stopwatch clock;
@@ -126,8 +134,7 @@ class ReachMapsPlan : public RunPlan {
       s_max = std::max(s_max, map.SolutionCount(c));
       weight += map.Weight(map.weight_sum[c]);
     }
-    const std::string suffix = std::to_string(context.run);
-    const std::string positions = "positions_" + suffix + ".csv", capability = "capability_" + suffix + ".h5";
+    const std::string positions = PositionsFileName(context.run), capability = CapabilityFileName(context.run);
     WriteReachMap(map, robots_[run.robot].chain.name(), context.out_dir, positions, capability);
     RunResult result;
     result.values = {FormatNumber(seconds),
