@@ -18,3 +18,6 @@ set_tests_properties(gate.history_synthetic PROPERTIES TIMEOUT 300)
 add_test(NAME gate.dashboard_browser
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/dashboard_browser.py ${CMAKE_CURRENT_BINARY_DIR}/dashboard.png)
 set_tests_properties(gate.dashboard_browser PROPERTIES TIMEOUT 120)
+# Every column every kind writes has one role in tools/gate/roles.json (tiny runs of tests/gate/kinds).
+add_test(NAME gate.column_roles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/column_roles.py)
+set_tests_properties(gate.column_roles PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_FILE:wsd>" TIMEOUT 120)

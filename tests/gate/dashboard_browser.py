@@ -23,7 +23,6 @@ Keeps a screenshot of the regressed case's page at SCREENSHOT. Prints the load t
 """
 
 import base64
-import hashlib
 import json
 import os
 import queue
@@ -186,16 +185,33 @@ def shoot(page, path):
     print("screenshot: %s" % path)
 
 
-def synthetic_store(store):
+def synthetic_repository(repo):
+    """COMMITS empty commits with the subjects "synthetic commit I" (git holds the subjects the
+    pages show); their ids, oldest first."""
+    def git(*args, **env):
+        return subprocess.run(["git", "-C", repo] + list(args), check=True, capture_output=True, text=True,
+                              env=dict(os.environ, **env)).stdout.strip()
+    os.makedirs(repo)
+    git("init", "-q", "-b", "main")
+    commits = []
+    for i in range(COMMITS):
+        date = "2026-12-%02dT10:00:00Z" % (1 + i)
+        git("-c", "user.name=synthetic", "-c", "user.email=test@example.invalid", "commit", "-q", "--allow-empty",
+            "-m", "synthetic commit %d" % i, GIT_COMMITTER_DATE=date, GIT_AUTHOR_DATE=date)
+        commits.append(git("rev-parse", "HEAD"))
+    return commits
+
+
+def synthetic_store(store, commits):
     """Three workloads over COMMITS commits: steady (exactly stable), jitter (code changes of a
     few tenths of a percent at every commit), regressed (stable, then 4 % more from INJECTED on),
     and paired time medians of one benchmark at every other commit. Returns {case: points}."""
     records, parent = [], ""
     expected = {}
     for i in range(COMMITS):
-        commit = hashlib.sha1(b"synthetic %d" % i).hexdigest()
+        commit = commits[i]
         info = {"commit": commit, "parent": parent, "date": "2026-12-%02dT10:00:00Z" % (1 + i),
-                "subject": "synthetic commit %d" % i, "toolchain": TOOLCHAIN, "code_changed": i % 3 != 1}
+                "toolchain": TOOLCHAIN, "code_changed": i % 3 != 1}
         counts = {"workloads/steady": 5000000, "workloads/jitter": 8000000 + (i % 4) * 16000,
                   "workloads/regressed": 3000000 if i < INJECTED else 3120000}
         for case, count in counts.items():
@@ -234,10 +250,11 @@ def main():
         if len(sys.argv) == 3:
             site = os.path.abspath(sys.argv[2])
         else:
-            store, site = os.path.join(scratch, "store"), os.path.join(scratch, "site")
-            expected = synthetic_store(store)
+            store, site, repo = (os.path.join(scratch, name) for name in ("store", "site", "repo"))
+            commits = synthetic_repository(repo)
+            expected = synthetic_store(store, commits)
             subprocess.run(["bash", os.path.join(ROOT, "scripts", "history.sh"), "publish", site, "--store", store,
-                            "--no-gallery"], check=True)
+                            "--no-gallery", "--repo", repo], check=True)
         prefix = "file://" + urllib.parse.quote(site) + "/"
         browser = Browser(os.path.join(scratch, "profile"))
         try:
@@ -287,7 +304,7 @@ def main():
                               case, shown["points"], shown["timePoints"], want["instructions"], want["time"]))
                     markers = shown["markers"]
                     if case == "workloads/regressed":
-                        injected = hashlib.sha1(b"synthetic %d" % INJECTED).hexdigest()
+                        injected = commits[INJECTED]
                         check(len(markers) == 1 and markers[0]["i"] == INJECTED and markers[0]["commit"] == injected,
                               "%s: regression markers %s, expected one at commit %d (%s)" % (
                                   case, [(m["i"], m["commit"][:7]) for m in markers], INJECTED, injected[:7]))

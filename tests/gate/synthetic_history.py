@@ -160,7 +160,8 @@ class SyntheticHistory(unittest.TestCase):
         self.assertTrue(1.2 < counts[JUMP] / counts[0] < 1.31, counts)
         self.assertEqual([by_commit[c]["code_changed"] for c in self.commits],
                          [True, False, True, True, False, True, False])
-        self.assertEqual(by_commit[self.commits[0]]["subject"], "first")
+        self.assertNotIn("subject", by_commit[self.commits[0]])  # git holds it
+        self.assertEqual(git(self.repo, "show", "-s", "--format=%s", self.commits[0]), "first")
         self.assertEqual(by_commit[self.commits[JUMP]]["parent"], self.commits[JUMP - 1])
         # The jump's record names the loop's function first.
         self.assertIn("wsd::Spin(long)", by_commit[self.commits[JUMP]]["functions"][0]["function"])
@@ -196,6 +197,60 @@ class SyntheticHistory(unittest.TestCase):
         self.assertEqual(result.returncode, 1, result.stderr)
         self.assertIn("does not build", result.stderr)
         self.assertFalse(os.path.exists(os.path.join(store)) and records_of(store))
+
+
+class KeepingCurrent(unittest.TestCase):
+    """record without a range, status, and the refusals, on a clone of the synthetic repository."""
+
+    def setUp(self):
+        self.scratch = tempfile.mkdtemp(prefix="wsd-history-current.")
+        self.addCleanup(shutil.rmtree, self.scratch, True)
+        self.commits = make_repository(os.path.join(self.scratch, "repo"))
+        self.repo = os.path.join(self.scratch, "repo")
+        self.store, self.work = os.path.join(self.scratch, "store"), os.path.join(self.scratch, "work")
+
+    def run_history(self, *args):
+        extra = ["--work", self.work] if args[0] == "record" else []
+        return subprocess.run(["bash", HISTORY] + list(args) + ["--store", self.store, "--repo", self.repo] + extra,
+                              capture_output=True, text=True)
+
+    def status(self):
+        result = self.run_history("status")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        return result.stdout.splitlines()
+
+    def assert_refused(self, fragment):
+        before = records_of(self.store) if os.path.isdir(self.store) else []
+        result = self.run_history("record")
+        self.assertEqual(result.returncode, 2, result.stdout + result.stderr)
+        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
+        self.assertIn(fragment, result.stderr)
+        self.assertEqual(records_of(self.store) if os.path.isdir(self.store) else [], before)
+
+    def test_status_and_record_without_a_range(self):
+        # Commits 0, 2, 3 and 5 change the code (1, 4 and 6 only the README).
+        self.assertEqual(self.status()[0], "history: 4 commits behind HEAD (newest recorded: none)")
+        self.assert_refused("no first-parent commit of HEAD is recorded")
+        self.assertEqual(self.run_history("record", self.commits[5]).returncode, 0)
+        lines = self.status()
+        self.assertEqual(lines[0], "history: 0 commits behind HEAD (newest recorded: %s)" % self.commits[5][:12])
+        self.assertIn("workloads/spin (instructions) has 1 points, fewer than 5", lines[1])
+        with open(os.path.join(self.repo, "src", "wsd", "spin.cc"), "a", encoding="utf-8") as stream:
+            stream.write("// a comment changes the code\n")
+        git(self.repo, "commit", "-q", "-am", "a comment")
+        self.assertEqual(self.status()[0], "history: 1 commits behind HEAD (newest recorded: %s)" % self.commits[5][:12])
+        result = self.run_history("record")
+        self.assertEqual(result.returncode, 0, result.stderr)
+        head = git(self.repo, "rev-parse", "HEAD")
+        self.assertEqual(sorted(r["commit"] for r in records_of(self.store)), sorted([self.commits[5], self.commits[6], head]))
+        self.assertEqual(self.status()[0], "history: 0 commits behind HEAD (newest recorded: %s)" % head[:12])
+        self.assertIn("nothing to record", self.run_history("record").stderr)
+        git(self.repo, "checkout", "-q", "--detach")
+        self.assert_refused("HEAD is detached")
+        git(self.repo, "checkout", "-q", "main")
+        with open(os.path.join(self.repo, "README"), "a", encoding="utf-8") as stream:
+            stream.write("edited\n")
+        self.assert_refused("uncommitted changes (README)")
 
 
 if __name__ == "__main__":

@@ -14,7 +14,6 @@ per-round ratios (Walsh averages, the median absolute deviation, the 2^n sign fl
 """
 
 import contextlib
-import csv
 import io
 import itertools
 import json
@@ -32,6 +31,9 @@ GATE = os.path.join(ROOT, "scripts", "gate.sh")
 sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
 import case_plan  # noqa: E402
 import gate  # noqa: E402
+import stats  # noqa: E402
+import timemode  # noqa: E402
+from test_accuracy import MOMENT_COLUMNS, MOMENT_ROWS, write_rows  # noqa: E402
 
 CASES = {"wsd_moments_bench": {"BM_Exact/ur10e/8": 40e-6, "BM_MonteCarlo/ur10e/4": 0.1},
          "wsd_gmm_bench": {"BM_AgmHomFit/4/2": 0.017}}
@@ -261,7 +263,7 @@ class Sessions(Folders):
         drift = [1.00, 1.10, 0.90, 1.05, 0.95]
         logs = [math.log(d) for d in drift]
         # Both runs have the drift's spread, so the pooled variance is its sample variance.
-        floor = math.exp(gate.NOISE_K * math.sqrt(math.pi / 2) * statistics.stdev(logs) * math.sqrt(2 / 5)) - 1
+        floor = math.exp(timemode.NOISE_K * math.sqrt(math.pi / 2) * statistics.stdev(logs) * math.sqrt(2 / 5)) - 1
         self.assertGreater(floor, 0.15)
         base = bench_run(self.path("a"), 1, repetitions=2, noise=0.0, sessions=5, drift=drift)
         for name, factor, verdict in (("small", 1.12, "inconclusive"), ("large", 1.5, "REGRESSION")):
@@ -289,11 +291,11 @@ class Sessions(Folders):
         y = [math.exp(rng.gauss(0.3, 0.1)) for _ in range(6)]
         expected = math.sqrt((statistics.variance([math.log(v) for v in x]) +
                               statistics.variance([math.log(v) for v in y])) / 2)
-        self.assertAlmostEqual(gate.pooled_log_sd(x, y), expected, places=12)
-        self.assertEqual(gate.pooled_log_sd([1.0], [2.0]), 0.0)
+        self.assertAlmostEqual(stats.pooled_log_sd(x, y), expected, places=12)
+        self.assertEqual(stats.pooled_log_sd([1.0], [2.0]), 0.0)
         for n, m in ((3, 3), (4, 4), (5, 5), (2, 7)):
             separated = MannWhitney.exact_p(None, list(range(n)), list(range(n, n + m)))
-            self.assertAlmostEqual(gate.smallest_p(n, m), separated, places=12)
+            self.assertAlmostEqual(stats.smallest_p(n, m), separated, places=12)
 
     def test_runs_without_calibration_kernels_are_refused(self):
         base = bench_run(self.path("a"), 1, repetitions=4, sessions=2)
@@ -356,7 +358,7 @@ class Paired(Folders):
         walsh = [(a + b) / 2 for a, b in itertools.combinations_with_replacement(d, 2)]
         centre = statistics.median(d)
         spread = 1.4826 * statistics.median([abs(v - centre) for v in d])
-        floor = math.exp(gate.NOISE_K * math.sqrt(math.pi / 3) * spread / math.sqrt(8)) - 1
+        floor = math.exp(timemode.NOISE_K * math.sqrt(math.pi / 3) * spread / math.sqrt(8)) - 1
         case = self.case(report)
         self.assertAlmostEqual(case["change"], math.exp(statistics.median(walsh)) - 1, places=9)
         self.assertAlmostEqual(case["noise_floor"], floor, places=9)
@@ -447,9 +449,9 @@ class SignedRank(unittest.TestCase):
         rng = random.Random(11)
         for n in (1, 4, 7, 10):
             d = [rng.gauss(0.3, 1) for _ in range(n)]
-            self.assertAlmostEqual(gate.signed_rank(d), enumerated_signed_rank_p(d), places=12)
-        self.assertAlmostEqual(gate.signed_rank([0.1 * i for i in range(1, 9)]), 2.0 / 2 ** 8, places=12)
-        self.assertIsNone(gate.signed_rank([0.0, 0.0]))
+            self.assertAlmostEqual(stats.signed_rank(d), enumerated_signed_rank_p(d), places=12)
+        self.assertAlmostEqual(stats.signed_rank([0.1 * i for i in range(1, 9)]), 2.0 / 2 ** 8, places=12)
+        self.assertIsNone(stats.signed_rank([0.0, 0.0]))
 
     def test_against_scipy(self):
         from scipy.stats import wilcoxon
@@ -460,15 +462,15 @@ class SignedRank(unittest.TestCase):
                 d = [round(v, 1) for v in d]
             method = "approx" if ties or zeros or n > 30 else "exact"
             expected = wilcoxon(d, zero_method="wilcox", correction=False, method=method).pvalue
-            self.assertAlmostEqual(gate.signed_rank(d), expected, delta=1e-9 * max(1.0, expected))
+            self.assertAlmostEqual(stats.signed_rank(d), expected, delta=1e-9 * max(1.0, expected))
 
     def test_hodges_lehmann_and_robust_sd(self):
         d = [0.3, -0.1, 0.25, 0.05, 0.4, 0.12, -0.02]
         walsh = [(a + b) / 2 for a, b in itertools.combinations_with_replacement(d, 2)]
-        self.assertAlmostEqual(gate.hodges_lehmann(d), statistics.median(walsh), places=15)
+        self.assertAlmostEqual(stats.hodges_lehmann(d), statistics.median(walsh), places=15)
         rng = random.Random(13)
         normal = [rng.gauss(0, 0.2) for _ in range(20000)]
-        self.assertAlmostEqual(gate.robust_sd(normal), 0.2, delta=0.005)  # 3 standard errors: 3 sqrt(1.36 / n) 0.2
+        self.assertAlmostEqual(stats.robust_sd(normal), 0.2, delta=0.005)  # 3 standard errors: 3 sqrt(1.36 / n) 0.2
 
 
 class CasePlan(Folders):
@@ -552,85 +554,9 @@ class InstructionMode(Folders):
         self.assertIn("different toolchains are not comparable: flags differs", err)
 
 
-def write_rows(folder, rows, columns):
-    os.makedirs(folder, exist_ok=True)
-    with open(os.path.join(folder, "rows.csv"), "w", newline="") as stream:
-        writer = csv.DictWriter(stream, fieldnames=columns)
-        writer.writeheader()
-        writer.writerows(rows)
-
-
-MOMENT_COLUMNS = ["experiment", "robot", "order", "backend", "samples", "time_s", "err_1", "err_2", "status", "error"]
-MOMENT_ROWS = [
-    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "exact", "samples": "", "time_s": 1e-5,
-     "err_1": 0, "err_2": 0, "status": "ok", "error": ""},
-    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "monte-carlo", "samples": 100000, "time_s": 0.01,
-     "err_1": 0.0048, "err_2": 0.0063, "status": "ok", "error": ""},
-    {"experiment": "m", "robot": "ur10e", "order": 4, "backend": "monte-carlo", "samples": 1000, "time_s": 0.001,
-     "err_1": 0.05, "err_2": 0.07, "status": "ok", "error": ""},
-]
-
-
-class Accuracy(Folders):
-    def test_identical_and_reordered_rows_pass(self):
-        base = self.path("a")
-        write_rows(os.path.join(base, "moments"), MOMENT_ROWS, MOMENT_COLUMNS)
-        cur = self.path("b")
-        shuffled = [dict(r, time_s=2 * r["time_s"]) for r in reversed(MOMENT_ROWS)]
-        write_rows(os.path.join(cur, "moments"), shuffled, MOMENT_COLUMNS)
-        code, report, out = self.report(base, cur)
-        self.assertEqual(code, 0, out)
-        self.assertEqual(report["summary"]["ok"], 6)  # 3 runs x 2 error columns; times are ignored
-
-    def test_one_error_doubled_fails_naming_the_run(self):
-        base, cur = self.path("a"), self.path("b")
-        write_rows(base, MOMENT_ROWS, MOMENT_COLUMNS)
-        changed = [dict(r) for r in MOMENT_ROWS]
-        changed[1]["err_2"] = 2 * changed[1]["err_2"]
-        write_rows(cur, changed, MOMENT_COLUMNS)
-        code, report, out = self.report(base, cur)
-        self.assertEqual(code, 1, out)
-        failed = [c["case"] for c in report["cases"] if c["verdict"] == "REGRESSION"]
-        self.assertEqual(failed, [".: experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=100000 err_2"])
-        self.assertIn("samples=100000 err_2", out)
-
-    def test_status_ok_to_failed_and_log_likelihood_drop_fail(self):
-        columns = ["run_key", "method", "log_likelihood", "status", "error"]
-        base_rows = [{"run_key": "k1", "method": "agm-hom", "log_likelihood": -2.07, "status": "ok", "error": ""},
-                     {"run_key": "k2", "method": "em", "log_likelihood": -1.96, "status": "ok", "error": ""}]
-        cur_rows = [{"run_key": "k2", "method": "em", "log_likelihood": -1.985, "status": "ok", "error": ""},
-                    {"run_key": "k1", "method": "agm-hom", "log_likelihood": "", "status": "failed", "error": "boom"}]
-        write_rows(self.path("a"), base_rows, columns)
-        write_rows(self.path("b"), cur_rows, columns)
-        code, report, out = self.report(self.path("a"), self.path("b"))
-        self.assertEqual(code, 1, out)
-        self.assertEqual(sorted(c["case"] for c in report["cases"] if c["verdict"] == "REGRESSION"),
-                         [".: run_key=k1 status", ".: run_key=k2 log_likelihood"])
-
-    def test_tolerance_file_and_missing_run(self):
-        base, cur = self.path("a"), self.path("b")
-        write_rows(base, MOMENT_ROWS, MOMENT_COLUMNS)
-        write_json(os.path.join(base, "tolerances.json"), {"columns": {"err_[0-9]+": {"worse": "higher", "relative": 1.5}}})
-        changed = [dict(r) for r in MOMENT_ROWS]
-        changed[1]["err_2"] = 2 * changed[1]["err_2"]
-        write_rows(cur, changed, MOMENT_COLUMNS)
-        self.assertEqual(run_gate(base, cur)[0], 0)
-        renamed = [dict(r, experiment="m2") for r in changed]
-        write_rows(cur, renamed, MOMENT_COLUMNS)
-        os.remove(os.path.join(base, "tolerances.json"))
-        self.assertEqual(run_gate(base, cur)[0], 2)  # the experiment column is part of the default key
-        write_json(os.path.join(base, "tolerances.json"), {"key": ["robot", "order", "backend", "samples"]})
-        self.assertEqual(run_gate(base, cur)[0], 1)  # matched without it; err_2 doubled beats the default 50 %
-        write_rows(cur, changed[:2], MOMENT_COLUMNS)
-        os.remove(os.path.join(base, "tolerances.json"))
-        code, out, err = run_gate(base, cur)
-        self.assertEqual(code, 2)
-        self.assertIn("no run experiment=m, robot=ur10e, order=4, backend=monte-carlo, samples=1000 ", err)
-
-
 class FileRule(Folders):
     """Inputs must be regular files (opened without following a symlink, never blocking); the report
-    must be new or a regular file that is no input; bad tolerances.json keys are one line."""
+    must be new or a regular file that is no input."""
 
     def assert_bad(self, *args, mentions):
         code, out, err = run_gate(*args)
@@ -680,28 +606,6 @@ class FileRule(Folders):
         os.remove(os.path.join(run, "meta.json"))
         os.mkfifo(os.path.join(run, "meta.json"))
         self.assert_bad(run, run, mentions=["meta.json", "a FIFO"])
-
-    def test_every_bad_tolerances_key_is_one_line_naming_the_file_and_key(self):
-        base, cur = self.accuracy_pair()
-        path = os.path.join(base, "tolerances.json")
-        for spec, key in (([1], "expected an object"), ({"columns": 5}, "columns"),
-                          ({"columns": {"(": {"worse": "higher"}}}, "columns.("),
-                          ({"columns": {"err_1": {"worse": "up"}}}, "columns.err_1.worse"),
-                          ({"columns": {"err_1": {"worse": "higher", "relative": "x"}}}, "columns.err_1.relative"),
-                          ({"columns": {"err_1": {"worse": "higher", "absolute": -1}}}, "columns.err_1.absolute"),
-                          ({"columns": {"err_1": {"worse": "higher", "relative": float("inf")}}}, "relative"),
-                          ({"columns": {"err_1": {"worse": "higher", "slack": 1}}}, "slack"),
-                          ({"ignore": 5}, "ignore"), ({"ignore": ["("]}, "ignore[0]"), ({"key": [1]}, "key"),
-                          ({"colums": {}}, "colums")):
-            write_json(path, spec)
-            self.assert_bad(base, cur, mentions=["tolerances.json", key])
-        with open(path, "w") as stream:
-            stream.write('{"columns": ')
-        self.assert_bad(base, cur, mentions=["tolerances.json", "not valid JSON"])
-        result = subprocess.run([GATE, base, cur], capture_output=True, text=True)
-        self.assertEqual(result.returncode, 2)
-        self.assertNotIn("Traceback", result.stderr)
-        self.assertEqual(len(result.stderr.strip().splitlines()), 1, result.stderr)
 
 
 class Command(Folders):
@@ -764,8 +668,8 @@ class MannWhitney(unittest.TestCase):
         for _ in range(5):
             x = [rng.gauss(0, 1) for _ in range(4)]
             y = [rng.gauss(0.8, 1) for _ in range(5)]
-            self.assertAlmostEqual(gate.mann_whitney(x, y), self.exact_p(x, y), places=12)
-        self.assertAlmostEqual(gate.mann_whitney([1, 2, 3], [4, 5, 6]), 0.1, places=12)
+            self.assertAlmostEqual(stats.mann_whitney(x, y), self.exact_p(x, y), places=12)
+        self.assertAlmostEqual(stats.mann_whitney([1, 2, 3], [4, 5, 6]), 0.1, places=12)
 
     def test_against_scipy(self):
         from scipy.stats import mannwhitneyu
@@ -777,7 +681,7 @@ class MannWhitney(unittest.TestCase):
                 x, y = [round(v, 1) for v in x], [round(v, 1) for v in y]
             method = "exact" if not ties and n + m <= 40 else "asymptotic"
             expected = mannwhitneyu(x, y, alternative="two-sided", method=method).pvalue
-            self.assertAlmostEqual(gate.mann_whitney(x, y), expected, delta=1e-9 * max(1.0, expected))
+            self.assertAlmostEqual(stats.mann_whitney(x, y), expected, delta=1e-9 * max(1.0, expected))
 
 
 if __name__ == "__main__":

@@ -22,7 +22,8 @@ ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
 import callgrind  # noqa: E402
 import gate  # noqa: E402
-import history  # noqa: E402
+import limits as history_limits  # noqa: E402
+import store as history_store  # noqa: E402
 
 HISTORY = os.path.join(ROOT, "scripts", "history.sh")
 GATE = os.path.join(ROOT, "scripts", "gate.sh")
@@ -37,7 +38,7 @@ def records_for(counts, code_changed, case="workloads/a"):
     out = []
     for i, (count, code) in enumerate(zip(counts, code_changed)):
         out.append({"commit": commit_id(i), "parent": commit_id(i - 1) if i else "", "date": "2026-12-01T00:%02d:00Z" % i,
-                    "subject": "commit %d" % i, "case": case, "mode": "instructions", "toolchain": TOOLCHAIN,
+                    "case": case, "mode": "instructions", "toolchain": TOOLCHAIN,
                     "code_changed": code, "instructions": count})
     return out
 
@@ -68,7 +69,7 @@ class AdaptiveLimit(unittest.TestCase):
             code = [i % 4 == 0 for i in range(16)]
             counts[8:] = [int(c * 1.5) for c in counts[8:]]  # a code change of +50 % does not count as noise
             code[8] = True
-            limit, source = history.case_limit(records_for(counts, code), "workloads/a", 0.02)[:2]
+            limit, source = history_limits.case_limit(records_for(counts, code), "workloads/a", 0.02)[:2]
             want = self.expected(counts, code)
             self.assertAlmostEqual(limit, want[0], places=12)
             self.assertEqual(source, want[1])
@@ -81,12 +82,12 @@ class AdaptiveLimit(unittest.TestCase):
 
     def test_too_little_history_keeps_the_threshold(self):
         counts, code = [100, 100, 100, 100], [True, False, False, True]
-        self.assertEqual(history.case_limit(records_for(counts, code), "workloads/a", 0.02)[:2], (0.02, "fixed"))
+        self.assertEqual(history_limits.case_limit(records_for(counts, code), "workloads/a", 0.02)[:2], (0.02, "fixed"))
         # Records that are not parent and child are no consecutive pair.
         records = records_for([100] * 6, [False] * 6)
         for r in records:
             r["parent"] = commit_id(99)
-        self.assertEqual(history.case_limit(records, "workloads/a", 0.02)[1], "fixed")
+        self.assertEqual(history_limits.case_limit(records, "workloads/a", 0.02)[1], "fixed")
 
 
 def instruction_run(folder, counts, toolchain=TOOLCHAIN, profiles=None):
@@ -254,24 +255,25 @@ class Store(unittest.TestCase):
         self.check([json.dumps(dict(good[0], commit="abc"))], "40-digit hexadecimal")
         self.check([json.dumps(dict(good[0], toolchain="other"))], "a record of toolchain other")
         self.check([json.dumps({k: v for k, v in good[0].items() if k != "parent"})], "key 'parent' is null")
+        self.check([json.dumps(dict(good[0], subject="Fix the kernel"))], "records.jsonl:1: unknown key 'subject'")
 
     def test_history_order_follows_the_parents_not_the_dates(self):
         records = records_for([100, 101, 102, 103, 104], [True] * 5)
         records[1]["date"], records[3]["date"] = "2026-12-09T00:00:00Z", "2026-11-01T00:00:00Z"  # rebased
         unrelated = dict(records_for([7], [True])[0], commit=commit_id(50), parent=commit_id(49),
                          date="2026-12-01T00:01:30Z")  # a second chain, between the first's dates
-        places = history.commit_places(records + [unrelated])
+        places = history_store.commit_places(records + [unrelated])
         self.assertEqual(sorted(places, key=places.get), [commit_id(i) for i in range(5)] + [commit_id(50)])
-        self.assertEqual([r["instructions"] for r in history.chain(list(reversed(records)), "workloads/a")],
+        self.assertEqual([r["instructions"] for r in history_store.chain(list(reversed(records)), "workloads/a")],
                          [100, 101, 102, 103, 104])
 
     def test_good_records_are_counted_and_written_sorted(self):
         with tempfile.TemporaryDirectory() as store:
             records = records_for([100, 101, 102], [True] * 3)
-            self.assertEqual(history.add_records(store, TOOLCHAIN, list(reversed(records))), 3)
-            self.assertEqual(history.add_records(store, TOOLCHAIN, records[:1]), 0)  # no duplicate
+            self.assertEqual(history_store.add_records(store, TOOLCHAIN, list(reversed(records))), 3)
+            self.assertEqual(history_store.add_records(store, TOOLCHAIN, records[:1]), 0)  # no duplicate
             path = os.path.join(store, TOOLCHAIN, "records.jsonl")
-            self.assertEqual([r["commit"] for r in history.read_records(path)], [r["commit"] for r in records])
+            self.assertEqual([r["commit"] for r in history_store.read_records(path)], [r["commit"] for r in records])
             result = subprocess.run(["bash", HISTORY, "check", "--store", store], capture_output=True, text=True)
             self.assertEqual(result.returncode, 0)
             self.assertIn("3 records, 3 commits", result.stdout)
@@ -306,7 +308,7 @@ class Import(unittest.TestCase):
             result = subprocess.run(["bash", HISTORY, "import", os.path.join(tmp, "pair"), "--store", store],
                                     capture_output=True, text=True)
             self.assertEqual(result.returncode, 0, result.stderr)
-            records = history.read_records(os.path.join(store, TOOLCHAIN, "records.jsonl"))
+            records = history_store.read_records(os.path.join(store, TOOLCHAIN, "records.jsonl"))
             # Both roles measured the same commit in one paired run: one record per case (the first role's).
             self.assertEqual(sorted(r["case"] for r in records), ["wsd_x_bench/BM_A", "wsd_x_bench/BM_B"])
             for r in records:

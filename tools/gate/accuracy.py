@@ -1,136 +1,93 @@
-"""The accuracy gate: compares the rows.csv files of two results folders run by run.
+"""Results folders compared run by run under the column roles (roles.py, tools/gate/roles.json).
 
-A folder holds rows.csv itself or in subfolders (matched by relative path). Rows are matched by
-their `run_key` column when both files have one, else by the parameter columns (every column
-that is neither compared, ignored, `status` nor `error`). A run regresses when its status goes
-from ok to anything else, or when a compared column moves in its worse direction by more than
-its tolerance: |current - baseline| > max(absolute, relative * |baseline|). The tolerances per
-column (regular expressions over column names) are DEFAULTS below, overridden by a
-tolerances.json beside the baseline's rows.csv ({"columns": {REGEX: {"worse": "higher"|"lower",
-"relative": R, "absolute": A}}, "ignore": [REGEX…], "key": [COLUMN…]} — "key" names the
-parameter columns when there is no run_key); --threshold PCT sets every relative tolerance.
+A results folder is a folder whose meta.json names its experiment `kind` (wsd run writes it), or a
+folder holding such folders up to two levels down (results/accuracy/<name>/). Its tables are the
+files its kind declares roles for (rows.csv; maps.csv and correlations.csv of dexterity-maps).
+Every column of a table must have a role, else bad input. Rows are matched by `run_key` (else by
+the parameter columns); both folders must hold the same experiments, tables and runs.
+
+Each result and contract value of each run is compared (roles.compare_result / compare_contract;
+`status` with the reason of a failure). compare() returns every value that is not the same, as a
+case {case, table, run, column, baseline, current, outcome, verdict}, and the counts: values the
+same, values compared apart from status (none: the comparison is inconclusive), runs, and runs
+that failed alike in both (expected failures).
 """
 
 import csv
-import math
+import json
 import os
-import re
 
+import roles
 from common import BadInput, load_json, open_input
 
-DEFAULTS = {
-    r"err_[0-9]+": {"worse": "higher", "relative": 0.5, "absolute": 1e-9},
-    r"log_likelihood": {"worse": "lower", "relative": 0.0, "absolute": 0.01},
-    r"hellinger|total_variation|kl|ise": {"worse": "higher", "relative": 0.25, "absolute": 1e-3},
-}
-IGNORED = [r"run", r".*time.*", r".*seconds.*", r"evaluations", r"iterations", r"converged", r"termination",
-           r"initial_residual", r"final_residual", r"max_abs_z"]
+VERDICT = {roles.WORSE_BY: "REGRESSION", roles.CHANGED: "REGRESSION", roles.BETTER_BY: "improvement"}
 
 
-def rows_files(folder):
-    """Relative paths of the rows.csv files in folder (itself and up to two levels below)."""
-    found = []
+def experiment_folders(folder):
+    """{relative folder: kind} of the results folders in folder (itself and up to two levels below)."""
+    found = {}
     for root, dirs, files in os.walk(folder):
-        depth = os.path.relpath(root, folder).count(os.sep) + (root != folder)
-        if depth > 2:
-            dirs[:] = []
-            continue
+        depth = 0 if root == folder else os.path.relpath(root, folder).count(os.sep) + 1
         dirs.sort()
+        if depth >= 2:
+            dirs[:] = []
+        relative = os.path.relpath(root, folder)
+        if "meta.json" in files:
+            meta = load_json(os.path.join(root, "meta.json"))
+            if isinstance(meta, dict) and "kind" in meta:
+                if not isinstance(meta["kind"], str):
+                    raise BadInput("%s: key 'kind' is %s, expected a string" % (os.path.join(root, "meta.json"),
+                                                                                 json.dumps(meta["kind"])[:40]))
+                found[relative] = meta["kind"]
+                continue
         if "rows.csv" in files:
-            found.append(os.path.relpath(os.path.join(root, "rows.csv"), folder))
+            raise BadInput("%s: rows.csv without a meta.json naming its kind (not a folder of wsd run)" % root)
     return found
 
 
 def is_results_folder(folder):
-    return bool(rows_files(folder))
-
-
-def tolerances(folder, threshold):
-    spec = {"columns": dict(DEFAULTS), "ignore": list(IGNORED), "key": []}
-    path = os.path.join(folder, "tolerances.json")
-    if os.path.lexists(path):
-        extra = load_json(path)
-        if not isinstance(extra, dict):
-            raise BadInput("%s: expected an object with 'columns', 'ignore' and 'key'" % path)
-        unknown = sorted(set(extra) - {"columns", "ignore", "key"})
-        if unknown:
-            raise BadInput("%s: unknown key '%s' (valid: columns, ignore, key)" % (path, unknown[0]))
-        columns = extra.get("columns", {})
-        if not isinstance(columns, dict):
-            raise BadInput("%s: columns must be an object {REGEX: {worse, relative, absolute}}" % path)
-        for pattern, rule in columns.items():
-            where = "%s: columns.%s" % (path, pattern)
-            regex(pattern, where)
-            if not isinstance(rule, dict) or rule.get("worse") not in ("higher", "lower"):
-                raise BadInput("%s.worse must be 'higher' or 'lower'" % where)
-            unknown = sorted(set(rule) - {"worse", "relative", "absolute"})
-            if unknown:
-                raise BadInput("%s: unknown key '%s' (valid: worse, relative, absolute)" % (where, unknown[0]))
-            spec["columns"][pattern] = {"worse": rule["worse"],
-                                        "relative": tolerance(rule.get("relative", 0.0), where + ".relative"),
-                                        "absolute": tolerance(rule.get("absolute", 0.0), where + ".absolute")}
-        for name in ("ignore", "key"):
-            values = extra.get(name, [])
-            if not isinstance(values, list) or not all(isinstance(v, str) for v in values):
-                raise BadInput("%s: %s must be a list of strings" % (path, name))
-            if name == "ignore":
-                for index, value in enumerate(values):
-                    regex(value, "%s: ignore[%d]" % (path, index))
-        spec["ignore"] += list(extra.get("ignore", []))
-        spec["key"] = list(extra.get("key", []))
-    if threshold is not None:
-        for rule in spec["columns"].values():
-            rule["relative"] = threshold / 100.0
-    return spec
-
-
-def regex(pattern, where):
     try:
-        re.compile(pattern)
-    except re.error as error:
-        raise BadInput("%s: %r is not a regular expression (%s)" % (where, pattern[:40], error))
+        return bool(experiment_folders(folder))
+    except BadInput:
+        return True  # a results folder, but a bad one: compare() says why
 
 
-def tolerance(value, where):
-    if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value) or value < 0:
-        raise BadInput("%s: %s is not a finite number >= 0" % (where, json_text(value)))
-    return float(value)
-
-
-def json_text(value):
-    text = repr(value)
-    return text if len(text) <= 40 else text[:40] + "..."
-
-
-def rule_for(column, spec):
-    for pattern, rule in spec["columns"].items():
-        if re.fullmatch(pattern, column):
-            return rule
-    return None
-
-
-def read_rows(path):
+def read_table(path):
+    """(header, rows as dicts) of a CSV table; every row must have the header's field count."""
     try:
         with open_input(path, newline="") as stream:
-            reader = csv.DictReader(stream)
-            rows = list(reader)
-            return reader.fieldnames or [], rows
+            reader = csv.reader(stream)
+            header = next(reader, None)
+            if not header:
+                raise BadInput("%s: empty (no header line)" % path)
+            if len(set(header)) != len(header):
+                duplicate = [c for c in header if header.count(c) > 1][0]
+                raise BadInput("%s: column '%s' appears twice in the header" % (path, duplicate))
+            rows = []
+            for line, fields in enumerate(reader, 2):
+                if len(fields) != len(header):
+                    raise BadInput("%s:%d: %d fields, the header has %d" % (path, line, len(fields), len(header)))
+                rows.append(dict(zip(header, fields)))
+            return header, rows
     except (OSError, UnicodeDecodeError, csv.Error) as error:
         raise BadInput("%s: cannot read as CSV (%s)" % (path, error))
 
 
-def number(text):
-    try:
-        value = float(text)
-    except (TypeError, ValueError):
-        return None
-    return None if math.isnan(value) else value
+def table_rules(path, header, rules, kind, roles_path):
+    """{column: Rule} for every column of the header; bad input for a column without a role."""
+    assigned = {}
+    for column in header:
+        rule = roles.role_of(column, rules)
+        if rule is None:
+            raise BadInput("%s: column '%s' has no role for kind '%s' in %s" % (path, column, kind, roles_path))
+        assigned[column] = rule
+    return assigned
 
 
-def keyed(path, columns, rows, key_columns):
+def keyed(path, rows, key_columns):
     table = {}
     for row in rows:
-        key = tuple(row.get(c, "") for c in key_columns)
+        key = tuple(row[c] for c in key_columns)
         if key in table:
             raise BadInput("%s: two rows have the same run key %s" % (path, describe(key_columns, key)))
         table[key] = row
@@ -138,80 +95,152 @@ def keyed(path, columns, rows, key_columns):
 
 
 def describe(key_columns, key):
+    if key_columns == ["run_key"]:
+        return key[0]
     return ", ".join("%s=%s" % (c, v) for c, v in zip(key_columns, key) if v != "")
 
 
-def compare_file(relative, baseline, current, threshold, pattern):
-    base_path, cur_path = os.path.join(baseline, relative), os.path.join(current, relative)
-    spec = tolerances(os.path.dirname(base_path), threshold)
-    base_columns, base_rows = read_rows(base_path)
-    cur_columns, cur_rows = read_rows(cur_path)
-    compared = [c for c in base_columns if rule_for(c, spec)]
-    missing = [c for c in compared + ["status"] if c not in cur_columns]
+def load_folder(folder, role_tables):
+    """{(relative folder, table): (path, header, rows, {column: Rule}, kind)} of a results folder."""
+    tables = {}
+    for relative, kind in experiment_folders(folder).items():
+        place = os.path.normpath(os.path.join(folder, relative))
+        declared = role_tables.tables(kind, os.path.join(place, "meta.json"))
+        present = {t: os.path.join(place, t) for t in declared if os.path.lexists(os.path.join(place, t))}
+        if not present:
+            raise BadInput("%s: no table of kind '%s' (%s)" % (place, kind, ", ".join(sorted(declared))))
+        headers = {}
+        for table, path in present.items():
+            headers[table] = read_table(path)
+        overrides = roles.folder_overrides(place, {t: h for t, (h, _) in headers.items()})
+        for table, (header, rows) in headers.items():
+            rules = overrides.get(table, []) + declared[table]
+            assigned = table_rules(present[table], header, rules, kind, role_tables.path)
+            tables[(relative, table)] = (present[table], header, rows, assigned, kind)
+    return tables
+
+
+def check_reference(folder, role_tables=None):
+    """Bad input unless folder is a well-formed results folder (every table readable, every column
+    with a role, run keys distinct); returns its tables (load_folder)."""
+    role_tables = role_tables or roles.Roles()
+    tables = load_folder(folder, role_tables)
+    if not tables:
+        raise BadInput("%s: no meta.json naming an experiment kind (not a results folder of wsd run)" % folder)
+    for path, header, rows, assigned, _ in tables.values():
+        keyed(path, rows, key_columns(header, header, assigned))
+    return tables
+
+
+def key_columns(base_header, cur_header, assigned):
+    if "run_key" in base_header and "run_key" in cur_header:
+        return ["run_key"]
+    return [c for c in base_header if assigned[c].role == "parameter" and c != "run_key"]
+
+
+def compare_table(name, base, cur, pattern, counts):
+    """The cases of one table (base and cur: load_folder entries); updates counts."""
+    base_path, base_header, base_rows, assigned, _ = base
+    cur_path, cur_header, cur_rows, cur_assigned, _ = cur
+    keys = key_columns(base_header, cur_header, assigned)
+    missing = [c for c in keys if c not in cur_header]
     if missing:
-        raise BadInput("%s: column '%s' is missing (present in %s)" % (cur_path, missing[0], base_path))
-    if "run_key" in base_columns and "run_key" in cur_columns:
-        key_columns = ["run_key"]
-    elif spec["key"]:
-        key_columns = spec["key"]
-        absent = [c for c in key_columns if c not in base_columns or c not in cur_columns]
-        if absent:
-            raise BadInput("%s: key column '%s' (tolerances.json) is missing" % (base_path, absent[0]))
-    else:
-        ignored = set(compared) | {"status", "error", "run_key"}
-        key_columns = [c for c in base_columns if c not in ignored
-                       and not any(re.fullmatch(p, c) for p in spec["ignore"])]
-    base_table = keyed(base_path, base_columns, base_rows, key_columns)
-    cur_table = keyed(cur_path, cur_columns, cur_rows, key_columns)
+        raise BadInput("%s: key column '%s' is missing (present in %s)" % (cur_path, missing[0], base_path))
+    base_table, cur_table = keyed(base_path, base_rows, keys), keyed(cur_path, cur_rows, keys)
     for one, other, where in ((base_table, cur_table, cur_path), (cur_table, base_table, base_path)):
         for key in one:
             if key not in other:
-                raise BadInput("%s: no run %s (the folders hold different runs)" % (where, describe(key_columns, key)))
+                raise BadInput("%s: no run %s (the folders hold different runs)" % (where, describe(keys, key)))
+    compared = [c for c in base_header if assigned[c].role in ("result", "contract")]
     cases = []
+    for column in [c for c in cur_header if cur_assigned[c].role in ("result", "contract") and c not in base_header]:
+        cases.append(case_of(name, "", column, "(absent)", "(present)", roles.CHANGED))
+    for column in [c for c in compared if c not in cur_header]:
+        cases.append(case_of(name, "", column, "(present)", "(absent)", roles.CHANGED))
+    compared = [c for c in compared if c in cur_header]
     for key, base_row in base_table.items():
-        cur_row = cur_table[key]
-        name = "%s: %s" % (os.path.dirname(relative) or ".", describe(key_columns, key))
-        if pattern and not pattern.search(name):
+        cur_row, run = cur_table[key], describe(keys, key)
+        if pattern and not pattern.search("%s: %s" % (name, run)):
             continue
-        base_status, cur_status = base_row.get("status", "ok"), cur_row.get("status", "ok")
-        if base_status == "ok" and cur_status != "ok":
-            cases.append({"case": name + " status", "baseline": base_status, "current": cur_status, "unit": "",
-                          "change": None, "p_value": None, "verdict": "REGRESSION",
-                          "error": cur_row.get("error", "")})
-            continue
-        if base_status != "ok":
-            verdict = "improvement" if cur_status == "ok" else "ok"
-            cases.append({"case": name + " status", "baseline": base_status, "current": cur_status, "unit": "",
-                          "change": None, "p_value": None, "verdict": verdict})
-            continue
-        for column in compared:
-            cases.append(compare_value(name, column, rule_for(column, spec), base_row[column], cur_row[column]))
-    return [c for c in cases if c is not None]
+        counts["runs"] += 1
+        run_cases = compare_run(name, run, compared, assigned, base_row, cur_row, counts)
+        if not run_cases and base_row.get("status", "ok") != "ok":
+            counts["expected_failures"] += 1
+        cases += run_cases
+    return cases
 
 
-def compare_value(name, column, rule, base_text, cur_text):
-    b, c = number(base_text), number(cur_text)
-    if b is None:
-        return None
-    case = {"case": "%s %s" % (name, column), "baseline": b, "current": c, "unit": "", "p_value": None,
-            "tolerance": rule}
-    if c is None:
-        case.update(change=None, verdict="REGRESSION")
-        return case
-    case["change"] = (c - b) / abs(b) if b != 0 else None
-    allowed = max(rule["absolute"], rule["relative"] * abs(b))
-    worse = c - b if rule["worse"] == "higher" else b - c
-    case["verdict"] = "REGRESSION" if worse > allowed else "improvement" if -worse > allowed else "ok"
+def compare_run(name, run, compared, assigned, base_row, cur_row, counts):
+    """The cases of one run: its status first (when it changed, nothing else of the run)."""
+    status = assigned.get("status")
+    if status is not None and "status" in compared:
+        outcome = roles.compare_contract(status, base_row["status"], cur_row["status"])
+        detail = status.options.get("reason")
+        if outcome == roles.SAME and base_row["status"] != "ok" and detail:
+            if roles.reason(base_row.get(detail)) != roles.reason(cur_row.get(detail)):
+                return [case_of(name, run, detail, roles.reason(base_row.get(detail)),
+                                roles.reason(cur_row.get(detail)), roles.CHANGED)]
+        if outcome != roles.SAME:
+            case = case_of(name, run, "status", base_row["status"], cur_row["status"], outcome)
+            case["error"] = cur_row.get(detail or "error", "")
+            return [case]
+        counts["same"] += 1
+    cases = []
+    for column in compared:
+        if column == "status":
+            continue
+        rule = assigned[column]
+        if rule.role == "result":
+            outcome = roles.compare_result(rule, base_row[column], cur_row[column])
+        else:
+            outcome = roles.compare_contract(rule, base_row[column], cur_row[column])
+        if base_row[column] == "" and cur_row[column] == "":
+            continue
+        counts["compared"] += 1
+        if outcome == roles.SAME:
+            counts["same"] += 1
+        else:
+            cases.append(case_of(name, run, column, base_row[column], cur_row[column], outcome, rule))
+    return cases
+
+
+def case_of(name, run, column, base_text, cur_text, outcome, rule=None):
+    b, c = roles.number(base_text), roles.number(cur_text)
+    case = {"case": "%s: %s %s" % (name, run, column) if run else "%s: column %s" % (name, column),
+            "table": name, "run": run, "column": column, "unit": "", "p_value": None,
+            "baseline": b if b is not None else base_text, "current": c if c is not None else cur_text,
+            "change": (c - b) / abs(b) if b not in (None, 0) and c is not None else None,
+            "outcome": outcome, "verdict": VERDICT[outcome]}
+    if rule is not None:
+        case["role"] = rule.role
+        if rule.role == "result":
+            case["tolerance"] = rule.options
     return case
 
 
-def compare(baseline, current, threshold, pattern):
-    base_files, cur_files = rows_files(baseline), rows_files(current)
-    for one, other, where in ((base_files, cur_files, current), (cur_files, base_files, baseline)):
-        for relative in one:
-            if relative not in other:
-                raise BadInput("%s: no %s (the folders hold different experiments)" % (where, relative))
+def compare(baseline, current, threshold, pattern, role_tables=None):
+    """(cases that are not the same, counts) of two results folders; threshold (percent, or None)
+    replaces every relative tolerance."""
+    role_tables = role_tables or roles.Roles()
+    base, cur = load_folder(baseline, role_tables), load_folder(current, role_tables)
+    if not base:
+        raise BadInput("%s: no meta.json naming an experiment kind (not a results folder of wsd run)" % baseline)
+    for one, other, where in ((base, cur, current), (cur, base, baseline)):
+        for relative, table in one:
+            if (relative, table) not in other:
+                raise BadInput("%s: no %s (the folders hold different experiments or tables)"
+                               % (where, os.path.normpath(os.path.join(relative, table))))
+    for key in base:
+        if base[key][4] != cur[key][4]:
+            raise BadInput("%s is kind '%s' but %s is kind '%s'" % (base[key][0], base[key][4], cur[key][0], cur[key][4]))
+    if threshold is not None:
+        for entry in base.values():
+            for rule in entry[3].values():
+                if rule.role == "result":
+                    rule.options = dict(rule.options, relative=threshold / 100.0)
+    counts = {"same": 0, "compared": 0, "runs": 0, "expected_failures": 0}
     cases = []
-    for relative in base_files:
-        cases += compare_file(relative, baseline, current, threshold, pattern)
-    return cases
+    for relative, table in sorted(base):
+        name = os.path.normpath(os.path.join(relative, table))
+        cases += compare_table(name, base[(relative, table)], cur[(relative, table)], pattern, counts)
+    return cases, counts

@@ -11,6 +11,12 @@ site of the history store that opens from file:// and requests nothing outside O
                              left out)
   OUT/style.css, OUT/site.js
 
+  dashboard.py OUT [--store DIR] [--no-gallery]      (scripts/history.sh publish OUT)
+
+The top of the gate tools: it reads the store (store.py), the limits (limits.py) and, through
+history.py, git: the commits' subjects (the records do not repeat them) and how far the history
+lags behind HEAD (marked on every page when it is not 0).
+
 Plots are SVG drawn by matplotlib at publish time and inlined into the page: no plotting code
 runs in the browser, no library is vendored, and each point is an SVG group with id pt-I (time:
 tpt-I), each marker regression-I or improvement-I, that site.js makes interactive. A change
@@ -19,6 +25,7 @@ from the same history (history.case_limit with the default 2 % threshold); time 
 flagged beyond 5 % (in the table).
 """
 
+import argparse
 import html
 import io
 import json
@@ -28,8 +35,11 @@ import shutil
 import subprocess
 import sys
 
-import history
-from common import BadInput
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import history  # noqa: E402
+import limits  # noqa: E402
+import store  # noqa: E402
+from common import BadInput  # noqa: E402
 
 INSTRUCTION_THRESHOLD = 0.02
 TIME_THRESHOLD = 0.05
@@ -107,19 +117,23 @@ def page(title, body, scripts=False):
 def commit_order(records):
     """The commits of a toolchain's records in the store's order, with their date and subject."""
     seen, order = set(), []
-    for r in history.sorted_records(records):
+    for r in store.sorted_records(records):
         if r["commit"] not in seen:
             seen.add(r["commit"])
             order.append(r)
     return order
 
 
-def series(records, case, mode, threshold):
+def log(message):
+    print("history: %s" % message, file=sys.stderr, flush=True)
+
+
+def series(records, case, mode, threshold, subjects):
     """The points of one case and mode: commit, date, subject, value, change against the record
     before, flag ("regression", "improvement" or None), functions."""
-    ordered = history.chain(records, case, mode)
+    ordered = store.chain(records, case, mode)
     if mode == "instructions":
-        limit = history.case_limit(records, case, threshold)[0]
+        limit = limits.case_limit(records, case, threshold)[0]
     else:
         limit = threshold
         by_commit = {}
@@ -143,7 +157,7 @@ def series(records, case, mode, threshold):
         if mode == "time":
             extra = "paired, %d rounds, %s, load %s" % (r["rounds"], r["machine"],
                                                         "-".join("%.1f" % x for x in r["load"]) or "?")
-        points.append({"commit": r["commit"], "date": r["date"][:16].replace("T", " "), "subject": r["subject"],
+        points.append({"commit": r["commit"], "date": r["date"][:16].replace("T", " "), "subject": subjects.get(r["commit"], "(not in this repository)"),
                        "value": value, "label": label, "change": change, "flag": flag,
                        "functions": r.get("functions", []), "extra": extra})
         previous = value
@@ -251,12 +265,12 @@ def draw_gallery(out):
     items = []
     for script, experiment, extra, caption in FIGURES:
         folder = os.path.join(figures, script)
-        results = os.path.join(history.ROOT, "results", experiment, "reference")
-        command = [sys.executable, os.path.join(history.ROOT, "plotting", script + ".py"), results] + extra + [
+        results = os.path.join(store.ROOT, "results", experiment, "reference")
+        command = [sys.executable, os.path.join(store.ROOT, "plotting", script + ".py"), results] + extra + [
             "--out", folder]
-        result = subprocess.run(command, capture_output=True, text=True, cwd=history.ROOT)
+        result = subprocess.run(command, capture_output=True, text=True, cwd=store.ROOT)
         if result.returncode != 0:
-            history.log("gallery: %s failed: %s" % (script, (result.stderr.strip().splitlines() or ["?"])[-1]))
+            log("gallery: %s failed: %s" % (script, (result.stderr.strip().splitlines() or ["?"])[-1]))
             continue
         for name in sorted(os.listdir(folder)):
             if name.endswith(".png"):
@@ -267,8 +281,35 @@ def draw_gallery(out):
     return "<div class=\"gallery\">%s</div>" % "\n".join(items) if items else "<p>No figure could be drawn.</p>"
 
 
+def staleness(folder, repo):
+    """The index's line on how far the history lags behind HEAD (history.lag), marked when stale."""
+    try:
+        behind, newest, sparse = history.lag(folder, repo)
+    except BadInput as error:
+        return '<p class="stale"><span class="flag">stale?</span> cannot compare with git: %s</p>' % html.escape(str(error))
+    few = "; %d cases have fewer than %d points" % (len(sparse), history.MIN_POINTS) if sparse else ""
+    if behind:
+        return ('<p class="stale"><span class="flag">stale</span> history: %d commits behind HEAD (newest recorded %s)%s; '
+                'run <code>scripts/history.sh record</code>.</p>' % (behind, (newest or "none")[:12], few))
+    return "<p>history: 0 commits behind HEAD (newest recorded %s)%s.</p>" % ((newest or "none")[:12], few)
+
+
+def latest_verdict(out):
+    """The newest reproduction verdict (results/<stamp>-verdict.md of scripts/reproduce.sh), copied
+    into OUT as verdict.md and shown on the gallery page; a line saying there is none otherwise."""
+    folder = os.path.join(store.ROOT, "results")
+    found = sorted(f for f in os.listdir(folder) if f.endswith("-verdict.md")) if os.path.isdir(folder) else []
+    if not found:
+        return "<p>No reproduction verdict yet (<code>scripts/reproduce.sh</code> writes results/&lt;stamp&gt;-verdict.md).</p>"
+    shutil.copyfile(os.path.join(folder, found[-1]), os.path.join(out, "verdict.md"))
+    with open(os.path.join(folder, found[-1]), encoding="utf-8") as stream:
+        text = stream.read()
+    return ('<h2>Latest reproduction verdict</h2><p><a href="verdict.md">results/%s</a></p><pre>%s</pre>'
+            % (html.escape(found[-1]), html.escape(text)))
+
+
 def publish(args):
-    stores = history.load_store(args.store)
+    stores = store.load_store(args.store)
     if not any(stores.values()):
         raise BadInput("%s: no records to publish (scripts/history.sh record first)" % args.store)
     out = os.path.abspath(args.out)
@@ -281,6 +322,7 @@ def publish(args):
         stream.write(STYLE)
     with open(os.path.join(staging, "site.js"), "w", encoding="utf-8") as stream:
         stream.write(SCRIPT)
+    subjects = history.subjects(args.repo)
     sections, number = [], 0
     for toolchain, records in sorted(stores.items()):
         commits = commit_order(records)
@@ -289,8 +331,8 @@ def publish(args):
             panels, limit = [], INSTRUCTION_THRESHOLD
             for mode in ("instructions", "time"):
                 if any(r["case"] == case and r["mode"] == mode for r in records):
-                    points, case_limit = series(records, case, mode,
-                                                INSTRUCTION_THRESHOLD if mode == "instructions" else TIME_THRESHOLD)
+                    points, case_limit = series(records, case, mode, INSTRUCTION_THRESHOLD if mode == "instructions"
+                                                else TIME_THRESHOLD, subjects)
                     panels.append((mode, points))
                     if mode == "instructions":
                         limit = case_limit
@@ -313,15 +355,37 @@ def publish(args):
     gallery = "" if args.no_gallery else ' &middot; <a href="gallery.html">figure gallery</a>'
     body = ("<h1>wsd performance history</h1><p>Instruction counts of the fixed workloads (callgrind, "
             "<code>scripts/history.sh record</code>) and paired time medians, per commit%s. "
-            "Red: a change beyond the case's limit.</p>%s" % (gallery, "\n".join(sections)))
+            "Red: a change beyond the case's limit.</p>%s%s" % (gallery, staleness(args.store, args.repo),
+                                                                  "\n".join(sections)))
     with open(os.path.join(staging, "index.html"), "w", encoding="utf-8") as stream:
         stream.write(page("wsd performance history", body))
     if not args.no_gallery:
         with open(os.path.join(staging, "gallery.html"), "w", encoding="utf-8") as stream:
             stream.write(page("wsd figure gallery", "<p><a href=\"index.html\">&larr; history</a></p>"
-                              "<h1>Figures of results/*/reference</h1>" + draw_gallery(staging)))
+                              "<h1>Figures of results/*/reference</h1>" + latest_verdict(staging) +
+                              draw_gallery(staging)))
     shutil.rmtree(out, ignore_errors=True)
     os.replace(staging, out)
     size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(out) for f in fs)
-    history.log("published %d case pages to %s (%.2f MB)" % (number, out, size / 1e6))
+    log("published %d case pages to %s (%.2f MB)" % (number, out, size / 1e6))
     return 0
+
+
+def main():
+    parser = argparse.ArgumentParser(prog="history.sh publish", description=__doc__.split("\n\n")[0])
+    parser.error = lambda message: history.fail("%s (usage: scripts/history.sh publish OUT [--no-gallery])" % message)
+    parser.add_argument("out")
+    parser.add_argument("--store", default=store.STORE, help="the history folder (default results/history)")
+    parser.add_argument("--no-gallery", action="store_true", help="leave out the figure gallery")
+    parser.add_argument("--repo", default=store.ROOT, help="the repository whose git holds the commits (default this tree's)")
+    args = parser.parse_args()
+    args.store, args.repo = os.path.abspath(args.store), os.path.abspath(args.repo)
+    return publish(args)
+
+
+if __name__ == "__main__":
+    try:
+        sys.exit(main())
+    except BadInput as error:
+        print("history: %s" % error, file=sys.stderr)
+        sys.exit(2)

@@ -42,7 +42,8 @@ changed no code: then it is max(threshold, 3 x the root mean square of their rel
 or 0.5 % when those never moved (exactly stable counts; a change below 1e-5 counts as none). When both runs kept their callgrind
 profiles (CASE.K.callgrind.gz, scripts/bench.sh), a regression or improvement is attributed to
 the ten functions whose self and whose inclusive counts changed most (callgrind.py).
-Accuracy mode (folders holding rows.csv, see accuracy.py): per-column tolerances.
+Accuracy mode (results folders of wsd run, see accuracy.py): every column under its role (roles.py,
+tools/gate/roles.json); a gate that compared no value says INCONCLUSIVE and exits 1.
 """
 
 import argparse
@@ -54,94 +55,13 @@ import sys
 
 import accuracy
 import callgrind
-import history
-from common import BadInput, check_report_path, load_json, write_report
+import limits
+import timemode
+from benchrun import CALIBRATION_PREFIX, load_run
+from common import BadInput, check_report_path, write_report
+from stats import median
 
-CALIBRATION_PREFIX = "BM_Calibration"
-CALIBRATION_KERNEL = "BM_CalibrationThroughput"
-NOISE_K = 3.0
-SUITE_FILE = re.compile(r"^(wsd_[A-Za-z0-9_]+?)(?:\.session-([1-9][0-9]*))?(?:\.case-[0-9]+)?\.json$")
-UNITS = {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}
 ORDER = {"REGRESSION": 0, "inconclusive": 1, "improvement": 2, "ok": 3}
-
-
-def median(values):
-    ordered = sorted(values)
-    n = len(ordered)
-    return ordered[n // 2] if n % 2 else 0.5 * (ordered[n // 2 - 1] + ordered[n // 2])
-
-
-def load_run(folder):
-    """(meta, cases, calibrations, processes) of a bench run.
-
-    Instruction mode: cases = {case: [counts]}, calibrations = processes = None. Time mode: cases
-    = {case: {session: [seconds]}}, calibrations = {case: {session: fastest seconds of
-    BM_CalibrationThroughput in the process that ran the case}} and processes = [{kernel: fastest
-    seconds}], one per suite process (file). The processes of a paired run need no calibration.
-    """
-    if not os.path.isdir(folder):
-        raise BadInput("%s: no such folder" % folder)
-    meta_path = os.path.join(folder, "meta.json")
-    if not os.path.lexists(meta_path):
-        raise BadInput("%s: no meta.json and no rows.csv (not a bench run or a results folder)" % folder)
-    meta = load_json(meta_path)
-    mode = meta.get("mode") if isinstance(meta, dict) else None
-    if mode not in ("time", "instructions"):
-        raise BadInput("%s: key 'mode' is %r, expected 'time' or 'instructions'" % (meta_path, mode))
-    names = sorted(f for f in os.listdir(folder) if SUITE_FILE.match(f) or f == "workloads.json")
-    if not names:
-        raise BadInput("%s: no benchmark JSON files (wsd_*.json or workloads.json)" % folder)
-    cases, calibrations, processes = {}, {}, []
-    for name in names:
-        path = os.path.join(folder, name)
-        match = SUITE_FILE.match(name)
-        suite, session = (match.group(1), int(match.group(2) or 1)) if match else ("workloads", 1)
-        kernels, timed = {}, {}
-        for case, value in read_rows(path, suite, mode):
-            if mode == "instructions":
-                cases.setdefault(case, []).append(value)
-            elif case.startswith(suite + "/" + CALIBRATION_PREFIX):
-                kernels.setdefault(case.split("/", 1)[1], []).append(value)
-            else:
-                timed.setdefault(case, []).append(value)
-        if mode == "time":
-            if CALIBRATION_KERNEL not in kernels and not isinstance(meta.get("pairing"), dict):
-                raise BadInput("%s: no %s rows (every suite process of a time-mode run calibrates itself; "
-                               "record the run with this tree's scripts/bench.sh)" % (path, CALIBRATION_KERNEL))
-            processes.append({kernel: min(v) for kernel, v in kernels.items()})
-            for case, values in timed.items():
-                if session in cases.get(case, {}):
-                    raise BadInput("%s: case '%s' appears twice in session %d" % (path, case, session))
-                cases.setdefault(case, {})[session] = values
-                if CALIBRATION_KERNEL in kernels:
-                    calibrations.setdefault(case, {})[session] = processes[-1][CALIBRATION_KERNEL]
-    if mode == "instructions":
-        return meta, cases, None, None
-    return meta, cases, calibrations, processes
-
-
-def read_rows(path, suite, mode):
-    """(case, value) of every iteration row of one Google Benchmark JSON: seconds or counts."""
-    data = load_json(path)
-    rows = data.get("benchmarks") if isinstance(data, dict) else None
-    if not isinstance(rows, list):
-        raise BadInput("%s: key 'benchmarks' missing or not a list" % path)
-    for row in rows:
-        if not isinstance(row, dict) or row.get("run_type", "iteration") != "iteration":
-            continue
-        try:
-            case = "%s/%s" % (suite, row.get("run_name", row["name"]))
-            if mode == "instructions":
-                value = float(row["instructions"])
-            else:
-                if row.get("error_occurred"):
-                    raise BadInput("%s: case '%s' reported an error: %s" % (path, case, row.get("error_message", "")))
-                value = float(row["cpu_time"]) * UNITS[row["time_unit"]]
-        except (KeyError, TypeError, ValueError):
-            raise BadInput("%s: a row lacks name, cpu_time/time_unit or instructions: %s" % (path, json.dumps(row)[:120]))
-        if not value > 0 or math.isinf(value):
-            raise BadInput("%s: case '%s' has a non-positive or non-finite value %r" % (path, case, value))
-        yield case, value
 
 
 def check_toolchains(base_meta, cur_meta, baseline, current):
@@ -167,248 +87,18 @@ def match_cases(base, cur, baseline, current, pattern):
     return base, cur
 
 
-def u_statistic(x, y):
-    return sum(1.0 if a > b else 0.5 if a == b else 0.0 for a in x for b in y)
-
-
-def exact_u_counts(n, m):
-    """counts[u] = the number of the C(n+m, n) orderings of two untied samples with U = u."""
-    table = {(0, j): [1] for j in range(m + 1)}
-    for i in range(1, n + 1):
-        table[(i, 0)] = [1]
-        for j in range(1, m + 1):
-            with_x_last, with_y_last = table[(i - 1, j)], table[(i, j - 1)]
-            counts = [0] * (i * j + 1)
-            for u, ways in enumerate(with_x_last):  # the largest value is an x: it beats all j y's
-                counts[u + j] += ways
-            for u, ways in enumerate(with_y_last):
-                counts[u] += ways
-            table[(i, j)] = counts
-    return table[(n, m)]
-
-
-def mann_whitney(x, y):
-    """Two-sided p-value of the Mann-Whitney U test; None when it cannot be computed.
-
-    Exact (the distribution of U by recursion) when there are no ties and n + m <= 40, else the
-    normal approximation with tie and continuity corrections (as scipy.stats.mannwhitneyu).
-    """
-    n, m = len(x), len(y)
-    if n < 2 or m < 2:
-        return None
-    u = u_statistic(x, y)
-    pooled = sorted(x + y)
-    tied = len(set(pooled)) < len(pooled)
-    if not tied and n + m <= 40:
-        counts = exact_u_counts(n, m)
-        upper = int(max(u, n * m - u))
-        return min(1.0, 2.0 * sum(counts[upper:]) / sum(counts))
-    ties = {}
-    for value in pooled:
-        ties[value] = ties.get(value, 0) + 1
-    total = n + m
-    variance = n * m / 12.0 * ((total + 1) - sum(t ** 3 - t for t in ties.values()) / (total * (total - 1)))
-    if variance <= 0:
-        return None
-    z = (abs(u - n * m / 2.0) - 0.5) / math.sqrt(variance)
-    return min(1.0, math.erfc(max(z, 0.0) / math.sqrt(2.0)))
-
-
-def smallest_p(n, m):
-    """The smallest two-sided p-value the exact U test can give for samples of n and m."""
-    return min(1.0, 2.0 / math.comb(n + m, n))
-
-
-def pooled_log_sd(x, y):
-    """The pooled standard deviation of log x and log y around their own means (0 without
-    degrees of freedom)."""
-    squares, freedom = 0.0, 0
-    for values in (x, y):
-        logs = [math.log(v) for v in values]
-        mean = sum(logs) / len(logs)
-        squares += sum((v - mean) ** 2 for v in logs)
-        freedom += len(logs) - 1
-    return math.sqrt(squares / freedom) if freedom > 0 else 0.0
-
-
-def time_verdict(change, raw_change, p, limit, decidable, threshold, alpha):
-    if abs(change) <= threshold:
-        return "ok"
-    confirmed = raw_change * change > 0 and abs(raw_change) > threshold
-    if decidable and p is not None and p < alpha and abs(change) > limit and confirmed:
-        return "REGRESSION" if change > 0 else "improvement"
-    return "inconclusive"
-
-
-def compare_case(base_sessions, cur_sessions, base_cal, cur_cal, threshold, alpha):
-    """One case of a time-mode gate from {session: [seconds]} of each run and {session:
-    calibration seconds} of the case's suite in each run."""
-    b = [min(v) / base_cal[s] for s, v in sorted(base_sessions.items())]
-    c = [min(v) / cur_cal[s] for s, v in sorted(cur_sessions.items())]
-    change = median(c) / median(b) - 1.0
-    raw_change = median([min(v) for v in cur_sessions.values()]) / median([min(v) for v in base_sessions.values()]) - 1.0
-    if min(len(b), len(c)) >= 2:
-        unit, x, y = "sessions", b, c
-        error = math.sqrt(math.pi / 2.0) * pooled_log_sd(b, c) * math.sqrt(1.0 / len(b) + 1.0 / len(c))
-        floor = math.exp(NOISE_K * error) - 1.0
-    else:
-        unit, floor = "repetitions", 0.0
-        x = [t / base_cal[s] for s, v in sorted(base_sessions.items()) for t in v]
-        y = [t / cur_cal[s] for s, v in sorted(cur_sessions.items()) for t in v]
-    p = mann_whitney(x, y)
-    decidable = min(len(x), len(y)) >= 2 and smallest_p(len(x), len(y)) < alpha
-    return {"change": change, "raw_change": raw_change, "p_value": p, "noise_floor": floor, "test_unit": unit,
-            "sessions": [len(b), len(c)],
-            "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
-            "verdict": time_verdict(change, raw_change, p, max(threshold, floor), decidable, threshold, alpha)}
-
-
-def average_ranks(values):
-    """The ranks (1-based) of values, ties sharing their average rank."""
-    order = sorted(range(len(values)), key=lambda i: values[i])
-    ranks = [0.0] * len(values)
-    start = 0
-    while start < len(order):
-        end = start
-        while end + 1 < len(order) and values[order[end + 1]] == values[order[start]]:
-            end += 1
-        for i in order[start:end + 1]:
-            ranks[i] = 0.5 * (start + end) + 1.0
-        start = end + 1
-    return ranks
-
-
-def signed_rank(differences):
-    """Two-sided p-value of the Wilcoxon signed-rank test that the differences are centred on 0;
-    None when none is nonzero.
-
-    Zero differences are dropped (as scipy.stats.wilcoxon's zero_method "wilcox"). Exact (the
-    distribution of the positive rank sum W+ by recursion over the ranks) when no two |d| tie and
-    at most 30 remain, else the normal approximation with the tie correction of the variance.
-    """
-    values = [d for d in differences if d != 0]
-    n = len(values)
-    if n == 0:
-        return None
-    ranks = average_ranks([abs(d) for d in values])
-    w = sum(r for r, d in zip(ranks, values) if d > 0)
-    if len(set(abs(d) for d in values)) == n and n <= 30:
-        counts = [1]  # counts[s]: the subsets of the ranks 1 .. i summing to s
-        for i in range(1, n + 1):
-            counts = [a + (counts[s - i] if s >= i else 0) for s, a in enumerate(counts + [0] * i)]
-        w = int(round(w))
-        return min(1.0, 2.0 * min(sum(counts[:w + 1]), sum(counts[w:])) / 2.0 ** n)
-    ties = {}
-    for r in ranks:
-        ties[r] = ties.get(r, 0) + 1
-    variance = n * (n + 1) * (2 * n + 1) / 24.0 - sum(t ** 3 - t for t in ties.values()) / 48.0
-    z = (w - n * (n + 1) / 4.0) / math.sqrt(variance)
-    return min(1.0, math.erfc(abs(z) / math.sqrt(2.0)))
-
-
-def hodges_lehmann(values):
-    """The Hodges-Lehmann estimate of the centre: the median of the Walsh averages (x_i + x_j) / 2,
-    i <= j (the estimate that goes with the signed-rank test)."""
-    return median([0.5 * (a + values[j]) for i, a in enumerate(values) for j in range(i, len(values))])
-
-
-def robust_sd(values):
-    """1.4826 times the median absolute deviation: the standard deviation for normal values,
-    unmoved by a few pairs a burst of interference hit."""
-    centre = median(values)
-    return 1.4826 * median([abs(v - centre) for v in values])
-
-
-def compare_paired_case(base_sessions, cur_sessions, threshold, alpha):
-    """One case of a paired time-mode gate from {round: [seconds]} of each run: d_k =
-    log(current / baseline) of the median repetitions of round k, change = exp(HL(d)) - 1, p from
-    the signed-rank test of d, the noise floor exp(NOISE_K sqrt(pi / 3) robust_sd(d) / sqrt(n)) - 1
-    (NOISE_K standard errors of HL)."""
-    rounds = sorted(base_sessions)
-    d = [math.log(median(cur_sessions[k]) / median(base_sessions[k])) for k in rounds]
-    change = math.exp(hodges_lehmann(d)) - 1.0
-    floor = math.exp(NOISE_K * math.sqrt(math.pi / 3.0) * robust_sd(d) / math.sqrt(len(d))) - 1.0
-    p = signed_rank(d)
-    nonzero = sum(v != 0 for v in d)
-    decidable = nonzero > 0 and 2.0 ** (1 - nonzero) < alpha  # the smallest exact p is 2 / 2^n
-    return {"change": change, "raw_change": change, "p_value": p, "noise_floor": floor, "test_unit": "pairs", "sessions": [len(rounds), len(rounds)],
-            "repetitions": [sum(map(len, base_sessions.values())), sum(map(len, cur_sessions.values()))],
-            "verdict": time_verdict(change, change, p, max(threshold, floor), decidable, threshold, alpha)}
-
-
-def pairing(base_meta, cur_meta, base, cur, baseline, current):
-    """The id of the paired run both folders belong to, or None (an unpaired comparison); refuses
-    a paired run whose cases were not measured in the same rounds in both."""
-    ids = [m.get("pairing", {}).get("id") if isinstance(m.get("pairing"), dict) else None for m in (base_meta, cur_meta)]
-    if ids[0] is None or ids[0] != ids[1]:
-        return None
-    for case in sorted(base):
-        if sorted(base[case]) != sorted(cur[case]):
-            raise BadInput("case '%s' was measured in rounds %s of %s but %s of %s: not one complete paired run"
-                           % (case, sorted(base[case]), baseline, sorted(cur[case]), current))
-    return ids[0]
-
-
-def machine_speed(base_processes, cur_processes):
-    """Per calibration kernel: the baseline's median time over the current's (above 1: faster now)."""
-    ratios = {}
-    for kernel in sorted({k for kernels in base_processes for k in kernels}):
-        b = [kernels[kernel] for kernels in base_processes if kernel in kernels]
-        c = [kernels[kernel] for kernels in cur_processes if kernel in kernels]
-        if b and c:
-            ratios[kernel] = median(b) / median(c)
-    return ratios
-
-
-def compare_time(base, cur, base_run, cur_run, baseline, current, threshold, alpha, paired):
-    """The rows of a time-mode gate; base_run and cur_run are (calibrations, processes) of load_run."""
-    value = median if paired else min
-    rows = []
-    for case in sorted(base):
-        for folder, calibrations in ((baseline, base_run[0]), (current, cur_run[0])):
-            if not paired and case not in calibrations:
-                raise BadInput("%s: case '%s' has no %s rows: the processes of a paired run do not calibrate "
-                               "themselves, so its folders compare only with each other"
-                               % (folder, case, CALIBRATION_KERNEL))
-        row = {"case": case, "unit": "s", "baseline": median([value(v) for v in base[case].values()]),
-               "current": median([value(v) for v in cur[case].values()])}
-        if paired:
-            row.update(compare_paired_case(base[case], cur[case], threshold, alpha))
-        else:
-            row.update(compare_case(base[case], cur[case], base_run[0][case], cur_run[0][case], threshold, alpha))
-        rows.append(row)
-    return rows, {"kernel": CALIBRATION_KERNEL, "machine_speed_ratio": machine_speed(base_run[1], cur_run[1])}
-
-
 def compare_instructions(base, cur, threshold, records=None):
     """The rows of an instruction gate; records: the toolchain's history (per-case limits)."""
     rows = []
     for case in sorted(base):
         b, c = median(base[case]), median(cur[case])
         change = c / b - 1.0 if b > 0 else 0.0
-        limit, source, noise, pairs = history.case_limit(records or [], case, threshold)
+        limit, source, noise, pairs = limits.case_limit(records or [], case, threshold)
         verdict = "REGRESSION" if change > limit else "improvement" if change < -limit else "ok"
         rows.append({"case": case, "baseline": b, "current": c, "unit": "instructions", "change": change,
                      "p_value": None, "verdict": verdict, "limit": limit, "limit_source": source,
                      "history_noise": noise, "history_pairs": pairs})
     return rows
-
-
-def history_records(option, toolchain):
-    """(folder, records) of the history the instruction gate reads: --history DIR, none, or by
-    default results/history/<toolchain> when it exists."""
-    if option == "none":
-        return None, None
-    folder = option or os.path.join(history.STORE, str(toolchain))
-    path = os.path.join(folder, history.RECORDS)
-    if not os.path.isfile(path):
-        if option:
-            raise BadInput("--history: %s has no %s" % (folder, history.RECORDS))
-        return None, None
-    records = history.read_records(path)
-    if any(r["toolchain"] != toolchain for r in records):
-        raise BadInput("--history: %s holds records of another toolchain than %s" % (folder, toolchain))
-    return folder, records
 
 
 def profile_of(folder, case):
@@ -498,16 +188,24 @@ def print_table(report, stream):
         criterion = "tolerances per column"
     else:
         criterion = "threshold %.3g%%" % (100.0 * report["threshold"])
+    if "counts" in report:
+        counts = report["counts"]
+        criterion += "; %d values of %d runs compared, %d runs failed alike" % (
+            counts["compared"], counts["runs"], counts["expected_failures"])
     if counted:
         sources = [r["limit_source"] for r in report["cases"]]
         criterion += "; limits from %s: %s" % (
             report.get("history") or "no history", ", ".join(
                 "%d %s" % (sources.count(s), s) for s in ("stable", "history", "threshold", "fixed") if s in sources))
+    if summary["REGRESSION"]:
+        outcome = "FAIL"
+    elif report["inconclusive_gate"]:
+        outcome = "INCONCLUSIVE (nothing was compared: no result or contract value in %s)" % report["baseline"]
+    else:
+        outcome = "INCONCLUSIVE (not a failure)" if summary["inconclusive"] else "PASS"
     print("gate (%s, %s): %d regressed, %d inconclusive, %d improved, %d ok -> %s"
           % (report["kind"], criterion, summary["REGRESSION"], summary["inconclusive"],
-             summary["improvement"], summary["ok"],
-             "FAIL" if summary["REGRESSION"] else "INCONCLUSIVE (not a failure)" if summary["inconclusive"] else "PASS"),
-          file=stream)
+             summary["improvement"], summary["ok"], outcome), file=stream)
 
 
 def print_functions(row, stream, shown=3):
@@ -559,7 +257,7 @@ def run(argv):
     if kinds[0]:
         report["kind"] = "accuracy"
         report["threshold"] = None if args.threshold is None else args.threshold / 100.0
-        report["cases"] = accuracy.compare(args.baseline, args.current, args.threshold, pattern)
+        report["cases"], report["counts"] = accuracy.compare(args.baseline, args.current, args.threshold, pattern)
     else:
         base_meta, base, base_calibrations, base_processes = load_run(args.baseline)
         cur_meta, cur, cur_calibrations, cur_processes = load_run(args.current)
@@ -573,19 +271,22 @@ def run(argv):
             check_toolchains(base_meta, cur_meta, args.baseline, args.current)
             report["toolchain"] = cur_meta.get("toolchain")
             report["threshold"] = (2.0 if args.threshold is None else args.threshold) / 100.0
-            report["history"], records = history_records(args.history, cur_meta.get("toolchain"))
+            report["history"], records = limits.history_records(args.history, cur_meta.get("toolchain"))
             report["cases"] = compare_instructions(base, cur, report["threshold"], records)
             attribute_rows(report["cases"], args.baseline, args.current)
         else:
             report["threshold"] = (5.0 if args.threshold is None else args.threshold) / 100.0
             report["alpha"] = args.alpha
-            report["noise_k"] = NOISE_K
-            report["pairing"] = pairing(base_meta, cur_meta, base, cur, args.baseline, args.current)
+            report["noise_k"] = timemode.NOISE_K
+            report["pairing"] = timemode.pairing(base_meta, cur_meta, base, cur, args.baseline, args.current)
             report["load_samples"] = [base_meta.get("load_samples"), cur_meta.get("load_samples")]
-            report["cases"], report["calibration"] = compare_time(
+            report["cases"], report["calibration"] = timemode.compare_time(
                 base, cur, (base_calibrations, base_processes), (cur_calibrations, cur_processes),
                 args.baseline, args.current, report["threshold"], args.alpha, report["pairing"] is not None)
     report["summary"] = {verdict: sum(r["verdict"] == verdict for r in report["cases"]) for verdict in ORDER}
+    if "counts" in report:
+        report["summary"]["ok"] = report["counts"]["same"]
+    report["inconclusive_gate"] = report.get("counts", {}).get("compared", 1) == 0
     print("gate: %s -> %s" % (args.baseline, args.current))
     if "calibration" in report:
         print_time_method(report, sys.stdout)
@@ -599,7 +300,7 @@ def run(argv):
                   ", ".join("%.3fx (%s)" % (ratio, kernel[len(CALIBRATION_PREFIX):]) for kernel, ratio in speeds.items()),
                   report["calibration"]["kernel"]))
     print_table(report, sys.stdout)
-    code = 1 if report["summary"]["REGRESSION"] else 0
+    code = 1 if report["summary"]["REGRESSION"] or report["inconclusive_gate"] else 0
     report["exit"] = code
     if args.report:
         write_report(args.report, report)

@@ -7,7 +7,7 @@ kept profiles; the counts go to WORK/store, not to results/history; a commit alr
 results/history or WORK/store is not counted again). The case is NAME (a
 workload, with or without "workloads/"), else the one that rose most from GOOD to BAD. Its limit
 is the gate's: the threshold (default 2 %), or what the case's history in results/history/
-<toolchain> gives (history.case_limit). Then `git bisect run` on the first-parent commits between
+<toolchain> gives (limits.case_limit). Then `git bisect run` on the first-parent commits between
 them, in a worktree of its own, with this script's `step`: a commit is bad when its count is above
 GOOD's by more than the limit, skipped (125) when it does not build. Prints the first bad commit,
 its count against its parent's and the functions behind the change (callgrind.py). Exit 0 found,
@@ -23,6 +23,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import callgrind  # noqa: E402
 import history  # noqa: E402
+import limits  # noqa: E402
+import store  # noqa: E402
 from common import BadInput  # noqa: E402
 
 
@@ -30,12 +32,12 @@ def options(parser):
     parser.add_argument("--repo", default=history.ROOT, help="the repository (default this tree's)")
     parser.add_argument("--work", default=os.path.join(history.ROOT, "build-history"),
                         help="worktrees, logs, profiles (default build-history/)")
-    parser.add_argument("--history-store", default=history.STORE,
+    parser.add_argument("--history-store", default=store.STORE,
                         help="counts already recorded are read from here (default results/history)")
 
 
-def recorded(commit, store):
-    for toolchain, records in history.load_store(store).items():
+def recorded(commit, folder):
+    for toolchain, records in store.load_store(folder).items():
         found = {r["case"]: r["instructions"] for r in records if r["commit"] == commit and r["mode"] == "instructions"}
         if found:
             return found, toolchain
@@ -46,17 +48,17 @@ def counts(commit, args):
     """({case: count}, toolchain) of a commit: from the committed history (--history-store) or
     WORK/store when either has it, else recorded into WORK/store; (None, None) when it does not
     build."""
-    store = os.path.join(args.work, "store")
-    for folder in (args.history_store, store):
+    own_store = os.path.join(args.work, "store")
+    for folder in (args.history_store, own_store):
         found, toolchain = recorded(commit, folder)
         if found:
             return found, toolchain
-    rec = argparse.Namespace(work=args.work, store=store, filter=None)
-    if history.record_commit(commit, rec, args.repo, history.recorded_commits(store)) == "unbuildable":
+    rec = argparse.Namespace(work=args.work, store=own_store, filter=None)
+    if history.record_commit(commit, rec, args.repo, history.recorded_commits(own_store)) == "unbuildable":
         return None, None
-    found, toolchain = recorded(commit, store)
+    found, toolchain = recorded(commit, own_store)
     if not found:
-        raise BadInput("%s: recorded but not in %s" % (commit, store))
+        raise BadInput("%s: recorded but not in %s" % (commit, own_store))
     return found, toolchain
 
 
@@ -89,8 +91,8 @@ def bisect(args):
     if good_counts is None or bad_counts is None:
         raise BadInput("%s does not build: nothing to bisect from" % (args.good if good_counts is None else args.bad))
     threshold = (2.0 if args.threshold is None else args.threshold) / 100.0
-    path = os.path.join(args.history_store, toolchain, history.RECORDS)
-    records = history.read_records(path) if os.path.isfile(path) else []
+    path = os.path.join(args.history_store, toolchain, store.RECORDS)
+    records = store.read_records(path) if os.path.isfile(path) else []
     common = sorted(set(good_counts) & set(bad_counts))
     if args.case:
         case = full_case(args.case)
@@ -99,7 +101,7 @@ def bisect(args):
                 args.case, args.good, args.bad, ", ".join(common)))
     else:
         case = max(common, key=lambda c: bad_counts[c] / good_counts[c])
-    limit, source = history.case_limit(records, case, threshold)[:2]
+    limit, source = limits.case_limit(records, case, threshold)[:2]
     change = bad_counts[case] / good_counts[case] - 1.0
     print("bisect: %s %s: %s at %s, %s at %s (%+.2f %%); limit %.2g %% (%s)" % (
         "case" if args.case else "the case that rose most,", case, "{:,}".format(good_counts[case]), good[:12],
@@ -129,7 +131,7 @@ def bisect(args):
     info = history.commit_info(first, cwd=repo)
     first_counts, _ = counts(first, args)
     parent_counts, _ = counts(info["parent"], args) if info["parent"] else (None, None)
-    print("bisect: first bad commit %s %s" % (first[:12], info["subject"]))
+    print("bisect: first bad commit %s %s" % (first[:12], history.subject(first, cwd=repo)))
     if parent_counts and case in parent_counts:
         print("bisect: %s %s -> %s (%+.2f %%) from its parent %s" % (
             case, "{:,}".format(parent_counts[case]), "{:,}".format(first_counts[case]),

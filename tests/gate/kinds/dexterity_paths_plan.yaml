@@ -1,0 +1,11 @@
+# The plan of dexterity_paths.yaml (tests/gate/test_roles.py).
+kind: plan
+robot: ur10e
+density: {method: gaussian}
+task: {space: task-plane, plane_z: 0.4452, start_joints_deg: [0, 0, -15, -75, 90, 225], goal: {center: [1.28, 0.17], radius: 0.1}}
+scene: {obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.30}]}
+objectives: [{name: j1}]
+budget: {iterations: 200}
+steering: {range: 0.1, goal_bias: 0.05}
+seeds: [1]
+trajectory: {simulate: false}

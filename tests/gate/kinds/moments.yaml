@@ -1,0 +1,5 @@
+# The smallest moments experiment: what the kind writes (tests/gate/test_roles.py).
+kind: moments
+robots: [planar-2]
+orders: [2]
+backends: [exact, {name: monte-carlo, samples: 1000}]
