@@ -4,13 +4,15 @@ A results folder is a folder whose meta.json names its experiment `kind` (wsd ru
 folder holding such folders up to two levels down (results/accuracy/<name>/). Its tables are the
 files its kind declares roles for (rows.csv; maps.csv and correlations.csv of dexterity-maps).
 Every column of a table must have a role, else bad input. Rows are matched by `run_key` (else by
-the parameter columns); both folders must hold the same experiments, tables and runs.
+the parameter columns); both folders must hold the same experiments and runs, and the current one
+every table of the baseline (a committed reference keeps only the tables its figures read).
 
 Each result and contract value of each run is compared (roles.compare_result / compare_contract;
 `status` with the reason of a failure). compare() returns every value that is not the same, as a
 case {case, table, run, column, baseline, current, outcome, verdict}, and the counts: values the
-same, values compared apart from status (none: the comparison is inconclusive), runs, and runs
-that failed alike in both (expected failures).
+same, values compared apart from status (none: the comparison is inconclusive), rows (runs) in
+all and per table, runs that failed alike in both (expected failures) and runs unsupported in
+both.
 """
 
 import csv
@@ -163,9 +165,10 @@ def compare_table(name, base, cur, pattern, counts):
         if pattern and not pattern.search("%s: %s" % (name, run)):
             continue
         counts["runs"] += 1
+        counts["rows_by_table"][name] = counts["rows_by_table"].get(name, 0) + 1
         run_cases = compare_run(name, run, compared, assigned, base_row, cur_row, counts)
         if not run_cases and base_row.get("status", "ok") != "ok":
-            counts["expected_failures"] += 1
+            counts["unsupported" if base_row["status"] == "unsupported" else "expected_failures"] += 1
         cases += run_cases
     return cases
 
@@ -225,11 +228,12 @@ def compare(baseline, current, threshold, pattern, role_tables=None):
     base, cur = load_folder(baseline, role_tables), load_folder(current, role_tables)
     if not base:
         raise BadInput("%s: no meta.json naming an experiment kind (not a results folder of wsd run)" % baseline)
-    for one, other, where in ((base, cur, current), (cur, base, baseline)):
-        for relative, table in one:
-            if (relative, table) not in other:
-                raise BadInput("%s: no %s (the folders hold different experiments or tables)"
-                               % (where, os.path.normpath(os.path.join(relative, table))))
+    for relative, table in base:
+        if (relative, table) not in cur:
+            raise BadInput("%s: no %s (the folders hold different experiments or tables)"
+                           % (current, os.path.normpath(os.path.join(relative, table))))
+    for relative in {r for r, _ in cur} - {r for r, _ in base}:
+        raise BadInput("%s: no experiment %s (the folders hold different experiments)" % (baseline, relative))
     for key in base:
         if base[key][4] != cur[key][4]:
             raise BadInput("%s is kind '%s' but %s is kind '%s'" % (base[key][0], base[key][4], cur[key][0], cur[key][4]))
@@ -238,7 +242,7 @@ def compare(baseline, current, threshold, pattern, role_tables=None):
             for rule in entry[3].values():
                 if rule.role == "result":
                     rule.options = dict(rule.options, relative=threshold / 100.0)
-    counts = {"same": 0, "compared": 0, "runs": 0, "expected_failures": 0}
+    counts = {"same": 0, "compared": 0, "runs": 0, "expected_failures": 0, "unsupported": 0, "rows_by_table": {}}
     cases = []
     for relative, table in sorted(base):
         name = os.path.normpath(os.path.join(relative, table))
