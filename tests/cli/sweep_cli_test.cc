@@ -113,7 +113,9 @@ TEST_F(SweepCliTest, ListShowsEveryRunInOrderWithItsKeyAndTheCount) {
   const Outcome listed = Shell(Wsd() + " run " + config_ + " --list", false);
   ASSERT_EQ(listed.exit_code, 0);
   const std::vector<std::string> lines = Lines(listed.output);
-  ASSERT_EQ(lines.size(), 25u);  // 2 robots × 2 orders × (1 exact + 2 monte-carlo) × 2 repetitions
+  ASSERT_EQ(lines.size(), 26u);  // 2 robots × 2 orders × (1 exact + 2 monte-carlo) × 2 repetitions, hash, count
+  EXPECT_EQ(lines[24].rfind("# config_hash ", 0), 0u) << lines[24];
+  EXPECT_EQ(lines[24].size(), std::string("# config_hash ").size() + 16) << lines[24];
   EXPECT_EQ(lines.back(), "# 24 runs");
   // Robot outermost (first axis), then order, then the kind's own list (back end, repetition).
   const std::vector<std::pair<std::string, std::string>> expected_blocks = {
@@ -148,7 +150,7 @@ TEST_F(SweepCliTest, ZipGroupVariesItsAxesTogether) {
   const Outcome listed = Shell(Wsd() + " run " + config + " --list", false);
   ASSERT_EQ(listed.exit_code, 0) << listed.output;
   const std::vector<std::string> lines = Lines(listed.output);
-  ASSERT_EQ(lines.size(), 10u);  // 3 zipped points × (1 + 2 repetitions)
+  ASSERT_EQ(lines.size(), 11u);  // 3 zipped points × (1 + 2 repetitions), the config hash, the count
   const std::vector<std::pair<std::string, std::string>> expected = {
       {"2", "2"}, {"2", "2"}, {"2", "2"}, {"5", "4"}, {"5", "4"}, {"5", "4"}, {"9", "6"}, {"9", "6"}, {"9", "6"}};
   for (size_t i = 0; i < 9; ++i) {

@@ -21,3 +21,6 @@ set_tests_properties(gate.dashboard_browser PROPERTIES TIMEOUT 120)
 # Every column every kind writes has one role in tools/gate/roles.json (tiny runs of tests/gate/kinds).
 add_test(NAME gate.column_roles COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/column_roles.py)
 set_tests_properties(gate.column_roles PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_FILE:wsd>" TIMEOUT 120)
+# Every committed reference's meta.json config_hash is its experiment's committed config's.
+add_test(NAME gate.reference_hashes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_hashes.py)
+set_tests_properties(gate.reference_hashes PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_FILE:wsd>" TIMEOUT 120)

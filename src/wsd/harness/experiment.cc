@@ -4,6 +4,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/dexterity_maps.h"
 #include "wsd/harness/dexterity_paths.h"
@@ -11,6 +12,8 @@
 #include "wsd/harness/plan_experiment.h"
 
 namespace wsd {
+
+RunWork RunPlan::WorkEstimate(long long) const { return {kOperationsPerRun, ""}; }
 
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {

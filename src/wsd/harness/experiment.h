@@ -12,6 +12,10 @@
 //   - ParameterColumns() / Describe(i): the run's resolved parameters, as CSV values. They make the
 //     run's key (canonical JSON of the non-empty parameters plus the sweep values), so two runs of
 //     one config must differ in some parameter. Describe does no work.
+//   - WorkEstimate(i): what run i is estimated to cost (the resource model's operations,
+//     core/resource_limits.h, and its family, e.g. the back end), cheap, no work; the progress ETA
+//     weighs the runs by it (progress.h). The default counts every run alike (kOperationsPerRun,
+//     one family).
 //   - ResultColumns() / Run(i, context): does run i and returns its result values (fewer than the
 //     columns leave the rest empty) and status. Throwing UnsupportedError records the run as
 //     `unsupported`, any other exception as `failed` with its message; the sweep goes on. Per-run
@@ -27,6 +31,8 @@
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "wsd/harness/progress.h"
 
 namespace wsd {
 
@@ -52,6 +58,7 @@ class RunPlan {
   virtual std::vector<std::string> ParameterColumns() const = 0;
   virtual std::vector<std::string> ResultColumns() const = 0;
   virtual std::vector<std::string> Describe(long long index) const = 0;
+  virtual RunWork WorkEstimate(long long index) const;
   virtual RunResult Run(long long index, const ExperimentContext& context) = 0;
 };
 

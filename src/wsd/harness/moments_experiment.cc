@@ -136,6 +136,15 @@ class MomentsPlan : public RunPlan {
     return row;
   }
 
+  // The resource model's operations of the run's back end (moments/moment_cost.h); the back end
+  // is the family (one time per operation for each).
+  RunWork WorkEstimate(long long index) const override {
+    const Case& run = cases_[static_cast<size_t>(index / repetitions_)];
+    const Selection& selection = backends_[run.backend].selection;
+    return {EstimateMomentCost(selection, robots_[run.robot].chain, run.order).operations + kOperationsPerRun,
+            selection.entry->name};
+  }
+
   RunResult Run(long long index, const ExperimentContext&) override {
     const Case& run = cases_[static_cast<size_t>(index / repetitions_)];
     const BackendCase& item = backends_[run.backend];

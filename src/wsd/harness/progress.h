@@ -2,27 +2,43 @@
 // On a terminal one live line is redrawn at most every 0.1 s after a run and once a second while
 // a run goes on; when stderr is a file or a pipe, a plain line is written after the first run and
 // then at most every kPlainInterval seconds — also while a long run goes on — and one at the end.
-// ETA: the measured mean time of the runs finished in this process (each run timed from the end
-// of the one before) times the runs left, less the time the current run has already taken (at most
-// one mean); a run longer than the mean shows as "current run Ns".
+// ETA from each run's work estimate (RunWork: the resource model's operations and the run's
+// family, e.g. its moment back end): per family, the time per estimated operation measured over
+// the finished runs of that family (each run timed from the end of the one before), times the
+// operations of its runs left; a family none of whose runs has finished yet takes the rate of all
+// finished runs. Less the time the current run has already taken (at most its own estimated
+// time). Runs of very different cost (1e3 against 1e7 Monte Carlo samples, a 16³ against a 128³
+// convolution grid) then weigh as they cost, so heavy runs at the end of a list do not make it
+// under-read, and back ends whose operations take different times keep their own rates. Runs
+// whose estimates are all alike and of one family give the mean time of the finished runs times
+// the runs left. A run longer than its estimated time shows as "current run Ns".
 #pragma once
 
 #include <condition_variable>
+#include <map>
 #include <mutex>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "wsd/core/timing.h"
 
 namespace wsd {
 
+// What one run is estimated to cost: operations (> 0) and the family whose measured time per
+// operation converts them into seconds.
+struct RunWork {
+  double operations = 1.0;
+  std::string family;
+};
+
 class Progress {
  public:
   static constexpr double kPlainInterval = 10.0;  // seconds
 
-  // `total` runs to do in this process (after skipping finished ones), `label` e.g. the
-  // experiment name.
-  Progress(long long total, std::string label);
+  // The work estimates of the runs to do in this process, in the order they run (after skipping
+  // finished ones; each > 0), `label` e.g. the experiment name.
+  Progress(std::vector<RunWork> work, std::string label);
   ~Progress();
   Progress(const Progress&) = delete;
   Progress& operator=(const Progress&) = delete;
@@ -36,7 +52,14 @@ class Progress {
   std::string Line(double now) const;
   void Print(double now);  // with mutex_ held
   void Heartbeat();
+  struct Family {
+    double seconds = 0.0, operations_done = 0.0, operations_left = 0.0;
+  };
+  double SecondsPerOperation(const Family& family) const;  // with mutex_ held
   long long total_;
+  std::vector<RunWork> work_;
+  std::map<std::string, Family> families_;
+  double operations_done_ = 0.0;
   std::string label_;
   bool terminal_;
   Stopwatch clock_;

@@ -9,6 +9,8 @@
 #include <filesystem>
 #include <optional>
 #include <unordered_set>
+#include <utility>
+#include <vector>
 
 #include "wsd/core/build_info.h"
 #include "wsd/core/config_node.h"
@@ -230,9 +232,11 @@ int RunExperimentFile(const RunOptions& options) {
     throw InputError(options.file, "runs", std::to_string(in_shard),
                      "more runs than the limit of " + std::to_string(options.max_runs) + " (raise it with --max-runs)");
   list.RequireDistinctKeys();
+  const std::string hash = HashText(config.ToJson().dump());
   // --list is bounded like a run: the same limits, checked before a line is printed.
   if (options.list) {
     const long long total = list.List(options.shard_index, options.shard_count, stdout);
+    std::printf("# config_hash %s\n", hash.c_str());
     if (options.shard_count == 1)
       std::printf("# %lld runs\n", total);
     else
@@ -241,7 +245,6 @@ int RunExperimentFile(const RunOptions& options) {
     CheckStdout();
     return 0;
   }
-  const std::string hash = HashText(config.ToJson().dump());
   const std::vector<std::string> header = list.Header();
 
   Recorded recorded;
@@ -273,8 +276,10 @@ int RunExperimentFile(const RunOptions& options) {
     WriteFileAtomically(out_dir + "/meta.json", meta.dump(2) + "\n");
     AppendFile rows(rows_path, !resuming);
     if (!resuming) rows.Append(CsvLine(header));
-    const long long todo = in_shard - static_cast<long long>(recorded.done.size());
-    Progress progress(todo, name);
+    std::vector<RunWork> work;  // of the runs to do, in order: the ETA's weights
+    for (long long index = options.shard_index; index < total; index += options.shard_count)
+      if (!recorded.done.count(index)) work.push_back(list.WorkEstimate(index));
+    Progress progress(std::move(work), name);
     for (long long index = options.shard_index; index < total; index += options.shard_count) {
       if (recorded.done.count(index)) continue;
       CheckInterrupt();  // between runs: the Python host's Ctrl-C

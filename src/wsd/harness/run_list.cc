@@ -162,6 +162,11 @@ std::string RunList::Key(long long index) {
   return KeyOf(point, point.plan->Describe(index - offsets_[static_cast<size_t>(point.index)]));
 }
 
+RunWork RunList::WorkEstimate(long long index) {
+  Point& point = Load(PointOf(index));
+  return point.plan->WorkEstimate(index - offsets_[static_cast<size_t>(point.index)]);
+}
+
 std::string RunList::RunRecord(long long index, const ExperimentContext& context, std::string* status) {
   Point& point = Load(PointOf(index));
   const long long local = index - offsets_[static_cast<size_t>(point.index)];

@@ -34,6 +34,8 @@ class RunList {
   std::vector<std::string> Header() const;
   // The key of run i (after PlanAll).
   std::string Key(long long index);
+  // The estimated operations of run i (RunPlan::WorkEstimate), for the progress ETA.
+  RunWork WorkEstimate(long long index);
   // Does run i and returns its rows.csv record (one line); `status` receives its status.
   std::string RunRecord(long long index, const ExperimentContext& context, std::string* status);
 
