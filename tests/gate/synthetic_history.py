@@ -219,6 +219,15 @@ class KeepingCurrent(unittest.TestCase):
         self.assertEqual(result.returncode, 0, result.stderr)
         return result.stdout.splitlines()
 
+    def published_index(self):
+        """The index page of history.sh publish (no gallery) of the store, subjects from the repository."""
+        site = os.path.join(self.scratch, "site")
+        result = subprocess.run(["bash", HISTORY, "publish", site, "--no-gallery", "--store", self.store, "--repo",
+                                 self.repo], capture_output=True, text=True)
+        self.assertEqual(result.returncode, 0, result.stderr)
+        with open(os.path.join(site, "index.html"), encoding="utf-8") as stream:
+            return stream.read()
+
     def assert_refused(self, fragment):
         before = records_of(self.store) if os.path.isdir(self.store) else []
         result = self.run_history("record")
@@ -239,11 +248,17 @@ class KeepingCurrent(unittest.TestCase):
             stream.write("// a comment changes the code\n")
         git(self.repo, "commit", "-q", "-am", "a comment")
         self.assertEqual(self.status()[0], "history: 1 commits behind HEAD (newest recorded: %s)" % self.commits[5][:12])
+        self.assertIn('<span class="flag">stale</span> history: 1 commits behind HEAD', self.published_index())
         result = self.run_history("record")
         self.assertEqual(result.returncode, 0, result.stderr)
         head = git(self.repo, "rev-parse", "HEAD")
         self.assertEqual(sorted(r["commit"] for r in records_of(self.store)), sorted([self.commits[5], self.commits[6], head]))
         self.assertEqual(self.status()[0], "history: 0 commits behind HEAD (newest recorded: %s)" % head[:12])
+        index = self.published_index()
+        self.assertIn("history: 0 commits behind HEAD", index)
+        self.assertNotIn("stale", index)
+        with open(os.path.join(self.scratch, "site", "case-1.html"), encoding="utf-8") as stream:
+            self.assertIn("a comment", stream.read())  # the subject, from git
         self.assertIn("nothing to record", self.run_history("record").stderr)
         git(self.repo, "checkout", "-q", "--detach")
         self.assert_refused("HEAD is detached")
