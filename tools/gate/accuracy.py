@@ -212,8 +212,9 @@ def case_of(name, run, column, base_text, cur_text, outcome, rule=None):
     case = {"case": "%s: %s %s" % (name, run, column) if run else "%s: column %s" % (name, column),
             "table": name, "run": run, "column": column, "unit": "", "p_value": None,
             "baseline": b if b is not None else base_text, "current": c if c is not None else cur_text,
-            "change": (c - b) / abs(b) if b not in (None, 0) and c is not None else None,
-            "outcome": outcome, "verdict": VERDICT[outcome]}
+            "change": None, "outcome": outcome, "verdict": VERDICT[outcome]}
+    if rule is not None and rule.role == "result" and b not in (None, 0) and c is not None:
+        case["change"] = (c - b) / abs(b)  # a contract's change is no percentage
     if rule is not None:
         case["role"] = rule.role
         if rule.role == "result":
@@ -236,7 +237,8 @@ def compare(baseline, current, threshold, pattern, role_tables=None):
         raise BadInput("%s: no experiment %s (the folders hold different experiments)" % (baseline, relative))
     for key in base:
         if base[key][4] != cur[key][4]:
-            raise BadInput("%s is kind '%s' but %s is kind '%s'" % (base[key][0], base[key][4], cur[key][0], cur[key][4]))
+            raise BadInput("%s is kind '%s' but %s is kind '%s'"
+                           % (base[key][0], base[key][4], cur[key][0], cur[key][4]))
     if threshold is not None:
         for entry in base.values():
             for rule in entry[3].values():
