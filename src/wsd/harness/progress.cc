@@ -23,12 +23,39 @@ std::string Duration(double seconds) {
 
 }  // namespace
 
+EtaModel::EtaModel(const std::vector<RunWork>& work) {
+  for (const RunWork& run : work) families_[run.family].operations_left += run.operations;
+}
+
+void EtaModel::Finished(const RunWork& run, double seconds) {
+  Family& family = families_[run.family];
+  family.seconds += seconds;
+  family.operations_done += run.operations;
+  family.operations_left -= run.operations;
+  seconds_ += seconds;
+  operations_done_ += run.operations;
+}
+
+double EtaModel::SecondsPerOperation(const Family& family) const {
+  return family.operations_done > 0.0 ? family.seconds / family.operations_done : seconds_ / operations_done_;
+}
+
+EtaModel::Estimate EtaModel::Left(const RunWork& next, double current) const {
+  Estimate estimate;
+  if (operations_done_ <= 0.0) return estimate;
+  for (const auto& entry : families_)
+    estimate.seconds_left += std::max(0.0, entry.second.operations_left) * SecondsPerOperation(entry.second);
+  estimate.next_run = next.operations * SecondsPerOperation(families_.at(next.family));
+  estimate.seconds_left = std::max(0.0, estimate.seconds_left - std::min(current, estimate.next_run));
+  return estimate;
+}
+
 Progress::Progress(std::vector<RunWork> work, std::string label)
     : total_(static_cast<long long>(work.size())),
       work_(std::move(work)),
+      eta_(work_),
       label_(std::move(label)),
       terminal_(::isatty(STDERR_FILENO) == 1) {
-  for (const RunWork& run : work_) families_[run.family].operations_left += run.operations;
   heartbeat_ = std::thread([this] { Heartbeat(); });
 }
 
@@ -44,15 +71,11 @@ Progress::~Progress() {
 std::string Progress::Line(double now) const {
   std::string line = label_ + ": " + std::to_string(done_) + "/" + std::to_string(total_) + " runs, " +
                      std::to_string(failed_) + " failed, " + Duration(now) + " elapsed";
-  if (done_ > 0 && done_ < total_ && operations_done_ > 0.0) {
-    double left = 0.0;
-    for (const auto& [name, family] : families_) left += family.operations_left * SecondsPerOperation(family);
-    const RunWork& next = work_[static_cast<size_t>(done_)];
+  if (done_ > 0 && done_ < total_) {
     const double current = now - last_finish_;
-    const double current_run = next.operations * SecondsPerOperation(families_.at(next.family));
-    left -= std::min(current, current_run);
-    line += ", ETA " + Duration(std::max(0.0, left));
-    if (current > current_run && current >= 1.0) line += ", current run " + Duration(current);
+    const EtaModel::Estimate estimate = eta_.Left(work_[static_cast<size_t>(done_)], current);
+    line += ", ETA " + Duration(estimate.seconds_left);
+    if (current > estimate.next_run && current >= 1.0) line += ", current run " + Duration(current);
   }
   return line;
 }
@@ -68,21 +91,11 @@ void Progress::Print(double now) {
   last_print_ = now;
 }
 
-double Progress::SecondsPerOperation(const Family& family) const {
-  return family.operations_done > 0.0 ? family.seconds / family.operations_done : last_finish_ / operations_done_;
-}
-
 void Progress::Update(long long done, long long failed) {
   std::lock_guard<std::mutex> lock(mutex_);
   const double now = clock_.Seconds();
-  for (long long k = done_; k < done && k < total_; ++k) {  // the runs finished since the last update
-    const RunWork& run = work_[static_cast<size_t>(k)];
-    Family& family = families_[run.family];
-    family.seconds += (now - last_finish_) / static_cast<double>(done - done_);
-    family.operations_done += run.operations;
-    family.operations_left -= run.operations;
-    operations_done_ += run.operations;
-  }
+  for (long long k = done_; k < done && k < total_; ++k)  // the runs finished since the last update
+    eta_.Finished(work_[static_cast<size_t>(k)], (now - last_finish_) / static_cast<double>(done - done_));
   done_ = done;
   failed_ = failed;
   last_finish_ = now;

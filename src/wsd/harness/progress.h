@@ -32,6 +32,28 @@ struct RunWork {
   std::string family;
 };
 
+// The ETA's arithmetic (above), apart from the clock and the printing: the runs' estimates in
+// order, told which finished and how long each took.
+class EtaModel {
+ public:
+  explicit EtaModel(const std::vector<RunWork>& work);
+  // Run `run` (the next one in order) finished after `seconds`.
+  void Finished(const RunWork& run, double seconds);
+  // The seconds left, with `next` running for `current` seconds so far, and next's own estimate.
+  struct Estimate {
+    double seconds_left = 0.0, next_run = 0.0;
+  };
+  Estimate Left(const RunWork& next, double current) const;
+
+ private:
+  struct Family {
+    double seconds = 0.0, operations_done = 0.0, operations_left = 0.0;
+  };
+  double SecondsPerOperation(const Family& family) const;
+  std::map<std::string, Family> families_;
+  double seconds_ = 0.0, operations_done_ = 0.0;
+};
+
 class Progress {
  public:
   static constexpr double kPlainInterval = 10.0;  // seconds
@@ -52,14 +74,9 @@ class Progress {
   std::string Line(double now) const;
   void Print(double now);  // with mutex_ held
   void Heartbeat();
-  struct Family {
-    double seconds = 0.0, operations_done = 0.0, operations_left = 0.0;
-  };
-  double SecondsPerOperation(const Family& family) const;  // with mutex_ held
   long long total_;
   std::vector<RunWork> work_;
-  std::map<std::string, Family> families_;
-  double operations_done_ = 0.0;
+  EtaModel eta_;
   std::string label_;
   bool terminal_;
   Stopwatch clock_;
