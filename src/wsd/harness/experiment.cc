@@ -10,6 +10,8 @@
 #include "wsd/harness/dexterity_paths.h"
 #include "wsd/harness/moments_experiment.h"
 #include "wsd/harness/plan_experiment.h"
+#include "wsd/harness/reach_accuracy.h"
+#include "wsd/harness/reach_maps.h"
 
 namespace wsd {
 
@@ -22,6 +24,8 @@ const std::vector<ExperimentKind>& ExperimentKinds() {
       {"plan", MakePlanKindPlan, nullptr},
       {"dexterity-maps", MakeDexterityMapsPlan, FinishDexterityMaps},
       {"dexterity-paths", MakeDexterityPathsPlan, FinishDexterityPaths},
+      {"reach-maps", MakeReachMapsPlan, nullptr},
+      {"reach-accuracy", MakeReachAccuracyPlan, nullptr},
   };
   return kinds;
 }
