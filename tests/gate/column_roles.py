@@ -23,7 +23,8 @@ import roles  # noqa: E402
 
 WSD = os.path.abspath(os.environ.get("WSD_BIN", os.path.join(ROOT, "build", "bin", "wsd")))
 CONFIGS = {"moments": "moments.yaml", "density": "density.yaml", "plan": "plan.yaml",
-           "dexterity-maps": "dexterity_maps.yaml", "dexterity-paths": "dexterity_paths.yaml"}
+           "dexterity-maps": "dexterity_maps.yaml", "dexterity-paths": "dexterity_paths.yaml",
+           "reach-maps": "reach_maps.yaml", "reach-accuracy": "reach_accuracy.yaml"}
 ENGINE = {"parameter": {"run_key"}, "contract": {"status"}, "informational": {"run", "error"}}
 # What this test states: the columns of each role that are not results or informational.
 STATED = {
@@ -46,6 +47,13 @@ STATED = {
         "parameter": {"experiment", "group", "first_row", "rows", "measures"}, "contract": set(),
         "timing": {"time_s"}},
     ("dexterity-maps", "maps.csv"): {"parameter": {"x", "y"}, "contract": {"branches"}, "timing": set()},
+    ("reach-maps", "rows.csv"): {
+        "parameter": {"experiment", "robot", "cell", "samples", "weight", "orientation_cells", "sampler", "seed"},
+        "contract": {"cells_hit"}, "timing": {"time_s", "samples_per_s"}},
+    ("reach-accuracy", "rows.csv"): {
+        "parameter": {"experiment", "robot", "method", "cell", "samples", "orientation_cells", "orientations", "order",
+                      "threshold"},
+        "contract": set(), "timing": {"time_s"}},
     ("dexterity-maps", "correlations.csv"): {
         "parameter": {"measure_a", "measure_b"}, "contract": {"points"}, "timing": set()},
 }

@@ -182,9 +182,9 @@ class Roles(Folders):
         self.assert_bad(["b/rows.csv", "column 'novel' has no role for kind 'moments'", "roles.json"])
 
     def test_an_unknown_kind_is_bad_input(self):
-        write_rows(self.path("a"), MOMENT_ROWS, MOMENT_COLUMNS, kind="reach-maps")
-        write_rows(self.path("b"), MOMENT_ROWS, MOMENT_COLUMNS, kind="reach-maps")
-        self.assert_bad(["a/meta.json", "kind 'reach-maps' has no column roles"])
+        write_rows(self.path("a"), MOMENT_ROWS, MOMENT_COLUMNS, kind="no-such-kind")
+        write_rows(self.path("b"), MOMENT_ROWS, MOMENT_COLUMNS, kind="no-such-kind")
+        self.assert_bad(["a/meta.json", "kind 'no-such-kind' has no column roles"])
 
     def test_a_reference_may_say_otherwise_and_its_roles_are_checked(self):
         changed = [dict(r) for r in MOMENT_ROWS]

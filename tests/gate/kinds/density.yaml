@@ -1,4 +1,4 @@
-# The smallest density experiment, every method: what the kind writes (tests/gate/test_roles.py).
+# The smallest density experiment, every method: what the kind writes (tests/gate/column_roles.py).
 kind: density
 robots: [planar-2]
 reference_samples: 2000

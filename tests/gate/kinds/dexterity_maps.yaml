@@ -1,4 +1,4 @@
-# The smallest dexterity-maps experiment: what the kind writes (tests/gate/test_roles.py).
+# The smallest dexterity-maps experiment: what the kind writes (tests/gate/column_roles.py).
 kind: dexterity-maps
 robot: ur10e
 density: {method: gaussian}

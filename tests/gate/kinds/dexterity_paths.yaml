@@ -1,4 +1,4 @@
-# The smallest dexterity-paths experiment: what the kind writes (tests/gate/test_roles.py).
+# The smallest dexterity-paths experiment: what the kind writes (tests/gate/column_roles.py).
 kind: dexterity-paths
 plan: dexterity_paths_plan.yaml
 scoring: {orientations: 8}

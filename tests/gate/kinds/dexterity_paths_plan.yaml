@@ -1,4 +1,4 @@
-# The plan of dexterity_paths.yaml (tests/gate/test_roles.py).
+# The plan of dexterity_paths.yaml (tests/gate/column_roles.py).
 kind: plan
 robot: ur10e
 density: {method: gaussian}

@@ -1,4 +1,4 @@
-# The smallest moments experiment: what the kind writes (tests/gate/test_roles.py).
+# The smallest moments experiment: what the kind writes (tests/gate/column_roles.py).
 kind: moments
 robots: [planar-2]
 orders: [2]

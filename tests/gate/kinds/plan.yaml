@@ -1,5 +1,5 @@
 # The smallest plan experiment with an anytime curve and a sweep: what the kind writes
-# (tests/gate/test_roles.py).
+# (tests/gate/column_roles.py).
 kind: plan
 robot: ur10e
 density: {method: gaussian}
