@@ -5,6 +5,7 @@
 
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
+#include "wsd/core/resource_limits.h"
 #include "wsd/harness/density_experiment.h"
 #include "wsd/harness/dexterity_maps.h"
 #include "wsd/harness/dexterity_paths.h"
@@ -21,6 +22,7 @@ bool IsRunStatus(const std::string& text) {
   const std::vector<std::string> names = RunStatusNames();
   return std::find(names.begin(), names.end(), text) != names.end();
 }
+RunWork RunPlan::WorkEstimate(long long) const { return {kOperationsPerRun, ""}; }
 
 const std::vector<ExperimentKind>& ExperimentKinds() {
   static const std::vector<ExperimentKind> kinds = {
