@@ -16,7 +16,8 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 python=/usr/bin/python3
-experiments=(moment_accuracy density_accuracy density_fig2 pass_ur10e dexterity_maps dexterity_paths)
+experiments=(moment_accuracy density_accuracy density_fig2 pass_ur10e dexterity_maps dexterity_paths reach_maps
+  dexterity_paths_reach)
 if [ $# -gt 1 ]; then
   echo "reproduce.sh: too many arguments (usage: scripts/reproduce.sh [EXPERIMENT])" >&2
   exit 2
@@ -62,7 +63,8 @@ for experiment in "${selected[@]}"; do
       $python plotting/pass_tracking.py "$out" 1 >&2
       ;;
     dexterity_maps) $python plotting/dexterity_maps.py "$out" ${pass_out:+"$pass_out" 1} >&2 ;;
-    dexterity_paths) $python plotting/dexterity_paths.py "$out" >&2 ;;
+    dexterity_paths | dexterity_paths_reach) $python plotting/dexterity_paths.py "$out" >&2 ;;
+    reach_maps) $python plotting/reach_maps.py "$out" >&2 ;;
   esac
 done
 echo "results are in results/*/$stamp" >&2

@@ -7,6 +7,7 @@
 #include "wsd/core/format.h"
 #include "wsd/core/resource_limits.h"
 #include "wsd/core/timing.h"
+#include "wsd/harness/progress.h"
 #include "wsd/harness/robot_entry.h"
 #include "wsd/reach/reach_map.h"
 #include "wsd/reach/reach_map_file.h"
@@ -114,6 +115,12 @@ class ReachMapsPlan : public RunPlan {
             std::to_string(o.orientation_cells),
             o.sampler == Sampler::kSobol ? "sobol" : "pseudo",
             std::to_string(o.seed)};
+  }
+
+  // The resource model's operations of the map (reach/reach_map.h), for the progress ETA.
+  RunWork WorkEstimate(long long index) const override {
+    const MapRun& run = runs_[static_cast<size_t>(index)];
+    return {ReachMapCost(robots_[run.robot].chain, run.options).operations + kOperationsPerRun, "reach-map"};
   }
 
   // A resume redoes a run whose map files are gone.

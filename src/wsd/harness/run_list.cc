@@ -166,6 +166,8 @@ std::string RunList::Key(long long index) {
 std::vector<std::string> RunList::Artifacts(long long index) {
   Point& point = Load(PointOf(index));
   return point.plan->Artifacts(index - offsets_[static_cast<size_t>(point.index)], index);
+}
+
 RunWork RunList::WorkEstimate(long long index) {
   Point& point = Load(PointOf(index));
   return point.plan->WorkEstimate(index - offsets_[static_cast<size_t>(point.index)]);
