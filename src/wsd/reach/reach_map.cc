@@ -77,9 +77,8 @@ long long PositionGrid::IndexOf(double x, double y, double z) const {
     long long i = 0;
     if (a < dim) {
       const double u = (point[a] - lower[a]) / cell;
-      if (!(u >= 0.0)) return -1;
-      i = static_cast<long long>(u);
-      if (i >= shape[a]) return -1;
+      if (!(u >= 0.0 && u < static_cast<double>(shape[a]))) return -1;  // also NaN, before any cast
+      i = std::min(static_cast<long long>(u), shape[a] - 1);
     }
     index = index * shape[a] + i;
   }
