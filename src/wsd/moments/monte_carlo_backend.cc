@@ -12,10 +12,26 @@ namespace wsd {
 namespace {
 
 // One batch of samples: joint angles theta (joint-major, stride kSampleBatch), their points x, y, z
-// and, when weighted, their weights.
+// and, when weighted, their manipulability weights.
 struct Batch {
-  explicit Batch(int dof) : theta(dof * kSampleBatch), x(kSampleBatch), y(kSampleBatch), z(kSampleBatch) {}
+  Batch(const Chain& chain, bool weighted)
+      : chain(chain), theta(chain.dof() * kSampleBatch), x(kSampleBatch), y(kSampleBatch), z(kSampleBatch) {
+    if (!weighted) return;
+    pose_weights.emplace(chain, kSampleBatch);
+    weight.resize(kSampleBatch);
+  }
+  // The next n <= kSampleBatch samples of `source`: batched FK, or the pose-weight kernel's points and weights.
+  void Draw(JointSampleSource* source, int n) {
+    source->Next(n, theta.data());
+    if (pose_weights) {
+      pose_weights->Compute(theta.data(), kSampleBatch, n, x.data(), y.data(), z.data(), weight.data());
+    } else {
+      BatchPositions(chain, theta.data(), kSampleBatch, n, x.data(), y.data(), z.data());
+    }
+  }
+  const Chain& chain;
   std::vector<double> theta, x, y, z, weight;
+  std::optional<BatchPoseWeights> pose_weights;
 };
 
 // Per chunk: Σ v, Σ v², Σ w v for v = w x^k and every monomial, and Σ w, Σ w² (w = 1 unweighted).
@@ -29,27 +45,18 @@ ChunkSums AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sample
   const int order = basis.order(), size = basis.size();
   const bool weighted = weight == SampleWeight::kManipulability;
   JointSampleSource source(chain, sampler, seed, chunk);
-  Batch batch(chain.dof());
-  std::optional<BatchPoseWeights> pose_weights;
-  if (weighted) {
-    pose_weights.emplace(chain, kSampleBatch);
-    batch.weight.resize(kSampleBatch);
-  }
+  Batch batch(chain, weighted);
   ChunkSums out{std::vector<double>(size, 0.0), std::vector<double>(size, 0.0),
                 std::vector<double>(weighted ? size : 0, 0.0)};
   std::vector<double> powers(3 * (order + 1) * kSampleBatch);  // powers[(axis * (order+1) + e) * kSampleBatch + s]
   for (long long done = 0; done < count; done += kSampleBatch) {
     const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
-    source.Next(n, batch.theta.data());
+    batch.Draw(&source, n);
     if (weighted) {
-      pose_weights->Compute(batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data(),
-                            batch.weight.data());
       for (int s = 0; s < n; ++s) {
         out.weight += batch.weight[s];
         out.weight_square += batch.weight[s] * batch.weight[s];
       }
-    } else {
-      BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
     }
     AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), weighted ? batch.weight.data() : nullptr, n,
                            basis.dim(), order, basis.exponents().data(), size, kSampleBatch, powers.data(),
@@ -120,21 +127,10 @@ Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint
   ParallelFor(chunks, [&](long long chunk, int) {
     const long long first = chunk * kSampleChunk, count = SamplesInChunk(samples, chunk);
     JointSampleSource source(chain, Sampler::kPseudo, seed, chunk);
-    Batch batch(chain.dof());
-    std::optional<BatchPoseWeights> pose_weights;
-    if (weights != nullptr) {
-      pose_weights.emplace(chain, kSampleBatch);
-      batch.weight.resize(kSampleBatch);
-    }
+    Batch batch(chain, weights != nullptr);
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
-      source.Next(n, batch.theta.data());
-      if (pose_weights) {
-        pose_weights->Compute(batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data(),
-                              batch.weight.data());
-      } else {
-        BatchPositions(chain, batch.theta.data(), kSampleBatch, n, batch.x.data(), batch.y.data(), batch.z.data());
-      }
+      batch.Draw(&source, n);
       for (int s = 0; s < n; ++s) {
         const long long row = first + done + s;
         points(row, 0) = batch.x[s];
