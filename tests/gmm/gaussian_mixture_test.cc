@@ -50,6 +50,16 @@ TEST(GaussianMixture, BatchedLogDensityMatchesTheDirectFormula) {
   EXPECT_LT(log_density[0], -1000.0);
 }
 
+// A point whose quadratic form overflows (1e200 from every mean) has p = 0 exactly: log p is -inf
+// in the one-point and the batched path alike, never the least finite double.
+TEST(GaussianMixture, APointInfinitelyFarOutHasLogDensityMinusInfinity) {
+  const GaussianMixture m = ThreeDimensional();
+  const Eigen::Vector3d far(1e200, 0.0, 0.0);
+  EXPECT_EQ(m.LogDensity(far), -INFINITY);
+  EXPECT_EQ(m.LogDensities(far.transpose())[0], -INFINITY);
+  EXPECT_EQ(m.Density(far), 0.0);
+}
+
 TEST(GaussianMixture, DensityIntegratesToOneOnAGrid) {
   const GaussianMixture m = TwoDimensional();
   const int n = 400;

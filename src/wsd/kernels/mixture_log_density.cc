@@ -66,12 +66,12 @@ double LogDensityAt(const MixtureRows& mixture, const double* point) {
     terms = heap_terms.data();
   }
   const LocalRows rows(mixture);
+#pragma omp simd
+  for (int i = 0; i < mixture.size; ++i) terms[i] = LogTerm<Dim>(rows.row, i, x, y, z);
+  // A plain loop, not `omp simd reduction(max)`: OpenMP starts that reduction at the least finite
+  // double, so clang returned -DBL_MAX instead of -inf at a point infinitely far from every component.
   double peak = -INFINITY;
-#pragma omp simd reduction(max : peak)
-  for (int i = 0; i < mixture.size; ++i) {
-    terms[i] = LogTerm<Dim>(rows.row, i, x, y, z);
-    peak = terms[i] > peak ? terms[i] : peak;
-  }
+  for (int i = 0; i < mixture.size; ++i) peak = terms[i] > peak ? terms[i] : peak;
   double sum = 0.0;
 #pragma omp simd reduction(+ : sum)
   for (int i = 0; i < mixture.size; ++i) sum += FastExp(terms[i] - peak);
