@@ -12,6 +12,8 @@
 
 #include "wsd/core/errors.h"
 #include "wsd/core/rng.h"
+#include "wsd/density/density_method.h"
+#include "wsd/density/grid_density.h"
 #include "wsd/kinematics/dexterity.h"
 #include "wsd/kinematics/dls_ik.h"
 #include "wsd/kinematics/robot_file.h"
@@ -85,6 +87,34 @@ ReachMapOptions Options(double cell, long long samples, SampleWeight weight = Sa
   options.samples = samples;
   options.weight = weight;
   return options;
+}
+
+TEST(ReachMapTest, TheWeightedHistogramIsTheClosedFormSolutionCount) {
+  // `histogram` with weight manipulability: S = |Q| E[w] / Vol SO(2) · p on its own grid (5 cm cells).
+  const Chain chain = Planar3R();
+  const auto method = CreateDensityMethod(chain, "histogram",
+                                          {{"cells", 40LL}, {"samples", 4000000LL}, {"weight", std::string("manipulability")}});
+  method->Validate(chain);
+  const DensityEstimate estimate = method->Estimate(chain, nullptr);
+  ASSERT_TRUE(estimate.solution_count_scale.has_value());
+  const double scale = *estimate.solution_count_scale;
+  const auto& grid = dynamic_cast<const GridDensity&>(*estimate.density);
+  const Eigen::MatrixXd centres = grid.CellCentres();
+  const double h = centres(1, 0) - centres(0, 0);
+  std::vector<double> errors;
+  double mass = 0.0;
+  for (long long c = 0; c < centres.rows(); ++c) {
+    const Eigen::Vector3d centre(centres(c, 0), centres(c, 1), 0.0);
+    const double s = scale * std::exp(grid.LogDensity(centres.row(c).transpose()));
+    mass += s * h * h;
+    const double r = centre.head<2>().norm();
+    if (r > 0.15 && r < 0.85) errors.push_back(std::abs(s / CellAverage(centre, h, SolutionCount) - 1.0));
+  }
+  ASSERT_GT(errors.size(), 600u);
+  std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
+  EXPECT_LT(errors[errors.size() / 2], 0.03);
+  // ∫ S dx · Vol SO(2) = ∫∫ N dφ dx = 4π² (0.8² − 0.2²), up to the pseudocount's share.
+  EXPECT_NEAR(mass * 2 * M_PI, 4 * M_PI * M_PI * 0.6, 0.01 * 4 * M_PI * M_PI * 0.6);
 }
 
 TEST(ReachMapTest, PlanarSolutionCountsFollowTheClosedForm) {

@@ -41,15 +41,18 @@ GridDensity GridDensity::FromSamples(const Eigen::MatrixXd& samples, int cells, 
   return FromSamplesOnGrid(samples, empty, pseudocount);
 }
 
-GridDensity GridDensity::FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like,
-                                           double pseudocount) {
+GridDensity GridDensity::FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like, double pseudocount,
+                                           const Eigen::VectorXd* weights) {
   WSD_CHECK(samples.cols() == like.dim() && pseudocount >= 0.0, "samples match the grid");
-  Eigen::VectorXd counts = Eigen::VectorXd::Constant(like.cell_count(), pseudocount);
+  WSD_CHECK(weights == nullptr || weights->size() == samples.rows(), "one weight per sample");
+  const double mass = weights == nullptr ? static_cast<double>(samples.rows()) : weights->sum();
+  const double unit = samples.rows() > 0 ? mass / static_cast<double>(samples.rows()) : 1.0;  // one sample's mean mass
+  Eigen::VectorXd counts = Eigen::VectorXd::Constant(like.cell_count(), pseudocount * unit);
   for (long long s = 0; s < samples.rows(); ++s) {
     const long long cell = like.CellOf(samples.data() + s, samples.rows());
-    if (cell >= 0) counts[cell] += 1.0;
+    if (cell >= 0) counts[cell] += weights == nullptr ? 1.0 : (*weights)[s];
   }
-  const double total = static_cast<double>(samples.rows()) + pseudocount * like.cell_count();
+  const double total = mass + pseudocount * unit * like.cell_count();
   return GridDensity(like.lower_, like.upper_, like.cells_, counts / (total * like.cell_volume_));
 }
 

@@ -23,7 +23,10 @@ class GridDensity : public Density {
   // The box of `samples` (N × r) widened by `margin` of its size on each side, `cells` per axis.
   static GridDensity FromSamples(const Eigen::MatrixXd& samples, int cells, double pseudocount, double margin = 1e-6);
   // Same grid as `like`, filled from `samples` (points outside the box are dropped but counted in N).
-  static GridDensity FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like, double pseudocount);
+  // With `weights` (one per sample, >= 0) a cell holds Σ w of its samples and the pseudocount is in
+  // units of the mean weight: the histogram of the weighted measure.
+  static GridDensity FromSamplesOnGrid(const Eigen::MatrixXd& samples, const GridDensity& like, double pseudocount,
+                                       const Eigen::VectorXd* weights = nullptr);
 
   int dim() const override { return static_cast<int>(lower_.size()); }
   long long components() const override { return cell_count(); }

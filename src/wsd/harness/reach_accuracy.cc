@@ -41,37 +41,59 @@ struct ReferenceOptions {
 
 struct Reference {
   std::vector<Eigen::Vector3d> points;
-  std::vector<double> solution_count, coverage;  // S_IK, R_IK per point
+  std::vector<double> solution_count, coverage;  // S_IK (an analytic IK only; else empty), R_IK per point
   std::vector<Eigen::Vector3d> pose_points;
   std::vector<Eigen::Matrix3d> pose_rotations;
   std::vector<char> reachable;
 };
 
+// The held-out points: 4 × points candidates uniform in the reach box, kept in draw order while S_IK
+// (analytic) or R_IK (numerical: S is not an IK count there) is at least 10 % of the largest. A
+// numerical reference screens the candidates with kScreenRotations rotations each, then spends the
+// full rotation count on the kept points only. The DLS starts of a pose come from a stream of its
+// own: the reference does not depend on the thread count.
+constexpr int kScreenRotations = 100;
+constexpr std::uint64_t kFullStreams = 1ULL << 40, kPoseStreams = 1ULL << 50;
+
 Reference MakeReference(const Chain& chain, const ReferenceOptions& options) {
-  const IkCounter ik(chain);
+  const IkReference ik(chain);
   const ReachBox box = ChainReachBox(chain);
   const int candidates = 4 * options.points;
   std::vector<Eigen::Vector3d> points(candidates);
-  std::vector<double> s(candidates), r(candidates);
   Xoshiro256 draw(options.seed, 0);
   for (Eigen::Vector3d& point : points) point = RandomPoint(box, &draw);
-  ParallelFor(candidates, [&](long long i, int) {
+  // S and R at point i over `rotations` Haar rotations (S: analytic only).
+  const auto measure = [&](long long i, int rotations, std::uint64_t streams, double* s, double* r) {
     Xoshiro256 random(options.seed, 1 + static_cast<std::uint64_t>(i));
     double sum = 0.0, reached = 0.0;
-    for (int j = 0; j < options.rotations; ++j) {
-      const double n = ik.Count(points[i], RandomRotation(chain.planar(), &random));
-      sum += n;
-      reached += n > 0.5;
+    for (int j = 0; j < rotations; ++j) {
+      const Eigen::Matrix3d rotation = RandomRotation(chain.planar(), &random);
+      if (ik.counts()) {
+        const double n = ik.Count(points[i], rotation);
+        sum += n;
+        reached += n > 0.5;
+      } else {
+        reached += ik.Reaches(points[i], rotation, streams + (static_cast<std::uint64_t>(i) << 20) + j);
+      }
     }
-    s[i] = sum / options.rotations;
-    r[i] = reached / options.rotations;
-  });
-  const double largest = *std::max_element(s.begin(), s.end());
+    *s = sum / rotations;
+    *r = reached / rotations;
+  };
+  std::vector<double> s(candidates), r(candidates);
+  const int screen = ik.counts() ? options.rotations : std::min(options.rotations, kScreenRotations);
+  ParallelFor(candidates, [&](long long i, int) { measure(i, screen, 0, &s[i], &r[i]); });
+  const std::vector<double>& rank = ik.counts() ? s : r;
+  const double largest = *std::max_element(rank.begin(), rank.end());
+  std::vector<long long> kept;
+  for (int i = 0; i < candidates && static_cast<int>(kept.size()) < options.points; ++i)
+    if (rank[i] >= 0.1 * largest && rank[i] > 0.0) kept.push_back(i);
+  if (!ik.counts() && screen < options.rotations)
+    ParallelFor(static_cast<long long>(kept.size()),
+                [&](long long k, int) { measure(kept[k], options.rotations, kFullStreams, &s[kept[k]], &r[kept[k]]); });
   Reference reference;
-  for (int i = 0; i < candidates && static_cast<int>(reference.points.size()) < options.points; ++i) {
-    if (s[i] < 0.1 * largest || s[i] <= 0.0) continue;
+  for (long long i : kept) {
     reference.points.push_back(points[i]);
-    reference.solution_count.push_back(s[i]);
+    if (ik.counts()) reference.solution_count.push_back(s[i]);
     reference.coverage.push_back(r[i]);
   }
   reference.pose_points.resize(options.poses);
@@ -83,7 +105,8 @@ Reference MakeReference(const Chain& chain, const ReferenceOptions& options) {
     for (long long i = block * 4096; i < std::min(options.poses, (block + 1) * 4096); ++i) {
       reference.pose_points[i] = RandomPoint(box, &random);
       reference.pose_rotations[i] = RandomRotation(chain.planar(), &random);
-      reference.reachable[i] = ik.Count(reference.pose_points[i], reference.pose_rotations[i]) > 0.5;
+      reference.reachable[i] = ik.Reaches(reference.pose_points[i], reference.pose_rotations[i],
+                                          kPoseStreams + static_cast<std::uint64_t>(i));
     }
   });
   return reference;
@@ -105,7 +128,7 @@ class ReachAccuracyPlan : public RunPlan {
     for (size_t i = 0; i < robots.size(); ++i) {
       robots_.push_back(RobotEntryFromConfig(robots[i]));
       std::string why;
-      if (!IkCounter::Supports(robots_.back().chain, &why)) robots[i].Fail("no analytic IK reference: " + why);
+      if (!IkReference::Supports(robots_.back().chain, &why)) robots[i].Fail("no IK reference: " + why);
     }
     const ConfigNode reference = config["reference"];
     if (!reference.IsNull()) reference.RequireOnlyKeys({"points", "rotations", "poses", "seed"});
@@ -166,9 +189,13 @@ class ReachAccuracyPlan : public RunPlan {
     method->Build(chain);
     const double seconds = clock.Seconds();
     std::vector<double> s_errors, core_errors, r_errors;
-    const double largest = *std::max_element(reference.solution_count.begin(), reference.solution_count.end());
+    const double largest = reference.solution_count.empty()
+                               ? 0.0
+                               : *std::max_element(reference.solution_count.begin(), reference.solution_count.end());
     for (size_t i = 0; i < reference.points.size(); ++i) {
-      if (const std::optional<double> s = method->SolutionCount(reference.points[i])) {
+      const std::optional<double> s =
+          reference.solution_count.empty() ? std::nullopt : method->SolutionCount(reference.points[i]);
+      if (s) {
         s_errors.push_back(std::abs(*s / reference.solution_count[i] - 1.0));
         if (reference.solution_count[i] >= 0.5 * largest) core_errors.push_back(s_errors.back());
       }

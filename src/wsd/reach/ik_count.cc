@@ -88,4 +88,31 @@ double IkCounter::InverseWeightSum(const Eigen::Vector3d& position, const Eigen:
   return sum;
 }
 
+bool IkReference::Supports(const Chain& chain, std::string* why) {
+  if (IkCounter::Supports(chain, why)) return true;
+  if (!chain.planar() && chain.dof() >= 6 && chain.dof() <= DlsReach::kMaxJoints) return true;
+  if (why != nullptr) *why += "; and not a spatial chain of 6 to 16 joints (the damped-least-squares reference)";
+  return false;
+}
+
+IkReference::IkReference(const Chain& chain) {
+  if (IkCounter::Supports(chain)) {
+    analytic_.emplace(chain);
+  } else {
+    WSD_CHECK(Supports(chain), "an IK reference for the chain");
+    numerical_.emplace(chain);
+  }
+}
+
+double IkReference::Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const {
+  WSD_CHECK(counts(), "an analytic IK");
+  return analytic_->Count(position, rotation);
+}
+
+bool IkReference::Reaches(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation,
+                          std::uint64_t stream) const {
+  if (analytic_) return analytic_->Count(position, rotation) > 0.5;
+  return numerical_->Reaches(position, rotation, stream);
+}
+
 }  // namespace wsd

@@ -8,11 +8,14 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "wsd/kinematics/chain.h"
 #include "wsd/kinematics/ur_ik.h"
+#include "wsd/reach/dls_reach.h"
 
 namespace wsd {
 
@@ -36,6 +39,24 @@ class IkCounter {
   void ForEachSolution(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation, Visit visit) const;
   Chain chain_;
   std::shared_ptr<const UrIk> ur_;
+};
+
+// The IK reference of the reach maps' comparisons: the analytic counter where the chain has one
+// (N itself), otherwise damped least squares (dls_reach.h: whether N > 0) for a spatial chain of at
+// least 6 joints, such as the redundant panda, whose N is a self-motion volume no IK call counts.
+class IkReference {
+ public:
+  static bool Supports(const Chain& chain, std::string* why = nullptr);
+  explicit IkReference(const Chain& chain);  // requires Supports(chain)
+
+  bool counts() const { return analytic_.has_value(); }  // Count is defined: an analytic IK
+  double Count(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) const;  // requires counts()
+  // Whether the pose is reached inside the limits; `stream` picks the DLS starts (any thread, same answer).
+  bool Reaches(const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation, std::uint64_t stream) const;
+
+ private:
+  std::optional<IkCounter> analytic_;
+  std::optional<DlsReach> numerical_;
 };
 
 }  // namespace wsd

@@ -23,19 +23,25 @@ class IkMap : public ReachMethod {
       : cell_(s.options.Number("cell")), orientations_(static_cast<int>(s.options.Int("orientations"))) {}
   void Build(const Chain& chain) override {
     std::string why;
-    if (!IkCounter::Supports(chain, &why)) throw UnsupportedError("", "name", "ik-map", why);
+    if (!IkReference::Supports(chain, &why)) throw UnsupportedError("", "name", "ik-map", why);
     grid_ = PositionGrid::ForChain(chain, cell_);
     rotations_ = chain.planar() ? PlanarRotations() : SuperFibonacciRotations(orientations_);
-    const IkCounter ik(chain);
+    const IkReference ik(chain);
+    counts_solutions_ = ik.counts();
     const int k = static_cast<int>(rotations_.size());
     counts_.assign(grid_.size() * k, 0.0f);
     ParallelFor(grid_.size(), [&](long long c, int) {
       const Eigen::Vector3d centre = grid_.Centre(c);
-      for (int j = 0; j < k; ++j) counts_[c * k + j] = static_cast<float>(ik.Count(centre, rotations_[j]));
+      for (int j = 0; j < k; ++j) {
+        const long long at = c * k + j;
+        counts_[at] = ik.counts() ? static_cast<float>(ik.Count(centre, rotations_[j]))
+                                  : static_cast<float>(ik.Reaches(centre, rotations_[j], static_cast<std::uint64_t>(at)));
+      }
     });
   }
   double bytes() const override { return 4.0 * counts_.size(); }
   std::optional<double> SolutionCount(const Eigen::Vector3d& x) const override {
+    if (!counts_solutions_) return std::nullopt;  // a numerical IK says reached or not, not N
     const long long c = Cell(x);
     if (c < 0) return 0.0;
     double sum = 0.0;
@@ -75,6 +81,7 @@ class IkMap : public ReachMethod {
   long long Cell(const Eigen::Vector3d& x) const { return grid_.IndexOf(x.x(), x.y(), x.z()); }
   double cell_;
   int orientations_;
+  bool counts_solutions_ = true;
   PositionGrid grid_;
   std::vector<Eigen::Matrix3d> rotations_;
   std::vector<float> counts_;
@@ -159,7 +166,7 @@ Registry<ReachMethod> Build() {
   entries.push_back(
       {{"ik-map",
         none,
-        "analytic IK at every cell centre for a near-uniform rotation set",
+        "IK at every cell centre for a near-uniform rotation set (analytic, else damped least squares)",
         {CellOption(), {"orientations", OptionType::kInteger, "72", 1, 100000, {}, "rotations per cell"}}},
        [](const Selection& s) { return std::make_unique<IkMap>(s); }});
   entries.push_back({{"fk-hits",
