@@ -22,15 +22,18 @@ void JointSampleSource::Next(int count, double* theta) {
   const int dof = chain_.dof();
   if (sampler_ == Sampler::kPseudo) {
     Xoshiro256 random = random_;  // a local copy stays in registers (theta cannot alias it)
-    for (int i = 0; i < dof; ++i)
-      for (int s = 0; s < count; ++s) theta[i * kSampleBatch + s] = random.Uniform();
+    for (int i = 0; i < dof; ++i) {  // θ = lower + width · u in the drawing loop: one pass over theta
+      const double lower = chain_.joint(i).lower, width = chain_.joint(i).upper - lower;
+      double* angle = theta + i * kSampleBatch;
+      for (int s = 0; s < count; ++s) angle[s] = lower + width * random.Uniform();
+    }
     random_ = random;
-  } else {
-    for (int s = 0; s < count; ++s) {
-      for (int i = 0; i < dof; ++i) {
-        double u = static_cast<double>((*sobol_)() >> 11) * 0x1.0p-53 + shift_[i];
-        theta[i * kSampleBatch + s] = u >= 1.0 ? u - 1.0 : u;
-      }
+    return;
+  }
+  for (int s = 0; s < count; ++s) {
+    for (int i = 0; i < dof; ++i) {
+      double u = static_cast<double>((*sobol_)() >> 11) * 0x1.0p-53 + shift_[i];
+      theta[i * kSampleBatch + s] = u >= 1.0 ? u - 1.0 : u;
     }
   }
   for (int i = 0; i < dof; ++i) {
