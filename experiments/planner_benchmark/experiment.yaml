@@ -6,7 +6,7 @@
 # the anytime curve, the best cost at fixed times, the time to the first solution, success,
 # iterations and memory. 6 scenes x (10 planners x 3 seeds x 5 s + 2 x 20 s) x 3 costs: ~47 min of
 # planning (LBT-RRT stops at its first solution, FMT* after one batch of ~2.5 s, the roadmaps skip
-# the J2 node form); 28.4 min on two shards of a loaded 2-core machine (results/planner_benchmark/reference):
+# the J2 node form); 25.8 min on two shards of a 2-core machine at load 2–4 (results/planner_benchmark/reference):
 #   scripts/sweep-parallel.sh experiments/planner_benchmark/experiment.yaml 2 results/planner_benchmark/run
 #   /usr/bin/python3 plotting/planner_benchmark.py results/planner_benchmark/run
 kind: plan

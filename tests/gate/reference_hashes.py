@@ -18,11 +18,7 @@ import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 WSD = os.path.abspath(os.environ.get("WSD_BIN", os.path.join(ROOT, "build", "bin", "wsd")))
-STALE = {
-    "results/planner_benchmark/reference":
-        "made in the previous plan dialect (rrtstar:, planners: with cost:); re-running it takes 28 min of "
-        "time-budgeted planning on a quiet machine (results/README.md)",
-}
+STALE = {}  # every committed reference is current
 
 
 def fnv1a64(text):
