@@ -19,7 +19,7 @@ if(NOT WSD_CALLGRIND_INCLUDE_DIR)
 endif()
 add_executable(wsd_workloads workloads.cc)
 target_include_directories(wsd_workloads PRIVATE ${WSD_CALLGRIND_INCLUDE_DIR})
-target_link_libraries(wsd_workloads PRIVATE wsd_planning wsd_density wsd_moments)
+target_link_libraries(wsd_workloads PRIVATE wsd_planning wsd_density wsd_moments wsd_reach)
 wsd_target_flags(wsd_workloads)
 # URDF robots and the FK peer: orocos-KDL's recursive solver beside wsd's batched FK (bench/peers/kdl_fk_bench.cc).
 add_executable(wsd_kdl_fk_bench ${CMAKE_CURRENT_SOURCE_DIR}/peers/kdl_fk_bench.cc ${CMAKE_CURRENT_SOURCE_DIR}/calibration.cc)

@@ -8,7 +8,9 @@
 //   wsd_workloads --case NAME     runs one case once and prints its result checksum
 //
 // Cases: exact-moments (ur10e, order 8), monte-carlo (ur10e, 1e5 pseudo-random samples, order 8),
-// convolution (ur10e, 32³ grid, order 4), agm-hom (ur10e, D = 4, s = 2, ceres), em (36 components
+// monte-carlo-weighted (the same at order 4 with the manipulability weight), reach-map (the
+// weighted solution-count and capability map of ur10e: 10 cm cells, 72 orientation cells, 1e5
+// samples), convolution (ur10e, 32³ grid, order 4), agm-hom (ur10e, D = 4, s = 2, ceres), em (36 components
 // on 20000 fixed ur10e samples), maxent (ur10e, D = 6, then log p at 1e5 points), rrt-star (1000 J2
 // iterations on the PASS task).
 #include <valgrind/callgrind.h>
@@ -25,6 +27,7 @@
 #include "wsd/moments/moment_backend.h"
 #include "wsd/moments/monte_carlo_backend.h"
 #include "wsd/planning/plan.h"
+#include "wsd/reach/reach_map.h"
 
 namespace wsd {
 namespace {
@@ -38,6 +41,19 @@ Workload Moments(const std::string& robot, const std::string& backend_name, int 
   const Chain chain = ResolveRobot(robot);
   std::shared_ptr<const MomentBackend> backend = MomentBackend::Create(backend_name, options);
   return [chain, backend, order] { return backend->Compute(chain, order).moments.values().sum(); };
+}
+
+Workload ReachMapCase() {
+  const Chain chain = ResolveRobot("ur10e");
+  ReachMapOptions options;
+  options.cell = 0.1;
+  options.samples = 100000;
+  return [chain, options] {
+    const ReachMap map = BuildReachMap(chain, options);
+    double sum = 0.0;
+    for (long long c = 0; c < map.grid.size(); ++c) sum += map.SolutionCount(c);
+    return sum;
+  };
 }
 
 Workload AgmHom() {
@@ -99,6 +115,11 @@ const std::map<std::string, Case>& Cases() {
        [] {
          return Moments("ur10e", "monte-carlo", 8, {{"samples", 100000LL}});
        }},
+      {"monte-carlo-weighted",
+       [] {
+         return Moments("ur10e", "monte-carlo", 4, {{"samples", 100000LL}, {"weight", std::string("manipulability")}});
+       }},
+      {"reach-map", ReachMapCase},
       {"convolution",
        [] {
          return Moments("ur10e", "convolution", 4, {{"cells", 32LL}});

@@ -47,6 +47,12 @@ def main():
                 seen[r["method"]] = True
                 panel.annotate(label(r), (float(r["time_s"]), float(r[column])), fontsize=6,
                                xytext=(3, 3), textcoords="offset points")
+            if not seen:  # a redundant arm's IK reference says reached or not, never N
+                panel.text(0.5, 0.5, "no IK solution count\n(numerical IK reference)", ha="center", va="center",
+                           transform=panel.transAxes)
+                panel.set_title(f"{robot}: {ylabel}")
+                panel.set_axis_off()
+                continue
             panel.set_xscale("log")
             if log:
                 panel.set_yscale("log")
