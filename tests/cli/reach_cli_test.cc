@@ -106,6 +106,14 @@ TEST_F(ReachCliTest, KindsThatScoreThePlainMeasureRefuseAWeight) {
                      {"methods[0].weight", "manipulability", "reach-accuracy"});
 }
 
+TEST_F(ReachCliTest, AnArmWithoutAnIkReferenceIsRefusedByName) {
+  // planar-5: no closed-form IK, and planar, so no damped-least-squares pose reference either.
+  ExpectBadRunConfig("accuracy.yaml",
+                     "kind: reach-accuracy\nrobots: [ur10e, planar-5]\nreference: {points: 5, rotations: 10, poses: 100}\n"
+                     "methods: [{name: ik-map, cell: 0.2, orientations: 8}]\n",
+                     {"robots[1]", "no IK reference", "damped-least-squares"});
+}
+
 TEST_F(ReachCliTest, AMapFileThatIsTruncatedOrNotHdf5IsRefused) {
   const std::string out = (dir_ / "map").string();
   ASSERT_EQ(RunWsd("reach --robot planar-3 --cell 0.1 --samples 1e5 --out " + out).exit_code, 0);
