@@ -251,7 +251,7 @@ class Store(unittest.TestCase):
         self.check(line + ["{not json"], "records.jsonl:3: not a JSON record")
         self.check(line + [line[0]], "records.jsonl:3: a second record of commit")
         self.check([json.dumps(dict(good[0], instructions="100"))], "key 'instructions' is \"100\"")
-        self.check([json.dumps(dict(good[0], mode="cycles"))], "key 'mode' is 'cycles'")
+        self.check([json.dumps(dict(good[0], mode="cycles"))], "key 'mode' is \"cycles\"")
         self.check([json.dumps(dict(good[0], commit="abc"))], "40-digit hexadecimal")
         self.check([json.dumps(dict(good[0], toolchain="other"))], "a record of toolchain other")
         self.check([json.dumps({k: v for k, v in good[0].items() if k != "parent"})], "key 'parent' is null")

@@ -1,5 +1,6 @@
 """The gate tools' structure (docs/gate.md, "The code"): imports go one way — common.py, the record
-store (store.py) and the pure helpers at the bottom, the gate and the history above them, the
+validator (record_schema.py), the site's folder (site_folder.py), the record store (store.py) and
+the pure helpers at the bottom, the gate and the history above them, the
 dashboard on top — and no file is longer than 400 lines."""
 
 import ast
@@ -9,7 +10,8 @@ import unittest
 TOOLS = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", "..", "tools", "gate"))
 MAX_LINES = 400
 # Who may import whom: a module only from a lower layer.
-LAYERS = [{"common"}, {"store", "stats", "callgrind", "roles", "benchrun", "case_plan", "record_meta"},
+LAYERS = [{"common"}, {"record_schema", "site_folder"},
+          {"store", "stats", "callgrind", "roles", "benchrun", "case_plan", "record_meta"},
           {"limits", "accuracy", "timemode"}, {"gate", "history", "verdict"}, {"gate_bisect", "dashboard"}]
 
 

@@ -8,14 +8,14 @@ site of the history store that opens from file:// and requests nothing outside O
                              clicking a point shows the commit, its subject, the change and the
                              top functions; the same as a table below
   OUT/gallery.html           the figures of results/*/reference, drawn by plotting/ (--no-gallery:
-                             left out)
-  OUT/style.css, OUT/site.js
+                             left out); OUT/style.css, OUT/site.js; OUT/.wsd-owned (site_folder.py)
 
   dashboard.py OUT [--store DIR] [--no-gallery]      (scripts/history.sh publish OUT)
 
-The top of the gate tools: it reads the store (store.py), the limits (limits.py) and, through
-history.py, git: the commits' subjects (the records do not repeat them) and how far the history
-lags behind HEAD (marked on every page when it is not 0).
+The top of the gate tools: it reads the store (store.py, every record validated), the limits
+(limits.py) and, through history.py, git: the commits' subjects (the records do not repeat them)
+and how far the history lags behind HEAD (marked on every page when it is not 0). Every string
+from a record or git is HTML-escaped on the way out (the JSON island: no <, > or &).
 
 Plots are SVG drawn by matplotlib at publish time and inlined into the page: no plotting code
 runs in the browser, no library is vendored, and each point is an SVG group with id pt-I (time:
@@ -30,7 +30,6 @@ import html
 import io
 import json
 import os
-import re
 import shutil
 import subprocess
 import sys
@@ -38,6 +37,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import history  # noqa: E402
 import limits  # noqa: E402
+import site_folder  # noqa: E402
 import store  # noqa: E402
 from common import BadInput  # noqa: E402
 
@@ -102,10 +102,6 @@ SCRIPT = """(function () {
   hook('tpt-', 'time');
 })();
 """
-
-
-def slug(text):
-    return re.sub(r"[^A-Za-z0-9]+", "-", text).strip("-").lower()
 
 
 def page(title, body, scripts=False):
@@ -198,7 +194,7 @@ def plot_svg(case, panels, commits):
     axes[-1, 0].set_xticks(range(len(commits)))
     axes[-1, 0].set_xticklabels([c["commit"][:7] for c in commits], rotation=60, fontsize=7, ha="right")
     axes[-1, 0].set_xlim(-0.5, len(commits) - 0.5)
-    axes[0, 0].set_title(case, fontsize=10)
+    axes[0, 0].set_title(case, fontsize=10, parse_math=False)  # a case named $...$ is text, not mathtext
     fig.tight_layout()
     buffer = io.StringIO()
     fig.savefig(buffer, format="svg", metadata={"Date": None, "Creator": None})
@@ -237,12 +233,15 @@ def case_page(toolchain, case, panels, limit, commits):
             flag = '<span class="%s">%s</span>' % ("flag" if p["flag"] == "regression" else "better", p["flag"]) if p["flag"] else ""
             rows.append("<tr><td>%s</td><td><code>%s</code></td><td>%s</td><td>%s</td><td class=num>%s</td>"
                         "<td class=num>%s %s</td><td class=fn>%s</td></tr>" % (
-                            mode, p["commit"][:12], p["date"], html.escape(p["subject"][:90]), p["label"],
+                            mode, html.escape(p["commit"][:12]), html.escape(p["date"]), html.escape(p["subject"][:90]),
+                            html.escape(p["label"]),
                             change_text(p["change"]), flag, functions))
     data = {mode: points for mode, points in panels}
     data.setdefault("instructions", [])
     data.setdefault("time", [])
-    island = json.dumps(data, sort_keys=True).replace("</", "<\\/")
+    island = json.dumps(data, sort_keys=True)
+    for character, escape in (("<", "\\u003c"), (">", "\\u003e"), ("&", "\\u0026")):  # no markup in the island
+        island = island.replace(character, escape)
     if "instructions" in dict(panels):
         rule = "instruction limit %.2g %% (from the history, as the gate computes it)" % (100.0 * limit)
     else:
@@ -309,15 +308,23 @@ def latest_verdict(out):
 
 
 def publish(args):
+    out = site_folder.check_out(args.out)
     stores = store.load_store(args.store)
     if not any(stores.values()):
         raise BadInput("%s: no records to publish (scripts/history.sh record first)" % args.store)
-    out = os.path.abspath(args.out)
-    if os.path.exists(out) and not os.path.isfile(os.path.join(out, "index.html")) and os.listdir(out):
-        raise BadInput("%s exists and is not a published site (no index.html); refusing to replace it" % out)
-    staging = out.rstrip("/") + ".tmp.site"
-    shutil.rmtree(staging, ignore_errors=True)
-    os.makedirs(staging)
+    try:
+        with site_folder.Staging(out) as staging:
+            number = write_site(staging, stores, args)
+            site_folder.replace(out, staging)
+    except OSError as error:  # a full disk, a folder made read-only meanwhile: OUT as it was
+        raise BadInput("%s: cannot write the site (%s)" % (args.out, error.strerror or error))
+    size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(out) for f in fs)
+    log("published %d case pages to %s (%.2f MB)" % (number, out, size / 1e6))
+    return 0
+
+
+def write_site(staging, stores, args):
+    """Writes every page into the staging folder; the number of case pages."""
     with open(os.path.join(staging, "style.css"), "w", encoding="utf-8") as stream:
         stream.write(STYLE)
     with open(os.path.join(staging, "site.js"), "w", encoding="utf-8") as stream:
@@ -344,14 +351,15 @@ def publish(args):
             flagged = [p for p in points if p["flag"] == "regression"]
             flag = '<span class="flag">regression at %s</span>' % ", ".join(p["commit"][:7] for p in flagged) if flagged else ""
             rows.append("<tr><td><a href=\"%s\">%s</a></td><td>%s</td><td>%s</td><td class=num>%s</td><td class=num>%s</td>"
-                        "<td>%s</td></tr>" % (name, html.escape(case), panels[0][0], sparkline(points), points[-1]["label"],
+                        "<td>%s</td></tr>" % (name, html.escape(case), panels[0][0], sparkline(points),
+                                              html.escape(points[-1]["label"]),
                                               change_text(points[-1]["change"]), flag))
         first, last = commits[0], commits[-1]
         sections.append("<h2>Toolchain <code>%s</code></h2><p>%d commits, %s (%s) to %s (%s).</p>"
                         "<table><tr><th>case</th><th>mode</th><th>history</th><th class=num>latest</th>"
                         "<th class=num>latest change</th><th>flags</th></tr>%s</table>"
-                        % (html.escape(toolchain), len(commits), first["commit"][:7], first["date"][:10],
-                           last["commit"][:7], last["date"][:10], "\n".join(rows)))
+                        % (html.escape(toolchain), len(commits), first["commit"][:7], html.escape(first["date"][:10]),
+                           last["commit"][:7], html.escape(last["date"][:10]), "\n".join(rows)))
     gallery = "" if args.no_gallery else ' &middot; <a href="gallery.html">figure gallery</a>'
     body = ("<h1>wsd performance history</h1><p>Instruction counts of the fixed workloads (callgrind, "
             "<code>scripts/history.sh record</code>) and paired time medians, per commit%s. "
@@ -364,11 +372,7 @@ def publish(args):
             stream.write(page("wsd figure gallery", "<p><a href=\"index.html\">&larr; history</a></p>"
                               "<h1>Figures of results/*/reference</h1>" + latest_verdict(staging) +
                               draw_gallery(staging)))
-    shutil.rmtree(out, ignore_errors=True)
-    os.replace(staging, out)
-    size = sum(os.path.getsize(os.path.join(d, f)) for d, _, fs in os.walk(out) for f in fs)
-    log("published %d case pages to %s (%.2f MB)" % (number, out, size / 1e6))
-    return 0
+    return number
 
 
 def main():
@@ -384,8 +388,11 @@ def main():
 
 
 if __name__ == "__main__":
+    site_folder.exit_on_signals()
     try:
         sys.exit(main())
     except BadInput as error:
         print("history: %s" % error, file=sys.stderr)
         sys.exit(2)
+    except KeyboardInterrupt:
+        sys.exit(130)

@@ -62,6 +62,17 @@ def counts(commit, args):
     return found, toolchain
 
 
+def percent(text):
+    """--threshold: a finite percentage above 0 and at most 100."""
+    try:
+        value = float(text)
+    except ValueError:
+        value = None
+    if value is None or not 0 < value <= 100:  # NaN compares false
+        raise BadInput("--threshold: %r is not a percentage above 0 and at most 100" % text)
+    return value
+
+
 def full_case(name):
     return name if name.startswith("workloads/") else "workloads/" + name
 
@@ -94,7 +105,7 @@ def bisect(args):
     path = os.path.join(args.history_store, toolchain, store.RECORDS)
     records = store.read_records(path) if os.path.isfile(path) else []
     common = sorted(set(good_counts) & set(bad_counts))
-    if args.case:
+    if args.case is not None:
         case = full_case(args.case)
         if case not in common:
             raise BadInput("--case: %s is not a workload of both %s and %s (%s)" % (
@@ -104,7 +115,7 @@ def bisect(args):
     limit, source = limits.case_limit(records, case, threshold)[:2]
     change = bad_counts[case] / good_counts[case] - 1.0
     print("bisect: %s %s: %s at %s, %s at %s (%+.2f %%); limit %.2g %% (%s)" % (
-        "case" if args.case else "the case that rose most,", case, "{:,}".format(good_counts[case]), good[:12],
+        "case" if args.case is not None else "the case that rose most,", case, "{:,}".format(good_counts[case]), good[:12],
         "{:,}".format(bad_counts[case]), bad[:12], 100 * change, 100 * limit, source))
     if change <= limit:
         print("bisect: %s did not rise beyond the limit from %s to %s: nothing to bisect" % (case, args.good, args.bad))
@@ -170,10 +181,14 @@ def main():
     parser.add_argument("good")
     parser.add_argument("bad")
     parser.add_argument("--case")
-    parser.add_argument("--threshold", type=float, help="percent (default 2, or the case's limit from the history)")
+    parser.add_argument("--threshold", help="percent (default 2, or the case's limit from the history)")
     options(parser)
     try:
-        return bisect(parser.parse_args())
+        args = parser.parse_args()
+        args.threshold = None if args.threshold is None else percent(args.threshold)
+        if args.case is not None and not args.case.strip():
+            refuse("--case: an empty name; name a workload or leave --case out for the one that rose most")
+        return bisect(args)
     except BadInput as error:
         print("gate-bisect: %s" % error, file=sys.stderr)
         return 2

@@ -34,6 +34,7 @@ import store  # noqa: E402
 from benchrun import load_run  # noqa: E402
 from common import BadInput, load_json  # noqa: E402
 from limits import RESOLUTION  # noqa: E402
+from record_schema import MAX_COUNT, MAX_TEXT, shown  # noqa: E402
 from stats import median  # noqa: E402
 
 ROOT = store.ROOT
@@ -210,7 +211,7 @@ def record_commit(commit, args, repo, done):
     meta = load_json(os.path.join(run, "meta.json"))
     if meta.get("commit") != commit or meta.get("dirty"):
         fail("%s: bench.sh measured %s (dirty %s), not the commit's clean tree" % (run, meta.get("commit"), meta.get("dirty")))
-    toolchain = meta["toolchain"]
+    toolchain = store.check_toolchain(meta.get("toolchain"), os.path.join(run, "meta.json"))
     profiles = os.path.join(work, "profiles", commit)
     os.makedirs(profiles, exist_ok=True)
     parent_profiles = os.path.join(work, "profiles", info["parent"]) if info["parent"] else None
@@ -220,15 +221,15 @@ def record_commit(commit, args, repo, done):
         profile = os.path.join(profiles, name + ".callgrind.gz")
         os.replace(os.path.join(run, "%s.%d.callgrind.gz" % (name, row["repetition_index"])), profile)
         record = dict(info, case="workloads/" + name, mode="instructions", toolchain=toolchain,
-                      instructions=int(row["instructions"]))
+                      instructions=whole_count(row.get("instructions"), "%s: case %s" % (run, name)))
         parent_profile = os.path.join(parent_profiles, name + ".callgrind.gz") if parent_profiles else None
         if parent_profile and os.path.isfile(parent_profile):
             moved = callgrind.attribute(parent_profile, profile, top=3)
             if abs(moved["current_total"] / moved["baseline_total"] - 1.0) >= RESOLUTION:
-                record["functions"] = [{"function": e["function"], "where": callgrind.where(e), "change": e["change"]}
-                                       for e in moved["self"]]
+                record["functions"] = [{"function": e["function"][:MAX_TEXT], "where": callgrind.where(e)[:MAX_TEXT],
+                                        "change": e["change"]} for e in moved["self"]]
         records.append(record)
-    added = store.add_records(args.store, toolchain, records)
+    added = store.add_records(args.store, toolchain, records, run)
     shutil.rmtree(run, ignore_errors=True)
     git("worktree", "remove", "--force", tree, cwd=repo, check=False)
     seconds = (datetime.datetime.now() - started).total_seconds()
@@ -276,6 +277,27 @@ def record(args):
 # ---------------------------------------------------------------------------------------- import
 
 
+def whole_count(value, where):
+    """An instruction count as an int: only a whole number is one (int(0.5) would store 0)."""
+    if not isinstance(value, (int, float)) or isinstance(value, bool) or not 0 < value < float(MAX_COUNT) \
+            or value != int(value):
+        fail("%s: instruction count %s is not a whole positive number; refusing to record it" % (where, shown(value)))
+    return int(value)
+
+
+def time_fields(run, meta):
+    """The time-mode record fields of a paired run's meta.json: pairing, machine and load."""
+    where = os.path.join(run, "meta.json")
+    pairing = meta.get("pairing")
+    if not isinstance(pairing, dict):
+        fail("%s: an unpaired time-mode run; only paired runs' medians go into the history" % run)
+    loads = meta.get("load_samples") or (meta.get("load_average") or [])[:1]
+    if not isinstance(loads, list) or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in loads):
+        fail("%s: key 'load_samples' (or 'load_average') is %s, expected a list of numbers" % (where, shown(loads)))
+    return {"pairing": pairing.get("id"), "machine": "%s, %s cores" % (meta.get("cpu", "unknown"), meta.get("cores", "?")),
+            "load": [min(loads), max(loads)] if loads else []}
+
+
 def import_run(args):
     """Adds a bench run's values: a paired run's medians (both commits) or an instruction run's
     counts."""
@@ -291,28 +313,24 @@ def import_run(args):
     for run in runs:
         meta, cases, _, _ = load_run(run)
         commit = meta.get("commit", "")
-        if meta.get("dirty") or not store.HEX.match(str(commit)):
+        if meta.get("dirty") or not store.HEX.fullmatch(str(commit)):
             fail("%s: measured a dirty or unknown tree (commit %s, dirty %s): not a commit's record" % (
                 run, commit, meta.get("dirty")))
+        toolchain = store.check_toolchain(meta.get("toolchain"), os.path.join(run, "meta.json"))
         info = commit_info(commit)
-        toolchain = meta.get("toolchain") or fail("%s: meta.json has no toolchain" % run)
         records = []
         if meta["mode"] == "instructions":
             for case, counts in sorted(cases.items()):
+                where = "%s: case %s" % (run, case)
+                whole = sorted(whole_count(c, where) for c in counts)  # the lower median: a measured count
                 records.append(dict(info, case=case, mode="instructions", toolchain=toolchain,
-                                    instructions=int(median(counts))))
+                                    instructions=whole[(len(whole) - 1) // 2]))
         else:
-            pairing = meta.get("pairing")
-            if not isinstance(pairing, dict):
-                fail("%s: an unpaired time-mode run; only paired runs' medians go into the history" % run)
-            loads = meta.get("load_samples") or meta.get("load_average", [])[:1]
+            fields = time_fields(run, meta)
             for case, rounds in sorted(cases.items()):
-                records.append(dict(info, case=case, mode="time", toolchain=toolchain,
-                                    seconds=median([median(v) for v in rounds.values()]),
-                                    rounds=len(rounds), pairing=pairing["id"],
-                                    machine="%s, %s cores" % (meta.get("cpu", "unknown"), meta.get("cores", "?")),
-                                    load=[min(loads), max(loads)] if loads else []))
-        added += store.add_records(args.store, toolchain, records)
+                records.append(dict(info, case=case, mode="time", toolchain=toolchain, rounds=len(rounds),
+                                    seconds=median([median(v) for v in rounds.values()]), **fields))
+        added += store.add_records(args.store, toolchain, records, run)
     log("added %d records from %s" % (added, folder))
     return 0
 
@@ -320,6 +338,8 @@ def import_run(args):
 def check(args):
     """Reads every record; prints per toolchain the records, commits and cases and a digest of
     every (commit, case, mode, pairing, value), so that a migration shows it lost nothing."""
+    if not os.path.isdir(args.store):
+        fail("--store %s: no such folder" % args.store)
     for toolchain, records in store.load_store(args.store).items():
         print("%s: %d records, %d commits, %d cases, values %s" % (
             toolchain, len(records), len({r["commit"] for r in records}), len({r["case"] for r in records}),

@@ -1,6 +1,6 @@
 """The history store (docs/gate.md, "Performance history"): per-commit measurements in
 results/history/<toolchain>/records.jsonl, read, validated, ordered and written. The bottom of the
-gate tools: it imports nothing of them but common.py.
+gate tools: it imports nothing of them but common.py and record_schema.py (the record validator).
 
 A record is one JSON object per line, one per commit x case x mode (x paired run, in time mode):
   commit, parent (first parent, "" for a root), date (committer date, UTC), case
@@ -13,55 +13,22 @@ A record is one JSON object per line, one per commit x case x mode (x paired run
   a paired run), rounds, pairing (the paired run's id), machine (CPU model and cores) and load
   (the least and greatest load average sampled during the run).
 Nothing git already holds (a commit's subject, its author) is repeated. A key outside these is
-bad input. The file is sorted in history order (along the parent links; then mode, case,
+bad input, and so is any value record_schema.py refuses (one validator for every reader and
+writer). The file is sorted in history order (along the parent links; then mode, case,
 pairing) and rewritten whole (a temporary file renamed).
 """
 
 import hashlib
 import json
-import math
 import os
-import re
 import tempfile
 
-from common import BadInput
+from common import open_input
+from record_schema import HEX, MAX_FILE, check_toolchain, fail, parse_line, validate  # noqa: F401 (HEX: for history.py)
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
 STORE = os.path.join(ROOT, "results", "history")
 RECORDS = "records.jsonl"
-HEX = re.compile(r"^[0-9a-f]{40}$")
-COMMON_KEYS = {"commit": str, "parent": str, "date": str, "case": str, "mode": str, "toolchain": str,
-               "code_changed": bool}
-MODE_KEYS = {"instructions": {"instructions": int}, "time": {"seconds": float, "rounds": int, "pairing": str,
-                                                              "machine": str, "load": list}}
-OPTIONAL_KEYS = {"instructions": {"functions"}, "time": set()}
-
-
-def fail(message):
-    raise BadInput(message)
-
-
-def validate(record, where):
-    if not isinstance(record, dict):
-        fail("%s: a record is a JSON object, not %s" % (where, type(record).__name__))
-    mode = record.get("mode")
-    if mode not in MODE_KEYS:
-        fail("%s: key 'mode' is %r, expected 'instructions' or 'time'" % (where, mode))
-    for key, kind in list(COMMON_KEYS.items()) + list(MODE_KEYS[mode].items()):
-        value = record.get(key)
-        ok = isinstance(value, kind) and not (kind is int and isinstance(value, bool))
-        if kind is float:
-            ok = isinstance(value, (int, float)) and not isinstance(value, bool) and math.isfinite(value) and value > 0
-        if not ok:
-            fail("%s: key '%s' is %s, expected %s" % (where, key, json.dumps(value), kind.__name__))
-    unknown = sorted(set(record) - set(COMMON_KEYS) - set(MODE_KEYS[mode]) - OPTIONAL_KEYS[mode])
-    if unknown:
-        fail("%s: unknown key '%s' (a record holds %s)" % (
-            where, unknown[0], ", ".join(list(COMMON_KEYS) + list(MODE_KEYS[mode]) + sorted(OPTIONAL_KEYS[mode]))))
-    if not HEX.match(record["commit"]) or not (record["parent"] == "" or HEX.match(record["parent"])):
-        fail("%s: commit and parent must be 40-digit hexadecimal ids (parent may be empty)" % where)
-    if mode == "instructions" and record["instructions"] <= 0:
-        fail("%s: key 'instructions' is %d, expected a positive count" % (where, record["instructions"]))
 
 
 def record_key(record):
@@ -100,10 +67,13 @@ def sorted_records(records):
 
 def read_records(path):
     """The records of one records.jsonl; bad input (BadInput, one line) for a malformed or
-    duplicated one."""
+    duplicated one, or a file over MAX_FILE bytes (its size checked before the first byte is read)."""
     records, seen = [], set()
     try:
-        with open(path, encoding="utf-8") as stream:
+        with open_input(path) as stream:
+            size = os.fstat(stream.fileno()).st_size
+            if size > MAX_FILE:
+                fail("%s: %d bytes, more than a records file may hold (%d)" % (path, size, MAX_FILE))
             lines = stream.read().split("\n")
     except OSError as error:
         fail("%s: cannot read (%s)" % (path, error.strerror))
@@ -113,11 +83,7 @@ def read_records(path):
         lines.pop()
     for number, line in enumerate(lines, 1):
         where = "%s:%d" % (path, number)
-        try:
-            record = json.loads(line)
-        except ValueError as error:
-            fail("%s: not a JSON record (%s)" % (where, error))
-        validate(record, where)
+        record = parse_line(line, where)
         key = record_key(record)
         if key in seen:
             fail("%s: a second record of commit %s, case %s (%s mode)" % (where, key[0][:12], key[1], key[2]))
@@ -143,18 +109,33 @@ def load_store(store):
 
 
 def write_records(path, records):
-    """Writes the records sorted, whole or not at all."""
-    os.makedirs(os.path.dirname(path), exist_ok=True)
-    handle, temporary = tempfile.mkstemp(dir=os.path.dirname(path), prefix=RECORDS + ".tmp.")
-    with os.fdopen(handle, "w", encoding="utf-8") as stream:
-        for record in sorted_records(records):
-            stream.write(json.dumps(record, sort_keys=True, separators=(",", ":")) + "\n")
-        stream.flush()
-        os.fsync(stream.fileno())
-    os.replace(temporary, path)
+    """Writes the records sorted, whole or not at all (a full disk: BadInput, the file as it was)."""
+    folder = os.path.dirname(path)
+    try:
+        os.makedirs(folder, exist_ok=True)
+        handle, temporary = tempfile.mkstemp(dir=folder, prefix=RECORDS + ".tmp.")
+    except OSError as error:
+        fail("%s: cannot write (%s)" % (folder, error.strerror))
+    try:
+        with os.fdopen(handle, "w", encoding="utf-8") as stream:
+            for record in sorted_records(records):
+                stream.write(json.dumps(record, sort_keys=True, separators=(",", ":")) + "\n")
+            stream.flush()
+            os.fsync(stream.fileno())
+        os.replace(temporary, path)
+    except OSError as error:
+        os.unlink(temporary)
+        fail("%s: cannot write (%s)" % (path, error.strerror))
 
 
-def add_records(store, toolchain, new):
+def add_records(store, toolchain, new, source="the new records"):
+    """Adds the new records (validated; `source` names where they come from in a message) to the
+    toolchain's file; the number added."""
+    check_toolchain(toolchain, source)
+    for record in new:
+        validate(record, "%s: the record of case %s" % (source, json.dumps(record.get("case"))[:80]))
+        if record["toolchain"] != toolchain:
+            fail("%s: a record of toolchain %s for the folder of %s" % (source, record["toolchain"], toolchain))
     path = os.path.join(store, toolchain, RECORDS)
     records = read_records(path) if os.path.isfile(path) else []
     keys = {record_key(r) for r in records}
