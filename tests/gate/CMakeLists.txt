@@ -24,3 +24,7 @@ set_tests_properties(gate.column_roles PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_
 # Every committed reference's meta.json config_hash is its experiment's committed config's.
 add_test(NAME gate.reference_hashes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/reference_hashes.py)
 set_tests_properties(gate.reference_hashes PROPERTIES ENVIRONMENT "WSD_BIN=$<TARGET_FILE:wsd>" TIMEOUT 120)
+# The history's record validator under 5000 seeded mutations of two good records: one-line refusals
+# or records that keep the rules, published without an exception or markup of theirs.
+add_test(NAME gate.record_fuzz COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/record_fuzz.py)
+set_tests_properties(gate.record_fuzz PROPERTIES TIMEOUT 300)

@@ -52,7 +52,8 @@ def check_out(out):
     except OSError as error:
         raise BadInput("%s: cannot look it up (%s)" % (out, error.strerror))
     if not stat.S_ISDIR(mode):
-        raise BadInput("%s: is %s, not a site's folder; refusing to replace it" % (out, kind_of(mode)))
+        kind = "a file" if stat.S_ISREG(mode) else kind_of(mode)
+        raise BadInput("%s: is %s, not a site's folder; refusing to replace it" % (out, kind))
     try:
         empty = not os.listdir(path)
     except OSError as error:
