@@ -20,9 +20,10 @@
 #          commits) or the counts of an instruction-mode run of a clean tree.
 # publish  writes a static site to OUT (opens from file://): an index with sparklines and the
 #          history's lag, a page per case, a gallery of the figures of results/*/reference and
-#          the latest reproduction verdict (tools/gate/dashboard.py).
-# check    reads every record (a malformed one: one line, exit 2), counts them and prints a
-#          digest of their values.
+#          the latest reproduction verdict (tools/gate/dashboard.py). OUT is replaced only if it
+#          is new, empty or a site publish wrote (its .wsd-owned marker "wsd-owned: site").
+# check    reads every record (a malformed one, by tools/gate/record_schema.py: one line, exit 2),
+#          counts them and prints a digest of their values.
 # Exit 0 done, 1 a commit did not build, 2 bad input.
 set -euo pipefail
 gate=$(dirname "${BASH_SOURCE[0]}")/../tools/gate

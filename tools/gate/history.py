@@ -339,7 +339,7 @@ def check(args):
     """Reads every record; prints per toolchain the records, commits and cases and a digest of
     every (commit, case, mode, pairing, value), so that a migration shows it lost nothing."""
     if not os.path.isdir(args.store):
-        fail("--store %s: no such folder" % args.store)
+        fail("--store %s: %s" % (args.store, "is not a folder" if os.path.lexists(args.store) else "no such folder"))
     for toolchain, records in store.load_store(args.store).items():
         print("%s: %d records, %d commits, %d cases, values %s" % (
             toolchain, len(records), len({r["commit"] for r in records}), len({r["case"] for r in records}),
