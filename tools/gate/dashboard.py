@@ -391,7 +391,7 @@ if __name__ == "__main__":
     site_folder.exit_on_signals()
     try:
         sys.exit(main())
-    except BadInput as error:
+    except (BadInput, OSError) as error:  # OSError: the file system refused (permissions, a full disk)
         print("history: %s" % error, file=sys.stderr)
         sys.exit(2)
     except KeyboardInterrupt:

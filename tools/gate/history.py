@@ -384,7 +384,7 @@ def main():
 if __name__ == "__main__":
     try:
         sys.exit(main())
-    except BadInput as error:
+    except (BadInput, OSError) as error:  # OSError: the file system refused (permissions, a full disk)
         print("history: %s" % error, file=sys.stderr)
         sys.exit(2)
     except KeyboardInterrupt:

@@ -97,7 +97,11 @@ def replace(out, staging):
         os.replace(staging, out)
         return
     old = tempfile.mkdtemp(dir=os.path.dirname(out), prefix=os.path.basename(out) + ".old.")
-    os.replace(out, old)  # onto the fresh empty folder: allowed for folders
+    try:
+        os.replace(out, old)  # onto the fresh empty folder: allowed for folders
+    except OSError:
+        os.rmdir(old)
+        raise
     try:
         os.replace(staging, out)
     except OSError:

@@ -97,7 +97,11 @@ def load_store(store):
     result = {}
     if not os.path.isdir(store):
         return result
-    for name in sorted(os.listdir(store)):
+    try:
+        names = sorted(os.listdir(store))
+    except OSError as error:
+        fail("%s: cannot list it (%s)" % (store, error.strerror))
+    for name in names:
         path = os.path.join(store, name, RECORDS)
         if os.path.isfile(path):
             records = read_records(path)
