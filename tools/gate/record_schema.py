@@ -3,7 +3,7 @@ hold"): every record that `history.sh import` or `record` adds, and every line t
 `publish`, the gate's limits and the bisect read, passes parse_line or validate. Below store.py:
 it imports nothing of the gate tools but common.py.
 
-A line is at most MAX_LINE bytes, nests at most MAX_NESTING arrays and objects (checked before the
+A line is at most MAX_LINE characters, nests at most MAX_NESTING arrays and objects (checked before the
 JSON parser, which recurses once per level), and holds no NaN or Infinity. In a record: commit
 and parent are 40 lowercase hexadecimal digits (parent may be empty); date is a valid UTC time
 YYYY-MM-DDTHH:MM:SSZ; toolchain and pairing are names of [A-Za-z0-9._-] (not "." or ".."); case,
@@ -19,7 +19,7 @@ import re
 from common import BadInput
 
 MAX_FILE = 256 << 20  # bytes of one records.jsonl (765 records are 90 KB)
-MAX_LINE = 1 << 20  # bytes of one record line
+MAX_LINE = 1 << 20  # characters of one record line
 MAX_NESTING = 8  # a record nests 3: the record, its functions, one function
 MAX_TEXT = 4096
 MAX_NAME = 200
