@@ -4,6 +4,7 @@ probe that broke them, and each test checks the exit code, the one-line message 
 files around are left as they were.
 """
 
+import datetime
 import json
 import os
 import resource
@@ -15,6 +16,7 @@ import time
 import unittest
 
 from test_history import HISTORY, ROOT, TOOLCHAIN, commit_id, instruction_run, records_for, write_store
+import history  # noqa: E402 (tools/gate is on the path from test_history)
 
 BISECT = os.path.join(ROOT, "scripts", "gate-bisect.sh")
 HEAD = subprocess.run(["git", "-C", ROOT, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
@@ -280,6 +282,22 @@ class Import(Hostile):
             stored = [json.loads(line) for line in stream]
         self.assertIn(("workloads/k", 1234), [(r["case"], r["instructions"]) for r in stored])
         self.assertEqual(self.run_tool("check", "--store", self.store).returncode, 0)
+
+
+class Dates(unittest.TestCase):
+    def test_a_commit_date_is_utc_whatever_the_timezone(self):
+        seconds = int(subprocess.run(["git", "-C", ROOT, "show", "-s", "--format=%ct", HEAD], capture_output=True,
+                                     text=True).stdout)
+        want = datetime.datetime.fromtimestamp(seconds, datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        saved = os.environ.get("TZ")
+        os.environ["TZ"] = "Asia/Kathmandu"  # UTC+05:45: no whole-hour mistake passes
+        try:
+            self.assertEqual(history.commit_info(HEAD)["date"], want)
+        finally:
+            if saved is None:
+                del os.environ["TZ"]
+            else:
+                os.environ["TZ"] = saved
 
 
 class Messages(Hostile):

@@ -51,7 +51,8 @@ def fail(message):
 
 
 def git(*args, cwd=ROOT, check=True):
-    result = subprocess.run(["git", "-C", cwd] + list(args), capture_output=True, text=True)
+    result = subprocess.run(["git", "-C", cwd] + list(args), capture_output=True, text=True,
+                            env=dict(os.environ, TZ="UTC"))  # format-local dates are UTC, as a record's "Z" says
     if check and result.returncode != 0:
         fail("git %s: %s" % (" ".join(args), (result.stderr.strip().splitlines() or ["failed"])[-1]))
     return result.stdout
