@@ -300,6 +300,22 @@ class Dates(unittest.TestCase):
                 os.environ["TZ"] = saved
 
 
+class Resume(Hostile):
+    def test_a_worktree_left_locked_by_a_kill_is_replaced(self):
+        """A record killed inside `git worktree add` leaves the path registered, locked, half made."""
+        repo = os.path.join(self.dir, "repo")
+        for command in (["init", "-q", repo], ["-C", repo, "commit", "-q", "--allow-empty", "-m", "one"]):
+            subprocess.run(["git", "-c", "user.name=t", "-c", "user.email=t@t"] + command, check=True)
+        commit = subprocess.run(["git", "-C", repo, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+        work = os.path.join(self.dir, "work")
+        tree = os.path.join(work, "trees", commit[:12])
+        subprocess.run(["git", "-C", repo, "worktree", "add", "-q", "--detach", "--lock", tree, commit], check=True)
+        shutil.rmtree(tree)
+        self.assertEqual(history.worktree(work, commit, repo), tree)
+        head = subprocess.run(["git", "-C", tree, "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+        self.assertEqual(head, commit)
+
+
 class Messages(Hostile):
     def test_bisect_options(self):
         not_a_repo = os.path.join(self.dir, "empty")

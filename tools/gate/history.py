@@ -172,10 +172,11 @@ def worktree(work, commit, repo):
         head = git("rev-parse", "HEAD", cwd=tree, check=False).strip()
         if head == commit:
             return tree  # left by a killed record: its build folder is reused
-        git("worktree", "remove", "--force", tree, cwd=repo, check=False)
+        git("worktree", "remove", "--force", "--force", tree, cwd=repo, check=False)
         shutil.rmtree(tree, ignore_errors=True)
     git("worktree", "prune", cwd=repo)
-    git("worktree", "add", "--detach", "--force", tree, commit, cwd=repo)
+    # Twice --force: a record killed inside `git worktree add` leaves this path registered and locked.
+    git("worktree", "add", "--detach", "--force", "--force", tree, commit, cwd=repo)
     return tree
 
 
