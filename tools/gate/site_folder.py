@@ -4,8 +4,8 @@ OUT is new, an empty folder, or a site that publish wrote: one holding the regul
 whose first line is "wsd-owned: site" (read without following a symlink). Anything else — "", a
 file, a symlink, a folder of something else, even one holding an index.html — is refused (BadInput)
 before anything is written. The staging folder (OUT.tmp.XXXXXXXX, tempfile.mkdtemp) is removed on
-every way out: success (renamed to OUT), bad input, a full disk, Ctrl-C, SIGTERM and SIGHUP (the
-caller turns those into SystemExit).
+every way out: success (renamed to OUT), bad input, a full disk, Ctrl-C, SIGTERM and SIGHUP
+(exit_on_signals turns those two into SystemExit).
 """
 
 import os
