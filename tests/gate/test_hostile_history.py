@@ -329,8 +329,10 @@ class Messages(Hostile):
             self.assert_refused(self.run_tool("A", "B", "--case", case, *common, script=BISECT), "--case: an empty name")
         self.assertEqual(os.listdir(self.dir), ["empty"])  # nothing counted, nothing written
 
-    def test_check_of_a_missing_store(self):
-        self.assert_refused(self.run_tool("check", "--store", os.path.join(self.dir, "nonexistent")), "no such folder")
+    def test_check_and_status_of_a_missing_store(self):
+        for command in ("check", "status"):
+            self.assert_refused(self.run_tool(command, "--store", os.path.join(self.dir, "nonexistent")),
+                                "no such folder")
 
 
 if __name__ == "__main__":

@@ -337,11 +337,15 @@ def import_run(args):
     return 0
 
 
+def require_store(folder):
+    if not os.path.isdir(folder):
+        fail("--store %s: %s" % (folder, "is not a folder" if os.path.lexists(folder) else "no such folder"))
+
+
 def check(args):
     """Reads every record; prints per toolchain the records, commits and cases and a digest of
     every (commit, case, mode, pairing, value), so that a migration shows it lost nothing."""
-    if not os.path.isdir(args.store):
-        fail("--store %s: %s" % (args.store, "is not a folder" if os.path.lexists(args.store) else "no such folder"))
+    require_store(args.store)
     for toolchain, records in store.load_store(args.store).items():
         print("%s: %d records, %d commits, %d cases, values %s" % (
             toolchain, len(records), len({r["commit"] for r in records}), len({r["case"] for r in records}),
@@ -350,6 +354,7 @@ def check(args):
 
 
 def status(args):
+    require_store(args.store)
     behind, newest, sparse = lag(args.store, os.path.abspath(args.repo))
     print("history: %d commits behind HEAD (newest recorded: %s)" % (behind, newest[:12] if newest else "none"))
     for toolchain, mode, case, points in sparse:
