@@ -25,4 +25,5 @@ if(TARGET wsd_python)
   set(WSD_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
       CACHE STRING "Install folder of the wsd Python module, relative to the prefix")
   install(TARGETS wsd_python LIBRARY DESTINATION ${WSD_PYTHON_INSTALL_DIR})
+  install(FILES ${PROJECT_SOURCE_DIR}/python/wsd.pyi DESTINATION ${WSD_PYTHON_INSTALL_DIR})
 endif()

@@ -1,5 +1,8 @@
 // The `wsd` Python module (pybind11; docs/python.md): robots, moments, workspace samples,
-// densities and experiments from Python, numpy arrays in and out.
+// densities and experiments from Python, numpy arrays in and out (plans, dexterity maps and results
+// folders: harness_binding.cc; the help texts: docstrings.h; the types: wsd.pyi).
+//
+// A robot argument is what `--robot` takes or a wsd.Robot (binding.h RobotArgument).
 //
 // Options go through the same parsers as the command line and configs: moment back-end keywords
 // through the moment back-end registry (as flag text), fit_density keywords as a `density` map
@@ -21,6 +24,8 @@
 #include <string>
 #include <type_traits>
 
+#include "binding.h"
+#include "docstrings.h"
 #include "wsd/core/config_node.h"
 #include "wsd/core/errors.h"
 #include "wsd/core/files.h"
@@ -58,14 +63,38 @@ void RequireCount(long long n, const std::string& function) {
   if (n < 1 || n > kMaxHeldSamples) Fail(function, "n", ToText(n), "must be from 1 to " + ToText(kMaxHeldSamples));
 }
 
-Chain Robot(const std::string& name) {
+}  // namespace
+
+Chain ResolveRobotFor(const std::string& name, const std::string& function, const std::string& key) {
   try {
-    return ResolveRobot(name, "name");
+    return ResolveRobot(name, key);
   } catch (const InputError& error) {
     if (error.source() != "command line") throw;  // a robot file's error names the file
-    Fail("wsd.robot", error.key(), error.value(), error.problem());
+    Fail(function, error.key(), error.value(), error.problem());
   }
 }
+
+Chain RobotArgument(const py::handle& robot, const std::string& function, const std::string& key) {
+  if (py::isinstance<Chain>(robot)) return robot.cast<Chain>();
+  if (!py::isinstance<py::str>(robot) && !py::hasattr(robot, "__fspath__"))
+    throw py::type_error(function + ": " + key + " = " + std::string(py::repr(robot)) +
+                         ": expected a wsd.Robot, a preset name or a robot YAML or URDF path");
+  return ResolveRobotFor(py::str(py::module_::import("os").attr("fspath")(robot)), function, key);
+}
+
+std::string JsonText(const py::handle& value) {
+  // NumPy scalars and arrays are their Python numbers and lists, paths their text: json cannot write them.
+  const py::cpp_function plain([](const py::handle& item) -> py::object {
+    if (py::hasattr(item, "tolist")) return item.attr("tolist")();
+    if (py::hasattr(item, "__fspath__")) return py::module_::import("os").attr("fspath")(item);
+    throw py::type_error(std::string(py::repr(item)) + " is not a config value (a dict, list, str, number or bool)");
+  });
+  return py::str(py::module_::import("json").attr("dumps")(value, py::arg("default") = plain));
+}
+
+namespace {
+
+Chain Robot(const py::object& name) { return RobotArgument(name, "wsd.robot", "name"); }
 
 // A keyword value as a user would type it after its flag; the registry parses and checks it.
 std::string FlagText(const py::handle& value) {
@@ -80,7 +109,8 @@ std::string FlagText(const py::handle& value) {
 }
 
 // wsd.moments: the back end and its options are selected and checked as `wsd moments` flags are.
-py::dict Moments(const Chain& chain, long long order, const std::string& backend, const py::kwargs& kwargs) {
+py::dict Moments(const py::object& robot, long long order, const std::string& backend, const py::kwargs& kwargs) {
+  const Chain chain = RobotArgument(robot, "wsd.moments");
   ValidateMomentOrder(order, "wsd.moments", "order");
   std::map<std::string, std::string> given;
   for (const auto& item : kwargs) given[py::str(item.first)] = FlagText(item.second);
@@ -113,8 +143,9 @@ py::dict Moments(const Chain& chain, long long order, const std::string& backend
 }
 
 // wsd.reach_map: a solution-count and capability map (reach/reach_map.h) as numpy arrays.
-py::dict ReachMapArrays(const Chain& chain, double cell, long long samples, long long seed, const std::string& sampler,
-                        long long orientation_cells, const std::string& weight) {
+py::dict ReachMapArrays(const py::object& robot, double cell, long long samples, long long seed,
+                        const std::string& sampler, long long orientation_cells, const std::string& weight) {
+  const Chain chain = RobotArgument(robot, "wsd.reach_map");
   ReachMapOptions options;
   options.cell = cell;
   options.samples = samples;
@@ -165,19 +196,13 @@ py::dict ReachMapArrays(const Chain& chain, double cell, long long samples, long
 
 // wsd.fit_density: method and keywords form a config's `density` map, parsed by DensityMethodFromConfig;
 // a wsd.Mixture for the mixture methods, a wsd.MaxEntDensity for maxent.
-py::object FitDensity(const Chain& chain, const std::string& method, const py::kwargs& kwargs) {
+py::object FitDensity(const py::object& robot, const std::string& method, const py::kwargs& kwargs) {
+  const Chain chain = RobotArgument(robot, "wsd.fit_density");
   py::dict density;
   density["method"] = method;
-  // A NumPy scalar (np.int64(4), np.float64(0.5)) is its Python number: json cannot write it.
-  for (const auto& item : kwargs) {
-    const py::handle value = item.second;
-    const bool numpy_scalar = py::hasattr(value, "dtype") && py::hasattr(value, "item") && py::hasattr(value, "ndim") &&
-                              value.attr("ndim").cast<int>() == 0;
-    density[item.first] = numpy_scalar ? value.attr("item")() : py::reinterpret_borrow<py::object>(value);
-  }
-  const std::string text = py::str(py::module_::import("json").attr("dumps")(density));
+  for (const auto& item : kwargs) density[item.first] = item.second;
   const std::unique_ptr<DensityMethod> spec =
-      DensityMethodFromConfig(ConfigNode::Parse(text, "wsd.fit_density"), chain);
+      DensityMethodFromConfig(ConfigNode::Parse(JsonText(density), "wsd.fit_density"), chain);
   DensityEstimate estimate;
   {
     py::gil_scoped_release release;
@@ -274,7 +299,7 @@ int Run(const std::string& config, const std::string& out, const std::string& re
 
 PYBIND11_MODULE(wsd, m) {
   using namespace wsd;
-  m.doc() = "wsd: workspace density approximation of robot manipulators";
+  m.doc() = doc::kModule;
   SetInterruptCheck(&PythonInterrupted);
   py::register_exception_translator([](std::exception_ptr error) {
     try {
@@ -293,10 +318,11 @@ PYBIND11_MODULE(wsd, m) {
     }
   });
 
-  py::class_<Chain>(m, "Robot", "A serial chain: a preset, a robot YAML or a URDF (wsd.robot(...)).")
-      .def_property_readonly("name", &Chain::name)
-      .def_property_readonly("dof", &Chain::dof)
-      .def_property_readonly("task_dim", &Chain::task_dim)
+  py::class_<Chain>(m, "Robot", doc::kRobot)
+      .def_property_readonly("name", &Chain::name, "The robot's name (the preset's, or the file's `name`).")
+      .def_property_readonly("dof", &Chain::dof, "The number of joints.")
+      .def_property_readonly("task_dim", &Chain::task_dim,
+                             "The end-effector point's dimension: 3 (spatial) or 2 (planar).")
       .def_property_readonly(
           "limits",
           [](const Chain& chain) {
@@ -314,76 +340,79 @@ PYBIND11_MODULE(wsd, m) {
             }
             return Eigen::VectorXd(chain.Position(q).head(chain.task_dim()));
           },
-          py::arg("q"), "End-effector point at joint values q (radians / metres).")
+          py::arg("q"), doc::kRobotPosition)
       .def("__repr__", [](const Chain& chain) {
         return "<wsd.Robot " + chain.name() + ": " + std::to_string(chain.dof()) + " joints>";
       });
 
-  m.def("robot", &Robot, py::arg("name"), "A preset (ur10e, planar-N), a robot YAML file or a URDF file.");
-  m.def("presets", &PresetNames, "The preset names (planar-N for any N >= 1).");
-  m.def("backends", &MomentBackend::Names, "Moment back-end names.");
-  m.def("moments", &Moments, py::arg("robot"), py::arg("order"), py::arg("backend") = "exact",
-        "Raw workspace moments E[x^k], |k| <= order: a dict of numpy arrays `exponents` (M × r), `values`, "
-        "`stderr` (0 for deterministic back ends) and the work count `evaluations`. Keyword options are the "
-        "back end's flags without dashes (wsd moments --help): samples, seed, sampler (monte-carlo), cells, "
-        "angular_nodes (convolution), ...");
+  m.def("robot", &Robot, py::arg("name"), doc::kRobotFunction);
+  m.def("presets", &PresetNames, doc::kPresets);
+  m.def("backends", &MomentBackend::Names, doc::kBackends);
+  m.def("moments", &Moments, py::arg("robot"), py::arg("order"), py::arg("backend") = "exact", doc::kMoments);
   m.def(
       "sample_workspace",
-      [](const Chain& chain, long long n, long long seed) {
+      [](const py::object& robot, long long n, long long seed) {
+        const Chain chain = RobotArgument(robot, "wsd.sample_workspace");
         RequireCount(n, "wsd.sample_workspace");
         const std::uint64_t s = Seed(seed, "wsd.sample_workspace");
         py::gil_scoped_release release;
         return SampleWorkspace(chain, n, s);
       },
-      py::arg("robot"), py::arg("n"), py::arg("seed") = 1,
-      "n end-effector points (n × r) at joints uniform on their limits, as the monte-carlo back end draws them.");
+      py::arg("robot"), py::arg("n"), py::arg("seed") = 1, doc::kSampleWorkspace);
 
-  py::class_<GaussianMixture>(m, "Mixture", "A Gaussian mixture in the robot's task space (base frame, metres).")
-      .def_property_readonly("dim", &GaussianMixture::dim)
-      .def_property_readonly("weights",
-                             [](const GaussianMixture& mixture) {
-                               Eigen::VectorXd weights(mixture.size());
-                               for (int i = 0; i < mixture.size(); ++i) weights[i] = mixture.component(i).weight;
-                               return weights;
-                             })
-      .def_property_readonly("means",
-                             [](const GaussianMixture& mixture) {
-                               Eigen::MatrixXd means(mixture.size(), mixture.dim());
-                               for (int i = 0; i < mixture.size(); ++i)
-                                 means.row(i) = mixture.component(i).mean.transpose();
-                               return means;
-                             })
-      .def_property_readonly("covariances",
-                             [](const GaussianMixture& mixture) {
-                               const int k = mixture.size(), r = mixture.dim();
-                               py::array_t<double> out({k, r, r});
-                               auto c = out.mutable_unchecked<3>();
-                               for (int i = 0; i < k; ++i)
-                                 for (int a = 0; a < r; ++a)
-                                   for (int b = 0; b < r; ++b) c(i, a, b) = mixture.component(i).covariance(a, b);
-                               return out;
-                             })
-      .def("logpdf", &LogPdf<GaussianMixture>, py::arg("X"),
-           "Log density at each row of X (N × r), vectorised; releases the GIL.")
-      .def("sample", &Sample<GaussianMixture>, py::arg("n"), py::arg("seed") = 1,
-           "n independent draws (n × r), deterministic in seed.")
+  py::class_<GaussianMixture>(m, "Mixture", doc::kMixture)
+      .def_property_readonly("dim", &GaussianMixture::dim, "The task-space dimension r.")
+      .def_property_readonly(
+          "weights",
+          [](const GaussianMixture& mixture) {
+            Eigen::VectorXd weights(mixture.size());
+            for (int i = 0; i < mixture.size(); ++i) weights[i] = mixture.component(i).weight;
+            return weights;
+          },
+          "K component weights, summing to 1.")
+      .def_property_readonly(
+          "means",
+          [](const GaussianMixture& mixture) {
+            Eigen::MatrixXd means(mixture.size(), mixture.dim());
+            for (int i = 0; i < mixture.size(); ++i) means.row(i) = mixture.component(i).mean.transpose();
+            return means;
+          },
+          "K x r component means [m].")
+      .def_property_readonly(
+          "covariances",
+          [](const GaussianMixture& mixture) {
+            const int k = mixture.size(), r = mixture.dim();
+            py::array_t<double> out({k, r, r});
+            auto c = out.mutable_unchecked<3>();
+            for (int i = 0; i < k; ++i)
+              for (int a = 0; a < r; ++a)
+                for (int b = 0; b < r; ++b) c(i, a, b) = mixture.component(i).covariance(a, b);
+            return out;
+          },
+          "K x r x r component covariances [m^2].")
+      .def("logpdf", &LogPdf<GaussianMixture>, py::arg("X"), doc::kLogPdf)
+      .def("sample", &Sample<GaussianMixture>, py::arg("n"), py::arg("seed") = 1, doc::kSample)
       .def(
-          "to_json", [](const GaussianMixture& mixture) { return mixture.ToJson(); },
-          "Mixture JSON (docs/formats.md, \"Mixture JSON\"), as `wsd density` writes it.")
+          "to_json", [](const GaussianMixture& mixture) { return mixture.ToJson(); }, doc::kToJson)
       .def_static(
           "from_json", [](const std::string& text) { return GaussianMixture::FromJson(text, "wsd.Mixture.from_json"); },
-          py::arg("text"), "A mixture from mixture JSON text, validated.")
-      .def("__len__", &GaussianMixture::size);
+          py::arg("text"), doc::kFromJson)
+      .def("__len__", &GaussianMixture::size, "The number of components K.");
 
-  py::class_<MaxEntDensity>(m, "MaxEntDensity",
-                            "A maximum-entropy density: log p(x) = sum_k c_k z^k - log_normalizer on the support box, "
-                            "z = transform (x - center) (docs/formats.md, \"Max-entropy density\").")
-      .def_property_readonly("dim", &MaxEntDensity::dim)
-      .def_property_readonly("order", &MaxEntDensity::order)
-      .def_property_readonly("center", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.center()); })
-      .def_property_readonly("transform", [](const MaxEntDensity& d) { return Eigen::MatrixXd(d.transform()); })
-      .def_property_readonly("lower", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.lower()); })
-      .def_property_readonly("upper", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.upper()); })
+  py::class_<MaxEntDensity>(m, "MaxEntDensity", doc::kMaxEnt)
+      .def_property_readonly("dim", &MaxEntDensity::dim, "The task-space dimension.")
+      .def_property_readonly("order", &MaxEntDensity::order, "The highest total degree of the monomials.")
+      .def_property_readonly(
+          "center", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.center()); }, "The centre of z [m].")
+      .def_property_readonly(
+          "transform", [](const MaxEntDensity& d) { return Eigen::MatrixXd(d.transform()); },
+          "The matrix of z = transform (x - center) [1/m].")
+      .def_property_readonly(
+          "lower", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.lower()); },
+          "The support box's lower corner [m].")
+      .def_property_readonly(
+          "upper", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.upper()); },
+          "The support box's upper corner [m].")
       .def_property_readonly(
           "coefficients", [](const MaxEntDensity& d) { return Eigen::VectorXd(d.coefficients()); },
           "c_k in the order of `exponents`.")
@@ -398,39 +427,26 @@ PYBIND11_MODULE(wsd, m) {
             return out;
           },
           "Monomial exponents of z, one row per coefficient.")
-      .def_property_readonly("log_normalizer", &MaxEntDensity::log_normalizer)
+      .def_property_readonly("log_normalizer", &MaxEntDensity::log_normalizer, "log of the normalising integral.")
       .def_property_readonly(
           "solver", [](const MaxEntDensity& d) { return d.solver_json(); },
           "The fit's diagnostics as JSON text (the file's solver member); a weighted fit's `weight` member holds "
           "solution_count_scale, with which S(x) = solution_count_scale * exp(logpdf(x)).")
-      .def("logpdf", &LogPdf<MaxEntDensity>, py::arg("X"),
-           "Log density at each row of X (N × r), -inf outside the support; vectorised, releases the GIL.")
-      .def("sample", &Sample<MaxEntDensity>, py::arg("n"), py::arg("seed") = 1,
-           "n exact draws (n × r), deterministic in seed.")
+      .def("logpdf", &LogPdf<MaxEntDensity>, py::arg("X"), doc::kLogPdf)
+      .def("sample", &Sample<MaxEntDensity>, py::arg("n"), py::arg("seed") = 1, doc::kSample)
       .def(
-          "to_json", [](const MaxEntDensity& density) { return density.ToJson(); },
-          "The max-entropy density file, as `wsd density --method maxent` writes it.")
+          "to_json", [](const MaxEntDensity& density) { return density.ToJson(); }, doc::kToJson)
       .def_static(
           "from_json",
           [](const std::string& text) { return MaxEntDensity::FromJson(text, "wsd.MaxEntDensity.from_json"); },
-          py::arg("text"), "A max-entropy density from its file's text, validated.");
+          py::arg("text"), doc::kFromJson);
 
-  m.def("fit_density", &FitDensity, py::arg("robot"), py::arg("method") = "agm-hom",
-        "The workspace density: a wsd.Mixture (agm-hom, gaussian, batch, em) or a wsd.MaxEntDensity (maxent). "
-        "Keyword options are those of `wsd density` and of a config's density map: order, depth, fitter, beta "
-        "(agm-hom), batches (batch), components, samples, seed (em), order, moments, samples, seed, solver, "
-        "cells (maxent).");
-  m.def("read_density", &ReadDensity, py::arg("path"),
-        "A density file written by `wsd density --out`: a wsd.Mixture or a wsd.MaxEntDensity, validated.");
-  m.def("read_mixture", &GaussianMixture::ReadJsonFile, py::arg("path"),
-        "A mixture JSON file (`wsd density --out`), validated; errors name the file.");
+  m.def("fit_density", &FitDensity, py::arg("robot"), py::arg("method") = "agm-hom", doc::kFitDensity);
+  m.def("read_density", &ReadDensity, py::arg("path"), doc::kReadDensity);
+  m.def("read_mixture", &GaussianMixture::ReadJsonFile, py::arg("path"), doc::kReadMixture);
   m.def("reach_map", &ReachMapArrays, py::arg("robot"), py::arg("cell"), py::arg("samples") = 10000000LL,
         py::arg("seed") = 1, py::arg("sampler") = "pseudo", py::arg("orientation_cells") = 72LL,
-        py::arg("weight") = "manipulability",
-        "A solution-count and capability map without IK, as `wsd reach` builds it (docs/formats.md, \"Reach maps\"): "
-        "a dict of numpy arrays S, S_stderr, R_bins, hits ([nx, ny, nz]), N ([nx, ny, nz, K], the solution count per "
-        "pose cell) and the grid's lower corner and cell [m]. Cell (i, j, k) spans lower + [i, i + 1) * cell. "
-        "Releases the GIL. The HDF5 file of `wsd reach` reads back with h5py.");
+        py::arg("weight") = "manipulability", doc::kReachMap);
   m.def(
       "reach_query",
       [](const std::string& path, const Eigen::Vector3d& position, const Eigen::Matrix3d& rotation) {
@@ -438,11 +454,8 @@ PYBIND11_MODULE(wsd, m) {
         const double n = map.SolutionCount(position, rotation);
         return py::make_tuple(n, n > 0.0);
       },
-      py::arg("path"), py::arg("position"), py::arg("rotation") = Eigen::Matrix3d::Identity(),
-      "(N, reachable) at the pose (position [m, 3 values; planar z ignored], rotation 3 x 3) from a capability.h5 "
-      "written by `wsd reach`, as `wsd reach --map` answers it.");
+      py::arg("path"), py::arg("position"), py::arg("rotation") = Eigen::Matrix3d::Identity(), doc::kReachQuery);
   m.def("run", &Run, py::arg("config"), py::arg("out") = "", py::arg("resume") = "", py::arg("force") = false,
-        py::arg("retry_failed") = false,
-        "Runs an experiment or sweep file as `wsd run` does, into `out` (default results/<name>/<stamp>); "
-        "returns the exit code (0 every run ok, 1 some failed).");
+        py::arg("retry_failed") = false, doc::kRun);
+  DefineHarnessFunctions(m);
 }

@@ -1,6 +1,7 @@
 # ctest: installs the build tree into WORK/prefix, then configures, builds and runs the consumer
 # project (tests/consumer) against it with find_package(wsd), runs the installed `wsd` command and,
-# when the Python module was built, imports it from the prefix and checks a closed form.
+# when the Python module was built, imports it from the prefix, checks a closed form and runs the
+# worked example of docs/python.md against the installed command (tests/python/check_worked_example.py).
 #   cmake -DBUILD_DIR=... -DSOURCE_DIR=... -DWORK=... [-DPYTHON=... -DPYTHON_DIR=...] -P run_consumer.cmake
 file(REMOVE_RECURSE ${WORK})
 function(run)
@@ -24,4 +25,8 @@ if(PYTHON_DIR)
 assert wsd.__file__.startswith('${WORK}/prefix/'), wsd.__file__; \
 v = dict(zip(map(tuple, m['exponents']), m['values'])); s = v[(2, 0)] + v[(0, 2)]; print(s); \
 assert abs(s - 0.5) < 1e-14")
+  # The worked example of docs/python.md, with the installed module only, against the installed command.
+  run(${CMAKE_COMMAND} -E env PYTHONPATH=${WORK}/prefix/${PYTHON_DIR} MPLBACKEND=Agg ${PYTHON}
+      ${SOURCE_DIR}/tests/python/check_worked_example.py ${SOURCE_DIR}/docs/python.md ${WORK}/prefix/bin/wsd
+      ${WORK}/example)
 endif()

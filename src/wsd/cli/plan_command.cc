@@ -8,6 +8,7 @@
 #include "wsd/cli/args.h"
 #include "wsd/cli/commands.h"
 #include "wsd/core/config_node.h"
+#include "wsd/harness/plan_choices.h"
 #include "wsd/harness/run_engine.h"
 #include "wsd/planning/planners.h"
 
@@ -32,10 +33,7 @@ int PlanCommand(const Args& args) {
   if (!parser.Parse(args)) return 0;
   RunOptions options;
   options.file = parser.String("--config");
-  const ConfigNode config = ConfigNode::LoadFile(options.file);
-  if (!config.IsMap()) config.Fail("a plan file must be a map with `kind: plan`");
-  if (config["kind"].AsString() != "plan")
-    config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
+  RequirePlanKind(ConfigNode::LoadFile(options.file));
   if (parser.FlagSet("--out")) options.out_dir = parser.String("--out");
   if (parser.FlagSet("--params") && !parser.FlagSet("--planner"))
     throw InputError("command line", "--params", parser.String("--params"), "needs --planner NAME");

@@ -46,13 +46,14 @@ bool Wanted(const DexterityMapsExperiment& experiment, const std::string& measur
   return std::find(experiment.measures.begin(), experiment.measures.end(), measure) != experiment.measures.end();
 }
 
-// Parses and validates everything; throws InputError on bad input.
-DexterityMapsExperiment FromConfig(const ConfigNode& config) {
+// Parses and validates everything (the robot is `chain` when given, else the config's); throws
+// InputError on bad input.
+DexterityMapsExperiment FromConfig(const ConfigNode& config, const Chain* chain = nullptr) {
   config.RequireOnlyKeys({"kind", "name", "description", "robot", "density", "reach_density", "task", "grid",
                           "row_blocks", "orientations", "monte_carlo", "measures", "scene"});
   DexterityMapsExperiment experiment;
   const ConfigNode robot = config["robot"];
-  experiment.chain = robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
+  experiment.chain = chain ? *chain : robot.IsMap() ? RobotFromConfig(robot) : ResolveConfigRobot(robot);
   std::string why;
   if (!UrIk::IsUrFamily(experiment.chain, &why)) robot.Fail("dexterity maps need a UR-family robot: " + why);
 
@@ -171,21 +172,75 @@ struct MapRun {
 // The values of run `run` (its index in the whole run list), read by FinishDexterityMaps.
 std::string MapFile(long long run) { return "map_" + std::to_string(run) + ".csv"; }
 
+// The run list: the row-wise groups in `blocks` runs of consecutive grid rows, then the whole-grid ones.
+std::vector<MapRun> MapRuns(const DexterityMapsExperiment& experiment, int blocks) {
+  std::vector<MapRun> runs;
+  const int nx = experiment.grid.nx();
+  for (const std::string group : {kTaskGroup, "reachability"}) {
+    if (group != kTaskGroup && !Wanted(experiment, group)) continue;
+    for (int b = 0; b < blocks; ++b) {
+      const int first = static_cast<int>(static_cast<long long>(nx) * b / blocks);
+      runs.push_back({group, first, static_cast<int>(static_cast<long long>(nx) * (b + 1) / blocks) - first});
+    }
+  }
+  for (const char* group : {"density", "density_mc", "solution_count_mc", "reach_density"})
+    if (Wanted(experiment, group)) runs.push_back({group, 0, nx});
+  return runs;
+}
+
+// The values of the run's measures at its points (grid order), by measure name.
+std::map<std::string, std::vector<double>> Compute(const DexterityMapsExperiment& e, const MapRun& run) {
+  const PlaneGrid& grid = e.grid;
+  std::map<std::string, std::vector<double>> values;
+  if (run.group == "density") {
+    values["density"] = DensityMap(*e.density->Estimate(e.chain, nullptr).density, grid);
+    return values;
+  }
+  if (run.group == "density_mc") {
+    values["density_mc"] = MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed);
+    return values;
+  }
+  if (run.group == "solution_count_mc") {
+    values["solution_count_mc"] =
+        MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed, SampleWeight::kManipulability);
+    return values;
+  }
+  if (run.group == "reach_density") {
+    values["reach_density"] = DensityMap(*e.reach_density->Estimate(e.chain, nullptr).density, grid);
+    return values;
+  }
+  const UrDexterity dexterity(e.chain, JointLimits(6, {-e.joint_limit, e.joint_limit}));
+  if (run.group == "reachability") {
+    values["reachability"] =
+        ReachabilityMap(dexterity, grid, SuperFibonacciRotations(e.orientations), run.first_row, run.rows);
+    return values;
+  }
+  const Eigen::Matrix3d task_rotation = e.chain.Pose(e.start_joints).linear();
+  const int branch = UrIk(e.chain).BranchOf(e.start_joints);
+  const std::vector<PointDexterity> task =
+      TaskOrientationMap(dexterity, grid, task_rotation, branch, run.first_row, run.rows);
+  const auto field = [&](double PointDexterity::*member) {
+    std::vector<double> column(task.size());
+    for (size_t k = 0; k < task.size(); ++k) column[k] = task[k].*member;
+    return column;
+  };
+  std::vector<double> branches(task.size());
+  for (size_t k = 0; k < task.size(); ++k) branches[k] = task[k].branches;
+  values["branches"] = branches;
+  const std::map<std::string, double PointDexterity::*> members = {
+      {"manipulability", &PointDexterity::manipulability},
+      {"inverse_condition", &PointDexterity::inverse_condition},
+      {"manipulability_branch", &PointDexterity::branch_manipulability},
+      {"inverse_condition_branch", &PointDexterity::branch_inverse_condition}};
+  for (const auto& [name, member] : members)
+    if (Wanted(e, name)) values[name] = field(member);
+  return values;
+}
+
 class DexterityMapsPlan : public RunPlan {
  public:
   DexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context)
-      : name_(context.name), experiment_(FromConfig(config)) {
-    const int nx = experiment_.grid.nx(), blocks = experiment_.row_blocks;
-    for (const std::string group : {kTaskGroup, "reachability"}) {
-      if (group != kTaskGroup && !Wanted(experiment_, group)) continue;
-      for (int b = 0; b < blocks; ++b) {
-        const int first = static_cast<int>(static_cast<long long>(nx) * b / blocks);
-        runs_.push_back({group, first, static_cast<int>(static_cast<long long>(nx) * (b + 1) / blocks) - first});
-      }
-    }
-    for (const char* group : {"density", "density_mc", "solution_count_mc", "reach_density"})
-      if (Wanted(experiment_, group)) runs_.push_back({group, 0, nx});
-  }
+      : name_(context.name), experiment_(FromConfig(config)), runs_(MapRuns(experiment_, experiment_.row_blocks)) {}
 
   long long size() const override { return static_cast<long long>(runs_.size()); }
   std::vector<std::string> ParameterColumns() const override { return {"experiment", "group", "first_row", "rows"}; }
@@ -206,7 +261,7 @@ class DexterityMapsPlan : public RunPlan {
     plan_written_ = true;
     const MapRun& run = runs_[static_cast<size_t>(index)];
     const Stopwatch watch;
-    const std::map<std::string, std::vector<double>> values = Compute(run);
+    const std::map<std::string, std::vector<double>> values = Compute(experiment_, run);
     const double seconds = watch.Seconds();
     std::string text, names;
     for (const auto& [name, column] : values) names += (names.empty() ? "" : " ") + name;
@@ -230,56 +285,6 @@ class DexterityMapsPlan : public RunPlan {
   }
 
  private:
-  // The values of the run's measures at its points (grid order), by measure name.
-  std::map<std::string, std::vector<double>> Compute(const MapRun& run) const {
-    const DexterityMapsExperiment& e = experiment_;
-    const PlaneGrid& grid = e.grid;
-    std::map<std::string, std::vector<double>> values;
-    if (run.group == "density") {
-      values["density"] = DensityMap(*e.density->Estimate(e.chain, nullptr).density, grid);
-      return values;
-    }
-    if (run.group == "density_mc") {
-      values["density_mc"] = MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed);
-      return values;
-    }
-    if (run.group == "solution_count_mc") {
-      values["solution_count_mc"] =
-          MonteCarloDensityMap(e.chain, grid, e.mc_slab, e.mc_samples, e.mc_seed, SampleWeight::kManipulability);
-      return values;
-    }
-    if (run.group == "reach_density") {
-      values["reach_density"] = DensityMap(*e.reach_density->Estimate(e.chain, nullptr).density, grid);
-      return values;
-    }
-    const UrDexterity dexterity(e.chain, JointLimits(6, {-e.joint_limit, e.joint_limit}));
-    if (run.group == "reachability") {
-      values["reachability"] =
-          ReachabilityMap(dexterity, grid, SuperFibonacciRotations(e.orientations), run.first_row, run.rows);
-      return values;
-    }
-    const Eigen::Matrix3d task_rotation = e.chain.Pose(e.start_joints).linear();
-    const int branch = UrIk(e.chain).BranchOf(e.start_joints);
-    const std::vector<PointDexterity> task =
-        TaskOrientationMap(dexterity, grid, task_rotation, branch, run.first_row, run.rows);
-    const auto field = [&](double PointDexterity::*member) {
-      std::vector<double> column(task.size());
-      for (size_t k = 0; k < task.size(); ++k) column[k] = task[k].*member;
-      return column;
-    };
-    std::vector<double> branches(task.size());
-    for (size_t k = 0; k < task.size(); ++k) branches[k] = task[k].branches;
-    values["branches"] = branches;
-    const std::map<std::string, double PointDexterity::*> members = {
-        {"manipulability", &PointDexterity::manipulability},
-        {"inverse_condition", &PointDexterity::inverse_condition},
-        {"manipulability_branch", &PointDexterity::branch_manipulability},
-        {"inverse_condition_branch", &PointDexterity::branch_inverse_condition}};
-    for (const auto& [name, member] : members)
-      if (Wanted(e, name)) values[name] = field(member);
-    return values;
-  }
-
   // maps_plan.json: what FinishDexterityMaps needs besides the runs; the same in every shard.
   void WritePlan(const std::string& out_dir) const {
     const DexterityMapsExperiment& e = experiment_;
@@ -305,6 +310,16 @@ class DexterityMapsPlan : public RunPlan {
 
 std::unique_ptr<RunPlan> MakeDexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context) {
   return std::make_unique<DexterityMapsPlan>(config, context);
+}
+
+DexterityMaps ComputeDexterityMaps(const ConfigNode& config, const Chain* chain) {
+  const DexterityMapsExperiment experiment = FromConfig(config, chain);
+  DexterityMaps maps;
+  maps.grid = experiment.grid;
+  maps.measures = experiment.measures;
+  for (const MapRun& run : MapRuns(experiment, 1))
+    for (auto& [name, column] : Compute(experiment, run)) maps.values[name] = std::move(column);
+  return maps;
 }
 
 }  // namespace wsd

@@ -34,14 +34,28 @@
 // rank quantile under each measure. Every number is written in shortest round-trip precision.
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
+#include "wsd/dexterity/plane_maps.h"
 #include "wsd/harness/experiment.h"
+#include "wsd/kinematics/chain.h"
 
 namespace wsd {
 
 std::unique_ptr<RunPlan> MakeDexterityMapsPlan(const ConfigNode& config, const ExperimentContext& context);
+
+// The maps of a dexterity-maps config computed in memory over the whole grid, by the runs' own code:
+// the values maps.csv holds (without the files, the Spearman tables or the run list). `chain`, when
+// given, replaces the config's robot (the Python module's wsd.Robot). An InputError on bad input.
+struct DexterityMaps {
+  PlaneGrid grid;
+  std::vector<std::string> measures;                  // the config's, in maps.csv column order
+  std::map<std::string, std::vector<double>> values;  // by measure, plus "branches"; grid order
+};
+DexterityMaps ComputeDexterityMaps(const ConfigNode& config, const Chain* chain = nullptr);
 
 // The experiment's files from a folder holding every run (see above); an InputError when a run's
 // row or map file is missing.

@@ -9,6 +9,12 @@
 
 namespace wsd {
 
+void RequirePlanKind(const ConfigNode& config) {
+  if (!config.IsMap()) config.Fail("a plan file must be a map with `kind: plan`");
+  if (config["kind"].AsString() != "plan")
+    config["kind"].Fail("wsd plan runs `kind: plan` files (use wsd run for others)");
+}
+
 void RejectOldPlanKeys(const ConfigNode& config) {
   if (config.Has("rrtstar")) {
     config["rrtstar"].Fail(

@@ -22,6 +22,8 @@ namespace wsd {
 
 class ConfigNode;
 
+// What `wsd plan` and wsd.plan run: a map with `kind: plan`; an InputError naming the kind otherwise.
+void RequirePlanKind(const ConfigNode& config);
 // The old keys of the top level, before anything else is read.
 void RejectOldPlanKeys(const ConfigNode& config);
 // budget: and steering: into *options (not its planner); the anytime_s times into *anytime_s.

@@ -349,8 +349,7 @@ class PlanKindPlan : public RunPlan {
     }
     const PathMetrics metrics = EvaluatePath(experiment_.chain, result.dense, result.nodes, experiment_.evaluation_j2,
                                              density, experiment_.spacing);
-    const std::string stem = experiment_.RunStem(
-        spec, static_cast<size_t>(index / experiment_.seeds.size()) % experiment_.planners.size(), seed);
+    const std::string stem = experiment_.RunStem(index);
     std::vector<std::string> trajectory = {"", "", ""};
     if (experiment_.artifacts) {
       WritePathArtifacts(experiment_, result, stem, context.out_dir);
@@ -401,16 +400,9 @@ class PlanKindPlan : public RunPlan {
       values->push_back(Value(best));
     }
   }
-  // Objectives outermost, then planners, then seeds.
-  const PlannerChoice& Planner(long long index) const {
-    return experiment_.planners[static_cast<size_t>(index) / experiment_.seeds.size() % experiment_.planners.size()];
-  }
-  const ObjectiveSpec& Spec(long long index) const {
-    return experiment_.objectives[static_cast<size_t>(index) / experiment_.seeds.size() / experiment_.planners.size()];
-  }
-  std::uint64_t Seed(long long index) const {
-    return experiment_.seeds[static_cast<size_t>(index) % experiment_.seeds.size()];
-  }
+  const PlannerChoice& Planner(long long index) const { return experiment_.planners[experiment_.RunPlanner(index)]; }
+  const ObjectiveSpec& Spec(long long index) const { return experiment_.RunObjective(index); }
+  std::uint64_t Seed(long long index) const { return experiment_.RunSeed(index); }
 
   PlanExperiment experiment_;
   bool prepared_ = false;
@@ -477,6 +469,20 @@ std::vector<std::string> PlanResultColumns() {
 std::string PlanExperiment::RunStem(const ObjectiveSpec& objective, size_t planner, std::uint64_t seed) const {
   const std::string& planner_stem = planner_stems[planner];
   return objective.name + (planner_stem.empty() ? "" : "_" + planner_stem) + "_" + std::to_string(seed);
+}
+
+// Objectives outermost, then planners, then seeds.
+const ObjectiveSpec& PlanExperiment::RunObjective(long long index) const {
+  return objectives[static_cast<size_t>(index) / seeds.size() / planners.size()];
+}
+size_t PlanExperiment::RunPlanner(long long index) const {
+  return static_cast<size_t>(index) / seeds.size() % planners.size();
+}
+std::uint64_t PlanExperiment::RunSeed(long long index) const {
+  return seeds[static_cast<size_t>(index) % seeds.size()];
+}
+std::string PlanExperiment::RunStem(long long index) const {
+  return RunStem(RunObjective(index), RunPlanner(index), RunSeed(index));
 }
 
 PlanExperiment PlanExperiment::Parse(const ConfigNode& config) {

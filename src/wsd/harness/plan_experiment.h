@@ -121,6 +121,12 @@ struct PlanExperiment {
   static PlanExperiment FromConfig(const ConfigNode& config);
   // The part of a run's file names: <objective>_<seed>, or <objective>_<planner stem>_<seed>.
   std::string RunStem(const ObjectiveSpec& objective, size_t planner, std::uint64_t seed) const;
+  // Run `index` of the run list (objectives outermost, then planners, then seeds): its objective,
+  // its planner's place in `planners`, its seed and its file stem.
+  const ObjectiveSpec& RunObjective(long long index) const;
+  size_t RunPlanner(long long index) const;
+  std::uint64_t RunSeed(long long index) const;
+  std::string RunStem(long long index) const;
 };
 
 // Resource bounds of Parse (see above).

@@ -229,8 +229,8 @@ long long ValidateExperiment(const ConfigNode& original, const std::string& path
 int RunExperimentFile(const RunOptions& options) {
   if (!options.out_dir.empty()) RefuseOutputOverInputs(options.out_dir, {options.file}, "--out");
   const LimitsScope scope;
-  const ConfigNode config =
-      TakeLimits(options.edit ? options.edit(ConfigNode::LoadFile(options.file)) : ConfigNode::LoadFile(options.file));
+  const ConfigNode read = options.config ? *options.config : ConfigNode::LoadFile(options.file);
+  const ConfigNode config = TakeLimits(options.edit ? options.edit(read) : read);
   const ExperimentKind& kind = FindExperimentKind(config);
   const std::string name = ExperimentName(config, options.file);
   RefuseSweepOfFinishingKind(config, kind);

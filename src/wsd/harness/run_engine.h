@@ -20,6 +20,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "wsd/core/config_node.h"
@@ -32,6 +33,9 @@ struct RunOptions {
   static constexpr long long kDefaultMaxRuns = 100000;
 
   std::string file;
+  // The config itself when it is not read from `file` (the Python module's dicts and YAML text);
+  // `file` then only names it in messages and meta.json, and robot files resolve beside it.
+  std::optional<ConfigNode> config;
   std::string out_dir;     // --out; empty for the default folder
   std::string resume_dir;  // --resume
   bool retry_failed = false;

@@ -13,7 +13,9 @@
 #include <fstream>
 #include <memory>
 #include <mutex>
+#include <thread>
 
+#include "wsd/core/interrupt.h"
 #include "wsd/core/timing.h"
 #include "wsd/planning/ompl_objective.h"
 
@@ -141,6 +143,18 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
   // some of them do (Lazy PRM* restarts its search), so they end at the same iterations in every
   // run of a seed — and after anytime_step_s for the others.
   const bool sliced = traits.resumes && !traits.reports;
+  // The host's Ctrl-C (core/interrupt.h), checked between the planner's iterations on this thread
+  // (PRM* evaluates the condition in its roadmap thread too): it ends solve() and then the run.
+  const std::thread::id caller = std::this_thread::get_id();
+  std::atomic<bool> interrupted{false};
+  auto check_interrupt = [&] {
+    if (std::this_thread::get_id() != caller) return;
+    try {
+      CheckInterrupt();
+    } catch (const Interrupted&) {
+      interrupted = true;
+    }
+  };
   long long target = 0, record_at = 0;
   do {
     const long long done = counts ? Iterations(*planner) : 0;
@@ -155,8 +169,10 @@ PlanResult RunPlanner(const ob::SpaceInformationPtr& si, const std::shared_ptr<o
       if (now >= options.time_s) by_time = true;
       if (now >= slice_end) by_slice = true;
       if (counts && Iterations(*planner) >= target) by_iterations = true;
-      return by_time.load() || by_iterations.load() || by_slice.load();
+      check_interrupt();
+      return by_time.load() || by_iterations.load() || by_slice.load() || interrupted.load();
     }));
+    if (interrupted) throw Interrupted();
     const Stopwatch record_watch;
     CostRecord record;
     record.iteration = counts ? Iterations(*planner) : -1;
