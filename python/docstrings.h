@@ -32,7 +32,7 @@ Raises:
     ValueError: q does not hold one value per joint.
 Example:
     >>> wsd.robot("planar-2").position([0.0, 0.0])
-    array([1., 0.]))";
+    array([0., 1.]))";
 
 inline constexpr char kRobotFunction[] = R"(The robot named `name`, resolved as `wsd --robot NAME` resolves it.
 
@@ -253,7 +253,8 @@ writes, bit for bit. Releases the GIL; Ctrl-C stops between the planner's iterat
 
 Args:
     config: a dict in the config dialect (docs/planning.md, "Config"), YAML text (a str with a line
-        break or ": "), or the path of a YAML file (str or os.PathLike).
+        break or ": "), or the path of a YAML file (str or os.PathLike); one config, no `sweep:`
+        (wsd.run runs sweeps).
     out: the results folder to write, as `wsd plan --out` (new or empty; rows.csv, meta.json,
         summary.json, the path, tree, costs and trajectory CSVs). None: a temporary folder,
         removed once read.

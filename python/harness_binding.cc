@@ -234,6 +234,8 @@ py::list Plan(const py::object& config_argument, const py::object& out, bool for
   RunOptions options;
   const ConfigNode config = PlanConfig(config_argument, &options.file);
   RequirePlanKind(config);
+  if (config.Has("sweep"))  // the records map to the runs of one config
+    config["sweep"].Fail("wsd.plan runs one plan config; run a sweep with wsd.run and read it with wsd.read_results");
   options.config = config;
   options.force = force;
   std::optional<TemporaryFolder> temporary;

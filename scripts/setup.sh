@@ -11,7 +11,7 @@ packages=(build-essential cmake ninja-build ccache pkg-config git
   libceres-dev libnlopt-cxx-dev libompl-dev libgtest-dev libbenchmark-dev
   liburdfdom-dev liborocos-kdl-dev libkdl-parser-dev pybind11-dev python3-pybind11 python3-dev python3-pytest
   python3-matplotlib python3-numpy python3-scipy valgrind parallel ompl-demos chromium
-  clang libclang-rt-14-dev clang-format libhdf5-dev python3-h5py)  # libhdf5-dev, python3-h5py: reach maps (docs/formats.md); clang and its libFuzzer runtime: scripts/fuzz.sh; chromium: tests/gate/dashboard_browser.py; clang-format: scripts/format.sh; parallel: scripts/sweep-parallel.sh; ompl-demos (ompl_benchmark_statistics): tests/planner_arena
+  clang libclang-rt-14-dev clang-format libhdf5-dev python3-h5py python3-pandas python3-mypy python3-yaml)  # python3-pandas: wsd.read_results' DataFrames, python3-mypy: the stub test, python3-yaml: the Python tests read experiment YAML (docs/python.md); libhdf5-dev, python3-h5py: reach maps (docs/formats.md); clang and its libFuzzer runtime: scripts/fuzz.sh; chromium: tests/gate/dashboard_browser.py; clang-format: scripts/format.sh; parallel: scripts/sweep-parallel.sh; ompl-demos (ompl_benchmark_statistics): tests/planner_arena
 
 missing=()
 for package in "${packages[@]}"; do

@@ -93,7 +93,7 @@ def test_plan_of_pass_ur10e_equals_wsd_plan_bit_for_bit(tmp_path):
 
 
 def test_plan_takes_a_path_yaml_text_and_out_and_leaves_no_temporary_folder(tmp_path):
-    config = pass_config(objectives=[{"name": "j2", "gamma": 0.3}], planners=["rrt-star", "rrt-connect"],
+    config = pass_config(objectives=[{"name": "j2", "gamma": 0.3}], planners=["rrt-star", "informed-rrt-star"],
                          budget={"iterations": 1500})
     path = write_yaml(tmp_path / "small.yaml", config)
     cli_out = tmp_path / "cli"
@@ -151,6 +151,8 @@ def test_plan_refuses_an_out_that_is_a_file_or_a_symlink(tmp_path):
         wsd.plan({"kind": "moments"})
     with pytest.raises(TypeError, match="wsd.plan: config = 7"):
         wsd.plan(7)
+    with pytest.raises(ValueError, match=r"^wsd.plan: sweep = .*: wsd.plan runs one plan config"):
+        wsd.plan(dict(config, sweep={"seeds": [[1], [2]]}))
 
 
 def test_ctrl_c_stops_a_plan_between_iterations():
@@ -239,7 +241,8 @@ def test_read_results_of_the_density_reference_has_its_252_rows_typed_and_with_r
     except ImportError:
         assert isinstance(table, wsd.Columns)
     check_reference_table({name: table[name] for name in table}, table.attrs)
-    assert table["order"].dtype == np.int64 and table["hellinger"].dtype == np.float64
+    assert table["run"].dtype == np.int64 and table["hellinger"].dtype == np.float64
+    assert table["order"].dtype == np.float64  # blank for the methods without an order: NaN there
 
 
 def test_read_results_without_pandas_is_a_dict_of_numpy_arrays():
@@ -258,12 +261,12 @@ def test_read_results_refuses_what_is_not_a_results_folder(tmp_path):
             wsd.read_results(folder)
         assert str(error.value) == "wsd.read_results: folder = %s: not a wsd results folder (one holds meta.json " \
                                    "and rows.csv, as `wsd run` writes them)" % folder
-    (tmp_path / "meta.json").write_text(json.dumps({"kind": "moments"}))
+    (tmp_path / "meta.json").write_bytes(open(os.path.join(REFERENCE, "meta.json"), "rb").read())
     (tmp_path / "rows.csv").write_text("a,b\n1,2\n")
     with pytest.raises(ValueError, match="rows.csv: header: not the rows.csv of a wsd results folder"):
         wsd.read_results(tmp_path)
-    (tmp_path / "meta.json").write_text("[1, 2]")
-    with pytest.raises(ValueError, match="meta.json"):
+    (tmp_path / "meta.json").write_text(json.dumps({"kind": "moments"}))
+    with pytest.raises(ValueError, match=r"meta.json: config_hash: missing; not a wsd results folder"):
         wsd.read_results(tmp_path)
 
 
