@@ -17,7 +17,7 @@ import sys
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from cli_records import check_records_equal_cli_folder  # noqa: E402
+from cli_records import check_records_equal_cli_folder, maxent_formula  # noqa: E402
 
 
 def example_cells(markdown):
@@ -31,18 +31,6 @@ def cli(binary, *arguments):
     result = subprocess.run([binary, *arguments], capture_output=True, text=True)
     assert result.returncode == 0, result.stderr
     return result.stdout
-
-
-def maxent_logpdf(document, points):
-    """log p from the density file's fields alone: sum_k c_k z^k - log_normalizer inside the box."""
-    z = (points - np.array(document["center"])) @ np.array(document["transform"]).T
-    terms = np.ones((len(points), len(document["exponents"])))
-    for k, exponent in enumerate(document["exponents"]):
-        for axis, power in enumerate(exponent):
-            terms[:, k] *= z[:, axis] ** power
-    log_p = terms @ np.array(document["coefficients"]) - document["log_normalizer"]
-    inside = np.all((points >= document["lower"]) & (points <= document["upper"]), axis=1)
-    return np.where(inside, log_p, -np.inf)
 
 
 def main(markdown_path, binary, work):
@@ -65,7 +53,7 @@ def main(markdown_path, binary, work):
     density = namespace["density"]
     assert np.array_equal(density.coefficients, document["coefficients"]), "maxent coefficients differ"
     points = namespace["draws"][:2000]
-    assert np.allclose(density.logpdf(points), maxent_logpdf(document, points), rtol=1e-10, atol=1e-10)
+    assert np.allclose(density.logpdf(points), maxent_formula(document, points), rtol=1e-10, atol=1e-10)
 
     with open("plan.yaml", "w") as f:
         json.dump(namespace["config"], f)

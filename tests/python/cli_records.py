@@ -1,5 +1,6 @@
-"""What wsd.plan and wsd.read_results return, computed independently from the `wsd` command's files:
-the CSV parsed with csv and float (shared by test_harness.py and check_worked_example.py).
+"""What the module returns, computed independently from the `wsd` command's files: the CSV parsed
+with csv and float, a max-entropy density file's formula in numpy (shared by the tests of this
+folder and check_worked_example.py).
 """
 import csv
 import json
@@ -57,3 +58,16 @@ def check_records_equal_cli_folder(records, folder):
         assert record["points"].shape == (len(nodes), 3) and len(nodes) >= 2
         paths += 1
     assert paths >= 1 and records[0]["status"] == "ok" and records[0]["reached"] == 1
+
+
+def maxent_formula(document, points):
+    """log p from the file's fields alone: sum_k c_k z^k - log_normalizer inside the support, -inf outside."""
+    z = (points - np.array(document["center"])) @ np.array(document["transform"]).T
+    terms = np.ones((len(points), len(document["exponents"])))
+    for k, exponent in enumerate(document["exponents"]):
+        for axis, power in enumerate(exponent):
+            terms[:, k] *= z[:, axis] ** power
+    log_p = terms @ np.array(document["coefficients"]) - document["log_normalizer"]
+    lower, upper = np.array(document["support"]["lower"]), np.array(document["support"]["upper"])
+    inside = np.all((points >= lower) & (points <= upper), axis=1)
+    return np.where(inside, log_p, -np.inf)

@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import wsd
+from cli_records import maxent_formula
 
 BINARY = os.environ["WSD_BINARY"]
 SOURCE = os.environ["WSD_SOURCE_DIR"]
@@ -142,19 +143,6 @@ def test_other_density_methods_equal_the_cli(tmp_path, method, options, flags):
     assert len(mixture) == len(expected)
     for field in ("weights", "means", "covariances"):
         assert np.allclose(getattr(mixture, field), getattr(expected, field), rtol=0, atol=1e-12), field
-
-
-def maxent_formula(document, points):
-    """log p from the file's fields alone: sum_k c_k z^k - log_normalizer inside the support, -inf outside."""
-    z = (points - np.array(document["center"])) @ np.array(document["transform"]).T
-    terms = np.ones((len(points), len(document["exponents"])))
-    for k, exponent in enumerate(document["exponents"]):
-        for axis, power in enumerate(exponent):
-            terms[:, k] *= z[:, axis] ** power
-    log_p = terms @ np.array(document["coefficients"]) - document["log_normalizer"]
-    lower, upper = np.array(document["support"]["lower"]), np.array(document["support"]["upper"])
-    inside = np.all((points >= lower) & (points <= upper), axis=1)
-    return np.where(inside, log_p, -np.inf)
 
 
 def test_maxent_file_of_the_cli_is_read_back_and_logpdf_equals_its_formula(tmp_path):
