@@ -152,9 +152,9 @@ log p(x) = sum_k c_k z^k - log_normalizer inside the box, -inf outside, z = tran
 wsd.read_density or wsd.MaxEntDensity.from_json.
 
 Example:
-    >>> density = wsd.fit_density("planar-2", method="maxent", order=4)
+    >>> density = wsd.fit_density("ur10e", method="maxent", order=4)
     >>> density.dim, density.order
-    (2, 4))";
+    (3, 4))";
 
 inline constexpr char kLogPdf[] = R"(Log density at each row of X, by the batched kernel on all cores; releases the GIL.
 

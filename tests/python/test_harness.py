@@ -10,6 +10,7 @@ import pathlib
 import subprocess
 import sys
 import tempfile
+import threading
 
 import numpy as np
 import pytest
@@ -153,6 +154,35 @@ def test_plan_refuses_an_out_that_is_a_file_or_a_symlink(tmp_path):
         wsd.plan(7)
     with pytest.raises(ValueError, match=r"^wsd.plan: sweep = .*: wsd.plan runs one plan config"):
         wsd.plan(dict(config, sweep={"seeds": [[1], [2]]}))
+
+
+def test_plan_releases_the_gil():
+    """As test_wsd.py's logpdf test: under a huge switch interval the second thread counts while the
+    main thread's plan is in flight only if the plan releases the GIL; held, the count is 0."""
+    config = pass_config()
+    calls = [0]
+    started, stop = threading.Event(), threading.Event()
+
+    def second():
+        started.set()
+        while not stop.is_set():
+            calls[0] += 1
+            stop.wait(0.0001)
+
+    old = sys.getswitchinterval()
+    sys.setswitchinterval(1000.0)
+    thread = threading.Thread(target=second)
+    try:
+        thread.start()
+        started.wait()
+        before = calls[0]
+        records = wsd.plan(config)
+        during = calls[0] - before
+    finally:
+        stop.set()
+        thread.join()
+        sys.setswitchinterval(old)
+    assert during > 0 and records[0]["status"] == "ok"
 
 
 def test_ctrl_c_stops_a_plan_between_iterations():

@@ -83,8 +83,8 @@ TYPED_EXAMPLE = """
     ur10e: wsd.Robot = wsd.robot("ur10e")
     values = wsd.moments("ur10e", 2)["values"]
     points = wsd.sample_workspace(ur10e, 10, seed=2)
-    density = wsd.fit_density("planar-2", method="maxent", order=4)
-    log_p = density.logpdf(points[:, :2])
+    density = wsd.fit_density("ur10e", method="maxent", order=4)
+    log_p = density.logpdf(points)
     runs = wsd.plan({"kind": "plan"}, out=None)
     first_cost: float = runs[0]["cost"]
     maps = wsd.dexterity_map(ur10e, step=0.1, measures=["reachability"])
