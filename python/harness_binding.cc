@@ -293,7 +293,10 @@ py::dict DexterityMapArrays(const py::object& robot, const py::object& plane_z, 
   out["x"] = axis;
   out["y"] = axis;
   out["plane_z"] = maps->grid.z;
-  for (const auto& [name, values] : maps->values) {
+  std::vector<std::string> names = maps->measures;  // in maps.csv's column order, then the branches
+  names.push_back("branches");
+  for (const std::string& name : names) {
+    const std::vector<double>& values = maps->values.at(name);
     py::array_t<double> map({nx, nx});
     std::copy(values.begin(), values.end(), map.mutable_data());  // index j * nx + i: row j is y_j
     out[py::str(name)] = map;

@@ -19,7 +19,8 @@ class Interrupted : public std::runtime_error {
 void SetInterruptCheck(bool (*check)());
 
 // Throws Interrupted when the installed check says so. Called between chunks of work: by
-// ParallelFor on the calling thread after each chunk it runs, and by the run loop between runs.
+// ParallelFor on the calling thread after each chunk it runs, by the run loop between runs, and by
+// a planner's termination condition between its iterations (planning/planner_run.cc).
 void CheckInterrupt();
 
 }  // namespace wsd
