@@ -3,7 +3,6 @@ files for the same inputs (parsed here with csv and float, independently of the 
 
 Run by ctest with PYTHONPATH at the built module, WSD_BINARY the `wsd` command and WSD_SOURCE_DIR.
 """
-import csv
 import json
 import os
 import pathlib
