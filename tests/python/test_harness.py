@@ -111,6 +111,20 @@ def test_plan_takes_a_path_yaml_text_and_out_and_leaves_no_temporary_folder(tmp_
     assert table.attrs["meta"]["config_hash"] == json.load(open(cli_out / "meta.json"))["config_hash"]
 
 
+def test_plan_without_artifacts_has_its_rows_and_no_path_arrays(tmp_path):
+    config = pass_config(artifacts=False, budget={"iterations": 800}, seeds=[3, 4])
+    cli_out = tmp_path / "cli"
+    assert cli("plan", "--config", write_yaml(tmp_path / "bare.yaml", config), "--out", str(cli_out)).returncode == 0
+    assert sorted(os.listdir(cli_out)) == [".wsd-owned", "meta.json", "rows.csv"]
+    header, rows = read_csv(cli_out / "rows.csv")
+    records = wsd.plan(config)
+    assert [r["seed"] for r in records] == [3, 4]
+    for record, row in zip(records, rows):
+        assert record["joints"] is None and record["points"] is None
+        assert [record[c] for c in ("J1", "J2", "cost", "status")] == [
+            expected_value(row[header.index(c)]) for c in ("J1", "J2", "cost", "status")]
+
+
 @pytest.mark.parametrize("change,key", [
     ({"budgett": {"iterations": 10}}, "budgett"),
     ({"budget": {"iterations": [1, 2]}}, "budget.iterations"),
