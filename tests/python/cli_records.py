@@ -45,7 +45,7 @@ def check_records_equal_cli_folder(records, folder):
         for column in header:
             if column not in CLOCK_COLUMNS:
                 assert record[column] == expected_value(fields[column]), column  # bit for bit: floats from text
-        planner = "_" + fields["planner"].split()[0] if several_planners else ""
+        planner = "_" + fields["planner"].split()[0] if several_planners else ""  # planners of distinct names
         path = os.path.join(folder, "path_%s%s_%s.csv" % (fields["objective"], planner, fields["seed"]))
         if not os.path.exists(path):
             assert record["joints"] is None and record["points"] is None and fields["status"] != "ok"
