@@ -43,6 +43,7 @@ struct ExperimentContext {
   std::string config_path;  // the YAML file
   std::string out_dir;      // the results folder (empty while only planning or listing)
   long long run = -1;       // in Run: the run's index in the whole run list (rows.csv `run`)
+  long long sweep_points = 1;  // the points of the config's sweep (1: no sweep), for the kinds' checks
 };
 
 struct RunResult {

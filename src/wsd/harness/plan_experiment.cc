@@ -590,7 +590,14 @@ PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
   return experiment;
 }
 
-std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext&) {
+std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context) {
+  // Per-run files are named by objective, planner and seed (path_j1_1.csv), summary.json and
+  // density_plane.csv by nothing: the points of a sweep would overwrite each other's.
+  if (context.sweep_points > 1 && config.Get("artifacts", true))
+    throw InputError(config.source(), "artifacts", config["artifacts"].IsNull() ? "true (the default)" : "true",
+                     "a sweep of " + std::to_string(context.sweep_points) +
+                         " points would write every point's path, tree and summary files under the same names: "
+                         "set artifacts: false (rows.csv holds every run) or run each point as a config of its own");
   return std::make_unique<PlanKindPlan>(config);
 }
 

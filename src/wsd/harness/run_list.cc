@@ -67,7 +67,9 @@ RunList::Point& RunList::Load(long long point) {
   const ConfigNode config = sweep_.PointConfig(point);
   loaded.sweep_values = sweep_.PointValues(point);
   try {
-    loaded.plan = kind_.make_plan(config, context_);
+    ExperimentContext point_context = context_;
+    point_context.sweep_points = sweep_.points();
+    loaded.plan = kind_.make_plan(config, point_context);
   } catch (const InputError& error) {
     if (sweep_.paths().empty()) throw;
     std::string where;
