@@ -175,19 +175,13 @@ class DexterityMapsEngineTest : public DexterityCliTest {
     EXPECT_EQ(outcome.exit_code, expected_exit) << outcome.output;
     return config;
   }
-  static std::string Text(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
   static void ExpectSameMaps(const std::string& expected, const std::string& actual) {
     for (const char* file : {"/maps.csv", "/correlations.csv", "/disagreements.csv"}) {
       ASSERT_TRUE(std::filesystem::exists(actual + file)) << actual << file;
-      EXPECT_EQ(Text(actual + file), Text(expected + file)) << actual << file;
+      EXPECT_EQ(wsd::cli_test::FileText(actual + file), wsd::cli_test::FileText(expected + file)) << actual << file;
     }
-    nlohmann::json a = nlohmann::json::parse(Text(expected + "/summary.json"));
-    nlohmann::json b = nlohmann::json::parse(Text(actual + "/summary.json"));
+    nlohmann::json a = nlohmann::json::parse(wsd::cli_test::FileText(expected + "/summary.json"));
+    nlohmann::json b = nlohmann::json::parse(wsd::cli_test::FileText(actual + "/summary.json"));
     for (nlohmann::json* summary : {&a, &b}) {
       summary->erase("seconds");
       summary->erase("threads");
@@ -254,7 +248,7 @@ TEST_F(DexterityMapsEngineTest, ResumeRedoesARunWhoseMapIsLostAndMergeOfItWrites
   ASSERT_EQ(resumed.exit_code, 0) << resumed.output;
   EXPECT_NE(resumed.output.find("run 4: its file"), std::string::npos) << resumed.output;
   ExpectSameMaps(whole, damaged);
-  std::istringstream rows(Text(damaged + "/rows.csv"));
+  std::istringstream rows(wsd::cli_test::FileText(damaged + "/rows.csv"));
   std::string line;
   std::getline(rows, line);
   for (int run = 0; std::getline(rows, line); ++run) EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(run));

@@ -127,12 +127,6 @@ class DexterityPathsEngineTest : public DexterityPathsTest {
                  "kind: dexterity-paths\nplan: plan.yaml\nscoring: {orientations: 16}\n"
                  "scenes: [{name: random-1, generate: {seed: 1, boxes: 2, discs: 2}}]\n");
   }
-  static std::string Text(const std::string& path) {
-    std::ifstream in(path);
-    std::stringstream text;
-    text << in.rdbuf();
-    return text.str();
-  }
   // rows.csv without its planning_time_s column.
   static std::vector<std::vector<std::string>> RowsWithoutTimes(const std::string& dir) {
     std::ifstream in(dir + "/rows.csv");
@@ -171,7 +165,8 @@ class DexterityPathsEngineTest : public DexterityPathsTest {
       EXPECT_EQ(files.count(name), 1u) << name;
     for (const std::string& name : files) {
       ASSERT_TRUE(fs::exists(actual + "/" + name)) << actual << "/" << name;
-      EXPECT_EQ(Text(actual + "/" + name), Text(expected + "/" + name)) << actual << "/" << name;
+      EXPECT_EQ(wsd::cli_test::FileText(actual + "/" + name), wsd::cli_test::FileText(expected + "/" + name))
+          << actual << "/" << name;
     }
   }
 };

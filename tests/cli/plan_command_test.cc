@@ -90,19 +90,24 @@ TEST_F(PlanCommandTest, StartInCollision) {
   ExpectBadInput(Config("[{type: disc, center: [-1.28, -0.17], radius: 0.05}]"), {"start_joints_deg", "obstacle"});
 }
 
-TEST_F(PlanCommandTest, ASweptPlanWithArtifactsIsRefusedAndWithoutThemRuns) {
-  // Two scenes would write path_j1_1.csv, summary.json and density_plane.csv over each other.
-  const std::string swept = Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1}]", 20) +
-                            "sweep:\n  scene:\n    - {name: empty, obstacles: []}\n"
-                            "    - {name: disc, obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.3}]}\n";
-  const std::string config = WriteConfig(swept);
+TEST_F(PlanCommandTest, TheFilesOfASweptPlanAreNamedByItsPoint) {
+  // Two scenes: each point's path, summary and density plane are its own, none overwritten.
+  const std::string config =
+      WriteConfig(Config("[]", "{center: [1.28, 0.17], radius: 0.1}", "[{name: j1}]", 300) +
+                  "sweep:\n  scene:\n    - {name: empty, obstacles: []}\n"
+                  "    - {name: disc, obstacles: [{type: disc, center: [0.0, 0.0], radius: 0.3}]}\n");
   const std::string out = (dir_ / "swept").string();
-  CliFixture::ExpectBadInput("run " + config + " --out " + out, {"artifacts", "sweep of 2 points", "artifacts: false"});
-  EXPECT_FALSE(std::filesystem::exists(out));
-  WriteConfig(swept + "artifacts: false\n");
   const Outcome outcome = RunWsd("run " + config + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_EQ(ReadRows(out + "/rows.csv").size(), 2u);
+  for (const std::string point : {"point0", "point1"}) {
+    for (const std::string file : {"summary_" + point + ".json", "density_plane_" + point + ".csv",
+                                   "path_" + point + "_j1_1.csv", "tree_" + point + "_j1_1.csv"})
+      EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(out + "/summary.json"));
+  EXPECT_NE(wsd::cli_test::FileText(out + "/summary_point0.json"),
+            wsd::cli_test::FileText(out + "/summary_point1.json"));  // the scenes differ
 }
 
 TEST_F(PlanCommandTest, GoalWithNoReachablePoint) {

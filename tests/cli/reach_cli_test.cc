@@ -13,12 +13,7 @@ namespace fs = std::filesystem;
 using cli_test::Outcome;
 using cli_test::RunWsd;
 
-std::string Text(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
+using cli_test::FileText;
 
 class ReachCliTest : public cli_test::CliFixture {
  protected:
@@ -33,7 +28,7 @@ class ReachCliTest : public cli_test::CliFixture {
   // The same runs, every one ok, and every map file byte for byte.
   static void ExpectSameFolder(const std::string& expected, const std::string& actual) {
     const auto ok_rows = [](const std::string& dir) {
-      std::stringstream in(Text(dir + "/rows.csv"));
+      std::stringstream in(FileText(dir + "/rows.csv"));
       int ok = 0;
       for (std::string line; std::getline(in, line);) ok += line.size() > 4 && line.substr(line.size() - 4) == ",ok,";
       return ok;
@@ -48,7 +43,7 @@ class ReachCliTest : public cli_test::CliFixture {
     EXPECT_EQ(files.size(), 8u);  // positions_<i>.csv and capability_<i>.h5 for 4 runs
     for (const std::string& name : files) {
       ASSERT_TRUE(fs::exists(actual + "/" + name)) << actual << "/" << name;
-      EXPECT_EQ(Text(actual + "/" + name), Text(expected + "/" + name)) << actual << "/" << name;
+      EXPECT_EQ(FileText(actual + "/" + name), FileText(expected + "/" + name)) << actual << "/" << name;
     }
   }
 };
@@ -57,7 +52,7 @@ TEST_F(ReachCliTest, AMapIsWrittenAndAnsweredPoseByPose) {
   const std::string out = (dir_ / "map").string();
   Outcome outcome = RunWsd("reach --robot planar-3 --cell 0.05 --samples 1e6 --orientation-cells 36 --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
-  EXPECT_EQ(Text(out + "/positions.csv").rfind("x,y,S,S_stderr,R_bins,samples\n", 0), 0u);
+  EXPECT_EQ(FileText(out + "/positions.csv").rfind("x,y,S,S_stderr,R_bins,samples\n", 0), 0u);
   // Planar 3R of 1/3 m links at (0.5, 0.1): the wrist point x − ℓ3 (−sin φ, cos φ) is inside the
   // annulus [0, 2/3] for φ = −30° (|wrist| = 0.38: two solutions) and outside for φ = 60° (0.80).
   outcome = RunWsd("reach --map " + out + "/capability.h5 --position 0.5,0.1 --angle -30", false);
@@ -91,7 +86,7 @@ TEST_F(ReachCliTest, BadInputIsOneLineAndWritesNothing) {
   EXPECT_TRUE(fs::is_empty(dir_ / "real"));
   const std::string file = Write("a-file", "x");
   ExpectBadInput("reach --robot planar-3 --cell 0.1 --out " + file, {"--out"});
-  EXPECT_EQ(Text(file), "x");
+  EXPECT_EQ(FileText(file), "x");
 }
 
 TEST_F(ReachCliTest, KindsThatScoreThePlainMeasureRefuseAWeight) {
@@ -108,16 +103,17 @@ TEST_F(ReachCliTest, KindsThatScoreThePlainMeasureRefuseAWeight) {
 
 TEST_F(ReachCliTest, AnArmWithoutAnIkReferenceIsRefusedByName) {
   // planar-5: no closed-form IK, and planar, so no damped-least-squares pose reference either.
-  ExpectBadRunConfig("accuracy.yaml",
-                     "kind: reach-accuracy\nrobots: [ur10e, planar-5]\nreference: {points: 5, rotations: 10, poses: 100}\n"
-                     "methods: [{name: ik-map, cell: 0.2, orientations: 8}]\n",
-                     {"robots[1]", "no IK reference", "damped-least-squares"});
+  ExpectBadRunConfig(
+      "accuracy.yaml",
+      "kind: reach-accuracy\nrobots: [ur10e, planar-5]\nreference: {points: 5, rotations: 10, poses: 100}\n"
+      "methods: [{name: ik-map, cell: 0.2, orientations: 8}]\n",
+      {"robots[1]", "no IK reference", "damped-least-squares"});
 }
 
 TEST_F(ReachCliTest, AMapFileThatIsTruncatedOrNotHdf5IsRefused) {
   const std::string out = (dir_ / "map").string();
   ASSERT_EQ(RunWsd("reach --robot planar-3 --cell 0.1 --samples 1e5 --out " + out).exit_code, 0);
-  const std::string whole = Text(out + "/capability.h5");
+  const std::string whole = FileText(out + "/capability.h5");
   const std::string truncated = Write("truncated.h5", whole.substr(0, whole.size() / 2));
   ExpectBadInput("reach --map " + truncated + " --position 0.1,0.1", {"truncated.h5"});
   const std::string text = Write("text.h5", "not hdf5\n");

@@ -1,6 +1,7 @@
-"""The history tools against hostile and careless input (issue 31, items 1, 3, 4, 7, 8 and the
-messages; docs/gate.md, "What a record may hold", "Dashboard"): each fixture is the input of the
-probe that broke them, and each test checks the exit code, the one-line message and that the
+"""The history tools against hostile and careless input (publish onto folders it did not write,
+injected dates and markup, toolchain paths, fractional counts, bad bisect options, a missing store;
+docs/gate.md, "What a record may hold", "Dashboard"): each fixture is the input of the probe that
+broke them, and each test checks the exit code, the one-line message and that the
 files around are left as they were.
 """
 
@@ -329,10 +330,8 @@ class Messages(Hostile):
             self.assert_refused(self.run_tool("A", "B", "--case", case, *common, script=BISECT), "--case: an empty name")
         self.assertEqual(os.listdir(self.dir), ["empty"])  # nothing counted, nothing written
 
-    def test_check_and_status_of_a_missing_store(self):
-        for command in ("check", "status"):
-            self.assert_refused(self.run_tool(command, "--store", os.path.join(self.dir, "nonexistent")),
-                                "no such folder")
+    def test_check_of_a_missing_store(self):
+        self.assert_refused(self.run_tool("check", "--store", os.path.join(self.dir, "nonexistent")), "no such folder")
 
 
 if __name__ == "__main__":

@@ -92,8 +92,8 @@ ReachMapOptions Options(double cell, long long samples, SampleWeight weight = Sa
 TEST(ReachMapTest, TheWeightedHistogramIsTheClosedFormSolutionCount) {
   // `histogram` with weight manipulability: S = |Q| E[w] / Vol SO(2) · p on its own grid (5 cm cells).
   const Chain chain = Planar3R();
-  const auto method = CreateDensityMethod(chain, "histogram",
-                                          {{"cells", 40LL}, {"samples", 4000000LL}, {"weight", std::string("manipulability")}});
+  const auto method = CreateDensityMethod(
+      chain, "histogram", {{"cells", 40LL}, {"samples", 4000000LL}, {"weight", std::string("manipulability")}});
   method->Validate(chain);
   const DensityEstimate estimate = method->Estimate(chain, nullptr);
   ASSERT_TRUE(estimate.solution_count_scale.has_value());

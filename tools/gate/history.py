@@ -353,8 +353,7 @@ def check(args):
     return 0
 
 
-def status(args):
-    require_store(args.store)
+def status(args):  # a store not yet made is a history with nothing recorded
     behind, newest, sparse = lag(args.store, os.path.abspath(args.repo))
     print("history: %d commits behind HEAD (newest recorded: %s)" % (behind, newest[:12] if newest else "none"))
     for toolchain, mode, case, points in sparse:

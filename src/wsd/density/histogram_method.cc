@@ -38,8 +38,8 @@ class Histogram : public DensityMethod {
     const Eigen::MatrixXd samples = SampleWorkspace(chain, samples_, seed_, weighted_ ? &weights : nullptr);
     DensityEstimate estimate;
     estimate.density = std::make_shared<GridDensity>(GridDensity::FromSamplesOnGrid(
-        samples, GridDensity::FromSamples(support != nullptr ? *support : samples, cells_, 0.0),
-        kHistogramPseudocount, weighted_ ? &weights : nullptr));
+        samples, GridDensity::FromSamples(support != nullptr ? *support : samples, cells_, 0.0), kHistogramPseudocount,
+        weighted_ ? &weights : nullptr));
     if (weighted_) estimate.solution_count_scale = JointBoxVolume(chain) * weights.mean() / RotationGroupVolume(chain);
     estimate.seconds = watch.Seconds();
     return estimate;

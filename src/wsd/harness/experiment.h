@@ -39,11 +39,12 @@ namespace wsd {
 class ConfigNode;
 
 struct ExperimentContext {
-  std::string name;         // the config's `name`, else its folder's name
-  std::string config_path;  // the YAML file
-  std::string out_dir;      // the results folder (empty while only planning or listing)
-  long long run = -1;       // in Run: the run's index in the whole run list (rows.csv `run`)
-  long long sweep_points = 1;  // the points of the config's sweep (1: no sweep), for the kinds' checks
+  std::string name;            // the config's `name`, else its folder's name
+  std::string config_path;     // the YAML file
+  std::string out_dir;         // the results folder (empty while only planning or listing)
+  long long run = -1;          // in Run: the run's index in the whole run list (rows.csv `run`)
+  long long sweep_points = 1;  // the points of the config's sweep (1: no sweep)
+  long long sweep_point = 0;   // the point this plan is (file names of kinds that write per-run files)
 };
 
 struct RunResult {

@@ -30,7 +30,7 @@ std::string JointHeader(const std::string& prefix, int dof) {
 
 std::string Value(double value) { return std::isfinite(value) ? FormatNumber(value) : ""; }
 
-void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir) {
+void WriteDensityPlane(const PlanExperiment& experiment, const std::string& path) {
   const double extent = experiment.plane->rho_max() + 0.1, step = 0.02;
   std::string text = "x,y,density\n";
   for (double y = -extent; y <= extent + 1e-9; y += step) {
@@ -40,7 +40,7 @@ void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_
               FormatNumber(std::exp(experiment.normalised->LogNormalised(point))) + "\n";
     }
   }
-  WriteFileAtomically(out_dir + "/density_plane.csv", text);
+  WriteFileAtomically(path, text);
 }
 
 std::string ObjectivesJson(const std::vector<ObjectiveSpec>& objectives) {

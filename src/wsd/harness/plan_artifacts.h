@@ -17,8 +17,8 @@ std::string SampleCsv(const MotionSample& sample);
 // The joint columns of a header: ",<prefix>1" … ",<prefix>dof".
 std::string JointHeader(const std::string& prefix, int dof);
 
-// density_plane.csv: x, y and p̃ on a 2 cm grid of the task plane.
-void WriteDensityPlane(const PlanExperiment& experiment, const std::string& out_dir);
+// The density plane (density_plane.csv) at `path`: x, y and p̃ on a 2 cm grid of the task plane.
+void WriteDensityPlane(const PlanExperiment& experiment, const std::string& path);
 // The static description of summary.json (no timings, so every shard writes the same file).
 std::string SummaryJson(const PlanExperiment& experiment);
 // path_, tree_ and costs_<stem>.csv of one run.

@@ -285,7 +285,8 @@ void CheckBudget(const ConfigNode& config, const PlanExperiment& experiment) {
 
 class PlanKindPlan : public RunPlan {
  public:
-  explicit PlanKindPlan(const ConfigNode& config) : experiment_(PlanExperiment::Parse(config)) {}
+  PlanKindPlan(const ConfigNode& config, std::string point_tag)
+      : experiment_(PlanExperiment::Parse(config)), point_tag_(std::move(point_tag)) {}
 
   long long size() const override {
     return RunCountProduct(RunCountProduct(static_cast<long long>(experiment_.objectives.size()),
@@ -311,8 +312,9 @@ class PlanKindPlan : public RunPlan {
       experiment_.PrepareDensity();
       // Without artifacts (benchmarks, whose sweep points differ in their scene) rows.csv is all.
       if (experiment_.artifacts) {
-        if (experiment_.task_plane) WriteDensityPlane(experiment_, context.out_dir);
-        WriteFileAtomically(context.out_dir + "/summary.json", SummaryJson(experiment_));
+        if (experiment_.task_plane)
+          WriteDensityPlane(experiment_, context.out_dir + "/" + PointFile("density_plane.csv"));
+        WriteFileAtomically(context.out_dir + "/" + PointFile("summary.json"), SummaryJson(experiment_));
       }
       prepared_ = true;
       setup_seconds = watch.Seconds();
@@ -349,7 +351,7 @@ class PlanKindPlan : public RunPlan {
     }
     const PathMetrics metrics = EvaluatePath(experiment_.chain, result.dense, result.nodes, experiment_.evaluation_j2,
                                              density, experiment_.spacing);
-    const std::string stem = experiment_.RunStem(index);
+    const std::string stem = (point_tag_.empty() ? "" : point_tag_ + "_") + experiment_.RunStem(index);
     std::vector<std::string> trajectory = {"", "", ""};
     if (experiment_.artifacts) {
       WritePathArtifacts(experiment_, result, stem, context.out_dir);
@@ -405,6 +407,13 @@ class PlanKindPlan : public RunPlan {
   std::uint64_t Seed(long long index) const { return experiment_.RunSeed(index); }
 
   PlanExperiment experiment_;
+  std::string point_tag_;  // "point<k>" in a sweep of several points, else empty
+  // `name` with the point tag before its extension ("summary.json" -> "summary_point1.json").
+  std::string PointFile(const std::string& name) const {
+    if (point_tag_.empty()) return name;
+    const size_t dot = name.rfind('.');
+    return name.substr(0, dot) + "_" + point_tag_ + name.substr(dot);
+  }
   bool prepared_ = false;
 };
 
@@ -592,13 +601,10 @@ PlanExperiment PlanExperiment::FromConfig(const ConfigNode& config) {
 
 std::unique_ptr<RunPlan> MakePlanKindPlan(const ConfigNode& config, const ExperimentContext& context) {
   // Per-run files are named by objective, planner and seed (path_j1_1.csv), summary.json and
-  // density_plane.csv by nothing: the points of a sweep would overwrite each other's.
-  if (context.sweep_points > 1 && config.Get("artifacts", true))
-    throw InputError(config.source(), "artifacts", config["artifacts"].IsNull() ? "true (the default)" : "true",
-                     "a sweep of " + std::to_string(context.sweep_points) +
-                         " points would write every point's path, tree and summary files under the same names: "
-                         "set artifacts: false (rows.csv holds every run) or run each point as a config of its own");
-  return std::make_unique<PlanKindPlan>(config);
+  // density_plane.csv by nothing, so the files of a sweep's point k carry "point<k>": path_point<k>_j1_1.csv,
+  // summary_point<k>.json, density_plane_point<k>.csv.
+  return std::make_unique<PlanKindPlan>(config,
+                                        context.sweep_points > 1 ? "point" + std::to_string(context.sweep_point) : "");
 }
 
 }  // namespace wsd

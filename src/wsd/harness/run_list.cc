@@ -69,6 +69,7 @@ RunList::Point& RunList::Load(long long point) {
   try {
     ExperimentContext point_context = context_;
     point_context.sweep_points = sweep_.points();
+    point_context.sweep_point = point;
     loaded.plan = kind_.make_plan(config, point_context);
   } catch (const InputError& error) {
     if (sweep_.paths().empty()) throw;

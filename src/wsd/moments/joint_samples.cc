@@ -21,7 +21,7 @@ JointSampleSource::JointSampleSource(const Chain& chain, Sampler sampler, std::u
 void JointSampleSource::Next(int count, double* theta) {
   const int dof = chain_.dof();
   if (sampler_ == Sampler::kPseudo) {
-    Xoshiro256 random = random_;  // a local copy stays in registers (theta cannot alias it)
+    Xoshiro256 random = random_;     // a local copy stays in registers (theta cannot alias it)
     for (int i = 0; i < dof; ++i) {  // θ = lower + width · u in the drawing loop: one pass over theta
       const double lower = chain_.joint(i).lower, width = chain_.joint(i).upper - lower;
       double* angle = theta + i * kSampleBatch;

@@ -34,8 +34,9 @@ class IkMap : public ReachMethod {
       const Eigen::Vector3d centre = grid_.Centre(c);
       for (int j = 0; j < k; ++j) {
         const long long at = c * k + j;
-        counts_[at] = ik.counts() ? static_cast<float>(ik.Count(centre, rotations_[j]))
-                                  : static_cast<float>(ik.Reaches(centre, rotations_[j], static_cast<std::uint64_t>(at)));
+        counts_[at] = ik.counts()
+                          ? static_cast<float>(ik.Count(centre, rotations_[j]))
+                          : static_cast<float>(ik.Reaches(centre, rotations_[j], static_cast<std::uint64_t>(at)));
       }
     });
   }
