@@ -16,28 +16,11 @@ import pytest
 import yaml
 
 import wsd
+from cli_calls import PANDA, SOURCE, UR10E_URDF, cli, cli_error
 from cli_records import check_records_equal_cli_folder, expected_value, read_csv
 
-BINARY = os.environ["WSD_BINARY"]
-SOURCE = os.environ["WSD_SOURCE_DIR"]
-PANDA = os.path.join(SOURCE, "configs", "robots", "panda.yaml")
-UR10E_URDF = os.path.join(SOURCE, "configs", "robots", "ur10e.urdf")
 PASS = os.path.join(SOURCE, "experiments", "pass_ur10e", "experiment.yaml")
 REFERENCE = os.path.join(SOURCE, "results", "density_accuracy", "reference")
-CLI_ERROR = "wsd: error: "
-
-
-def cli(*arguments):
-    return subprocess.run([BINARY, *arguments], capture_output=True, text=True)
-
-
-def cli_error(*arguments):
-    """The CLI's one-line message for bad input (exit code 2), without its prefix."""
-    result = cli(*arguments)
-    assert result.returncode == 2, result.stderr
-    line = result.stderr.strip()
-    assert line.startswith(CLI_ERROR) and "\n" not in line, line
-    return line[len(CLI_ERROR):]
 
 
 def pass_config(**changes):
