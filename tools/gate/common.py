@@ -11,6 +11,7 @@ import io
 import json
 import os
 import stat
+import sys
 import tempfile
 
 
@@ -101,3 +102,15 @@ def write_report(path, report):
         except OSError:
             pass
         raise BadInput("--report %s: cannot write (%s)" % (path, error.strerror))
+
+
+def run_tool(name, main):
+    """Exits with main()'s code. Bad input and a file system that refuses (OSError: permissions, a
+    full disk) are one line on stderr after `name:`, exit 2; Ctrl-C is exit 130."""
+    try:
+        sys.exit(main())
+    except (BadInput, OSError) as error:
+        print("%s: %s" % (name, error), file=sys.stderr)
+        sys.exit(2)
+    except KeyboardInterrupt:
+        sys.exit(130)

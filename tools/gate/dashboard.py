@@ -39,7 +39,7 @@ import history  # noqa: E402
 import limits  # noqa: E402
 import site_folder  # noqa: E402
 import store  # noqa: E402
-from common import BadInput  # noqa: E402
+from common import BadInput, run_tool  # noqa: E402
 
 INSTRUCTION_THRESHOLD = 0.02
 TIME_THRESHOLD = 0.05
@@ -389,10 +389,4 @@ def main():
 
 if __name__ == "__main__":
     site_folder.exit_on_signals()
-    try:
-        sys.exit(main())
-    except (BadInput, OSError) as error:  # OSError: the file system refused (permissions, a full disk)
-        print("history: %s" % error, file=sys.stderr)
-        sys.exit(2)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    run_tool("history", main)

@@ -32,7 +32,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import callgrind  # noqa: E402
 import store  # noqa: E402
 from benchrun import load_run  # noqa: E402
-from common import BadInput, load_json  # noqa: E402
+from common import BadInput, load_json, run_tool  # noqa: E402
 from limits import RESOLUTION  # noqa: E402
 from record_schema import MAX_COUNT, MAX_TEXT, shown  # noqa: E402
 from stats import median  # noqa: E402
@@ -388,10 +388,4 @@ def main():
 
 
 if __name__ == "__main__":
-    try:
-        sys.exit(main())
-    except (BadInput, OSError) as error:  # OSError: the file system refused (permissions, a full disk)
-        print("history: %s" % error, file=sys.stderr)
-        sys.exit(2)
-    except KeyboardInterrupt:
-        sys.exit(130)
+    run_tool("history", main)
