@@ -150,18 +150,6 @@ py::array_t<double> NumberColumns(const CsvTable& table, const std::vector<std::
   return values;
 }
 
-// Restores the resource limits that parsing a config's `limits:` sets (the engine's own scope).
-class LimitsGuard {
- public:
-  LimitsGuard() : saved_(CurrentLimits()) {}
-  ~LimitsGuard() { SetLimits(saved_); }
-  LimitsGuard(const LimitsGuard&) = delete;
-  LimitsGuard& operator=(const LimitsGuard&) = delete;
-
- private:
-  ResourceLimits saved_;
-};
-
 // The folder wsd.plan runs into when out is None, removed with everything in it when the call ends.
 class TemporaryFolder {
  public:
@@ -205,7 +193,7 @@ py::list PlanRecords(const std::string& out_dir, const ConfigNode& config) {
   const CsvTable table = ReadTable(out_dir + "/rows.csv", "out");
   std::optional<PlanExperiment> experiment;
   {
-    const LimitsGuard guard;
+    const LimitsScope scope;                            // parsing the config applies its `limits:`
     experiment.emplace(PlanExperiment::Parse(config));  // no fit: the run list and its file names
   }
   std::vector<std::string> joints;

@@ -27,6 +27,19 @@ struct ResourceLimits {
 const ResourceLimits& CurrentLimits();
 void SetLimits(const ResourceLimits& limits);
 
+// Restores the resource limits when a command (or a validation) ends, so a config's `limits:`
+// governs only its own command, also in a process that runs several (Python, the fuzz targets).
+class LimitsScope {
+ public:
+  LimitsScope() : saved_(CurrentLimits()) {}
+  ~LimitsScope() { SetLimits(saved_); }
+  LimitsScope(const LimitsScope&) = delete;
+  LimitsScope& operator=(const LimitsScope&) = delete;
+
+ private:
+  ResourceLimits saved_;
+};
+
 // Removes --max-memory / --max-work (either "--flag V" or "--flag=V") from `args`, sets the
 // limits and returns the other arguments in order. A bad or repeated value is an InputError
 // naming the flag.

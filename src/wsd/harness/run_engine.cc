@@ -158,19 +158,6 @@ void RefuseSweepOfFinishingKind(const ConfigNode& config, const ExperimentKind& 
                          " (its files span every run: one experiment per folder)");
 }
 
-// Restores the resource limits when a command (or a validation) ends, so a config's `limits:`
-// governs only its own command, also in a process that runs several (Python, the fuzz targets).
-class LimitsScope {
- public:
-  LimitsScope() : saved_(CurrentLimits()) {}
-  ~LimitsScope() { SetLimits(saved_); }
-  LimitsScope(const LimitsScope&) = delete;
-  LimitsScope& operator=(const LimitsScope&) = delete;
-
- private:
-  ResourceLimits saved_;
-};
-
 // Applies the config's `limits:` (core/resource_limits.h, every kind) and returns the config
 // without it: limits govern the command, not its results, so they are no part of the config hash
 // and a resume may raise them.
