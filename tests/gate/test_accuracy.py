@@ -2,18 +2,16 @@
 expected verdict of every case follows from the values written and the tolerances of
 tools/gate/roles.json (restated here where a test depends on them)."""
 
-import contextlib
 import csv
-import io
 import json
 import os
 import sys
-import tempfile
 import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
-import gate  # noqa: E402
+import gate_harness  # noqa: E402
+from gate_harness import run_gate  # noqa: E402
 
 
 def write_rows(folder, rows, columns, kind="moments", table="rows.csv"):
@@ -48,25 +46,7 @@ PATH = {"run": 0, "run_key": "p1", "scene": "pass", "objective": "j1", "planner"
         "status": "ok", "error": ""}
 
 
-def run_gate(*args):
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            code = gate.run(list(args))
-        except gate.BadInput as error:
-            print("gate: %s" % error, file=sys.stderr)
-            code = 2
-    return code, out.getvalue(), err.getvalue()
-
-
-class Folders(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.addCleanup(self.tmp.cleanup)
-
-    def path(self, name):
-        return os.path.join(self.tmp.name, name)
-
+class Folders(gate_harness.Folders):
     def gate(self, base_rows, cur_rows, columns, kind, table="rows.csv", expect=None):
         """(exit code, report, stdout) of the gate between two folders of one table."""
         base, cur = self.path("a"), self.path("b")

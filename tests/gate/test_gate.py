@@ -13,8 +13,6 @@ do; their expected change, noise floor and signed-rank p are recomputed here fro
 per-round ratios (Walsh averages, the median absolute deviation, the 2^n sign flips).
 """
 
-import contextlib
-import io
 import itertools
 import json
 import math
@@ -23,7 +21,6 @@ import random
 import statistics
 import subprocess
 import sys
-import tempfile
 import unittest
 
 ROOT = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
@@ -31,6 +28,8 @@ GATE = os.path.join(ROOT, "scripts", "gate.sh")
 sys.path.insert(0, os.path.join(ROOT, "tools", "gate"))
 import case_plan  # noqa: E402
 import gate  # noqa: E402
+import gate_harness  # noqa: E402
+from gate_harness import run_gate  # noqa: E402
 import stats  # noqa: E402
 import timemode  # noqa: E402
 from test_accuracy import MOMENT_COLUMNS, MOMENT_ROWS, write_rows  # noqa: E402
@@ -118,26 +117,7 @@ def instruction_run(folder, counts, toolchain_flags=("-O3",)):
     return folder
 
 
-def run_gate(*args):
-    """The gate's exit code, stdout and stderr, run in this process (see Command for scripts/gate.sh)."""
-    out, err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(out), contextlib.redirect_stderr(err):
-        try:
-            code = gate.run(list(args))
-        except gate.BadInput as error:
-            print("gate: %s" % error, file=sys.stderr)
-            code = 2
-    return code, out.getvalue(), err.getvalue()
-
-
-class Folders(unittest.TestCase):
-    def setUp(self):
-        self.tmp = tempfile.TemporaryDirectory()
-        self.addCleanup(self.tmp.cleanup)
-
-    def path(self, name):
-        return os.path.join(self.tmp.name, name)
-
+class Folders(gate_harness.Folders):
     def report(self, *args):
         report = self.path("report.json")
         code, out, err = run_gate(*(list(args) + ["--report", report]))
