@@ -9,14 +9,13 @@ import pathlib
 import subprocess
 import sys
 import tempfile
-import threading
 
 import numpy as np
 import pytest
 import yaml
 
 import wsd
-from cli_calls import PANDA, SOURCE, UR10E_URDF, cli, cli_error
+from cli_calls import PANDA, SOURCE, UR10E_URDF, calls_beside, cli, cli_error
 from cli_records import check_records_equal_cli_folder, expected_value, read_csv
 
 PASS = os.path.join(SOURCE, "experiments", "pass_ur10e", "experiment.yaml")
@@ -156,28 +155,7 @@ def test_plan_releases_the_gil():
     """As test_wsd.py's logpdf test: under a huge switch interval the second thread counts while the
     main thread's plan is in flight only if the plan releases the GIL; held, the count is 0."""
     config = pass_config()
-    calls = [0]
-    started, stop = threading.Event(), threading.Event()
-
-    def second():
-        started.set()
-        while not stop.is_set():
-            calls[0] += 1
-            stop.wait(0.0001)
-
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1000.0)
-    thread = threading.Thread(target=second)
-    try:
-        thread.start()
-        started.wait()
-        before = calls[0]
-        records = wsd.plan(config)
-        during = calls[0] - before
-    finally:
-        stop.set()
-        thread.join()
-        sys.setswitchinterval(old)
+    records, during = calls_beside(lambda: wsd.plan(config))
     assert during > 0 and records[0]["status"] == "ok"
 
 

@@ -8,13 +8,12 @@ import json
 import os
 import subprocess
 import sys
-import threading
 
 import numpy as np
 import pytest
 
 import wsd
-from cli_calls import PANDA, UR10E_URDF, cli, cli_error
+from cli_calls import PANDA, UR10E_URDF, calls_beside, cli, cli_error
 from cli_records import maxent_formula
 
 
@@ -238,37 +237,13 @@ def test_other_bad_input_raises_value_error():
 
 
 def test_logpdf_releases_the_gil():
-    """Two threads evaluate logpdf at once. Under a huge switch interval the main thread is never
-    made to hand the GIL over (the second thread blocks briefly after each call, handing it back), so
-    the second thread completes a call while the main thread's big call is in flight only if logpdf
-    releases the GIL. No timing: the count of overlapping calls is the evidence; held, it is 0."""
+    """Two threads evaluate logpdf at once: the second completes calls while the main thread's big
+    call is in flight only if logpdf releases the GIL (cli_calls.calls_beside)."""
     mixture = wsd.fit_density(wsd.robot("ur10e"), method="agm-hom", order=4, depth=1)
     big = wsd.sample_workspace(wsd.robot("ur10e"), 1000000, seed=1)
     assert big.flags.f_contiguous  # taken as is: numpy's own conversion loops may release the GIL
     small = big[:2000]
-    calls = [0]
-    started, stop = threading.Event(), threading.Event()
-
-    def second():
-        started.set()
-        while not stop.is_set():
-            mixture.logpdf(small)
-            calls[0] += 1
-            stop.wait(0.0001)
-
-    old = sys.getswitchinterval()
-    sys.setswitchinterval(1000.0)
-    thread = threading.Thread(target=second)
-    try:
-        thread.start()
-        started.wait()
-        before = calls[0]
-        mixture.logpdf(big)
-        during = calls[0] - before
-    finally:
-        stop.set()
-        thread.join()
-        sys.setswitchinterval(old)
+    _, during = calls_beside(lambda: mixture.logpdf(big), lambda: mixture.logpdf(small))
     assert during > 0
 
 
