@@ -229,6 +229,7 @@ py::list Plan(const py::object& config_argument, const py::object& out, bool for
   std::optional<TemporaryFolder> temporary;
   if (out.is_none()) temporary.emplace();
   options.out_dir = temporary ? temporary->path() : PathText(out);
+  options.report_folder = !temporary;  // the temporary folder is gone when the call returns
   try {
     py::gil_scoped_release release;
     RunExperimentFile(options);

@@ -74,6 +74,15 @@ def test_plan_of_pass_ur10e_equals_wsd_plan_bit_for_bit(tmp_path):
     assert records[0]["objective"] == "j1" and records[0]["seed"] == 1 and isinstance(records[0]["J1"], float)
 
 
+def test_plan_names_only_a_folder_that_stays(tmp_path, capfd):
+    """out=None plans into a temporary folder removed on return: no "wrote …" line names it."""
+    config = pass_config(budget={"iterations": 200})
+    wsd.plan(config)
+    assert "wrote " not in capfd.readouterr().err
+    wsd.plan(config, out=tmp_path / "kept")
+    assert "wrote %s" % (tmp_path / "kept" / "rows.csv") in capfd.readouterr().err
+
+
 def test_plan_takes_a_path_yaml_text_and_out_and_leaves_no_temporary_folder(tmp_path):
     config = pass_config(objectives=[{"name": "j2", "gamma": 0.3}], planners=["rrt-star", "informed-rrt-star"],
                          budget={"iterations": 1500})

@@ -324,8 +324,9 @@ int RunExperimentFile(const RunOptions& options) {
     throw IoError(out_dir, std::string(error.what()) + " (the results folder is incomplete)");
   }
   const std::string resumed = resuming ? ", " + std::to_string(done) + " run now" : "";
-  std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", ShownPath(rows_path).c_str(),
-               in_shard, resumed.c_str(), failed, unsupported);
+  if (options.report_folder)
+    std::fprintf(stderr, "wrote %s (%lld runs%s, %lld failed, %lld unsupported)\n", ShownPath(rows_path).c_str(),
+                 in_shard, resumed.c_str(), failed, unsupported);
   return failed ? 1 : 0;
 }
 

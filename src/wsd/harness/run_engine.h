@@ -44,6 +44,7 @@ struct RunOptions {
   int shard_index = 0;  // --shard K/N
   int shard_count = 1;
   long long max_runs = kDefaultMaxRuns;
+  bool report_folder = true;  // end with "wrote OUT/rows.csv (…)"; false for a folder the caller removes
   // Applied to the config right after it is read (command-line overrides such as `wsd plan
   // --planner`); meta.json records the edited config.
   std::function<ConfigNode(const ConfigNode&)> edit;
