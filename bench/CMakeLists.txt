@@ -10,6 +10,7 @@ foreach(suite ${suites})
   file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${stem}.libs libraries)
   target_link_libraries(wsd_${stem} PRIVATE ${libraries})
   wsd_target_flags(wsd_${stem})
+  target_compile_definitions(wsd_${stem} PRIVATE WSD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # robot files of configs/
 endforeach()
 
 # The instruction-count workloads (bench/workloads.cc), counted under callgrind by scripts/bench.sh.

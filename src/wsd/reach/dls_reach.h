@@ -11,8 +11,9 @@
 //
 // A "reached" answer is certain up to the tolerance; "not reached" means no start converged, so the
 // reference can miss poses near the workspace boundary or near singular ones (a false negative of
-// the reference). The fixed-size kernel (links precomputed, FK and Jacobian in one pass, a 6 × 6
-// Cholesky) costs about 0.3 µs per iteration on a 7-joint arm.
+// the reference). The kernel is fixed-size (links precomputed, FK and Jacobian in one pass, a 6 × 6
+// Cholesky): on the panda, one thread, 32 µs per pose made inside the limits and 85 µs per uniform
+// pose of the reach box (bench/reach_bench.cc, BM_DlsReach).
 #pragma once
 
 #include <Eigen/Core>
