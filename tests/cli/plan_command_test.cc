@@ -100,8 +100,8 @@ TEST_F(PlanCommandTest, TheFilesOfASweptPlanAreNamedByItsPoint) {
   const Outcome outcome = RunWsd("run " + config + " --out " + out);
   ASSERT_EQ(outcome.exit_code, 0) << outcome.output;
   EXPECT_EQ(ReadRows(out + "/rows.csv").size(), 2u);
-  for (const std::string point : {"point0", "point1"}) {
-    for (const std::string file : {"summary_" + point + ".json", "density_plane_" + point + ".csv",
+  for (const std::string& point : {std::string("point0"), std::string("point1")}) {
+    for (const std::string& file : {"summary_" + point + ".json", "density_plane_" + point + ".csv",
                                    "path_" + point + "_j1_1.csv", "tree_" + point + "_j1_1.csv"})
       EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
   }
