@@ -102,7 +102,7 @@ TEST_F(PlanCommandTest, TheFilesOfASweptPlanAreNamedByItsPoint) {
   EXPECT_EQ(ReadRows(out + "/rows.csv").size(), 2u);
   for (const std::string& point : {std::string("point0"), std::string("point1")}) {
     for (const std::string& file : {"summary_" + point + ".json", "density_plane_" + point + ".csv",
-                                   "path_" + point + "_j1_1.csv", "tree_" + point + "_j1_1.csv"})
+                                    "path_" + point + "_j1_1.csv", "tree_" + point + "_j1_1.csv"})
       EXPECT_TRUE(std::filesystem::exists(out + "/" + file)) << file;
   }
   EXPECT_FALSE(std::filesystem::exists(out + "/summary.json"));

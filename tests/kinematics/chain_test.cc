@@ -68,8 +68,13 @@ TEST(ChainTest, ManipulabilityOfTwoLinkArmIsClosedForm) {
 
 TEST(ChainTest, BatchForwardKinematicsMatchesScalar) {
   Xoshiro256 random(3);
-  for (const char* name : {"ur10e", "planar-5"}) {
-    const Chain chain = ResolveRobot(name);
+  // The UR10e and the panda have the tool point on the last axis (a rotation the batch skips);
+  // the same UR10e with its tool off that axis, and a planar arm, do not.
+  const Chain ur10e = ResolveRobot("ur10e");
+  const Chain off_axis("ur10e-off-axis", ur10e.joints(), Eigen::Vector3d(0.03, -0.02, 0.1));
+  const std::vector<Chain> chains = {ur10e, off_axis, ResolveRobot("planar-5"),
+                                     LoadRobotFile(std::string(WSD_SOURCE_DIR) + "/configs/robots/panda.yaml")};
+  for (const Chain& chain : chains) {
     const int count = 37;
     std::vector<double> theta(chain.dof() * count), x(count), y(count), z(count);
     for (double& angle : theta) angle = -2 * M_PI + 4 * M_PI * random.Uniform();

@@ -39,6 +39,8 @@ class Xoshiro256 {
   double Uniform() { return static_cast<double>(static_cast<std::int64_t>((*this)() >> 11)) * 0x1.0p-53; }
   // Standard normal by Box–Muller (one of the pair).
   double Normal();
+  // The four state words (for kernels/uniform_lanes.h, which steps several generators at once).
+  std::uint64_t state(int word) const { return state_[word]; }
 
  private:
   static std::uint64_t Rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -7,3 +7,5 @@ target_compile_options(wsd_kernels PRIVATE ${WSD_KERNEL_FLAGS})
 # No errno for sqrt (its arguments are never negative: w = √det, HEALPix's √(3(1 − |z|))), so
 # these loops take vector square roots.
 set_source_files_properties(pose_weights.cc rotation_cells.cc PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# Joint samples round lower + width · u as a product and a sum, bit for bit as the one-generator path.
+set_source_files_properties(uniform_lanes.cc PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -1,6 +1,7 @@
 #include "wsd/moments/monte_carlo_backend.h"
 
 #include <cmath>
+#include <deque>
 #include <optional>
 #include <vector>
 
@@ -20,9 +21,8 @@ struct Batch {
     pose_weights.emplace(chain, kSampleBatch);
     weight.resize(kSampleBatch);
   }
-  // The next n <= kSampleBatch samples of `source`: batched FK, or the pose-weight kernel's points and weights.
-  void Draw(JointSampleSource* source, int n) {
-    source->Next(n, theta.data());
+  // The points (and weights) of the n <= kSampleBatch samples in theta: batched FK, or the pose-weight kernel.
+  void Evaluate(int n) {
     if (pose_weights) {
       pose_weights->Compute(theta.data(), kSampleBatch, n, x.data(), y.data(), z.data(), weight.data());
     } else {
@@ -34,35 +34,64 @@ struct Batch {
   std::optional<BatchPoseWeights> pose_weights;
 };
 
+// The batches of one group of chunks, one per lane.
+class GroupBatches {
+ public:
+  GroupBatches(const Chain& chain, Sampler sampler, std::uint64_t seed, ChunkGroup group, bool weighted)
+      : source_(chain, sampler, seed, group) {
+    for (int l = 0; l < group.lanes; ++l) {
+      batches_.emplace_back(chain, weighted);
+      theta_[l] = batches_.back().theta.data();
+    }
+  }
+  // Draws the next n samples of every lane and evaluates them.
+  void Draw(int n) {
+    source_.Next(n, theta_);
+    for (Batch& batch : batches_) batch.Evaluate(n);
+  }
+  Batch& lane(int l) { return batches_[l]; }
+
+ private:
+  JointSampleSource source_;
+  std::deque<Batch> batches_;  // not moved as it grows: theta_ points into them
+  double* theta_[kUniformLanes];
+};
+
 // Per chunk: Σ v, Σ v², Σ w v for v = w x^k and every monomial, and Σ w, Σ w² (w = 1 unweighted).
 struct ChunkSums {
   std::vector<double> sums, squares, cross;
   double weight = 0.0, weight_square = 0.0;
 };
 
-ChunkSums AccumulateChunk(const Chain& chain, const MonomialBasis& basis, Sampler sampler, SampleWeight weight,
-                          std::uint64_t seed, long long chunk, long long count) {
+// The sums of every chunk of `group`, in lane order.
+std::vector<ChunkSums> AccumulateGroup(const Chain& chain, const MonomialBasis& basis, Sampler sampler,
+                                       SampleWeight weight, std::uint64_t seed, ChunkGroup group, long long count) {
   const int order = basis.order(), size = basis.size();
   const bool weighted = weight == SampleWeight::kManipulability;
-  JointSampleSource source(chain, sampler, seed, chunk);
-  Batch batch(chain, weighted);
-  ChunkSums out{std::vector<double>(size, 0.0), std::vector<double>(size, 0.0),
-                std::vector<double>(weighted ? size : 0, 0.0)};
+  GroupBatches batches(chain, sampler, seed, group, weighted);
+  std::vector<ChunkSums> out(group.lanes, ChunkSums{std::vector<double>(size, 0.0), std::vector<double>(size, 0.0),
+                                                    std::vector<double>(weighted ? size : 0, 0.0)});
   std::vector<double> powers(3 * (order + 1) * kSampleBatch);  // powers[(axis * (order+1) + e) * kSampleBatch + s]
   for (long long done = 0; done < count; done += kSampleBatch) {
     const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
-    batch.Draw(&source, n);
-    if (weighted) {
-      for (int s = 0; s < n; ++s) {
-        out.weight += batch.weight[s];
-        out.weight_square += batch.weight[s] * batch.weight[s];
+    batches.Draw(n);
+    for (int l = 0; l < group.lanes; ++l) {
+      const Batch& batch = batches.lane(l);
+      ChunkSums& sums = out[l];
+      if (weighted) {
+        for (int s = 0; s < n; ++s) {
+          sums.weight += batch.weight[s];
+          sums.weight_square += batch.weight[s] * batch.weight[s];
+        }
       }
+      AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), weighted ? batch.weight.data() : nullptr,
+                             n, basis.dim(), order, basis.exponents().data(), size, kSampleBatch, powers.data(),
+                             sums.sums.data(), sums.squares.data(), weighted ? sums.cross.data() : nullptr);
     }
-    AccumulateMonomialSums(batch.x.data(), batch.y.data(), batch.z.data(), weighted ? batch.weight.data() : nullptr, n,
-                           basis.dim(), order, basis.exponents().data(), size, kSampleBatch, powers.data(),
-                           out.sums.data(), out.squares.data(), weighted ? out.cross.data() : nullptr);
   }
-  if (!weighted) out.weight = out.weight_square = static_cast<double>(count);
+  if (!weighted) {
+    for (ChunkSums& sums : out) sums.weight = sums.weight_square = static_cast<double>(count);
+  }
   return out;
 }
 
@@ -74,10 +103,13 @@ MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
   const int size = basis.size();
   const bool weighted = weight_ == SampleWeight::kManipulability;
   if (weighted) RequireWeightableChain(chain, "", "weight");
-  const long long chunks = SampleChunkCount(samples_);
-  std::vector<ChunkSums> parts(chunks);
-  ParallelFor(chunks, [&](long long chunk, int) {
-    parts[chunk] = AccumulateChunk(chain, basis, sampler_, weight_, seed_, chunk, SamplesInChunk(samples_, chunk));
+  const std::vector<ChunkGroup> groups = SampleChunkGroups(samples_, kUniformLanes);
+  std::vector<ChunkSums> parts(SampleChunkCount(samples_));
+  ParallelFor(static_cast<long long>(groups.size()), [&](long long g, int) {
+    const ChunkGroup group = groups[g];
+    std::vector<ChunkSums> sums =
+        AccumulateGroup(chain, basis, sampler_, weight_, seed_, group, SamplesInChunk(samples_, group.first));
+    for (int l = 0; l < group.lanes; ++l) parts[group.first + l] = std::move(sums[l]);
   });
   const double n = static_cast<double>(samples_);
   double weight = 0.0, weight_square = 0.0;
@@ -130,7 +162,8 @@ Eigen::MatrixXd SampleWorkspace(const Chain& chain, long long samples, std::uint
     Batch batch(chain, weights != nullptr);
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
-      batch.Draw(&source, n);
+      source.Next(n, batch.theta.data());
+      batch.Evaluate(n);
       for (int s = 0; s < n; ++s) {
         const long long row = first + done + s;
         points(row, 0) = batch.x[s];
