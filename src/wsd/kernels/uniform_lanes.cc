@@ -91,25 +91,27 @@ void DrawUniformLanes(std::uint64_t* state, int lanes, int count, double lower, 
   _mm512_storeu_si512(state + 24, generators.s3);
 }
 #else
+// Without AVX-512: the lanes one after the other, only those in use.
 void DrawUniformLanes(std::uint64_t* state, int lanes, int count, double lower, double width, double* const* out) {
   constexpr int L = kUniformLanes;
-  for (int s = 0; s < count; ++s) {
-    double value[L];
-#pragma omp simd
-    for (int l = 0; l < L; ++l) {
-      std::uint64_t* word = state;
-      const std::uint64_t sum = word[l] + word[3 * L + l];
-      const std::uint64_t result = ((sum << 23) | (sum >> 41)) + word[l];
-      const std::uint64_t t = word[L + l] << 17;
-      word[2 * L + l] ^= word[l];
-      word[3 * L + l] ^= word[L + l];
-      word[L + l] ^= word[2 * L + l];
-      word[l] ^= word[3 * L + l];
-      word[2 * L + l] ^= t;
-      word[3 * L + l] = (word[3 * L + l] << 45) | (word[3 * L + l] >> 19);
-      value[l] = lower + width * (static_cast<double>(static_cast<std::int64_t>(result >> 11)) * kUnit);
+  for (int l = 0; l < lanes; ++l) {
+    std::uint64_t s0 = state[l], s1 = state[L + l], s2 = state[2 * L + l], s3 = state[3 * L + l];
+    for (int s = 0; s < count; ++s) {
+      const std::uint64_t sum = s0 + s3;
+      const std::uint64_t result = ((sum << 23) | (sum >> 41)) + s0;
+      const std::uint64_t t = s1 << 17;
+      s2 ^= s0;
+      s3 ^= s1;
+      s1 ^= s2;
+      s0 ^= s3;
+      s2 ^= t;
+      s3 = (s3 << 45) | (s3 >> 19);
+      out[l][s] = lower + width * (static_cast<double>(static_cast<std::int64_t>(result >> 11)) * kUnit);
     }
-    for (int l = 0; l < lanes; ++l) out[l][s] = value[l];
+    state[l] = s0;
+    state[L + l] = s1;
+    state[2 * L + l] = s2;
+    state[3 * L + l] = s3;
   }
 }
 #endif

@@ -14,7 +14,8 @@ inline constexpr int kUniformLanes = 8;
 
 // state[w * kUniformLanes + l]: word w (0 ... 3) of lane l's generator state, advanced by
 // `count` draws. For every lane l < lanes and s < count: out[l][s] = lower + width · u_l,s, where
-// u_l,s is lane l's next uniform on [0, 1) (53 bits). Lanes >= lanes step on unused.
+// u_l,s is lane l's next uniform on [0, 1) (53 bits). Lanes >= lanes hold no chunk
+// (the AVX-512 path steps them unused, the portable one not at all).
 void DrawUniformLanes(std::uint64_t* state, int lanes, int count, double lower, double width, double* const* out);
 
 }  // namespace wsd
