@@ -177,13 +177,18 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
   std::vector<std::vector<CellSums>> partials(partial_count);
   std::vector<std::mutex> partial_locks(partial_count);
   std::mutex capability_lock;
-  std::vector<std::optional<ChunkBins>> worker_bins(WorkerCount());  // reused chunk after chunk
-  ParallelFor(SampleChunkCount(options.samples), [&](long long chunk, int worker) {
-    const long long count = SamplesInChunk(options.samples, chunk);
-    JointSampleSource source(chain, options.sampler, options.seed, chunk);
+  std::vector<std::optional<ChunkBins>> worker_bins(WorkerCount());  // reused group after group
+  // Chunks are drawn a group at a time (joint_samples.h); integer sums make the grouping invisible.
+  const std::vector<ChunkGroup> groups = SampleChunkGroups(options.samples, kUniformLanes);
+  ParallelFor(static_cast<long long>(groups.size()), [&](long long g, int worker) {
+    const ChunkGroup group = groups[g];
+    const long long count = SamplesInChunk(options.samples, group.first);
+    JointSampleSource source(chain, options.sampler, options.seed, group);
     BatchPoseWeights pose_weights(chain, kSampleBatch);
-    std::vector<double> theta(chain.dof() * kSampleBatch), x(kSampleBatch), y(kSampleBatch), z(kSampleBatch),
-        w(kSampleBatch);
+    std::vector<std::vector<double>> theta(group.lanes, std::vector<double>(chain.dof() * kSampleBatch));
+    double* theta_rows[kUniformLanes];
+    for (int l = 0; l < group.lanes; ++l) theta_rows[l] = theta[l].data();
+    std::vector<double> x(kSampleBatch), y(kSampleBatch), z(kSampleBatch), w(kSampleBatch);
     std::vector<std::vector<double>> rotation(9, std::vector<double>(kSampleBatch));
     double* rotation_rows[9];
     for (int e = 0; e < 9; ++e) rotation_rows[e] = rotation[e].data();
@@ -192,6 +197,13 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
     std::vector<std::int64_t> fixed(kSampleBatch), square(kSampleBatch);
     if (capability && !worker_bins[worker]) worker_bins[worker].emplace(kSampleChunk);
     ChunkBins* bins = capability ? &*worker_bins[worker] : nullptr;
+    // The buffered pose sums into the capability array, under its lock.
+    auto flush = [&] {
+      const std::lock_guard<std::mutex> guard(capability_lock);
+      for (long long i = 0; i < bins->size; ++i)
+        map.pose_weight_sum[bins->cell[i] * map.orientation_cells + bins->orientation[i]] += bins->weight[i];
+      bins->size = 0;
+    };
     if (bins != nullptr) bins->size = 0;
     const int partial = worker % partial_count;
     const std::lock_guard<std::mutex> partial_guard(partial_locks[partial]);
@@ -199,30 +211,32 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
     CellSums* sums = partials[partial].data();
     for (long long done = 0; done < count; done += kSampleBatch) {
       const int n = static_cast<int>(std::min<long long>(kSampleBatch, count - done));
-      source.Next(n, theta.data());
-      pose_weights.Compute(theta.data(), kSampleBatch, n, x.data(), y.data(), z.data(), w.data(),
-                           capability ? rotation_rows : nullptr);
-      BinPositions(map.grid, x.data(), y.data(), z.data(), weighted ? w.data() : nullptr, n, scale, cell.data(),
-                   fixed.data(), square.data());
-      if (bins != nullptr) orientations.CellsOf(rotation_rows, n, orientation.data());
-      for (int s = 0; s < n; ++s) {
-        if (cell[s] < 0) continue;  // only rounding at the reach box's faces
-        CellSums& target = sums[cell[s]];
-        ++target.hits;
-        target.weight += fixed[s];
-        target.square += square[s];
+      source.Next(n, theta_rows);
+      for (int l = 0; l < group.lanes; ++l) {
+        pose_weights.Compute(theta_rows[l], kSampleBatch, n, x.data(), y.data(), z.data(), w.data(),
+                             capability ? rotation_rows : nullptr);
+        BinPositions(map.grid, x.data(), y.data(), z.data(), weighted ? w.data() : nullptr, n, scale, cell.data(),
+                     fixed.data(), square.data());
         if (bins != nullptr) {
-          const long long at = bins->size++;
-          bins->cell[at] = cell[s];
-          bins->orientation[at] = orientation[s];
-          bins->weight[at] = fixed[s];
+          orientations.CellsOf(rotation_rows, n, orientation.data());
+          if (bins->size + n > kSampleChunk) flush();
+        }
+        for (int s = 0; s < n; ++s) {
+          if (cell[s] < 0) continue;  // only rounding at the reach box's faces
+          CellSums& target = sums[cell[s]];
+          ++target.hits;
+          target.weight += fixed[s];
+          target.square += square[s];
+          if (bins != nullptr) {
+            const long long at = bins->size++;
+            bins->cell[at] = cell[s];
+            bins->orientation[at] = orientation[s];
+            bins->weight[at] = fixed[s];
+          }
         }
       }
     }
-    if (bins == nullptr) return;
-    const std::lock_guard<std::mutex> guard(capability_lock);
-    for (long long i = 0; i < bins->size; ++i)
-      map.pose_weight_sum[bins->cell[i] * map.orientation_cells + bins->orientation[i]] += bins->weight[i];
+    if (bins != nullptr) flush();
   });
   for (const std::vector<CellSums>& sums : partials) {
     if (sums.empty()) continue;
