@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "wsd/core/parallel.h"
+
 namespace wsd {
 
 long long SampleChunkCount(long long samples) { return samples / kSampleChunk + (samples % kSampleChunk != 0 ? 1 : 0); }
@@ -17,6 +19,11 @@ std::vector<ChunkGroup> SampleChunkGroups(long long samples, int max_lanes) {
     groups.push_back({first, static_cast<int>(std::min<long long>(max_lanes, full - first))});
   if (samples % kSampleChunk != 0) groups.push_back({full, 1});
   return groups;
+}
+
+int SampleGroupLanes(long long samples) {
+  const long long per_worker = samples / kSampleChunk / WorkerCount();
+  return static_cast<int>(std::clamp<long long>(per_worker, 1, kUniformLanes));
 }
 
 JointSampleSource::JointSampleSource(const Chain& chain, Sampler sampler, std::uint64_t seed, ChunkGroup group)

@@ -35,6 +35,10 @@ struct ChunkGroup {
 // The chunks of `samples` in groups of at most `max_lanes` (<= kUniformLanes) full chunks, in
 // order; a last, partial chunk is a group of its own.
 std::vector<ChunkGroup> SampleChunkGroups(long long samples, int max_lanes);
+// The group size for this machine: kUniformLanes, or fewer where that would leave a worker
+// thread without a group (1 when there are fewer full chunks than workers). Results do not
+// depend on it.
+int SampleGroupLanes(long long samples);
 
 // The joint samples of one group of chunks, batch after batch.
 class JointSampleSource {

@@ -103,7 +103,7 @@ MomentResult MonteCarloBackend::Compute(const Chain& chain, int order) const {
   const int size = basis.size();
   const bool weighted = weight_ == SampleWeight::kManipulability;
   if (weighted) RequireWeightableChain(chain, "", "weight");
-  const std::vector<ChunkGroup> groups = SampleChunkGroups(samples_, kUniformLanes);
+  const std::vector<ChunkGroup> groups = SampleChunkGroups(samples_, SampleGroupLanes(samples_));
   std::vector<ChunkSums> parts(SampleChunkCount(samples_));
   ParallelFor(static_cast<long long>(groups.size()), [&](long long g, int) {
     const ChunkGroup group = groups[g];

@@ -179,7 +179,7 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
   std::mutex capability_lock;
   std::vector<std::optional<ChunkBins>> worker_bins(WorkerCount());  // reused group after group
   // Chunks are drawn a group at a time (joint_samples.h); integer sums make the grouping invisible.
-  const std::vector<ChunkGroup> groups = SampleChunkGroups(options.samples, kUniformLanes);
+  const std::vector<ChunkGroup> groups = SampleChunkGroups(options.samples, SampleGroupLanes(options.samples));
   ParallelFor(static_cast<long long>(groups.size()), [&](long long g, int worker) {
     const ChunkGroup group = groups[g];
     const long long count = SamplesInChunk(options.samples, group.first);
