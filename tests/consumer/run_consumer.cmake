@@ -25,6 +25,12 @@ if(PYTHON_DIR)
 assert wsd.__file__.startswith('${WORK}/prefix/'), wsd.__file__; \
 v = dict(zip(map(tuple, m['exponents']), m['values'])); s = v[(2, 0)] + v[(0, 2)]; print(s); \
 assert abs(s - 0.5) < 1e-14")
+  # The type stub beside the module, and as the stub-only package mypy finds on PYTHONPATH.
+  foreach(stub wsd.pyi wsd-stubs/__init__.pyi)
+    if(NOT EXISTS ${WORK}/prefix/${PYTHON_DIR}/${stub})
+      message(FATAL_ERROR "install: no ${PYTHON_DIR}/${stub} in the prefix")
+    endif()
+  endforeach()
   # The worked example of docs/python.md, with the installed module only, against the installed command.
   run(${CMAKE_COMMAND} -E env PYTHONPATH=${WORK}/prefix/${PYTHON_DIR} MPLBACKEND=Agg ${PYTHON}
       ${SOURCE_DIR}/tests/python/check_worked_example.py ${SOURCE_DIR}/docs/python.md ${WORK}/prefix/bin/wsd

@@ -104,7 +104,8 @@ WRONG_CALLS = """
 @pytest.mark.skipif(subprocess.run([sys.executable, "-m", "mypy", "--version"], capture_output=True).returncode,
                     reason="mypy is not installed (Debian python3-mypy); the stub is checked against the module above")
 def test_mypy_accepts_a_typed_example_and_rejects_wrong_calls(tmp_path):
-    env = dict(os.environ, MYPYPATH=os.path.dirname(STUB))
+    # No MYPYPATH: mypy finds the stub-only package wsd-stubs beside the module, on PYTHONPATH.
+    env = {key: value for key, value in os.environ.items() if key != "MYPYPATH"}
 
     def mypy(name, text):
         (tmp_path / name).write_text(textwrap.dedent(text))

@@ -4,7 +4,7 @@
 #include <immintrin.h>
 #if defined(__GNUC__) && !defined(__clang__)
 // GCC 12's AVX-512 shift, rotate and unpack intrinsics merge into _mm512_undefined_*(), which
-// -Wmaybe-uninitialized reports at every inlined call (GCC bug 105593).
+// -Wmaybe-uninitialized reports at every inlined call: a false positive, that source is never read.
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
 #endif
