@@ -83,5 +83,15 @@ TEST(JointSamplesTest, ChunkGroupsCoverEveryChunkOnceWithEqualSizesInAGroup) {
   }
 }
 
+TEST(JointSamplesTest, AGroupOutsideTheLaneRangeOrOneArrayForSeveralLanesIsRefused) {
+  const Chain chain = ResolveRobot("planar-3");
+  EXPECT_THROW(SampleChunkGroups(10 * kSampleChunk, 0), std::invalid_argument);
+  EXPECT_THROW(SampleChunkGroups(10 * kSampleChunk, kUniformLanes + 1), std::invalid_argument);
+  EXPECT_THROW(JointSampleSource(chain, Sampler::kPseudo, 1, ChunkGroup{0, kUniformLanes + 1}), std::invalid_argument);
+  JointSampleSource two(chain, Sampler::kPseudo, 1, ChunkGroup{0, 2});
+  std::vector<double> theta(chain.dof() * kSampleBatch);
+  EXPECT_THROW(two.Next(4, theta.data()), std::logic_error);
+}
+
 }  // namespace
 }  // namespace wsd

@@ -19,7 +19,9 @@ void AccumulateMonomialSums(const double* x, const double* y, const double* z, c
     }
   }
   // Four monomials per pass over the points: one accumulator per monomial and sum, so each sum is
-  // reduced as alone (the same order, the same bits) while the four hide each other's add latency.
+  // reduced as it is alone while the four hide each other's add latency. With GCC 12 the sums are
+  // the one-monomial loop's to the bit (compared on every variant, natively and portably); clang
+  // vectorises the wider loop in another order.
   auto row = [&](int index, int axis) {
     const int e = axis < dim ? exponents[index][axis] : 0;
     return powers + (axis * (order + 1) + e) * stride;

@@ -13,6 +13,7 @@ long long SamplesInChunk(long long samples, long long chunk) {
 }
 
 std::vector<ChunkGroup> SampleChunkGroups(long long samples, int max_lanes) {
+  if (max_lanes < 1 || max_lanes > kUniformLanes) throw std::invalid_argument("SampleChunkGroups: lanes out of range");
   std::vector<ChunkGroup> groups;
   const long long full = samples / kSampleChunk;
   for (long long first = 0; first < full; first += max_lanes)
@@ -28,6 +29,7 @@ int SampleGroupLanes(long long samples) {
 
 JointSampleSource::JointSampleSource(const Chain& chain, Sampler sampler, std::uint64_t seed, ChunkGroup group)
     : chain_(chain), sampler_(sampler), lanes_(group.lanes) {
+  if (lanes_ < 1 || lanes_ > kUniformLanes) throw std::invalid_argument("JointSampleSource: lanes out of range");
   if (sampler_ == Sampler::kPseudo) {
     for (int l = 0; l < kUniformLanes; ++l) {  // lanes past the group's step on lane 0's copy, unused
       const Xoshiro256 random(seed, static_cast<std::uint64_t>(group.first + (l < lanes_ ? l : 0)));

@@ -9,6 +9,7 @@
 
 #include <boost/random/sobol.hpp>
 #include <cstdint>
+#include <stdexcept>
 #include <vector>
 
 #include "wsd/core/rng.h"
@@ -49,7 +50,11 @@ class JointSampleSource {
   // The next `count` <= kSampleBatch samples of every lane l:
   // theta[l][i * kSampleBatch + s] for joint i, in its limits.
   void Next(int count, double* const* theta);
-  void Next(int count, double* theta) { Next(count, &theta); }
+  // A source of one lane (a lone chunk).
+  void Next(int count, double* theta) {
+    if (lanes_ != 1) throw std::logic_error("JointSampleSource::Next: one array for several lanes");
+    Next(count, &theta);
+  }
 
  private:
   const Chain& chain_;

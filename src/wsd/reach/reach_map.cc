@@ -172,7 +172,8 @@ ReachMap BuildReachMap(const Chain& chain, const ReachMapOptions& options) {
   const double scale = std::ldexp(1.0, map.scale_bits);
   // Position sums go straight into one of at most kPartialMaps partial grids (a worker keeps to
   // its own while there are no more workers than grids); pose sums, cells × K, are buffered per
-  // chunk and added to the one capability array under its lock. Integer sums: any order, same map.
+  // worker (up to one chunk's worth) and added to the one capability array under its lock. Integer sums: any order,
+  // same map.
   const int partial_count = std::min(WorkerCount(), kPartialMaps);
   std::vector<std::vector<CellSums>> partials(partial_count);
   std::vector<std::mutex> partial_locks(partial_count);
