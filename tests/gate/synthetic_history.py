@@ -170,6 +170,10 @@ class SyntheticHistory(unittest.TestCase):
         again = os.path.join(self.scratch, "again")
         self.history("record", self.commits[JUMP], store=again, work=work)
         self.assertEqual(records_of(again)[0]["instructions"], counts[JUMP])
+        # A bisect killed inside `git worktree add` left its tree registered and locked: replaced.
+        killed = os.path.join(work, "bisect-tree")
+        git(self.repo, "worktree", "add", "-q", "--detach", "--lock", killed, self.commits[0])
+        shutil.rmtree(killed)
         # Bisect from the first to the last commit finds JUMP, with the function behind it
         # (git bisect run over the 5 commits between them, counts read back from the store).
         result = subprocess.run(["bash", BISECT, self.commits[0], self.commits[-1], "--case", "spin", "--work", work,

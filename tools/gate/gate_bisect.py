@@ -122,10 +122,12 @@ def bisect(args):
         return 1
     tree = os.path.join(args.work, "bisect-tree")
     if os.path.isdir(tree):
-        history.git("worktree", "remove", "--force", tree, cwd=repo, check=False)
+        history.git("worktree", "remove", "--force", "--force", tree, cwd=repo, check=False)
         shutil.rmtree(tree, ignore_errors=True)
     history.git("worktree", "prune", cwd=repo)
-    history.git("worktree", "add", "--detach", tree, bad, cwd=repo)
+    # Twice --force, as history.py's worktrees: a bisect killed inside `git worktree add` leaves
+    # this path registered and locked.
+    history.git("worktree", "add", "--detach", "--force", "--force", tree, bad, cwd=repo)
     try:
         history.git("bisect", "start", "--first-parent", bad, good, cwd=tree)
         command = [sys.executable, os.path.abspath(__file__), "step", "--case", case, "--good-count",
@@ -138,7 +140,7 @@ def bisect(args):
             raise BadInput("git bisect run failed: %s" % (run.stdout + run.stderr).strip().splitlines()[-1:])
         history.git("bisect", "reset", cwd=tree, check=False)
     finally:
-        history.git("worktree", "remove", "--force", tree, cwd=repo, check=False)
+        history.git("worktree", "remove", "--force", "--force", tree, cwd=repo, check=False)
     info = history.commit_info(first, cwd=repo)
     first_counts, _ = counts(first, args)
     parent_counts, _ = counts(info["parent"], args) if info["parent"] else (None, None)
